@@ -1,0 +1,106 @@
+"""The paper's simulations, each defined from the validated configuration.
+
+=================  ===========================================  ==================
+experiment         input                                         robot
+=================  ===========================================  ==================
+``fig3_forward``   Fig. 3, ``phi = f_{0.5,5.5,0,0.2,5}(t)``       pads d1 = d2 = d
+``fig3_reverse``   Definition 4 reverse of the above              pads d1 = d2 = d
+``y_gait``         Eq. 27, ``F_{0,5,0,1,5,15}`` on [0, 30] s      pads d1 = -d, d2 = d
+``x_gait``         Eq. 30 on [0, 120] s                           pads d1 = d2 = d
+``roller_y_gait``  Eq. 27                                         mu = 0, nu = 1e4
+``roller_x_gait``  Eq. 30                                         mu = 0, nu = 1e4
+=================  ===========================================  ==================
+
+:func:`experiment_params` returns only the configuration keys an experiment
+uses, so Snakemake reruns an experiment exactly when one of them changes.
+"""
+
+from __future__ import annotations
+
+from . import gaits
+from .numeric import Robot
+from .simulation import STIFF, Integrator
+
+__all__ = ["EXPERIMENTS", "VISCOUS_EXPERIMENTS", "ROLLER_EXPERIMENTS", "experiment_params", "build_experiment"]
+
+_ROBOT = ("M", "J", "L", "mu", "nu", "d")
+_STEP = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
+_SAMPLING = ("dt", "rtol", "atol")
+
+_KEYS = {
+    "fig3_forward": _ROBOT + ("sigmoid", "s", "fig3_a", "fig3_b", "fig3_B", "fig3_duration") + _SAMPLING,
+    "y_gait": _ROBOT + _STEP + _SAMPLING,
+    "x_gait": _ROBOT + _STEP + ("x_period",) + _SAMPLING,
+    "roller_y_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + _STEP,
+    "roller_x_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + _STEP + ("x_period",),
+}
+_KEYS["fig3_reverse"] = _KEYS["fig3_forward"]
+
+VISCOUS_EXPERIMENTS = ("fig3_forward", "fig3_reverse", "y_gait", "x_gait")
+ROLLER_EXPERIMENTS = ("roller_y_gait", "roller_x_gait")
+EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS
+
+
+def experiment_params(name: str, cfg: dict) -> dict:
+    """The configuration keys experiment ``name`` depends on, with their values."""
+    if name not in _KEYS:
+        raise KeyError(f"unknown experiment {name!r}; known: {', '.join(EXPERIMENTS)}")
+    return {k: cfg[k] for k in _KEYS[name]}
+
+
+def y_gait_from(p: dict) -> gaits.Gait:
+    """Eq. (27) from configuration values."""
+    return gaits.y_gait(p["a"], p["b"], p["A"], p["B"], p["s"], p["kappa"], 2 * p["kappa"], p["sigmoid"])
+
+
+def x_gait_from(p: dict) -> gaits.Gait:
+    """Eq. (30) from configuration values."""
+    return gaits.x_gait(
+        p["a"], p["b"], p["A"], p["B"], p["s"], p["kappa"], p["x_period"], 4 * p["x_period"], p["sigmoid"]
+    )
+
+
+def fig3_from(p: dict) -> gaits.Gait:
+    """The Fig. 3 input from configuration values."""
+    return gaits.fig3_input(p["fig3_a"], p["fig3_b"], 0.0, p["fig3_B"], p["s"], p["fig3_duration"], p["sigmoid"])
+
+
+def y_gait_robot(p: dict, **kw) -> Robot:
+    """Eq. 21 links with the y-gait pads ``d1 = -d, d2 = d`` (Eq. 25)."""
+    vals = dict(M=p["M"], J=p["J"], L=p["L"], mu=p.get("mu"), nu=p.get("nu"), d1=-p["d"], d2=p["d"])
+    vals.update(kw)
+    return Robot.two_link(**vals)
+
+
+def x_gait_robot(p: dict, **kw) -> Robot:
+    """Eq. 21 links with the x-gait pads ``d1 = d2 = d`` (Eq. 29)."""
+    vals = dict(M=p["M"], J=p["J"], L=p["L"], mu=p.get("mu"), nu=p.get("nu"), d1=p["d"], d2=p["d"])
+    vals.update(kw)
+    return Robot.two_link(**vals)
+
+
+def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]:
+    """Robot, input and integrator of experiment ``name``.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`EXPERIMENTS`.
+    p : dict
+        Values from :func:`experiment_params`.
+    """
+    if name in ("fig3_forward", "fig3_reverse"):
+        gait = fig3_from(p)
+        if name == "fig3_reverse":
+            gait = gaits.reverse(gait)
+        return x_gait_robot(p), gait, Integrator(rtol=p["rtol"], atol=p["atol"])
+    if name == "y_gait":
+        return y_gait_robot(p), y_gait_from(p), Integrator(rtol=p["rtol"], atol=p["atol"])
+    if name == "x_gait":
+        return x_gait_robot(p), x_gait_from(p), Integrator(rtol=p["rtol"], atol=p["atol"])
+    roller = dict(mu=p["roller_mu"], nu=p["roller_nu"])
+    if name == "roller_y_gait":
+        return y_gait_robot(p, **roller), y_gait_from(p), STIFF
+    if name == "roller_x_gait":
+        return x_gait_robot(p, **roller), x_gait_from(p), STIFF
+    raise KeyError(f"unknown experiment {name!r}; known: {', '.join(EXPERIMENTS)}")

@@ -1,0 +1,174 @@
+"""Numeric code generated from the symbolic derivation.
+
+The reduced fiber equations (Eq. 16) are turned into an inertial-frame
+first-order system and compiled with :func:`sympy.lambdify` using common
+subexpression elimination.  The state is
+
+``(x, y, theta, x_dot, y_dot, theta_dot, E_diss, W_act)``
+
+where ``E_diss = int 2P dt`` is the energy dissipated by the pads (J) and
+``W_act = int sum_j tau_j phi_dot_j dt`` is the work done by the shape
+actuators (J).  The Jacobian with respect to the state is differentiated
+symbolically, for the implicit (stiff) integrator used by the roller racer.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import numpy as np
+import sympy as sp
+
+from .derivation import UPMDerivation
+
+__all__ = ["Robot", "CompiledModel", "compile_model", "STATE"]
+
+STATE = ("x", "y", "theta", "dx", "dy", "dtheta", "dissipated", "work")
+
+
+@dataclass(frozen=True)
+class Robot:
+    """Physical parameters of an n_L-link robot, one entry per link.
+
+    Parameters
+    ----------
+    M : tuple of float
+        Link masses (kg), > 0.
+    J : tuple of float
+        Link inertias about their centres (kg m^2), > 0.
+    L : tuple of float
+        Link half-lengths (m), > 0 (each link is ``2 L`` long).
+    mu : tuple of float
+        Viscous coefficient along the link (N s/m), >= 0.
+    nu : tuple of float
+        Viscous coefficient across the link (N s/m), >= 0.
+    d : tuple of float
+        Signed pad position along each link from its centre (m).
+    """
+
+    M: tuple
+    J: tuple
+    L: tuple
+    mu: tuple
+    nu: tuple
+    d: tuple
+
+    def __post_init__(self):
+        n = len(self.M)
+        for key in ("J", "L", "mu", "nu", "d"):
+            if len(getattr(self, key)) != n:
+                raise ValueError(f"Robot.{key} must have {n} entries like Robot.M")
+        for key, lo, strict in (("M", 0, True), ("J", 0, True), ("L", 0, True), ("mu", 0, False), ("nu", 0, False)):
+            for v in getattr(self, key):
+                if not np.isfinite(v) or (v <= lo if strict else v < lo):
+                    rng = "> 0" if strict else ">= 0"
+                    raise ValueError(f"Robot.{key} must be {rng}, got {v}")
+
+    @property
+    def n_links(self) -> int:
+        return len(self.M)
+
+    @classmethod
+    def two_link(cls, M=1.0, J=1.0 / 12, L=1.0, mu=0.5, nu=1.0, d1=-1.0, d2=1.0) -> "Robot":
+        """Two identical links (Sec. 4; defaults Eq. 21 with Eq. 25 pads)."""
+        return cls((M, M), (J, J), (L, L), (mu, mu), (nu, nu), (d1, d2))
+
+    @classmethod
+    def identical(cls, n, M=1.0, J=1.0 / 12, L=1.0, mu=0.5, nu=1.0, d=None) -> "Robot":
+        """``n`` identical links with pad positions ``d`` (length ``n``)."""
+        d = tuple(float(v) for v in (d if d is not None else [0.0] * n))
+        return cls((M,) * n, (J,) * n, (L,) * n, (mu,) * n, (nu,) * n, d)
+
+    def values(self) -> list[float]:
+        """Flat parameter list matching :meth:`UPMDerivation.param_symbols`."""
+        return [float(v) for key in ("M", "J", "L", "mu", "nu", "d") for v in getattr(self, key)]
+
+    def replace(self, **kw) -> "Robot":
+        """Copy with fields replaced (each a tuple, or a scalar broadcast to all links)."""
+        vals = {k: getattr(self, k) for k in ("M", "J", "L", "mu", "nu", "d")}
+        for k, v in kw.items():
+            vals[k] = tuple(np.broadcast_to(np.asarray(v, dtype=float), (self.n_links,)).tolist())
+        return Robot(**vals)
+
+
+class CompiledModel:
+    """Right-hand side, Jacobian and energies of Eq. (16), compiled with cse.
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        The symbolic derivation.
+
+    Notes
+    -----
+    Call signatures: ``rhs(state, phi, dphi, ddphi, params)`` returns the
+    8-vector of state derivatives; ``jac(...)`` the 8x8 Jacobian;
+    ``energies(state, phi, dphi, params)`` the kinetic energy ``T`` (J).
+    ``phi, dphi, ddphi`` are length-m sequences.
+    """
+
+    def __init__(self, der: UPMDerivation):
+        self.der = der
+        self.n_links = der.n_links
+        m = der.m
+        xs = sp.symbols("x y theta dx dy dtheta E_d W_a", real=True)
+        X, Y, TH, VX, VY, W = xs[:6]
+        xi_x, xi_y, omega = der.xi
+        c, s = sp.cos(TH), sp.sin(TH)
+        body = {xi_x: c * VX + s * VY, xi_y: -s * VX + c * VY, omega: W}
+        a = [e.subs(body) for e in der.accel]
+        ax = c * a[0] - s * a[1]
+        ay = s * a[0] + c * a[1]
+        diss = (2 * der.rayleigh).subs(body)
+        # der.torque already has theta_ddot replaced by the fiber equation
+        power = sum(tq * dp for tq, dp in zip(der.torque, der.dphi)).subs(body)
+        rhs = [VX, VY, W, ax, ay, a[2], diss, power]
+        state = list(xs)
+        args = [state, der.phi, der.dphi, der.ddphi, der.param_symbols()]
+        # Scalar code on Python floats ("math") is ~5x faster per call than numpy scalars;
+        # the numpy versions serve vectorised evaluation over many states at once.
+        self._rhs = sp.lambdify(args, rhs, modules="math", cse=True)
+        self.rhs_vectorised = sp.lambdify(args, rhs, modules="numpy", cse=True)
+        jac = sp.Matrix(rhs).jacobian(sp.Matrix(state))
+        self._jac = sp.lambdify(args, jac, modules="numpy", cse=True)
+        kin = der.kinetic.subs(body)
+        self._kin = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="math", cse=True)
+        # Body-frame drift/push/cross numerics for plots (Figs. 5, 8).
+        self._drift = sp.lambdify([der.phi, der.param_symbols()], der.drift, modules="numpy", cse=True)
+        self._push = sp.lambdify([der.phi, der.param_symbols()], der.push, modules="numpy", cse=True)
+        self.m = m
+
+    def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
+        """State derivative (8,) at one instant."""
+        return np.array(self._rhs(_floats(state), phi, dphi, ddphi, params))
+
+    def jac(self, state, phi, dphi, ddphi, params) -> np.ndarray:
+        """Jacobian d(rhs)/d(state), shape (8, 8)."""
+        return np.array(self._jac(_floats(state), phi, dphi, ddphi, params))
+
+    def kinetic(self, state, phi, dphi, params) -> np.ndarray:
+        """Kinetic energy T (J), Eq. (6)."""
+        return float(self._kin(_floats(state), phi, dphi, params))
+
+    def drift(self, phi, params) -> np.ndarray:
+        """Drift matrix A~_D(phi) (1/s), shape (3, 3)."""
+        return np.asarray(self._drift(phi, params), dtype=float)
+
+    def push(self, phi, params) -> np.ndarray:
+        """Push matrix A~_P(phi), shape (3, 2m): columns dphi then ddphi."""
+        return np.asarray(self._push(phi, params), dtype=float)
+
+
+def _floats(v) -> list:
+    return v.tolist() if isinstance(v, np.ndarray) else [float(x) for x in v]
+
+
+_COMPILED: dict[int, tuple[UPMDerivation, CompiledModel]] = {}
+
+
+def compile_model(der: UPMDerivation) -> CompiledModel:
+    """Compile (once per process and derivation object) the numeric model."""
+    hit = _COMPILED.get(id(der))
+    if hit is None or hit[0] is not der:
+        hit = (der, CompiledModel(der))
+        _COMPILED[id(der)] = hit
+    return hit[1]

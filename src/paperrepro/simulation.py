@@ -1,0 +1,180 @@
+"""Simulation of the fiber equations (Eq. 16) with the shape ``phi(t)`` prescribed.
+
+The robot starts from rest at the origin, ``g(0) = g_dot(0) = 0`` (Sec. 3.2).
+Integration is piecewise between the gait's breakpoints (where the input's
+pieces join), so no step straddles a kink of ``phi``.
+
+Integrators
+-----------
+* Viscous robot (non-stiff): ``DOP853`` (explicit Runge-Kutta of order 8),
+  ``rtol = 1e-10``, ``atol = 1e-12``.  Tightening both tenfold changes the
+  final ``(x, y, theta)`` by far less than 1e-6 (``tests/test_simulation.py``).
+* Roller racer penalty model (stiff, ``nu`` = 1e4): ``LSODA``, which switches
+  to implicit BDF when the problem is stiff, with the analytic Jacobian
+  generated from the symbolic derivation, ``rtol = 1e-8``, ``atol = 1e-10``.
+  (Radau with the same Jacobian gives the same answers 3-5x slower, because
+  it factorises a larger system at every step.)
+
+Output is sampled every ``dt = 0.01`` s from the dense output.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import solve_ivp
+
+from .gaits import Gait
+from .numeric import STATE, CompiledModel, Robot
+
+__all__ = ["SimulationError", "Integrator", "VISCOUS", "STIFF", "simulate", "COLUMNS"]
+
+COLUMNS = ["t", "x", "y", "theta", "phi", "dx", "dy", "dtheta", "dphi", "kinetic", "dissipated", "work"]
+
+
+class SimulationError(RuntimeError):
+    """Numerical failure of an integration; names the experiment and the time reached."""
+
+
+@dataclass(frozen=True)
+class Integrator:
+    """Integrator settings passed to :func:`scipy.integrate.solve_ivp`."""
+
+    method: str = "DOP853"
+    rtol: float = 1e-10
+    atol: float = 1e-12
+    use_jacobian: bool = False
+
+    def tightened(self, factor: float = 10.0) -> "Integrator":
+        """Same method with both tolerances divided by ``factor``."""
+        return Integrator(self.method, self.rtol / factor, self.atol / factor, self.use_jacobian)
+
+
+VISCOUS = Integrator()
+STIFF = Integrator("LSODA", 1e-8, 1e-10, True)
+
+
+def _time_grid(duration: float, dt: float) -> np.ndarray:
+    n = int(round(duration / dt))
+    if not np.isclose(n * dt, duration, rtol=0, atol=1e-9):
+        raise ValueError(f"duration {duration} s is not a multiple of dt = {dt} s")
+    return np.round(np.arange(n + 1) * dt, 10)
+
+
+def simulate(
+    model: CompiledModel,
+    gait: Gait | list,
+    robot: Robot,
+    name: str = "simulation",
+    dt: float = 0.01,
+    integrator: Integrator = VISCOUS,
+    state0=None,
+) -> pd.DataFrame:
+    """Integrate the fiber equations for a prescribed shape input.
+
+    Parameters
+    ----------
+    model : CompiledModel
+        Compiled Eq. (16) for ``robot.n_links`` links.
+    gait : Gait or list of Gait
+        Input ``phi_j(t)`` for each shape variable (one gait per ``phi_j``).
+    robot : Robot
+        Link and pad parameters.
+    name : str
+        Experiment name, used in error messages.
+    dt : float
+        Output sampling interval (s).
+    integrator : Integrator
+        Method and tolerances.
+    state0 : array-like, optional
+        Initial ``(x, y, theta, x_dot, y_dot, theta_dot)``; default rest at origin.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`COLUMNS` (``phi``/``dphi`` are ``phi_1``; for more links,
+        ``phi2``, ``dphi2``, ... are appended).  Units: m, rad, s, J.
+
+    Raises
+    ------
+    SimulationError
+        If the integrator fails or the state becomes non-finite; the message
+        names ``name`` and the time reached.
+    """
+    gaits = list(gait) if isinstance(gait, (list, tuple)) else [gait]
+    if robot.n_links != model.n_links:
+        raise ValueError(f"{name}: robot has {robot.n_links} links, model has {model.n_links}")
+    if len(gaits) != model.m:
+        raise ValueError(f"{name}: need {model.m} shape inputs, got {len(gaits)}")
+    duration = float(gaits[0].duration)
+    params = robot.values()
+    t_out = _time_grid(duration, dt)
+    breaks = np.unique(np.concatenate([g.breaks for g in gaits]))
+    breaks = breaks[(breaks >= 0) & (breaks <= duration)]
+
+    def shape(t):
+        vals = [g.at(t) for g in gaits]
+        return [v[0] for v in vals], [v[1] for v in vals], [v[2] for v in vals]
+
+    def fun(t, y):
+        p, dp, ddp = shape(t)
+        return model.rhs(y, p, dp, ddp, params)
+
+    jac = None
+    if integrator.use_jacobian:
+
+        def jac(t, y):
+            p, dp, ddp = shape(t)
+            return model.jac(y, p, dp, ddp, params)
+
+    y = np.zeros(len(STATE))
+    if state0 is not None:
+        y[:6] = np.asarray(state0, dtype=float)
+    out = np.empty((len(t_out), len(STATE)))
+    filled = np.zeros(len(t_out), dtype=bool)
+    for t0, t1 in zip(breaks[:-1], breaks[1:]):
+        kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True)
+        if jac is not None:
+            kw["jac"] = jac
+        try:
+            sol = solve_ivp(fun, (t0, t1), y, **kw)
+        except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
+            raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
+        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+            reached = float(sol.t[-1]) if sol.t.size else t0
+            raise SimulationError(
+                f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}"
+            )
+        sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
+        out[sel] = sol.sol(t_out[sel]).T
+        filled |= sel
+        y = sol.y[:, -1]
+    assert filled.all()
+
+    vals = [g(t_out) for g in gaits]
+    kinetic = np.array(
+        [model.kinetic(out[k], [v[0][k] for v in vals], [v[1][k] for v in vals], params) for k in range(len(t_out))]
+    )
+    df = pd.DataFrame(
+        {
+            "t": t_out,
+            "x": out[:, 0],
+            "y": out[:, 1],
+            "theta": out[:, 2],
+            "phi": vals[0][0],
+            "dx": out[:, 3],
+            "dy": out[:, 4],
+            "dtheta": out[:, 5],
+            "dphi": vals[0][1],
+            "kinetic": kinetic,
+            "dissipated": out[:, 6],
+            "work": out[:, 7],
+        },
+        columns=COLUMNS,
+    )
+    for j, v in enumerate(vals[1:], start=2):
+        df[f"phi{j}"] = v[0]
+        df[f"dphi{j}"] = v[1]
+    return df
