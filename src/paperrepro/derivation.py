@@ -292,7 +292,7 @@ def derive_upm(n_links: int = 2) -> UPMDerivation:
     s_names = ["omega"] + [str(s) for s in dphi]
     row_mass = [m_tt] + m_tp
     quad = {}
-    for i_s, sd_i in enumerate(s_dot):
+    for i_s in range(len(s_dot)):
         for j in range(m):
             coef = sp.diff(row_mass[i_s], phi[j])
             if coef != 0:

@@ -24,8 +24,7 @@ import pandas as pd
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from .derivation import FIBER, UPMDerivation, coefficient_table, d1, d2, two_link_substitution
-from .derivation import J, L, M, d, mu, nu
+from .derivation import FIBER, J, L, M, UPMDerivation, coefficient_table, d, d1, d2, mu, nu, two_link_substitution
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
 

@@ -104,3 +104,26 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]
     if name == "roller_x_gait":
         return x_gait_robot(p, **roller), x_gait_from(p), STIFF
     raise KeyError(f"unknown experiment {name!r}; known: {', '.join(EXPERIMENTS)}")
+
+
+def run_experiment(name: str, p: dict, derivation_path: str):
+    """Simulate experiment ``name`` with the model compiled from a cached derivation.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The simulation table of :func:`paperrepro.simulation.simulate`.
+    """
+    import logging
+
+    from .derivation import load_derivation
+    from .numeric import compile_model
+    from .simulation import simulate
+
+    robot, gait, integrator = build_experiment(name, p)
+    model = compile_model(load_derivation(derivation_path))
+    logging.info("simulating %s for %.1f s with %s (rtol %g)", name, gait.duration, integrator.method, integrator.rtol)
+    df = simulate(model, gait, robot, name=name, dt=p["dt"], integrator=integrator)
+    last = df.iloc[-1]
+    logging.info("%s: final x = %.6f, y = %.6f, theta = %.6f", name, last.x, last.y, last.theta)
+    return df

@@ -205,7 +205,7 @@ class Gait:
         """Intervals ``(a, b)`` (s) where some step is active."""
         return sorted({st.breaks for st in self.steps})
 
-    def scaled(self, factor: float) -> "Gait":
+    def scaled(self, factor: float) -> Gait:
         """The gait multiplied by ``factor`` (``-1`` gives Definition 4's reverse)."""
         steps = tuple(
             Step(st.a, st.b, st.A, st.B, st.s, st.kind, st.shift, st.sign * factor)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["atomic_path", "write_csv", "read_csv", "save_figure", "FLOAT_FORMAT"]
+__all__ = ["atomic_path", "write_csv", "read_csv", "save_figure", "logged", "FLOAT_FORMAT"]
 
 FLOAT_FORMAT = "%.12g"
 
@@ -54,3 +54,30 @@ def save_figure(fig, path: str | Path, dpi: int = 110) -> None:
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None})
     plt.close(fig)
+
+
+@contextmanager
+def logged(path: str | Path):
+    """Send this block's stdout, stderr and ``logging`` output to the log file ``path``."""
+    import contextlib
+    import logging
+    import sys
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w") as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
+        handler = logging.StreamHandler(fh)
+        root = logging.getLogger()
+        root.addHandler(handler)
+        root.setLevel(logging.INFO)
+        try:
+            yield fh
+        except BaseException:
+            import traceback
+
+            traceback.print_exc(file=fh)
+            fh.flush()
+            traceback.print_exc(file=sys.__stderr__)
+            raise
+        finally:
+            root.removeHandler(handler)

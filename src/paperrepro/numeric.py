@@ -15,6 +15,7 @@ symbolically, for the implicit (stiff) integrator used by the roller racer.
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import numpy as np
 import sympy as sp
 
@@ -68,12 +69,12 @@ class Robot:
         return len(self.M)
 
     @classmethod
-    def two_link(cls, M=1.0, J=1.0 / 12, L=1.0, mu=0.5, nu=1.0, d1=-1.0, d2=1.0) -> "Robot":
+    def two_link(cls, M=1.0, J=1.0 / 12, L=1.0, mu=0.5, nu=1.0, d1=-1.0, d2=1.0) -> Robot:
         """Two identical links (Sec. 4; defaults Eq. 21 with Eq. 25 pads)."""
         return cls((M, M), (J, J), (L, L), (mu, mu), (nu, nu), (d1, d2))
 
     @classmethod
-    def identical(cls, n, M=1.0, J=1.0 / 12, L=1.0, mu=0.5, nu=1.0, d=None) -> "Robot":
+    def identical(cls, n, M=1.0, J=1.0 / 12, L=1.0, mu=0.5, nu=1.0, d=None) -> Robot:
         """``n`` identical links with pad positions ``d`` (length ``n``)."""
         d = tuple(float(v) for v in (d if d is not None else [0.0] * n))
         return cls((M,) * n, (J,) * n, (L,) * n, (mu,) * n, (nu,) * n, d)
@@ -82,7 +83,7 @@ class Robot:
         """Flat parameter list matching :meth:`UPMDerivation.param_symbols`."""
         return [float(v) for key in ("M", "J", "L", "mu", "nu", "d") for v in getattr(self, key)]
 
-    def replace(self, **kw) -> "Robot":
+    def replace(self, **kw) -> Robot:
         """Copy with fields replaced (each a tuple, or a scalar broadcast to all links)."""
         vals = {k: getattr(self, k) for k in ("M", "J", "L", "mu", "nu", "d")}
         for k, v in kw.items():

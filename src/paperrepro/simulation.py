@@ -47,7 +47,7 @@ class Integrator:
     atol: float = 1e-12
     use_jacobian: bool = False
 
-    def tightened(self, factor: float = 10.0) -> "Integrator":
+    def tightened(self, factor: float = 10.0) -> Integrator:
         """Same method with both tolerances divided by ``factor``."""
         return Integrator(self.method, self.rtol / factor, self.atol / factor, self.use_jacobian)
 

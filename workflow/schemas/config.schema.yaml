@@ -76,7 +76,7 @@ properties:
     minimum: -3.14159
     maximum: 3.14159
     default: 1.0
-    description: "Shape after the active section, B (rad), |B| <= pi."
+    description: "Shape after the active section, B (rad), between -pi and pi."
   kappa:
     type: number
     exclusiveMinimum: 0

@@ -1,0 +1,38 @@
+# The paper's parameters. Every key is explained in config/README.md and
+# checked against workflow/schemas/config.schema.yaml before any rule runs.
+# `run` is not set here: the paper's values give results/paper/, and any
+# override gives a run named after it (or pass run=NAME).
+
+# Robot, Eq. (21): two identical links
+M: 1.0            # link mass (kg)
+J: 0.08333333333333333   # link inertia about its centre, 1/12 (kg m^2)
+L: 1.0            # link half-length (m)
+mu: 0.5           # viscous coefficient along a link (N s/m)
+nu: 1.0           # viscous coefficient across a link (N s/m)
+d: 1.0            # pad distance from the link centre (m); y-gait d1=-d, d2=d; x-gait d1=d2=d
+
+# Inputs, Eq. (17)-(18), (27), (30)
+sigmoid: logistic # reading of the garbled Eq. (17): logistic | logistic_normalised | quintic
+s: 5.0            # logistic slope (1/s)
+a: 0.0            # active section start (s)
+b: 5.0            # active section end (s)
+A: 0.0            # shape before the active section (rad)
+B: 1.0            # shape after the active section (rad)
+kappa: 15.0       # shift of Eq. (18) (s); y-gait lasts 2*kappa
+x_period: 30.0    # shift between x-gait segments, Eq. (30) (s); x-gait lasts 4*x_period
+
+# Fig. 3 input f_{0.5,5.5,0.2,5} (Sec. 4.3)
+fig3_a: 0.5
+fig3_b: 5.5
+fig3_B: 0.2
+fig3_duration: 15.0
+
+# Roller racer penalty model, Sec. 4.6
+roller_mu: 0.0
+roller_nu: 10000.0
+
+# Numerics
+dt: 0.01          # output sampling (s)
+rtol: 1.0e-10     # DOP853 relative tolerance
+atol: 1.0e-12     # DOP853 absolute tolerance
+cycles: 4         # gait cycles in the traces of Figs. 7 and 11

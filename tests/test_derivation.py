@@ -1,0 +1,132 @@
+"""Symbolic derivation: conventions against Eqs. 1-5 and the printed kinetic energy (Sec. 4.1)."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from numpy.testing import assert_allclose
+
+from paperrepro.derivation import PAD_CASES, coefficient_table, derive_upm, reduced_terms_table, shape_map
+from paperrepro.erratum import PRINTED, derived_expression
+
+# per-link values deliberately unequal so no symmetry hides a wrong index
+VALS = {"M": (1.3, 0.7), "J": (0.11, 0.05), "L": (0.9, 1.2), "mu": (0.4, 0.8), "nu": (1.1, 1.7), "d": (-0.3, 0.6)}
+
+
+def _subs(der, q):
+    sub = {}
+    for key, syms in der.params.items():
+        sub.update(dict(zip(syms, VALS[key])))
+    sub[der.phi[0]] = q[3]
+    return sub
+
+
+def _pads_inertial(q):
+    """Independent kinematics (Eqs. 1-2): pad and link-centre positions of the two-link robot."""
+    x, y, th, ph = q
+    a1, a2 = th - ph, th + ph  # Eq. 1: phi = (alpha2 - alpha1)/2, theta = mean
+    e1, e2 = np.array([np.cos(a1), np.sin(a1)]), np.array([np.cos(a2), np.sin(a2)])
+    M1, M2 = VALS["M"]
+    L1, L2 = VALS["L"]
+    c = np.array([x, y])
+    p1 = c - M2 / (M1 + M2) * (L1 * e1 + L2 * e2)  # joint: p1 + L1 e1 = p2 - L2 e2
+    p2 = p1 + L1 * e1 + L2 * e2
+    d1, d2 = VALS["d"]
+    return (p1, p2), (p1 + d1 * e1, p2 + d2 * e2), (e1, e2), (a1, a2)
+
+
+def _body_velocities(der, q, qd):
+    th = q[2]
+    R = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+    xi = R.T @ qd[:2]
+    return {der.xi[0]: xi[0], der.xi[1]: xi[1], der.xi[2]: qd[2], der.dphi[0]: qd[3]}
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_rayleigh_equals_pad_velocity_sum(der2, seed):
+    """Eq. 5 from pad velocities obtained by differentiating pad positions numerically."""
+    rng = np.random.default_rng(seed)
+    q, qd = rng.normal(size=4), rng.normal(size=4)
+    h = 1e-6
+    _, pads_p, _, _ = _pads_inertial(q + h * qd)
+    _, pads_m, _, _ = _pads_inertial(q - h * qd)
+    _, _, es, _ = _pads_inertial(q)
+    P = 0.0
+    for i in range(2):
+        v = (pads_p[i] - pads_m[i]) / (2 * h)
+        e = es[i]
+        v_par, v_perp = e @ v, np.array([-e[1], e[0]]) @ v  # Eqs. 3-4
+        P += 0.5 * (VALS["mu"][i] * v_par**2 + VALS["nu"][i] * v_perp**2)
+    sub = _subs(der2, q) | _body_velocities(der2, q, qd)
+    assert_allclose(float(der2.rayleigh.subs(sub)), P, rtol=1e-8)
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_kinetic_energy_equals_link_sum(der2, seed):
+    rng = np.random.default_rng(seed)
+    q, qd = rng.normal(size=4), rng.normal(size=4)
+    h = 1e-6
+    cp, _, _, ap = _pads_inertial(q + h * qd)
+    cm, _, _, am = _pads_inertial(q - h * qd)
+    T = 0.0
+    for i in range(2):
+        v = (cp[i] - cm[i]) / (2 * h)
+        w = (ap[i] - am[i]) / (2 * h)
+        T += 0.5 * (VALS["M"][i] * v @ v + VALS["J"][i] * w**2)
+    sub = _subs(der2, q) | _body_velocities(der2, q, qd)
+    assert_allclose(float(der2.kinetic.subs(sub)), T, rtol=1e-8)
+
+
+def test_mass_matrix_equals_printed_kinetic_energy(der2):
+    """Sec. 4.1 prints L = M(x'^2 + y'^2) + (J + M L^2 c^2) theta'^2 + (J + M L^2 s^2) phi'^2."""
+    printed = next(p for p in PRINTED if p.term == "kinetic_energy").printed
+    derived = derived_expression(der2, "kinetic_energy", "general")
+    assert sp.simplify(sp.expand_trig(printed - derived)) == 0
+
+
+def test_mass_matrix_block_diagonal(der2):
+    Mred = der2.mass_matrix
+    Mtot = sum(der2.params["M"])
+    assert Mred[0, 0] - Mtot == 0 and Mred[1, 1] - Mtot == 0
+    assert all(Mred[r, c] == 0 for r in (0, 1) for c in range(4) if c != r)
+
+
+def test_shape_map_inverts_eq1():
+    assert shape_map(2) == sp.Matrix([[-1], [1]])
+    B = shape_map(3)
+    th, p1, p2 = sp.symbols("th p1 p2")
+    alpha = [th + B[i, 0] * p1 + B[i, 1] * p2 for i in range(3)]
+    assert sp.simplify(sum(alpha) / 3 - th) == 0
+    assert sp.simplify((alpha[1] - alpha[0]) / 3 - p1) == 0
+    assert sp.simplify((alpha[2] - alpha[1]) / 3 - p2) == 0
+
+
+def test_mu_acts_along_the_links(der2):
+    """Straight robot (phi = 0) sliding along its links feels only mu: drift_x = -mu/M."""
+    rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der2, "general")}
+    mu, nu, M = sp.symbols("mu nu M", positive=True)
+    phi = der2.phi[0]
+    assert sp.simplify(rows[("x", "drift_x")].subs(phi, 0) + mu / M) == 0
+    assert sp.simplify(rows[("y", "drift_y")].subs(phi, 0) + nu / M) == 0
+
+
+def test_symmetric_pads_null_x_and_theta_forcing(der2):
+    """Eq. 25: with d1 = -d2 the x and theta push terms and theta drift_y vanish identically."""
+    rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der2, "d1=-d2")}
+    for key in [("x", "push_dphi1"), ("theta", "push_dphi1"), ("theta", "drift_y"), ("x", "drift_y")]:
+        assert rows[key] == 0, key
+
+
+def test_reduced_terms_table_shape(der2):
+    df = reduced_terms_table([der2])
+    assert list(df.columns) == ["n_links", "pads", "equation", "term", "expression"]
+    assert set(df.pads) == set(PAD_CASES)
+    # 3 equations x (3 drift + 2 push + 2 cross) per pad case
+    assert len(df) == 3 * 3 * 7
+    # every expression parses back to sympy
+    for expr in df.expression:
+        sp.sympify(expr)
+
+
+def test_n_links_validated():
+    with pytest.raises(ValueError, match="n_links must be an integer >= 2"):
+        derive_upm(1)

@@ -1,0 +1,97 @@
+"""Simulation invariants: energy balance, rest, Prop. 1 parity, tolerance convergence, failures."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from paperrepro import gaits
+from paperrepro.experiments import build_experiment, experiment_params
+from paperrepro.numeric import Robot
+from paperrepro.simulation import COLUMNS, SimulationError, simulate
+
+
+def _run(model, name, cfg, **over):
+    p = experiment_params(name, cfg | over)
+    robot, gait, integ = build_experiment(name, p)
+    return simulate(model, gait, robot, name=name, integrator=integ)
+
+
+@pytest.mark.parametrize("kind", ["quintic", "logistic"])
+@pytest.mark.parametrize("name", ["y_gait", "x_gait", "fig3_forward"])
+def test_energy_balance(model2, paper_cfg, name, kind):
+    """Actuator work = dissipated energy + change of kinetic energy (rel. error <= 1e-6)."""
+    df = _run(model2, name, paper_cfg, sigmoid=kind)
+    work = df.work.to_numpy()
+    balance = df.dissipated.to_numpy() + df.kinetic.to_numpy() - df.kinetic.iloc[0]
+    assert work[-1] > 0
+    assert np.max(np.abs(work - balance)) <= 1e-6 * work[-1]
+
+
+def test_energy_balance_general_robot(model2):
+    robot = Robot((1.3, 0.7), (0.11, 0.05), (0.9, 1.2), (0.4, 0.8), (1.1, 1.7), (-0.3, 0.6))
+    df = simulate(model2, gaits.y_gait(kind="quintic"), robot)
+    assert abs(df.work.iloc[-1] - df.dissipated.iloc[-1] - df.kinetic.iloc[-1]) <= 1e-6 * df.work.iloc[-1]
+
+
+@pytest.mark.parametrize("offset", [0.0, 0.7])
+def test_constant_shape_stays_at_rest(model2, offset):
+    g = gaits.Gait((), 10.0, "locked", offset=offset)
+    df = simulate(model2, g, Robot.two_link(d1=0.3, d2=0.8))
+    assert np.all(df[["x", "y", "theta", "dx", "dy", "dtheta", "work"]].to_numpy() == 0.0)
+
+
+def test_locked_robot_comes_to_rest(model2):
+    """With phi locked, an initial velocity decays (drift terms negative, Sec. 4.4.2)."""
+    g = gaits.Gait((), 30.0, "coast", offset=0.5)
+    df = simulate(model2, g, Robot.two_link(), state0=[0, 0, 0, 0.3, -0.2, 0.1])
+    assert np.all(np.diff(df.kinetic.to_numpy()) <= 1e-15)
+    assert df.kinetic.iloc[-1] < 1e-6 * df.kinetic.iloc[0]
+
+
+def test_prop1_parity_fig3(model2, paper_cfg):
+    fwd = _run(model2, "fig3_forward", paper_cfg)
+    rev = _run(model2, "fig3_reverse", paper_cfg)
+    assert np.max(np.abs(fwd.x)) > 1e-3 and np.max(np.abs(fwd.theta)) > 1e-3  # non-trivial motion
+    assert_allclose(rev.phi, -fwd.phi, atol=0)
+    assert np.max(np.abs(fwd.x - rev.x)) <= 1e-9
+    assert np.max(np.abs(fwd.y + rev.y)) <= 1e-9
+    assert np.max(np.abs(fwd.theta + rev.theta)) <= 1e-9
+
+
+@pytest.mark.parametrize("name", ["y_gait", "x_gait"])
+def test_tolerance_converged(model2, paper_cfg, name):
+    """Tightening rtol and atol tenfold moves the final (x, y, theta) by < 1e-6."""
+    base = _run(model2, name, paper_cfg)
+    tight = _run(model2, name, paper_cfg, rtol=paper_cfg["rtol"] / 10, atol=paper_cfg["atol"] / 10)
+    cols = ["x", "y", "theta"]
+    assert np.max(np.abs(base[cols].iloc[-1].to_numpy() - tight[cols].iloc[-1].to_numpy())) < 1e-6
+
+
+def test_output_grid_and_columns(model2, paper_cfg):
+    df = _run(model2, "y_gait", paper_cfg)
+    assert list(df.columns) == COLUMNS
+    assert_allclose(df.t.to_numpy(), np.arange(3001) * 0.01, atol=1e-12)
+    assert df.t.iloc[0] == 0.0 and df.t.iloc[-1] == 30.0
+
+
+class _BrokenGait(gaits.Gait):
+    def at(self, t):
+        return (float("nan"), 0.0, 0.0) if t > 2.0 else (0.1 * t, 0.1, 0.0)
+
+
+def test_failure_names_experiment_and_time(model2):
+    g = _BrokenGait((gaits.sigmoid_step(0, 5, 0, 1),), 10.0, "broken")
+    with pytest.raises(SimulationError, match=r"simulation 'broken_run' failed at t = \d+\.\d+ s \(of 10.0 s\)"):
+        simulate(model2, g, Robot.two_link(), name="broken_run")
+
+
+def test_wrong_number_of_inputs(model2):
+    with pytest.raises(ValueError, match="need 1 shape inputs"):
+        simulate(model2, [gaits.y_gait(), gaits.y_gait()], Robot.two_link(), name="two")
+
+
+def test_robot_validation():
+    with pytest.raises(ValueError, match=r"Robot.M must be > 0"):
+        Robot.two_link(M=-1.0)
+    with pytest.raises(ValueError, match=r"Robot.nu must be >= 0"):
+        Robot.two_link(nu=-0.1)

@@ -1,0 +1,91 @@
+"""End-to-end: snakemake on a tiny config in a temporary directory (marker e2e)."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from .conftest import ROOT
+
+pytestmark = pytest.mark.e2e
+
+# Tiny gaits: 1 s active sections, 2 s shifts; same structure as the paper's.
+TINY = {
+    "b": 1.0,
+    "kappa": 2.0,
+    "x_period": 4.0,
+    "s": 12.0,
+    "fig3_a": 0.1,
+    "fig3_b": 1.0,
+    "fig3_duration": 2.0,
+}
+
+
+def snakemake_cmd(*args, config=None):
+    cmd = [sys.executable, "-m", "snakemake", *args, "--cores", "2", "--quiet", "progress"]
+    if config:
+        cmd += ["--config"] + [f"{k}={v}" for k, v in config.items()]
+    return cmd
+
+
+@pytest.fixture(scope="module")
+def project(tmp_path_factory):
+    """A copy of the workflow (not the outputs) in a temporary directory."""
+    root = tmp_path_factory.mktemp("proj")
+    for name in ("Snakefile", "workflow", "config"):
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, root / name)
+        else:
+            shutil.copy(src, root / name)
+    return root
+
+
+def run(project: Path, *args, config=None, check=True):
+    proc = subprocess.run(snakemake_cmd(*args, config=config), cwd=project, capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+@pytest.fixture(scope="module")
+def tiny_run(project):
+    run(project, "reproduce", config=TINY | {"run": "tiny"})
+    return project / "results" / "tiny"
+
+
+def test_tiny_run_makes_the_contract_files(tiny_run):
+    terms = pd.read_csv(tiny_run / "derive" / "reduced_terms.csv")
+    assert list(terms.columns) == ["n_links", "pads", "equation", "term", "expression"]
+    err = pd.read_csv(tiny_run / "derive" / "erratum.csv")
+    assert list(err.columns) == ["location", "term", "printed", "derived", "agrees", "note"]
+    for exp, end in [("fig3_forward", 2.0), ("fig3_reverse", 2.0), ("y_gait", 4.0), ("x_gait", 16.0),
+                     ("roller_y_gait", 4.0), ("roller_x_gait", 16.0)]:
+        df = pd.read_csv(tiny_run / "simulate" / f"{exp}.csv")
+        assert {"t", "x", "y", "theta", "phi"} <= set(df.columns)
+        assert df.t.iloc[0] == 0.0 and abs(df.t.iloc[-1] - end) < 1e-9
+        assert len(df) == round(end / 0.01) + 1
+    assert (tiny_run.parent / "symbolic" / "upm_n2.pkl").exists()
+
+
+def test_bad_config_fails_before_any_rule(project):
+    proc = run(project, config={"mu": -1, "run": "bad"}, check=False)
+    assert proc.returncode != 0
+    assert "config key 'mu' = -1.0 is out of range: must be a number >= 0" in proc.stderr
+    assert not (project / "results" / "bad").exists()
+
+
+def test_one_letter_overrides_name_the_run(project):
+    """DESIGN.md's override keys M, J, L, d, s parse on the command line (snakemake#3015 guard)."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", "M=2", "d=0.5", "s=4", "J=0.1", "L=1.5"],
+        cwd=project,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "results/M-2_J-0.1_L-1.5_d-0.5_s-4/" in proc.stdout
+    assert not (project / "results" / "M-2_J-0.1_L-1.5_d-0.5_s-4").exists()

@@ -1,0 +1,8 @@
+"""Rule simulate_experiment: one simulation CSV (t, x, y, theta, phi, ...) every dt."""
+
+from paperrepro.experiments import run_experiment
+from paperrepro.io import logged, write_csv
+
+with logged(snakemake.log[0]):
+    df = run_experiment(snakemake.wildcards.experiment, dict(snakemake.params.values), snakemake.input[0])
+    write_csv(df, snakemake.output[0])
