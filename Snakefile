@@ -18,6 +18,9 @@ validate(config, "workflow/schemas/config.schema.yaml")
 
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/simulate.smk"
+include: "workflow/rules/analyse.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/report.smk"
 include: "workflow/rules/targets.smk"
 
 

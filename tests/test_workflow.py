@@ -71,6 +71,27 @@ def test_tiny_run_makes_the_contract_files(tiny_run):
     assert (tiny_run.parent / "symbolic" / "upm_n2.pkl").exists()
 
 
+def test_tiny_run_analysis_figures_report(tiny_run):
+    from paperrepro.analysis import CLAIM_COLUMNS
+
+    claims = pd.read_csv(tiny_run / "analyse" / "claims.csv")
+    assert list(claims.columns) == CLAIM_COLUMNS
+    design_ids = {"prop1_x_even", "prop1_y_odd", "prop1_theta_odd", "table1_unique_choice", "pads_y_gait",
+                  "pads_x_gait", "y_gait_net_y", "y_gait_net_x_theta", "drift_time_constants", "locked_duration",
+                  "x_gait_net_x", "x_gait_net_y", "x_gait_net_theta", "roller_y_gait_no_motion",
+                  "roller_x_gait_larger"}
+    assert design_ids <= set(claims.claim_id)
+    assert set(claims.status) <= {"reproduced", "not_reproduced", "qualitative"}
+    # tiny gaits change the paper's parameters: their paper values are not judged
+    assert claims.set_index("claim_id").loc["y_gait_net_y", "status"] == "qualitative"
+    sym = pd.read_csv(tiny_run / "analyse" / "symmetry.csv")
+    assert {"symbolic", "numeric"} == set(sym.kind)
+    for n in ("02", "03", "04", "05", "06", "07", "08", "09", "10", "11"):
+        assert (tiny_run / "figures" / f"fig{n}.png").stat().st_size > 1000
+    html = (tiny_run.parents[1] / "report" / "tiny" / "index.html").read_text()
+    assert "claims reproduced" in html and html.count("data:image/png;base64,") >= 10
+
+
 def test_bad_config_fails_before_any_rule(project):
     proc = run(project, config={"mu": -1, "run": "bad"}, check=False)
     assert proc.returncode != 0

@@ -208,6 +208,7 @@ def _is_zero(expr: sp.Expr) -> bool:
 _ALT = {
     "mu and nu swapped": lambda e: e.xreplace({mu: nu, nu: mu}),
     "sin^2 and cos^2 swapped in the denominator": lambda e: _swap_den(e),
+    "s^2 and c^2 swapped": lambda e: e.xreplace({s**2: c**2, c**2: s**2}),
     "overall sign flipped": lambda e: -e,
     "d1 and d2 swapped": lambda e: e.xreplace({d1: d2, d2: d1}),
     "d replaced by -d": lambda e: e.xreplace({d: -d, d1: -d1, d2: -d2}),
@@ -236,7 +237,7 @@ def _explain(printed: sp.Expr, derived: sp.Expr) -> str:
         return "derived term vanishes identically; printed is non-zero"
     if printed == 0:
         return "printed as 0 but the derived term is non-zero"
-    return "no single candidate correction (mu<->nu, sin<->cos in denominator, sign, pads, phi->-phi) explains it"
+    return "no single candidate correction or pair of them (mu<->nu, s^2<->c^2, sin<->cos in the denominator, sign, pads, phi->-phi) explains it"
 
 
 def erratum_table(der: UPMDerivation) -> pd.DataFrame:

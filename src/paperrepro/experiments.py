@@ -9,6 +9,8 @@ experiment         input                                         robot
 ``x_gait``         Eq. 30 on [0, 120] s                           pads d1 = d2 = d
 ``roller_y_gait``  Eq. 27                                         mu = 0, nu = 1e4
 ``roller_x_gait``  Eq. 30                                         mu = 0, nu = 1e4
+``y_gait_cycles``  ``cycles`` repeats of Eq. 27 (Fig. 7 trace)    as ``y_gait``
+``x_gait_cycles``  ``cycles`` repeats of Eq. 30 (Fig. 11 trace)   as ``x_gait``
 =================  ===========================================  ==================
 
 :func:`experiment_params` returns only the configuration keys an experiment
@@ -35,10 +37,13 @@ _KEYS = {
     "roller_x_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + _STEP + ("x_period",),
 }
 _KEYS["fig3_reverse"] = _KEYS["fig3_forward"]
+_KEYS["y_gait_cycles"] = _KEYS["y_gait"] + ("cycles",)
+_KEYS["x_gait_cycles"] = _KEYS["x_gait"] + ("cycles",)
 
 VISCOUS_EXPERIMENTS = ("fig3_forward", "fig3_reverse", "y_gait", "x_gait")
+CYCLE_EXPERIMENTS = ("y_gait_cycles", "x_gait_cycles")
 ROLLER_EXPERIMENTS = ("roller_y_gait", "roller_x_gait")
-EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS
+EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS + CYCLE_EXPERIMENTS
 
 
 def experiment_params(name: str, cfg: dict) -> dict:
@@ -98,6 +103,10 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]
         return y_gait_robot(p), y_gait_from(p), Integrator(rtol=p["rtol"], atol=p["atol"])
     if name == "x_gait":
         return x_gait_robot(p), x_gait_from(p), Integrator(rtol=p["rtol"], atol=p["atol"])
+    if name == "y_gait_cycles":
+        return y_gait_robot(p), gaits.repeat(y_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
+    if name == "x_gait_cycles":
+        return x_gait_robot(p), gaits.repeat(x_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
     roller = dict(mu=p["roller_mu"], nu=p["roller_nu"])
     if name == "roller_y_gait":
         return y_gait_robot(p, **roller), y_gait_from(p), STIFF

@@ -39,6 +39,7 @@ __all__ = [
     "fig3_input",
     "y_gait",
     "x_gait",
+    "repeat",
 ]
 
 SIGMOIDS = ("logistic", "logistic_normalised", "quintic")
@@ -277,3 +278,15 @@ def x_gait(
     for k, sign in enumerate((1.0, -1.0, -1.0, 1.0)):
         steps += gait_segment(a, b, A, B, s, kappa, kind, shift=k * period, sign=sign)
     return Gait(steps, float(duration), "x_gait")
+
+
+def repeat(gait: Gait, cycles: int) -> Gait:
+    """``cycles`` consecutive copies of a rest-to-rest gait (Figs. 7 and 11 traces)."""
+    if int(cycles) != cycles or cycles < 1:
+        raise ValueError(f"cycles must be a positive integer, got {cycles!r}")
+    steps = tuple(
+        Step(st.a, st.b, st.A, st.B, st.s, st.kind, st.shift + k * gait.duration, st.sign)
+        for k in range(int(cycles))
+        for st in gait.steps
+    )
+    return Gait(steps, gait.duration * cycles, f"{gait.name}_x{cycles}", gait.offset, dict(gait.meta))

@@ -1,14 +1,15 @@
 import sys
 from pathlib import Path
 
-from paperrepro.config import ConfigError, check_config, load_schema
+from paperrepro.analysis import CLAIM_EXPERIMENTS, claim_params
+from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
 from paperrepro.experiments import EXPERIMENTS, experiment_params
+from paperrepro.figures import FIGURES, figure_params
 
+_SCHEMA = load_schema(Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
+PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
-    _checked = check_config(
-        config,
-        load_schema(Path(workflow.basedir) / "workflow/schemas/config.schema.yaml"),
-    )
+    _checked = check_config(config, _SCHEMA)
 except ConfigError as err:
     sys.stderr.write(f"paperrepro: invalid configuration: {err}\n")
     sys.exit(1)
@@ -33,3 +34,30 @@ def result(stage, name):
 
 def simulations(names=EXPERIMENTS):
     return [result("simulate", f"{name}.csv") for name in names]
+
+
+FIGURE_NUMBERS = sorted(FIGURES)
+
+
+def figure_files():
+    return [result("figures", f"fig{n}.png") for n in FIGURE_NUMBERS]
+
+
+def bench_files():
+    """Benchmark files of every job the report's inputs come from."""
+    jobs = ["tabulate_terms", "compare_erratum", "check_symmetry", "compute_claims"]
+    jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
+    jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
+    return [f"{LOGS}/bench/{j}.tsv" for j in jobs]
+
+
+def report_inputs(wildcards):
+    inputs = {
+        "claims": result("analyse", "claims.csv"),
+        "symmetry": result("analyse", "symmetry.csv"),
+        "erratum": result("derive", "erratum.csv"),
+        "terms": result("derive", "reduced_terms.csv"),
+        "bench": bench_files(),
+    }
+    inputs.update({f"fig{n}": result("figures", f"fig{n}.png") for n in FIGURE_NUMBERS})
+    return inputs

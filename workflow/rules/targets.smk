@@ -6,3 +6,12 @@ rule reproduce:
         result("derive", "reduced_terms.csv"),
         result("derive", "erratum.csv"),
         simulations(),
+        result("analyse", "symmetry.csv"),
+        result("analyse", "claims.csv"),
+        figure_files(),
+        f"report/{RUN}/index.html",
+
+
+rule report:
+    input:
+        f"report/{RUN}/index.html",

@@ -1,0 +1,343 @@
+"""Figures 2-12 of the paper, re-made from pipeline outputs.
+
+Plot functions (``plot_*``) take data (DataFrames, arrays) and return a
+matplotlib :class:`~matplotlib.figure.Figure`; they compute nothing physical.
+``figure_NN`` functions gather the data for paper figure NN from rule inputs
+(via :mod:`paperrepro.analysis`) and call the plot function: each figure rule
+calls exactly one of them.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from . import analysis  # noqa: E402
+from .kinematics import pose  # noqa: E402
+from .numeric import Robot  # noqa: E402
+
+__all__ = [
+    "plot_input",
+    "plot_forward_reverse",
+    "plot_push_regions",
+    "plot_y_gait_terms",
+    "plot_snapshots",
+    "plot_frames_and_trace",
+    "plot_drift_terms",
+    "plot_states",
+    "FIGURES",
+]
+
+plt.rcParams.update({"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9})
+
+UNITS = {"x": "x (m)", "y": "y (m)", "theta": r"$\theta$ (rad)", "phi": r"$\phi_1$ (rad)"}
+
+
+def plot_input(t: np.ndarray, phi: np.ndarray, dphi: np.ndarray, ddphi: np.ndarray, title: str) -> Figure:
+    """Fig. 2: an allowable input with its first and second derivatives."""
+    fig, axes = plt.subplots(3, 1, figsize=(6.5, 5.5), sharex=True)
+    for ax, v, lab in zip(axes, (phi, dphi, ddphi), (r"$\phi_1$ (rad)", r"$\dot\phi_1$ (rad/s)", r"$\ddot\phi_1$ (rad/s$^2$)")):
+        ax.plot(t, v, lw=1.4)
+        ax.set_ylabel(lab)
+    axes[-1].set_xlabel("t (s)")
+    axes[0].set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def plot_forward_reverse(fwd: pd.DataFrame, rev: pd.DataFrame) -> Figure:
+    """Fig. 3: phi, x, y, theta for an input (solid) and its reverse (dashed)."""
+    fig, axes = plt.subplots(2, 2, figsize=(8, 5.5), sharex=True)
+    for ax, col in zip(axes.flat, ("phi", "x", "y", "theta")):
+        ax.plot(fwd.t, fwd[col], "-", lw=1.6, label=r"input $r$")
+        ax.plot(rev.t, rev[col], "--", lw=1.6, label=r"reverse $\bar r$")
+        ax.set_ylabel(UNITS[col])
+    for ax in axes[1]:
+        ax.set_xlabel("t (s)")
+    axes[0, 0].legend(loc="best")
+    fig.suptitle(r"Input $r$ and its reverse $\bar r = -r$: x even, y and $\theta$ odd (Prop. 1)")
+    fig.tight_layout()
+    return fig
+
+
+def plot_push_regions(dL, ratio, derived, printed, example: dict) -> Figure:
+    """Fig. 4: phi_allowable over (d/L, nu/mu) for the derived and the printed Gamma_p."""
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    levels = np.linspace(0, np.pi / 2, 19)
+    for ax, grid, title in zip(axes, (derived, printed), ("derived $\\Gamma_p$", "printed $\\Gamma_p$ (Eq. 26)")):
+        cs = ax.contourf(dL, ratio, grid, levels=levels, cmap="viridis")
+        ax.set_yscale("log")
+        ax.set_xlabel("d / L")
+        ax.set_title(title)
+        ax.plot(example["dL"], example["ratio"], "r*", ms=12)
+        key = "derived" if grid is derived else "printed"
+        ax.annotate(rf"$\phi_{{allow}}$ = {example[key]:.3f} rad", (example["dL"], example["ratio"]),
+                    textcoords="offset points", xytext=(8, 8), color="w", fontsize=9)
+    axes[0].set_ylabel(r"$\nu / \mu$")
+    cb = fig.colorbar(cs, ax=axes, shrink=0.9)
+    cb.set_label(r"$\phi_{allowable}$: largest $\phi_1 \leq \pi/2$ before $\Gamma_p$ changes sign (rad)")
+    fig.suptitle(r"Same-signed regions of the push term $\Gamma_p$ (pads $d_1 = -d_2$); red star: the paper's example")
+    return fig
+
+
+def plot_y_gait_terms(df: pd.DataFrame, push: np.ndarray, drift: np.ndarray) -> Figure:
+    """Fig. 5: y, phi, the push term Gamma_p and the drift term Gamma_d along the y-gait."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.plot(df.t, df.y, "-", lw=1.8, label="y (m)")
+    ax.plot(df.t, df.phi, "-.", lw=1.4, label=r"$\phi_1$ (rad)")
+    ax.plot(df.t, push, "--", lw=1.2, label=r"push $\Gamma_p(\phi_1)$ (m/rad/s)")
+    ax.plot(df.t, drift, ":", lw=1.6, label=r"drift $\Gamma_d(\phi_1)$ (1/s)")
+    ax.set_xlabel("t (s)")
+    ax.set_title("y-gait (Eq. 27): motion, input, push and drift terms")
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def _draw_robot(ax, p, color="C0", alpha=1.0, label=None):
+    for k, (a, b) in enumerate(p.ends):
+        ax.plot([a[0], b[0]], [a[1], b[1]], "-", color=color, lw=3, alpha=alpha, solid_capstyle="round",
+                label=label if k == 0 else None)
+    ax.plot(p.joints[:, 0], p.joints[:, 1], "o", color="k", ms=4, alpha=alpha)
+    ax.plot(p.pads[:, 0], p.pads[:, 1], "s", color="C3", ms=5, alpha=alpha)
+    ax.plot(*p.com, "+", color="k", ms=7, alpha=alpha)
+
+
+def plot_snapshots(df: pd.DataFrame, times, robot: Robot, title: str) -> Figure:
+    """Figs. 6 and 10: the robot (links, joint, pads, centre of mass) at given times and the CoM path."""
+    fig, ax = plt.subplots(figsize=(7, 6))
+    cmap = plt.get_cmap("viridis")
+    ax.plot(df.x, df.y, "-", color="0.5", lw=1, label="centre of mass")
+    for k, t in enumerate(times):
+        row = df.iloc[int(np.argmin(np.abs(df.t - t)))]
+        c = cmap(k / max(1, len(times) - 1))
+        _draw_robot(ax, pose(row.x, row.y, row.theta, [row.phi], robot), color=c, alpha=0.85, label=f"t = {t:g} s")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title + "\n(squares: pads, dots: joint, +: centre of mass)")
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def plot_frames_and_trace(df: pd.DataFrame, cycles: pd.DataFrame | None, robot: Robot, frame_times, title: str,
+                          ncol: int = 4) -> Figure:
+    """Figs. 7, 10 and 11: a grid of frames (robot and CoM path so far), then the CoM over many cycles.
+
+    Figs. 7 and 11 replace the paper's Webots renderings; Fig. 10 passes ``cycles=None`` (no trace panel).
+    """
+    n = len(frame_times)
+    nrow = int(np.ceil(n / ncol))
+    extra = 0 if cycles is None else 1
+    fig = plt.figure(figsize=(10, 2.3 * nrow + 3.2 * extra))
+    gs = fig.add_gridspec(nrow + extra, ncol, height_ratios=[1] * nrow + [1.4] * extra)
+    poses = [pose(r.x, r.y, r.theta, [r.phi], robot) for r in
+             (df.iloc[int(np.argmin(np.abs(df.t - t)))] for t in frame_times)]
+    pts = np.concatenate([np.concatenate([p.ends.reshape(-1, 2), p.pads]) for p in poses])
+    lo, hi = pts.min(0) - 0.2, pts.max(0) + 0.2
+    for k, (t, p) in enumerate(zip(frame_times, poses)):
+        ax = fig.add_subplot(gs[k // ncol, k % ncol])
+        upto = df[df.t <= t + 1e-9]
+        ax.plot(upto.x, upto.y, "-", color="0.5", lw=1)
+        _draw_robot(ax, p)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:g} s", fontsize=8)
+        ax.tick_params(labelsize=7)
+    if cycles is None:
+        fig.suptitle(title)
+        fig.tight_layout()
+        return fig
+    ax = fig.add_subplot(gs[nrow, :])
+    ax.plot(cycles.x, cycles.y, "-", lw=1.5)
+    period = df.t.iloc[-1]
+    ends = cycles[np.isclose(np.mod(cycles.t + 1e-9, period), 0, atol=1e-6)]
+    ax.plot(ends.x, ends.y, "o", ms=5, label="end of each cycle")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title(f"centre of mass over {int(round(cycles.t.iloc[-1] / period))} consecutive cycles")
+    ax.legend(loc="best", fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def plot_drift_terms(phis: np.ndarray, diag: np.ndarray, averages: dict) -> Figure:
+    """Fig. 8: the diagonal drift terms over |phi| <= pi with their averages."""
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    labels = {"x": r"${}_x\gamma_x$", "y": r"${}_y\gamma_y$", "theta": r"${}_\theta\gamma_\theta$"}
+    for k, key in enumerate(("x", "y", "theta")):
+        ax.plot(phis, diag[:, k], lw=1.6, color=f"C{k}", label=labels[key])
+        ax.axhline(averages[key], color=f"C{k}", ls="--", lw=1, label=f"average {averages[key]:.3f} 1/s")
+    ax.set_xlabel(r"$\phi_1$ (rad)")
+    ax.set_ylabel("drift term (1/s)")
+    ax.set_title(r"Drift terms of the two-link system, pads $d_1 = d_2 = d$ (Sec. 4.5.2)")
+    ax.legend(loc="best", fontsize=8, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def plot_states(df: pd.DataFrame, title: str) -> Figure:
+    """Fig. 9: phi, x, y, theta along a gait."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.plot(df.t, df.phi, "-.", lw=1.2, label=r"$\phi_1$ (rad)")
+    ax.plot(df.t, df.x, "-", lw=1.8, label="x (m)")
+    ax.plot(df.t, df.y, "--", lw=1.5, label="y (m)")
+    ax.plot(df.t, df.theta, ":", lw=1.8, label=r"$\theta$ (rad)")
+    ax.set_xlabel("t (s)")
+    ax.set_title(title)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+# -------------------------------------------------------------------------------------
+# figure_NN: gather the data from rule inputs, then plot
+# -------------------------------------------------------------------------------------
+
+
+def _read(path) -> pd.DataFrame:
+    return pd.read_csv(path)
+
+
+def _model(path):
+    from .derivation import load_derivation
+    from .numeric import compile_model
+
+    return compile_model(load_derivation(str(path)))
+
+
+def figure_02(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import y_gait_from
+
+    g = y_gait_from(cfg)
+    t = np.linspace(0, g.duration, 3001)
+    phi, dphi, ddphi = g(t)
+    return plot_input(t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{cfg['sigmoid']}', s = {cfg['s']:g} 1/s)")
+
+
+def figure_03(inputs: dict, cfg: dict) -> Figure:
+    return plot_forward_reverse(_read(inputs["fig3_forward"]), _read(inputs["fig3_reverse"]))
+
+
+def figure_04(inputs: dict, cfg: dict) -> Figure:
+    from .derivation import load_derivation
+
+    der = load_derivation(str(inputs["derivation"]))
+    derived_fn, printed_fn = analysis.gamma_p_functions(der)
+    dL = np.linspace(-2, 2, 161)
+    ratio = np.logspace(-1, 1, 121)
+    grids = [analysis.push_sign_boundary(f, dL, ratio) for f in (derived_fn, printed_fn)]
+    ex = {"dL": -1 / 3, "ratio": 0.5}
+    for key, f in (("derived", derived_fn), ("printed", printed_fn)):
+        ex[key] = float(analysis.push_sign_boundary(f, np.array([ex["dL"]]), np.array([ex["ratio"]]))[0, 0])
+    return plot_push_regions(dL, ratio, grids[0], grids[1], ex)
+
+
+def figure_05(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import y_gait_robot
+
+    df = _read(inputs["y_gait"])
+    model = _model(inputs["derivation"])
+    robot = y_gait_robot(cfg)
+    push = analysis.push_along(model, robot, df.phi.to_numpy())[:, 1, 0]
+    drift = -analysis.drift_along(model, robot, df.phi.to_numpy())[:, 1, 1]
+    return plot_y_gait_terms(df, push, drift)
+
+
+def figure_06(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import y_gait_robot
+
+    k, b = cfg["kappa"], cfg["b"]
+    times = [0.0, b, k, k + b, 2 * k]
+    return plot_snapshots(_read(inputs["y_gait"]), times, y_gait_robot(cfg), "Net motion along y (Fig. 6)")
+
+
+def figure_07(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import y_gait_robot
+
+    k, b = cfg["kappa"], cfg["b"]
+    times = [0.0, b / 2, b, (b + k) / 2, k, k + b / 2, k + b, 2 * k]
+    return plot_frames_and_trace(_read(inputs["y_gait"]), _read(inputs["y_gait_cycles"]), y_gait_robot(cfg), times,
+                                 "y-gait: shape changes over one cycle and the centre of mass over several (Fig. 7)")
+
+
+def figure_08(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import x_gait_robot
+
+    model = _model(inputs["derivation"])
+    robot = x_gait_robot(cfg)
+    phis = np.linspace(-np.pi, np.pi, 721)
+    diag = np.array([np.diag(m) for m in analysis.drift_along(model, robot, phis)])
+    return plot_drift_terms(phis, diag, analysis.drift_averages(model, robot))
+
+
+def figure_09(inputs: dict, cfg: dict) -> Figure:
+    return plot_states(_read(inputs["x_gait"]), "x-gait (Eq. 30): degrees of freedom (Fig. 9)")
+
+
+def figure_10(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import x_gait_from, x_gait_robot
+
+    times = [float(t) for t in x_gait_from(cfg).breaks]
+    return plot_frames_and_trace(_read(inputs["x_gait"]), None, x_gait_robot(cfg), times,
+                                 "Net motion along x: the robot at the end of each section, CoM path so far (Fig. 10)",
+                                 ncol=6)
+
+
+def figure_11(inputs: dict, cfg: dict) -> Figure:
+    from .experiments import x_gait_from, x_gait_robot
+
+    br = [float(t) for t in x_gait_from(cfg).breaks]
+    return plot_frames_and_trace(_read(inputs["x_gait"]), _read(inputs["x_gait_cycles"]), x_gait_robot(cfg), br[::2],
+                                 "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)")
+
+
+FIGURES = {
+    "02": (figure_02, ()),
+    "03": (figure_03, ("fig3_forward", "fig3_reverse")),
+    "04": (figure_04, ("derivation",)),
+    "05": (figure_05, ("y_gait", "derivation")),
+    "06": (figure_06, ("y_gait",)),
+    "07": (figure_07, ("y_gait", "y_gait_cycles")),
+    "08": (figure_08, ("derivation",)),
+    "09": (figure_09, ("x_gait",)),
+    "10": (figure_10, ("x_gait",)),
+    "11": (figure_11, ("x_gait", "x_gait_cycles")),
+}
+"""Figure number -> (function, named inputs it reads)."""
+
+
+def make_figure(number: str, inputs: dict, cfg: dict) -> Figure:
+    """Build paper figure ``number`` ("02" ... "12") from named rule inputs."""
+    if number not in FIGURES:
+        raise KeyError(f"unknown figure {number!r}; known: {', '.join(FIGURES)}")
+    return FIGURES[number][0](inputs, cfg)
+
+
+_FIG_PARAMS = {
+    "02": "y_gait",
+    "05": "y_gait",
+    "06": "y_gait",
+    "07": "y_gait",
+    "08": "x_gait",
+    "10": "x_gait",
+    "11": "x_gait",
+}
+
+
+def figure_params(number: str, cfg: dict) -> dict:
+    """The configuration values figure ``number`` depends on (for the rule's ``params:``)."""
+    from .experiments import experiment_params
+
+    exp = _FIG_PARAMS.get(number)
+    return experiment_params(exp, cfg) if exp else {}

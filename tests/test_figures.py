@@ -1,0 +1,84 @@
+"""Figures by structure: axes, labels, and line data equal to the data they were given."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from numpy.testing import assert_allclose
+
+from paperrepro import figures
+from paperrepro.numeric import Robot
+
+
+def _sim(n=301, duration=30.0, seed=0):
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, duration, n)
+    return pd.DataFrame({"t": t, "x": np.cumsum(rng.normal(size=n)) * 1e-3, "y": np.sin(t / 5),
+                         "theta": 0.1 * np.cos(t / 3), "phi": np.clip(t / 5, 0, 1)})
+
+
+def test_forward_reverse_lines_are_the_data():
+    fwd = _sim()
+    rev = fwd.assign(y=-fwd.y, theta=-fwd.theta, phi=-fwd.phi)
+    fig = figures.plot_forward_reverse(fwd, rev)
+    axes = fig.axes
+    assert [a.get_ylabel() for a in axes] == ["$\\phi_1$ (rad)", "x (m)", "y (m)", "$\\theta$ (rad)"]
+    for ax, col in zip(axes, ("phi", "x", "y", "theta")):
+        lines = ax.get_lines()
+        assert_allclose(lines[0].get_ydata(), fwd[col])
+        assert_allclose(lines[1].get_ydata(), rev[col])
+        assert_allclose(lines[0].get_xdata(), fwd.t)
+    assert axes[2].get_xlabel() == "t (s)"
+
+
+def test_states_plot_has_legend_and_data():
+    df = _sim()
+    fig = figures.plot_states(df, "x-gait")
+    ax = fig.axes[0]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels == ["$\\phi_1$ (rad)", "x (m)", "y (m)", "$\\theta$ (rad)"]
+    assert_allclose(ax.get_lines()[1].get_ydata(), df.x)
+
+
+def test_snapshots_draw_every_pose():
+    df = _sim()
+    robot = Robot.two_link()
+    fig = figures.plot_snapshots(df, [0.0, 10.0, 30.0], robot, "test")
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "y (m)"
+    # CoM path + per pose: 2 links, joints, pads, com marker
+    assert len(ax.get_lines()) == 1 + 3 * 5
+    assert_allclose(ax.get_lines()[0].get_xdata(), df.x)
+
+
+@pytest.mark.parametrize("cycles", [True, False])
+def test_frames_grid(cycles):
+    df = _sim()
+    cyc = pd.concat([df, df.assign(t=df.t + 30, y=df.y + df.y.iloc[-1])]) if cycles else None
+    fig = figures.plot_frames_and_trace(df, cyc, Robot.two_link(), [0, 5, 10, 15, 20], "grid")
+    assert len(fig.axes) == 5 + (1 if cycles else 0)
+    if cycles:
+        assert_allclose(fig.axes[-1].get_lines()[0].get_ydata(), cyc.y)
+
+
+def test_drift_plot_averages_drawn():
+    phis = np.linspace(-np.pi, np.pi, 50)
+    diag = np.stack([np.cos(phis), np.sin(phis), phis], axis=1)
+    fig = figures.plot_drift_terms(phis, diag, {"x": 0.1, "y": 0.2, "theta": 0.3})
+    lines = fig.axes[0].get_lines()
+    assert_allclose(lines[0].get_ydata(), diag[:, 0])
+    assert_allclose(lines[1].get_ydata(), [0.1, 0.1])
+    assert fig.axes[0].get_xlabel() == "$\\phi_1$ (rad)"
+
+
+def test_push_regions_panels():
+    dL = np.linspace(-2, 2, 5)
+    ratio = np.logspace(-1, 1, 4)
+    grid = np.full((4, 5), 1.0)
+    fig = figures.plot_push_regions(dL, ratio, grid, grid * 0.5, {"dL": -1 / 3, "ratio": 0.5, "derived": 1.0, "printed": 0.5})
+    assert fig.axes[0].get_yscale() == "log"
+    assert fig.axes[0].get_xlabel() == "d / L"
+
+
+def test_make_figure_unknown():
+    with pytest.raises(KeyError, match="unknown figure '99'"):
+        figures.make_figure("99", {}, {})

@@ -1,0 +1,45 @@
+# Proposition 1 / Table 1 and the claims table.
+
+
+rule check_symmetry:
+    input:
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        fig3_forward=result("simulate", "fig3_forward.csv"),
+        fig3_reverse=result("simulate", "fig3_reverse.csv"),
+    output:
+        report(
+            result("analyse", "symmetry.csv"),
+            caption="../report/symmetry.rst",
+            category="Tables",
+        ),
+    log:
+        f"{LOGS}/check_symmetry.log",
+    benchmark:
+        f"{LOGS}/bench/check_symmetry.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/check_symmetry.py"
+
+
+rule compute_claims:
+    input:
+        **{name: result("simulate", f"{name}.csv") for name in CLAIM_EXPERIMENTS},
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        symmetry=result("analyse", "symmetry.csv"),
+    output:
+        report(
+            result("analyse", "claims.csv"),
+            caption="../report/claims.rst",
+            category="Tables",
+        ),
+    log:
+        f"{LOGS}/compute_claims.log",
+    benchmark:
+        f"{LOGS}/bench/compute_claims.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=claim_params(config),
+    script:
+        "../scripts/compute_claims.py"

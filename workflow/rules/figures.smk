@@ -1,0 +1,224 @@
+# One rule per paper figure. All share workflow/scripts/plot_figure.py: the figure's
+# logic is paperrepro.figures.figure_NN, so per-figure scripts would be identical.
+
+
+rule plot_fig02:
+    output:
+        report(
+            result("figures", "fig02.png"),
+            caption="../report/fig02.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig02.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig02.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="02",
+        values=figure_params("02", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig03:
+    input:
+        fig3_forward=result("simulate", "fig3_forward.csv"),
+        fig3_reverse=result("simulate", "fig3_reverse.csv"),
+    output:
+        report(
+            result("figures", "fig03.png"),
+            caption="../report/fig03.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig03.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig03.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="03",
+        values=figure_params("03", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig04:
+    input:
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        report(
+            result("figures", "fig04.png"),
+            caption="../report/fig04.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig04.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig04.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="04",
+        values=figure_params("04", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig05:
+    input:
+        y_gait=result("simulate", "y_gait.csv"),
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        report(
+            result("figures", "fig05.png"),
+            caption="../report/fig05.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig05.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig05.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="05",
+        values=figure_params("05", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig06:
+    input:
+        y_gait=result("simulate", "y_gait.csv"),
+    output:
+        report(
+            result("figures", "fig06.png"),
+            caption="../report/fig06.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig06.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig06.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="06",
+        values=figure_params("06", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig07:
+    input:
+        y_gait=result("simulate", "y_gait.csv"),
+        y_gait_cycles=result("simulate", "y_gait_cycles.csv"),
+    output:
+        report(
+            result("figures", "fig07.png"),
+            caption="../report/fig07.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig07.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig07.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="07",
+        values=figure_params("07", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig08:
+    input:
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        report(
+            result("figures", "fig08.png"),
+            caption="../report/fig08.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig08.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig08.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="08",
+        values=figure_params("08", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig09:
+    input:
+        x_gait=result("simulate", "x_gait.csv"),
+    output:
+        report(
+            result("figures", "fig09.png"),
+            caption="../report/fig09.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig09.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig09.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="09",
+        values=figure_params("09", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig10:
+    input:
+        x_gait=result("simulate", "x_gait.csv"),
+    output:
+        report(
+            result("figures", "fig10.png"),
+            caption="../report/fig10.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig10.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig10.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="10",
+        values=figure_params("10", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_fig11:
+    input:
+        x_gait=result("simulate", "x_gait.csv"),
+        x_gait_cycles=result("simulate", "x_gait_cycles.csv"),
+    output:
+        report(
+            result("figures", "fig11.png"),
+            caption="../report/fig11.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig11.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig11.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="11",
+        values=figure_params("11", config),
+    script:
+        "../scripts/plot_figure.py"

@@ -1,0 +1,17 @@
+# The self-contained HTML report of a run.
+
+
+rule build_report:
+    input:
+        unpack(report_inputs),
+    output:
+        f"report/{RUN}/index.html",
+    log:
+        f"{LOGS}/build_report.log",
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        cfg={k: v for k, v in config.items()},
+        defaults=PAPER_DEFAULTS,
+    script:
+        "../scripts/build_report.py"
