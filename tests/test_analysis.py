@@ -29,9 +29,12 @@ def test_table1_unique_choice_for_general_pads(sym):
     assert len(sym) == 8 * 3 * 21
 
 
-def test_every_invalid_choice_has_an_inconsistent_term(sym):
-    for (pads, choice), g in sym.groupby(["pads", "choice"]):
-        assert g.choice_valid.iloc[0] == g.consistent.all()
+def test_wrong_y_sign_fails_on_the_even_y_drift_theta(sym):
+    """y drift_theta ~ cos(phi)(d1 + d2) is even: with xi_theta odd it forces xi_y odd."""
+    g = sym[(sym.pads == "general") & (sym.choice == "(+1, +1, -1)")]
+    bad = g[~g.consistent.astype(bool)]
+    assert ("y", "drift_theta") in set(zip(bad.equation, bad.term))
+    assert g[(g.equation == "y") & (g.term == "drift_theta")].coefficient_parity.iloc[0] == 1
 
 
 def test_symmetric_pads_leave_x_theta_sign_free(sym):

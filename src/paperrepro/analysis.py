@@ -274,7 +274,7 @@ def locked_sections(gait) -> list[tuple[float, float]]:
     """Locked sections of a gait: the gaps between its active intervals, up to its end."""
     active = sorted(gait.active_intervals())
     out = []
-    for (a0, b0), (a1, _) in zip(active, active[1:] + [(gait.duration, None)]):
+    for (_, b0), (a1, _) in zip(active, active[1:] + [(gait.duration, None)]):
         if a1 > b0:
             out.append((b0, a1))
     return out
