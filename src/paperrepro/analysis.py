@@ -567,6 +567,30 @@ def claims_table(inputs: dict) -> pd.DataFrame:
                   f"{end_speed:.3g} m/s: nothing dissipates along its wheels), so its 'net motion' depends on when "
                   "it is measured; see the roller-racer section.")
         )
+    if "roller_exact_y_gait" in sims:
+        e = net_motion(sims["roller_exact_y_gait"])
+        claims.append(
+            _numeric("roller_exact_y_gait_no_motion", "Sec. 4.6, Fig. 12a", "exact no-slip roller racer: no net "
+                     "motion for the y-gait (net distance, m)", 0.0, math.hypot(e["x"], e["y"]), 1e-6,
+                     "exact nonholonomic model (v_perp = 0 at both pads); tolerance 1e-6 m, integrator level.")
+        )
+    if "roller_exact_x_gait" in sims and "roller_x_gait" in sims:
+        ex, pe = sims["roller_exact_x_gait"], sims["roller_x_gait"]
+        gap = math.hypot(ex.x.iloc[-1] - pe.x.iloc[-1], ex.y.iloc[-1] - pe.y.iloc[-1])
+        claims.append(
+            _numeric("roller_penalty_is_roller_racer_x", "Sec. 4.6", "the penalty model (nu = "
+                     f"{cfg['roller_nu']:g}) stands for the roller racer under the x-gait: end-position gap to the "
+                     "exact no-slip model (m)", 0.0, gap, 1e-2,
+                     "implicit in the paper's use of nu = 10000. Tolerance 1e-2 m. See the convergence study: the "
+                     "gap shrinks as nu grows only on short horizons.")
+        )
+        speed = float(np.hypot(ex.dx.iloc[-1], ex.dy.iloc[-1]))
+        claims.append(
+            _numeric("roller_x_gait_at_rest", "Sec. 4.6, Fig. 12b", "the roller racer is at rest at the end of the "
+                     "x-gait, so its end position is a net motion (exact model end speed, m/s)", 0.0, speed, 1e-6,
+                     "implicit in the paper treating the end position as net motion; the exact roller racer keeps "
+                     "its kinetic energy in locked sections (no dissipation), so it cannot come to rest.")
+        )
     out = pd.DataFrame([c.row() for c in claims], columns=CLAIM_COLUMNS)
     return _mark_parameter_dependence(out, inputs.get("paper_parameters", {}))
 
@@ -606,7 +630,7 @@ def _mark_parameter_dependence(df: pd.DataFrame, differing: dict) -> pd.DataFram
 # File-level entry points (one per rule)
 # ----------------------------------------------------------------------------------------
 
-CLAIM_EXPERIMENTS = ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait")
+CLAIM_EXPERIMENTS = ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
 
 
 def symmetry_report(derivation, fig3_forward, fig3_reverse) -> pd.DataFrame:

@@ -9,6 +9,7 @@ experiment         input                                         robot
 ``x_gait``         Eq. 30 on [0, 120] s                           pads d1 = d2 = d
 ``roller_y_gait``  Eq. 27                                         mu = 0, nu = 1e4
 ``roller_x_gait``  Eq. 30                                         mu = 0, nu = 1e4
+``roller_exact_*`` Eqs. 27 / 30                                   no-slip wheels at the pads
 ``y_gait_cycles``  ``cycles`` repeats of Eq. 27 (Fig. 7 trace)    as ``y_gait``
 ``x_gait_cycles``  ``cycles`` repeats of Eq. 30 (Fig. 11 trace)   as ``x_gait``
 =================  ===========================================  ==================
@@ -37,12 +38,14 @@ _KEYS = {
     "roller_x_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + _STEP + ("x_period",),
 }
 _KEYS["fig3_reverse"] = _KEYS["fig3_forward"]
+_KEYS["roller_exact_y_gait"] = ("M", "J", "L", "d", "dt") + _STEP
+_KEYS["roller_exact_x_gait"] = ("M", "J", "L", "d", "dt") + _STEP + ("x_period",)
 _KEYS["y_gait_cycles"] = _KEYS["y_gait"] + ("cycles",)
 _KEYS["x_gait_cycles"] = _KEYS["x_gait"] + ("cycles",)
 
 VISCOUS_EXPERIMENTS = ("fig3_forward", "fig3_reverse", "y_gait", "x_gait")
 CYCLE_EXPERIMENTS = ("y_gait_cycles", "x_gait_cycles")
-ROLLER_EXPERIMENTS = ("roller_y_gait", "roller_x_gait")
+ROLLER_EXPERIMENTS = ("roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
 EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS + CYCLE_EXPERIMENTS
 
 
@@ -107,6 +110,10 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]
         return y_gait_robot(p), gaits.repeat(y_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
     if name == "x_gait_cycles":
         return x_gait_robot(p), gaits.repeat(x_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
+    if name == "roller_exact_y_gait":
+        return y_gait_robot(p, mu=0.0, nu=0.0), y_gait_from(p), None
+    if name == "roller_exact_x_gait":
+        return x_gait_robot(p, mu=0.0, nu=0.0), x_gait_from(p), None
     roller = dict(mu=p["roller_mu"], nu=p["roller_nu"])
     if name == "roller_y_gait":
         return y_gait_robot(p, **roller), y_gait_from(p), STIFF
@@ -130,7 +137,13 @@ def run_experiment(name: str, p: dict, derivation_path: str):
     from .simulation import simulate
 
     robot, gait, integrator = build_experiment(name, p)
-    model = compile_model(load_derivation(derivation_path))
+    der = load_derivation(derivation_path)
+    if name.startswith("roller_exact"):
+        from .roller import exact_roller, simulate_exact
+
+        logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
+        return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])
+    model = compile_model(der)
     logging.info("simulating %s for %.1f s with %s (rtol %g)", name, gait.duration, integrator.method, integrator.rtol)
     df = simulate(model, gait, robot, name=name, dt=p["dt"], integrator=integrator)
     last = df.iloc[-1]

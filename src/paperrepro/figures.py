@@ -200,6 +200,60 @@ def plot_states(df: pd.DataFrame, title: str) -> Figure:
     return fig
 
 
+def plot_roller_comparison(panels: dict, n_snap: int = 8) -> Figure:
+    """Fig. 12: viscous robot (dashed) vs roller racer, exact (solid) and penalty (thin solid).
+
+    ``panels`` maps ``"a"``/``"b"`` to dicts with DataFrames ``viscous``, ``exact``, ``penalty``
+    and a ``title``.  Body-frame snapshots (first axis, arrows) are drawn along the exact path.
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5))
+    for ax, key in zip(axes, ("a", "b")):
+        d = panels[key]
+        ax.plot(d["viscous"].x, d["viscous"].y, "--", color="C0", lw=2, label="viscous robot")
+        ax.plot(d["exact"].x, d["exact"].y, "-", color="C3", lw=2, label="roller racer, exact (no slip)")
+        ax.plot(d["penalty"].x, d["penalty"].y, "-", color="C2", lw=1, label=d.get("penalty_label", "roller racer, penalty"))
+        ex = d["exact"]
+        idx = np.linspace(0, len(ex) - 1, n_snap).astype(int)
+        span = max(np.ptp(ex.x), np.ptp(ex.y), np.ptp(d["penalty"].x), np.ptp(d["penalty"].y), 1.0)
+        u = 0.06 * span
+        ax.quiver(ex.x.iloc[idx], ex.y.iloc[idx], u * np.cos(ex.theta.iloc[idx]), u * np.sin(ex.theta.iloc[idx]),
+                  angles="xy", scale_units="xy", scale=1, color="C3", width=0.004, label="body frame (exact)")
+        ax.plot(0, 0, "ko", ms=4)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title(d["title"])
+        ax.legend(loc="upper left", fontsize=7)
+        vis = d["viscous"]
+        if max(np.ptp(vis.x), np.ptp(vis.y)) < 0.05 * span:  # viscous path too small to see: inset at its scale
+            ins = ax.inset_axes([0.62, 0.06, 0.34, 0.3])
+            ins.plot(vis.x, vis.y, "--", color="C0", lw=1.5)
+            ins.plot(0, 0, "ko", ms=3)
+            ins.set_title("viscous robot (zoom)", fontsize=7)
+            ins.tick_params(labelsize=6)
+    fig.suptitle("Viscous two-link robot vs roller racer (Sec. 4.6)")
+    fig.tight_layout()
+    return fig
+
+
+def plot_convergence(curves: pd.DataFrame, summary: pd.DataFrame) -> Figure:
+    """Distance between penalty and exact roller trajectories over time, one line per nu and gait."""
+    gaits_ = list(dict.fromkeys(summary.gait))
+    fig, axes = plt.subplots(1, len(gaits_), figsize=(11, 4), squeeze=False)
+    for ax, g in zip(axes[0], gaits_):
+        for k, nu in enumerate(summary[summary.gait == g].nu):
+            col = f"{g}_nu{nu:g}"
+            ax.semilogy(curves.t, np.maximum(curves[col], 1e-16), color=f"C{k}", lw=1.4, label=rf"$\nu$ = {nu:g}")
+        ax.axhline(1e-2, color="k", ls=":", lw=1, label="1e-2")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel(r"$|c_{pen} - c_{exact}| + L|\theta_{pen} - \theta_{exact}|$ (m)")
+        ax.set_title(g.replace("_", "-"))
+        ax.legend(loc="best", fontsize=7)
+    fig.suptitle("Penalty roller racer (mu = 0, nu) against the exact no-slip model")
+    fig.tight_layout()
+    return fig
+
+
 # -------------------------------------------------------------------------------------
 # figure_NN: gather the data from rule inputs, then plot
 # -------------------------------------------------------------------------------------
@@ -302,6 +356,21 @@ def figure_11(inputs: dict, cfg: dict) -> Figure:
                                  "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)")
 
 
+def figure_12(inputs: dict, cfg: dict) -> Figure:
+    lab = f"roller racer, penalty (mu = {cfg['roller_mu']:g}, nu = {cfg['roller_nu']:g})"
+    panels = {
+        "a": {"viscous": _read(inputs["y_gait"]), "exact": _read(inputs["roller_exact_y_gait"]),
+              "penalty": _read(inputs["roller_y_gait"]), "title": "(a) y-gait (Eq. 27)", "penalty_label": lab},
+        "b": {"viscous": _read(inputs["x_gait"]), "exact": _read(inputs["roller_exact_x_gait"]),
+              "penalty": _read(inputs["roller_x_gait"]), "title": "(b) x-gait (Eq. 30)", "penalty_label": lab},
+    }
+    return plot_roller_comparison(panels)
+
+
+def figure_roller_convergence(inputs: dict, cfg: dict) -> Figure:
+    return plot_convergence(_read(inputs["curves"]), _read(inputs["convergence"]))
+
+
 FIGURES = {
     "02": (figure_02, ()),
     "03": (figure_03, ("fig3_forward", "fig3_reverse")),
@@ -313,6 +382,9 @@ FIGURES = {
     "09": (figure_09, ("x_gait",)),
     "10": (figure_10, ("x_gait",)),
     "11": (figure_11, ("x_gait", "x_gait_cycles")),
+    "12": (figure_12, ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait",
+                       "roller_exact_x_gait")),
+    "roller_convergence": (figure_roller_convergence, ("convergence", "curves")),
 }
 """Figure number -> (function, named inputs it reads)."""
 
@@ -332,6 +404,7 @@ _FIG_PARAMS = {
     "08": "x_gait",
     "10": "x_gait",
     "11": "x_gait",
+    "12": "roller_x_gait",
 }
 
 

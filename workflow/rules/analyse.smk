@@ -43,3 +43,28 @@ rule compute_claims:
         values=claim_params(config),
     script:
         "../scripts/compute_claims.py"
+
+
+rule study_roller:
+    input:
+        f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        summary=report(
+            result("analyse", "roller_summary.csv"),
+            caption="../report/roller_summary.rst",
+            category="Tables",
+        ),
+        convergence=result("analyse", "roller_convergence.csv"),
+        curves=result("analyse", "roller_convergence_curves.csv"),
+    log:
+        f"{LOGS}/study_roller.log",
+    benchmark:
+        f"{LOGS}/bench/study_roller.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=lambda wildcards: experiment_params("roller_x_gait", config)
+        | experiment_params("roller_y_gait", config),
+        nus=[1e2, 1e3, 1e4, 1e5],
+    script:
+        "../scripts/study_roller.py"

@@ -36,7 +36,7 @@ def simulations(names=EXPERIMENTS):
     return [result("simulate", f"{name}.csv") for name in names]
 
 
-FIGURE_NUMBERS = sorted(FIGURES)
+FIGURE_NUMBERS = sorted(n for n in FIGURES if n.isdigit())
 
 
 def figure_files():
@@ -45,7 +45,13 @@ def figure_files():
 
 def bench_files():
     """Benchmark files of every job the report's inputs come from."""
-    jobs = ["tabulate_terms", "compare_erratum", "check_symmetry", "compute_claims"]
+    jobs = [
+        "tabulate_terms",
+        "compare_erratum",
+        "check_symmetry",
+        "compute_claims",
+        "study_roller",
+    ]
     jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
     jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
     return [f"{LOGS}/bench/{j}.tsv" for j in jobs]
@@ -60,4 +66,7 @@ def report_inputs(wildcards):
         "bench": bench_files(),
     }
     inputs.update({f"fig{n}": result("figures", f"fig{n}.png") for n in FIGURE_NUMBERS})
+    inputs["roller_summary"] = result("analyse", "roller_summary.csv")
+    inputs["convergence"] = result("analyse", "roller_convergence.csv")
+    inputs["fig_convergence"] = result("figures", "roller_convergence.png")
     return inputs

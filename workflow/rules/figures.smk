@@ -222,3 +222,53 @@ rule plot_fig11:
         values=figure_params("11", config),
     script:
         "../scripts/plot_figure.py"
+
+
+rule plot_fig12:
+    input:
+        y_gait=result("simulate", "y_gait.csv"),
+        x_gait=result("simulate", "x_gait.csv"),
+        roller_y_gait=result("simulate", "roller_y_gait.csv"),
+        roller_x_gait=result("simulate", "roller_x_gait.csv"),
+        roller_exact_y_gait=result("simulate", "roller_exact_y_gait.csv"),
+        roller_exact_x_gait=result("simulate", "roller_exact_x_gait.csv"),
+    output:
+        report(
+            result("figures", "fig12.png"),
+            caption="../report/fig12.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_fig12.log",
+    benchmark:
+        f"{LOGS}/bench/plot_fig12.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="12",
+        values=figure_params("12", config),
+    script:
+        "../scripts/plot_figure.py"
+
+
+rule plot_roller_convergence:
+    input:
+        convergence=result("analyse", "roller_convergence.csv"),
+        curves=result("analyse", "roller_convergence_curves.csv"),
+    output:
+        report(
+            result("figures", "roller_convergence.png"),
+            caption="../report/roller_convergence.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_roller_convergence.log",
+    benchmark:
+        f"{LOGS}/bench/plot_roller_convergence.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="roller_convergence",
+        values={},
+    script:
+        "../scripts/plot_figure.py"

@@ -9,6 +9,8 @@ rule reproduce:
         result("analyse", "symmetry.csv"),
         result("analyse", "claims.csv"),
         figure_files(),
+        result("analyse", "roller_summary.csv"),
+        result("figures", "roller_convergence.png"),
         f"report/{RUN}/index.html",
 
 
