@@ -26,3 +26,46 @@ def paper_cfg():
     from paperrepro.config import check_config
 
     return check_config({})
+
+
+# Tiny gaits for end-to-end runs: 1 s active sections, 2 s shifts; the paper's structure.
+TINY = {
+    "b": 1.0,
+    "kappa": 2.0,
+    "x_period": 4.0,
+    "s": 12.0,
+    "fig3_a": 0.1,
+    "fig3_b": 1.0,
+    "fig3_duration": 2.0,
+}
+
+
+def snakemake_cmd(*args, config=None):
+    import sys
+
+    cmd = [sys.executable, "-m", "snakemake", *args, "--cores", "2", "--quiet", "progress"]
+    if config:
+        cmd += ["--config"] + [f"{k}={v}" for k, v in config.items()]
+    return cmd
+
+
+def run_snakemake(project, *args, config=None, check=True):
+    import subprocess
+
+    proc = subprocess.run(snakemake_cmd(*args, config=config), cwd=project, capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+@pytest.fixture(scope="session")
+def tiny_project(tmp_path_factory):
+    """A copy of the workflow (not its outputs) in a temporary folder, with one tiny run 'tiny' made."""
+    import shutil
+
+    root = tmp_path_factory.mktemp("proj")
+    for name in ("Snakefile", "workflow", "config", "profiles"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
+    run_snakemake(root, "reproduce", config=TINY | {"run": "tiny"})
+    return root

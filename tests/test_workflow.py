@@ -1,60 +1,27 @@
 """End-to-end: snakemake on a tiny config in a temporary directory (marker e2e)."""
 
-import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import pandas as pd
 import pytest
 
-from .conftest import ROOT
+from .conftest import run_snakemake
 
 pytestmark = pytest.mark.e2e
 
-# Tiny gaits: 1 s active sections, 2 s shifts; same structure as the paper's.
-TINY = {
-    "b": 1.0,
-    "kappa": 2.0,
-    "x_period": 4.0,
-    "s": 12.0,
-    "fig3_a": 0.1,
-    "fig3_b": 1.0,
-    "fig3_duration": 2.0,
-}
-
-
-def snakemake_cmd(*args, config=None):
-    cmd = [sys.executable, "-m", "snakemake", *args, "--cores", "2", "--quiet", "progress"]
-    if config:
-        cmd += ["--config"] + [f"{k}={v}" for k, v in config.items()]
-    return cmd
+@pytest.fixture(scope="module")
+def project(tiny_project):
+    return tiny_project
 
 
 @pytest.fixture(scope="module")
-def project(tmp_path_factory):
-    """A copy of the workflow (not the outputs) in a temporary directory."""
-    root = tmp_path_factory.mktemp("proj")
-    for name in ("Snakefile", "workflow", "config"):
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, root / name)
-        else:
-            shutil.copy(src, root / name)
-    return root
+def tiny_run(tiny_project):
+    return tiny_project / "results" / "tiny"
 
 
-def run(project: Path, *args, config=None, check=True):
-    proc = subprocess.run(snakemake_cmd(*args, config=config), cwd=project, capture_output=True, text=True)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
-    return proc
-
-
-@pytest.fixture(scope="module")
-def tiny_run(project):
-    run(project, "reproduce", config=TINY | {"run": "tiny"})
-    return project / "results" / "tiny"
+def run(project, *args, config=None, check=True):
+    return run_snakemake(project, *args, config=config, check=check)
 
 
 def test_tiny_run_makes_the_contract_files(tiny_run):

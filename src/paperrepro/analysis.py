@@ -633,11 +633,9 @@ def _mark_parameter_dependence(df: pd.DataFrame, differing: dict) -> pd.DataFram
 CLAIM_EXPERIMENTS = ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
 
 
-def symmetry_report(derivation, fig3_forward, fig3_reverse) -> pd.DataFrame:
-    """``symmetry.csv``: the symbolic Table 1 plus Prop. 1's residuals from the Fig. 3 pair."""
-    from .derivation import load_derivation
-
-    sym = symmetry_table(load_derivation(str(derivation)))
+def symmetry_report(table, fig3_forward, fig3_reverse) -> pd.DataFrame:
+    """``symmetry.csv``: the shared symbolic Table 1 plus this run's Prop. 1 residuals (Fig. 3 pair)."""
+    sym = pd.read_csv(table)
     return symmetry_with_residuals(sym, prop1_residuals(pd.read_csv(fig3_forward), pd.read_csv(fig3_reverse)))
 
 

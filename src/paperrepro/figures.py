@@ -396,21 +396,21 @@ def make_figure(number: str, inputs: dict, cfg: dict) -> Figure:
     return FIGURES[number][0](inputs, cfg)
 
 
+_ROBOT = ("M", "J", "L", "mu", "nu", "d")
+_STEP = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
 _FIG_PARAMS = {
-    "02": "y_gait",
-    "05": "y_gait",
-    "06": "y_gait",
-    "07": "y_gait",
-    "08": "x_gait",
-    "10": "x_gait",
-    "11": "x_gait",
-    "12": "roller_x_gait",
+    "02": _STEP,
+    "05": _ROBOT,
+    "06": _ROBOT + ("b", "kappa"),
+    "07": _ROBOT + ("b", "kappa"),
+    "08": _ROBOT,
+    "10": _ROBOT + _STEP + ("x_period",),
+    "11": _ROBOT + _STEP + ("x_period",),
+    "12": ("roller_mu", "roller_nu"),
 }
+"""Config keys each figure uses beyond its input files (so a change reruns exactly those figures)."""
 
 
 def figure_params(number: str, cfg: dict) -> dict:
     """The configuration values figure ``number`` depends on (for the rule's ``params:``)."""
-    from .experiments import experiment_params
-
-    exp = _FIG_PARAMS.get(number)
-    return experiment_params(exp, cfg) if exp else {}
+    return {k: cfg[k] for k in _FIG_PARAMS.get(number, ())}

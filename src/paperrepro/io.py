@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["atomic_path", "write_csv", "read_csv", "save_figure", "logged", "FLOAT_FORMAT"]
+__all__ = ["atomic_path", "write_csv", "read_csv", "save_figure", "logged", "write_yaml", "copy_file", "FLOAT_FORMAT"]
 
 FLOAT_FORMAT = "%.12g"
 
@@ -81,3 +81,17 @@ def logged(path: str | Path):
             raise
         finally:
             root.removeHandler(handler)
+
+
+def write_yaml(data: dict, path: str | Path) -> None:
+    """Write ``data`` atomically as YAML, keys in their given order."""
+    import yaml
+
+    with atomic_path(path) as tmp:
+        Path(tmp).write_text(yaml.safe_dump(data, sort_keys=False))
+
+
+def copy_file(src: str | Path, dst: str | Path) -> None:
+    """Copy ``src`` to ``dst`` atomically (byte-identical)."""
+    with atomic_path(dst) as tmp:
+        Path(tmp).write_bytes(Path(src).read_bytes())

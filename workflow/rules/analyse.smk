@@ -3,7 +3,7 @@
 
 rule check_symmetry:
     input:
-        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        table=f"{SYMBOLIC}/symmetry_table.csv",
         fig3_forward=result("simulate", "fig3_forward.csv"),
         fig3_reverse=result("simulate", "fig3_reverse.csv"),
     output:
@@ -68,3 +68,16 @@ rule study_roller:
         nus=[1e2, 1e3, 1e4, 1e5],
     script:
         "../scripts/study_roller.py"
+
+
+rule record_config:
+    output:
+        result("analyse", "run_config.yaml"),
+    log:
+        f"{LOGS}/record_config.log",
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        cfg={k: v for k, v in config.items()},
+    script:
+        "../scripts/record_config.py"

@@ -5,6 +5,7 @@ from paperrepro.analysis import CLAIM_EXPERIMENTS, claim_params
 from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
 from paperrepro.experiments import EXPERIMENTS, experiment_params
 from paperrepro.figures import FIGURES, figure_params
+from paperrepro.runlock import RunLocked, acquire, release
 
 _SCHEMA = load_schema(Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
@@ -17,6 +18,26 @@ config.clear()
 config.update(_checked)
 
 RUN = config["run"]
+
+# One lock per run (replaces snakemake's directory lock, see profiles/default): only the
+# top-level process of a real run takes it; job processes and dry runs do not.
+_RUN_LOCK = None
+if workflow.is_main_process and not workflow.dryrun:
+    try:
+        _RUN_LOCK = acquire(".snakemake/paperrepro-locks", RUN)
+    except RunLocked as err:
+        sys.stderr.write(f"paperrepro: {err}\n")
+        sys.exit(1)
+
+
+onsuccess:
+    release(_RUN_LOCK)
+
+
+onerror:
+    release(_RUN_LOCK)
+
+
 RESULTS = f"results/{RUN}"
 LOGS = f"logs/{RUN}"
 SYMBOLIC = "results/symbolic"
@@ -45,13 +66,7 @@ def figure_files():
 
 def bench_files():
     """Benchmark files of every job the report's inputs come from."""
-    jobs = [
-        "tabulate_terms",
-        "compare_erratum",
-        "check_symmetry",
-        "compute_claims",
-        "study_roller",
-    ]
+    jobs = ["check_symmetry", "compute_claims", "study_roller"]
     jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
     jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
     return [f"{LOGS}/bench/{j}.tsv" for j in jobs]

@@ -1,4 +1,5 @@
-# Symbolic derivation (parameter-free, shared by every run) and per-run tables.
+# Symbolic derivation and the tables made from it: parameter-free, computed once in
+# results/symbolic/ and shared by every run; each run gets its own copy under derive/.
 
 
 rule derive_equations:
@@ -20,11 +21,11 @@ rule tabulate_terms:
     input:
         f"{SYMBOLIC}/upm_n2.pkl",
     output:
-        result("derive", "reduced_terms.csv"),
+        f"{SYMBOLIC}/reduced_terms.csv",
     log:
-        f"{LOGS}/tabulate_terms.log",
+        "logs/symbolic/tabulate_terms.log",
     benchmark:
-        f"{LOGS}/bench/tabulate_terms.tsv"
+        "logs/symbolic/tabulate_terms.bench.tsv"
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -35,12 +36,42 @@ rule compare_erratum:
     input:
         f"{SYMBOLIC}/upm_n2.pkl",
     output:
-        result("derive", "erratum.csv"),
+        f"{SYMBOLIC}/erratum.csv",
     log:
-        f"{LOGS}/compare_erratum.log",
+        "logs/symbolic/compare_erratum.log",
     benchmark:
-        f"{LOGS}/bench/compare_erratum.tsv"
+        "logs/symbolic/compare_erratum.bench.tsv"
     conda:
         "../envs/paperrepro.yaml"
     script:
         "../scripts/compare_erratum.py"
+
+
+rule tabulate_symmetry:
+    input:
+        f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        f"{SYMBOLIC}/symmetry_table.csv",
+    log:
+        "logs/symbolic/tabulate_symmetry.log",
+    benchmark:
+        "logs/symbolic/tabulate_symmetry.bench.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/tabulate_symmetry.py"
+
+
+rule publish_derive_tables:
+    input:
+        terms=f"{SYMBOLIC}/reduced_terms.csv",
+        erratum=f"{SYMBOLIC}/erratum.csv",
+    output:
+        terms=result("derive", "reduced_terms.csv"),
+        erratum=result("derive", "erratum.csv"),
+    log:
+        f"{LOGS}/publish_derive_tables.log",
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/publish_derive_tables.py"

@@ -10,6 +10,7 @@ rule reproduce:
         result("analyse", "claims.csv"),
         figure_files(),
         result("analyse", "roller_summary.csv"),
+        result("analyse", "run_config.yaml"),
         result("figures", "roller_convergence.png"),
         f"report/{RUN}/index.html",
 

@@ -1,0 +1,9 @@
+# Workflow profile, read automatically by snakemake (profiles/default beside the Snakefile).
+# A run killed midway (SIGINT/SIGKILL) leaves its job outputs marked incomplete; rerun them
+# on the next start instead of stopping with IncompleteFilesException. Outputs are also
+# written atomically (tmp file + rename), so no truncated CSV or PNG can survive a kill.
+rerun-incomplete: true
+printshellcmds: false
+# Snakemake's directory lock survives SIGKILL and blocks the restart; paperrepro takes
+# one PID lock per run instead (src/paperrepro/runlock.py, workflow/rules/common.smk).
+nolock: true

@@ -1,0 +1,166 @@
+"""Parameter-override reruns and validated input, end to end (snakemake as a subprocess, marker e2e)."""
+
+import hashlib
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from .conftest import TINY, snakemake_cmd
+
+pytestmark = pytest.mark.e2e
+
+
+def sm(project, *args, config=None, check=True, quiet=True):
+    cmd = snakemake_cmd(*args, config=config) if quiet else [sys.executable, "-m", "snakemake", *args, "--cores", "2"]
+    if not quiet and config:
+        cmd += ["--config"] + [f"{k}={v}" for k, v in config.items()]
+    proc = subprocess.run(cmd, cwd=project, capture_output=True, text=True)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def tree_hashes(folder: Path) -> dict:
+    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def job_stats(text: str) -> dict:
+    """Rule -> job count from snakemake's 'Job stats' table of a dry run."""
+    m = re.search(r"Job stats:\n(.*?)\n\n", text + "\n\n", re.S)
+    assert m, text[-2000:]
+    out = {}
+    for line in m.group(1).splitlines()[2:]:
+        parts = line.split()
+        if len(parts) == 2 and parts[0] != "total":
+            out[parts[0]] = int(parts[1])
+    return out
+
+
+@pytest.fixture(scope="module")
+def project(tiny_project):
+    return tiny_project
+
+
+def test_override_run_is_isolated(project):
+    before = tree_hashes(project / "results" / "tiny") | {
+        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()}
+    sm(project, config=TINY | {"run": "soft", "mu": 0.3, "nu": 2, "d": 0.5})
+    after = tree_hashes(project / "results" / "tiny") | {
+        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()}
+    assert before == after
+    html = (project / "report" / "soft" / "index.html").read_text()
+    assert "<code>mu</code> = 0.3 (paper 0.5)" in html and "<code>nu</code> = 2 (paper 1)" in html
+    cfg = yaml.safe_load((project / "results" / "soft" / "analyse" / "run_config.yaml").read_text())
+    assert cfg["mu"] == 0.3 and cfg["run"] == "soft"
+    claims = pd.read_csv(project / "results" / "soft" / "analyse" / "claims.csv").set_index("claim_id")
+    assert claims.loc["x_gait_net_x", "status"] == "qualitative"
+    assert "paper value assumes the paper's parameters" in claims.loc["x_gait_net_x", "interpretation"]
+
+
+def test_configfile_override(project, tmp_path):
+    my = tmp_path / "my.yaml"
+    my.write_text(yaml.safe_dump(TINY | {"run": "fromfile", "nu": 1.5}))
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(my)],
+                          cwd=project, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "results/fromfile/" in proc.stdout
+
+
+def test_noop_rerun_does_nothing(project):
+    proc = sm(project, config=TINY | {"run": "tiny"}, quiet=False)
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize(
+    "change, expected, absent",
+    [
+        ({"s": 9.0}, {"simulate_experiment", "plot_fig05", "compute_claims", "build_report", "study_roller"},
+         {"derive_equations", "tabulate_terms", "compare_erratum", "plot_fig04", "plot_fig08"}),
+        ({"roller_nu": 5000.0}, {"simulate_experiment", "study_roller", "plot_fig12", "compute_claims", "build_report"},
+         {"derive_equations", "plot_fig05", "plot_fig03", "check_symmetry", "plot_fig09"}),
+    ],
+)
+def test_parameter_change_reruns_exactly_its_rules(project, change, expected, absent):
+    proc = sm(project, "-n", config=TINY | {"run": "tiny"} | change, quiet=False)
+    jobs = job_stats(proc.stdout)
+    assert expected <= set(jobs), jobs
+    assert not (absent & set(jobs)), sorted(jobs)
+    if "roller_nu" in change:
+        assert jobs["simulate_experiment"] == 2  # roller_y_gait and roller_x_gait only
+
+
+@pytest.mark.parametrize(
+    "over, message",
+    [
+        ({"foo": 1}, "unknown config key 'foo'"),
+        ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0"),
+        ({"M": -1}, "config key 'M' = -1.0 is out of range: must be a number > 0"),
+        ({"nu": -1}, "config key 'nu' = -1.0 is out of range: must be a number >= 0"),
+        ({"mu": 0, "nu": 0}, "'mu' and 'nu' are both 0"),
+        ({"a": 5, "b": 5}, "the sigmoid needs a < b"),
+        ({"kappa": 0.5}, "Eq. 18 needs kappa > b"),
+        ({"s": 0}, "config key 's' = 0.0 is out of range: must be a number > 0"),
+        ({"run": "../evil"}, "config key 'run' = '../evil' is not allowed"),
+        ({"run": "paper", "mu": 0.3}, "'paper' is reserved for the paper's parameters"),
+    ],
+)
+def test_bad_input_stops_before_any_rule(project, over, message):
+    before = sorted(p.name for p in (project / "results").iterdir())
+    reports = sorted(p.name for p in (project / "report").iterdir())
+    proc = sm(project, config=TINY | {"run": "bad"} | over, check=False)
+    assert proc.returncode != 0
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro: invalid configuration:")]
+    assert len(lines) == 1 and message in lines[0], proc.stderr[-1500:]
+    assert sorted(p.name for p in (project / "results").iterdir()) == before
+    assert sorted(p.name for p in (project / "report").iterdir()) == reports
+
+
+def test_outputs_are_deterministic(project):
+    files = ["analyse/claims.csv", "simulate/y_gait.csv", "simulate/x_gait.csv", "simulate/roller_x_gait.csv"]
+    base = project / "results" / "tiny"
+    before = {f: (base / f).read_bytes() for f in files}
+    sm(project, "--forcerun", "compute_claims", "simulate_experiment", config=TINY | {"run": "tiny"})
+    assert {f: (base / f).read_bytes() for f in files} == before
+
+
+def test_killed_run_restarts_and_completes(project):
+    cfg = TINY | {"run": "killed", "mu": 0.4}
+    targets = [f"results/killed/simulate/{e}.csv" for e in ("y_gait", "x_gait", "x_gait_cycles", "y_gait_cycles",
+                                                            "roller_x_gait")]
+    proc = subprocess.Popen(snakemake_cmd(*targets, config=cfg), cwd=project, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    sims = project / "results" / "killed" / "simulate"
+    deadline = time.time() + 60
+    while time.time() < deadline and not (sims.exists() and any(sims.glob("*.csv"))):
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done_before = {p.name for p in sims.glob("*.csv")}
+    assert len(done_before) < len(targets), "run finished before it could be killed"
+    sm(project, *targets, config=cfg)  # restart: no --unlock, no --rerun-incomplete needed
+    expected_end = {"y_gait": 4.0, "x_gait": 16.0, "x_gait_cycles": 64.0, "y_gait_cycles": 16.0, "roller_x_gait": 16.0}
+    for name, end in expected_end.items():
+        df = pd.read_csv(sims / f"{name}.csv")
+        assert len(df) == round(end / 0.01) + 1 and df.t.iloc[0] == 0 and abs(df.t.iloc[-1] - end) < 1e-9
+
+
+def test_two_runs_at_once(project):
+    cmds = [snakemake_cmd(f"results/par{k}/analyse/claims.csv", config=TINY | {"run": f"par{k}", "nu": 1.0 + k})
+            for k in (1, 2)]
+    procs = [subprocess.Popen(c, cwd=project, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for c in cmds]
+    outs = [p.communicate(timeout=600) for p in procs]
+    for p, (_, err) in zip(procs, outs):
+        assert p.returncode == 0, err[-2000:]
+    for k in (1, 2):
+        claims = pd.read_csv(project / "results" / f"par{k}" / "analyse" / "claims.csv")
+        assert len(claims) > 10
