@@ -254,6 +254,50 @@ def plot_convergence(curves: pd.DataFrame, summary: pd.DataFrame) -> Figure:
     return fig
 
 
+def plot_sensitivity(sens: pd.DataFrame) -> Figure:
+    """Claims vs the logistic slope s, vs the locked duration, and per reading of Eq. 17."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    s = sens[sens.factor == "s"]
+    ax = axes[0]
+    for k, (q, label) in enumerate([("y_gait_net_y", r"y-gait $|y\Delta|$"), ("x_gait_net_x", r"x-gait $x\Delta$")]):
+        d = s[s.quantity == q]
+        if d.empty:
+            continue
+        ax.plot(d.value.astype(float), d.result, "o-", color=f"C{k}", label=label)
+        if d.paper_value.notna().any():
+            ax.axhline(d.paper_value.iloc[0], color=f"C{k}", ls="--", lw=1, label=f"paper {d.paper_value.iloc[0]:g}")
+    ax.set_xlabel("logistic slope s (1/s)")
+    ax.set_ylabel("net motion (m)")
+    ax.set_title("(a) dependence on s (Eq. 17, logistic)")
+    ax.legend(fontsize=7)
+    lk = sens[sens.factor == "locked_duration"]
+    ax = axes[1]
+    for k, q in enumerate(("x_gait_net_y", "x_gait_net_theta")):
+        d = lk[lk.quantity == q]
+        ax.semilogy(d.value.astype(float), np.abs(d.result), "o-", color=f"C{k + 2}",
+                    label={"x_gait_net_y": r"x-gait $|y\Delta|$ (m)", "x_gait_net_theta": r"x-gait $|\theta\Delta|$ (rad)"}[q])
+    ax.axhline(5e-4, color="k", ls=":", lw=1, label="5e-4 (printed 0)")
+    ax.axvline(10, color="0.5", ls="--", lw=1, label="paper: 10 s")
+    ax.set_xlabel("locked duration (s)")
+    ax.set_title("(b) x-gait residuals vs locked duration")
+    ax.legend(fontsize=7)
+    rd = sens[sens.factor == "sigmoid"]
+    ax = axes[2]
+    qs = ["y_gait_net_y", "x_gait_net_x", "x_gait_net_y", "x_gait_net_theta"]
+    kinds = list(dict.fromkeys(rd.value))
+    w = 0.8 / max(1, len(kinds))
+    for k, kind in enumerate(kinds):
+        vals = [rd[(rd.value == kind) & (rd.quantity == q)].result.iloc[0] for q in qs]
+        ax.bar(np.arange(len(qs)) + k * w, vals, w, label=kind)
+    ax.set_xticks(np.arange(len(qs)) + w * (len(kinds) - 1) / 2)
+    ax.set_xticklabels([r"$|y\Delta|_y$", r"$x\Delta_x$", r"$y\Delta_x$", r"$\theta\Delta_x$"])
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_title("(c) reading of Eq. 17")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
 # -------------------------------------------------------------------------------------
 # figure_NN: gather the data from rule inputs, then plot
 # -------------------------------------------------------------------------------------
@@ -367,6 +411,10 @@ def figure_12(inputs: dict, cfg: dict) -> Figure:
     return plot_roller_comparison(panels)
 
 
+def figure_sensitivity(inputs: dict, cfg: dict) -> Figure:
+    return plot_sensitivity(_read(inputs["sensitivity"]))
+
+
 def figure_roller_convergence(inputs: dict, cfg: dict) -> Figure:
     return plot_convergence(_read(inputs["curves"]), _read(inputs["convergence"]))
 
@@ -385,6 +433,7 @@ FIGURES = {
     "12": (figure_12, ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait",
                        "roller_exact_x_gait")),
     "roller_convergence": (figure_roller_convergence, ("convergence", "curves")),
+    "sensitivity": (figure_sensitivity, ("sensitivity",)),
 }
 """Figure number -> (function, named inputs it reads)."""
 

@@ -81,3 +81,25 @@ rule record_config:
         cfg={k: v for k, v in config.items()},
     script:
         "../scripts/record_config.py"
+
+
+rule study_sensitivity:
+    input:
+        f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        report(
+            result("analyse", "sensitivity.csv"),
+            caption="../report/sensitivity.rst",
+            category="Tables",
+        ),
+    log:
+        f"{LOGS}/study_sensitivity.log",
+    benchmark:
+        f"{LOGS}/bench/study_sensitivity.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=lambda wildcards: experiment_params("x_gait", config)
+        | experiment_params("roller_x_gait", config),
+    script:
+        "../scripts/study_sensitivity.py"

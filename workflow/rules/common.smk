@@ -66,7 +66,7 @@ def figure_files():
 
 def bench_files():
     """Benchmark files of every job the report's inputs come from."""
-    jobs = ["check_symmetry", "compute_claims", "study_roller"]
+    jobs = ["check_symmetry", "compute_claims", "study_roller", "study_sensitivity"]
     jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
     jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
     return [f"{LOGS}/bench/{j}.tsv" for j in jobs]
@@ -84,4 +84,6 @@ def report_inputs(wildcards):
     inputs["roller_summary"] = result("analyse", "roller_summary.csv")
     inputs["convergence"] = result("analyse", "roller_convergence.csv")
     inputs["fig_convergence"] = result("figures", "roller_convergence.png")
+    inputs["sensitivity"] = result("analyse", "sensitivity.csv")
+    inputs["fig_sensitivity"] = result("figures", "sensitivity.png")
     return inputs

@@ -272,3 +272,25 @@ rule plot_roller_convergence:
         values={},
     script:
         "../scripts/plot_figure.py"
+
+
+rule plot_sensitivity:
+    input:
+        sensitivity=result("analyse", "sensitivity.csv"),
+    output:
+        report(
+            result("figures", "sensitivity.png"),
+            caption="../report/sensitivity.rst",
+            category="Figures",
+        ),
+    log:
+        f"{LOGS}/plot_sensitivity.log",
+    benchmark:
+        f"{LOGS}/bench/plot_sensitivity.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="sensitivity",
+        values={},
+    script:
+        "../scripts/plot_figure.py"

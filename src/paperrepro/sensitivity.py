@@ -1,0 +1,128 @@
+"""How the paper's numeric claims move with the choices the paper leaves open.
+
+Factors (one at a time, everything else at the run's values):
+
+``sigmoid``
+    the reading of the garbled Eq. 17 (``logistic``, ``logistic_normalised``, ``quintic``);
+``s``
+    the logistic slope (1/s) over [2, 20];
+``locked_duration``
+    the length of each locked section over [5, 30] s (the paper's is 10 s):
+    ``kappa = (b - a) + locked`` and ``x_period = 2 kappa`` as in Eqs. 27 and 30.
+
+Quantities: y-gait ``y Delta``; x-gait ``x Delta`` and its residual ``y Delta``,
+``theta Delta``; the roller racer's end distances (penalty and exact models,
+for the reading factor only); the drift averages, which depend on the robot
+alone and so do not move with any of these factors.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from .analysis import PAPER, drift_averages, net_motion
+from .gaits import SIGMOIDS
+
+__all__ = ["sensitivity_study", "S_GRID", "LOCKED_GRID"]
+
+S_GRID = (2.0, 3.0, 4.0, 5.0, 7.5, 10.0, 15.0, 20.0)
+LOCKED_GRID = (5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0)
+
+
+def _gait_quantities(model, cfg: dict) -> dict:
+    from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+    from .simulation import Integrator, simulate
+
+    integ = Integrator(rtol=cfg["rtol"], atol=cfg["atol"])
+    y = simulate(model, y_gait_from(cfg), y_gait_robot(cfg), name="sensitivity_y_gait", dt=cfg["dt"], integrator=integ)
+    x = simulate(model, x_gait_from(cfg), x_gait_robot(cfg), name="sensitivity_x_gait", dt=cfg["dt"], integrator=integ)
+    ny, nx = net_motion(y), net_motion(x)
+    return {
+        "y_gait_net_y": abs(ny["y"]),
+        "x_gait_net_x": nx["x"],
+        "x_gait_net_y": nx["y"],
+        "x_gait_net_theta": nx["theta"],
+    }
+
+
+def _roller_quantities(der, cfg: dict) -> dict:
+    from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+    from .numeric import compile_model
+    from .roller import exact_roller, simulate_exact
+    from .simulation import STIFF, simulate
+
+    model, exact = compile_model(der), exact_roller(der)
+    pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
+    out = {}
+    for gname, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg, **pen)),
+                               ("x", x_gait_from(cfg), x_gait_robot(cfg, **pen))):
+        p = net_motion(simulate(model, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"], integrator=STIFF))
+        e = net_motion(simulate_exact(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"]))
+        out[f"roller_{gname}_gait_distance_penalty"] = float(np.hypot(p["x"], p["y"]))
+        out[f"roller_{gname}_gait_distance_exact"] = float(np.hypot(e["x"], e["y"]))
+    return out
+
+
+def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, roller: bool = True) -> pd.DataFrame:
+    """Every numeric claim under every factor value.
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        Two-link derivation.
+    cfg : dict
+        Validated configuration of the run (the baseline).
+    s_grid, locked_grid : sequence of float
+        Values of ``s`` (1/s) and of the locked duration (s).
+    roller : bool
+        Include the roller racer under the reading factor.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``factor, value, quantity, result, paper_value, baseline`` (``baseline``
+        marks the row with the run's own setting).
+    """
+    from .experiments import x_gait_robot
+    from .numeric import compile_model
+
+    model = compile_model(der)
+    rows = []
+    base_locked = cfg["kappa"] - (cfg["b"] - cfg["a"])
+
+    def add(factor, value, quantities, baseline):
+        for q, v in quantities.items():
+            paper = PAPER.get(q, np.nan)
+            rows.append({"factor": factor, "value": value, "quantity": q, "result": float(v),
+                         "paper_value": paper if isinstance(paper, float) else np.nan, "baseline": bool(baseline)})
+
+    for kind in SIGMOIDS:
+        c = cfg | {"sigmoid": kind}
+        q = _gait_quantities(model, c)
+        if roller:
+            q |= _roller_quantities(der, c)
+        add("sigmoid", kind, q, kind == cfg["sigmoid"])
+    if cfg["sigmoid"] != "quintic":
+        for s in s_grid:
+            add("s", s, _gait_quantities(model, cfg | {"s": s}), np.isclose(s, cfg["s"]))
+    for locked in locked_grid:
+        kappa = (cfg["b"] - cfg["a"]) + locked
+        c = cfg | {"kappa": kappa, "x_period": 2 * kappa}
+        add("locked_duration", locked, _gait_quantities(model, c), np.isclose(locked, base_locked))
+    avg = drift_averages(model, x_gait_robot(cfg))
+    for k, v in avg.items():
+        rows.append({"factor": "none (robot only)", "value": "any", "quantity": f"drift_average_{k}", "result": abs(v),
+                     "paper_value": PAPER["drift_averages"][k], "baseline": True})
+    return pd.DataFrame(rows, columns=["factor", "value", "quantity", "result", "paper_value", "baseline"])
+
+
+def residual_decay_rate(sens: pd.DataFrame, quantity: str = "x_gait_net_y") -> float:
+    """Exponential decay rate (1/s) of ``|quantity|`` with the locked duration (least squares on log)."""
+    d = sens[(sens.factor == "locked_duration") & (sens.quantity == quantity)]
+    t = d.value.astype(float).to_numpy()
+    v = np.abs(d.result.to_numpy())
+    ok = v > 1e-14
+    if ok.sum() < 2:
+        return float("nan")
+    return float(-np.polyfit(t[ok], np.log(v[ok]), 1)[0])

@@ -1,0 +1,31 @@
+"""Sensitivity study: structure, and physics it must show (residual decay with the locked duration)."""
+
+import numpy as np
+import pytest
+
+from paperrepro.sensitivity import residual_decay_rate, sensitivity_study
+
+
+@pytest.fixture(scope="module")
+def sens(der2, paper_cfg):
+    return sensitivity_study(der2, paper_cfg, s_grid=(3.0, 5.0, 10.0), locked_grid=(5.0, 10.0, 20.0), roller=False)
+
+
+def test_factors_and_baseline(sens, paper_cfg):
+    assert set(sens.factor) == {"sigmoid", "s", "locked_duration", "none (robot only)"}
+    base = sens[(sens.factor == "sigmoid") & sens.baseline]
+    assert set(base.value) == {paper_cfg["sigmoid"]}
+
+
+def test_x_gait_residual_shrinks_with_locked_duration(sens):
+    """Longer locked sections let the robot come to rest, so the x-gait's y and theta residuals decay."""
+    d = sens[(sens.factor == "locked_duration") & (sens.quantity == "x_gait_net_y")].sort_values("value")
+    assert np.all(np.diff(np.abs(d.result.to_numpy())) < 0)
+    # decay rate must be positive and no faster than the fastest drift mode (|drift| <= ~4 1/s)
+    rate = residual_decay_rate(sens)
+    assert 0 < rate < 4
+
+
+def test_drift_averages_do_not_depend_on_the_gait(sens):
+    d = sens[sens.quantity.str.startswith("drift_average")]
+    assert set(d.factor) == {"none (robot only)"}
