@@ -36,3 +36,13 @@ dt: 0.01          # output sampling (s)
 rtol: 1.0e-10     # DOP853 relative tolerance
 atol: 1.0e-12     # DOP853 absolute tolerance
 cycles: 4         # gait cycles in the traces of Figs. 7 and 11
+
+# Sweeps over pad position d/L and friction ratio nu/mu (snakemake --cores 2 sweeps)
+sweep_dL_min: -2.0
+sweep_dL_max: 2.0
+sweep_n_dL: 32
+sweep_ratio_min: 0.1
+sweep_ratio_max: 10.0
+sweep_n_ratio: 32
+sweep_chunks: 4
+sweep_rtol: 1.0e-8

@@ -119,6 +119,15 @@ def _cross_checks(cfg: dict) -> None:
         cfg["mu"] > 0 or cfg["nu"] > 0,
         "config keys 'mu' and 'nu' are both 0: the viscous robot needs mu > 0 or nu > 0",
     )
+    need(
+        cfg["sweep_dL_min"] < cfg["sweep_dL_max"],
+        f"config keys 'sweep_dL_min' = {cfg['sweep_dL_min']} and 'sweep_dL_max' = {cfg['sweep_dL_max']}: need min < max",
+    )
+    need(
+        cfg["sweep_ratio_min"] < cfg["sweep_ratio_max"],
+        f"config keys 'sweep_ratio_min' = {cfg['sweep_ratio_min']} and 'sweep_ratio_max' = "
+        f"{cfg['sweep_ratio_max']}: need min < max",
+    )
     need(abs(cfg["A"]) <= math.pi, f"config key 'A' = {cfg['A']} is out of range: must be a number with |A| <= pi")
     for key, dur in (("kappa", 2 * cfg["kappa"]), ("x_period", 4 * cfg["x_period"]), ("fig3_duration", cfg["fig3_duration"])):
         steps = dur / cfg["dt"]

@@ -298,6 +298,32 @@ def plot_sensitivity(sens: pd.DataFrame) -> Figure:
     return fig
 
 
+def plot_sweep(df: pd.DataFrame, gait: str, boundary=None) -> Figure:
+    """Heatmaps of a sweep's net motion over (d/L, nu/mu); ``boundary`` = (dL, ratio, phi_allowable, B)."""
+    qs = ["y"] if gait == "y_gait" else ["x", "y", "theta"]
+    fig, axes = plt.subplots(1, len(qs), figsize=(5.2 * len(qs) + 1, 4.3), squeeze=False)
+    dL = np.unique(df.dL)
+    ratio = np.unique(df.ratio)
+    for ax, q in zip(axes[0], qs):
+        Z = df.pivot(index="ratio", columns="dL", values=q).loc[ratio, dL].to_numpy()
+        lim = np.nanmax(np.abs(Z)) or 1.0
+        pc = ax.pcolormesh(dL, ratio, Z, cmap="RdBu_r", vmin=-lim, vmax=lim, shading="nearest")
+        cb = fig.colorbar(pc, ax=ax)
+        cb.set_label({"x": r"net $x\Delta$ (m)", "y": r"net $y\Delta$ (m)", "theta": r"net $\theta\Delta$ (rad)"}[q])
+        if boundary is not None:
+            bdL, bratio, allow, B = boundary
+            ax.contour(bdL, bratio, allow, levels=[abs(B)], colors="k", linewidths=1.2)
+            ax.plot([], [], "k-", label=r"derived $\Gamma_p$: sign change at $\phi_1 = B$ (Fig. 4)")
+            ax.legend(loc="lower left", fontsize=7)
+        ax.set_yscale("log")
+        ax.set_xlabel("d / L")
+        ax.set_ylabel(r"$\nu / \mu$")
+    title = {"y_gait": "y-gait (Eq. 27), pads d1 = -d2", "x_gait": "x-gait (Eq. 30), pads d1 = d2"}
+    fig.suptitle(f"{title[gait]}: net motion over {len(df)} grid points")
+    fig.tight_layout()
+    return fig
+
+
 # -------------------------------------------------------------------------------------
 # figure_NN: gather the data from rule inputs, then plot
 # -------------------------------------------------------------------------------------
@@ -411,6 +437,22 @@ def figure_12(inputs: dict, cfg: dict) -> Figure:
     return plot_roller_comparison(panels)
 
 
+def _sweep_figure(gait: str):
+    def make(inputs: dict, cfg: dict) -> Figure:
+        from .derivation import load_derivation
+
+        df = _read(inputs["sweep"])
+        boundary = None
+        if gait == "y_gait":
+            derived_fn, _ = analysis.gamma_p_functions(load_derivation(str(inputs["derivation"])))
+            bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
+            bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)
+            boundary = (bdL, bratio, analysis.push_sign_boundary(derived_fn, bdL, bratio), cfg["B"] - cfg["A"])
+        return plot_sweep(df, gait, boundary)
+
+    return make
+
+
 def figure_sensitivity(inputs: dict, cfg: dict) -> Figure:
     return plot_sensitivity(_read(inputs["sensitivity"]))
 
@@ -434,6 +476,8 @@ FIGURES = {
                        "roller_exact_x_gait")),
     "roller_convergence": (figure_roller_convergence, ("convergence", "curves")),
     "sensitivity": (figure_sensitivity, ("sensitivity",)),
+    "sweep_y_gait": (_sweep_figure("y_gait"), ("sweep", "derivation")),
+    "sweep_x_gait": (_sweep_figure("x_gait"), ("sweep", "derivation")),
 }
 """Figure number -> (function, named inputs it reads)."""
 

@@ -258,6 +258,14 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     if "fig_convergence" in paths:
         out.append(f"<figure><img src='{_img(paths['fig_convergence'])}' alt='convergence'><figcaption>Distance "
                    "between penalty and exact roller-racer trajectories vs time, for growing ν.</figcaption></figure>")
+    if "fig_sweep_y_gait" in paths:
+        out.append("<h2 id='sweeps'>Design-space sweeps: pad position and friction ratio</h2>")
+        out.append("<p>Net motion over a grid of d/L and ν/μ (other parameters as this run), computed by the batched "
+                   "integrator (src/paperrepro/batch.py). The black line (y-gait) is the derived Γ_p sign boundary "
+                   "of Fig. 4 at the gait's amplitude.</p>")
+        for key in ("fig_sweep_y_gait", "fig_sweep_x_gait"):
+            if key in paths:
+                out.append(f"<figure><img src='{_img(paths[key])}' alt='{key}'></figure>")
     if "sensitivity" in paths:
         out.append("<h2 id='sensitivity'>Sensitivity of the claims</h2>")
         out.append(_table(pd.read_csv(paths["sensitivity"])))

@@ -6,6 +6,7 @@ from paperrepro.config import ConfigError, check_config, load_schema, paper_defa
 from paperrepro.experiments import EXPERIMENTS, experiment_params
 from paperrepro.figures import FIGURES, figure_params
 from paperrepro.runlock import RunLocked, acquire, release
+from paperrepro.sweep import SWEEP_KEYS
 
 _SCHEMA = load_schema(Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
@@ -46,6 +47,8 @@ SYMBOLIC = "results/symbolic"
 wildcard_constraints:
     experiment="|".join(EXPERIMENTS),
     n_links=r"[2-9]",
+    gait="y_gait|x_gait",
+    chunk=r"\d+",
 
 
 def result(stage, name):
@@ -85,5 +88,7 @@ def report_inputs(wildcards):
     inputs["convergence"] = result("analyse", "roller_convergence.csv")
     inputs["fig_convergence"] = result("figures", "roller_convergence.png")
     inputs["sensitivity"] = result("analyse", "sensitivity.csv")
+    inputs["fig_sweep_y_gait"] = result("figures", "sweep_y_gait.png")
+    inputs["fig_sweep_x_gait"] = result("figures", "sweep_x_gait.png")
     inputs["fig_sensitivity"] = result("figures", "sensitivity.png")
     return inputs

@@ -294,3 +294,26 @@ rule plot_sensitivity:
         values={},
     script:
         "../scripts/plot_figure.py"
+
+
+rule plot_sweep:
+    input:
+        sweep=result("sweep", "{gait}.csv"),
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        report(
+            result("figures", "sweep_{gait}.png"),
+            caption="../report/sweep.rst",
+            category="Sweeps",
+        ),
+    log:
+        f"{LOGS}/plot_sweep_{{gait}}.log",
+    benchmark:
+        f"{LOGS}/bench/plot_sweep_{{gait}}.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number=lambda wildcards: f"sweep_{wildcards.gait}",
+        values=lambda wildcards: {"B": config["B"], "A": config["A"]},
+    script:
+        "../scripts/plot_figure.py"

@@ -11,6 +11,10 @@ rule reproduce:
         figure_files(),
         result("analyse", "roller_summary.csv"),
         result("analyse", "run_config.yaml"),
+        result("sweep", "y_gait.csv"),
+        result("sweep", "x_gait.csv"),
+        result("figures", "sweep_y_gait.png"),
+        result("figures", "sweep_x_gait.png"),
         result("figures", "roller_convergence.png"),
         f"report/{RUN}/index.html",
 
@@ -18,3 +22,11 @@ rule reproduce:
 rule report:
     input:
         f"report/{RUN}/index.html",
+
+
+rule sweeps:
+    input:
+        result("sweep", "y_gait.csv"),
+        result("sweep", "x_gait.csv"),
+        result("figures", "sweep_y_gait.png"),
+        result("figures", "sweep_x_gait.png"),

@@ -144,4 +144,51 @@ properties:
     maximum: 20
     default: 4
     description: "Consecutive gait cycles drawn in the centre-of-mass traces of Figs. 7 and 11."
+  sweep_dL_min:
+    type: number
+    minimum: -10
+    maximum: 10
+    default: -2.0
+    description: "Sweeps: smallest pad position d/L."
+  sweep_dL_max:
+    type: number
+    minimum: -10
+    maximum: 10
+    default: 2.0
+    description: "Sweeps: largest pad position d/L (must be > sweep_dL_min)."
+  sweep_n_dL:
+    type: integer
+    minimum: 2
+    maximum: 512
+    default: 32
+    description: "Sweeps: number of d/L values."
+  sweep_ratio_min:
+    type: number
+    exclusiveMinimum: 0
+    default: 0.1
+    description: "Sweeps: smallest friction ratio nu/mu (log grid)."
+  sweep_ratio_max:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1000
+    default: 10.0
+    description: "Sweeps: largest friction ratio nu/mu (must be > sweep_ratio_min)."
+  sweep_n_ratio:
+    type: integer
+    minimum: 2
+    maximum: 512
+    default: 32
+    description: "Sweeps: number of nu/mu values."
+  sweep_chunks:
+    type: integer
+    minimum: 1
+    maximum: 1024
+    default: 4
+    description: "Sweeps: number of chunk jobs per gait (spread over cores or cluster nodes)."
+  sweep_rtol:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.001
+    default: 1.0e-8
+    description: "Sweeps: relative tolerance of the batched Dormand-Prince 5(4) integrator (atol = rtol/100)."
 required: []

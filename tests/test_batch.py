@@ -1,0 +1,71 @@
+"""Batched integrator: agrees with the reference integrator, exact structure checks, sweep chunks."""
+
+import numpy as np
+import pytest
+
+from paperrepro import gaits
+from paperrepro.batch import BatchModel, batch_net_motion, dp54
+from paperrepro.numeric import Robot
+from paperrepro.simulation import simulate
+from paperrepro.sweep import merge_chunks, sweep_chunk, sweep_grid
+
+
+@pytest.fixture(scope="module")
+def bm(der2):
+    return BatchModel(der2)
+
+
+def test_dp54_exponential():
+    y, n = dp54(lambda t, y: -2.0 * y, 0.0, 3.0, np.ones((1, 4)), 1e-10, 1e-12)
+    np.testing.assert_allclose(y, np.exp(-6.0), rtol=1e-8)
+    assert n > 0
+
+
+def test_symmetric_pads_decouple_symbolically(bm):
+    assert bm.symmetric_pads_decouple
+
+
+# corners of the d/L x nu/mu design space and an interior point
+POINTS = [(-2.0, 0.1), (-2.0, 10.0), (2.0, 0.1), (2.0, 10.0), (0.5, 1.0)]
+
+
+@pytest.mark.parametrize("kind", ["logistic", "quintic"])
+def test_y_gait_batch_matches_reference(model2, bm, kind):
+    g = gaits.y_gait(kind=kind)
+    d = np.array([p[0] for p in POINTS])
+    nu = 0.5 * np.array([p[1] for p in POINTS])
+    robots = {"M": (1.0, 1.0), "J": (1 / 12, 1 / 12), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (nu, nu), "d": (-d, d)}
+    out = batch_net_motion(bm, g, robots, rtol=1e-9, atol=1e-11, symmetric_pads=True)
+    for i in range(len(POINTS)):
+        ref = simulate(model2, g, Robot.two_link(nu=nu[i], d1=-d[i], d2=d[i])).iloc[-1]
+        np.testing.assert_allclose(out[:, i], [ref.x, ref.y, ref.theta], atol=1e-6)
+
+
+def test_x_gait_batch_matches_reference(model2, bm):
+    g = gaits.x_gait()
+    d = np.array([p[0] for p in POINTS])
+    nu = 0.5 * np.array([p[1] for p in POINTS])
+    robots = {"M": (1.0, 1.0), "J": (1 / 12, 1 / 12), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (nu, nu), "d": (d, d)}
+    out = batch_net_motion(bm, g, robots, rtol=1e-8, atol=1e-10)
+    for i in range(len(POINTS)):
+        ref = simulate(model2, g, Robot.two_link(nu=nu[i], d1=d[i], d2=d[i])).iloc[-1]
+        np.testing.assert_allclose(out[:, i], [ref.x, ref.y, ref.theta], atol=1e-6)
+
+
+def test_symmetric_reduction_refuses_asymmetric_pads(bm):
+    robots = {"M": (1.0, 1.0), "J": (0.1, 0.1), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (1.0, 1.0),
+              "d": (np.array([0.3]), np.array([0.5]))}
+    with pytest.raises(ValueError, match="d1 = -d2"):
+        batch_net_motion(bm, gaits.y_gait(), robots, symmetric_pads=True)
+
+
+def test_chunks_partition_the_grid(der2, paper_cfg):
+    cfg = paper_cfg | {"sweep_n_dL": 3, "sweep_n_ratio": 2, "sweep_chunks": 4, "kappa": 6.0, "x_period": 12.0}
+    grid = sweep_grid(cfg)
+    assert len(grid) == 6 and set(grid.chunk) <= {0, 1, 2, 3}
+    parts = [sweep_chunk(der2, cfg, "y_gait", k) for k in range(4)]
+    merged = merge_chunks(parts)
+    assert merged.point.tolist() == list(range(6))
+    # one chunk for everything gives the same numbers (chunking is only a split of the work)
+    whole = sweep_chunk(der2, cfg | {"sweep_chunks": 1}, "y_gait", 0)
+    np.testing.assert_allclose(merged.y, whole.y, atol=1e-7)
