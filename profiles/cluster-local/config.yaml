@@ -1,0 +1,9 @@
+# The distribution path without a cluster: snakemake-executor-plugin-cluster-generic submits
+# every job as a local background process through profiles/cluster-local/submit.sh, exactly as
+# it would submit to a scheduler (used by tests/test_cluster.py).
+executor: cluster-generic
+cluster-generic-submit-cmd: "bash profiles/cluster-local/submit.sh"
+jobs: 4
+latency-wait: 5
+rerun-incomplete: true
+nolock: true

@@ -1,0 +1,29 @@
+"""Scale-out: the sweep's chunk jobs submitted through snakemake-executor-plugin-cluster-generic
+(each job a local background process, profiles/cluster-local) equal the single-machine run."""
+
+import subprocess
+import sys
+
+import pytest
+
+from .conftest import TINY, run_snakemake
+
+pytestmark = pytest.mark.e2e
+
+SWEEP = {"sweep_n_dL": 3, "sweep_n_ratio": 3, "sweep_chunks": 3}
+
+
+def test_cluster_generic_sweep_equals_local(tiny_project):
+    pytest.importorskip("snakemake_executor_plugin_cluster_generic")
+    cfg = TINY | SWEEP
+    target = "results/{run}/sweep/y_gait.csv"
+    cmd = [sys.executable, "-m", "snakemake", target.format(run="cluster"), "--profile", "profiles/cluster-local",
+           "--config"] + [f"{k}={v}" for k, v in (cfg | {"run": "cluster"}).items()]
+    proc = subprocess.run(cmd, cwd=tiny_project, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    submitted = (tiny_project / ".snakemake" / "cluster-local-submitted.txt").read_text().splitlines()
+    assert len(submitted) >= 4  # 3 chunk jobs + the merge, each through the submit command
+    run_snakemake(tiny_project, target.format(run="single"), config=cfg | {"run": "single"})
+    a = (tiny_project / target.format(run="cluster")).read_bytes()
+    b = (tiny_project / target.format(run="single")).read_bytes()
+    assert a == b and len(a.splitlines()) == 1 + 9
