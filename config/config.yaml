@@ -33,8 +33,8 @@ roller_nu: 10000.0
 
 # Numerics
 dt: 0.01          # output sampling (s)
-rtol: 1.0e-10     # DOP853 relative tolerance
-atol: 1.0e-12     # DOP853 absolute tolerance
+rtol: 1.0e-10     # LSODA relative tolerance
+atol: 1.0e-12     # LSODA absolute tolerance
 cycles: 4         # gait cycles in the traces of Figs. 7 and 11
 
 # Sweeps over pad position d/L and friction ratio nu/mu (snakemake --cores 2 sweeps)

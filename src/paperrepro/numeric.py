@@ -133,6 +133,8 @@ class CompiledModel:
         self._jac = sp.lambdify(args, jac, modules="numpy", cse=True)
         kin = der.kinetic.subs(body)
         self._kin = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="math", cse=True)
+        self.kinetic_vectorised = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="numpy",
+                                              cse=True)
         # Body-frame drift/push/cross numerics for plots (Figs. 5, 8).
         self._drift = sp.lambdify([der.phi, der.param_symbols()], der.drift, modules="numpy", cse=True)
         self._push = sp.lambdify([der.phi, der.param_symbols()], der.push, modules="numpy", cse=True)
@@ -163,13 +165,19 @@ def _floats(v) -> list:
     return v.tolist() if isinstance(v, np.ndarray) else [float(x) for x in v]
 
 
-_COMPILED: dict[int, tuple[UPMDerivation, CompiledModel]] = {}
+_COMPILED: dict[tuple[type, int], tuple[UPMDerivation, object]] = {}
+
+
+def compiled(cls, der: UPMDerivation):
+    """``cls(der)``, built once per process and derivation object (lambdify is the costly part)."""
+    key = (cls, id(der))
+    hit = _COMPILED.get(key)
+    if hit is None or hit[0] is not der:
+        hit = (der, cls(der))
+        _COMPILED[key] = hit
+    return hit[1]
 
 
 def compile_model(der: UPMDerivation) -> CompiledModel:
     """Compile (once per process and derivation object) the numeric model."""
-    hit = _COMPILED.get(id(der))
-    if hit is None or hit[0] is not der:
-        hit = (der, CompiledModel(der))
-        _COMPILED[id(der)] = hit
-    return hit[1]
+    return compiled(CompiledModel, der)

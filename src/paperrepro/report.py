@@ -92,6 +92,32 @@ def _img(path: Path) -> str:
     return f"data:image/png;base64,{data}"
 
 
+def _img_bytes(data: bytes) -> str:
+    return "data:image/png;base64," + base64.b64encode(data).decode("ascii")
+
+
+def _speedup_png(bench: pd.DataFrame) -> bytes:
+    """Bar chart of the measured speedups (PNG bytes)."""
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    b = bench.dropna(subset=["speedup"])
+    fig, ax = plt.subplots(figsize=(8, 0.45 * len(b) + 1))
+    labels = [f"{c} ({'naive' if 'naive' in n else 'fair'})" for c, n in zip(b.case, b.notes)]
+    ax.barh(labels, b.speedup, color=["C3" if "naive" in n else "C0" for n in b.notes])
+    ax.set_xscale("log")
+    ax.set_xlabel("speedup (baseline time / our time)")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100, metadata={"Software": None})
+    plt.close(fig)
+    return buf.getvalue()
+
+
 def provenance(bench_files: list, root: Path | None = None) -> dict:
     """Package versions, git commit, date and per-rule wall times (from Snakemake ``benchmark:`` files)."""
     root = Path(root or Path.cwd())
@@ -271,6 +297,14 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         out.append(_table(pd.read_csv(paths["sensitivity"])))
         if "fig_sensitivity" in paths:
             out.append(f"<figure><img src='{_img(paths['fig_sensitivity'])}' alt='sensitivity'></figure>")
+
+    if "benchmarks" in paths:
+        bench = pd.read_csv(paths["benchmarks"])
+        out.append("<h2 id='benchmarks'>Benchmarks</h2><p>Measured in one run by <code>snakemake --cores 2 "
+                   "benchmarks</code> (src/paperrepro/benchmarking.py); loops timed on subsets and scaled as noted.</p>")
+        out.append(_table(bench))
+        out.append(f"<figure><img src='{_img_bytes(_speedup_png(bench))}' alt='benchmark speedups'><figcaption>Speedup of "
+                   "our engine over each baseline (log scale).</figcaption></figure>")
 
     # --- provenance -----------------------------------------------------------------------------
     prov = provenance(bench_files, root)

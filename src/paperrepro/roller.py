@@ -30,7 +30,7 @@ from scipy.integrate import solve_ivp
 
 from .derivation import UPMDerivation, _canon
 from .gaits import Gait
-from .numeric import Robot
+from .numeric import Robot, compiled
 from .simulation import Integrator, SimulationError, _time_grid
 
 __all__ = ["ExactRoller", "exact_roller", "simulate_exact", "EXACT"]
@@ -99,16 +99,9 @@ class ExactRoller:
         return np.asarray(self._kin(xi, phi, dphi, params), dtype=float)
 
 
-_EXACT_CACHE: dict = {}
-
-
 def exact_roller(der: UPMDerivation) -> ExactRoller:
     """Compile (once per process and derivation) the exact roller model."""
-    hit = _EXACT_CACHE.get(id(der))
-    if hit is None or hit[0] is not der:
-        hit = (der, ExactRoller(der))
-        _EXACT_CACHE[id(der)] = hit
-    return hit[1]
+    return compiled(ExactRoller, der)
 
 
 def simulate_exact(

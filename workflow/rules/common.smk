@@ -48,7 +48,7 @@ wildcard_constraints:
     experiment="|".join(EXPERIMENTS),
     n_links=r"[2-9]",
     gait="y_gait|x_gait",
-    chunk=r"\d+",
+    chunk=r"[0-9]{1,4}",
 
 
 def result(stage, name):
@@ -90,5 +90,9 @@ def report_inputs(wildcards):
     inputs["sensitivity"] = result("analyse", "sensitivity.csv")
     inputs["fig_sweep_y_gait"] = result("figures", "sweep_y_gait.png")
     inputs["fig_sweep_x_gait"] = result("figures", "sweep_x_gait.png")
+    # benchmarks take minutes and are their own target; the report shows them once they exist
+    bench = result("benchmarks", "benchmarks.csv")
+    if Path(bench).exists():
+        inputs["benchmarks"] = bench
     inputs["fig_sensitivity"] = result("figures", "sensitivity.png")
     return inputs

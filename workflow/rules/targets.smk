@@ -30,3 +30,23 @@ rule sweeps:
         result("sweep", "x_gait.csv"),
         result("figures", "sweep_y_gait.png"),
         result("figures", "sweep_x_gait.png"),
+
+
+rule benchmarks:
+    input:
+        result("benchmarks", "benchmarks.csv"),
+
+
+rule run_benchmarks:
+    input:
+        f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        result("benchmarks", "benchmarks.csv"),
+    log:
+        f"{LOGS}/run_benchmarks.log",
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        cfg={k: v for k, v in config.items()},
+    script:
+        "../scripts/run_benchmarks.py"

@@ -131,13 +131,13 @@ properties:
     exclusiveMinimum: 0
     maximum: 0.001
     default: 1.0e-10
-    description: "Relative tolerance of the viscous-robot integrator (DOP853)."
+    description: "Relative tolerance of the viscous-robot integrator (LSODA)."
   atol:
     type: number
     exclusiveMinimum: 0
     maximum: 0.001
     default: 1.0e-12
-    description: "Absolute tolerance of the viscous-robot integrator (DOP853)."
+    description: "Absolute tolerance of the viscous-robot integrator (LSODA)."
   cycles:
     type: integer
     minimum: 1
