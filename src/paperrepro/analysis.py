@@ -280,7 +280,7 @@ def locked_sections(gait) -> list[tuple[float, float]]:
     return out
 
 
-def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 1571) -> np.ndarray:
+def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 400) -> np.ndarray:
     """``phi_allowable``: the largest ``phi`` in ``(0, pi/2]`` before ``Gamma_p`` changes sign (Fig. 4).
 
     Parameters
@@ -290,6 +290,8 @@ def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 
         scaled by ``mu L / M``), vectorised.
     dL, ratio : ndarray
         Grids of ``d/L`` and ``nu/mu``.
+    n_phi : int
+        Resolution in ``phi`` (the boundary is located to ``pi / (2 n_phi)`` rad).
 
     Returns
     -------
@@ -297,12 +299,14 @@ def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 
         ``phi_allowable`` (rad); ``pi/2`` where the sign does not change.
     """
     phis = np.linspace(1e-6, np.pi / 2, n_phi)
-    P, D, R = np.meshgrid(phis, dL, ratio, indexing="ij")
-    vals = gamma_p(P, D, R)
-    sign0 = np.sign(vals[0])
-    changed = np.sign(vals) != sign0
-    first = np.where(changed.any(axis=0), changed.argmax(axis=0), n_phi - 1)
-    return phis[first].T
+    P, D = np.meshgrid(phis, np.asarray(dL, dtype=float), indexing="ij")
+    out = np.empty((len(ratio), len(dL)))
+    for k, r in enumerate(np.asarray(ratio, dtype=float)):  # one nu/mu row at a time keeps memory small
+        vals = np.broadcast_to(gamma_p(P, D, r), P.shape)
+        changed = np.sign(vals) != np.sign(vals[0])
+        first = np.where(changed.any(axis=0), changed.argmax(axis=0), n_phi - 1)
+        out[k] = phis[first]
+    return out
 
 
 def gamma_p_functions(der: UPMDerivation):

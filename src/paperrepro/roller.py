@@ -258,9 +258,6 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5)):
                 model, gaits_[g], robots[g].replace(**pen), dt=dt, integrator=STIFF.tightened(), name=f"roller_{g}"),
             f"penalty nu={cfg['roller_nu']:g}, s +1%": lambda g=g: simulate(
                 model, perturbed[g], robots[g].replace(**pen), dt=dt, integrator=STIFF, name=f"roller_{g}"),
-            f"penalty nu={10 * cfg['roller_nu']:g}": lambda g=g: simulate(
-                model, gaits_[g], robots[g].replace(mu=cfg["roller_mu"], nu=10 * cfg["roller_nu"]), dt=dt,
-                integrator=STIFF, name=f"roller_{g}"),
             "exact": lambda g=g: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt,
                                                 name=f"roller_exact_{g}"),
             "exact, tolerances /10": lambda g=g: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt,
