@@ -41,18 +41,22 @@ def _body_velocities(der, q, qd):
     return {der.xi[0]: xi[0], der.xi[1]: xi[1], der.xi[2]: qd[2], der.dphi[0]: qd[3]}
 
 
+def _random_motion(seed, h=1e-6):
+    """A random configuration and velocity; central-difference rates of centres, pads and angles."""
+    rng = np.random.default_rng(seed)
+    q, qd = rng.normal(size=4), rng.normal(size=4)
+    plus, minus, now = _pads_inertial(q + h * qd), _pads_inertial(q - h * qd), _pads_inertial(q)
+    rates = [[(np.asarray(a) - np.asarray(b)) / (2 * h) for a, b in zip(p, m)] for p, m in zip(plus, minus)]
+    return q, qd, rates, now
+
+
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_rayleigh_equals_pad_velocity_sum(der2, seed):
     """Eq. 5 from pad velocities obtained by differentiating pad positions numerically."""
-    rng = np.random.default_rng(seed)
-    q, qd = rng.normal(size=4), rng.normal(size=4)
-    h = 1e-6
-    _, pads_p, _, _ = _pads_inertial(q + h * qd)
-    _, pads_m, _, _ = _pads_inertial(q - h * qd)
-    _, _, es, _ = _pads_inertial(q)
+    q, qd, (_, pad_rates, _, _), (_, _, es, _) = _random_motion(seed)
     P = 0.0
     for i in range(2):
-        v = (pads_p[i] - pads_m[i]) / (2 * h)
+        v = pad_rates[i]
         e = es[i]
         v_par, v_perp = e @ v, np.array([-e[1], e[0]]) @ v  # Eqs. 3-4
         P += 0.5 * (VALS["mu"][i] * v_par**2 + VALS["nu"][i] * v_perp**2)
@@ -62,15 +66,10 @@ def test_rayleigh_equals_pad_velocity_sum(der2, seed):
 
 @pytest.mark.parametrize("seed", [3, 4])
 def test_kinetic_energy_equals_link_sum(der2, seed):
-    rng = np.random.default_rng(seed)
-    q, qd = rng.normal(size=4), rng.normal(size=4)
-    h = 1e-6
-    cp, _, _, ap = _pads_inertial(q + h * qd)
-    cm, _, _, am = _pads_inertial(q - h * qd)
+    q, qd, (centre_rates, _, _, angle_rates), _ = _random_motion(seed)
     T = 0.0
     for i in range(2):
-        v = (cp[i] - cm[i]) / (2 * h)
-        w = (ap[i] - am[i]) / (2 * h)
+        v, w = centre_rates[i], angle_rates[i]
         T += 0.5 * (VALS["M"][i] * v @ v + VALS["J"][i] * w**2)
     sub = _subs(der2, q) | _body_velocities(der2, q, qd)
     assert_allclose(float(der2.kinetic.subs(sub)), T, rtol=1e-8)

@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from .derivation import UPMDerivation, coefficient_table, two_link_substitution
+from .derivation import UPMDerivation, coefficient_table
 from .gaits import Gait
 
 __all__ = ["BatchModel", "batch_net_motion", "dp54"]
@@ -120,8 +120,6 @@ class BatchModel:
                        ("theta", "push_dphi1"), ("theta", "push_ddphi1"), ("y", "cross_dphi1_theta"),
                        ("y", "cross_dphi1_dphi1"), ("x", "cross_dphi1_dphi1"), ("theta", "cross_dphi1_dphi1")]
         self.symmetric_pads_decouple = all(rows[k] == 0 for k in needed_zero)
-        sub = two_link_substitution(der, "general")
-        del sub
         self._y_coef = sp.lambdify([phi, params], [der.drift[1, 1], der.push[1, 0], der.push[1, 1]],
                                    modules="numpy", cse=True)
 

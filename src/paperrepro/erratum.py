@@ -24,7 +24,7 @@ import pandas as pd
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from .derivation import FIBER, J, L, M, UPMDerivation, coefficient_table, d, d1, d2, mu, nu, two_link_substitution
+from .derivation import J, L, M, UPMDerivation, coefficient_table, d, d1, d2, mu, nu, two_link_substitution
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
 
@@ -277,5 +277,3 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
         )
     return pd.DataFrame(rows, columns=["location", "term", "printed", "derived", "agrees", "note"])
 
-
-__all__ += ["FIBER"]

@@ -125,10 +125,8 @@ class CompiledModel:
         rhs = [VX, VY, W, ax, ay, a[2], diss, power]
         state = list(xs)
         args = [state, der.phi, der.dphi, der.ddphi, der.param_symbols()]
-        # Scalar code on Python floats ("math") is ~5x faster per call than numpy scalars;
-        # the numpy versions serve vectorised evaluation over many states at once.
+        # Scalar code on Python floats ("math") is several times faster per call than numpy scalars.
         self._rhs = sp.lambdify(args, rhs, modules="math", cse=True)
-        self.rhs_vectorised = sp.lambdify(args, rhs, modules="numpy", cse=True)
         jac = sp.Matrix(rhs).jacobian(sp.Matrix(state))
         self._jac = sp.lambdify(args, jac, modules="numpy", cse=True)
         kin = der.kinetic.subs(body)
