@@ -218,6 +218,10 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     out.append(f"<p class='summary' id='summary'>{n_rep} of {len(claims)} claims reproduced, {n_not} not reproduced, "
                f"{n_q} qualitative.</p>")
 
+    # --- claims ---------------------------------------------------------------------------
+    out.append("<h2 id='claims'>Claims</h2>")
+    out.append(_table(claims, row_class=lambda r: r.status, cell_class=lambda c, v: "status" if c == "status" else ""))
+
     # --- config ---------------------------------------------------------------------------
     diffs = {k: (cfg.get(k), v) for k, v in defaults.items() if cfg.get(k) != v}
     out.append("<h2 id='config'>Configuration</h2>")
@@ -233,10 +237,6 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     out.append("<p class='small'>Interpretations: Eq. 17 is read as <code>" + html.escape(str(cfg["sigmoid"]))
                + "</code> (see config/README.md); the Fig. 3 input is f<sub>0.5,5.5,0,0.2,5</sub> with pads d₁ = d₂ = d; "
                "Eq. 16's left-hand side is the body-frame component of the inertial acceleration, as in Sec. 4.2.</p>")
-
-    # --- claims ---------------------------------------------------------------------------
-    out.append("<h2 id='claims'>Claims</h2>")
-    out.append(_table(claims, row_class=lambda r: r.status, cell_class=lambda c, v: "status" if c == "status" else ""))
 
     # --- derivation and erratum -------------------------------------------------------------
     out.append("<h2 id='derivation'>Sec. 2 and 4.2: derived equations of motion</h2>")
