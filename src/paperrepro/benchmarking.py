@@ -33,7 +33,7 @@ import pandas as pd
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from .numeric import Robot
+from .numeric import Robot, compiled
 
 __all__ = ["naive_model", "run_benchmarks", "BENCH_COLUMNS"]
 
@@ -162,7 +162,7 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
     rng = np.random.default_rng(0)
     for name in ("y_gait", "x_gait"):
         gait = y_gait_from(cfg) if name == "y_gait" else x_gait_from(cfg)
-        BatchModel(der)  # compile once outside the timing, like the per-point model
+        compiled(BatchModel, der)  # compile outside the timing (sweep_chunk reuses it), like the per-point model
         ours_s, res = _timed(sweep_chunk, der, grid_cfg, name, 0)
         corners = [0, int(cfg["sweep_n_ratio"]) - 1, n - int(cfg["sweep_n_ratio"]), n - 1]
         sample = list(dict.fromkeys(corners + list(rng.choice(n, size=max(fair_points - 4, 0), replace=False))))

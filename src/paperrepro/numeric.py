@@ -103,7 +103,7 @@ class CompiledModel:
     -----
     Call signatures: ``rhs(state, phi, dphi, ddphi, params)`` returns the
     8-vector of state derivatives; ``jac(...)`` the 8x8 Jacobian;
-    ``energies(state, phi, dphi, params)`` the kinetic energy ``T`` (J).
+    ``kinetic_vectorised(state_rows, phi, dphi, params)`` the kinetic energy ``T`` (J) over many samples.
     ``phi, dphi, ddphi`` are length-m sequences.
     """
 
@@ -130,7 +130,6 @@ class CompiledModel:
         jac = sp.Matrix(rhs).jacobian(sp.Matrix(state))
         self._jac = sp.lambdify(args, jac, modules="numpy", cse=True)
         kin = der.kinetic.subs(body)
-        self._kin = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="math", cse=True)
         self.kinetic_vectorised = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="numpy",
                                               cse=True)
         # Body-frame drift/push/cross numerics for plots (Figs. 5, 8).
@@ -145,10 +144,6 @@ class CompiledModel:
     def jac(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """Jacobian d(rhs)/d(state), shape (8, 8)."""
         return np.array(self._jac(_floats(state), phi, dphi, ddphi, params))
-
-    def kinetic(self, state, phi, dphi, params) -> np.ndarray:
-        """Kinetic energy T (J), Eq. (6)."""
-        return float(self._kin(_floats(state), phi, dphi, params))
 
     def drift(self, phi, params) -> np.ndarray:
         """Drift matrix A~_D(phi) (1/s), shape (3, 3)."""

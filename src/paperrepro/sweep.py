@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .batch import BatchModel, batch_net_motion
+from .numeric import compiled
 
 __all__ = ["sweep_grid", "sweep_chunk", "merge_chunks", "SWEEP_KEYS"]
 
@@ -53,7 +54,7 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     pts = grid[grid.chunk == chunk].drop(columns="chunk").reset_index(drop=True)
     if pts.empty:
         return pts.assign(x=[], y=[], theta=[])
-    bm = BatchModel(der)
+    bm = compiled(BatchModel, der)  # one compile per process, shared by chunks and benchmarks
     d = pts.d.to_numpy()
     link = lambda v: (v, v)  # noqa: E731  identical links
     robots = {"M": link(cfg["M"]), "J": link(cfg["J"]), "L": link(cfg["L"]), "mu": link(pts.mu.to_numpy()),
