@@ -80,12 +80,174 @@ def _canon(expr: sp.Expr) -> sp.Expr:
     return num / sp.expand(TR8(sp.expand(den)))
 
 
+def _trig_linear(expr: sp.Expr) -> bool:
+    """True if no term of the expanded ``expr`` multiplies two sin/cos factors."""
+    for term in sp.Add.make_args(expr):
+        count = 0
+        for f in sp.Mul.make_args(term):
+            base, exp = f.as_base_exp()
+            if isinstance(base, (sp.sin, sp.cos)):
+                count += int(exp) if exp.is_Integer and exp > 0 else 2
+        if count > 1:
+            return False
+    return True
+
+
+def _nested(expr: sp.Expr) -> bool:
+    """True if ``expr`` contains a reciprocal of a sum (a fraction inside a sum)."""
+    return any(p.exp.is_negative and p.base.is_Add for p in expr.atoms(sp.Pow))
+
+
 def _simp(expr: sp.Expr) -> sp.Expr:
-    """Simplify one small coefficient: canonical numerator over canonical denominator."""
-    num, den = sp.fraction(_canon(expr))
+    """Simplify one coefficient: canonical numerator over canonical denominator.
+
+    The derivation produces ratios of trigonometric polynomials that are already
+    linear in sin/cos (see :class:`_Trig`), so ``expand`` alone is canonical and
+    exact; ``together``/``TR8`` run only where a nested fraction or a product of
+    trigonometric factors is actually present.
+    """
+    num, den = sp.fraction(expr)
+    if _nested(num) or _nested(den):
+        num, den = sp.fraction(sp.together(expr))
+    num, den = sp.expand(num), sp.expand(den)
+    if not _trig_linear(num):
+        num = sp.expand(TR8(num))
+    if not _trig_linear(den):
+        den = sp.expand(TR8(den))
     if num == 0:
         return sp.Integer(0)
     return sp.factor_terms(num) / sp.factor_terms(den)
+
+
+def _coef(expr: sp.Expr) -> sp.Expr:
+    """Canonical polynomial coefficient (the construction keeps coefficients polynomial)."""
+    return sp.expand(expr)
+
+
+class _Trig:
+    """Trigonometric polynomial ``sum_k c_k cos(k.phi) + s_k sin(k.phi)``.
+
+    ``k`` runs over integer wave vectors (the link angles of Eq. 1 are integer
+    combinations of the shape angles), normalised so that the first non-zero
+    entry is positive; coefficients are expanded sympy polynomials free of
+    ``phi``.  Products use the product-to-sum identities on the wave vectors,
+    so the kinetic energy and Rayleigh function come out canonical (every
+    cancelling term is an exact zero) without calling ``TR8``/``simplify``
+    on large expanded expressions -- the cost that made three links slow.
+    """
+
+    __slots__ = ("m", "terms")
+
+    def __init__(self, m: int, terms: dict | None = None):
+        self.m = m
+        self.terms = terms or {}
+
+    @classmethod
+    def const(cls, m: int, c) -> _Trig:
+        return cls(m)._add((0,) * m, sp.sympify(c), sp.Integer(0))
+
+    def _add(self, k: tuple, c, s) -> _Trig:
+        nz = next((v for v in k if v != 0), 0)
+        if nz < 0:
+            k, s = tuple(-v for v in k), -s
+        if nz == 0:
+            s = sp.Integer(0)
+        oc, os_ = self.terms.get(k, (sp.Integer(0), sp.Integer(0)))
+        c, s = _coef(oc + c), _coef(os_ + s)
+        if c == 0 and s == 0:
+            self.terms.pop(k, None)
+        else:
+            self.terms[k] = (c, s)
+        return self
+
+    def __add__(self, other: _Trig) -> _Trig:
+        out = _Trig(self.m, dict(self.terms))
+        for k, (c, s) in other.terms.items():
+            out._add(k, c, s)
+        return out
+
+    def __neg__(self) -> _Trig:
+        return self.map(lambda c: -c)
+
+    def __sub__(self, other: _Trig) -> _Trig:
+        return self + (-other)
+
+    def __mul__(self, other) -> _Trig:
+        if not isinstance(other, _Trig):
+            return self.map(lambda c: c * other)
+        out = _Trig(self.m)
+        half = sp.Rational(1, 2)
+        for ka, (ca, sa) in self.terms.items():
+            for kb, (cb, sb) in other.terms.items():
+                kp = tuple(x + y for x, y in zip(ka, kb))
+                km = tuple(x - y for x, y in zip(ka, kb))
+                # cos A cos B, sin A sin B, sin A cos B, cos A sin B
+                out._add(kp, half * (ca * cb - sa * sb), half * (sa * cb + ca * sb))
+                out._add(km, half * (ca * cb + sa * sb), half * (sa * cb - ca * sb))
+        return out
+
+    def map(self, f) -> _Trig:
+        """Apply ``f`` to every coefficient."""
+        out = _Trig(self.m)
+        for k, (c, s) in self.terms.items():
+            out._add(k, f(c), f(s))
+        return out
+
+    def diff(self, j: int) -> _Trig:
+        """Derivative with respect to ``phi_j`` (coefficients are phi-free)."""
+        out = _Trig(self.m)
+        for k, (c, s) in self.terms.items():
+            if k[j]:
+                out._add(k, k[j] * s, -k[j] * c)
+        return out
+
+    def expr(self, phi: list) -> sp.Expr:
+        total = sp.Integer(0)
+        for k, (c, s) in self.terms.items():
+            arg = sum(v * p for v, p in zip(k, phi))
+            total += c * sp.cos(arg) + s * sp.sin(arg)
+        return total
+
+
+class _TrigVec:
+    """Planar vector with :class:`_Trig` components."""
+
+    __slots__ = ("x", "y")
+
+    def __init__(self, x: _Trig, y: _Trig):
+        self.x, self.y = x, y
+
+    @classmethod
+    def zero(cls, m: int) -> _TrigVec:
+        return cls(_Trig(m), _Trig(m))
+
+    @classmethod
+    def unit(cls, k: tuple) -> _TrigVec:
+        """``(cos(k.phi), sin(k.phi))``."""
+        m = len(k)
+        return cls(_Trig(m)._add(k, sp.Integer(1), sp.Integer(0)), _Trig(m)._add(k, sp.Integer(0), sp.Integer(1)))
+
+    def __add__(self, o: _TrigVec) -> _TrigVec:
+        return _TrigVec(self.x + o.x, self.y + o.y)
+
+    def __sub__(self, o: _TrigVec) -> _TrigVec:
+        return _TrigVec(self.x - o.x, self.y - o.y)
+
+    def __mul__(self, c) -> _TrigVec:
+        return _TrigVec(self.x * c, self.y * c)
+
+    def perp(self) -> _TrigVec:
+        """Rotation by +90 degrees (the matrix ``[[0, -1], [1, 0]]``)."""
+        return _TrigVec(-self.y, self.x)
+
+    def diff(self, j: int) -> _TrigVec:
+        return _TrigVec(self.x.diff(j), self.y.diff(j))
+
+    def dot(self, o: _TrigVec) -> _Trig:
+        return self.x * o.x + self.y * o.y
+
+    def matrix(self, phi: list) -> sp.Matrix:
+        return sp.Matrix([self.x.expr(phi), self.y.expr(phi)])
 
 
 @dataclass
@@ -201,13 +363,19 @@ def shape_map(n: int) -> sp.Matrix:
     return B
 
 
-def derive_upm(n_links: int = 2) -> UPMDerivation:
+def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     """Derive the reduced equations of motion (Eq. 16) of an n_L-link UPM system.
 
     Parameters
     ----------
     n_links : int
         Number of links, ``n_L >= 2``.
+    identical : bool
+        If True, all links share the paper's symbols ``M, J, L, mu, nu`` from
+        the start (pads ``d_i`` stay general).  Same equations as substituting
+        identical links at the end (tested for two links), but the
+        intermediate expressions are far smaller: this is what makes three
+        links take seconds instead of minutes.
 
     Returns
     -------
@@ -225,6 +393,9 @@ def derive_upm(n_links: int = 2) -> UPMDerivation:
     n = int(n_links)
     m = n - 1
     P = _link_symbols(n)
+    if identical:
+        for key, sym in (("M", M), ("J", J), ("L", L), ("mu", mu), ("nu", nu)):
+            P[key] = [sym] * n
     phi = list(sp.symbols(f"phi1:{n}", real=True))
     dphi = list(sp.symbols(f"dphi1:{n}", real=True))
     ddphi = list(sp.symbols(f"ddphi1:{n}", real=True))
@@ -233,40 +404,65 @@ def derive_upm(n_links: int = 2) -> UPMDerivation:
 
     B = shape_map(n)
     beta = [sum(B[i, j] * phi[j] for j in range(m)) for i in range(n)]  # alpha_i - theta
-    u = [sp.Matrix([sp.cos(b), sp.sin(b)]) for b in beta]
-    Jrot = sp.Matrix([[0, -1], [1, 0]])
+    # Integer wave vectors: alpha_i - theta = k_i . phi with k_i integer (Eq. 1).
+    waves = [tuple(int(B[i, j]) for j in range(m)) for i in range(n)]
+    u = [_TrigVec.unit(k) for k in waves]
 
     # Link centres in the body frame, relative to the centre of mass.
-    q = [sp.zeros(2, 1)]
+    q = [_TrigVec.zero(m)]
     for i in range(n - 1):
-        q.append(q[i] + P["L"][i] * u[i] + P["L"][i + 1] * u[i + 1])
+        q.append(q[i] + u[i] * P["L"][i] + u[i + 1] * P["L"][i + 1])
+    # Masses as total mass times fractions, the last fraction eliminated, so every
+    # coefficient stays a polynomial and sum_i M_i rho_i = 0 cancels exactly under expand.
     Mtot = sum(P["M"])
-    com = sum((P["M"][i] * q[i] for i in range(n)), sp.zeros(2, 1)) / Mtot
-    rho = [(qi - com).applyfunc(sp.expand) for qi in q]
+    if identical:
+        m_total, frac = Mtot, [sp.Rational(1, n)] * n
+        masses = list(P["M"])
+    else:
+        m_total = sp.Symbol("M_total", positive=True)
+        frac = list(sp.symbols(f"f1:{n}", positive=True))
+        frac.append(1 - sum(frac))
+        masses = [f * m_total for f in frac]
+    com = _TrigVec.zero(m)
+    for i in range(n):
+        com = com + q[i] * frac[i]
+    rho = [qi - com for qi in q]
+    def physical(trig: _Trig) -> _Trig:
+        """Mass fractions back to link masses, coefficient by coefficient."""
+        if identical:
+            return trig
+        to_masses = {m_total: Mtot, **{f: P["M"][i] / Mtot for i, f in enumerate(frac[:-1])}}
+        return trig.map(lambda c: sp.cancel(c.subs(to_masses)) if c.has(m_total, *frac[:-1]) else c)
+    xi_vec = _TrigVec(_Trig.const(m, xi_x), _Trig.const(m, xi_y))
 
-    def body_velocity(point: sp.Matrix) -> sp.Matrix:
+    def body_velocity(point: _TrigVec) -> _TrigVec:
         """Body-frame velocity of a point fixed in a link (Eq. 3-4 before projection)."""
-        v = sp.Matrix([xi_x, xi_y]) + omega * Jrot * point
+        v = xi_vec + point.perp() * omega
         for j in range(m):
-            v += sp.diff(point, phi[j]) * dphi[j]
+            v = v + point.diff(j) * dphi[j]
         return v
 
     v_par, v_perp = [], []
-    kinetic = sp.Integer(0)
+    kinetic_t = _Trig(m)
+    rayleigh_t = _Trig(m)
     for i in range(n):
-        pad = rho[i] + P["d"][i] * u[i]
-        w = body_velocity(pad)
-        v_par.append(sp.expand((u[i].T * w)[0]))
-        v_perp.append(sp.expand(((Jrot * u[i]).T * w)[0]))
+        w = body_velocity(rho[i] + u[i] * P["d"][i])
+        vp, vq = u[i].dot(w), u[i].perp().dot(w)
+        v_par.append(physical(vp).expr(phi))
+        v_perp.append(physical(vq).expr(phi))
+        rayleigh_t = rayleigh_t + (vp * vp) * (P["mu"][i] / 2) + (vq * vq) * (P["nu"][i] / 2)
         vc = body_velocity(rho[i])
-        link_rate = omega + sum(sp.diff(beta[i], phi[j]) * dphi[j] for j in range(m))
-        kinetic += (P["M"][i] * (vc.T * vc)[0] + P["J"][i] * link_rate**2) / 2
-    rayleigh = sum(
-        (P["mu"][i] * v_par[i] ** 2 + P["nu"][i] * v_perp[i] ** 2) / 2 for i in range(n)
-    )
+        link_rate = omega + sum(B[i, j] * dphi[j] for j in range(m))
+        kinetic_t = kinetic_t + vc.dot(vc) * (masses[i] / 2) + _Trig.const(m, P["J"][i] * link_rate**2 / 2)
+    kinetic = physical(kinetic_t).expr(phi)
+    rayleigh = physical(rayleigh_t).expr(phi)
+    rho = [_TrigVec(physical(r.x), physical(r.y)).matrix(phi) for r in rho]
 
-    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: _canon(sp.diff(kinetic, vel[r], vel[c])))
-    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: _canon(sp.diff(rayleigh, vel[r], vel[c])))
+    def second(trig: _Trig, a, b) -> sp.Expr:
+        return physical(trig.map(lambda c: sp.diff(c, a, b))).expr(phi)
+
+    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: second(kinetic_t, vel[r], vel[c]))
+    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: second(rayleigh_t, vel[r], vel[c]))
     # Block structure: translation decouples from rotation and shape.
     for r in (0, 1):
         for c in range(len(vel)):
