@@ -69,3 +69,18 @@ def tiny_project(tmp_path_factory):
         (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
     run_snakemake(root, "reproduce", config=TINY | {"run": "tiny"})
     return root
+
+
+@pytest.fixture(scope="session")
+def der3():
+    """Three identical links, general pads (the pipeline's three-link derivation)."""
+    from paperrepro.derivation import derive_upm
+
+    return derive_upm(3, identical=True)
+
+
+@pytest.fixture(scope="session")
+def model3(der3):
+    from paperrepro.numeric import compile_model
+
+    return compile_model(der3)

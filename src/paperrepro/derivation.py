@@ -56,8 +56,10 @@ from sympy.simplify.fu import TR8
 __all__ = [
     "UPMDerivation",
     "derive_upm",
-    "two_link_substitution",
+    "identical_substitution",
     "PAD_CASES",
+    "PAD_CASES_3",
+    "pad_cases",
     "reduced_terms_table",
     "save_derivation",
     "load_derivation",
@@ -200,6 +202,48 @@ class _Trig:
             if k[j]:
                 out._add(k, k[j] * s, -k[j] * c)
         return out
+
+    def flipped(self, js) -> _Trig:
+        """The polynomial with ``phi_j -> -phi_j`` for every ``j`` in ``js``."""
+        out = _Trig(self.m)
+        for k, (c, s) in self.terms.items():
+            out._add(tuple(-v if j in js else v for j, v in enumerate(k)), c, s)
+        return out
+
+    @classmethod
+    def from_expr(cls, expr: sp.Expr, phi: list) -> _Trig:
+        """Parse an expression linear in sin/cos of integer combinations of ``phi``.
+
+        Raises
+        ------
+        ValueError
+            If a term multiplies two trigonometric factors or an argument is
+            not an integer combination of ``phi``.
+        """
+        m = len(phi)
+        out = cls(m)
+        for term in sp.Add.make_args(sp.expand(expr)):
+            trig = [f for f in sp.Mul.make_args(term) if isinstance(f, (sp.sin, sp.cos))]
+            if len(trig) > 1 or any(isinstance(f.as_base_exp()[0], (sp.sin, sp.cos)) and f.as_base_exp()[1] != 1
+                                    for f in sp.Mul.make_args(term)):
+                raise ValueError(f"not linear in sin/cos: {term}")
+            if not trig:
+                out._add((0,) * m, term, sp.Integer(0))
+                continue
+            f = trig[0]
+            coef = term / f
+            k = tuple(f.args[0].coeff(p) for p in phi)
+            if any(not v.is_Integer for v in k) or sp.expand(f.args[0] - sum(v * p for v, p in zip(k, phi))) != 0:
+                raise ValueError(f"argument is not an integer combination of phi: {f}")
+            k = tuple(int(v) for v in k)
+            if isinstance(f, sp.cos):
+                out._add(k, coef, sp.Integer(0))
+            else:
+                out._add(k, sp.Integer(0), coef)
+        return out
+
+    def is_zero(self) -> bool:
+        return not self.terms
 
     def expr(self, phi: list) -> sp.Expr:
         total = sp.Integer(0)
@@ -552,33 +596,51 @@ PAD_CASES = {
     "d1=-d2": {"d1": -d, "d2": d},
     "d1=d2": {"d1": d, "d2": d},
 }
+# Three identical links: identical pads, and the front-back mirror-symmetric pads
+# (link 1 the mirror image of link 3, middle pad at the centre; see three_link.py).
+PAD_CASES_3 = {
+    "general": {},
+    "d1=d2=d3": {"d1": d, "d2": d, "d3": d},
+    "d1=-d3,d2=0": {"d1": -d, "d2": sp.Integer(0), "d3": d},
+}
 
 
-def two_link_substitution(der: UPMDerivation, pads: str = "general") -> dict:
+def pad_cases(n_links: int) -> dict:
+    """Named pad cases tabulated for ``n_links`` links (two: Eqs. 25 and 29)."""
+    if n_links == 2:
+        return PAD_CASES
+    if n_links == 3:
+        return PAD_CASES_3
+    return {"general": {}}
+
+
+def identical_substitution(der: UPMDerivation, pads: str = "general") -> dict:
     """Substitution dict making all links identical (M, J, L, mu, nu) with pads.
 
     Parameters
     ----------
     der : UPMDerivation
         A derivation (any n_L).
-    pads : {"general", "d1=-d2", "d1=d2"}
-        Pad case: general ``d_i``, symmetric about the joint (Eq. 25) with
-        ``d = -d1 = d2`` (Eq. 26), or identical links with ``d = d1 = d2``
-        (Eq. 29).
+    pads : str
+        A key of :func:`pad_cases`.  Two links: general ``d_i``, symmetric
+        about the joint (Eq. 25) with ``d = -d1 = d2`` (Eq. 26), or identical
+        links with ``d = d1 = d2`` (Eq. 29).  Three links: see
+        :data:`PAD_CASES_3`.
 
     Returns
     -------
     dict
         Mapping from per-link symbols to the paper's symbols.
     """
-    if pads not in PAD_CASES:
-        raise ValueError(f"pads must be one of {sorted(PAD_CASES)}, got {pads!r}")
+    cases = pad_cases(der.n_links)
+    if pads not in cases:
+        raise ValueError(f"pads must be one of {sorted(cases)} for {der.n_links} links, got {pads!r}")
     P = der.params
     sub = {}
     for key, sym in (("M", M), ("J", J), ("L", L), ("mu", mu), ("nu", nu)):
         for s in P[key]:
             sub[s] = sym
-    case = PAD_CASES[pads]
+    case = cases[pads]
     for i, s in enumerate(P["d"]):
         name = f"d{i + 1}"
         sub[s] = case.get(name, sp.Symbol(name, real=True))
@@ -598,14 +660,14 @@ def coefficient_table(der: UPMDerivation, pads: str = "general") -> list[dict]:
     der : UPMDerivation
         The derivation.
     pads : str
-        Pad case of :data:`PAD_CASES`.
+        Pad case of :func:`pad_cases`.
 
     Returns
     -------
     list of dict
         Keys ``equation, term, expr`` (sympy expression, identical links).
     """
-    sub = two_link_substitution(der, pads)
+    sub = identical_substitution(der, pads)
     m = der.m
     cols = ["x", "y", "theta"]
     rows = []
@@ -643,7 +705,7 @@ def reduced_terms_table(ders: list[UPMDerivation]):
 
     out = []
     for der in ders:
-        for pads in PAD_CASES:
+        for pads in pad_cases(der.n_links):
             for row in coefficient_table(der, pads):
                 out.append(
                     {
@@ -675,6 +737,25 @@ def load_derivation(path: str | Path) -> UPMDerivation:
     if not isinstance(der, UPMDerivation):
         raise TypeError(f"{path} does not hold a UPMDerivation")
     return der
+
+
+def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
+    """Parity of a ratio of trigonometric polynomials under ``phi_j -> -phi_j``, j in ``flip``.
+
+    Exact: with ``f = N / D``, ``f`` is even iff ``N(-) D - N D(-) = 0`` and
+    odd iff ``N(-) D + N D(-) = 0``, evaluated in the :class:`_Trig` algebra
+    (no ``TR8``).  Returns ``0`` if ``f`` vanishes, ``None`` if neither.
+    """
+    num, den = sp.fraction(sp.together(expr)) if _nested(expr) else sp.fraction(expr)
+    N, D = _Trig.from_expr(num, phi), _Trig.from_expr(den, phi)
+    if N.is_zero():
+        return 0
+    Nf, Df = N.flipped(flip), D.flipped(flip)
+    if (Nf * D - N * Df).is_zero():
+        return 1
+    if (Nf * D + N * Df).is_zero():
+        return -1
+    return None
 
 
 def check_numerically(a: sp.Expr, b: sp.Expr, symbols, n: int = 6, seed: int = 0) -> float:

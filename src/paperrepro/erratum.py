@@ -24,7 +24,7 @@ import pandas as pd
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from .derivation import J, L, M, UPMDerivation, coefficient_table, d, d1, d2, mu, nu, two_link_substitution
+from .derivation import J, L, M, UPMDerivation, coefficient_table, d, d1, d2, identical_substitution, mu, nu
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
 
@@ -149,7 +149,7 @@ def derived_expression(der: UPMDerivation, term: str, pads: str) -> sp.Expr:
     pads : str
         Pad case.
     """
-    sub = two_link_substitution(der, pads)
+    sub = identical_substitution(der, pads)
     sub[der.phi[0]] = phi
     if ":" in term:
         eq, coef = term.split(":")

@@ -12,6 +12,7 @@ experiment         input                                         robot
 ``roller_exact_*`` Eqs. 27 / 30                                   no-slip wheels at the pads
 ``y_gait_cycles``  ``cycles`` repeats of Eq. 27 (Fig. 7 trace)    as ``y_gait``
 ``x_gait_cycles``  ``cycles`` repeats of Eq. 30 (Fig. 11 trace)   as ``x_gait``
+``three_link_*``   ``phi1 = phi2`` = Eq. 27 scaled to 2B/3        3 links, pads (-d, 0, d)
 =================  ===========================================  ==================
 
 :func:`experiment_params` returns only the configuration keys an experiment
@@ -24,7 +25,7 @@ from . import gaits
 from .numeric import Robot
 from .simulation import STIFF, Integrator
 
-__all__ = ["EXPERIMENTS", "VISCOUS_EXPERIMENTS", "ROLLER_EXPERIMENTS", "experiment_params", "build_experiment"]
+__all__ = ["n_links", "THREE_LINK_EXPERIMENTS", "EXPERIMENTS", "VISCOUS_EXPERIMENTS", "ROLLER_EXPERIMENTS", "experiment_params", "build_experiment"]
 
 _ROBOT = ("M", "J", "L", "mu", "nu", "d")
 _STEP = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
@@ -42,11 +43,18 @@ _KEYS["roller_exact_y_gait"] = ("M", "J", "L", "d", "dt") + _STEP
 _KEYS["roller_exact_x_gait"] = ("M", "J", "L", "d", "dt") + _STEP + ("x_period",)
 _KEYS["y_gait_cycles"] = _KEYS["y_gait"] + ("cycles",)
 _KEYS["x_gait_cycles"] = _KEYS["x_gait"] + ("cycles",)
+_KEYS["three_link_y_gait"] = _KEYS["y_gait"]
 
 VISCOUS_EXPERIMENTS = ("fig3_forward", "fig3_reverse", "y_gait", "x_gait")
 CYCLE_EXPERIMENTS = ("y_gait_cycles", "x_gait_cycles")
 ROLLER_EXPERIMENTS = ("roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
-EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS + CYCLE_EXPERIMENTS
+THREE_LINK_EXPERIMENTS = ("three_link_y_gait",)
+EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS + CYCLE_EXPERIMENTS + THREE_LINK_EXPERIMENTS
+
+
+def n_links(name: str) -> int:
+    """Number of links of experiment ``name`` (which cached derivation it reads)."""
+    return 3 if name in THREE_LINK_EXPERIMENTS else 2
 
 
 def experiment_params(name: str, cfg: dict) -> dict:
@@ -110,6 +118,10 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]
         return y_gait_robot(p), gaits.repeat(y_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
     if name == "x_gait_cycles":
         return x_gait_robot(p), gaits.repeat(x_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
+    if name == "three_link_y_gait":
+        from .three_link import three_link_robot, three_link_y_gait
+
+        return three_link_robot(p), three_link_y_gait(p), Integrator(rtol=p["rtol"], atol=p["atol"])
     if name == "roller_exact_y_gait":
         return y_gait_robot(p, mu=0.0, nu=0.0), y_gait_from(p), None
     if name == "roller_exact_x_gait":
@@ -138,13 +150,16 @@ def run_experiment(name: str, p: dict, derivation_path: str):
 
     robot, gait, integrator = build_experiment(name, p)
     der = load_derivation(derivation_path)
+    if der.n_links != n_links(name):
+        raise ValueError(f"{name} needs the {n_links(name)}-link derivation, got {derivation_path}")
     if name.startswith("roller_exact"):
         from .roller import exact_roller, simulate_exact
 
         logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
         return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])
     model = compile_model(der)
-    logging.info("simulating %s for %.1f s with %s (rtol %g)", name, gait.duration, integrator.method, integrator.rtol)
+    duration = gait[0].duration if isinstance(gait, list) else gait.duration
+    logging.info("simulating %s for %.1f s with %s (rtol %g)", name, duration, integrator.method, integrator.rtol)
     df = simulate(model, gait, robot, name=name, dt=p["dt"], integrator=integrator)
     last = df.iloc[-1]
     logging.info("%s: final x = %.6f, y = %.6f, theta = %.6f", name, last.x, last.y, last.theta)

@@ -109,6 +109,11 @@ def _draw_robot(ax, p, color="C0", alpha=1.0, label=None):
     ax.plot(*p.com, "+", color="k", ms=7, alpha=alpha)
 
 
+def _shape(row, robot: Robot) -> list:
+    """``phi_1 .. phi_m`` of one simulation row (columns ``phi``, ``phi2``, ...)."""
+    return [row.phi] + [row[f"phi{j}"] for j in range(2, robot.n_links)]
+
+
 def plot_snapshots(df: pd.DataFrame, times, robot: Robot, title: str) -> Figure:
     """Figs. 6 and 10: the robot (links, joint, pads, centre of mass) at given times and the CoM path."""
     fig, ax = plt.subplots(figsize=(7, 6))
@@ -117,7 +122,8 @@ def plot_snapshots(df: pd.DataFrame, times, robot: Robot, title: str) -> Figure:
     for k, t in enumerate(times):
         row = df.iloc[int(np.argmin(np.abs(df.t - t)))]
         c = cmap(k / max(1, len(times) - 1))
-        _draw_robot(ax, pose(row.x, row.y, row.theta, [row.phi], robot), color=c, alpha=0.85, label=f"t = {t:g} s")
+        _draw_robot(ax, pose(row.x, row.y, row.theta, _shape(row, robot), robot), color=c, alpha=0.85,
+                    label=f"t = {t:g} s")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -167,6 +173,39 @@ def plot_frames_and_trace(df: pd.DataFrame, cycles: pd.DataFrame | None, robot: 
     ax.set_title(f"centre of mass over {int(round(cycles.t.iloc[-1] / period))} consecutive cycles")
     ax.legend(loc="best", fontsize=8)
     fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def plot_three_link(df: pd.DataFrame, robot: Robot, times, summary: pd.DataFrame | None = None) -> Figure:
+    """Three-link y-gait: the two inputs, the motion, and the robot at ``times`` along its path."""
+    fig = plt.figure(figsize=(11, 4.6))
+    gs = fig.add_gridspec(2, 2, width_ratios=[1.1, 1])
+    ax = fig.add_subplot(gs[0, 0])
+    ax.plot(df.t, df.phi, "-", lw=1.8, label=r"$\phi_1$")
+    ax.plot(df.t, df.phi2, "--", lw=1.4, label=r"$\phi_2$")
+    ax.set_ylabel("input (rad)")
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(r"Three links, two inputs: $\phi_1 = \phi_2$ (y-gait timing of Eq. 27)", fontsize=10)
+    ax = fig.add_subplot(gs[1, 0], sharex=ax)
+    ax.plot(df.t, df.x, "-", lw=1.6, label="x (m)")
+    ax.plot(df.t, df.y, "--", lw=1.6, label="y (m)")
+    ax.plot(df.t, df.theta, ":", lw=1.8, label=r"$\theta$ (rad)")
+    ax.set_xlabel("t (s)")
+    ax.legend(loc="best", fontsize=8)
+    ax = fig.add_subplot(gs[:, 1])
+    cmap = plt.get_cmap("viridis")
+    ax.plot(df.x, df.y, "-", color="0.5", lw=1)
+    for k, t in enumerate(times):
+        row = df.iloc[int(np.argmin(np.abs(df.t - t)))]
+        _draw_robot(ax, pose(row.x, row.y, row.theta, _shape(row, robot), robot),
+                    color=cmap(k / max(1, len(times) - 1)), alpha=0.85, label=f"t = {t:g} s")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    pads = ", ".join(f"{v:g}" for v in robot.d)
+    ax.set_title(f"pads d = ({pads}) m; squares: pads, dots: joints", fontsize=10)
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     fig.tight_layout()
     return fig
 
@@ -461,6 +500,14 @@ def figure_roller_convergence(inputs: dict, cfg: dict) -> Figure:
     return plot_convergence(_read(inputs["curves"]), _read(inputs["convergence"]))
 
 
+def figure_three_link(inputs: dict, cfg: dict) -> Figure:
+    from .three_link import three_link_robot
+
+    df = _read(inputs["three_link_y_gait"])
+    k = cfg["kappa"]
+    return plot_three_link(df, three_link_robot(cfg), [0.0, cfg["b"], k, k + cfg["b"], 2 * k])
+
+
 FIGURES = {
     "02": (figure_02, ()),
     "03": (figure_03, ("fig3_forward", "fig3_reverse")),
@@ -478,6 +525,7 @@ FIGURES = {
     "sensitivity": (figure_sensitivity, ("sensitivity",)),
     "sweep_y_gait": (_sweep_figure("y_gait"), ("sweep", "derivation")),
     "sweep_x_gait": (_sweep_figure("x_gait"), ("sweep", "derivation")),
+    "three_link": (figure_three_link, ("three_link_y_gait",)),
 }
 """Figure number -> (function, named inputs it reads)."""
 
@@ -500,6 +548,7 @@ _FIG_PARAMS = {
     "10": _ROBOT + _STEP + ("x_period",),
     "11": _ROBOT + _STEP + ("x_period",),
     "12": ("roller_mu", "roller_nu"),
+    "three_link": _ROBOT + ("b", "kappa"),
 }
 """Config keys each figure uses beyond its input files (so a change reruns exactly those figures)."""
 

@@ -127,8 +127,8 @@ class CompiledModel:
         args = [state, der.phi, der.dphi, der.ddphi, der.param_symbols()]
         # Scalar code on Python floats ("math") is several times faster per call than numpy scalars.
         self._rhs = sp.lambdify(args, rhs, modules="math", cse=True)
-        jac = sp.Matrix(rhs).jacobian(sp.Matrix(state))
-        self._jac = sp.lambdify(args, jac, modules="numpy", cse=True)
+        self._jac_source = (args, rhs, state)
+        self._jac = None  # compiled on first use: only the stiff (roller racer) runs need it
         kin = der.kinetic.subs(body)
         self.kinetic_vectorised = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="numpy",
                                               cse=True)
@@ -143,6 +143,9 @@ class CompiledModel:
 
     def jac(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """Jacobian d(rhs)/d(state), shape (8, 8)."""
+        if self._jac is None:
+            args, rhs, state_syms = self._jac_source
+            self._jac = sp.lambdify(args, sp.Matrix(rhs).jacobian(sp.Matrix(state_syms)), modules="numpy", cse=True)
         return np.array(self._jac(_floats(state), phi, dphi, ddphi, params))
 
     def drift(self, phi, params) -> np.ndarray:

@@ -298,6 +298,24 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         if "fig_sensitivity" in paths:
             out.append(f"<figure><img src='{_img(paths['fig_sensitivity'])}' alt='sensitivity'></figure>")
 
+    if "three_link_summary" in paths:
+        out.append("<h2 id='three-link'>Beyond the paper: three links, two inputs</h2>")
+        out.append("<p>The same general derivation with n<sub>L</sub> = 3 (identical links, general pads d₁, d₂, d₃; "
+                   "coefficients in reduced_terms.csv with n_links = 3). Pads for a y-gait found by the reasoning of "
+                   "Sec. 4.4 (x and θ rows of Eq. 16 vanish on the symmetric shape ϕ₁ = ϕ₂); Proposition 1 checked "
+                   "for each set of reversed inputs, symbolically and on simulated input/reverse pairs.</p>")
+        out.append(_table(pd.read_csv(paths["three_link_summary"]),
+                          cell_class=lambda c, v: f"agrees-{v}" if c == "holds" else ""))
+        if "fig_three_link" in paths:
+            out.append(f"<figure><img src='{_img(paths['fig_three_link'])}' alt='three-link y-gait'><figcaption>"
+                       "Experiment three_link_y_gait: inputs, motion and the robot along its path.</figcaption></figure>")
+        if "three_link_pads" in paths:
+            out.append("<h3>Pad conditions (sympy)</h3>" + _table(pd.read_csv(paths["three_link_pads"])))
+        if "three_link_symmetry" in paths:
+            tl = pd.read_csv(paths["three_link_symmetry"])
+            out.append("<h3>Proposition 1 for three links: every sign choice</h3>" + _table(
+                tl, cell_class=lambda c, v: f"valid-{v}" if c in ("symbolic_valid", "numeric_valid") else ""))
+
     if "benchmarks" in paths:
         bench = pd.read_csv(paths["benchmarks"])
         out.append("<h2 id='benchmarks'>Benchmarks</h2><p>Measured in one run by <code>snakemake --cores 2 "

@@ -3,7 +3,7 @@
 
 rule check_symmetry:
     input:
-        table=f"{SYMBOLIC}/symmetry_table.csv",
+        table=f"{SYMBOLIC}/symmetry_table_n2.csv",
         fig3_forward=result("simulate", "fig3_forward.csv"),
         fig3_reverse=result("simulate", "fig3_reverse.csv"),
     output:
@@ -103,3 +103,29 @@ rule study_sensitivity:
         | experiment_params("roller_x_gait", config),
     script:
         "../scripts/study_sensitivity.py"
+
+
+rule study_three_link:
+    input:
+        derivation=f"{SYMBOLIC}/upm_n3.pkl",
+        symmetry=f"{SYMBOLIC}/symmetry_table_n3.csv",
+        sim=result("simulate", "three_link_y_gait.csv"),
+    output:
+        symmetry=report(
+            result("analyse", "three_link_symmetry.csv"),
+            caption="../report/three_link.rst",
+            category="Three links",
+        ),
+        pads=result("analyse", "three_link_pads.csv"),
+        summary=result("analyse", "three_link_summary.csv"),
+    log:
+        f"{LOGS}/study_three_link.log",
+    benchmark:
+        f"{LOGS}/bench/study_three_link.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=lambda wildcards: experiment_params("fig3_forward", config)
+        | experiment_params("three_link_y_gait", config),
+    script:
+        "../scripts/study_three_link.py"

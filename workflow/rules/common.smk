@@ -3,7 +3,7 @@ from pathlib import Path
 
 from paperrepro.analysis import CLAIM_EXPERIMENTS, claim_params
 from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
-from paperrepro.experiments import EXPERIMENTS, experiment_params
+from paperrepro.experiments import EXPERIMENTS, experiment_params, n_links
 from paperrepro.figures import FIGURES, figure_params
 from paperrepro.runlock import RunLocked, acquire, release
 from paperrepro.sweep import SWEEP_KEYS
@@ -69,10 +69,32 @@ def figure_files():
 
 def bench_files():
     """Benchmark files of every job the report's inputs come from."""
-    jobs = ["check_symmetry", "compute_claims", "study_roller", "study_sensitivity"]
+    jobs = [
+        "check_symmetry",
+        "compute_claims",
+        "study_roller",
+        "study_sensitivity",
+        "study_three_link",
+    ]
     jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
     jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
     return [f"{LOGS}/bench/{j}.tsv" for j in jobs]
+
+
+def benchmark_table():
+    """The run's benchmarks.csv and a digest of it, if it exists.
+
+    Benchmarks take minutes and are their own target, so the report does not take
+    them as an input (that would rerun them whenever their inputs change); it reads
+    them through params, and the digest makes the next run rebuild the report once
+    `snakemake benchmarks` has written a new table.
+    """
+    import hashlib
+
+    path = Path(result("benchmarks", "benchmarks.csv"))
+    if not path.exists():
+        return {}
+    return {"path": str(path), "sha256": hashlib.sha256(path.read_bytes()).hexdigest()}
 
 
 def report_inputs(wildcards):
@@ -90,9 +112,8 @@ def report_inputs(wildcards):
     inputs["sensitivity"] = result("analyse", "sensitivity.csv")
     inputs["fig_sweep_y_gait"] = result("figures", "sweep_y_gait.png")
     inputs["fig_sweep_x_gait"] = result("figures", "sweep_x_gait.png")
-    # benchmarks take minutes and are their own target; the report shows them once they exist
-    bench = result("benchmarks", "benchmarks.csv")
-    if Path(bench).exists():
-        inputs["benchmarks"] = bench
     inputs["fig_sensitivity"] = result("figures", "sensitivity.png")
+    for key in ("three_link_summary", "three_link_pads", "three_link_symmetry"):
+        inputs[key] = result("analyse", f"{key}.csv")
+    inputs["fig_three_link"] = result("figures", "three_link.png")
     return inputs

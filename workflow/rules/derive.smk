@@ -13,6 +13,8 @@ rule derive_equations:
         "../envs/paperrepro.yaml"
     params:
         n_links=lambda wildcards: int(wildcards.n_links),
+        # two links: per-link symbols (the paper's general case); three: identical links, general pads
+        identical=lambda wildcards: int(wildcards.n_links) > 2,
     script:
         "../scripts/derive_equations.py"
 
@@ -20,6 +22,7 @@ rule derive_equations:
 rule tabulate_terms:
     input:
         f"{SYMBOLIC}/upm_n2.pkl",
+        f"{SYMBOLIC}/upm_n3.pkl",
     output:
         f"{SYMBOLIC}/reduced_terms.csv",
     log:
@@ -49,13 +52,13 @@ rule compare_erratum:
 
 rule tabulate_symmetry:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        f"{SYMBOLIC}/upm_n{{n_links}}.pkl",
     output:
-        f"{SYMBOLIC}/symmetry_table.csv",
+        f"{SYMBOLIC}/symmetry_table_n{{n_links}}.csv",
     log:
-        "logs/symbolic/tabulate_symmetry.log",
+        "logs/symbolic/tabulate_symmetry_n{n_links}.log",
     benchmark:
-        "logs/symbolic/tabulate_symmetry.bench.tsv"
+        "logs/symbolic/tabulate_symmetry_n{n_links}.bench.tsv"
     conda:
         "../envs/paperrepro.yaml"
     script:

@@ -317,3 +317,25 @@ rule plot_sweep:
         values=lambda wildcards: {"B": config["B"], "A": config["A"]},
     script:
         "../scripts/plot_figure.py"
+
+
+rule plot_three_link:
+    input:
+        three_link_y_gait=result("simulate", "three_link_y_gait.csv"),
+    output:
+        report(
+            result("figures", "three_link.png"),
+            caption="../report/three_link.rst",
+            category="Three links",
+        ),
+    log:
+        f"{LOGS}/plot_three_link.log",
+    benchmark:
+        f"{LOGS}/bench/plot_three_link.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="three_link",
+        values=figure_params("three_link", config),
+    script:
+        "../scripts/plot_figure.py"

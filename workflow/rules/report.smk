@@ -13,5 +13,6 @@ rule build_report:
     params:
         cfg={k: v for k, v in config.items()},
         defaults=PAPER_DEFAULTS,
+        benchmarks=benchmark_table(),
     script:
         "../scripts/build_report.py"

@@ -3,7 +3,7 @@
 
 rule simulate_experiment:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        lambda wildcards: f"{SYMBOLIC}/upm_n{n_links(wildcards.experiment)}.pkl",
     output:
         result("simulate", "{experiment}.csv"),
     log:

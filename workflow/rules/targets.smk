@@ -16,6 +16,8 @@ rule reproduce:
         result("figures", "sweep_y_gait.png"),
         result("figures", "sweep_x_gait.png"),
         result("figures", "roller_convergence.png"),
+        result("analyse", "three_link_summary.csv"),
+        result("figures", "three_link.png"),
         f"report/{RUN}/index.html",
 
 

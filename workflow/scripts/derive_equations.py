@@ -4,4 +4,4 @@ from paperrepro.derivation import derive_upm, save_derivation
 from paperrepro.io import logged
 
 with logged(snakemake.log[0]):
-    save_derivation(derive_upm(snakemake.params.n_links), snakemake.output[0])
+    save_derivation(derive_upm(snakemake.params.n_links, identical=snakemake.params.identical), snakemake.output[0])
