@@ -210,6 +210,29 @@ def plot_three_link(df: pd.DataFrame, robot: Robot, times, summary: pd.DataFrame
     return fig
 
 
+def plot_optimised(paper: pd.DataFrame, optima: dict) -> Figure:
+    """The paper's x-gait beside the optimised ones: input phi(t) and centre-of-mass path."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    runs = {"paper x-gait (Eq. 30)": paper, **optima}
+    for k, (label, df) in enumerate(runs.items()):
+        last = df.iloc[-1]
+        lab = f"{label}: x = {last.x:+.3f} m in {last.t:.0f} s"
+        axes[0].plot(df.t, df.phi, "-", lw=1.3, color=f"C{k}", label=label)
+        axes[1].plot(df.x, df.y, "-", lw=1.5, color=f"C{k}", label=lab)
+        axes[1].plot([last.x], [last.y], "o", color=f"C{k}", ms=4)
+    axes[0].set_xlabel("t (s)")
+    axes[0].set_ylabel(r"$\phi_1$ (rad)")
+    axes[0].set_title("input over one rest-to-rest cycle", fontsize=10)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[1].set_xlabel("x (m)")
+    axes[1].set_ylabel("y (m)")
+    axes[1].set_aspect("equal", adjustable="datalim")
+    axes[1].set_title("centre of mass (dot: end of the cycle)", fontsize=10)
+    axes[1].legend(loc="best", fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
 def plot_drift_terms(phis: np.ndarray, diag: np.ndarray, averages: dict) -> Figure:
     """Fig. 8: the diagonal drift terms over |phi| <= pi with their averages."""
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
@@ -508,6 +531,11 @@ def figure_three_link(inputs: dict, cfg: dict) -> Figure:
     return plot_three_link(df, three_link_robot(cfg), [0.0, cfg["b"], k, k + cfg["b"], 2 * k])
 
 
+def figure_optimised(inputs: dict, cfg: dict) -> Figure:
+    return plot_optimised(_read(inputs["x_gait"]), {"optimum per unit time": _read(inputs["time"]),
+                                                    "optimum per unit energy": _read(inputs["energy"])})
+
+
 FIGURES = {
     "02": (figure_02, ()),
     "03": (figure_03, ("fig3_forward", "fig3_reverse")),
@@ -526,6 +554,7 @@ FIGURES = {
     "sweep_y_gait": (_sweep_figure("y_gait"), ("sweep", "derivation")),
     "sweep_x_gait": (_sweep_figure("x_gait"), ("sweep", "derivation")),
     "three_link": (figure_three_link, ("three_link_y_gait",)),
+    "optimised_x_gait": (figure_optimised, ("x_gait", "time", "energy")),
 }
 """Figure number -> (function, named inputs it reads)."""
 

@@ -316,6 +316,21 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
             out.append("<h3>Proposition 1 for three links: every sign choice</h3>" + _table(
                 tl, cell_class=lambda c, v: f"valid-{v}" if c in ("symbolic_valid", "numeric_valid") else ""))
 
+    if "optimisation" in paths:
+        opt = pd.read_csv(paths["optimisation"])
+        out.append("<h2 id='optimisation'>Beyond the paper: gait optimisation</h2>")
+        out.append("<p>The x-gait family of Eq. 30 (amplitude B, slope s, active and locked durations, pads d₁, d₂) "
+                   "optimised with scipy's SLSQP from the paper's gait, per unit time and per unit dissipated energy, "
+                   "subject to |yΔ|, |θΔ| ≤ 1e-3, rest at the end of the cycle and s·T<sub>a</sub>/2 ≥ 10; the energy "
+                   "optimum must also go at least as far as the paper's gait. Bounds and method: "
+                   "src/paperrepro/optimise.py. Every row is an independent re-simulation with the reference "
+                   "integrator; <code>meets_constraints</code> is judged on it. A local optimum.</p>")
+        out.append(_table(opt, cell_class=lambda c, v: f"agrees-{v}" if c == "meets_constraints" else ""))
+        if "fig_optimised" in paths:
+            out.append(f"<figure><img src='{_img(paths['fig_optimised'])}' alt='optimised x-gait'><figcaption>"
+                       "Experiment optimised_x_gait (per unit time) and the per-energy optimum beside the paper's "
+                       "x-gait.</figcaption></figure>")
+
     if "benchmarks" in paths:
         bench = pd.read_csv(paths["benchmarks"])
         out.append("<h2 id='benchmarks'>Benchmarks</h2><p>Measured in one run by <code>snakemake --cores 2 "

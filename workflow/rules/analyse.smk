@@ -129,3 +129,47 @@ rule study_three_link:
         | experiment_params("three_link_y_gait", config),
     script:
         "../scripts/study_three_link.py"
+
+
+rule optimise_gait:
+    input:
+        f"{SYMBOLIC}/upm_n2.pkl",
+    output:
+        result=result("analyse", "optimised_x_gait_{objective}.csv"),
+        history=result("analyse", "optimised_x_gait_{objective}_history.csv"),
+    log:
+        f"{LOGS}/optimise_gait_{{objective}}.log",
+    benchmark:
+        f"{LOGS}/bench/optimise_gait_{{objective}}.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=lambda wildcards: experiment_params("x_gait", config),
+    script:
+        "../scripts/optimise_gait.py"
+
+
+rule check_optimised_gaits:
+    input:
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        x_gait=result("simulate", "x_gait.csv"),
+        result_time=result("analyse", "optimised_x_gait_time.csv"),
+        result_energy=result("analyse", "optimised_x_gait_energy.csv"),
+    output:
+        time=result("simulate", "optimised_x_gait.csv"),
+        energy=result("simulate", "optimised_x_gait_energy.csv"),
+        comparison=report(
+            result("analyse", "optimisation.csv"),
+            caption="../report/optimisation.rst",
+            category="Gait optimisation",
+        ),
+    log:
+        f"{LOGS}/check_optimised_gaits.log",
+    benchmark:
+        f"{LOGS}/bench/check_optimised_gaits.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=lambda wildcards: experiment_params("x_gait", config),
+    script:
+        "../scripts/check_optimised_gaits.py"

@@ -49,6 +49,7 @@ wildcard_constraints:
     n_links=r"[2-9]",
     gait="y_gait|x_gait",
     chunk=r"[0-9]{1,4}",
+    objective="time|energy",
 
 
 def result(stage, name):
@@ -75,6 +76,11 @@ def bench_files():
         "study_roller",
         "study_sensitivity",
         "study_three_link",
+        "optimise_gait_time",
+        "optimise_gait_energy",
+        "check_optimised_gaits",
+        "plot_three_link",
+        "plot_optimised_gait",
     ]
     jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
     jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
@@ -116,4 +122,6 @@ def report_inputs(wildcards):
     for key in ("three_link_summary", "three_link_pads", "three_link_symmetry"):
         inputs[key] = result("analyse", f"{key}.csv")
     inputs["fig_three_link"] = result("figures", "three_link.png")
+    inputs["optimisation"] = result("analyse", "optimisation.csv")
+    inputs["fig_optimised"] = result("figures", "optimised_x_gait.png")
     return inputs

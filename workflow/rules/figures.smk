@@ -339,3 +339,27 @@ rule plot_three_link:
         values=figure_params("three_link", config),
     script:
         "../scripts/plot_figure.py"
+
+
+rule plot_optimised_gait:
+    input:
+        x_gait=result("simulate", "x_gait.csv"),
+        time=result("simulate", "optimised_x_gait.csv"),
+        energy=result("simulate", "optimised_x_gait_energy.csv"),
+    output:
+        report(
+            result("figures", "optimised_x_gait.png"),
+            caption="../report/optimisation.rst",
+            category="Gait optimisation",
+        ),
+    log:
+        f"{LOGS}/plot_optimised_gait.log",
+    benchmark:
+        f"{LOGS}/bench/plot_optimised_gait.tsv"
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        number="optimised_x_gait",
+        values={},
+    script:
+        "../scripts/plot_figure.py"

@@ -18,6 +18,8 @@ rule reproduce:
         result("figures", "roller_convergence.png"),
         result("analyse", "three_link_summary.csv"),
         result("figures", "three_link.png"),
+        result("analyse", "optimisation.csv"),
+        result("figures", "optimised_x_gait.png"),
         f"report/{RUN}/index.html",
 
 

@@ -1,0 +1,351 @@
+"""Gait optimisation (the paper's future work): a faster, or cheaper, rest-to-rest x-gait.
+
+Family searched
+---------------
+The x-gait of Eq. (30), ``phi = F(t) - F(t - P) - F(t - 2P) + F(t - 3P)`` with
+``F = F_{0, T_a, 0, B, s, kappa}`` (Eq. 18), ``kappa = T_a + T_l`` and
+``P = 2 kappa`` as in the paper (one cycle lasts ``8 kappa``), on the robot of
+Eq. 21 with pads ``d1, d2`` free.  Decision variables and bounds
+(:data:`BOUNDS`):
+
+==========  =====================  ===========================================
+variable    bounds                 meaning
+==========  =====================  ===========================================
+``B``       [0.2, 1.5] rad         amplitude of phi (joint angle 2B < pi)
+``s``       [2, 20] 1/s            slope of the step (Eq. 17)
+``active``  [1, 10] s              active duration ``T_a = b - a``
+``locked``  [2, 30] s              locked duration ``T_l = kappa - (b - a)``
+``d1, d2``  [-L, L] m              pad positions (on the links)
+==========  =====================  ===========================================
+
+Constraints: ``|y Delta| <= 1e-3`` m and ``|theta Delta| <= 1e-3`` rad at the end
+of the cycle; the robot at rest at the end (``sqrt(x_dot^2 + y_dot^2 +
+(L theta_dot)^2) <= 1e-3`` m/s, the "rest-to-rest" requirement); and
+``s T_a / 2 >= 10`` so the logistic reading's jump at the ends of an active
+section stays below ``e^-10 B`` (the paper's gait has 12.5).  The optimiser
+works to 99 % of each tolerance so the independent re-simulation, whose
+integrator differs by ~1e-9, cannot land just outside.
+
+Objectives (minimised): ``x Delta / T`` (net x per unit time, T = 8 kappa) and
+``x Delta / E_d`` (net x per joule dissipated); the paper's x-gait moves
+towards -x, so "maximise the displacement" means minimise these.  Per unit
+energy alone is degenerate (vanishingly small, slow strokes win, at the
+bounds), so the energy objective also requires the cycle to go at least as
+far as the paper's x-gait: ``x Delta <= x Delta_paper``.
+
+Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
+finite-difference gradients, started from the paper's x-gait.  Each
+evaluation integrates the cycle with LSODA (rtol 1e-9, final state only).  It
+finds a local optimum; the result is re-simulated independently with the
+reference integrator (:func:`paperrepro.simulation.simulate`) before it is
+reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import solve_ivp
+from scipy.optimize import minimize
+
+from . import gaits
+from .numeric import CompiledModel, Robot
+
+__all__ = [
+    "BOUNDS",
+    "Design",
+    "paper_design",
+    "design_gait",
+    "design_robot",
+    "evaluate",
+    "optimise_x_gait",
+    "OBJECTIVES",
+    "TOL_Y",
+    "TOL_THETA",
+    "TOL_REST",
+]
+
+BOUNDS = {
+    "B": (0.2, 1.5),
+    "s": (2.0, 20.0),
+    "active": (1.0, 10.0),
+    "locked": (2.0, 30.0),
+    "d1": (-1.0, 1.0),  # in units of L
+    "d2": (-1.0, 1.0),
+}
+TOL_Y = 1e-3
+TOL_THETA = 1e-3
+TOL_REST = 1e-3
+EDGE = 10.0
+OBJECTIVES = ("time", "energy")
+
+
+@dataclass(frozen=True)
+class Design:
+    """One point of the searched gait family (see module docstring; units rad, 1/s, s, s, m, m)."""
+
+    B: float
+    s: float
+    active: float
+    locked: float
+    d1: float
+    d2: float
+
+    @property
+    def kappa(self) -> float:
+        return self.active + self.locked
+
+    @property
+    def duration(self) -> float:
+        """One cycle of the x-gait structure, ``8 kappa`` (s)."""
+        return 8.0 * self.kappa
+
+    def snapped(self, dt: float) -> Design:
+        """The design with ``locked`` moved (by at most ``dt / 16``) so the cycle is a whole number of ``dt``.
+
+        Simulation tables are sampled every ``dt`` from 0 to the end of the gait.
+        """
+        n = max(1, round(self.duration / dt))
+        locked = n * dt / 8.0 - self.active
+        return Design(float(self.B), float(self.s), float(self.active), float(locked), float(self.d1),
+                      float(self.d2))
+
+
+def paper_design(cfg: dict) -> Design:
+    """The paper's x-gait (Eq. 30, pads d1 = d2 = d) as a :class:`Design`."""
+    return Design(cfg["B"] - cfg["A"], cfg["s"], cfg["b"] - cfg["a"], cfg["kappa"] - (cfg["b"] - cfg["a"]),
+                  cfg["d"], cfg["d"])
+
+
+def design_gait(x: Design, kind: str = "logistic") -> gaits.Gait:
+    """Eq. (30) with the design's timing and amplitude."""
+    g = gaits.x_gait(0.0, x.active, 0.0, x.B, x.s, x.kappa, 2 * x.kappa, x.duration, kind)
+    return gaits.Gait(g.steps, g.duration, "optimised_x_gait")
+
+
+def design_robot(x: Design, cfg: dict) -> Robot:
+    """Eq. 21 links with the design's pads."""
+    return Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"], mu=cfg["mu"], nu=cfg["nu"], d1=x.d1, d2=x.d2)
+
+
+def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-9, atol: float = 1e-11) -> dict:
+    """Net motion, dissipated energy and end speed of one cycle of design ``x``.
+
+    Returns
+    -------
+    dict
+        ``x, y, theta`` (m, m, rad), ``duration`` (s), ``dissipated`` (J),
+        ``end_speed`` (m/s), ``per_time`` (m/s), ``per_energy`` (m/J).
+    """
+    gait, robot = design_gait(x, cfg["sigmoid"]), design_robot(x, cfg)
+    params = robot.values()
+
+    def fun(t, y):
+        p, dp, ddp = gait.at(t)
+        return model.rhs(y, [p], [dp], [ddp], params)
+
+    y = np.zeros(8)
+    br = gait.breaks
+    for t0, t1 in zip(br[:-1], br[1:]):
+        sol = solve_ivp(fun, (t0, t1), y, method="LSODA", rtol=rtol, atol=atol)
+        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+            from .simulation import SimulationError
+
+            raise SimulationError(f"optimised_x_gait evaluation failed at t = {sol.t[-1]:.4f} s: {sol.message}")
+        y = sol.y[:, -1]
+    speed = float(np.sqrt(y[3] ** 2 + y[4] ** 2 + (cfg["L"] * y[5]) ** 2))
+    return {
+        "x": float(y[0]),
+        "y": float(y[1]),
+        "theta": float(y[2]),
+        "duration": x.duration,
+        "dissipated": float(y[6]),
+        "end_speed": speed,
+        "per_time": float(y[0]) / x.duration,
+        "per_energy": float(y[0]) / float(y[6]),
+    }
+
+
+def meets_constraints(x: Design, e: dict) -> bool:
+    """The constraints of the module docstring at tolerance (not the optimiser's 99 % margin)."""
+    return bool(abs(e["y"]) <= TOL_Y and abs(e["theta"]) <= TOL_THETA and e["end_speed"] <= TOL_REST
+                and x.s * x.active / 2 >= EDGE * (1 - 1e-9))
+
+
+def _bounds(cfg: dict) -> dict:
+    b = dict(BOUNDS)
+    b["d1"] = (BOUNDS["d1"][0] * cfg["L"], BOUNDS["d1"][1] * cfg["L"])
+    b["d2"] = (BOUNDS["d2"][0] * cfg["L"], BOUNDS["d2"][1] * cfg["L"])
+    return b
+
+
+def optimise_x_gait(model: CompiledModel, cfg: dict, objective: str = "time", maxiter: int = 40,
+                    start: Design | None = None) -> dict:
+    """Optimise the x-gait family for ``objective`` ("time" or "energy") under the constraints.
+
+    Returns
+    -------
+    dict
+        ``design`` (:class:`Design`), ``evaluation`` (:func:`evaluate` of it),
+        ``start`` and ``start_evaluation``, ``success``, ``message``,
+        ``feasible`` (constraints met at the returned design), ``evaluations``
+        (number of cycle integrations) and ``history`` (DataFrame, one row per
+        evaluation).
+
+    Raises
+    ------
+    ValueError
+        If ``objective`` is unknown.
+    """
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    bounds = _bounds(cfg)
+    names = list(BOUNDS)
+    lo = np.array([bounds[k][0] for k in names])
+    hi = np.array([bounds[k][1] for k in names])
+    x0 = start or paper_design(cfg)
+    z0 = np.clip((np.array([getattr(x0, k) for k in names]) - lo) / (hi - lo), 0, 1)
+    cache: dict[bytes, dict] = {}
+    history = []
+
+    def design(z) -> Design:
+        return Design(*(lo + np.clip(z, 0, 1) * (hi - lo)))
+
+    def ev(z) -> dict:
+        key = np.asarray(z, float).tobytes()
+        if key not in cache:
+            d = design(z)
+            cache[key] = evaluate(model, d, cfg)
+            history.append(asdict(d) | cache[key])
+        return cache[key]
+
+    key = "per_time" if objective == "time" else "per_energy"
+
+    margin = 0.99
+    start_eval = evaluate(model, x0, cfg)
+    cons = [
+        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
+        {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
+    ]
+    if objective == "energy":
+        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+    base = abs(start_eval[key]) or 1.0
+    res = minimize(lambda z: ev(z)[key] / base, z0, method="SLSQP", bounds=[(0, 1)] * len(names),
+                   constraints=cons, options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
+    best = design(res.x).snapped(cfg["dt"])
+    out = evaluate(model, best, cfg)
+    feasible = meets_constraints(best, out)
+    if objective == "energy":
+        feasible = feasible and out["x"] <= start_eval["x"] * (1 - 1e-6)
+    return {
+        "design": best,
+        "evaluation": out,
+        "start": x0,
+        "start_evaluation": start_eval,
+        "success": bool(res.success),
+        "message": str(res.message),
+        "feasible": feasible,
+        "evaluations": len(history),
+        "history": pd.DataFrame(history),
+    }
+
+
+def result_table(result: dict, objective: str) -> pd.DataFrame:
+    """One row per design (the paper's x-gait and the optimum): variables, motion, objectives."""
+    rows = []
+    for label, d, e in (("paper x-gait", result["start"], result["start_evaluation"]),
+                        (f"optimum ({objective})", result["design"], result["evaluation"])):
+        rows.append({"design": label, "objective": objective, **asdict(d), **e,
+                     "success": result["success"] if label != "paper x-gait" else "",
+                     "feasible": result["feasible"] if label != "paper x-gait" else "",
+                     "evaluations": result["evaluations"] if label != "paper x-gait" else "",
+                     "message": result["message"] if label != "paper x-gait" else ""})
+    return pd.DataFrame(rows)
+
+
+def design_from_row(row) -> Design:
+    """The :class:`Design` stored in a row of :func:`result_table`."""
+    return Design(*(float(row[k]) for k in BOUNDS))
+
+
+def resimulate(model: CompiledModel, x: Design, cfg: dict):
+    """Independent re-simulation of a design with the reference integrator (dense, every ``dt``)."""
+    from .simulation import Integrator, simulate
+
+    return simulate(model, design_gait(x, cfg["sigmoid"]), design_robot(x, cfg), name="optimised_x_gait",
+                    dt=cfg["dt"], integrator=Integrator(rtol=cfg["rtol"], atol=cfg["atol"]))
+
+
+def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.DataFrame:
+    """``optimisation.csv``: the paper's x-gait beside each optimum, all from re-simulated tables.
+
+    Parameters
+    ----------
+    paper_sim : pandas.DataFrame
+        The ``x_gait`` simulation.
+    optimised : dict
+        objective -> (result-table row of the optimum, its re-simulation DataFrame).
+    cfg : dict
+        The run's configuration.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per gait: design variables, ``x, y, theta`` (net, m, m, rad),
+        ``duration`` (s), ``dissipated`` (J), ``end_speed`` (m/s),
+        ``per_time`` (m/s), ``per_energy`` (m/J), the improvement factors over
+        the paper's gait, and ``meets_constraints`` judged on the re-simulation.
+    """
+    def summary(label, d: Design, df: pd.DataFrame, extra: dict) -> dict:
+        last = df.iloc[-1]
+        e = {
+            "x": float(last.x - df.x.iloc[0]),
+            "y": float(last.y - df.y.iloc[0]),
+            "theta": float(last.theta - df.theta.iloc[0]),
+            "duration": float(last.t - df.t.iloc[0]),
+            "dissipated": float(last.dissipated - df.dissipated.iloc[0]),
+            "end_speed": float(np.sqrt(last.dx**2 + last.dy**2 + (cfg["L"] * last.dtheta) ** 2)),
+        }
+        e["per_time"] = e["x"] / e["duration"]
+        e["per_energy"] = e["x"] / e["dissipated"]
+        return {"gait": label, **asdict(d), **e, "meets_constraints": meets_constraints(d, e), **extra}
+
+    paper = summary("paper x-gait (Eq. 30)", paper_design(cfg), paper_sim, {"objective": "", "evaluations": ""})
+    rows = [paper]
+    for objective, (row, df) in optimised.items():
+        rows.append(summary(f"optimum per unit {objective}", design_from_row(row), df,
+                            {"objective": objective, "evaluations": row["evaluations"]}))
+    out = pd.DataFrame(rows)
+    out["time_improvement"] = out.per_time / paper["per_time"]
+    out["energy_improvement"] = out.per_energy / paper["per_energy"]
+    return out
+
+
+def optimise_from_files(derivation_path, cfg: dict, objective: str) -> dict[str, pd.DataFrame]:
+    """Rule optimise_gait: the optimum's result table and the optimiser's evaluation history."""
+    from .derivation import load_derivation
+    from .numeric import compile_model
+
+    model = compile_model(load_derivation(str(derivation_path)))
+    res = optimise_x_gait(model, cfg, objective)
+    return {"result": result_table(res, objective), "history": res["history"]}
+
+
+def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
+    """Rule check_optimised_gaits: re-simulate each optimum independently and compare with the paper's gait."""
+    from .derivation import load_derivation
+    from .numeric import compile_model
+
+    model = compile_model(load_derivation(str(paths["derivation"])))
+    optimised, sims = {}, {}
+    for objective in OBJECTIVES:
+        table = pd.read_csv(paths[f"result_{objective}"])
+        row = table.iloc[-1]
+        sims[objective] = resimulate(model, design_from_row(row), cfg)
+        optimised[objective] = (row, sims[objective])
+    comp = comparison_table(pd.read_csv(paths["x_gait"]), optimised, cfg)
+    return {"time": sims["time"], "energy": sims["energy"], "comparison": comp}
