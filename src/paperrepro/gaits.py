@@ -24,6 +24,7 @@ increasing nor continuous).  Readings, selected by the ``sigmoid`` config key:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -201,6 +202,24 @@ class Gait:
         for st in self.steps:
             pts.update(b for b in st.breaks if 0.0 < b < self.duration)
         return np.array(sorted(pts))
+
+    def segment(self, t0: float, t1: float) -> Gait:
+        """The same input restricted to ``[t0, t1]``, with every step inactive there folded into the offset.
+
+        Exact on the closed interval when ``(t0, t1)`` contains no breakpoint: a
+        step that is not active inside it is constant there (``A`` before its
+        start, ``B`` after its end).  The integrator evaluates one or no steps
+        per call instead of all of them.
+        """
+        mid = 0.5 * (t0 + t1)
+        keep, offset = [], float(self.offset)
+        for st in self.steps:
+            a, b = st.breaks
+            if a < t1 and b > t0:
+                keep.append(st)
+            else:
+                offset += st.at(mid)[0]
+        return dataclasses.replace(self, steps=tuple(keep), offset=offset)
 
     def active_intervals(self) -> list[tuple[float, float]]:
         """Intervals ``(a, b)`` (s) where some step is active."""

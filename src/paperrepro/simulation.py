@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.integrate import solve_ivp
+from scipy.integrate import odeint, solve_ivp
 
 from .gaits import Gait
 from .numeric import STATE, CompiledModel, Robot
@@ -63,6 +63,74 @@ def _time_grid(duration: float, dt: float) -> np.ndarray:
     if not np.isclose(n * dt, duration, rtol=0, atol=1e-9):
         raise ValueError(f"duration {duration} s is not a multiple of dt = {dt} s")
     return np.round(np.arange(n + 1) * dt, 10)
+
+
+def _shape(gaits, t):
+    vals = [g.at(t) for g in gaits]
+    return [v[0] for v in vals], [v[1] for v in vals], [v[2] for v in vals]
+
+
+def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
+    """One segment with ODEPACK's LSODA through :func:`scipy.integrate.odeint`.
+
+    Same method as ``solve_ivp(method="LSODA")`` but the stepping loop runs in
+    Fortran, with Python only in the right-hand side (about 2x less overhead);
+    LSODA returns the requested sample times from its own interpolant.
+    """
+    def fun(state, t):
+        p, dp, ddp = _shape(gaits, t)
+        return model._rhs(state.tolist(), p, dp, ddp, params)
+
+    jac = None
+    if integrator.use_jacobian:
+
+        def jac(state, t):
+            p, dp, ddp = _shape(gaits, t)
+            return model.jac(state, p, dp, ddp, params)
+
+    times = np.concatenate([[t0], t_sel[t_sel > t0 + 1e-12]])
+    end_sampled = times[-1] >= t1 - 1e-12
+    if not end_sampled:
+        times = np.concatenate([times, [t1]])
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        try:
+            sol, info = odeint(fun, y, times, Dfun=jac, rtol=integrator.rtol, atol=integrator.atol,
+                               full_output=True, mxstep=200_000, printmessg=False)
+        except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
+            raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
+    if info["message"] != "Integration successful." or not np.all(np.isfinite(sol)):
+        reached = float(np.max(info["tcur"])) if len(info["tcur"]) else t0
+        raise SimulationError(
+            f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {info['message']}"
+        )
+    vals = sol if t_sel.size and t_sel[0] <= t0 + 1e-12 else sol[1:]
+    if not end_sampled:
+        vals = vals[:-1]
+    return vals, sol[-1]
+
+
+def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
+    """One segment with any :func:`scipy.integrate.solve_ivp` method and dense output."""
+    def fun(t, state):
+        p, dp, ddp = _shape(gaits, t)
+        return model.rhs(state, p, dp, ddp, params)
+
+    kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True)
+    if integrator.use_jacobian:
+
+        def jac(t, state):
+            p, dp, ddp = _shape(gaits, t)
+            return model.jac(state, p, dp, ddp, params)
+
+        kw["jac"] = jac
+    try:
+        sol = solve_ivp(fun, (t0, t1), y, **kw)
+    except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
+        raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
+    if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+        reached = float(sol.t[-1]) if sol.t.size else t0
+        raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}")
+    return sol.sol(t_sel).T, sol.y[:, -1]
 
 
 def simulate(
@@ -116,43 +184,21 @@ def simulate(
     breaks = np.unique(np.concatenate([g.breaks for g in gaits]))
     breaks = breaks[(breaks >= 0) & (breaks <= duration)]
 
-    def shape(t):
-        vals = [g.at(t) for g in gaits]
-        return [v[0] for v in vals], [v[1] for v in vals], [v[2] for v in vals]
-
-    def fun(t, y):
-        p, dp, ddp = shape(t)
-        return model.rhs(y, p, dp, ddp, params)
-
-    jac = None
-    if integrator.use_jacobian:
-
-        def jac(t, y):
-            p, dp, ddp = shape(t)
-            return model.jac(y, p, dp, ddp, params)
-
     y = np.zeros(len(STATE))
     if state0 is not None:
         y[:6] = np.asarray(state0, dtype=float)
     out = np.empty((len(t_out), len(STATE)))
     filled = np.zeros(len(t_out), dtype=bool)
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
-        kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True)
-        if jac is not None:
-            kw["jac"] = jac
-        try:
-            sol = solve_ivp(fun, (t0, t1), y, **kw)
-        except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
-            raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
-        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
-            reached = float(sol.t[-1]) if sol.t.size else t0
-            raise SimulationError(
-                f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}"
-            )
+        # only the steps active in this segment are evaluated (exact: the others are constant here)
+        seg = [g.segment(t0, t1) for g in gaits]
         sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
-        out[sel] = sol.sol(t_out[sel]).T
+        if integrator.method == "LSODA":
+            vals, y = _lsoda_segment(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
+        else:
+            vals, y = _solve_ivp_segment(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
+        out[sel] = vals
         filled |= sel
-        y = sol.y[:, -1]
     assert filled.all()
 
     vals = [g(t_out) for g in gaits]
