@@ -53,10 +53,39 @@ def test_x_gait_batch_matches_reference(model2, bm):
 
 
 def test_symmetric_reduction_refuses_asymmetric_pads(bm):
-    robots = {"M": (1.0, 1.0), "J": (0.1, 0.1), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (1.0, 1.0),
+    robots = {"M": (1.0, 1.0), "J": (1 / 12, 1 / 12), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (1.0, 1.0),
               "d": (np.array([0.3]), np.array([0.5]))}
     with pytest.raises(ValueError, match="d1 = -d2"):
         batch_net_motion(bm, gaits.y_gait(), robots, symmetric_pads=True)
+
+
+def test_refuses_other_links(bm):
+    """The factored coefficients hold for the links they were built for only."""
+    robots = {"M": (1.0, 1.0), "J": (0.1, 0.1), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (1.0, 1.0),
+              "d": (np.array([0.3]), np.array([0.3]))}
+    with pytest.raises(ValueError, match=r"batch model built for J = \(0.0833"):
+        batch_net_motion(bm, gaits.x_gait(), robots)
+
+
+def test_factored_coefficients_equal_the_derived_ones(der2):
+    """C(phi) @ m(mu, nu, d) reproduces Eq. 16's drift, push and cross terms (to 1e-13) for other links too."""
+    import sympy as sp
+
+    links = Robot((1.3, 0.7), (0.11, 0.05), (0.9, 1.2), (0, 0), (0, 0), (0, 0))
+    bm = BatchModel(der2, links)
+    rng = np.random.default_rng(1)
+    n = 7
+    mu, nu = rng.uniform(0.05, 5, (2, n)), rng.uniform(0.05, 5, (2, n))
+    d = rng.uniform(-2, 2, (2, n))
+    P = [np.full(n, v) for v in links.values()[:6]] + [mu[0], mu[1], nu[0], nu[1], d[0], d[1]]
+    mono = bm.monomials(P)
+    exprs = list(der2.drift) + list(der2.push) + [der2.cross[(2, "dphi1", "omega")], der2.cross.get((2, "dphi1", "dphi1"), 0)]
+    direct = sp.lambdify([der2.phi[0], der2.param_symbols()], exprs, modules="numpy")
+    for phi in (-1.2, 0.0, 0.4, 2.9):
+        AD, AP, cw, cpp = bm.coefficients(phi, mono)
+        want = [np.broadcast_to(np.asarray(v, float), (n,)) for v in direct(phi, P)]
+        got = list(AD.reshape(9, n)) + list(AP.reshape(6, n)) + [cw, cpp]
+        np.testing.assert_allclose(np.array(got), np.array(want), rtol=1e-12, atol=1e-13)
 
 
 def test_chunks_partition_the_grid(der2, paper_cfg):

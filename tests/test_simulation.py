@@ -95,3 +95,15 @@ def test_robot_validation():
         Robot.two_link(M=-1.0)
     with pytest.raises(ValueError, match=r"Robot.nu must be >= 0"):
         Robot.two_link(nu=-0.1)
+
+
+def test_final_state_is_the_last_sample(model2, paper_cfg):
+    """final_state integrates the same segments as simulate without sampling: same end (1e-9)."""
+    from paperrepro.simulation import final_state
+
+    p = experiment_params("x_gait", paper_cfg)
+    robot, gait, integ = build_experiment("x_gait", p)
+    df = simulate(model2, gait, robot, integrator=integ)
+    end = final_state(model2, gait, robot, integrator=integ)
+    assert_allclose(end[:6], df[["x", "y", "theta", "dx", "dy", "dtheta"]].iloc[-1].to_numpy(), atol=1e-9)
+    assert_allclose(end[6:], df[["dissipated", "work"]].iloc[-1].to_numpy(), rtol=1e-9)

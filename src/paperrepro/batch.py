@@ -33,6 +33,7 @@ import sympy as sp
 
 from .derivation import UPMDerivation, coefficient_table
 from .gaits import Gait
+from .numeric import Robot
 
 __all__ = ["BatchModel", "batch_net_motion", "dp54"]
 
@@ -102,33 +103,108 @@ def dp54(f, t0: float, t1: float, y0: np.ndarray, rtol: float, atol: float, h0: 
     return y, n
 
 
-class BatchModel:
-    """Vectorised coefficients of Eq. 16 (scalar ``phi``, parameter arrays) for two links."""
+_FREE = ("mu1", "mu2", "nu1", "nu2", "d1", "d2")
 
-    def __init__(self, der: UPMDerivation):
+
+def _factor(exprs, phi, free, numbers):
+    """Write each expression as ``sum_k c_k(phi) m_k(free)`` with monomials ``m_k`` of the free parameters.
+
+    Exact: with the link parameters fixed, Eq. 16's coefficients are
+    ``M(phi)^-1`` (no friction) times forces that are polynomial in the pad
+    coefficients and positions, so each is a polynomial in ``free`` whose
+    coefficients are functions of ``phi`` alone.  Checked, not assumed: a
+    denominator that involves a free parameter raises.
+
+    Returns
+    -------
+    monomials : list of tuple of int
+        Exponents of ``free`` per monomial.
+    coef : callable
+        ``coef(phi)`` -> flat list (row-major, ``len(exprs) x len(monomials)``).
+    """
+    rows, index = [], {}
+    for e in exprs:
+        num, den = sp.fraction(sp.together(sp.sympify(e).xreplace(numbers)))
+        if den.free_symbols & set(free):
+            raise ValueError(f"coefficient is not polynomial in {free}: denominator {den}")
+        terms = {}
+        for mon, c in sp.Poly(sp.expand(num), *free).terms():
+            index.setdefault(mon, len(index))
+            terms[mon] = c / den
+        rows.append(terms)
+    monomials = sorted(index, key=index.get)
+    flat = [row.get(m, sp.Integer(0)) for row in rows for m in monomials]
+    return monomials, sp.lambdify([phi], flat, modules="math", cse=True)
+
+
+class BatchModel:
+    """Eq. 16's coefficients for many pad/friction parameter sets at once (two links).
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        Two-link derivation.
+    links : Robot, optional
+        The links' ``M, J, L`` shared by every member of a batch (default: the
+        paper's Eq. 21 links); ``mu, nu, d`` vary across the batch.
+
+    Notes
+    -----
+    Each coefficient is factored (exactly, :func:`_factor`) as
+    ``C(phi) @ m(mu, nu, d)``: a ``17 x 9`` matrix of scalar functions of
+    ``phi`` times 9 monomials of the friction and pad parameters (``1, mu_i,
+    nu_i, nu_i d_i, nu_i d_i^2``).  A stage of the batched integrator then
+    costs one scalar evaluation of ``C`` and one small matrix product,
+    independent of the expressions' size.
+    """
+
+    def __init__(self, der: UPMDerivation, links: Robot | None = None):
         if der.m != 1:
             raise ValueError("batched sweeps are implemented for two links")
         self.der = der
+        links = links or Robot.two_link()
         params = der.param_symbols()
+        self.links = {k: tuple(float(v) for v in getattr(links, k)) for k in ("M", "J", "L")}
+        fixed = dict(zip([str(p) for p in params], links.values()))
+        free = [p for p in params if str(p) in _FREE]
+        numbers = {p: sp.Float(fixed[str(p)], 17) for p in params if str(p) not in _FREE}
+        self.free = [str(p) for p in free]
         phi = der.phi[0]
         exprs = list(der.drift) + list(der.push)
         cross = [der.cross.get((2, "dphi1", "omega"), sp.Integer(0)), der.cross.get((2, "dphi1", "dphi1"), sp.Integer(0))]
-        self._coef = sp.lambdify([phi, params], exprs + cross, modules="numpy", cse=True)
+        self._monomials, self._coef = _factor(exprs + cross, phi, free, numbers)
+        self._n_coef = len(exprs) + len(cross)
         # y-gait reduction: verify symbolically that symmetric pads decouple x and theta
         rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "d1=-d2")}
         needed_zero = [("x", "drift_y"), ("x", "push_dphi1"), ("x", "push_ddphi1"), ("theta", "drift_y"),
                        ("theta", "push_dphi1"), ("theta", "push_ddphi1"), ("y", "cross_dphi1_theta"),
                        ("y", "cross_dphi1_dphi1"), ("x", "cross_dphi1_dphi1"), ("theta", "cross_dphi1_dphi1")]
         self.symmetric_pads_decouple = all(rows[k] == 0 for k in needed_zero)
-        self._y_coef = sp.lambdify([phi, params], [der.drift[1, 1], der.push[1, 0], der.push[1, 1]],
-                                   modules="numpy", cse=True)
+        self._y_monomials, self._y_coef = _factor([der.drift[1, 1], der.push[1, 0], der.push[1, 1]], phi, free,
+                                                  numbers)
 
-    def coefficients(self, phi: float, P: list):
-        """``(A_D (3x3), A_P (3x2), cross_omega, cross_dphi2)``, each entry broadcast to the batch."""
-        v = self._coef(phi, P)
-        n = np.broadcast(*P).shape
-        v = [np.broadcast_to(np.asarray(x, dtype=float), n) for x in v]
-        return np.array(v[:9]).reshape(3, 3, -1), np.array(v[9:15]).reshape(3, 2, -1), v[15], v[16]
+    def check_links(self, robots: dict) -> None:
+        """Raise ValueError unless the batch's ``M, J, L`` are the links this model was built for."""
+        for k, want in self.links.items():
+            for got, w in zip(robots[k], want):
+                if not np.allclose(got, w, rtol=1e-15, atol=0):
+                    raise ValueError(f"batch model built for {k} = {want}; the batch has {k} = {got}")
+
+    def monomials(self, P: list, which: str = "full") -> np.ndarray:
+        """The monomials ``m(mu, nu, d)`` over the batch, shape (n_monomials, n_batch)."""
+        names = [str(p) for p in self.der.param_symbols()]
+        vals = [np.asarray(P[names.index(k)], dtype=float) for k in self.free]
+        mons = self._monomials if which == "full" else self._y_monomials
+        return np.array([np.prod([v**e for v, e in zip(vals, mon)], axis=0) * np.ones_like(vals[0]) for mon in mons])
+
+    def coefficients(self, phi: float, mono: np.ndarray):
+        """``(A_D (3x3), A_P (3x2), cross_omega, cross_dphi2)`` over the batch, from :meth:`monomials`."""
+        v = np.asarray(self._coef(phi)).reshape(self._n_coef, -1) @ mono
+        return v[:9].reshape(3, 3, -1), v[9:15].reshape(3, 2, -1), v[15], v[16]
+
+    def y_coefficients(self, phi: float, mono: np.ndarray):
+        """``(gamma_yy, Gamma_p, Gamma_pp)`` of the symmetric-pad reduction over the batch."""
+        return np.asarray(self._y_coef(phi)).reshape(3, -1) @ mono
 
 
 def _param_arrays(robots: dict) -> list:
@@ -158,6 +234,7 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
     -------
     ndarray, shape (3, n_batch)
     """
+    bm.check_links(robots)
     P = _param_arrays(robots)
     n = np.broadcast(*P).shape[0] if np.broadcast(*P).shape else 1
     P = [np.broadcast_to(p, (n,)).astype(float) for p in P]
@@ -173,25 +250,28 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
         if not (bm.symmetric_pads_decouple and np.allclose(d1, -d2)):
             raise ValueError("symmetric_pads needs d1 = -d2 and the derived decoupling")
         Y = np.zeros((2, n))  # (y, xi_y)
+        ymono = bm.monomials(P, "y")
 
-        def f(t, Y):
-            phi, dphi, ddphi = gait.at(t)
-            a, b, c = (np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in bm._y_coef(phi, P))
+        def f(t, Y, g):
+            phi, dphi, ddphi = g.at(t)
+            a, b, c = bm.y_coefficients(phi, ymono)
             return np.array([Y[1], a * Y[1] + b * dphi + c * ddphi])
 
         for t0, t1 in zip(breaks[:-1], breaks[1:]):
             if is_locked(t0, t1):
                 phi = gait.at(t0)[0]
-                a = np.broadcast_to(np.asarray(bm._y_coef(phi, P)[0], dtype=float), (n,))
+                a = bm.y_coefficients(phi, ymono)[0]
                 T = t1 - t0
                 growth = np.expm1(a * T)
                 ratio = np.where(np.abs(a * T) > 1e-12, growth / np.where(a == 0, 1, a), T)
                 Y = np.array([Y[0] + Y[1] * ratio, Y[1] * (1 + growth)])
             else:
-                Y, _ = dp54(f, t0, t1, Y, rtol, atol)
+                seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
+                Y, _ = dp54(lambda t, Y, g=seg: f(t, Y, g), t0, t1, Y, rtol, atol)
         return np.vstack([np.zeros(n), Y[0], np.zeros(n)])
 
     Y = np.zeros((6, n))  # (x, y, theta, xi_x, xi_y, omega)
+    mono = bm.monomials(P)
 
     def rates(Y, AD, AP, cw, cpp, dphi, ddphi):
         xi = Y[3:6]
@@ -206,15 +286,16 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
         if is_locked(t0, t1):
             phi = gait.at(t0)[0]
-            coef = bm.coefficients(phi, P)
+            coef = bm.coefficients(phi, mono)
 
             def f(t, Y, coef=coef):
                 return rates(Y, *coef, 0.0, 0.0)
         else:
+            seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
 
-            def f(t, Y):
-                phi, dphi, ddphi = gait.at(t)
-                return rates(Y, *bm.coefficients(phi, P), dphi, ddphi)
+            def f(t, Y, g=seg):
+                phi, dphi, ddphi = g.at(t)
+                return rates(Y, *bm.coefficients(phi, mono), dphi, ddphi)
 
         Y, _ = dp54(f, t0, t1, Y, rtol, atol)
     return Y[:3]

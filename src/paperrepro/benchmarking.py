@@ -33,7 +33,7 @@ import pandas as pd
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from .numeric import Robot, compiled
+from .numeric import Robot
 
 __all__ = ["naive_model", "run_benchmarks", "BENCH_COLUMNS"]
 
@@ -134,11 +134,10 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
     pandas.DataFrame
         Columns :data:`BENCH_COLUMNS`, one row per case and baseline.
     """
-    from .batch import BatchModel
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
     from .numeric import compile_model
     from .simulation import simulate
-    from .sweep import sweep_chunk, sweep_grid
+    from .sweep import batch_model, sweep_chunk, sweep_grid
 
     rows = []
     model = compile_model(der)
@@ -162,7 +161,7 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
     rng = np.random.default_rng(0)
     for name in ("y_gait", "x_gait"):
         gait = y_gait_from(cfg) if name == "y_gait" else x_gait_from(cfg)
-        compiled(BatchModel, der)  # compile outside the timing (sweep_chunk reuses it), like the per-point model
+        batch_model(der, grid_cfg)  # compile outside the timing (sweep_chunk reuses it), like the per-point model
         ours_s, res = _timed(sweep_chunk, der, grid_cfg, name, 0)
         corners = [0, int(cfg["sweep_n_ratio"]) - 1, n - int(cfg["sweep_n_ratio"]), n - 1]
         sample = list(dict.fromkeys(corners + list(rng.choice(n, size=max(fair_points - 4, 0), replace=False))))

@@ -157,7 +157,7 @@ def run_experiment(name: str, p: dict, derivation_path: str):
 
         logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
         return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])
-    model = compile_model(der)
+    model = compile_model(der, robot)  # specialised to this experiment's robot
     duration = gait[0].duration if isinstance(gait, list) else gait.duration
     logging.info("simulating %s for %.1f s with %s (rtol %g)", name, duration, integrator.method, integrator.rtol)
     df = simulate(model, gait, robot, name=name, dt=p["dt"], integrator=integrator)

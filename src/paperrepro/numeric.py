@@ -10,6 +10,12 @@ where ``E_diss = int 2P dt`` is the energy dissipated by the pads (J) and
 ``W_act = int sum_j tau_j phi_dot_j dt`` is the work done by the shape
 actuators (J).  The Jacobian with respect to the state is differentiated
 symbolically, for the implicit (stiff) integrator used by the roller racer.
+
+A model can be *specialised* to fixed parameter values (``fixed=``): the
+numbers are substituted before common subexpression elimination, so the
+generated right-hand side only carries the free parameters (about 4x fewer
+operations per call for a fixed robot).  A specialised model refuses
+parameter vectors that disagree with its fixed values.
 """
 
 from __future__ import annotations
@@ -107,21 +113,28 @@ class CompiledModel:
     ``phi, dphi, ddphi`` are length-m sequences.
     """
 
-    def __init__(self, der: UPMDerivation):
+    def __init__(self, der: UPMDerivation, fixed: dict | None = None):
         self.der = der
         self.n_links = der.n_links
         m = der.m
+        names = [str(p) for p in der.param_symbols()]
+        self.fixed = {str(k): float(v) for k, v in (fixed or {}).items()}
+        unknown = sorted(set(self.fixed) - set(names))
+        if unknown:
+            raise ValueError(f"unknown parameters to fix: {', '.join(unknown)}; known: {', '.join(names)}")
+        self._fixed_index = [(names.index(k), v) for k, v in self.fixed.items()]
+        numbers = {p: sp.Float(self.fixed[str(p)], 17) for p in der.param_symbols() if str(p) in self.fixed}
         xs = sp.symbols("x y theta dx dy dtheta E_d W_a", real=True)
         X, Y, TH, VX, VY, W = xs[:6]
         xi_x, xi_y, omega = der.xi
         c, s = sp.cos(TH), sp.sin(TH)
         body = {xi_x: c * VX + s * VY, xi_y: -s * VX + c * VY, omega: W}
-        a = [e.subs(body) for e in der.accel]
+        a = [e.xreplace(numbers).xreplace(body) for e in der.accel]
         ax = c * a[0] - s * a[1]
         ay = s * a[0] + c * a[1]
-        diss = (2 * der.rayleigh).subs(body)
+        diss = (2 * der.rayleigh).xreplace(numbers).xreplace(body)
         # der.torque already has theta_ddot replaced by the fiber equation
-        power = sum(tq * dp for tq, dp in zip(der.torque, der.dphi)).subs(body)
+        power = sum(tq * dp for tq, dp in zip(der.torque, der.dphi)).xreplace(numbers).xreplace(body)
         rhs = [VX, VY, W, ax, ay, a[2], diss, power]
         state = list(xs)
         args = [state, der.phi, der.dphi, der.ddphi, der.param_symbols()]
@@ -129,13 +142,18 @@ class CompiledModel:
         self._rhs = sp.lambdify(args, rhs, modules="math", cse=True)
         self._jac_source = (args, rhs, state)
         self._jac = None  # compiled on first use: only the stiff (roller racer) runs need it
-        kin = der.kinetic.subs(body)
+        kin = der.kinetic.xreplace(numbers).xreplace(body)
         self.kinetic_vectorised = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="numpy",
                                               cse=True)
-        # Body-frame drift/push/cross numerics for plots (Figs. 5, 8).
-        self._drift = sp.lambdify([der.phi, der.param_symbols()], der.drift, modules="numpy", cse=True)
-        self._push = sp.lambdify([der.phi, der.param_symbols()], der.push, modules="numpy", cse=True)
+        self._drift = self._push = None  # body-frame coefficients for plots (Figs. 5, 8), compiled on first use
         self.m = m
+
+    def check_params(self, params, name: str = "model") -> None:
+        """Raise ValueError if ``params`` disagree with the values this model was specialised to."""
+        for i, v in self._fixed_index:
+            if not np.isclose(params[i], v, rtol=1e-15, atol=0):
+                key = str(self.der.param_symbols()[i])
+                raise ValueError(f"{name}: the model is specialised to {key} = {v}, got {key} = {params[i]}")
 
     def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """State derivative (8,) at one instant."""
@@ -145,15 +163,22 @@ class CompiledModel:
         """Jacobian d(rhs)/d(state), shape (8, 8)."""
         if self._jac is None:
             args, rhs, state_syms = self._jac_source
-            self._jac = sp.lambdify(args, sp.Matrix(rhs).jacobian(sp.Matrix(state_syms)), modules="numpy", cse=True)
+            jac = sp.Matrix(rhs).jacobian(sp.Matrix(state_syms)).tolist()  # nested lists: "math" code on floats
+            self._jac = sp.lambdify(args, jac, modules="math", cse=True)
         return np.array(self._jac(_floats(state), phi, dphi, ddphi, params))
 
     def drift(self, phi, params) -> np.ndarray:
         """Drift matrix A~_D(phi) (1/s), shape (3, 3)."""
+        if self._drift is None:
+            self._drift = sp.lambdify([self.der.phi, self.der.param_symbols()], self.der.drift, modules="numpy",
+                                      cse=True)
         return np.asarray(self._drift(phi, params), dtype=float)
 
     def push(self, phi, params) -> np.ndarray:
         """Push matrix A~_P(phi), shape (3, 2m): columns dphi then ddphi."""
+        if self._push is None:
+            self._push = sp.lambdify([self.der.phi, self.der.param_symbols()], self.der.push, modules="numpy",
+                                     cse=True)
         return np.asarray(self._push(phi, params), dtype=float)
 
 
@@ -161,19 +186,33 @@ def _floats(v) -> list:
     return v.tolist() if isinstance(v, np.ndarray) else [float(x) for x in v]
 
 
-_COMPILED: dict[tuple[type, int], tuple[UPMDerivation, object]] = {}
+_COMPILED: dict[tuple, tuple[UPMDerivation, object]] = {}
 
 
-def compiled(cls, der: UPMDerivation):
-    """``cls(der)``, built once per process and derivation object (lambdify is the costly part)."""
-    key = (cls, id(der))
+def compiled(cls, der: UPMDerivation, **kw):
+    """``cls(der, **kw)``, built once per process, derivation object and keywords (lambdify is the costly part)."""
+    key = (cls, id(der), repr(sorted(kw.items())))
     hit = _COMPILED.get(key)
     if hit is None or hit[0] is not der:
-        hit = (der, cls(der))
+        hit = (der, cls(der, **kw))
         _COMPILED[key] = hit
     return hit[1]
 
 
-def compile_model(der: UPMDerivation) -> CompiledModel:
-    """Compile (once per process and derivation object) the numeric model."""
-    return compiled(CompiledModel, der)
+def compile_model(der: UPMDerivation, robot: Robot | None = None, free=()) -> CompiledModel:
+    """Compile (once per process, derivation object and specialisation) the numeric model.
+
+    Parameters
+    ----------
+    der : UPMDerivation
+    robot : Robot, optional
+        Specialise to this robot's parameter values ...
+    free : sequence of str
+        ... except these (names of :meth:`UPMDerivation.param_symbols`, e.g. ``("d1", "d2")``),
+        which stay arguments of the generated code.
+    """
+    if robot is None:
+        return compiled(CompiledModel, der)
+    names = [str(p) for p in der.param_symbols()]
+    fixed = {k: v for k, v in zip(names, robot.values()) if k not in set(free)}
+    return compiled(CompiledModel, der, fixed=fixed)

@@ -47,7 +47,6 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.integrate import solve_ivp
 from scipy.optimize import minimize
 
 from . import gaits
@@ -139,22 +138,10 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-9, ato
         ``x, y, theta`` (m, m, rad), ``duration`` (s), ``dissipated`` (J),
         ``end_speed`` (m/s), ``per_time`` (m/s), ``per_energy`` (m/J).
     """
-    gait, robot = design_gait(x, cfg["sigmoid"]), design_robot(x, cfg)
-    params = robot.values()
+    from .simulation import Integrator, final_state
 
-    def fun(t, y):
-        p, dp, ddp = gait.at(t)
-        return model.rhs(y, [p], [dp], [ddp], params)
-
-    y = np.zeros(8)
-    br = gait.breaks
-    for t0, t1 in zip(br[:-1], br[1:]):
-        sol = solve_ivp(fun, (t0, t1), y, method="LSODA", rtol=rtol, atol=atol)
-        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
-            from .simulation import SimulationError
-
-            raise SimulationError(f"optimised_x_gait evaluation failed at t = {sol.t[-1]:.4f} s: {sol.message}")
-        y = sol.y[:, -1]
+    y = final_state(model, design_gait(x, cfg["sigmoid"]), design_robot(x, cfg), name="optimised_x_gait evaluation",
+                    integrator=Integrator("LSODA", rtol, atol))
     speed = float(np.sqrt(y[3] ** 2 + y[4] ** 2 + (cfg["L"] * y[5]) ** 2))
     return {
         "x": float(y[0]),
@@ -330,7 +317,9 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str) -> dict[str,
     from .derivation import load_derivation
     from .numeric import compile_model
 
-    model = compile_model(load_derivation(str(derivation_path)))
+    der = load_derivation(str(derivation_path))
+    # specialised to the run's links; the pads d1, d2 are design variables and stay free
+    model = compile_model(der, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
     res = optimise_x_gait(model, cfg, objective)
     return {"result": result_table(res, objective), "history": res["history"]}
 

@@ -196,15 +196,16 @@ def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5),
     from .numeric import compile_model
     from .simulation import STIFF, simulate
 
-    model = compile_model(der)
     exact = exact_roller(der)
     rows, curves = [], {}
     for gname, gait in gaits_.items():
         ex = simulate_exact(exact, gait, robots[gname].replace(mu=0.0), name=f"roller_exact_{gname}", dt=dt)
         curves["t"] = ex.t.to_numpy() if "t" not in curves or len(ex) > len(curves["t"]) else curves["t"]
         for nu in nus:
-            pen = simulate(model, gait, robots[gname].replace(mu=0.0, nu=nu), name=f"roller_{gname}_nu{nu:g}",
-                           dt=dt, integrator=STIFF)
+            robot = robots[gname].replace(mu=0.0, nu=nu)
+            # each robot's own specialised model: the compile (~0.3 s) is repaid by ~8x cheaper calls
+            pen = simulate(compile_model(der, robot), gait, robot, name=f"roller_{gname}_nu{nu:g}", dt=dt,
+                           integrator=STIFF)
             dist = trajectory_distance(pen, ex)
             curves[f"{gname}_nu{nu:g}"] = dist
             rows.append({
@@ -242,22 +243,26 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5)):
     from .numeric import compile_model
     from .simulation import STIFF, simulate
 
-    model, exact = compile_model(der), exact_roller(der)
     dt = cfg["dt"]
     gaits_ = {"y_gait": y_gait_from(cfg), "x_gait": x_gait_from(cfg)}
     roller = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     robots = {"y_gait": y_gait_robot(cfg, **roller), "x_gait": x_gait_robot(cfg, **roller)}
     perturbed = {"y_gait": y_gait_from(cfg | {"s": cfg["s"] * 1.01}), "x_gait": x_gait_from(cfg | {"s": cfg["s"] * 1.01})}
     pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
+    exact = exact_roller(der)
+
+    def penalty(gait, robot, integrator=STIFF, name="roller"):
+        return simulate(compile_model(der, robot), gait, robot, dt=dt, integrator=integrator, name=name)
+
     rows = []
     for g in gaits_:
         variants = {
-            f"penalty nu={cfg['roller_nu']:g}": lambda g=g: simulate(model, gaits_[g], robots[g].replace(**pen), dt=dt,
-                                                                     integrator=STIFF, name=f"roller_{g}"),
-            f"penalty nu={cfg['roller_nu']:g}, tolerances /10": lambda g=g: simulate(
-                model, gaits_[g], robots[g].replace(**pen), dt=dt, integrator=STIFF.tightened(), name=f"roller_{g}"),
-            f"penalty nu={cfg['roller_nu']:g}, s +1%": lambda g=g: simulate(
-                model, perturbed[g], robots[g].replace(**pen), dt=dt, integrator=STIFF, name=f"roller_{g}"),
+            f"penalty nu={cfg['roller_nu']:g}": lambda g=g: penalty(gaits_[g], robots[g].replace(**pen),
+                                                                    name=f"roller_{g}"),
+            f"penalty nu={cfg['roller_nu']:g}, tolerances /10": lambda g=g: penalty(
+                gaits_[g], robots[g].replace(**pen), STIFF.tightened(), name=f"roller_{g}"),
+            f"penalty nu={cfg['roller_nu']:g}, s +1%": lambda g=g: penalty(
+                perturbed[g], robots[g].replace(**pen), name=f"roller_{g}"),
             "exact": lambda g=g: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt,
                                                 name=f"roller_exact_{g}"),
             "exact, tolerances /10": lambda g=g: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt,

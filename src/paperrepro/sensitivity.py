@@ -30,13 +30,23 @@ S_GRID = (2.0, 3.0, 4.0, 5.0, 7.5, 10.0, 15.0, 20.0)
 LOCKED_GRID = (5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0)
 
 
-def _gait_quantities(model, cfg: dict) -> dict:
+def _specialised_sim(der, gait, robot, **kw):
+    """:func:`paperrepro.simulation.simulate` with the model specialised to ``robot`` (compiled once per robot)."""
+    from .numeric import compile_model
+    from .simulation import simulate
+
+    return simulate(compile_model(der, robot), gait, robot, **kw)
+
+
+def _gait_quantities(der, cfg: dict) -> dict:
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .simulation import Integrator, simulate
+    from .simulation import Integrator
 
     integ = Integrator(rtol=cfg["rtol"], atol=cfg["atol"])
-    y = simulate(model, y_gait_from(cfg), y_gait_robot(cfg), name="sensitivity_y_gait", dt=cfg["dt"], integrator=integ)
-    x = simulate(model, x_gait_from(cfg), x_gait_robot(cfg), name="sensitivity_x_gait", dt=cfg["dt"], integrator=integ)
+    y = _specialised_sim(der, y_gait_from(cfg), y_gait_robot(cfg), name="sensitivity_y_gait", dt=cfg["dt"],
+                         integrator=integ)
+    x = _specialised_sim(der, x_gait_from(cfg), x_gait_robot(cfg), name="sensitivity_x_gait", dt=cfg["dt"],
+                         integrator=integ)
     ny, nx = net_motion(y), net_motion(x)
     return {
         "y_gait_net_y": abs(ny["y"]),
@@ -48,16 +58,16 @@ def _gait_quantities(model, cfg: dict) -> dict:
 
 def _roller_quantities(der, cfg: dict) -> dict:
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .numeric import compile_model
     from .roller import exact_roller, simulate_exact
-    from .simulation import STIFF, simulate
+    from .simulation import STIFF
 
-    model, exact = compile_model(der), exact_roller(der)
+    exact = exact_roller(der)
     pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     out = {}
     for gname, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg, **pen)),
                                ("x", x_gait_from(cfg), x_gait_robot(cfg, **pen))):
-        p = net_motion(simulate(model, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"], integrator=STIFF))
+        p = net_motion(_specialised_sim(der, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"],
+                                        integrator=STIFF))
         e = net_motion(simulate_exact(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"]))
         out[f"roller_{gname}_gait_distance_penalty"] = float(np.hypot(p["x"], p["y"]))
         out[f"roller_{gname}_gait_distance_exact"] = float(np.hypot(e["x"], e["y"]))
@@ -87,7 +97,6 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
     from .experiments import x_gait_robot
     from .numeric import compile_model
 
-    model = compile_model(der)
     rows = []
     base_locked = cfg["kappa"] - (cfg["b"] - cfg["a"])
 
@@ -99,18 +108,18 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
 
     for kind in SIGMOIDS:
         c = cfg | {"sigmoid": kind}
-        q = _gait_quantities(model, c)
+        q = _gait_quantities(der, c)
         if roller:
             q |= _roller_quantities(der, c)
         add("sigmoid", kind, q, kind == cfg["sigmoid"])
     if cfg["sigmoid"] != "quintic":
         for s in s_grid:
-            add("s", s, _gait_quantities(model, cfg | {"s": s}), np.isclose(s, cfg["s"]))
+            add("s", s, _gait_quantities(der, cfg | {"s": s}), np.isclose(s, cfg["s"]))
     for locked in locked_grid:
         kappa = (cfg["b"] - cfg["a"]) + locked
         c = cfg | {"kappa": kappa, "x_period": 2 * kappa}
-        add("locked_duration", locked, _gait_quantities(model, c), np.isclose(locked, base_locked))
-    avg = drift_averages(model, x_gait_robot(cfg))
+        add("locked_duration", locked, _gait_quantities(der, c), np.isclose(locked, base_locked))
+    avg = drift_averages(compile_model(der, x_gait_robot(cfg)), x_gait_robot(cfg))
     for k, v in avg.items():
         rows.append({"factor": "none (robot only)", "value": "any", "quantity": f"drift_average_{k}", "result": abs(v),
                      "paper_value": PAPER["drift_averages"][k], "baseline": True})

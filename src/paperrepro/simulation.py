@@ -31,7 +31,7 @@ from scipy.integrate import odeint, solve_ivp
 from .gaits import Gait
 from .numeric import STATE, CompiledModel, Robot
 
-__all__ = ["SimulationError", "Integrator", "VISCOUS", "STIFF", "simulate", "COLUMNS"]
+__all__ = ["SimulationError", "Integrator", "VISCOUS", "STIFF", "simulate", "final_state", "COLUMNS"]
 
 COLUMNS = ["t", "x", "y", "theta", "phi", "dx", "dy", "dtheta", "dphi", "kinetic", "dissipated", "work"]
 
@@ -133,6 +133,61 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
     return sol.sol(t_sel).T, sol.y[:, -1]
 
 
+def _check_inputs(model, gaits, robot, name):
+    model.check_params(robot.values(), name)
+    if robot.n_links != model.n_links:
+        raise ValueError(f"{name}: robot has {robot.n_links} links, model has {model.n_links}")
+    if len(gaits) != model.m:
+        raise ValueError(f"{name}: need {model.m} shape inputs, got {len(gaits)}")
+
+
+def _march(model, gaits, params, integrator, y, breaks, t_out, name, duration):
+    """Integrate from breakpoint to breakpoint; the states at ``t_out`` and the final state."""
+    out = np.empty((len(t_out), len(y)))
+    filled = np.zeros(len(t_out), dtype=bool)
+    for t0, t1 in zip(breaks[:-1], breaks[1:]):
+        # only the steps active in this segment are evaluated (exact: the others are constant here)
+        seg = [g.segment(t0, t1) for g in gaits]
+        sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
+        step = _lsoda_segment if integrator.method == "LSODA" else _solve_ivp_segment
+        vals, y = step(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
+        out[sel] = vals
+        filled |= sel
+    assert filled.all()
+    return out, y
+
+
+def _breaks(gaits, duration):
+    breaks = np.unique(np.concatenate([g.breaks for g in gaits]))
+    return breaks[(breaks >= 0) & (breaks <= duration)]
+
+
+def final_state(model: CompiledModel, gait: Gait | list, robot: Robot, name: str = "simulation",
+                integrator: Integrator = VISCOUS) -> np.ndarray:
+    """State at the end of ``gait`` from rest at the origin, without sampling the trajectory.
+
+    Same integration as :func:`simulate` (segment by segment between the
+    gait's breakpoints), for callers that need only the net motion, e.g. the
+    optimiser.
+
+    Returns
+    -------
+    ndarray, shape (8,)
+        ``(x, y, theta, x_dot, y_dot, theta_dot, dissipated, work)`` (m, rad, m/s, rad/s, J).
+
+    Raises
+    ------
+    SimulationError
+        As :func:`simulate`.
+    """
+    gaits = list(gait) if isinstance(gait, (list, tuple)) else [gait]
+    _check_inputs(model, gaits, robot, name)
+    duration = float(gaits[0].duration)
+    _, y = _march(model, gaits, robot.values(), integrator, np.zeros(len(STATE)), _breaks(gaits, duration),
+                  np.empty(0), name, duration)
+    return y
+
+
 def simulate(
     model: CompiledModel,
     gait: Gait | list,
@@ -174,32 +229,16 @@ def simulate(
         names ``name`` and the time reached.
     """
     gaits = list(gait) if isinstance(gait, (list, tuple)) else [gait]
-    if robot.n_links != model.n_links:
-        raise ValueError(f"{name}: robot has {robot.n_links} links, model has {model.n_links}")
-    if len(gaits) != model.m:
-        raise ValueError(f"{name}: need {model.m} shape inputs, got {len(gaits)}")
+    _check_inputs(model, gaits, robot, name)
     duration = float(gaits[0].duration)
     params = robot.values()
     t_out = _time_grid(duration, dt)
-    breaks = np.unique(np.concatenate([g.breaks for g in gaits]))
-    breaks = breaks[(breaks >= 0) & (breaks <= duration)]
+    breaks = _breaks(gaits, duration)
 
     y = np.zeros(len(STATE))
     if state0 is not None:
         y[:6] = np.asarray(state0, dtype=float)
-    out = np.empty((len(t_out), len(STATE)))
-    filled = np.zeros(len(t_out), dtype=bool)
-    for t0, t1 in zip(breaks[:-1], breaks[1:]):
-        # only the steps active in this segment are evaluated (exact: the others are constant here)
-        seg = [g.segment(t0, t1) for g in gaits]
-        sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
-        if integrator.method == "LSODA":
-            vals, y = _lsoda_segment(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
-        else:
-            vals, y = _solve_ivp_segment(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
-        out[sel] = vals
-        filled |= sel
-    assert filled.all()
+    out, _ = _march(model, gaits, params, integrator, y, breaks, t_out, name, duration)
 
     vals = [g(t_out) for g in gaits]
     kinetic = np.broadcast_to(

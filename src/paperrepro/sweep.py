@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .batch import BatchModel, batch_net_motion
-from .numeric import compiled
+from .numeric import Robot, compiled
 
 __all__ = ["sweep_grid", "sweep_chunk", "merge_chunks", "SWEEP_KEYS"]
 
@@ -40,6 +40,11 @@ def sweep_grid(cfg: dict) -> pd.DataFrame:
     return df
 
 
+def batch_model(der, cfg: dict) -> BatchModel:
+    """The run's :class:`BatchModel` (its links ``M, J, L``), compiled once per process (chunks and benchmarks)."""
+    return compiled(BatchModel, der, links=Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"]))
+
+
 def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     """Net motion of one gait for the points of one chunk (batched integrator).
 
@@ -54,7 +59,7 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     pts = grid[grid.chunk == chunk].drop(columns="chunk").reset_index(drop=True)
     if pts.empty:
         return pts.assign(x=[], y=[], theta=[])
-    bm = compiled(BatchModel, der)  # one compile per process, shared by chunks and benchmarks
+    bm = batch_model(der, cfg)
     d = pts.d.to_numpy()
     link = lambda v: (v, v)  # noqa: E731  identical links
     robots = {"M": link(cfg["M"]), "J": link(cfg["J"]), "L": link(cfg["L"]), "mu": link(pts.mu.to_numpy()),
