@@ -44,5 +44,5 @@ sweep_n_dL: 32
 sweep_ratio_min: 0.1
 sweep_ratio_max: 10.0
 sweep_n_ratio: 32
-sweep_chunks: 4
+sweep_chunks: 2
 sweep_rtol: 1.0e-8

@@ -7,3 +7,5 @@ printshellcmds: false
 # Snakemake's directory lock survives SIGKILL and blocks the restart; paperrepro takes
 # one PID lock per run instead (src/paperrepro/runlock.py, workflow/rules/common.smk).
 nolock: true
+# The ILP scheduler costs time per decision and gains nothing on a DAG of independent jobs.
+scheduler: greedy

@@ -11,14 +11,21 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
-import sympy as sp
-from sympy.simplify.fu import TR8
 
-from .derivation import FIBER, UPMDerivation, coefficient_table, pad_cases, ratio_parity
-from .numeric import CompiledModel, Robot
+from .numeric import Robot
+
+if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
+    import sympy as sp
+
+    from .derivation import UPMDerivation
+    from .numeric import CompiledModel
+
+FIBER = ("x", "y", "theta")
+"""Fiber coordinates (same order as :data:`paperrepro.derivation.FIBER`)."""
 
 __all__ = [
     "PAPER",
@@ -68,6 +75,9 @@ PRINT_TOL = {3: 5e-4, 2: 5e-3}
 
 
 def _canon_zero(expr: sp.Expr) -> bool:
+    import sympy as sp
+    from sympy.simplify.fu import TR8
+
     num, _ = sp.fraction(sp.together(sp.expand(expr)))
     return sp.expand(TR8(sp.expand(num))) == 0
 
@@ -90,6 +100,10 @@ def parity(expr: sp.Expr, phi, all_phi=None) -> int | None:
         ``0`` if the coefficient vanishes identically, ``+1`` if even, ``-1``
         if odd, ``None`` if neither.
     """
+    import sympy as sp
+
+    from .derivation import ratio_parity
+
     phis = [phi] if isinstance(phi, sp.Symbol) else list(phi)
     if all_phi is not None:
         try:
@@ -166,6 +180,8 @@ def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
         choice_valid, quantity, residual`` (``kind = "symbolic"``; numeric
         rows are added by :func:`prop1_residuals`).
     """
+    from .derivation import coefficient_table, pad_cases
+
     rows = []
     for pads in pad_cases(der.n_links):
         coefs = coefficient_table(der, pads)
@@ -346,7 +362,9 @@ def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 
 
 def gamma_p_functions(der: UPMDerivation):
     """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26."""
-    from .derivation import L, M, d, mu, nu
+    import sympy as sp
+
+    from .derivation import L, M, coefficient_table, d, mu, nu
     from .erratum import PRINTED
     from .erratum import phi as phi_p
 
@@ -418,6 +436,9 @@ def claims_table(inputs: dict) -> pd.DataFrame:
     pandas.DataFrame
         Columns :data:`CLAIM_COLUMNS`.
     """
+    import sympy as sp
+
+    from .derivation import coefficient_table
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
     der, model, cfg, sims, sym = (inputs[k] for k in ("der", "model", "cfg", "sims", "symmetry"))

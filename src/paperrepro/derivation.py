@@ -666,7 +666,20 @@ def coefficient_table(der: UPMDerivation, pads: str = "general") -> list[dict]:
     -------
     list of dict
         Keys ``equation, term, expr`` (sympy expression, identical links).
+        Computed once per derivation object and pad case (a fresh list each call).
     """
+    key = (id(der), pads)
+    hit = _COEFFICIENT_TABLES.get(key)
+    if hit is None or hit[0] is not der:
+        hit = (der, _coefficient_rows(der, pads))
+        _COEFFICIENT_TABLES[key] = hit
+    return [dict(row) for row in hit[1]]
+
+
+_COEFFICIENT_TABLES: dict = {}
+
+
+def _coefficient_rows(der: UPMDerivation, pads: str) -> list[dict]:
     sub = identical_substitution(der, pads)
     m = der.m
     cols = ["x", "y", "theta"]
@@ -739,18 +752,33 @@ def load_derivation(path: str | Path) -> UPMDerivation:
     return der
 
 
+def _definite_parity(T: _Trig, Tf: _Trig) -> int | None:
+    """``1`` if ``Tf == T``, ``-1`` if ``Tf == -T``, else None (coefficients are canonical, so ``==`` is exact)."""
+    if Tf.terms == T.terms:
+        return 1
+    if Tf.terms == (-T).terms:
+        return -1
+    return None
+
+
 def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
     """Parity of a ratio of trigonometric polynomials under ``phi_j -> -phi_j``, j in ``flip``.
 
     Exact: with ``f = N / D``, ``f`` is even iff ``N(-) D - N D(-) = 0`` and
     odd iff ``N(-) D + N D(-) = 0``, evaluated in the :class:`_Trig` algebra
-    (no ``TR8``).  Returns ``0`` if ``f`` vanishes, ``None`` if neither.
+    (no ``TR8``); when ``N`` and ``D`` each have a definite parity (compared
+    term by term) the product of the two is returned without multiplying.
+    Returns ``0`` if ``f`` vanishes, ``None`` if neither.
     """
     num, den = sp.fraction(sp.together(expr)) if _nested(expr) else sp.fraction(expr)
     N, D = _Trig.from_expr(num, phi), _Trig.from_expr(den, phi)
     if N.is_zero():
         return 0
     Nf, Df = N.flipped(flip), D.flipped(flip)
+    # numerator and denominator of definite parity (the usual case): a comparison of canonical terms
+    pn, pd = _definite_parity(N, Nf), _definite_parity(D, Df)
+    if pn is not None and pd is not None:
+        return pn * pd
     if (Nf * D - N * Df).is_zero():
         return 1
     if (Nf * D + N * Df).is_zero():

@@ -21,11 +21,12 @@ parameter vectors that disagree with its fixed values.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import sympy as sp
 
-from .derivation import UPMDerivation
+if TYPE_CHECKING:  # sympy is imported where code is generated, so Robot stays a light import
+    from .derivation import UPMDerivation
 
 __all__ = ["Robot", "CompiledModel", "compile_model", "STATE"]
 
@@ -114,6 +115,8 @@ class CompiledModel:
     """
 
     def __init__(self, der: UPMDerivation, fixed: dict | None = None):
+        import sympy as sp
+
         self.der = der
         self.n_links = der.n_links
         m = der.m
@@ -161,6 +164,8 @@ class CompiledModel:
 
     def jac(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """Jacobian d(rhs)/d(state), shape (8, 8)."""
+        import sympy as sp
+
         if self._jac is None:
             args, rhs, state_syms = self._jac_source
             jac = sp.Matrix(rhs).jacobian(sp.Matrix(state_syms)).tolist()  # nested lists: "math" code on floats
@@ -169,6 +174,8 @@ class CompiledModel:
 
     def drift(self, phi, params) -> np.ndarray:
         """Drift matrix A~_D(phi) (1/s), shape (3, 3)."""
+        import sympy as sp
+
         if self._drift is None:
             self._drift = sp.lambdify([self.der.phi, self.der.param_symbols()], self.der.drift, modules="numpy",
                                       cse=True)
@@ -176,6 +183,8 @@ class CompiledModel:
 
     def push(self, phi, params) -> np.ndarray:
         """Push matrix A~_P(phi), shape (3, 2m): columns dphi then ddphi."""
+        import sympy as sp
+
         if self._push is None:
             self._push = sp.lambdify([self.der.phi, self.der.param_symbols()], self.der.push, modules="numpy",
                                      cse=True)

@@ -35,7 +35,7 @@ far as the paper's x-gait: ``x Delta <= x Delta_paper``.
 
 Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
 finite-difference gradients, started from the paper's x-gait.  Each
-evaluation integrates the cycle with LSODA (rtol 1e-9, final state only).  It
+evaluation integrates the cycle with LSODA (rtol 1e-8, final state only).  It
 finds a local optimum; the result is re-simulated independently with the
 reference integrator (:func:`paperrepro.simulation.simulate`) before it is
 reported.
@@ -129,7 +129,7 @@ def design_robot(x: Design, cfg: dict) -> Robot:
     return Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"], mu=cfg["mu"], nu=cfg["nu"], d1=x.d1, d2=x.d2)
 
 
-def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-9, atol: float = 1e-11) -> dict:
+def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, atol: float = 1e-10) -> dict:
     """Net motion, dissipated energy and end speed of one cycle of design ``x``.
 
     Returns

@@ -183,7 +183,7 @@ properties:
     type: integer
     minimum: 1
     maximum: 1024
-    default: 4
+    default: 2
     description: "Sweeps: number of chunk jobs per gait (spread over cores or cluster nodes)."
   sweep_rtol:
     type: number
