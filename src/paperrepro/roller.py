@@ -172,7 +172,8 @@ def agreement_time(t: np.ndarray, dist: np.ndarray, tol: float = 1e-2) -> float:
     return float(t[-1]) if bad.size == 0 else float(t[bad[0] - 1] if bad[0] > 0 else t[0])
 
 
-def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5), dt: float = 0.01):
+def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5), dt: float = 0.01,
+                      known: dict | None = None):
     """Penalty model vs exact model for growing ``nu``.
 
     Parameters
@@ -184,6 +185,9 @@ def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5),
         gait name -> Robot (its ``nu`` and ``mu`` are replaced).
     nus : sequence of float
         Penalty coefficients.
+    known : dict, optional
+        Runs already simulated with exactly these settings, reused instead of
+        integrated again: ``(gait, "exact")`` and ``(gait, nu)`` -> DataFrame.
 
     Returns
     -------
@@ -199,13 +203,17 @@ def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5),
     exact = exact_roller(der)
     rows, curves = [], {}
     for gname, gait in gaits_.items():
-        ex = simulate_exact(exact, gait, robots[gname].replace(mu=0.0), name=f"roller_exact_{gname}", dt=dt)
+        ex = known.get((gname, "exact")) if known else None
+        if ex is None:
+            ex = simulate_exact(exact, gait, robots[gname].replace(mu=0.0), name=f"roller_exact_{gname}", dt=dt)
         curves["t"] = ex.t.to_numpy() if "t" not in curves or len(ex) > len(curves["t"]) else curves["t"]
         for nu in nus:
             robot = robots[gname].replace(mu=0.0, nu=nu)
-            # each robot's own specialised model: the compile (~0.3 s) is repaid by ~8x cheaper calls
-            pen = simulate(compile_model(der, robot), gait, robot, name=f"roller_{gname}_nu{nu:g}", dt=dt,
-                           integrator=STIFF)
+            pen = known.get((gname, nu)) if known else None
+            if pen is None:
+                # each robot's own specialised model: the compile (~0.3 s) is repaid by ~8x cheaper calls
+                pen = simulate(compile_model(der, robot), gait, robot, name=f"roller_{gname}_nu{nu:g}", dt=dt,
+                               integrator=STIFF)
             dist = trajectory_distance(pen, ex)
             curves[f"{gname}_nu{nu:g}"] = dist
             rows.append({
@@ -220,7 +228,7 @@ def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5),
     return pd.DataFrame(rows), pd.DataFrame(curves)
 
 
-def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5)):
+def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None = None):
     """Sec. 4.6 study: convergence in ``nu``, rest at the end, sensitivity of the end position.
 
     Parameters
@@ -230,6 +238,10 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5)):
         Validated configuration (robot, gait and roller keys).
     nus : sequence of float
         Penalty coefficients of the convergence study.
+    baseline : dict, optional
+        The experiments ``roller_{y,x}_gait`` and ``roller_exact_{y,x}_gait``
+        (DataFrames) when already simulated: they are the study's baselines,
+        reused rather than integrated again.
 
     Returns
     -------
@@ -254,17 +266,22 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5)):
     def penalty(gait, robot, integrator=STIFF, name="roller"):
         return simulate(compile_model(der, robot), gait, robot, dt=dt, integrator=integrator, name=name)
 
+    baseline = baseline or {}
+
+    def reuse(name, run):
+        return baseline[name] if name in baseline else run()
+
     rows = []
     for g in gaits_:
         variants = {
-            f"penalty nu={cfg['roller_nu']:g}": lambda g=g: penalty(gaits_[g], robots[g].replace(**pen),
-                                                                    name=f"roller_{g}"),
+            f"penalty nu={cfg['roller_nu']:g}": lambda g=g: reuse(
+                f"roller_{g}", lambda: penalty(gaits_[g], robots[g].replace(**pen), name=f"roller_{g}")),
             f"penalty nu={cfg['roller_nu']:g}, tolerances /10": lambda g=g: penalty(
                 gaits_[g], robots[g].replace(**pen), STIFF.tightened(), name=f"roller_{g}"),
             f"penalty nu={cfg['roller_nu']:g}, s +1%": lambda g=g: penalty(
                 perturbed[g], robots[g].replace(**pen), name=f"roller_{g}"),
-            "exact": lambda g=g: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt,
-                                                name=f"roller_exact_{g}"),
+            "exact": lambda g=g: reuse(f"roller_exact_{g}", lambda: simulate_exact(
+                exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt, name=f"roller_exact_{g}")),
             "exact, tolerances /10": lambda g=g: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt,
                                                                 integrator=EXACT.tightened(), name=f"roller_exact_{g}"),
             "exact, s +1%": lambda g=g: simulate_exact(exact, perturbed[g], robots[g].replace(mu=0.0), dt=dt,
@@ -285,5 +302,11 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5)):
                 "shift_from_baseline": float(np.hypot(end.x - ref.x, end.y - ref.y)),
             })
     summary = pd.DataFrame(rows)
-    conv, curves = convergence_study(der, gaits_, robots, nus=nus, dt=dt)
+    known = {}
+    for g in gaits_:
+        if f"roller_exact_{g}" in baseline:
+            known[(g, "exact")] = baseline[f"roller_exact_{g}"]
+        if f"roller_{g}" in baseline and cfg["roller_mu"] == 0.0:
+            known[(g, float(cfg["roller_nu"]))] = baseline[f"roller_{g}"]
+    conv, curves = convergence_study(der, gaits_, robots, nus=nus, dt=dt, known=known)
     return summary, conv, curves

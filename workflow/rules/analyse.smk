@@ -47,7 +47,11 @@ rule compute_claims:
 
 rule study_roller:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        roller_y_gait=result("simulate", "roller_y_gait.csv"),
+        roller_x_gait=result("simulate", "roller_x_gait.csv"),
+        roller_exact_y_gait=result("simulate", "roller_exact_y_gait.csv"),
+        roller_exact_x_gait=result("simulate", "roller_exact_x_gait.csv"),
     output:
         summary=report(
             result("analyse", "roller_summary.csv"),
