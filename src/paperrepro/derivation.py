@@ -698,7 +698,7 @@ def _coefficient_rows(der: UPMDerivation, pads: str) -> list[dict]:
             label = "cross_" + "_".join("theta" if v == "omega" else v for v in sorted((a, b), key=_cross_order))
             rows.append({"equation": eq, "term": label, "expr": expr})
     for row in rows:
-        row["expr"] = _simp(row["expr"].subs(sub))
+        row["expr"] = _simp(row["expr"].xreplace(sub))
     return rows
 
 

@@ -39,20 +39,21 @@ def _specialised_sim(der, gait, robot, **kw):
 
 
 def _gait_quantities(der, cfg: dict) -> dict:
+    """Net motion of the y- and x-gait from rest (final state only: same integration as the experiments)."""
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .simulation import Integrator
+    from .numeric import compile_model
+    from .simulation import Integrator, final_state
 
     integ = Integrator(rtol=cfg["rtol"], atol=cfg["atol"])
-    y = _specialised_sim(der, y_gait_from(cfg), y_gait_robot(cfg), name="sensitivity_y_gait", dt=cfg["dt"],
-                         integrator=integ)
-    x = _specialised_sim(der, x_gait_from(cfg), x_gait_robot(cfg), name="sensitivity_x_gait", dt=cfg["dt"],
-                         integrator=integ)
-    ny, nx = net_motion(y), net_motion(x)
+    out = {}
+    for name, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg)), ("x", x_gait_from(cfg), x_gait_robot(cfg))):
+        out[name] = final_state(compile_model(der, robot), gait, robot, name=f"sensitivity_{name}_gait",
+                                integrator=integ)
     return {
-        "y_gait_net_y": abs(ny["y"]),
-        "x_gait_net_x": nx["x"],
-        "x_gait_net_y": nx["y"],
-        "x_gait_net_theta": nx["theta"],
+        "y_gait_net_y": abs(out["y"][1]),
+        "x_gait_net_x": out["x"][0],
+        "x_gait_net_y": out["x"][1],
+        "x_gait_net_theta": out["x"][2],
     }
 
 
