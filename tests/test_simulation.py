@@ -107,3 +107,22 @@ def test_final_state_is_the_last_sample(model2, paper_cfg):
     end = final_state(model2, gait, robot, integrator=integ)
     assert_allclose(end[:6], df[["x", "y", "theta", "dx", "dy", "dtheta"]].iloc[-1].to_numpy(), atol=1e-9)
     assert_allclose(end[6:], df[["dissipated", "work"]].iloc[-1].to_numpy(), rtol=1e-9)
+
+
+@pytest.mark.parametrize("kind", ["logistic", "quintic"])
+def test_flat_start_of_a_step_is_not_stepped_over(model2, kind):
+    """A steep step in a long active interval starts flat to machine precision (rate ~ e^-100 here).
+
+    Unbounded, LSODA's first step jumps the whole transition and reports no motion at all;
+    bounded by Gait.max_step, the net motion and the dissipated energy agree with DOP853 at
+    rtol 1e-11 to 1e-6 (relative for the energy).
+    """
+    from paperrepro.simulation import Integrator, final_state
+
+    g = gaits.Gait((gaits.sigmoid_step(0.0, 10.0, 0.0, 1.5, s=20.0, kind=kind),), 10.0, "steep")
+    robot = Robot.two_link(d1=-1.0, d2=1.0)
+    loose = final_state(model2, g, robot, integrator=Integrator("LSODA", 1e-8, 1e-10))
+    ref = final_state(model2, g, robot, integrator=Integrator("DOP853", 1e-11, 1e-13))
+    assert ref[6] > 1.0  # the step dissipates energy: there is motion to miss
+    assert_allclose(loose[:3], ref[:3], atol=1e-6)
+    assert_allclose(loose[6], ref[6], rtol=1e-6)

@@ -3,9 +3,18 @@
 Why it is fast and where it is exact
 ------------------------------------
 * **Shared input.** Every parameter set follows the same ``phi(t)``, so all of
-  them can share one time grid; each stage evaluates the derived coefficients
-  of Eq. 16 once with a scalar ``phi`` and parameter *arrays* (numpy
-  broadcasting), i.e. a few array operations per stage for the whole batch.
+  them can share one time grid and one evaluation of ``phi, phi_dot,
+  phi_ddot`` per stage.
+* **Linearity in the friction parameters.** With the links (``M, J, L``)
+  fixed, each coefficient of Eq. 16 is ``M(phi)^-1`` (friction-free) times
+  forces polynomial in ``mu_i, nu_i, d_i``; the derivation shows exactly nine
+  monomials occur (``1, mu_i, nu_i, nu_i d_i, nu_i d_i^2``).  So the 17
+  coefficients factor exactly as ``C(phi) @ m(mu, nu, d)``: ``C`` (17 x 9) is
+  compiled scalar code in ``phi`` alone, ``m`` is computed once per batch, and
+  a stage costs one scalar evaluation of ``C`` and one small matrix product,
+  whatever the size of the expressions.  The factorisation is computed and
+  checked symbolically (:func:`_factor` refuses a denominator that depends on
+  a free parameter) and tested against the direct expressions.
 * **Body frame.** Eq. 16's coefficients depend on ``phi`` only, so the fiber
   dynamics are integrated in body velocities ``xi`` (true time derivative,
   ``xi_dot = a - omega J xi``) with the position reconstructed by
@@ -19,7 +28,9 @@ Why it is fast and where it is exact
   are constant; for the linear y-gait ODE the section is then solved in closed
   form (``xi_y`` decays exponentially and ``y`` gains ``xi_y (e^{a T} - 1)/a``).
   The x-gait's body dynamics stay nonlinear (``omega x xi``) in locked
-  sections, so those are integrated, with coefficients evaluated once.
+  sections, so those are integrated, with coefficients evaluated once.  In
+  an active section only the gait's one active step is evaluated
+  (:meth:`paperrepro.gaits.Gait.segment`, exact between breakpoints).
 
 Error control: an embedded Dormand-Prince 5(4) pair with one adaptive step for
 the whole batch, accepted when the largest scaled error over all parameter
@@ -53,11 +64,11 @@ _E = _B - np.array([5179 / 57600, 0, 7571 / 16695, 393 / 640, -92097 / 339200, 1
 
 
 def dp54(f, t0: float, t1: float, y0: np.ndarray, rtol: float, atol: float, h0: float | None = None,
-         max_steps: int = 200_000):
+         max_steps: int = 200_000, hmax: float = np.inf):
     """Integrate ``y' = f(t, y)`` for a batch (``y`` of shape (n_state, n_batch)) from ``t0`` to ``t1``.
 
-    One step size for the whole batch; a step is accepted when the largest
-    RMS-scaled error estimate over the batch is <= 1.
+    One step size for the whole batch, at most ``hmax``; a step is accepted
+    when the largest RMS-scaled error estimate over the batch is <= 1.
 
     Returns
     -------
@@ -75,12 +86,12 @@ def dp54(f, t0: float, t1: float, y0: np.ndarray, rtol: float, atol: float, h0: 
     if t1 <= t0:
         return y, 0
     k1 = f(t, y)
-    h = h0 or min(0.05, t1 - t0)
+    h = min(h0 or 0.05, hmax, t1 - t0)
     n = 0
     while t < t1:
         if n > max_steps:
             raise RuntimeError(f"batched integration exceeded {max_steps} steps at t = {t:.4f} s")
-        h = min(h, t1 - t)
+        h = min(h, hmax, t1 - t)
         ks = [k1]
         for i in range(1, 7):
             yi = y + h * sum(a * k for a, k in zip(_A[i], ks))
@@ -267,7 +278,7 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
                 Y = np.array([Y[0] + Y[1] * ratio, Y[1] * (1 + growth)])
             else:
                 seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
-                Y, _ = dp54(lambda t, Y, g=seg: f(t, Y, g), t0, t1, Y, rtol, atol)
+                Y, _ = dp54(lambda t, Y, g=seg: f(t, Y, g), t0, t1, Y, rtol, atol, hmax=seg.max_step())
         return np.vstack([np.zeros(n), Y[0], np.zeros(n)])
 
     Y = np.zeros((6, n))  # (x, y, theta, xi_x, xi_y, omega)
@@ -297,5 +308,6 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
                 phi, dphi, ddphi = g.at(t)
                 return rates(Y, *bm.coefficients(phi, mono), dphi, ddphi)
 
-        Y, _ = dp54(f, t0, t1, Y, rtol, atol)
+        hmax = np.inf if is_locked(t0, t1) else gait.segment(t0, t1).max_step()
+        Y, _ = dp54(f, t0, t1, Y, rtol, atol, hmax=hmax)
     return Y[:3]

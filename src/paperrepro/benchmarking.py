@@ -10,8 +10,14 @@ naive
     parameter set at a time.
 fair
     The best per-point code a careful user would write: our cse'd generated
-    right-hand side on Python floats, ``solve_ivp`` LSODA (``rtol = 1e-10``,
+    right-hand side on Python floats with the parameters as arguments (so one
+    compile serves a whole sweep), ``solve_ivp`` LSODA (``rtol = 1e-10``,
     ``atol = 1e-12``), one parameter set at a time.
+
+Ours: one simulation is :func:`paperrepro.simulation.simulate` with the model
+specialised to the robot (as every pipeline job does), ODEPACK's LSODA
+through ``odeint``, only the active gait step evaluated; sweeps are the
+batched integrator of :mod:`paperrepro.batch`.
 
 Loops over 1024 points are timed on a subset and scaled linearly (stated in
 ``notes``). Accuracy is the largest deviation of the net motion from our
@@ -145,7 +151,10 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
     naive = naive_model()
     naive_derive = time.perf_counter() - t0
     for name, gait, robot in (("y_gait", y_gait_from(cfg), y_gait_robot(cfg)), ("x_gait", x_gait_from(cfg), x_gait_robot(cfg))):
-        ours_s, df = _timed(lambda g=gait, r=robot: simulate(model, g, r), repeat=3)
+        t0 = time.perf_counter()
+        engine = compile_model(der, robot)  # the pipeline's engine: specialised to the experiment's robot
+        compile_s = time.perf_counter() - t0
+        ours_s, df = _timed(simulate, engine, gait, robot, repeat=3)
         ref = df[["x", "y", "theta"]].iloc[-1].to_numpy()
         nv_s, nv = _timed(_naive_sim, naive, gait, robot)
         fr_s, fr = _timed(_fair_sim, model, gait, robot, repeat=2)
@@ -154,7 +163,9 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
                      "notes": f"vs naive (sympy.solve, lambdify no cse, RK45 rtol 1e-8; its derivation {naive_derive:.1f} s not counted)"})
         rows.append({"case": f"one {name} simulation", "ours_s": ours_s, "baseline_s": fr_s, "speedup": fr_s / ours_s,
                      "n": 1, "accuracy": float(np.max(np.abs(fr - ref))),
-                     "notes": "vs fair (cse'd generated RHS on floats, LSODA rtol 1e-10)"})
+                     "notes": "vs fair (cse'd generated RHS on floats with the parameters as arguments, solve_ivp "
+                              f"LSODA rtol 1e-10); ours specialises the RHS to the robot (compile {compile_s:.2f} s, "
+                              "not counted, like the fair RHS's)"})
     grid_cfg = cfg | {"sweep_chunks": 1}
     grid = sweep_grid(grid_cfg)
     n = len(grid)

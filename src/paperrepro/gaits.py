@@ -145,6 +145,17 @@ class Step:
         return self.sign * A + k * g, k * dg, k * ddg
 
     @property
+    def time_scale(self) -> float:
+        """Width (s) of the step's transition: ``1/s`` (logistic) or ``(b - a)/5`` (quintic).
+
+        An integrator's step must stay below it: at the start of the active
+        interval the input is flat to machine precision (``e^{-s (b - a)/2}``
+        for the logistic, zero rate for the quintic), so an unbounded first
+        step would jump over the whole transition and miss the motion.
+        """
+        return (self.b - self.a) / 5.0 if self.kind == "quintic" else 1.0 / self.s
+
+    @property
     def breaks(self) -> tuple[float, float]:
         """Times (s) where the step's pieces join."""
         return (self.a + self.shift, self.b + self.shift)
@@ -220,6 +231,10 @@ class Gait:
             else:
                 offset += st.at(mid)[0]
         return dataclasses.replace(self, steps=tuple(keep), offset=offset)
+
+    def max_step(self) -> float:
+        """Largest safe integrator step (s): half the narrowest transition of the steps (inf if none)."""
+        return min((0.5 * st.time_scale for st in self.steps), default=math.inf)
 
     def active_intervals(self) -> list[tuple[float, float]]:
         """Intervals ``(a, b)`` (s) where some step is active."""

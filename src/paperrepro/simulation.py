@@ -70,6 +70,12 @@ def _shape(gaits, t):
     return [v[0] for v in vals], [v[1] for v in vals], [v[2] for v in vals]
 
 
+def _hmax(gaits) -> float:
+    """Step bound of a segment (:meth:`paperrepro.gaits.Gait.max_step`); 0.0 means none to odeint."""
+    h = min(g.max_step() for g in gaits)
+    return h if np.isfinite(h) else 0.0
+
+
 def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
     """One segment with ODEPACK's LSODA through :func:`scipy.integrate.odeint`.
 
@@ -95,7 +101,7 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
     with np.errstate(over="raise", invalid="raise", divide="raise"):
         try:
             sol, info = odeint(fun, y, times, Dfun=jac, rtol=integrator.rtol, atol=integrator.atol,
-                               full_output=True, mxstep=200_000, printmessg=False)
+                               full_output=True, mxstep=200_000, printmessg=False, hmax=_hmax(gaits))
         except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
             raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
     if info["message"] != "Integration successful." or not np.all(np.isfinite(sol)):
@@ -116,6 +122,8 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
         return model.rhs(state, p, dp, ddp, params)
 
     kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True)
+    if _hmax(gaits) > 0:
+        kw["max_step"] = _hmax(gaits)
     if integrator.use_jacobian:
 
         def jac(t, state):
@@ -130,7 +138,8 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
     if sol.status != 0 or not np.all(np.isfinite(sol.y)):
         reached = float(sol.t[-1]) if sol.t.size else t0
         raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}")
-    return sol.sol(t_sel).T, sol.y[:, -1]
+    vals = sol.sol(t_sel).T if t_sel.size else np.empty((0, len(y)))
+    return vals, sol.y[:, -1]
 
 
 def _check_inputs(model, gaits, robot, name):
