@@ -24,7 +24,7 @@ of the cycle; the robot at rest at the end (``sqrt(x_dot^2 + y_dot^2 +
 ``s T_a / 2 >= 10`` so the logistic reading's jump at the ends of an active
 section stays below ``e^-10 B`` (the paper's gait has 12.5).  The optimiser
 works to 99 % of each tolerance so the independent re-simulation, whose
-integrator differs by ~1e-9, cannot land just outside.
+integrator differs by ~1e-8, cannot land just outside.
 
 Objectives (minimised): ``x Delta / T`` (net x per unit time, T = 8 kappa) and
 ``x Delta / E_d`` (net x per joule dissipated); the paper's x-gait moves

@@ -58,9 +58,12 @@ VISCOUS = Integrator()
 STIFF = Integrator("LSODA", 1e-8, 1e-10, True)
 
 
+_GRID_TOL = 1e-9  # s: how far a duration may sit from a whole number of dt
+
+
 def _time_grid(duration: float, dt: float) -> np.ndarray:
     n = int(round(duration / dt))
-    if not np.isclose(n * dt, duration, rtol=0, atol=1e-9):
+    if not np.isclose(n * dt, duration, rtol=0, atol=_GRID_TOL):
         raise ValueError(f"duration {duration} s is not a multiple of dt = {dt} s")
     return np.round(np.arange(n + 1) * dt, 10)
 
@@ -95,7 +98,7 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
             return model.jac(state, p, dp, ddp, params)
 
     times = np.concatenate([[t0], t_sel[t_sel > t0 + 1e-12]])
-    end_sampled = times[-1] >= t1 - 1e-12
+    end_sampled = times[-1] >= t1 - _GRID_TOL
     if not end_sampled:
         times = np.concatenate([times, [t1]])
     with np.errstate(over="raise", invalid="raise", divide="raise"):
@@ -157,7 +160,9 @@ def _march(model, gaits, params, integrator, y, breaks, t_out, name, duration):
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
         # only the steps active in this segment are evaluated (exact: the others are constant here)
         seg = [g.segment(t0, t1) for g in gaits]
-        sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
+        # samples within _GRID_TOL of a breakpoint belong to the segment ending there (the grid is
+        # n * dt rounded; a duration read back from a table can differ from it by ~1e-10 s)
+        sel = (t_out >= t0 - _GRID_TOL) & (t_out <= t1 + _GRID_TOL) & ~filled
         step = _lsoda_segment if integrator.method == "LSODA" else _solve_ivp_segment
         vals, y = step(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
         out[sel] = vals
