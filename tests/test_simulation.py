@@ -126,3 +126,17 @@ def test_flat_start_of_a_step_is_not_stepped_over(model2, kind):
     assert ref[6] > 1.0  # the step dissipates energy: there is motion to miss
     assert_allclose(loose[:3], ref[:3], atol=1e-6)
     assert_allclose(loose[6], ref[6], rtol=1e-6)
+
+
+def test_duration_a_hair_off_the_grid(model2):
+    """A duration 1e-10 s off a whole number of dt (a design read back from a CSV) still fills every sample."""
+    g = gaits.Gait((gaits.sigmoid_step(0.0, 5.0 + 1e-10, 0.0, 0.5, kind="quintic"),), 5.0 + 1e-10, "hair")
+    df = simulate(model2, g, Robot.two_link(d1=0.3, d2=0.8))
+    assert len(df) == 501 and np.all(np.isfinite(df[["x", "y", "theta"]].to_numpy()))
+    assert df.work.iloc[-1] > 0
+
+
+def test_duration_off_the_grid_is_refused(model2):
+    g = gaits.Gait((gaits.sigmoid_step(0.0, 5.0, 0.0, 0.5),), 5.005, "off")
+    with pytest.raises(ValueError, match=r"duration 5.005 s is not a multiple of dt = 0.01 s"):
+        simulate(model2, g, Robot.two_link())
