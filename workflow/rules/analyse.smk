@@ -64,6 +64,7 @@ rule study_roller:
         f"{LOGS}/study_roller.log",
     benchmark:
         f"{LOGS}/bench/study_roller.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -100,6 +101,7 @@ rule study_sensitivity:
         f"{LOGS}/study_sensitivity.log",
     benchmark:
         f"{LOGS}/bench/study_sensitivity.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -126,6 +128,7 @@ rule study_three_link:
         f"{LOGS}/study_three_link.log",
     benchmark:
         f"{LOGS}/bench/study_three_link.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -145,6 +148,7 @@ rule optimise_gait:
         f"{LOGS}/optimise_gait_{{objective}}.log",
     benchmark:
         f"{LOGS}/bench/optimise_gait_{{objective}}.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:

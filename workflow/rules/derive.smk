@@ -9,6 +9,7 @@ rule derive_equations:
         "logs/symbolic/derive_equations_n{n_links}.log",
     benchmark:
         "logs/symbolic/derive_equations_n{n_links}.bench.tsv"
+    priority: 20
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -44,6 +45,7 @@ rule compare_erratum:
         "logs/symbolic/compare_erratum.log",
     benchmark:
         "logs/symbolic/compare_erratum.bench.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -59,6 +61,7 @@ rule tabulate_symmetry:
         "logs/symbolic/tabulate_symmetry_n{n_links}.log",
     benchmark:
         "logs/symbolic/tabulate_symmetry_n{n_links}.bench.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     script:

@@ -10,6 +10,7 @@ rule simulate_experiment:
         f"{LOGS}/simulate_experiment_{{experiment}}.log",
     benchmark:
         f"{LOGS}/bench/simulate_experiment_{{experiment}}.tsv"
+    priority: 5
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -27,6 +28,7 @@ rule sweep_chunk:
         f"{LOGS}/sweep_chunk_{{gait}}_{{chunk}}.log",
     benchmark:
         f"{LOGS}/bench/sweep_chunk_{{gait}}_{{chunk}}.tsv"
+    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
