@@ -75,7 +75,23 @@ def _roller_quantities(der, cfg: dict) -> dict:
     return out
 
 
-def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, roller: bool = True) -> pd.DataFrame:
+def _baseline_gait_quantities(sims: dict) -> dict:
+    ny, nx = net_motion(sims["y_gait"]), net_motion(sims["x_gait"])
+    return {"y_gait_net_y": abs(ny["y"]), "x_gait_net_x": nx["x"], "x_gait_net_y": nx["y"],
+            "x_gait_net_theta": nx["theta"]}
+
+
+def _baseline_roller_quantities(sims: dict) -> dict:
+    out = {}
+    for g in ("y", "x"):
+        p, e = net_motion(sims[f"roller_{g}_gait"]), net_motion(sims[f"roller_exact_{g}_gait"])
+        out[f"roller_{g}_gait_distance_penalty"] = float(np.hypot(p["x"], p["y"]))
+        out[f"roller_{g}_gait_distance_exact"] = float(np.hypot(e["x"], e["y"]))
+    return out
+
+
+def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, roller: bool = True,
+                      baseline: dict | None = None) -> pd.DataFrame:
     """Every numeric claim under every factor value.
 
     Parameters
@@ -88,6 +104,10 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
         Values of ``s`` (1/s) and of the locked duration (s).
     roller : bool
         Include the roller racer under the reading factor.
+    baseline : dict, optional
+        The run's own experiments (``y_gait``, ``x_gait``, ``roller_{y,x}_gait``,
+        ``roller_exact_{y,x}_gait`` DataFrames): the rows at the run's setting
+        are read from them instead of integrated again (the same integration).
 
     Returns
     -------
@@ -107,19 +127,34 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
             rows.append({"factor": factor, "value": value, "quantity": q, "result": float(v),
                          "paper_value": paper if isinstance(paper, float) else np.nan, "baseline": bool(baseline)})
 
+    baseline = baseline or {}
+    memo = {}
+
+    def gait_q(c):
+        key = repr(sorted(c.items()))
+        if key not in memo:
+            same = c == cfg and {"y_gait", "x_gait"} <= set(baseline)
+            memo[key] = _baseline_gait_quantities(baseline) if same else _gait_quantities(der, c)
+        return memo[key]
+
     for kind in SIGMOIDS:
         c = cfg | {"sigmoid": kind}
-        q = _gait_quantities(der, c)
+        q = dict(gait_q(c))
         if roller:
-            q |= _roller_quantities(der, c)
+            names = {"roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"}
+            q |= (_baseline_roller_quantities(baseline) if c == cfg and names <= set(baseline)
+                  else _roller_quantities(der, c))
         add("sigmoid", kind, q, kind == cfg["sigmoid"])
     if cfg["sigmoid"] != "quintic":
         for s in s_grid:
-            add("s", s, _gait_quantities(der, cfg | {"s": s}), np.isclose(s, cfg["s"]))
+            add("s", s, gait_q(cfg | {"s": cfg["s"] if np.isclose(s, cfg["s"]) else s}), np.isclose(s, cfg["s"]))
     for locked in locked_grid:
-        kappa = (cfg["b"] - cfg["a"]) + locked
-        c = cfg | {"kappa": kappa, "x_period": 2 * kappa}
-        add("locked_duration", locked, _gait_quantities(der, c), np.isclose(locked, base_locked))
+        if np.isclose(locked, base_locked):
+            c = cfg
+        else:
+            kappa = (cfg["b"] - cfg["a"]) + locked
+            c = cfg | {"kappa": kappa, "x_period": 2 * kappa}
+        add("locked_duration", locked, gait_q(c), np.isclose(locked, base_locked))
     avg = drift_averages(compile_model(der, x_gait_robot(cfg)), x_gait_robot(cfg))
     for k, v in avg.items():
         rows.append({"factor": "none (robot only)", "value": "any", "quantity": f"drift_average_{k}", "result": abs(v),

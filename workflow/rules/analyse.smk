@@ -90,7 +90,13 @@ rule record_config:
 
 rule study_sensitivity:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        y_gait=result("simulate", "y_gait.csv"),
+        x_gait=result("simulate", "x_gait.csv"),
+        roller_y_gait=result("simulate", "roller_y_gait.csv"),
+        roller_x_gait=result("simulate", "roller_x_gait.csv"),
+        roller_exact_y_gait=result("simulate", "roller_exact_y_gait.csv"),
+        roller_exact_x_gait=result("simulate", "roller_exact_x_gait.csv"),
     output:
         report(
             result("analyse", "sensitivity.csv"),
