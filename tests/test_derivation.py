@@ -129,3 +129,21 @@ def test_reduced_terms_table_shape(der2):
 def test_n_links_validated():
     with pytest.raises(ValueError, match="n_links must be an integer >= 2"):
         derive_upm(1)
+
+
+@pytest.mark.parametrize(
+    "make, expected",
+    [
+        (lambda p1, p2: sp.expand((sp.cos(p1) + sp.sin(p1)) * sp.cos(p2)) / (sp.cos(p1) + sp.sin(p1)), 1),
+        (lambda p1, p2: sp.expand((sp.cos(p1) + sp.sin(p1)) * sp.sin(p1)) / (sp.cos(p1) + sp.sin(p1)), -1),
+        (lambda p1, p2: (sp.cos(p1) + sp.sin(p1)) / (2 + sp.cos(p2)), None),
+        (lambda p1, p2: sp.sin(p1 - p2) / (3 + sp.cos(p1 + p2)), None),
+        (lambda p1, p2: sp.Integer(0) / (3 + sp.cos(p2)), 0),
+    ],
+)
+def test_ratio_parity_without_definite_numerator_or_denominator(make, expected):
+    """Numerator and denominator share a factor of no parity: only the exact ratio test decides."""
+    from paperrepro.derivation import ratio_parity
+
+    p1, p2 = sp.symbols("phi1 phi2", real=True)
+    assert ratio_parity(make(p1, p2), [p1, p2], {0}) == expected

@@ -761,13 +761,41 @@ def _definite_parity(T: _Trig, Tf: _Trig) -> int | None:
     return None
 
 
+def _numeric_parity(expr: sp.Expr, phi: list, flip, seed: int = 7) -> int | None:
+    """Parity suggested by one random point: ``1``, ``-1``, or None when it proves "neither".
+
+    A point where ``f(-)`` differs from both ``f`` and ``-f`` by more than
+    ``1e-6`` of the values (far above the ~1e-15 rounding) is a counterexample
+    and proves "neither"; otherwise the suggested sign only orders the exact
+    tests.  Returns ``0`` when the point says nothing (zero or not finite).
+    """
+    rng = np.random.default_rng(seed)
+    syms = sorted(expr.free_symbols, key=str)
+    pt = {v: sp.Float(rng.uniform(0.3, 1.7)) for v in syms}
+    flip_syms = {phi[j] for j in flip}
+    flipped = {v: (-pt[v] if v in flip_syms else pt[v]) for v in syms}
+    try:
+        a, b = complex(expr.xreplace(pt)), complex(expr.xreplace(flipped))
+    except (TypeError, ZeroDivisionError):
+        return 0
+    scale = max(abs(a), abs(b))
+    if not (np.isfinite(scale) and scale > 0):
+        return 0
+    even, odd = abs(a - b) <= 1e-6 * scale, abs(a + b) <= 1e-6 * scale
+    if not even and not odd:
+        return None
+    return 1 if even else -1
+
+
 def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
     """Parity of a ratio of trigonometric polynomials under ``phi_j -> -phi_j``, j in ``flip``.
 
     Exact: with ``f = N / D``, ``f`` is even iff ``N(-) D - N D(-) = 0`` and
     odd iff ``N(-) D + N D(-) = 0``, evaluated in the :class:`_Trig` algebra
     (no ``TR8``); when ``N`` and ``D`` each have a definite parity (compared
-    term by term) the product of the two is returned without multiplying.
+    term by term) the product of the two is returned without multiplying,
+    a numeric counterexample settles "neither" before the products, and a
+    numeric hint decides which product to form first.
     Returns ``0`` if ``f`` vanishes, ``None`` if neither.
     """
     num, den = sp.fraction(sp.together(expr)) if _nested(expr) else sp.fraction(expr)
@@ -779,10 +807,12 @@ def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
     pn, pd = _definite_parity(N, Nf), _definite_parity(D, Df)
     if pn is not None and pd is not None:
         return pn * pd
-    if (Nf * D - N * Df).is_zero():
-        return 1
-    if (Nf * D + N * Df).is_zero():
-        return -1
+    hint = _numeric_parity(expr, phi, flip)
+    if hint is None:
+        return None
+    for sign in ((1, -1) if hint >= 0 else (-1, 1)):  # the suggested sign first, both exactly
+        if (Nf * D - (N * Df) * sign).is_zero():
+            return sign
     return None
 
 
