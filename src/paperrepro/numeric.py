@@ -21,6 +21,7 @@ parameter vectors that disagree with its fixed values.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -126,7 +127,17 @@ class CompiledModel:
         if unknown:
             raise ValueError(f"unknown parameters to fix: {', '.join(unknown)}; known: {', '.join(names)}")
         self._fixed_index = [(names.index(k), v) for k, v in self.fixed.items()]
-        numbers = {p: sp.Float(self.fixed[str(p)], 17) for p in der.param_symbols() if str(p) in self.fixed}
+        self._numbers = {p: sp.Float(self.fixed[str(p)], 17) for p in der.param_symbols() if str(p) in self.fixed}
+        self._jac = None  # compiled on first use: only the stiff (roller racer) runs need it
+        self._drift = self._push = None  # body-frame coefficients for plots (Figs. 5, 8), compiled on first use
+        self.m = m
+
+    @cached_property
+    def _source(self):
+        """Symbolic first-order system: ``(args, rhs, state, body)`` (built on first use)."""
+        import sympy as sp
+
+        der, numbers = self.der, self._numbers
         xs = sp.symbols("x y theta dx dy dtheta E_d W_a", real=True)
         X, Y, TH, VX, VY, W = xs[:6]
         xi_x, xi_y, omega = der.xi
@@ -141,15 +152,26 @@ class CompiledModel:
         rhs = [VX, VY, W, ax, ay, a[2], diss, power]
         state = list(xs)
         args = [state, der.phi, der.dphi, der.ddphi, der.param_symbols()]
+        return args, rhs, state, body
+
+    @cached_property
+    def _rhs(self):
+        """Compiled right-hand side on Python floats (compiled on first use)."""
+        import sympy as sp
+
+        args, rhs, _, _ = self._source
         # Scalar code on Python floats ("math") is several times faster per call than numpy scalars.
-        self._rhs = sp.lambdify(args, rhs, modules="math", cse=True)
-        self._jac_source = (args, rhs, state)
-        self._jac = None  # compiled on first use: only the stiff (roller racer) runs need it
-        kin = der.kinetic.xreplace(numbers).xreplace(body)
-        self.kinetic_vectorised = sp.lambdify([state, der.phi, der.dphi, der.param_symbols()], kin, modules="numpy",
-                                              cse=True)
-        self._drift = self._push = None  # body-frame coefficients for plots (Figs. 5, 8), compiled on first use
-        self.m = m
+        return sp.lambdify(args, rhs, modules="math", cse=True)
+
+    @cached_property
+    def kinetic_vectorised(self):
+        """``T(state_rows, phi, dphi, params)`` (J) over many samples (compiled on first use)."""
+        import sympy as sp
+
+        _, _, state, body = self._source
+        kin = self.der.kinetic.xreplace(self._numbers).xreplace(body)
+        return sp.lambdify([state, self.der.phi, self.der.dphi, self.der.param_symbols()], kin, modules="numpy",
+                           cse=True)
 
     def check_params(self, params, name: str = "model") -> None:
         """Raise ValueError if ``params`` disagree with the values this model was specialised to."""
@@ -167,7 +189,7 @@ class CompiledModel:
         import sympy as sp
 
         if self._jac is None:
-            args, rhs, state_syms = self._jac_source
+            args, rhs, state_syms, _ = self._source
             jac = sp.Matrix(rhs).jacobian(sp.Matrix(state_syms)).tolist()  # nested lists: "math" code on floats
             self._jac = sp.lambdify(args, jac, modules="math", cse=True)
         return np.array(self._jac(_floats(state), phi, dphi, ddphi, params))

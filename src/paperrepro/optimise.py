@@ -329,12 +329,14 @@ def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
     from .derivation import load_derivation
     from .numeric import compile_model
 
-    model = compile_model(load_derivation(str(paths["derivation"])))
+    der = load_derivation(str(paths["derivation"]))
     optimised, sims = {}, {}
     for objective in OBJECTIVES:
         table = pd.read_csv(paths[f"result_{objective}"])
         row = table.iloc[-1]
-        sims[objective] = resimulate(model, design_from_row(row), cfg)
+        design = design_from_row(row)
+        # a model specialised to the optimum's own robot: nothing shared with the optimiser's
+        sims[objective] = resimulate(compile_model(der, design_robot(design, cfg)), design, cfg)
         optimised[objective] = (row, sims[objective])
     comp = comparison_table(pd.read_csv(paths["x_gait"]), optimised, cfg)
     return {"time": sims["time"], "energy": sims["energy"], "comparison": comp}
