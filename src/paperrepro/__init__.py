@@ -1,3 +1,18 @@
 """paperrepro: re-derive, re-simulate and re-check a published robotics paper."""
 
 __version__ = "0.1.0"
+
+
+def precompile() -> None:
+    """Write the package's bytecode (``__pycache__``) once, before the workflow's jobs start.
+
+    Every job is a fresh Python process.  Where the environment sets
+    ``PYTHONDONTWRITEBYTECODE`` (this project's machines do), an editable
+    install never gets ``.pyc`` files, so each job would compile the
+    package's source again (~0.1 s per job); reading bytecode is not
+    affected by that variable.
+    """
+    import compileall
+    from pathlib import Path
+
+    compileall.compile_dir(str(Path(__file__).parent), quiet=1)

@@ -2,6 +2,7 @@ import sys
 from pathlib import Path
 
 from paperrepro.analysis import CLAIM_EXPERIMENTS, claim_params
+from paperrepro import precompile
 from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
 from paperrepro.experiments import EXPERIMENTS, experiment_params, n_links
 from paperrepro.figures import FIGURES, figure_params
@@ -29,6 +30,7 @@ if workflow.is_main_process and not workflow.dryrun:
     except RunLocked as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
+    precompile()  # bytecode once for all jobs (see paperrepro.precompile)
 
 
 onsuccess:
