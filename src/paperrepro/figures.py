@@ -9,18 +9,17 @@ calls exactly one of them.
 
 from __future__ import annotations
 
-import matplotlib
+from typing import TYPE_CHECKING
 
-matplotlib.use("Agg")
+import numpy as np
+import pandas as pd
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+from . import analysis
+from .kinematics import pose
+from .numeric import Robot
 
-from . import analysis  # noqa: E402
-from .kinematics import pose  # noqa: E402
-from .numeric import Robot  # noqa: E402
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = [
     "plot_input",
@@ -34,7 +33,30 @@ __all__ = [
     "FIGURES",
 ]
 
-plt.rcParams.update({"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9})
+STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9}
+
+
+class _Pyplot:
+    """``matplotlib.pyplot`` (Agg backend, :data:`STYLE`), imported on first use.
+
+    The workflow imports this module at parse time for :data:`FIGURES` and
+    :func:`figure_params` only; loading matplotlib there would cost every
+    run (and every no-op rerun) half a second.
+    """
+
+    def __getattr__(self, name):
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as pyplot
+
+        if not getattr(pyplot, "_paperrepro_styled", False):
+            pyplot.rcParams.update(STYLE)
+            pyplot._paperrepro_styled = True
+        return getattr(pyplot, name)
+
+
+plt = _Pyplot()
 
 UNITS = {"x": "x (m)", "y": "y (m)", "theta": r"$\theta$ (rad)", "phi": r"$\phi_1$ (rad)"}
 

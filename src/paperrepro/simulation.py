@@ -26,7 +26,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.integrate import odeint, solve_ivp
 
 from .gaits import Gait
 from .numeric import STATE, CompiledModel, Robot
@@ -86,6 +85,8 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
     Fortran, with Python only in the right-hand side (about 2x less overhead);
     LSODA returns the requested sample times from its own interpolant.
     """
+    from scipy.integrate import odeint
+
     def fun(state, t):
         p, dp, ddp = _shape(gaits, t)
         return model._rhs(state.tolist(), p, dp, ddp, params)
@@ -120,6 +121,8 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
 
 def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
     """One segment with any :func:`scipy.integrate.solve_ivp` method and dense output."""
+    from scipy.integrate import solve_ivp
+
     def fun(t, state):
         p, dp, ddp = _shape(gaits, t)
         return model.rhs(state, p, dp, ddp, params)

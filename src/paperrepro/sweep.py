@@ -10,11 +10,15 @@ Snakemake job (cores or cluster nodes).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
 
-from .batch import BatchModel, batch_net_motion
 from .numeric import Robot, compiled
+
+if TYPE_CHECKING:  # the batch model (sympy) is imported where a sweep is integrated
+    from .batch import BatchModel
 
 __all__ = ["sweep_grid", "sweep_chunk", "merge_chunks", "SWEEP_KEYS"]
 
@@ -42,6 +46,8 @@ def sweep_grid(cfg: dict) -> pd.DataFrame:
 
 def batch_model(der, cfg: dict) -> BatchModel:
     """The run's :class:`BatchModel` (its links ``M, J, L``), compiled once per process (chunks and benchmarks)."""
+    from .batch import BatchModel
+
     return compiled(BatchModel, der, links=Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"]))
 
 
@@ -53,6 +59,7 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     pandas.DataFrame
         ``point, dL, ratio, mu, nu, d, x, y, theta`` (net motion, m, m, rad).
     """
+    from .batch import batch_net_motion
     from .experiments import x_gait_from, y_gait_from
 
     grid = sweep_grid(cfg)
