@@ -295,19 +295,18 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
         ])
 
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
+        seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
         if is_locked(t0, t1):
-            phi = gait.at(t0)[0]
-            coef = bm.coefficients(phi, mono)
+            coef = bm.coefficients(gait.at(t0)[0], mono)
 
             def f(t, Y, coef=coef):
                 return rates(Y, *coef, 0.0, 0.0)
         else:
-            seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
 
             def f(t, Y, g=seg):
                 phi, dphi, ddphi = g.at(t)
                 return rates(Y, *bm.coefficients(phi, mono), dphi, ddphi)
 
-        hmax = np.inf if is_locked(t0, t1) else gait.segment(t0, t1).max_step()
-        Y, _ = dp54(f, t0, t1, Y, rtol, atol, hmax=hmax)
+        # a locked segment has no active step: max_step() is inf there
+        Y, _ = dp54(f, t0, t1, Y, rtol, atol, hmax=seg.max_step())
     return Y[:3]

@@ -128,8 +128,9 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
         return model.rhs(state, p, dp, ddp, params)
 
     kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True)
-    if _hmax(gaits) > 0:
-        kw["max_step"] = _hmax(gaits)
+    hmax = _hmax(gaits)
+    if hmax > 0:
+        kw["max_step"] = hmax
     if integrator.use_jacobian:
 
         def jac(t, state):
@@ -160,13 +161,13 @@ def _march(model, gaits, params, integrator, y, breaks, t_out, name, duration):
     """Integrate from breakpoint to breakpoint; the states at ``t_out`` and the final state."""
     out = np.empty((len(t_out), len(y)))
     filled = np.zeros(len(t_out), dtype=bool)
+    step = _lsoda_segment if integrator.method == "LSODA" else _solve_ivp_segment
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
         # only the steps active in this segment are evaluated (exact: the others are constant here)
         seg = [g.segment(t0, t1) for g in gaits]
         # samples within _GRID_TOL of a breakpoint belong to the segment ending there (the grid is
         # n * dt rounded; a duration read back from a table can differ from it by ~1e-10 s)
         sel = (t_out >= t0 - _GRID_TOL) & (t_out <= t1 + _GRID_TOL) & ~filled
-        step = _lsoda_segment if integrator.method == "LSODA" else _solve_ivp_segment
         vals, y = step(model, seg, params, integrator, y, t0, t1, t_out[sel], name, duration)
         out[sel] = vals
         filled |= sel
