@@ -145,8 +145,7 @@ def run_experiment(name: str, p: dict, derivation_path: str):
     import logging
 
     from .derivation import load_derivation
-    from .numeric import compile_model
-    from .simulation import simulate
+    from .simulation import simulate_specialised
 
     robot, gait, integrator = build_experiment(name, p)
     der = load_derivation(derivation_path)
@@ -157,10 +156,9 @@ def run_experiment(name: str, p: dict, derivation_path: str):
 
         logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
         return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])
-    model = compile_model(der, robot)  # specialised to this experiment's robot
     duration = gait[0].duration if isinstance(gait, list) else gait.duration
     logging.info("simulating %s for %.1f s with %s (rtol %g)", name, duration, integrator.method, integrator.rtol)
-    df = simulate(model, gait, robot, name=name, dt=p["dt"], integrator=integrator)
+    df = simulate_specialised(der, gait, robot, name=name, dt=p["dt"], integrator=integrator)
     last = df.iloc[-1]
     logging.info("%s: final x = %.6f, y = %.6f, theta = %.6f", name, last.x, last.y, last.theta)
     return df

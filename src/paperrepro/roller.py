@@ -197,8 +197,7 @@ def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5),
     curves : pandas.DataFrame
         ``t``, then one column ``{gait}_nu{nu:g}`` of the distance per run.
     """
-    from .numeric import compile_model
-    from .simulation import STIFF, simulate
+    from .simulation import STIFF, simulate_specialised
 
     exact = exact_roller(der)
     rows, curves = [], {}
@@ -211,9 +210,8 @@ def convergence_study(der, gaits_: dict, robots: dict, nus=(1e2, 1e3, 1e4, 1e5),
             robot = robots[gname].replace(mu=0.0, nu=nu)
             pen = known.get((gname, nu)) if known else None
             if pen is None:
-                # each robot's own specialised model: the compile (~0.3 s) is repaid by ~8x cheaper calls
-                pen = simulate(compile_model(der, robot), gait, robot, name=f"roller_{gname}_nu{nu:g}", dt=dt,
-                               integrator=STIFF)
+                pen = simulate_specialised(der, gait, robot, name=f"roller_{gname}_nu{nu:g}", dt=dt,
+                                           integrator=STIFF)
             dist = trajectory_distance(pen, ex)
             curves[f"{gname}_nu{nu:g}"] = dist
             rows.append({
@@ -252,8 +250,7 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
         :func:`convergence_study`.
     """
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .numeric import compile_model
-    from .simulation import STIFF, simulate
+    from .simulation import STIFF, simulate_specialised
 
     dt = cfg["dt"]
     gaits_ = {"y_gait": y_gait_from(cfg), "x_gait": x_gait_from(cfg)}
@@ -264,7 +261,7 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
     exact = exact_roller(der)
 
     def penalty(gait, robot, integrator=STIFF, name="roller"):
-        return simulate(compile_model(der, robot), gait, robot, dt=dt, integrator=integrator, name=name)
+        return simulate_specialised(der, gait, robot, dt=dt, integrator=integrator, name=name)
 
     baseline = baseline or {}
 

@@ -30,12 +30,16 @@ S_GRID = (2.0, 3.0, 4.0, 5.0, 7.5, 10.0, 15.0, 20.0)
 LOCKED_GRID = (5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0)
 
 
-def _specialised_sim(der, gait, robot, **kw):
-    """:func:`paperrepro.simulation.simulate` with the model specialised to ``robot`` (compiled once per robot)."""
-    from .numeric import compile_model
-    from .simulation import simulate
+def _claims_from(ny: dict, nx: dict) -> dict:
+    """The gait quantities from the net motion (x, y, theta) of the y- and the x-gait."""
+    return {"y_gait_net_y": abs(ny["y"]), "x_gait_net_x": nx["x"], "x_gait_net_y": nx["y"],
+            "x_gait_net_theta": nx["theta"]}
 
-    return simulate(compile_model(der, robot), gait, robot, **kw)
+
+def _roller_from(g: str, penalty: dict, exact: dict) -> dict:
+    """The roller-racer distances (m) of gait ``g`` from the net motion of the two models."""
+    return {f"roller_{g}_gait_distance_penalty": float(np.hypot(penalty["x"], penalty["y"])),
+            f"roller_{g}_gait_distance_exact": float(np.hypot(exact["x"], exact["y"]))}
 
 
 def _gait_quantities(der, cfg: dict) -> dict:
@@ -45,48 +49,38 @@ def _gait_quantities(der, cfg: dict) -> dict:
     from .simulation import Integrator, final_state
 
     integ = Integrator(rtol=cfg["rtol"], atol=cfg["atol"])
-    out = {}
+    net = {}
     for name, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg)), ("x", x_gait_from(cfg), x_gait_robot(cfg))):
-        out[name] = final_state(compile_model(der, robot), gait, robot, name=f"sensitivity_{name}_gait",
-                                integrator=integ)
-    return {
-        "y_gait_net_y": abs(out["y"][1]),
-        "x_gait_net_x": out["x"][0],
-        "x_gait_net_y": out["x"][1],
-        "x_gait_net_theta": out["x"][2],
-    }
+        end = final_state(compile_model(der, robot), gait, robot, name=f"sensitivity_{name}_gait", integrator=integ)
+        net[name] = dict(zip(("x", "y", "theta"), end[:3]))
+    return _claims_from(net["y"], net["x"])
 
 
 def _roller_quantities(der, cfg: dict) -> dict:
     from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
     from .roller import exact_roller, simulate_exact
-    from .simulation import STIFF
+    from .simulation import STIFF, simulate_specialised
 
     exact = exact_roller(der)
     pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     out = {}
     for gname, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg, **pen)),
                                ("x", x_gait_from(cfg), x_gait_robot(cfg, **pen))):
-        p = net_motion(_specialised_sim(der, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"],
-                                        integrator=STIFF))
+        p = net_motion(simulate_specialised(der, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"],
+                                            integrator=STIFF))
         e = net_motion(simulate_exact(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"]))
-        out[f"roller_{gname}_gait_distance_penalty"] = float(np.hypot(p["x"], p["y"]))
-        out[f"roller_{gname}_gait_distance_exact"] = float(np.hypot(e["x"], e["y"]))
+        out |= _roller_from(gname, p, e)
     return out
 
 
 def _baseline_gait_quantities(sims: dict) -> dict:
-    ny, nx = net_motion(sims["y_gait"]), net_motion(sims["x_gait"])
-    return {"y_gait_net_y": abs(ny["y"]), "x_gait_net_x": nx["x"], "x_gait_net_y": nx["y"],
-            "x_gait_net_theta": nx["theta"]}
+    return _claims_from(net_motion(sims["y_gait"]), net_motion(sims["x_gait"]))
 
 
 def _baseline_roller_quantities(sims: dict) -> dict:
     out = {}
     for g in ("y", "x"):
-        p, e = net_motion(sims[f"roller_{g}_gait"]), net_motion(sims[f"roller_exact_{g}_gait"])
-        out[f"roller_{g}_gait_distance_penalty"] = float(np.hypot(p["x"], p["y"]))
-        out[f"roller_{g}_gait_distance_exact"] = float(np.hypot(e["x"], e["y"]))
+        out |= _roller_from(g, net_motion(sims[f"roller_{g}_gait"]), net_motion(sims[f"roller_exact_{g}_gait"]))
     return out
 
 
