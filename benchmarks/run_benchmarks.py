@@ -9,10 +9,10 @@ The same measurement runs as the Snakemake target `benchmarks`.
 import argparse
 from pathlib import Path
 
-from paperrepro.benchmarking import run_benchmarks
 from paperrepro.config import check_config
-from paperrepro.derivation import derive_upm
 from paperrepro.io import write_csv
+from paperrepro.model.derivation import derive_upm
+from paperrepro.studies.benchmarking import run_benchmarks
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -9,14 +9,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="session")
 def der2():
-    from paperrepro.derivation import derive_upm
+    from paperrepro.model.derivation import derive_upm
 
     return derive_upm(2)
 
 
 @pytest.fixture(scope="session")
 def model2(der2):
-    from paperrepro.numeric import compile_model
+    from paperrepro.model.numeric import compile_model
 
     return compile_model(der2)
 
@@ -74,13 +74,13 @@ def tiny_project(tmp_path_factory):
 @pytest.fixture(scope="session")
 def der3():
     """Three identical links, general pads (the pipeline's three-link derivation)."""
-    from paperrepro.derivation import derive_upm
+    from paperrepro.model.derivation import derive_upm
 
     return derive_upm(3, identical=True)
 
 
 @pytest.fixture(scope="session")
 def model3(der3):
-    from paperrepro.numeric import compile_model
+    from paperrepro.model.numeric import compile_model
 
     return compile_model(der3)

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from paperrepro import gaits
-from paperrepro.batch import BatchModel, batch_net_motion, dp54
-from paperrepro.numeric import Robot
-from paperrepro.simulation import simulate
-from paperrepro.sweep import merge_chunks, sweep_chunk, sweep_grid
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.batch import BatchModel, batch_net_motion, dp54
+from paperrepro.dynamics.simulation import simulate
+from paperrepro.model.robot import Robot
+from paperrepro.studies.sweeps import merge_chunks, sweep_chunk, sweep_grid
 
 
 @pytest.fixture(scope="module")
@@ -53,16 +53,28 @@ def test_x_gait_batch_matches_reference(model2, bm):
 
 
 def test_symmetric_reduction_refuses_asymmetric_pads(bm):
-    robots = {"M": (1.0, 1.0), "J": (1 / 12, 1 / 12), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (1.0, 1.0),
-              "d": (np.array([0.3]), np.array([0.5]))}
+    robots = {
+        "M": (1.0, 1.0),
+        "J": (1 / 12, 1 / 12),
+        "L": (1.0, 1.0),
+        "mu": (0.5, 0.5),
+        "nu": (1.0, 1.0),
+        "d": (np.array([0.3]), np.array([0.5])),
+    }
     with pytest.raises(ValueError, match="d1 = -d2"):
         batch_net_motion(bm, gaits.y_gait(), robots, symmetric_pads=True)
 
 
 def test_refuses_other_links(bm):
     """The factored coefficients hold for the links they were built for only."""
-    robots = {"M": (1.0, 1.0), "J": (0.1, 0.1), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (1.0, 1.0),
-              "d": (np.array([0.3]), np.array([0.3]))}
+    robots = {
+        "M": (1.0, 1.0),
+        "J": (0.1, 0.1),
+        "L": (1.0, 1.0),
+        "mu": (0.5, 0.5),
+        "nu": (1.0, 1.0),
+        "d": (np.array([0.3]), np.array([0.3])),
+    }
     with pytest.raises(ValueError, match=r"batch model built for J = \(0.0833"):
         batch_net_motion(bm, gaits.x_gait(), robots)
 
@@ -79,7 +91,11 @@ def test_factored_coefficients_equal_the_derived_ones(der2):
     d = rng.uniform(-2, 2, (2, n))
     P = [np.full(n, v) for v in links.values()[:6]] + [mu[0], mu[1], nu[0], nu[1], d[0], d[1]]
     mono = bm.monomials(P)
-    exprs = list(der2.drift) + list(der2.push) + [der2.cross[(2, "dphi1", "omega")], der2.cross.get((2, "dphi1", "dphi1"), 0)]
+    exprs = (
+        list(der2.drift)
+        + list(der2.push)
+        + [der2.cross[(2, "dphi1", "omega")], der2.cross.get((2, "dphi1", "dphi1"), 0)]
+    )
     direct = sp.lambdify([der2.phi[0], der2.param_symbols()], exprs, modules="numpy")
     for phi in (-1.2, 0.0, 0.4, 2.9):
         AD, AP, cw, cpp = bm.coefficients(phi, mono)

@@ -17,8 +17,15 @@ def test_cluster_generic_sweep_equals_local(tiny_project):
     pytest.importorskip("snakemake_executor_plugin_cluster_generic")
     cfg = TINY | SWEEP
     target = "results/{run}/sweep/y_gait.csv"
-    cmd = [sys.executable, "-m", "snakemake", target.format(run="cluster"), "--profile", "profiles/cluster-local",
-           "--config"] + [f"{k}={v}" for k, v in (cfg | {"run": "cluster"}).items()]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        target.format(run="cluster"),
+        "--profile",
+        "profiles/cluster-local",
+        "--config",
+    ] + [f"{k}={v}" for k, v in (cfg | {"run": "cluster"}).items()]
     proc = subprocess.run(cmd, cwd=tiny_project, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr[-3000:]
     submitted = (tiny_project / ".snakemake" / "cluster-local-submitted.txt").read_text().splitlines()

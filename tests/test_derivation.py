@@ -5,8 +5,9 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from paperrepro.derivation import PAD_CASES, coefficient_table, derive_upm, reduced_terms_table, shape_map
-from paperrepro.erratum import PRINTED, derived_expression
+from paperrepro.model.derivation import derive_upm, shape_map
+from paperrepro.model.erratum import PRINTED, derived_expression
+from paperrepro.model.tables import PAD_CASES, coefficient_table, reduced_terms_table
 
 # per-link values deliberately unequal so no symmetry hides a wrong index
 VALS = {"M": (1.3, 0.7), "J": (0.11, 0.05), "L": (0.9, 1.2), "mu": (0.4, 0.8), "nu": (1.1, 1.7), "d": (-0.3, 0.6)}
@@ -143,7 +144,7 @@ def test_n_links_validated():
 )
 def test_ratio_parity_without_definite_numerator_or_denominator(make, expected):
     """Numerator and denominator share a factor of no parity: only the exact ratio test decides."""
-    from paperrepro.derivation import ratio_parity
+    from paperrepro.model.trig import ratio_parity
 
     p1, p2 = sp.symbols("phi1 phi2", real=True)
     assert ratio_parity(make(p1, p2), [p1, p2], {0}) == expected

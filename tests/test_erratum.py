@@ -2,9 +2,9 @@
 
 import sympy as sp
 
-from paperrepro import erratum
-from paperrepro.derivation import M, mu, nu
-from paperrepro.erratum import PRINTED, PrintedExpression, erratum_table
+from paperrepro.model import erratum
+from paperrepro.model.derivation import M, mu, nu
+from paperrepro.model.erratum import PRINTED, PrintedExpression, erratum_table
 
 
 def test_table_covers_every_printed_location(der2):

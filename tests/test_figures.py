@@ -5,15 +5,22 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from paperrepro import figures
-from paperrepro.numeric import Robot
+from paperrepro.model.robot import Robot
+from paperrepro.present import figures
 
 
 def _sim(n=301, duration=30.0, seed=0):
     rng = np.random.default_rng(seed)
     t = np.linspace(0, duration, n)
-    return pd.DataFrame({"t": t, "x": np.cumsum(rng.normal(size=n)) * 1e-3, "y": np.sin(t / 5),
-                         "theta": 0.1 * np.cos(t / 3), "phi": np.clip(t / 5, 0, 1)})
+    return pd.DataFrame(
+        {
+            "t": t,
+            "x": np.cumsum(rng.normal(size=n)) * 1e-3,
+            "y": np.sin(t / 5),
+            "theta": 0.1 * np.cos(t / 3),
+            "phi": np.clip(t / 5, 0, 1),
+        }
+    )
 
 
 def test_forward_reverse_lines_are_the_data():
@@ -74,7 +81,9 @@ def test_push_regions_panels():
     dL = np.linspace(-2, 2, 5)
     ratio = np.logspace(-1, 1, 4)
     grid = np.full((4, 5), 1.0)
-    fig = figures.plot_push_regions(dL, ratio, grid, grid * 0.5, {"dL": -1 / 3, "ratio": 0.5, "derived": 1.0, "printed": 0.5})
+    fig = figures.plot_push_regions(
+        dL, ratio, grid, grid * 0.5, {"dL": -1 / 3, "ratio": 0.5, "derived": 1.0, "printed": 0.5}
+    )
     assert fig.axes[0].get_yscale() == "log"
     assert fig.axes[0].get_xlabel() == "d / L"
 

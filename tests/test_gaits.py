@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paperrepro import gaits
+from paperrepro.dynamics import gaits
 
 
 @pytest.mark.parametrize("kind", gaits.SIGMOIDS)

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paperrepro.numeric import CompiledModel, Robot, compile_model
+from paperrepro.model.numeric import CompiledModel, compile_model
+from paperrepro.model.robot import Robot
 
 ROBOT = Robot((1.3, 0.7), (0.11, 0.05), (0.9, 1.2), (0.4, 0.8), (1.1, 1.7), (-0.3, 0.6))
 
@@ -21,23 +22,26 @@ def test_specialised_equals_generic(der2, model2, free):
     spec = compile_model(der2, ROBOT, free=free)
     p = ROBOT.values()
     for state, phi, dphi, ddphi in _samples():
-        assert_allclose(spec.rhs(state, phi, dphi, ddphi, p), model2.rhs(state, phi, dphi, ddphi, p),
-                        rtol=1e-12, atol=1e-13)
-        assert_allclose(spec.jac(state, phi, dphi, ddphi, p), model2.jac(state, phi, dphi, ddphi, p),
-                        rtol=1e-12, atol=1e-13)
+        assert_allclose(
+            spec.rhs(state, phi, dphi, ddphi, p), model2.rhs(state, phi, dphi, ddphi, p), rtol=1e-12, atol=1e-13
+        )
+        assert_allclose(
+            spec.jac(state, phi, dphi, ddphi, p), model2.jac(state, phi, dphi, ddphi, p), rtol=1e-12, atol=1e-13
+        )
 
 
 def test_free_parameters_stay_arguments(der2, model2):
     spec = compile_model(der2, ROBOT, free=("d1", "d2"))
     other = ROBOT.replace(d=(0.9, -1.4)).values()
     state, phi, dphi, ddphi = next(_samples())
-    assert_allclose(spec.rhs(state, phi, dphi, ddphi, other), model2.rhs(state, phi, dphi, ddphi, other),
-                    rtol=1e-12, atol=1e-13)
+    assert_allclose(
+        spec.rhs(state, phi, dphi, ddphi, other), model2.rhs(state, phi, dphi, ddphi, other), rtol=1e-12, atol=1e-13
+    )
 
 
 def test_specialised_model_refuses_other_robots(der2):
-    from paperrepro import gaits
-    from paperrepro.simulation import simulate
+    from paperrepro.dynamics import gaits
+    from paperrepro.dynamics.simulation import simulate
 
     spec = compile_model(der2, ROBOT)
     with pytest.raises(ValueError, match=r"mismatch: the model is specialised to nu2 = 1.7, got nu2 = 2.0"):
@@ -57,6 +61,8 @@ def test_jacobian_is_derivative_of_rhs(model2):
         for j in range(8):
             e = np.zeros(8)
             e[j] = 1e-6
-            fd = (model2.rhs(np.add(state, e), phi, dphi, ddphi, p) - model2.rhs(np.subtract(state, e), phi, dphi,
-                                                                                 ddphi, p)) / 2e-6
+            fd = (
+                model2.rhs(np.add(state, e), phi, dphi, ddphi, p)
+                - model2.rhs(np.subtract(state, e), phi, dphi, ddphi, p)
+            ) / 2e-6
             assert_allclose(J[:, j], fd, rtol=1e-6, atol=1e-6)

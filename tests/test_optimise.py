@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paperrepro.optimise import (
+from paperrepro.studies.optimise import (
     TOL_REST,
     TOL_THETA,
     TOL_Y,

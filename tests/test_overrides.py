@@ -29,8 +29,11 @@ def sm(project, *args, config=None, check=True, quiet=True):
 
 
 def tree_hashes(folder: Path) -> dict:
-    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(folder.rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
 
 
 def job_stats(text: str) -> dict:
@@ -52,10 +55,12 @@ def project(tiny_project):
 
 def test_override_run_is_isolated(project):
     before = tree_hashes(project / "results" / "tiny") | {
-        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()}
+        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()
+    }
     sm(project, config=TINY | {"run": "soft", "mu": 0.3, "nu": 2, "d": 0.5})
     after = tree_hashes(project / "results" / "tiny") | {
-        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()}
+        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()
+    }
     assert before == after
     html = (project / "report" / "soft" / "index.html").read_text()
     assert "<code>mu</code> = 0.3 (paper 0.5)" in html and "<code>nu</code> = 2 (paper 1)" in html
@@ -69,8 +74,12 @@ def test_override_run_is_isolated(project):
 def test_configfile_override(project, tmp_path):
     my = tmp_path / "my.yaml"
     my.write_text(yaml.safe_dump(TINY | {"run": "fromfile", "nu": 1.5}))
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(my)],
-                          cwd=project, capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--configfile", str(my)],
+        cwd=project,
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "results/fromfile/" in proc.stdout
 
@@ -83,10 +92,16 @@ def test_noop_rerun_does_nothing(project):
 @pytest.mark.parametrize(
     "change, expected, absent",
     [
-        ({"s": 9.0}, {"simulate_experiment", "plot_fig05", "compute_claims", "build_report", "study_roller"},
-         {"derive_equations", "tabulate_terms", "compare_erratum", "plot_fig04", "plot_fig08"}),
-        ({"roller_nu": 5000.0}, {"simulate_experiment", "study_roller", "plot_fig12", "compute_claims", "build_report"},
-         {"derive_equations", "plot_fig05", "plot_fig03", "check_symmetry", "plot_fig09"}),
+        (
+            {"s": 9.0},
+            {"simulate_experiment", "plot_fig05", "compute_claims", "build_report", "study_roller"},
+            {"derive_equations", "tabulate_terms", "compare_erratum", "plot_fig04", "plot_fig08"},
+        ),
+        (
+            {"roller_nu": 5000.0},
+            {"simulate_experiment", "study_roller", "plot_fig12", "compute_claims", "build_report"},
+            {"derive_equations", "plot_fig05", "plot_fig03", "check_symmetry", "plot_fig09"},
+        ),
     ],
 )
 def test_parameter_change_reruns_exactly_its_rules(project, change, expected, absent):
@@ -134,10 +149,17 @@ def test_outputs_are_deterministic(project):
 
 def test_killed_run_restarts_and_completes(project):
     cfg = TINY | {"run": "killed", "mu": 0.4}
-    targets = [f"results/killed/simulate/{e}.csv" for e in ("y_gait", "x_gait", "x_gait_cycles", "y_gait_cycles",
-                                                            "roller_x_gait")]
-    proc = subprocess.Popen(snakemake_cmd(*targets, config=cfg), cwd=project, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
+    targets = [
+        f"results/killed/simulate/{e}.csv"
+        for e in ("y_gait", "x_gait", "x_gait_cycles", "y_gait_cycles", "roller_x_gait")
+    ]
+    proc = subprocess.Popen(
+        snakemake_cmd(*targets, config=cfg),
+        cwd=project,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     sims = project / "results" / "killed" / "simulate"
     deadline = time.time() + 60
     while time.time() < deadline and not (sims.exists() and any(sims.glob("*.csv"))):
@@ -154,10 +176,11 @@ def test_killed_run_restarts_and_completes(project):
 
 
 def test_two_runs_at_once(project):
-    cmds = [snakemake_cmd(f"results/par{k}/analyse/claims.csv", config=TINY | {"run": f"par{k}", "nu": 1.0 + k})
-            for k in (1, 2)]
-    procs = [subprocess.Popen(c, cwd=project, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-             for c in cmds]
+    cmds = [
+        snakemake_cmd(f"results/par{k}/analyse/claims.csv", config=TINY | {"run": f"par{k}", "nu": 1.0 + k})
+        for k in (1, 2)
+    ]
+    procs = [subprocess.Popen(c, cwd=project, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in cmds]
     outs = [p.communicate(timeout=600) for p in procs]
     for p, (_, err) in zip(procs, outs):
         assert p.returncode == 0, err[-2000:]

@@ -10,31 +10,62 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 
-from paperrepro import report  # noqa: E402
-from paperrepro.analysis import CLAIM_COLUMNS  # noqa: E402
 from paperrepro.config import check_config, paper_defaults  # noqa: E402
+from paperrepro.present import report
+from paperrepro.studies.claims import CLAIM_COLUMNS
 
 
 @pytest.fixture
 def inputs(tmp_path):
     claims = pd.DataFrame(
-        [["c1", "Sec. 1", "a claim", 1.0, 1.0, 0.0, 0.0, 0.1, "reproduced", "i1"],
-         ["c2", "Sec. 2", "another", 1.0, 2.0, 1.0, 1.0, 0.1, "not_reproduced", "i2"],
-         ["c3", "Sec. 3", "third", "larger", "yes", None, None, "exact", "qualitative", "i3"]],
+        [
+            ["c1", "Sec. 1", "a claim", 1.0, 1.0, 0.0, 0.0, 0.1, "reproduced", "i1"],
+            ["c2", "Sec. 2", "another", 1.0, 2.0, 1.0, 1.0, 0.1, "not_reproduced", "i2"],
+            ["c3", "Sec. 3", "third", "larger", "yes", None, None, "exact", "qualitative", "i3"],
+        ],
         columns=CLAIM_COLUMNS,
     )
-    sym = pd.DataFrame([
-        {"kind": "symbolic", "pads": "general", "choice": "(+1, -1, -1)", "equation": "x", "term": "drift_x",
-         "coefficient_parity": 1, "variable_sign": 1, "product": 1, "lhs_sign": 1, "consistent": True,
-         "choice_valid": True, "quantity": "", "residual": None},
-        {"kind": "numeric", "pads": "d1=d2", "choice": None, "equation": None, "term": None, "coefficient_parity": None,
-         "variable_sign": None, "product": None, "lhs_sign": None, "consistent": None, "choice_valid": None,
-         "quantity": "max|x(r) - x(r_bar)|", "residual": 0.0},
-    ])
-    err = pd.DataFrame([["Sec. 4.2", "x:drift_x", "a", "b", False, "mu and nu swapped"]],
-                       columns=["location", "term", "printed", "derived", "agrees", "note"])
-    terms = pd.DataFrame([[2, "general", "x", "drift_x", "-mu/M"]],
-                         columns=["n_links", "pads", "equation", "term", "expression"])
+    sym = pd.DataFrame(
+        [
+            {
+                "kind": "symbolic",
+                "pads": "general",
+                "choice": "(+1, -1, -1)",
+                "equation": "x",
+                "term": "drift_x",
+                "coefficient_parity": 1,
+                "variable_sign": 1,
+                "product": 1,
+                "lhs_sign": 1,
+                "consistent": True,
+                "choice_valid": True,
+                "quantity": "",
+                "residual": None,
+            },
+            {
+                "kind": "numeric",
+                "pads": "d1=d2",
+                "choice": None,
+                "equation": None,
+                "term": None,
+                "coefficient_parity": None,
+                "variable_sign": None,
+                "product": None,
+                "lhs_sign": None,
+                "consistent": None,
+                "choice_valid": None,
+                "quantity": "max|x(r) - x(r_bar)|",
+                "residual": 0.0,
+            },
+        ]
+    )
+    err = pd.DataFrame(
+        [["Sec. 4.2", "x:drift_x", "a", "b", False, "mu and nu swapped"]],
+        columns=["location", "term", "printed", "derived", "agrees", "note"],
+    )
+    terms = pd.DataFrame(
+        [[2, "general", "x", "drift_x", "-mu/M"]], columns=["n_links", "pads", "equation", "term", "expression"]
+    )
     paths = {}
     for name, df in (("claims", claims), ("symmetry", sym), ("erratum", err), ("terms", terms)):
         paths[name] = tmp_path / f"{name}.csv"
@@ -60,7 +91,7 @@ def test_report_is_complete_and_offline(inputs, tmp_path):
     for n in report.FIGURE_CAPTIONS:
         assert f"id='fig{n}'" in text
     assert "1 of 3 claims reproduced, 1 not reproduced, 1 qualitative." in text
-    assert "<tr class=\"not_reproduced\">" in text
+    assert '<tr class="not_reproduced">' in text
     assert "mu and nu swapped" in text and "Table 1" in text
     # no network: no http(s) URLs in src/href, no external scripts or stylesheets
     assert not re.search(r"""(src|href)\s*=\s*['"]?(https?:)?//""", text)
@@ -84,8 +115,14 @@ def test_report_renders_in_headless_chromium(inputs, tmp_path):
     with sync_api.sync_playwright() as p:
         browser = p.chromium.launch(
             executable_path=_chromium(),
-            args=["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-                  "--no-first-run", "--disable-sync"],
+            args=[
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--no-first-run",
+                "--disable-sync",
+            ],
         )
         page = browser.new_page()
         page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from paperrepro import gaits
-from paperrepro.numeric import Robot
-from paperrepro.roller import exact_roller, simulate_exact, trajectory_distance
-from paperrepro.simulation import STIFF, simulate
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.roller import exact_roller, simulate_exact, trajectory_distance
+from paperrepro.dynamics.simulation import STIFF, simulate
+from paperrepro.model.robot import Robot
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def test_penalty_converges_to_exact_at_rate_one_over_nu(der2, model2, exact):
 def test_exact_model_rejects_more_links():
     from types import SimpleNamespace
 
-    from paperrepro.roller import ExactRoller
+    from paperrepro.dynamics.roller import ExactRoller
 
     with pytest.raises(ValueError, match="two links"):
         ExactRoller(SimpleNamespace(m=2))

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from paperrepro.sensitivity import residual_decay_rate, sensitivity_study
+from paperrepro.studies.sensitivity import residual_decay_rate, sensitivity_study
 
 
 @pytest.fixture(scope="module")
@@ -33,14 +33,15 @@ def test_drift_averages_do_not_depend_on_the_gait(sens):
 
 def test_baseline_experiments_stand_in_for_the_run_setting(der2, model2, paper_cfg, sens):
     """Rows at the run's own setting read from the experiments equal the integrated ones (1e-9)."""
-    from paperrepro.experiments import build_experiment, experiment_params
-    from paperrepro.simulation import simulate
+    from paperrepro.dynamics.simulation import simulate
+    from paperrepro.studies.experiments import build_experiment, experiment_params
 
     sims = {}
     for name in ("y_gait", "x_gait"):
         robot, gait, integ = build_experiment(name, experiment_params(name, paper_cfg))
         sims[name] = simulate(model2, gait, robot, integrator=integ)
-    reused = sensitivity_study(der2, paper_cfg, s_grid=(3.0, 5.0, 10.0), locked_grid=(5.0, 10.0, 20.0),
-                               roller=False, baseline=sims)
+    reused = sensitivity_study(
+        der2, paper_cfg, s_grid=(3.0, 5.0, 10.0), locked_grid=(5.0, 10.0, 20.0), roller=False, baseline=sims
+    )
     assert list(reused.quantity) == list(sens.quantity)
     np.testing.assert_allclose(reused.result.to_numpy(), sens.result.to_numpy(), rtol=1e-9, atol=1e-9)

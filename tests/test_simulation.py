@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from paperrepro import gaits
-from paperrepro.experiments import build_experiment, experiment_params
-from paperrepro.numeric import Robot
-from paperrepro.simulation import COLUMNS, SimulationError, simulate
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.simulation import COLUMNS, SimulationError, simulate
+from paperrepro.model.robot import Robot
+from paperrepro.studies.experiments import build_experiment, experiment_params
 
 
 def _run(model, name, cfg, **over):
@@ -99,7 +99,7 @@ def test_robot_validation():
 
 def test_final_state_is_the_last_sample(model2, paper_cfg):
     """final_state integrates the same segments as simulate without sampling: same end (1e-9)."""
-    from paperrepro.simulation import final_state
+    from paperrepro.dynamics.simulation import final_state
 
     p = experiment_params("x_gait", paper_cfg)
     robot, gait, integ = build_experiment("x_gait", p)
@@ -117,7 +117,7 @@ def test_flat_start_of_a_step_is_not_stepped_over(model2, kind):
     bounded by Gait.max_step, the net motion and the dissipated energy agree with DOP853 at
     rtol 1e-11 to 1e-6 (relative for the energy).
     """
-    from paperrepro.simulation import Integrator, final_state
+    from paperrepro.dynamics.simulation import Integrator, final_state
 
     g = gaits.Gait((gaits.sigmoid_step(0.0, 10.0, 0.0, 1.5, s=20.0, kind=kind),), 10.0, "steep")
     robot = Robot.two_link(d1=-1.0, d2=1.0)

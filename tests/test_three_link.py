@@ -5,13 +5,15 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from paperrepro import gaits
-from paperrepro.analysis import symmetry_table
-from paperrepro.derivation import _Trig, derive_upm, identical_substitution
-from paperrepro.kinematics import pose
-from paperrepro.numeric import Robot
-from paperrepro.simulation import VISCOUS, simulate
-from paperrepro.three_link import (
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.simulation import VISCOUS, simulate
+from paperrepro.model.derivation import derive_upm
+from paperrepro.model.kinematics import pose
+from paperrepro.model.robot import Robot
+from paperrepro.model.tables import identical_substitution
+from paperrepro.model.trig import Trig
+from paperrepro.studies.symmetry import symmetry_table
+from paperrepro.studies.three_link import (
     joint_amplitude,
     prop1_numeric,
     symmetry_check,
@@ -47,11 +49,23 @@ def test_pad_velocities_match_finite_differences_of_kinematics(der3, seed):
     R = np.array([[np.cos(q[2]), -np.sin(q[2])], [np.sin(q[2]), np.cos(q[2])]])
     xi = R.T @ qd[:2]
     sub = identical_substitution(der3, "general")
-    vals = {sp.Symbol("M", positive=True): 1.3, sp.Symbol("J", positive=True): 0.11,
-            sp.Symbol("L", positive=True): 0.9, sp.Symbol("mu", positive=True): 0.4,
-            sp.Symbol("nu", positive=True): 1.7}
-    point = {der3.xi[0]: xi[0], der3.xi[1]: xi[1], der3.xi[2]: qd[2], der3.phi[0]: q[3], der3.phi[1]: q[4],
-             der3.dphi[0]: qd[3], der3.dphi[1]: qd[4], **dict(zip(der3.params["d"], PADS))}
+    vals = {
+        sp.Symbol("M", positive=True): 1.3,
+        sp.Symbol("J", positive=True): 0.11,
+        sp.Symbol("L", positive=True): 0.9,
+        sp.Symbol("mu", positive=True): 0.4,
+        sp.Symbol("nu", positive=True): 1.7,
+    }
+    point = {
+        der3.xi[0]: xi[0],
+        der3.xi[1]: xi[1],
+        der3.xi[2]: qd[2],
+        der3.phi[0]: q[3],
+        der3.phi[1]: q[4],
+        der3.dphi[0]: qd[3],
+        der3.dphi[1]: qd[4],
+        **dict(zip(der3.params["d"], PADS)),
+    }
     for i in range(3):
         e = np.array([np.cos(alpha[i]), np.sin(alpha[i])])
         n = np.array([-e[1], e[0]])
@@ -85,7 +99,7 @@ def test_identical_links_flag_gives_the_substituted_general_equations():
     sub = identical_substitution(gen, "general")
     rng = np.random.default_rng(3)
     for a, b in zip(list(gen.drift) + list(gen.push), list(ide.drift) + list(ide.push)):
-        diff = (a.subs(sub) - b)
+        diff = a.subs(sub) - b
         syms = sorted(diff.free_symbols, key=str)
         f = sp.lambdify(syms, diff, "numpy")
         for _ in range(3):
@@ -93,12 +107,12 @@ def test_identical_links_flag_gives_the_substituted_general_equations():
 
 
 def test_trig_algebra_products_and_flips():
-    """_Trig products and phi-flips agree with direct evaluation."""
+    """Trig products and phi-flips agree with direct evaluation."""
     p1, p2 = sp.symbols("p1 p2", real=True)
     a = sp.Symbol("a")
     e1 = 3 * sp.cos(p1 - 2 * p2) + a * sp.sin(p1) - 2
     e2 = sp.sin(2 * p1 + p2) - a * sp.cos(p2)
-    A, B = _Trig.from_expr(e1, [p1, p2]), _Trig.from_expr(e2, [p1, p2])
+    A, B = Trig.from_expr(e1, [p1, p2]), Trig.from_expr(e2, [p1, p2])
     prod = (A * B).expr([p1, p2])
     flip = A.flipped({1}).expr([p1, p2])
     rng = np.random.default_rng(0)
@@ -107,7 +121,7 @@ def test_trig_algebra_products_and_flips():
         assert_allclose(float(prod.subs(v)), float((e1 * e2).subs(v)), rtol=1e-12)
         assert_allclose(float(flip.subs(v)), float(e1.subs(p2, -p2).subs(v)), rtol=1e-12)
     with pytest.raises(ValueError, match="not linear"):
-        _Trig.from_expr(sp.cos(p1) * sp.sin(p2), [p1, p2])
+        Trig.from_expr(sp.cos(p1) * sp.sin(p2), [p1, p2])
 
 
 def test_y_gait_pads_are_the_mirror_symmetric_ones(der3):

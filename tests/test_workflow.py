@@ -10,6 +10,7 @@ from .conftest import run_snakemake
 
 pytestmark = pytest.mark.e2e
 
+
 @pytest.fixture(scope="module")
 def project(tiny_project):
     return tiny_project
@@ -29,8 +30,14 @@ def test_tiny_run_makes_the_contract_files(tiny_run):
     assert list(terms.columns) == ["n_links", "pads", "equation", "term", "expression"]
     err = pd.read_csv(tiny_run / "derive" / "erratum.csv")
     assert list(err.columns) == ["location", "term", "printed", "derived", "agrees", "note"]
-    for exp, end in [("fig3_forward", 2.0), ("fig3_reverse", 2.0), ("y_gait", 4.0), ("x_gait", 16.0),
-                     ("roller_y_gait", 4.0), ("roller_x_gait", 16.0)]:
+    for exp, end in [
+        ("fig3_forward", 2.0),
+        ("fig3_reverse", 2.0),
+        ("y_gait", 4.0),
+        ("x_gait", 16.0),
+        ("roller_y_gait", 4.0),
+        ("roller_x_gait", 16.0),
+    ]:
         df = pd.read_csv(tiny_run / "simulate" / f"{exp}.csv")
         assert {"t", "x", "y", "theta", "phi"} <= set(df.columns)
         assert df.t.iloc[0] == 0.0 and abs(df.t.iloc[-1] - end) < 1e-9
@@ -39,14 +46,27 @@ def test_tiny_run_makes_the_contract_files(tiny_run):
 
 
 def test_tiny_run_analysis_figures_report(tiny_run):
-    from paperrepro.analysis import CLAIM_COLUMNS
+    from paperrepro.studies.claims import CLAIM_COLUMNS
 
     claims = pd.read_csv(tiny_run / "analyse" / "claims.csv")
     assert list(claims.columns) == CLAIM_COLUMNS
-    design_ids = {"prop1_x_even", "prop1_y_odd", "prop1_theta_odd", "table1_unique_choice", "pads_y_gait",
-                  "pads_x_gait", "y_gait_net_y", "y_gait_net_x_theta", "drift_time_constants", "locked_duration",
-                  "x_gait_net_x", "x_gait_net_y", "x_gait_net_theta", "roller_y_gait_no_motion",
-                  "roller_x_gait_larger"}
+    design_ids = {
+        "prop1_x_even",
+        "prop1_y_odd",
+        "prop1_theta_odd",
+        "table1_unique_choice",
+        "pads_y_gait",
+        "pads_x_gait",
+        "y_gait_net_y",
+        "y_gait_net_x_theta",
+        "drift_time_constants",
+        "locked_duration",
+        "x_gait_net_x",
+        "x_gait_net_y",
+        "x_gait_net_theta",
+        "roller_y_gait_no_motion",
+        "roller_x_gait_larger",
+    }
     assert design_ids <= set(claims.claim_id)
     assert set(claims.status) <= {"reproduced", "not_reproduced", "qualitative"}
     # tiny gaits change the paper's parameters: their paper values are not judged

@@ -28,8 +28,10 @@ def cmd_view(args) -> int:
     path = _root(args.root) / "report" / run / "index.html"
     if not path.exists():
         build = "snakemake --cores 2 report" + ("" if run == "paper" else f" --config run={run}")
-        print(f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n  {build}",
-              file=sys.stderr)
+        print(
+            f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n  {build}",
+            file=sys.stderr,
+        )
         return 1
     print(path)
     if not args.no_browser:
@@ -39,7 +41,7 @@ def cmd_view(args) -> int:
 
 def run_table(root: Path) -> pd.DataFrame:
     """Runs under ``results/`` with their parameters (differences from the paper's) and claim counts."""
-    from .config import paper_defaults
+    from paperrepro.config import paper_defaults
 
     rows = []
     defaults = paper_defaults()

@@ -62,9 +62,7 @@ def _coerce(key: str, value, spec: dict):
                 try:
                     value = float(value) if kind == "number" else int(value)
                 except ValueError:
-                    raise ConfigError(
-                        f"config key '{key}': {value!r} is not {_range_text(spec)}"
-                    ) from None
+                    raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}") from None
             else:
                 raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}")
         if kind == "integer" and float(value) != int(value):
@@ -129,7 +127,11 @@ def _cross_checks(cfg: dict) -> None:
         f"{cfg['sweep_ratio_max']}: need min < max",
     )
     need(abs(cfg["A"]) <= math.pi, f"config key 'A' = {cfg['A']} is out of range: must be a number with |A| <= pi")
-    for key, dur in (("kappa", 2 * cfg["kappa"]), ("x_period", 4 * cfg["x_period"]), ("fig3_duration", cfg["fig3_duration"])):
+    for key, dur in (
+        ("kappa", 2 * cfg["kappa"]),
+        ("x_period", 4 * cfg["x_period"]),
+        ("fig3_duration", cfg["fig3_duration"]),
+    ):
         steps = dur / cfg["dt"]
         need(
             abs(steps - round(steps)) < 1e-6,
@@ -179,9 +181,7 @@ def check_config(config: dict, schema: dict | None = None) -> dict:
     props = schema["properties"]
     unknown = sorted(set(config) - set(props))
     if unknown:
-        raise ConfigError(
-            f"unknown config key '{unknown[0]}': allowed keys are " + ", ".join(sorted(props))
-        )
+        raise ConfigError(f"unknown config key '{unknown[0]}': allowed keys are " + ", ".join(sorted(props)))
     defaults = paper_defaults(schema)
     cfg = dict(defaults)
     for key, value in config.items():

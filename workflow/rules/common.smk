@@ -1,13 +1,13 @@
 import sys
 from pathlib import Path
 
-from paperrepro.analysis import CLAIM_EXPERIMENTS, claim_params
+from paperrepro.studies.claims import CLAIM_EXPERIMENTS, claim_params
 from paperrepro import precompile
 from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
-from paperrepro.experiments import EXPERIMENTS, experiment_params, n_links
-from paperrepro.figures import FIGURES, figure_params
+from paperrepro.studies.experiments import EXPERIMENTS, experiment_params, n_links
+from paperrepro.present.figures import FIGURES, figure_params
 from paperrepro.runlock import RunLocked, acquire, release
-from paperrepro.sweep import SWEEP_KEYS
+from paperrepro.studies.sweeps import SWEEP_KEYS
 
 _SCHEMA = load_schema(Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)

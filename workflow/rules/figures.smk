@@ -1,5 +1,5 @@
 # One rule per paper figure. All share workflow/scripts/plot_figure.py: the figure's
-# logic is paperrepro.figures.figure_NN, so per-figure scripts would be identical.
+# logic is paperrepro.present.figures.figure_NN, so per-figure scripts would be identical.
 
 
 rule plot_fig02:

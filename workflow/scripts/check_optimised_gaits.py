@@ -1,7 +1,7 @@
 """Rule check_optimised_gaits: independent re-simulation of each optimum, compared with the paper's x-gait."""
 
 from paperrepro.io import logged, write_csv
-from paperrepro.optimise import check_from_files
+from paperrepro.studies.optimise import check_from_files
 
 with logged(snakemake.log[0]):
     tables = check_from_files(dict(snakemake.input.items()), dict(snakemake.params.values))

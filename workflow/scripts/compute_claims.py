@@ -1,7 +1,7 @@
 """Rule compute_claims: claims.csv, every claim of the paper against the pipeline's outputs."""
 
-from paperrepro.analysis import claims_from_files
 from paperrepro.io import logged, write_csv
+from paperrepro.studies.claims import claims_from_files
 
 with logged(snakemake.log[0]):
     write_csv(claims_from_files(dict(snakemake.input.items()), dict(snakemake.params.values)), snakemake.output[0])

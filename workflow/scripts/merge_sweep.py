@@ -1,7 +1,7 @@
 """Rule merge_sweep: the chunks of one sweep back into one table in grid order."""
 
 from paperrepro.io import logged, read_csv, write_csv
-from paperrepro.sweep import merge_chunks
+from paperrepro.studies.sweeps import merge_chunks
 
 with logged(snakemake.log[0]):
     write_csv(merge_chunks([read_csv(p) for p in snakemake.input]), snakemake.output[0])

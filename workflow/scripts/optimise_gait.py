@@ -1,7 +1,7 @@
 """Rule optimise_gait: the x-gait family optimised per unit time or per unit dissipated energy."""
 
 from paperrepro.io import logged, write_csv
-from paperrepro.optimise import optimise_from_files
+from paperrepro.studies.optimise import optimise_from_files
 
 with logged(snakemake.log[0]):
     tables = optimise_from_files(snakemake.input[0], dict(snakemake.params.values), snakemake.wildcards.objective)

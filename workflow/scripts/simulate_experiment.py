@@ -1,7 +1,7 @@
 """Rule simulate_experiment: one simulation CSV (t, x, y, theta, phi, ...) every dt."""
 
-from paperrepro.experiments import run_experiment
 from paperrepro.io import logged, write_csv
+from paperrepro.studies.experiments import run_experiment
 
 with logged(snakemake.log[0]):
     df = run_experiment(snakemake.wildcards.experiment, dict(snakemake.params.values), snakemake.input[0])

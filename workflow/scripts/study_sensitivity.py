@@ -1,11 +1,12 @@
 """Rule study_sensitivity: every numeric claim vs the reading of Eq. 17, s and the locked duration."""
 
-from paperrepro.derivation import load_derivation
 from paperrepro.io import logged, read_csv, write_csv
-from paperrepro.sensitivity import sensitivity_study
+from paperrepro.model.derivation import load_derivation
+from paperrepro.studies.sensitivity import sensitivity_study
 
 with logged(snakemake.log[0]):
     baseline = {name: read_csv(path) for name, path in snakemake.input.items() if name != "derivation"}
-    table = sensitivity_study(load_derivation(snakemake.input.derivation), dict(snakemake.params.values),
-                              baseline=baseline)
+    table = sensitivity_study(
+        load_derivation(snakemake.input.derivation), dict(snakemake.params.values), baseline=baseline
+    )
     write_csv(table, snakemake.output[0])

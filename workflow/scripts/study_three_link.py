@@ -1,7 +1,7 @@
 """Rule study_three_link: Prop. 1 for three links (symbolic and numeric), y-gait pads, summary."""
 
 from paperrepro.io import logged, write_csv
-from paperrepro.three_link import study_from_files
+from paperrepro.studies.three_link import study_from_files
 
 with logged(snakemake.log[0]):
     tables = study_from_files(

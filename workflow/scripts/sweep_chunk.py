@@ -1,10 +1,14 @@
 """Rule sweep_chunk: net motion of one gait over one chunk of the (d/L, nu/mu) grid (batched)."""
 
-from paperrepro.derivation import load_derivation
 from paperrepro.io import logged, write_csv
-from paperrepro.sweep import sweep_chunk
+from paperrepro.model.derivation import load_derivation
+from paperrepro.studies.sweeps import sweep_chunk
 
 with logged(snakemake.log[0]):
-    df = sweep_chunk(load_derivation(snakemake.input[0]), dict(snakemake.params.values), snakemake.wildcards.gait,
-                     int(snakemake.wildcards.chunk))
+    df = sweep_chunk(
+        load_derivation(snakemake.input[0]),
+        dict(snakemake.params.values),
+        snakemake.wildcards.gait,
+        int(snakemake.wildcards.chunk),
+    )
     write_csv(df, snakemake.output[0])

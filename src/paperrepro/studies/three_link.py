@@ -1,7 +1,7 @@
 """Three links (n_L = 3, inputs ``phi1, phi2``): the paper's method beyond two links.
 
 Everything here starts from the same general derivation
-(:func:`paperrepro.derivation.derive_upm` with ``n_links = 3``; identical links
+(:func:`paperrepro.model.derivation.derive_upm` with ``n_links = 3``; identical links
 ``M, J, L, mu, nu``, general pads ``d1, d2, d3``).
 
 Pads for a y-gait, by the reasoning of Sec. 4.4
@@ -20,7 +20,7 @@ sympy.  Its solution ``d1 = -d3, d2 = 0`` is the mirror-symmetric placement.
 
 Proposition 1 for three links
 -----------------------------
-:func:`paperrepro.analysis.symmetry_table` checks Lemma 2's sign choices for
+:func:`paperrepro.studies.symmetry.symmetry_table` checks Lemma 2's sign choices for
 each set of reversed inputs (``phi1``, ``phi2``, both); :func:`prop1_numeric`
 checks every choice on simulated pairs (input, reverse).
 """
@@ -33,11 +33,14 @@ import numpy as np
 import pandas as pd
 import sympy as sp
 
-from . import gaits
-from .analysis import _label, reversal_label, reversals
-from .derivation import UPMDerivation, _Trig, identical_substitution
-from .numeric import CompiledModel, Robot
-from .simulation import Integrator, simulate
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.simulation import Integrator, simulate
+from paperrepro.model.derivation import UPMDerivation
+from paperrepro.model.numeric import CompiledModel
+from paperrepro.model.robot import Robot
+from paperrepro.model.tables import identical_substitution
+from paperrepro.model.trig import Trig
+from paperrepro.studies.symmetry import choice_label, reversal_label, reversals
 
 __all__ = [
     "y_gait_pad_conditions",
@@ -107,7 +110,7 @@ def y_gait_pad_conditions(der: UPMDerivation) -> dict:
             coef = _coefficient(expr, var, (xi_y, dph, ddph))
             terms[f"{eq}:{name}"] = coef
             num = sp.fraction(sp.together(coef))[0]
-            trig = _Trig.from_expr(num, [ph])
+            trig = Trig.from_expr(num, [ph])
             for c, s in trig.terms.values():
                 for part in (c, s):
                     if part != 0:
@@ -141,8 +144,16 @@ def three_link_y_gait(p: dict) -> list[gaits.Gait]:
     period ``2 kappa``), so the robot folds into an arc and back.
     """
     amp = joint_amplitude(p["B"]) - joint_amplitude(p["A"])
-    base = gaits.y_gait(p["a"], p["b"], joint_amplitude(p["A"]), joint_amplitude(p["A"]) + amp, p["s"], p["kappa"],
-                        2 * p["kappa"], p["sigmoid"])
+    base = gaits.y_gait(
+        p["a"],
+        p["b"],
+        joint_amplitude(p["A"]),
+        joint_amplitude(p["A"]) + amp,
+        p["s"],
+        p["kappa"],
+        2 * p["kappa"],
+        p["sigmoid"],
+    )
     return [gaits.Gait(base.steps, base.duration, f"three_link_y_gait_phi{j}", base.offset) for j in (1, 2)]
 
 
@@ -156,8 +167,11 @@ def prop1_inputs(p: dict) -> list[gaits.Gait]:
     B3 = joint_amplitude(p["fig3_B"])
     dur = p["fig3_duration"]
     g1 = gaits.Gait((gaits.sigmoid_step(p["fig3_a"], p["fig3_b"], 0.0, B3, p["s"], p["sigmoid"]),), dur, "prop1_phi1")
-    g2 = gaits.Gait((gaits.sigmoid_step(p["fig3_a"] + 1.5, p["fig3_b"] + 1.5, 0.0, -B3 / 2, p["s"], p["sigmoid"]),),
-                    dur, "prop1_phi2")
+    g2 = gaits.Gait(
+        (gaits.sigmoid_step(p["fig3_a"] + 1.5, p["fig3_b"] + 1.5, 0.0, -B3 / 2, p["s"], p["sigmoid"]),),
+        dur,
+        "prop1_phi2",
+    )
     return [g1, g2]
 
 
@@ -184,15 +198,21 @@ def prop1_numeric(model: CompiledModel, p: dict, integrator: Integrator) -> pd.D
         scale = max(float(np.max(np.abs(fwd[q]))) for q in ("x", "y", "theta"))
         for rev in reversals(model.m):
             rin = [gaits.reverse(g) if str(j + 1) in rev else g for j, g in enumerate(inputs)]
-            bwd = simulate(model, rin, robot, name=f"prop1_three_link_{pads}_{reversal_label(rev)}", dt=p["dt"],
-                           integrator=integrator)
+            bwd = simulate(
+                model,
+                rin,
+                robot,
+                name=f"prop1_three_link_{pads}_{reversal_label(rev)}",
+                dt=p["dt"],
+                integrator=integrator,
+            )
             for choice in itertools.product((1, -1), repeat=3):
                 res = {q: float(np.max(np.abs(bwd[q] - c * fwd[q]))) for q, c in zip(("x", "y", "theta"), choice)}
                 rows.append(
                     {
                         "pads": pads,
                         "reversed": reversal_label(rev),
-                        "choice": _label(choice),
+                        "choice": choice_label(choice),
                         "residual_x": res["x"],
                         "residual_y": res["y"],
                         "residual_theta": res["theta"],
@@ -209,7 +229,7 @@ def symmetry_check(sym: pd.DataFrame, numeric: pd.DataFrame) -> pd.DataFrame:
     Parameters
     ----------
     sym : pandas.DataFrame
-        :func:`paperrepro.analysis.symmetry_table` of the three-link derivation.
+        :func:`paperrepro.studies.symmetry.symmetry_table` of the three-link derivation.
     numeric : pandas.DataFrame
         :func:`prop1_numeric`.
 
@@ -223,8 +243,18 @@ def symmetry_check(sym: pd.DataFrame, numeric: pd.DataFrame) -> pd.DataFrame:
     s = s.astype(str).eq("True").rename("symbolic_valid").reset_index()
     out = s.merge(numeric, on=["pads", "reversed", "choice"], how="outer", validate="one_to_one")
     out["agree"] = out.symbolic_valid == out.numeric_valid
-    cols = ["pads", "reversed", "choice", "symbolic_valid", "numeric_valid", "agree", "residual_x", "residual_y",
-            "residual_theta", "scale"]
+    cols = [
+        "pads",
+        "reversed",
+        "choice",
+        "symbolic_valid",
+        "numeric_valid",
+        "agree",
+        "residual_x",
+        "residual_y",
+        "residual_theta",
+        "scale",
+    ]
     return out[cols]
 
 
@@ -232,8 +262,9 @@ def pad_table(der: UPMDerivation) -> pd.DataFrame:
     """``three_link_pads.csv``: the conditions of :func:`y_gait_pad_conditions` and their solutions."""
     res = y_gait_pad_conditions(der)
     rows = [{"kind": "condition", "expression": f"{e} = 0"} for e in res["equations"]]
-    rows += [{"kind": "solution", "expression": ", ".join(f"{k} = {v}" for k, v in sol.items())}
-             for sol in res["solutions"]]
+    rows += [
+        {"kind": "solution", "expression": ", ".join(f"{k} = {v}" for k, v in sol.items())} for sol in res["solutions"]
+    ]
     return pd.DataFrame(rows, columns=["kind", "expression"])
 
 
@@ -251,31 +282,62 @@ def summary(sim: pd.DataFrame, check: pd.DataFrame, pads: pd.DataFrame) -> pd.Da
     n_single = int(single.symbolic_valid.sum())
     sols = pads[pads.kind == "solution"].expression.tolist()
     rows = [
-        ("pads for a y-gait (x, theta rows vanish on phi1 = phi2)", "; ".join(sols), "d1 = -d3, d2 = 0",
-         sols == ["d1 = -d3, d2 = 0"], "sympy solve of the conditions in three_link_pads.csv"),
-        ("valid sign choices, both inputs reversed", "; ".join(valid_both), "(+1, -1, -1)",
-         valid_both == ["(+1, -1, -1)"], "every pad case; the mirror image of the robot, as for two links"),
-        ("valid sign choices, one input reversed (count over pad cases)", n_single, 0, n_single == 0,
-         "reversing phi1 or phi2 alone is not a symmetry of the robot"),
-        ("symbolic and numeric validity agree (rows)", f"{int(check.agree.sum())} of {len(check)}", "all",
-         bool(check.agree.all()), "numeric: residual <= 1e-6 of the motion scale"),
-        ("three_link_y_gait net y (m)", float(last.y - sim.y.iloc[0]), "non-zero", abs(last.y) > 1e-3,
-         "phi1 = phi2 = Eq. 27 with amplitude 2B/3 (each joint bends as in the two-link y-gait)"),
+        (
+            "pads for a y-gait (x, theta rows vanish on phi1 = phi2)",
+            "; ".join(sols),
+            "d1 = -d3, d2 = 0",
+            sols == ["d1 = -d3, d2 = 0"],
+            "sympy solve of the conditions in three_link_pads.csv",
+        ),
+        (
+            "valid sign choices, both inputs reversed",
+            "; ".join(valid_both),
+            "(+1, -1, -1)",
+            valid_both == ["(+1, -1, -1)"],
+            "every pad case; the mirror image of the robot, as for two links",
+        ),
+        (
+            "valid sign choices, one input reversed (count over pad cases)",
+            n_single,
+            0,
+            n_single == 0,
+            "reversing phi1 or phi2 alone is not a symmetry of the robot",
+        ),
+        (
+            "symbolic and numeric validity agree (rows)",
+            f"{int(check.agree.sum())} of {len(check)}",
+            "all",
+            bool(check.agree.all()),
+            "numeric: residual <= 1e-6 of the motion scale",
+        ),
+        (
+            "three_link_y_gait net y (m)",
+            float(last.y - sim.y.iloc[0]),
+            "non-zero",
+            abs(last.y) > 1e-3,
+            "phi1 = phi2 = Eq. 27 with amplitude 2B/3 (each joint bends as in the two-link y-gait)",
+        ),
         ("three_link_y_gait max |x|, |theta| (m, rad)", xt, "0", xt <= 1e-9, "tolerance 1e-9: integrator error"),
-        ("three_link_y_gait energy balance |W - E_d - T| / W", balance, "0", balance <= 1e-6,
-         "actuator work = dissipated energy + kinetic energy"),
+        (
+            "three_link_y_gait energy balance |W - E_d - T| / W",
+            balance,
+            "0",
+            balance <= 1e-6,
+            "actuator work = dissipated energy + kinetic energy",
+        ),
     ]
     return pd.DataFrame(rows, columns=["quantity", "value", "expected", "holds", "note"])
 
 
 def study_from_files(derivation_path, symmetry_path, sim_path, p: dict) -> dict[str, pd.DataFrame]:
     """Rule study_three_link: symmetry check, pad conditions and summary from rule inputs."""
-    from .derivation import load_derivation
-    from .numeric import compile_model
+    from paperrepro.model.derivation import load_derivation
+    from paperrepro.model.numeric import compile_model
 
     der = load_derivation(str(derivation_path))
     model = compile_model(der)
-    check = symmetry_check(pd.read_csv(symmetry_path), prop1_numeric(model, p, Integrator(rtol=p["rtol"],
-                                                                                          atol=p["atol"])))
+    check = symmetry_check(
+        pd.read_csv(symmetry_path), prop1_numeric(model, p, Integrator(rtol=p["rtol"], atol=p["atol"]))
+    )
     pads = pad_table(der)
     return {"symmetry": check, "pads": pads, "summary": summary(pd.read_csv(sim_path), check, pads)}

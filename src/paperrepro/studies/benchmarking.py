@@ -14,10 +14,10 @@ fair
     compile serves a whole sweep), ``solve_ivp`` LSODA (``rtol = 1e-10``,
     ``atol = 1e-12``), one parameter set at a time.
 
-Ours: one simulation is :func:`paperrepro.simulation.simulate` with the model
+Ours: one simulation is :func:`paperrepro.dynamics.simulation.simulate` with the model
 specialised to the robot (as every pipeline job does), ODEPACK's LSODA
 through ``odeint``, only the active gait step evaluated; sweeps are the
-batched integrator of :mod:`paperrepro.batch`.
+batched integrator of :mod:`paperrepro.dynamics.batch`.
 
 Loops over 1024 points are timed on a subset and scaled linearly (stated in
 ``notes``). Accuracy is the largest deviation of the net motion from our
@@ -36,42 +36,12 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import sympy as sp
 from scipy.integrate import solve_ivp
 
-from .numeric import Robot
-
-__all__ = ["naive_model", "run_benchmarks", "BENCH_COLUMNS"]
+from paperrepro.model.naive import naive_model
+from paperrepro.model.robot import Robot
 
 BENCH_COLUMNS = ["case", "ours_s", "baseline_s", "speedup", "n", "accuracy", "notes"]
-
-
-def naive_model():
-    """The naive baseline's right-hand side: sympy-solved accelerations, lambdify without cse."""
-    t = sp.Symbol("t")
-    x, y, th, ph = (sp.Function(n)(t) for n in ("x", "y", "th", "ph"))
-    M, J, L, mu, nu, d1, d2 = sp.symbols("M J L mu nu d1 d2")
-    a1, a2 = th - ph, th + ph
-    e1 = sp.Matrix([sp.cos(a1), sp.sin(a1)])
-    e2 = sp.Matrix([sp.cos(a2), sp.sin(a2)])
-    c = sp.Matrix([x, y])
-    p1, p2 = c - L / 2 * (e1 + e2), c + L / 2 * (e1 + e2)
-    T = (M * (p1.diff(t).dot(p1.diff(t)) + p2.diff(t).dot(p2.diff(t))) + J * (a1.diff(t) ** 2 + a2.diff(t) ** 2)) / 2
-    P = 0
-    for p, e, dd in ((p1, e1, d1), (p2, e2, d2)):
-        v = (p + dd * e).diff(t)
-        P += (mu * e.dot(v) ** 2 + nu * sp.Matrix([-e[1], e[0]]).dot(v) ** 2) / 2
-    q = [x, y, th]
-    qd = [s.diff(t) for s in q]
-    eqs = [sp.diff(T, qdi).diff(t) - sp.diff(T, qi) + sp.diff(P, qdi) for qi, qdi in zip(q, qd)]
-    X, Y, TH, VX, VY, W, PH, DPH, DDPH, AX, AY, AT = sp.symbols("X Y TH VX VY W PH DPH DDPH AX AY AT")
-    rep = {ph.diff(t, 2): DDPH, ph.diff(t): DPH, x.diff(t, 2): AX, y.diff(t, 2): AY, th.diff(t, 2): AT,
-           x.diff(t): VX, y.diff(t): VY, th.diff(t): W}
-    eqs = [e.subs(rep).subs({x: X, y: Y, th: TH, ph: PH}) for e in eqs]
-    sol = sp.solve(eqs, [AX, AY, AT], dict=True)[0]
-    f = sp.lambdify([X, Y, TH, VX, VY, W, PH, DPH, DDPH, M, J, L, mu, nu, d1, d2],
-                    [sol[AX], sol[AY], sol[AT]], modules="numpy", cse=False)
-    return f
 
 
 def _naive_sim(f, gait, robot: Robot):
@@ -131,8 +101,9 @@ def _workflow_times(root: Path) -> tuple[float, float, float]:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair_points: int = 16,
-                   workflow: bool = True) -> pd.DataFrame:
+def run_benchmarks(
+    der, cfg: dict, root: str | Path, naive_points: int = 2, fair_points: int = 16, workflow: bool = True
+) -> pd.DataFrame:
     """Measure every case of the benchmark table (see module docstring).
 
     Returns
@@ -140,17 +111,20 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
     pandas.DataFrame
         Columns :data:`BENCH_COLUMNS`, one row per case and baseline.
     """
-    from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .numeric import compile_model
-    from .simulation import simulate
-    from .sweep import batch_model, sweep_chunk, sweep_grid
+    from paperrepro.dynamics.simulation import simulate
+    from paperrepro.model.numeric import compile_model
+    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+    from paperrepro.studies.sweeps import batch_model, sweep_chunk, sweep_grid
 
     rows = []
     model = compile_model(der)
     t0 = time.perf_counter()
     naive = naive_model()
     naive_derive = time.perf_counter() - t0
-    for name, gait, robot in (("y_gait", y_gait_from(cfg), y_gait_robot(cfg)), ("x_gait", x_gait_from(cfg), x_gait_robot(cfg))):
+    for name, gait, robot in (
+        ("y_gait", y_gait_from(cfg), y_gait_robot(cfg)),
+        ("x_gait", x_gait_from(cfg), x_gait_robot(cfg)),
+    ):
         t0 = time.perf_counter()
         engine = compile_model(der, robot)  # the pipeline's engine: specialised to the experiment's robot
         compile_s = time.perf_counter() - t0
@@ -158,14 +132,30 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
         ref = df[["x", "y", "theta"]].iloc[-1].to_numpy()
         nv_s, nv = _timed(_naive_sim, naive, gait, robot)
         fr_s, fr = _timed(_fair_sim, model, gait, robot, repeat=2)
-        rows.append({"case": f"one {name} simulation", "ours_s": ours_s, "baseline_s": nv_s, "speedup": nv_s / ours_s,
-                     "n": 1, "accuracy": float(np.max(np.abs(nv - ref))),
-                     "notes": f"vs naive (sympy.solve, lambdify no cse, RK45 rtol 1e-8; its derivation {naive_derive:.1f} s not counted)"})
-        rows.append({"case": f"one {name} simulation", "ours_s": ours_s, "baseline_s": fr_s, "speedup": fr_s / ours_s,
-                     "n": 1, "accuracy": float(np.max(np.abs(fr - ref))),
-                     "notes": "vs fair (cse'd generated RHS on floats with the parameters as arguments, solve_ivp "
-                              f"LSODA rtol 1e-10); ours specialises the RHS to the robot (compile {compile_s:.2f} s, "
-                              "not counted, like the fair RHS's)"})
+        rows.append(
+            {
+                "case": f"one {name} simulation",
+                "ours_s": ours_s,
+                "baseline_s": nv_s,
+                "speedup": nv_s / ours_s,
+                "n": 1,
+                "accuracy": float(np.max(np.abs(nv - ref))),
+                "notes": f"vs naive (sympy.solve, lambdify no cse, RK45 rtol 1e-8; its derivation {naive_derive:.1f} s not counted)",
+            }
+        )
+        rows.append(
+            {
+                "case": f"one {name} simulation",
+                "ours_s": ours_s,
+                "baseline_s": fr_s,
+                "speedup": fr_s / ours_s,
+                "n": 1,
+                "accuracy": float(np.max(np.abs(fr - ref))),
+                "notes": "vs fair (cse'd generated RHS on floats with the parameters as arguments, solve_ivp "
+                f"LSODA rtol 1e-10); ours specialises the RHS to the robot (compile {compile_s:.2f} s, "
+                "not counted, like the fair RHS's)",
+            }
+        )
     grid_cfg = cfg | {"sweep_chunks": 1}
     grid = sweep_grid(grid_cfg)
     n = len(grid)
@@ -192,22 +182,73 @@ def run_benchmarks(der, cfg: dict, root: str | Path, naive_points: int = 2, fair
         for i in sample[:naive_points]:
             _naive_sim(naive, gait, robot_of(i))
         naive_s = (time.perf_counter() - t0) / naive_points * n
-        rows.append({"case": f"{n}-point {name} sweep", "ours_s": ours_s, "baseline_s": naive_s,
-                     "speedup": naive_s / ours_s, "n": n, "accuracy": float("nan"),
-                     "notes": f"vs naive loop, timed on {naive_points} points (incl. corners) and scaled to {n}"})
-        rows.append({"case": f"{n}-point {name} sweep", "ours_s": ours_s, "baseline_s": fair_s,
-                     "speedup": fair_s / ours_s, "n": n, "accuracy": float(max(errs)),
-                     "notes": f"vs fair loop, timed on {len(sample)} points (4 corners + random) and scaled; "
-                              "accuracy = max |net motion - fair loop| on those points"})
+        rows.append(
+            {
+                "case": f"{n}-point {name} sweep",
+                "ours_s": ours_s,
+                "baseline_s": naive_s,
+                "speedup": naive_s / ours_s,
+                "n": n,
+                "accuracy": float("nan"),
+                "notes": f"vs naive loop, timed on {naive_points} points (incl. corners) and scaled to {n}",
+            }
+        )
+        rows.append(
+            {
+                "case": f"{n}-point {name} sweep",
+                "ours_s": ours_s,
+                "baseline_s": fair_s,
+                "speedup": fair_s / ours_s,
+                "n": n,
+                "accuracy": float(max(errs)),
+                "notes": f"vs fair loop, timed on {len(sample)} points (4 corners + random) and scaled; "
+                "accuracy = max |net motion - fair loop| on those points",
+            }
+        )
     if workflow:
         cold, noop, peak = _workflow_times(Path(root))
-        rows.append({"case": "cold full reproduce", "ours_s": cold, "baseline_s": float("nan"), "speedup": float("nan"),
-                     "n": 1, "accuracy": float("nan"), "notes": "fresh copy, after install, every figure and the report; target <= 60 s"})
-        rows.append({"case": "no-op rerun", "ours_s": noop, "baseline_s": float("nan"), "speedup": float("nan"), "n": 1,
-                     "accuracy": float("nan"), "notes": "target <= 5 s"})
-        rows.append({"case": "peak memory (MiB)", "ours_s": peak, "baseline_s": float("nan"), "speedup": float("nan"),
-                     "n": 1, "accuracy": float("nan"), "notes": "max RSS of any workflow job (the value is MiB, not s); target <= 2048"})
-    rows.append({"case": "peak memory of the benchmark process (MiB)",
-                 "ours_s": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, "baseline_s": float("nan"),
-                 "speedup": float("nan"), "n": 1, "accuracy": float("nan"), "notes": "value is MiB"})
+        rows.append(
+            {
+                "case": "cold full reproduce",
+                "ours_s": cold,
+                "baseline_s": float("nan"),
+                "speedup": float("nan"),
+                "n": 1,
+                "accuracy": float("nan"),
+                "notes": "fresh copy, after install, every figure and the report; target <= 60 s",
+            }
+        )
+        rows.append(
+            {
+                "case": "no-op rerun",
+                "ours_s": noop,
+                "baseline_s": float("nan"),
+                "speedup": float("nan"),
+                "n": 1,
+                "accuracy": float("nan"),
+                "notes": "target <= 5 s",
+            }
+        )
+        rows.append(
+            {
+                "case": "peak memory (MiB)",
+                "ours_s": peak,
+                "baseline_s": float("nan"),
+                "speedup": float("nan"),
+                "n": 1,
+                "accuracy": float("nan"),
+                "notes": "max RSS of any workflow job (the value is MiB, not s); target <= 2048",
+            }
+        )
+    rows.append(
+        {
+            "case": "peak memory of the benchmark process (MiB)",
+            "ours_s": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            "baseline_s": float("nan"),
+            "speedup": float("nan"),
+            "n": 1,
+            "accuracy": float("nan"),
+            "notes": "value is MiB",
+        }
+    )
     return pd.DataFrame(rows, columns=BENCH_COLUMNS)

@@ -30,7 +30,7 @@ Why it is fast and where it is exact
   The x-gait's body dynamics stay nonlinear (``omega x xi``) in locked
   sections, so those are integrated, with coefficients evaluated once.  In
   an active section only the gait's one active step is evaluated
-  (:meth:`paperrepro.gaits.Gait.segment`, exact between breakpoints).
+  (:meth:`paperrepro.dynamics.gaits.Gait.segment`, exact between breakpoints).
 
 Error control: an embedded Dormand-Prince 5(4) pair with one adaptive step for
 the whole batch, accepted when the largest scaled error over all parameter
@@ -42,9 +42,10 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from .derivation import UPMDerivation, coefficient_table
-from .gaits import Gait
-from .numeric import Robot
+from paperrepro.dynamics.gaits import Gait
+from paperrepro.model.derivation import UPMDerivation
+from paperrepro.model.robot import Robot
+from paperrepro.model.tables import coefficient_table
 
 __all__ = ["BatchModel", "batch_net_motion", "dp54"]
 
@@ -63,8 +64,17 @@ _B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0])
 _E = _B - np.array([5179 / 57600, 0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
 
 
-def dp54(f, t0: float, t1: float, y0: np.ndarray, rtol: float, atol: float, h0: float | None = None,
-         max_steps: int = 200_000, hmax: float = np.inf):
+def dp54(
+    f,
+    t0: float,
+    t1: float,
+    y0: np.ndarray,
+    rtol: float,
+    atol: float,
+    h0: float | None = None,
+    max_steps: int = 200_000,
+    hmax: float = np.inf,
+):
     """Integrate ``y' = f(t, y)`` for a batch (``y`` of shape (n_state, n_batch)) from ``t0`` to ``t1``.
 
     One step size for the whole batch, at most ``hmax``; a step is accepted
@@ -107,7 +117,7 @@ def dp54(f, t0: float, t1: float, y0: np.ndarray, rtol: float, atol: float, h0: 
             y = y_new
             k1 = ks[-1]  # FSAL
             n += 1
-        fac = 0.9 * en ** -0.2 if en > 0 else 5.0
+        fac = 0.9 * en**-0.2 if en > 0 else 5.0
         h *= min(5.0, max(0.2, fac))
         if h < 1e-12 * max(1.0, abs(t)):
             raise RuntimeError(f"batched integration step size underflow at t = {t:.4f} s")
@@ -182,17 +192,28 @@ class BatchModel:
         self.free = [str(p) for p in free]
         phi = der.phi[0]
         exprs = list(der.drift) + list(der.push)
-        cross = [der.cross.get((2, "dphi1", "omega"), sp.Integer(0)), der.cross.get((2, "dphi1", "dphi1"), sp.Integer(0))]
+        cross = [
+            der.cross.get((2, "dphi1", "omega"), sp.Integer(0)),
+            der.cross.get((2, "dphi1", "dphi1"), sp.Integer(0)),
+        ]
         self._monomials, self._coef = _factor(exprs + cross, phi, free, numbers)
         self._n_coef = len(exprs) + len(cross)
         # y-gait reduction: verify symbolically that symmetric pads decouple x and theta
         rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "d1=-d2")}
-        needed_zero = [("x", "drift_y"), ("x", "push_dphi1"), ("x", "push_ddphi1"), ("theta", "drift_y"),
-                       ("theta", "push_dphi1"), ("theta", "push_ddphi1"), ("y", "cross_dphi1_theta"),
-                       ("y", "cross_dphi1_dphi1"), ("x", "cross_dphi1_dphi1"), ("theta", "cross_dphi1_dphi1")]
+        needed_zero = [
+            ("x", "drift_y"),
+            ("x", "push_dphi1"),
+            ("x", "push_ddphi1"),
+            ("theta", "drift_y"),
+            ("theta", "push_dphi1"),
+            ("theta", "push_ddphi1"),
+            ("y", "cross_dphi1_theta"),
+            ("y", "cross_dphi1_dphi1"),
+            ("x", "cross_dphi1_dphi1"),
+            ("theta", "cross_dphi1_dphi1"),
+        ]
         self.symmetric_pads_decouple = all(rows[k] == 0 for k in needed_zero)
-        self._y_monomials, self._y_coef = _factor([der.drift[1, 1], der.push[1, 0], der.push[1, 1]], phi, free,
-                                                  numbers)
+        self._y_monomials, self._y_coef = _factor([der.drift[1, 1], der.push[1, 0], der.push[1, 1]], phi, free, numbers)
 
     def check_links(self, robots: dict) -> None:
         """Raise ValueError unless the batch's ``M, J, L`` are the links this model was built for."""
@@ -226,8 +247,9 @@ def _param_arrays(robots: dict) -> list:
     return out
 
 
-def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-10, atol: float = 1e-12,
-                     symmetric_pads: bool = False) -> np.ndarray:
+def batch_net_motion(
+    bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-10, atol: float = 1e-12, symmetric_pads: bool = False
+) -> np.ndarray:
     """Net ``(x, y, theta)`` at the end of ``gait`` for every parameter set, from rest at the origin.
 
     Parameters
@@ -289,10 +311,16 @@ def batch_net_motion(bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-
         acc = np.einsum("ijn,jn->in", AD, xi) + AP[:, 0] * dphi + AP[:, 1] * ddphi
         acc[2] = acc[2] + cw * dphi * xi[2] + cpp * dphi * dphi
         c, s = np.cos(Y[2]), np.sin(Y[2])
-        return np.array([
-            c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2],
-            acc[0] + xi[2] * xi[1], acc[1] - xi[2] * xi[0], acc[2],
-        ])
+        return np.array(
+            [
+                c * xi[0] - s * xi[1],
+                s * xi[0] + c * xi[1],
+                xi[2],
+                acc[0] + xi[2] * xi[1],
+                acc[1] - xi[2] * xi[0],
+                acc[2],
+            ]
+        )
 
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
         seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)

@@ -21,34 +21,59 @@ uses, so Snakemake reruns an experiment exactly when one of them changes.
 
 from __future__ import annotations
 
-from . import gaits
-from .numeric import Robot
-from .simulation import STIFF, Integrator
-
-__all__ = ["n_links", "THREE_LINK_EXPERIMENTS", "EXPERIMENTS", "VISCOUS_EXPERIMENTS", "ROLLER_EXPERIMENTS", "experiment_params", "build_experiment"]
-
-_ROBOT = ("M", "J", "L", "mu", "nu", "d")
-_STEP = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
-_SAMPLING = ("dt", "rtol", "atol")
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.simulation import STIFF, Integrator
+from paperrepro.model.robot import Robot
+from paperrepro.setup import (
+    ROBOT_KEYS,
+    SAMPLING_KEYS,
+    STEP_KEYS,
+    fig3_from,
+    x_gait_from,
+    x_gait_robot,
+    y_gait_from,
+    y_gait_robot,
+)
 
 _KEYS = {
-    "fig3_forward": _ROBOT + ("sigmoid", "s", "fig3_a", "fig3_b", "fig3_B", "fig3_duration") + _SAMPLING,
-    "y_gait": _ROBOT + _STEP + _SAMPLING,
-    "x_gait": _ROBOT + _STEP + ("x_period",) + _SAMPLING,
-    "roller_y_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + _STEP,
-    "roller_x_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + _STEP + ("x_period",),
+    "fig3_forward": ROBOT_KEYS + ("sigmoid", "s", "fig3_a", "fig3_b", "fig3_B", "fig3_duration") + SAMPLING_KEYS,
+    "y_gait": ROBOT_KEYS + STEP_KEYS + SAMPLING_KEYS,
+    "x_gait": ROBOT_KEYS + STEP_KEYS + ("x_period",) + SAMPLING_KEYS,
+    "roller_y_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + STEP_KEYS,
+    "roller_x_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + STEP_KEYS + ("x_period",),
 }
+
+
 _KEYS["fig3_reverse"] = _KEYS["fig3_forward"]
-_KEYS["roller_exact_y_gait"] = ("M", "J", "L", "d", "dt") + _STEP
-_KEYS["roller_exact_x_gait"] = ("M", "J", "L", "d", "dt") + _STEP + ("x_period",)
+
+
+_KEYS["roller_exact_y_gait"] = ("M", "J", "L", "d", "dt") + STEP_KEYS
+
+
+_KEYS["roller_exact_x_gait"] = ("M", "J", "L", "d", "dt") + STEP_KEYS + ("x_period",)
+
+
 _KEYS["y_gait_cycles"] = _KEYS["y_gait"] + ("cycles",)
+
+
 _KEYS["x_gait_cycles"] = _KEYS["x_gait"] + ("cycles",)
+
+
 _KEYS["three_link_y_gait"] = _KEYS["y_gait"]
 
+
 VISCOUS_EXPERIMENTS = ("fig3_forward", "fig3_reverse", "y_gait", "x_gait")
+
+
 CYCLE_EXPERIMENTS = ("y_gait_cycles", "x_gait_cycles")
+
+
 ROLLER_EXPERIMENTS = ("roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
+
+
 THREE_LINK_EXPERIMENTS = ("three_link_y_gait",)
+
+
 EXPERIMENTS = VISCOUS_EXPERIMENTS + ROLLER_EXPERIMENTS + CYCLE_EXPERIMENTS + THREE_LINK_EXPERIMENTS
 
 
@@ -62,37 +87,6 @@ def experiment_params(name: str, cfg: dict) -> dict:
     if name not in _KEYS:
         raise KeyError(f"unknown experiment {name!r}; known: {', '.join(EXPERIMENTS)}")
     return {k: cfg[k] for k in _KEYS[name]}
-
-
-def y_gait_from(p: dict) -> gaits.Gait:
-    """Eq. (27) from configuration values."""
-    return gaits.y_gait(p["a"], p["b"], p["A"], p["B"], p["s"], p["kappa"], 2 * p["kappa"], p["sigmoid"])
-
-
-def x_gait_from(p: dict) -> gaits.Gait:
-    """Eq. (30) from configuration values."""
-    return gaits.x_gait(
-        p["a"], p["b"], p["A"], p["B"], p["s"], p["kappa"], p["x_period"], 4 * p["x_period"], p["sigmoid"]
-    )
-
-
-def fig3_from(p: dict) -> gaits.Gait:
-    """The Fig. 3 input from configuration values."""
-    return gaits.fig3_input(p["fig3_a"], p["fig3_b"], 0.0, p["fig3_B"], p["s"], p["fig3_duration"], p["sigmoid"])
-
-
-def y_gait_robot(p: dict, **kw) -> Robot:
-    """Eq. 21 links with the y-gait pads ``d1 = -d, d2 = d`` (Eq. 25)."""
-    vals = dict(M=p["M"], J=p["J"], L=p["L"], mu=p.get("mu"), nu=p.get("nu"), d1=-p["d"], d2=p["d"])
-    vals.update(kw)
-    return Robot.two_link(**vals)
-
-
-def x_gait_robot(p: dict, **kw) -> Robot:
-    """Eq. 21 links with the x-gait pads ``d1 = d2 = d`` (Eq. 29)."""
-    vals = dict(M=p["M"], J=p["J"], L=p["L"], mu=p.get("mu"), nu=p.get("nu"), d1=p["d"], d2=p["d"])
-    vals.update(kw)
-    return Robot.two_link(**vals)
 
 
 def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]:
@@ -119,7 +113,7 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait, Integrator]
     if name == "x_gait_cycles":
         return x_gait_robot(p), gaits.repeat(x_gait_from(p), p["cycles"]), Integrator(rtol=p["rtol"], atol=p["atol"])
     if name == "three_link_y_gait":
-        from .three_link import three_link_robot, three_link_y_gait
+        from paperrepro.studies.three_link import three_link_robot, three_link_y_gait
 
         return three_link_robot(p), three_link_y_gait(p), Integrator(rtol=p["rtol"], atol=p["atol"])
     if name == "roller_exact_y_gait":
@@ -140,19 +134,19 @@ def run_experiment(name: str, p: dict, derivation_path: str):
     Returns
     -------
     pandas.DataFrame
-        The simulation table of :func:`paperrepro.simulation.simulate`.
+        The simulation table of :func:`paperrepro.dynamics.simulation.simulate`.
     """
     import logging
 
-    from .derivation import load_derivation
-    from .simulation import simulate_specialised
+    from paperrepro.dynamics.simulation import simulate_specialised
+    from paperrepro.model.derivation import load_derivation
 
     robot, gait, integrator = build_experiment(name, p)
     der = load_derivation(derivation_path)
     if der.n_links != n_links(name):
         raise ValueError(f"{name} needs the {n_links(name)}-link derivation, got {derivation_path}")
     if name.startswith("roller_exact"):
-        from .roller import exact_roller, simulate_exact
+        from paperrepro.dynamics.roller import exact_roller, simulate_exact
 
         logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
         return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])

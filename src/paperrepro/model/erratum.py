@@ -8,7 +8,7 @@ the denominators, the pads, an overall sign, ...) is tried and the note names
 those that make them agree.
 
 Sign and symbol conventions of the comparison are those of
-:mod:`paperrepro.derivation`: ``d_i`` signed along link ``i``'s own unit
+:mod:`paperrepro.model.derivation`: ``d_i`` signed along link ``i``'s own unit
 vector, ``mu`` along the link, ``nu`` across it, ``phi = (alpha_2 -
 alpha_1)/2``, body frame at the centre of mass with first axis at ``theta``.
 The left-hand side of Eq. (16) is read as the body-frame components of the
@@ -24,7 +24,8 @@ import pandas as pd
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from .derivation import J, L, M, UPMDerivation, coefficient_table, d, d1, d2, identical_substitution, mu, nu
+from paperrepro.model.derivation import J, L, M, UPMDerivation, d, d1, d2, mu, nu
+from paperrepro.model.tables import coefficient_table, identical_substitution
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
 
@@ -73,54 +74,85 @@ _S452 = "Sec. 4.5.2 (A_D)"
 PRINTED: list[PrintedExpression] = [
     # --- Sec. 4.1: kinetic energy and pad velocities -------------------------
     PrintedExpression(
-        "Sec. 4.1", "kinetic_energy", "general",
+        "Sec. 4.1",
+        "kinetic_energy",
+        "general",
         M * (xd**2 + yd**2) + (J + M * (L * c) ** 2) * thd**2 + (J + M * (L * s) ** 2) * phid**2,
     ),
-    PrintedExpression("Sec. 4.1", "v1_par", "general",
-                      sp.cos(th - phi) * xd + sp.sin(th - phi) * yd + L / 2 * sp.sin(2 * phi) * (thd + phid)),
-    PrintedExpression("Sec. 4.1", "v2_par", "general",
-                      sp.cos(th + phi) * xd + sp.sin(th + phi) * yd + L / 2 * sp.sin(2 * phi) * (thd - phid)),
-    PrintedExpression("Sec. 4.1", "v1_perp", "general",
-                      -sp.sin(th - phi) * xd + sp.cos(th - phi) * yd + (d1 - L * c**2) * thd + (-d1 + L * s**2) * phid,
-                      "printed 'L d_phi^2' in the last column read as 'L s_phi^2'"),
-    PrintedExpression("Sec. 4.1", "v2_perp", "general",
-                      -sp.sin(th + phi) * xd + sp.cos(th + phi) * yd + (d2 + L * s**2) * thd + (d2 + L * s**2) * phid,
-                      "printed 'L d_phi^2' in the last column read as 'L s_phi^2'"),
+    PrintedExpression(
+        "Sec. 4.1",
+        "v1_par",
+        "general",
+        sp.cos(th - phi) * xd + sp.sin(th - phi) * yd + L / 2 * sp.sin(2 * phi) * (thd + phid),
+    ),
+    PrintedExpression(
+        "Sec. 4.1",
+        "v2_par",
+        "general",
+        sp.cos(th + phi) * xd + sp.sin(th + phi) * yd + L / 2 * sp.sin(2 * phi) * (thd - phid),
+    ),
+    PrintedExpression(
+        "Sec. 4.1",
+        "v1_perp",
+        "general",
+        -sp.sin(th - phi) * xd + sp.cos(th - phi) * yd + (d1 - L * c**2) * thd + (-d1 + L * s**2) * phid,
+        "printed 'L d_phi^2' in the last column read as 'L s_phi^2'",
+    ),
+    PrintedExpression(
+        "Sec. 4.1",
+        "v2_perp",
+        "general",
+        -sp.sin(th + phi) * xd + sp.cos(th + phi) * yd + (d2 + L * s**2) * thd + (d2 + L * s**2) * phid,
+        "printed 'L d_phi^2' in the last column read as 'L s_phi^2'",
+    ),
     # --- Sec. 4.2, Eq. 22 ------------------------------------------------------
     PrintedExpression(_S42, _g("x", "drift_x"), "general", -(nu * c**2 + mu * s**2) / M),
     PrintedExpression(_S42, _g("x", "drift_y"), "general", sp.Integer(0)),
-    PrintedExpression(_S42, _g("x", "drift_theta"), "general",
-                      s / (2 * M) * (mu * (-d1 + d2 + 2 * L) - 2 * L * c**2 * (mu + nu))),
+    PrintedExpression(
+        _S42, _g("x", "drift_theta"), "general", s / (2 * M) * (mu * (-d1 + d2 + 2 * L) - 2 * L * c**2 * (mu + nu))
+    ),
     PrintedExpression(_S42, _g("x", "push_dphi1"), "general", mu * s / (2 * M) * (d1 + d2)),
     PrintedExpression(_S42, _g("x", "cross_dphi1_theta"), "general", sp.Integer(0)),
-    PrintedExpression(_S42, _g("y", "drift_x"), "general", sp.Integer(0),
-                      "printed garbled as 'y gamma_x, y gamma_y = 0'; read as y gamma_x = 0"),
+    PrintedExpression(
+        _S42,
+        _g("y", "drift_x"),
+        "general",
+        sp.Integer(0),
+        "printed garbled as 'y gamma_x, y gamma_y = 0'; read as y gamma_x = 0",
+    ),
     PrintedExpression(_S42, _g("y", "drift_y"), "general", -(mu * c**2 + nu * s**2) / M),
     PrintedExpression(_S42, _g("y", "drift_theta"), "general", -mu * c / (2 * M) * (d1 + d2)),
-    PrintedExpression(_S42, _g("y", "push_dphi1"), "general",
-                      c / (2 * M) * (mu * (-2 * L * c**2 + d1 - d2) + 2 * L * nu * s**2)),
+    PrintedExpression(
+        _S42, _g("y", "push_dphi1"), "general", c / (2 * M) * (mu * (-2 * L * c**2 + d1 - d2) + 2 * L * nu * s**2)
+    ),
     PrintedExpression(_S42, _g("y", "cross_dphi1_theta"), "general", sp.Integer(0)),
-    PrintedExpression(_S42, _g("theta", "drift_x"), "general",
-                      s / _den * ((d2 - d1) * mu + 2 * L * (mu - nu) * s**2)),
+    PrintedExpression(_S42, _g("theta", "drift_x"), "general", s / _den * ((d2 - d1) * mu + 2 * L * (mu - nu) * s**2)),
     PrintedExpression(_S42, _g("theta", "drift_y"), "general", -mu * c / _den * (d1 + d2)),
-    PrintedExpression(_S42, _g("theta", "drift_theta"), "general",
-                      -mu / (2 * _den2) * (d1**2 + d2**2)
-                      - L * s**2 / _den2 * ((mu * (d2 - d1) + L * nu) + (mu - nu) * s**2),
-                      "transcribed as printed, including the dimensionally odd '(mu - nu) s^2' without L"),
-    PrintedExpression(_S42, _g("theta", "push_dphi1"), "general",
-                      -(d1 + d2) * mu * (-d1 + d2 + L) / (2 * _den2)),
+    PrintedExpression(
+        _S42,
+        _g("theta", "drift_theta"),
+        "general",
+        -mu / (2 * _den2) * (d1**2 + d2**2) - L * s**2 / _den2 * ((mu * (d2 - d1) + L * nu) + (mu - nu) * s**2),
+        "transcribed as printed, including the dimensionally odd '(mu - nu) s^2' without L",
+    ),
+    PrintedExpression(_S42, _g("theta", "push_dphi1"), "general", -(d1 + d2) * mu * (-d1 + d2 + L) / (2 * _den2)),
     PrintedExpression(_S42, _g("theta", "cross_dphi1_theta"), "general", 2 * L**2 * M * c * s / _den2),
     # --- Sec. 4.4.1 (conditions for the y-gait) ---------------------------------
     PrintedExpression(_S441, _g("x", "push_dphi1"), "general", mu * s / (2 * M) * (d1 + d2)),
     PrintedExpression(_S441, _g("theta", "drift_y"), "general", -mu * c / _den * (d1 + d2)),
-    PrintedExpression(_S441, _g("theta", "push_dphi1"), "general",
-                      -(d1 + d2) * mu * (-d1 + d2 + L) / (2 * _den2)),
+    PrintedExpression(_S441, _g("theta", "push_dphi1"), "general", -(d1 + d2) * mu * (-d1 + d2 + L) / (2 * _den2)),
     PrintedExpression(_S441, _g("theta", "cross_dphi1_theta"), "general", 2 * L**2 * M * c * s / _den2),
     # --- Eq. 26: y equation with d = -d1 = d2 -----------------------------------
-    PrintedExpression("Eq. 26", "Gamma_d", "d1=-d2", mu / M * (c**2 + nu / mu * s**2),
-                      "Gamma_d = -y gamma_y (drift), from y_dd + Gamma_d y_d = Gamma_p phi_d"),
-    PrintedExpression("Eq. 26", "Gamma_p", "d1=-d2", -mu * L * c / M * (d / L - (nu / mu - 1) * c**2),
-                      "Gamma_p = y gamma_phi1 (push)"),
+    PrintedExpression(
+        "Eq. 26",
+        "Gamma_d",
+        "d1=-d2",
+        mu / M * (c**2 + nu / mu * s**2),
+        "Gamma_d = -y gamma_y (drift), from y_dd + Gamma_d y_d = Gamma_p phi_d",
+    ),
+    PrintedExpression(
+        "Eq. 26", "Gamma_p", "d1=-d2", -mu * L * c / M * (d / L - (nu / mu - 1) * c**2), "Gamma_p = y gamma_phi1 (push)"
+    ),
     # --- Sec. 4.5.2: A_D for d1 = d2 = d ----------------------------------------
     PrintedExpression(_S452, _g("x", "drift_x"), "d1=d2", ((nu - mu) * s**2 - nu) / M),
     PrintedExpression(_S452, _g("x", "drift_y"), "d1=d2", sp.Integer(0)),
@@ -130,8 +162,12 @@ PRINTED: list[PrintedExpression] = [
     PrintedExpression(_S452, _g("y", "drift_theta"), "d1=d2", d * mu * c / M),
     PrintedExpression(_S452, _g("theta", "drift_x"), "d1=d2", L * (mu - nu) * s**3 / (L**2 * M * s**2 + J)),
     PrintedExpression(_S452, _g("theta", "drift_y"), "d1=d2", d * mu * c / (L**2 * M * s**2 + J)),
-    PrintedExpression(_S452, _g("theta", "drift_theta"), "d1=d2",
-                      (mu * d**2 + L**2 * s**2 * (nu * c**2 + mu * s**2)) / (L**2 * M * s**2 + J)),
+    PrintedExpression(
+        _S452,
+        _g("theta", "drift_theta"),
+        "d1=d2",
+        (mu * d**2 + L**2 * s**2 * (nu * c**2 + mu * s**2)) / (L**2 * M * s**2 + J),
+    ),
 ]
 
 
@@ -230,7 +266,7 @@ def _explain(printed: sp.Expr, derived: sp.Expr) -> str:
         if _is_zero(_ALT[k](printed) - derived):
             return f"agrees with the derivation after {k}"
     for i, a in enumerate(names):
-        for b in names[i + 1:]:
+        for b in names[i + 1 :]:
             if _is_zero(_ALT[b](_ALT[a](printed)) - derived):
                 return f"agrees with the derivation after {a} and {b}"
     if derived == 0:
@@ -276,4 +312,3 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows, columns=["location", "term", "printed", "derived", "agrees", "note"])
-

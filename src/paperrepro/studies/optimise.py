@@ -37,7 +37,7 @@ Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
 finite-difference gradients, started from the paper's x-gait.  Each
 evaluation integrates the cycle with LSODA (rtol 1e-8, final state only).  It
 finds a local optimum; the result is re-simulated independently with the
-reference integrator (:func:`paperrepro.simulation.simulate`) before it is
+reference integrator (:func:`paperrepro.dynamics.simulation.simulate`) before it is
 reported.
 """
 
@@ -49,8 +49,9 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize
 
-from . import gaits
-from .numeric import CompiledModel, Robot
+from paperrepro.dynamics import gaits
+from paperrepro.model.numeric import CompiledModel
+from paperrepro.model.robot import Robot
 
 __all__ = [
     "BOUNDS",
@@ -108,14 +109,14 @@ class Design:
         """
         n = max(1, round(self.duration / dt))
         locked = n * dt / 8.0 - self.active
-        return Design(float(self.B), float(self.s), float(self.active), float(locked), float(self.d1),
-                      float(self.d2))
+        return Design(float(self.B), float(self.s), float(self.active), float(locked), float(self.d1), float(self.d2))
 
 
 def paper_design(cfg: dict) -> Design:
     """The paper's x-gait (Eq. 30, pads d1 = d2 = d) as a :class:`Design`."""
-    return Design(cfg["B"] - cfg["A"], cfg["s"], cfg["b"] - cfg["a"], cfg["kappa"] - (cfg["b"] - cfg["a"]),
-                  cfg["d"], cfg["d"])
+    return Design(
+        cfg["B"] - cfg["A"], cfg["s"], cfg["b"] - cfg["a"], cfg["kappa"] - (cfg["b"] - cfg["a"]), cfg["d"], cfg["d"]
+    )
 
 
 def design_gait(x: Design, kind: str = "logistic") -> gaits.Gait:
@@ -138,10 +139,15 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
         ``x, y, theta`` (m, m, rad), ``duration`` (s), ``dissipated`` (J),
         ``end_speed`` (m/s), ``per_time`` (m/s), ``per_energy`` (m/J).
     """
-    from .simulation import Integrator, final_state
+    from paperrepro.dynamics.simulation import Integrator, final_state
 
-    y = final_state(model, design_gait(x, cfg["sigmoid"]), design_robot(x, cfg), name="optimised_x_gait evaluation",
-                    integrator=Integrator("LSODA", rtol, atol))
+    y = final_state(
+        model,
+        design_gait(x, cfg["sigmoid"]),
+        design_robot(x, cfg),
+        name="optimised_x_gait evaluation",
+        integrator=Integrator("LSODA", rtol, atol),
+    )
     speed = float(np.sqrt(y[3] ** 2 + y[4] ** 2 + (cfg["L"] * y[5]) ** 2))
     return {
         "x": float(y[0]),
@@ -157,8 +163,12 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
 
 def meets_constraints(x: Design, e: dict) -> bool:
     """The constraints of the module docstring at tolerance (not the optimiser's 99 % margin)."""
-    return bool(abs(e["y"]) <= TOL_Y and abs(e["theta"]) <= TOL_THETA and e["end_speed"] <= TOL_REST
-                and x.s * x.active / 2 >= EDGE * (1 - 1e-9))
+    return bool(
+        abs(e["y"]) <= TOL_Y
+        and abs(e["theta"]) <= TOL_THETA
+        and e["end_speed"] <= TOL_REST
+        and x.s * x.active / 2 >= EDGE * (1 - 1e-9)
+    )
 
 
 def _bounds(cfg: dict) -> dict:
@@ -168,8 +178,9 @@ def _bounds(cfg: dict) -> dict:
     return b
 
 
-def optimise_x_gait(model: CompiledModel, cfg: dict, objective: str = "time", maxiter: int = 40,
-                    start: Design | None = None) -> dict:
+def optimise_x_gait(
+    model: CompiledModel, cfg: dict, objective: str = "time", maxiter: int = 40, start: Design | None = None
+) -> dict:
     """Optimise the x-gait family for ``objective`` ("time" or "energy") under the constraints.
 
     Returns
@@ -221,8 +232,14 @@ def optimise_x_gait(model: CompiledModel, cfg: dict, objective: str = "time", ma
     if objective == "energy":
         cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
     base = abs(start_eval[key]) or 1.0
-    res = minimize(lambda z: ev(z)[key] / base, z0, method="SLSQP", bounds=[(0, 1)] * len(names),
-                   constraints=cons, options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
+    res = minimize(
+        lambda z: ev(z)[key] / base,
+        z0,
+        method="SLSQP",
+        bounds=[(0, 1)] * len(names),
+        constraints=cons,
+        options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4},
+    )
     best = design(res.x).snapped(cfg["dt"])
     out = evaluate(model, best, cfg)
     feasible = meets_constraints(best, out)
@@ -244,13 +261,22 @@ def optimise_x_gait(model: CompiledModel, cfg: dict, objective: str = "time", ma
 def result_table(result: dict, objective: str) -> pd.DataFrame:
     """One row per design (the paper's x-gait and the optimum): variables, motion, objectives."""
     rows = []
-    for label, d, e in (("paper x-gait", result["start"], result["start_evaluation"]),
-                        (f"optimum ({objective})", result["design"], result["evaluation"])):
-        rows.append({"design": label, "objective": objective, **asdict(d), **e,
-                     "success": result["success"] if label != "paper x-gait" else "",
-                     "feasible": result["feasible"] if label != "paper x-gait" else "",
-                     "evaluations": result["evaluations"] if label != "paper x-gait" else "",
-                     "message": result["message"] if label != "paper x-gait" else ""})
+    for label, d, e in (
+        ("paper x-gait", result["start"], result["start_evaluation"]),
+        (f"optimum ({objective})", result["design"], result["evaluation"]),
+    ):
+        rows.append(
+            {
+                "design": label,
+                "objective": objective,
+                **asdict(d),
+                **e,
+                "success": result["success"] if label != "paper x-gait" else "",
+                "feasible": result["feasible"] if label != "paper x-gait" else "",
+                "evaluations": result["evaluations"] if label != "paper x-gait" else "",
+                "message": result["message"] if label != "paper x-gait" else "",
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -261,10 +287,16 @@ def design_from_row(row) -> Design:
 
 def resimulate(model: CompiledModel, x: Design, cfg: dict):
     """Independent re-simulation of a design with the reference integrator (dense, every ``dt``)."""
-    from .simulation import Integrator, simulate
+    from paperrepro.dynamics.simulation import Integrator, simulate
 
-    return simulate(model, design_gait(x, cfg["sigmoid"]), design_robot(x, cfg), name="optimised_x_gait",
-                    dt=cfg["dt"], integrator=Integrator(rtol=cfg["rtol"], atol=cfg["atol"]))
+    return simulate(
+        model,
+        design_gait(x, cfg["sigmoid"]),
+        design_robot(x, cfg),
+        name="optimised_x_gait",
+        dt=cfg["dt"],
+        integrator=Integrator(rtol=cfg["rtol"], atol=cfg["atol"]),
+    )
 
 
 def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.DataFrame:
@@ -287,6 +319,7 @@ def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.
         ``per_time`` (m/s), ``per_energy`` (m/J), the improvement factors over
         the paper's gait, and ``meets_constraints`` judged on the re-simulation.
     """
+
     def summary(label, d: Design, df: pd.DataFrame, extra: dict) -> dict:
         last = df.iloc[-1]
         e = {
@@ -304,8 +337,14 @@ def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.
     paper = summary("paper x-gait (Eq. 30)", paper_design(cfg), paper_sim, {"objective": "", "evaluations": ""})
     rows = [paper]
     for objective, (row, df) in optimised.items():
-        rows.append(summary(f"optimum per unit {objective}", design_from_row(row), df,
-                            {"objective": objective, "evaluations": row["evaluations"]}))
+        rows.append(
+            summary(
+                f"optimum per unit {objective}",
+                design_from_row(row),
+                df,
+                {"objective": objective, "evaluations": row["evaluations"]},
+            )
+        )
     out = pd.DataFrame(rows)
     out["time_improvement"] = out.per_time / paper["per_time"]
     out["energy_improvement"] = out.per_energy / paper["per_energy"]
@@ -314,8 +353,8 @@ def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.
 
 def optimise_from_files(derivation_path, cfg: dict, objective: str) -> dict[str, pd.DataFrame]:
     """Rule optimise_gait: the optimum's result table and the optimiser's evaluation history."""
-    from .derivation import load_derivation
-    from .numeric import compile_model
+    from paperrepro.model.derivation import load_derivation
+    from paperrepro.model.numeric import compile_model
 
     der = load_derivation(str(derivation_path))
     # specialised to the run's links; the pads d1, d2 are design variables and stay free
@@ -326,8 +365,8 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str) -> dict[str,
 
 def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
     """Rule check_optimised_gaits: re-simulate each optimum independently and compare with the paper's gait."""
-    from .derivation import load_derivation
-    from .numeric import compile_model
+    from paperrepro.model.derivation import load_derivation
+    from paperrepro.model.numeric import compile_model
 
     der = load_derivation(str(paths["derivation"]))
     optimised, sims = {}, {}

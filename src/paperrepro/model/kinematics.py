@@ -1,6 +1,6 @@
 """Numeric kinematics of an n_L-link robot: where links, joints and pads are.
 
-Same conventions as :mod:`paperrepro.derivation` (Eqs. 1-2): ``(x, y)`` is the
+Same conventions as :mod:`paperrepro.model.derivation` (Eqs. 1-2): ``(x, y)`` is the
 centre of mass, ``theta`` the mean absolute angle, joints join the front of
 link ``i`` to the back of link ``i + 1``.
 """
@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .numeric import Robot
+from paperrepro.model.robot import Robot
 
 __all__ = ["Pose", "link_angles", "pose"]
 

@@ -242,10 +242,7 @@ class Gait:
 
     def scaled(self, factor: float) -> Gait:
         """The gait multiplied by ``factor`` (``-1`` gives Definition 4's reverse)."""
-        steps = tuple(
-            Step(st.a, st.b, st.A, st.B, st.s, st.kind, st.shift, st.sign * factor)
-            for st in self.steps
-        )
+        steps = tuple(Step(st.a, st.b, st.A, st.B, st.s, st.kind, st.shift, st.sign * factor) for st in self.steps)
         return Gait(steps, self.duration, self.name, self.offset * factor, dict(self.meta))
 
 
@@ -296,9 +293,7 @@ def y_gait(a=0.0, b=5.0, A=0.0, B=1.0, s=5.0, kappa=15.0, duration=30.0, kind="l
     return Gait(gait_segment(a, b, A, B, s, kappa, kind), float(duration), "y_gait")
 
 
-def x_gait(
-    a=0.0, b=5.0, A=0.0, B=1.0, s=5.0, kappa=15.0, period=30.0, duration=120.0, kind="logistic"
-) -> Gait:
+def x_gait(a=0.0, b=5.0, A=0.0, B=1.0, s=5.0, kappa=15.0, period=30.0, duration=120.0, kind="logistic") -> Gait:
     """Eq. (30): ``F(t) - F(t - 30) - F(t - 60) + F(t - 90)`` on ``[0, 120]`` s.
 
     ``period`` is the shift between the four segments (30 s in the paper).

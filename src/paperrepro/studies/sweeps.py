@@ -15,15 +15,24 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from .numeric import Robot, compiled
+from paperrepro.model.numeric import compiled
+from paperrepro.model.robot import Robot
 
 if TYPE_CHECKING:  # the batch model (sympy) is imported where a sweep is integrated
-    from .batch import BatchModel
+    from paperrepro.dynamics.batch import BatchModel
 
 __all__ = ["sweep_grid", "sweep_chunk", "merge_chunks", "SWEEP_KEYS"]
 
-SWEEP_KEYS = ("sweep_dL_min", "sweep_dL_max", "sweep_n_dL", "sweep_ratio_min", "sweep_ratio_max", "sweep_n_ratio",
-              "sweep_chunks", "sweep_rtol")
+SWEEP_KEYS = (
+    "sweep_dL_min",
+    "sweep_dL_max",
+    "sweep_n_dL",
+    "sweep_ratio_min",
+    "sweep_ratio_max",
+    "sweep_n_ratio",
+    "sweep_chunks",
+    "sweep_rtol",
+)
 
 
 def sweep_grid(cfg: dict) -> pd.DataFrame:
@@ -46,7 +55,7 @@ def sweep_grid(cfg: dict) -> pd.DataFrame:
 
 def batch_model(der, cfg: dict) -> BatchModel:
     """The run's :class:`BatchModel` (its links ``M, J, L``), compiled once per process (chunks and benchmarks)."""
-    from .batch import BatchModel
+    from paperrepro.dynamics.batch import BatchModel
 
     return compiled(BatchModel, der, links=Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"]))
 
@@ -59,8 +68,8 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     pandas.DataFrame
         ``point, dL, ratio, mu, nu, d, x, y, theta`` (net motion, m, m, rad).
     """
-    from .batch import batch_net_motion
-    from .experiments import x_gait_from, y_gait_from
+    from paperrepro.dynamics.batch import batch_net_motion
+    from paperrepro.setup import x_gait_from, y_gait_from
 
     grid = sweep_grid(cfg)
     pts = grid[grid.chunk == chunk].drop(columns="chunk").reset_index(drop=True)
@@ -69,12 +78,18 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     bm = batch_model(der, cfg)
     d = pts.d.to_numpy()
     link = lambda v: (v, v)  # noqa: E731  identical links
-    robots = {"M": link(cfg["M"]), "J": link(cfg["J"]), "L": link(cfg["L"]), "mu": link(pts.mu.to_numpy()),
-              "nu": link(pts.nu.to_numpy())}
+    robots = {
+        "M": link(cfg["M"]),
+        "J": link(cfg["J"]),
+        "L": link(cfg["L"]),
+        "mu": link(pts.mu.to_numpy()),
+        "nu": link(pts.nu.to_numpy()),
+    }
     if gait_name == "y_gait":
         robots["d"] = (-d, d)
-        out = batch_net_motion(bm, y_gait_from(cfg), robots, rtol=cfg["sweep_rtol"], atol=cfg["sweep_rtol"] * 1e-2,
-                               symmetric_pads=True)
+        out = batch_net_motion(
+            bm, y_gait_from(cfg), robots, rtol=cfg["sweep_rtol"], atol=cfg["sweep_rtol"] * 1e-2, symmetric_pads=True
+        )
     elif gait_name == "x_gait":
         robots["d"] = (d, d)
         out = batch_net_motion(bm, x_gait_from(cfg), robots, rtol=cfg["sweep_rtol"], atol=cfg["sweep_rtol"] * 1e-2)

@@ -27,11 +27,20 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .gaits import Gait
-from .numeric import STATE, CompiledModel, Robot
+from paperrepro.dynamics.gaits import Gait
+from paperrepro.model.numeric import STATE, CompiledModel
+from paperrepro.model.robot import Robot
 
-__all__ = ["SimulationError", "Integrator", "VISCOUS", "STIFF", "simulate", "simulate_specialised", "final_state",
-           "COLUMNS"]
+__all__ = [
+    "SimulationError",
+    "Integrator",
+    "VISCOUS",
+    "STIFF",
+    "simulate",
+    "simulate_specialised",
+    "final_state",
+    "COLUMNS",
+]
 
 COLUMNS = ["t", "x", "y", "theta", "phi", "dx", "dy", "dtheta", "dphi", "kinetic", "dissipated", "work"]
 
@@ -61,7 +70,7 @@ STIFF = Integrator("LSODA", 1e-8, 1e-10, True)
 _GRID_TOL = 1e-9  # s: how far a duration may sit from a whole number of dt
 
 
-def _time_grid(duration: float, dt: float) -> np.ndarray:
+def time_grid(duration: float, dt: float) -> np.ndarray:
     n = int(round(duration / dt))
     if not np.isclose(n * dt, duration, rtol=0, atol=_GRID_TOL):
         raise ValueError(f"duration {duration} s is not a multiple of dt = {dt} s")
@@ -74,7 +83,7 @@ def _shape(gaits, t):
 
 
 def _hmax(gaits) -> float:
-    """Step bound of a segment (:meth:`paperrepro.gaits.Gait.max_step`); 0.0 means none to odeint."""
+    """Step bound of a segment (:meth:`paperrepro.dynamics.gaits.Gait.max_step`); 0.0 means none to odeint."""
     h = min(g.max_step() for g in gaits)
     return h if np.isfinite(h) else 0.0
 
@@ -105,15 +114,23 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
         times = np.concatenate([times, [t1]])
     with np.errstate(over="raise", invalid="raise", divide="raise"):
         try:
-            sol, info = odeint(fun, y, times, Dfun=jac, rtol=integrator.rtol, atol=integrator.atol,
-                               full_output=True, mxstep=200_000, printmessg=False, hmax=_hmax(gaits))
+            sol, info = odeint(
+                fun,
+                y,
+                times,
+                Dfun=jac,
+                rtol=integrator.rtol,
+                atol=integrator.atol,
+                full_output=True,
+                mxstep=200_000,
+                printmessg=False,
+                hmax=_hmax(gaits),
+            )
         except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
             raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
     if info["message"] != "Integration successful." or not np.all(np.isfinite(sol)):
         reached = float(np.max(info["tcur"])) if len(info["tcur"]) else t0
-        raise SimulationError(
-            f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {info['message']}"
-        )
+        raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {info['message']}")
     vals = sol if t_sel.size and t_sel[0] <= t0 + 1e-12 else sol[1:]
     if not end_sampled:
         vals = vals[:-1]
@@ -181,8 +198,9 @@ def _breaks(gaits, duration):
     return breaks[(breaks >= 0) & (breaks <= duration)]
 
 
-def final_state(model: CompiledModel, gait: Gait | list, robot: Robot, name: str = "simulation",
-                integrator: Integrator = VISCOUS) -> np.ndarray:
+def final_state(
+    model: CompiledModel, gait: Gait | list, robot: Robot, name: str = "simulation", integrator: Integrator = VISCOUS
+) -> np.ndarray:
     """State at the end of ``gait`` from rest at the origin, without sampling the trajectory.
 
     Same integration as :func:`simulate` (segment by segment between the
@@ -202,8 +220,17 @@ def final_state(model: CompiledModel, gait: Gait | list, robot: Robot, name: str
     gaits = list(gait) if isinstance(gait, (list, tuple)) else [gait]
     _check_inputs(model, gaits, robot, name)
     duration = float(gaits[0].duration)
-    _, y = _march(model, gaits, robot.values(), integrator, np.zeros(len(STATE)), _breaks(gaits, duration),
-                  np.empty(0), name, duration)
+    _, y = _march(
+        model,
+        gaits,
+        robot.values(),
+        integrator,
+        np.zeros(len(STATE)),
+        _breaks(gaits, duration),
+        np.empty(0),
+        name,
+        duration,
+    )
     return y
 
 
@@ -251,7 +278,7 @@ def simulate(
     _check_inputs(model, gaits, robot, name)
     duration = float(gaits[0].duration)
     params = robot.values()
-    t_out = _time_grid(duration, dt)
+    t_out = time_grid(duration, dt)
     breaks = _breaks(gaits, duration)
 
     y = np.zeros(len(STATE))
@@ -294,6 +321,6 @@ def simulate_specialised(der, gait: Gait | list, robot: Robot, **kw) -> pd.DataF
     per call; use :func:`simulate` with a shared model when many robots each
     run only briefly.
     """
-    from .numeric import compile_model
+    from paperrepro.model.numeric import compile_model
 
     return simulate(compile_model(der, robot), gait, robot, **kw)

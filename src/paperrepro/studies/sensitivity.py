@@ -21,8 +21,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .analysis import PAPER, drift_averages, net_motion
-from .gaits import SIGMOIDS
+from paperrepro.dynamics.gaits import SIGMOIDS
+from paperrepro.studies.claims import PAPER
+from paperrepro.studies.quantities import drift_averages, net_motion
 
 __all__ = ["sensitivity_study", "S_GRID", "LOCKED_GRID"]
 
@@ -32,21 +33,27 @@ LOCKED_GRID = (5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0)
 
 def _claims_from(ny: dict, nx: dict) -> dict:
     """The gait quantities from the net motion (x, y, theta) of the y- and the x-gait."""
-    return {"y_gait_net_y": abs(ny["y"]), "x_gait_net_x": nx["x"], "x_gait_net_y": nx["y"],
-            "x_gait_net_theta": nx["theta"]}
+    return {
+        "y_gait_net_y": abs(ny["y"]),
+        "x_gait_net_x": nx["x"],
+        "x_gait_net_y": nx["y"],
+        "x_gait_net_theta": nx["theta"],
+    }
 
 
 def _roller_from(g: str, penalty: dict, exact: dict) -> dict:
     """The roller-racer distances (m) of gait ``g`` from the net motion of the two models."""
-    return {f"roller_{g}_gait_distance_penalty": float(np.hypot(penalty["x"], penalty["y"])),
-            f"roller_{g}_gait_distance_exact": float(np.hypot(exact["x"], exact["y"]))}
+    return {
+        f"roller_{g}_gait_distance_penalty": float(np.hypot(penalty["x"], penalty["y"])),
+        f"roller_{g}_gait_distance_exact": float(np.hypot(exact["x"], exact["y"])),
+    }
 
 
 def _gait_quantities(der, cfg: dict) -> dict:
     """Net motion of the y- and x-gait from rest (final state only: same integration as the experiments)."""
-    from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .numeric import compile_model
-    from .simulation import Integrator, final_state
+    from paperrepro.dynamics.simulation import Integrator, final_state
+    from paperrepro.model.numeric import compile_model
+    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
     integ = Integrator(rtol=cfg["rtol"], atol=cfg["atol"])
     net = {}
@@ -57,18 +64,23 @@ def _gait_quantities(der, cfg: dict) -> dict:
 
 
 def _roller_quantities(der, cfg: dict) -> dict:
-    from .experiments import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from .roller import exact_roller, simulate_exact
-    from .simulation import STIFF, simulate_specialised
+    from paperrepro.dynamics.roller import exact_roller, simulate_exact
+    from paperrepro.dynamics.simulation import STIFF, simulate_specialised
+    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
     exact = exact_roller(der)
     pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     out = {}
-    for gname, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg, **pen)),
-                               ("x", x_gait_from(cfg), x_gait_robot(cfg, **pen))):
-        p = net_motion(simulate_specialised(der, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"],
-                                            integrator=STIFF))
-        e = net_motion(simulate_exact(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"]))
+    for gname, gait, robot in (
+        ("y", y_gait_from(cfg), y_gait_robot(cfg, **pen)),
+        ("x", x_gait_from(cfg), x_gait_robot(cfg, **pen)),
+    ):
+        p = net_motion(
+            simulate_specialised(der, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"], integrator=STIFF)
+        )
+        e = net_motion(
+            simulate_exact(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"])
+        )
         out |= _roller_from(gname, p, e)
     return out
 
@@ -84,8 +96,9 @@ def _baseline_roller_quantities(sims: dict) -> dict:
     return out
 
 
-def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, roller: bool = True,
-                      baseline: dict | None = None) -> pd.DataFrame:
+def sensitivity_study(
+    der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, roller: bool = True, baseline: dict | None = None
+) -> pd.DataFrame:
     """Every numeric claim under every factor value.
 
     Parameters
@@ -109,8 +122,8 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
         ``factor, value, quantity, result, paper_value, baseline`` (``baseline``
         marks the row with the run's own setting).
     """
-    from .experiments import x_gait_robot
-    from .numeric import compile_model
+    from paperrepro.model.numeric import compile_model
+    from paperrepro.setup import x_gait_robot
 
     rows = []
     base_locked = cfg["kappa"] - (cfg["b"] - cfg["a"])
@@ -118,8 +131,16 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
     def add(factor, value, quantities, baseline):
         for q, v in quantities.items():
             paper = PAPER.get(q, np.nan)
-            rows.append({"factor": factor, "value": value, "quantity": q, "result": float(v),
-                         "paper_value": paper if isinstance(paper, float) else np.nan, "baseline": bool(baseline)})
+            rows.append(
+                {
+                    "factor": factor,
+                    "value": value,
+                    "quantity": q,
+                    "result": float(v),
+                    "paper_value": paper if isinstance(paper, float) else np.nan,
+                    "baseline": bool(baseline),
+                }
+            )
 
     baseline = baseline or {}
     memo = {}
@@ -136,8 +157,11 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
         q = dict(gait_q(c))
         if roller:
             names = {"roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"}
-            q |= (_baseline_roller_quantities(baseline) if c == cfg and names <= set(baseline)
-                  else _roller_quantities(der, c))
+            q |= (
+                _baseline_roller_quantities(baseline)
+                if c == cfg and names <= set(baseline)
+                else _roller_quantities(der, c)
+            )
         add("sigmoid", kind, q, kind == cfg["sigmoid"])
     if cfg["sigmoid"] != "quintic":
         for s in s_grid:
@@ -151,8 +175,16 @@ def sensitivity_study(der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, ro
         add("locked_duration", locked, gait_q(c), np.isclose(locked, base_locked))
     avg = drift_averages(compile_model(der, x_gait_robot(cfg)), x_gait_robot(cfg))
     for k, v in avg.items():
-        rows.append({"factor": "none (robot only)", "value": "any", "quantity": f"drift_average_{k}", "result": abs(v),
-                     "paper_value": PAPER["drift_averages"][k], "baseline": True})
+        rows.append(
+            {
+                "factor": "none (robot only)",
+                "value": "any",
+                "quantity": f"drift_average_{k}",
+                "result": abs(v),
+                "paper_value": PAPER["drift_averages"][k],
+                "baseline": True,
+            }
+        )
     return pd.DataFrame(rows, columns=["factor", "value", "quantity", "result", "paper_value", "baseline"])
 
 

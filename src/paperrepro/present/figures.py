@@ -3,7 +3,7 @@
 Plot functions (``plot_*``) take data (DataFrames, arrays) and return a
 matplotlib :class:`~matplotlib.figure.Figure`; they compute nothing physical.
 ``figure_NN`` functions gather the data for paper figure NN from rule inputs
-(via :mod:`paperrepro.analysis`) and call the plot function: each figure rule
+(via :mod:`paperrepro.studies.quantities`) and call the plot function: each figure rule
 calls exactly one of them.
 """
 
@@ -14,9 +14,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from . import analysis
-from .kinematics import pose
-from .numeric import Robot
+from paperrepro.model.kinematics import pose
+from paperrepro.model.robot import Robot
+from paperrepro.studies.quantities import drift_along, drift_averages, gamma_p_functions, push_along, push_sign_boundary
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -64,7 +64,9 @@ UNITS = {"x": "x (m)", "y": "y (m)", "theta": r"$\theta$ (rad)", "phi": r"$\phi_
 def plot_input(t: np.ndarray, phi: np.ndarray, dphi: np.ndarray, ddphi: np.ndarray, title: str) -> Figure:
     """Fig. 2: an allowable input with its first and second derivatives."""
     fig, axes = plt.subplots(3, 1, figsize=(6.5, 5.5), sharex=True)
-    for ax, v, lab in zip(axes, (phi, dphi, ddphi), (r"$\phi_1$ (rad)", r"$\dot\phi_1$ (rad/s)", r"$\ddot\phi_1$ (rad/s$^2$)")):
+    for ax, v, lab in zip(
+        axes, (phi, dphi, ddphi), (r"$\phi_1$ (rad)", r"$\dot\phi_1$ (rad/s)", r"$\ddot\phi_1$ (rad/s$^2$)")
+    ):
         ax.plot(t, v, lw=1.4)
         ax.set_ylabel(lab)
     axes[-1].set_xlabel("t (s)")
@@ -99,8 +101,14 @@ def plot_push_regions(dL, ratio, derived, printed, example: dict) -> Figure:
         ax.set_title(title)
         ax.plot(example["dL"], example["ratio"], "r*", ms=12)
         key = "derived" if grid is derived else "printed"
-        ax.annotate(rf"$\phi_{{allow}}$ = {example[key]:.3f} rad", (example["dL"], example["ratio"]),
-                    textcoords="offset points", xytext=(8, 8), color="w", fontsize=9)
+        ax.annotate(
+            rf"$\phi_{{allow}}$ = {example[key]:.3f} rad",
+            (example["dL"], example["ratio"]),
+            textcoords="offset points",
+            xytext=(8, 8),
+            color="w",
+            fontsize=9,
+        )
     axes[0].set_ylabel(r"$\nu / \mu$")
     cb = fig.colorbar(cs, ax=axes, shrink=0.9)
     cb.set_label(r"$\phi_{allowable}$: largest $\phi_1 \leq \pi/2$ before $\Gamma_p$ changes sign (rad)")
@@ -124,8 +132,16 @@ def plot_y_gait_terms(df: pd.DataFrame, push: np.ndarray, drift: np.ndarray) -> 
 
 def _draw_robot(ax, p, color="C0", alpha=1.0, label=None):
     for k, (a, b) in enumerate(p.ends):
-        ax.plot([a[0], b[0]], [a[1], b[1]], "-", color=color, lw=3, alpha=alpha, solid_capstyle="round",
-                label=label if k == 0 else None)
+        ax.plot(
+            [a[0], b[0]],
+            [a[1], b[1]],
+            "-",
+            color=color,
+            lw=3,
+            alpha=alpha,
+            solid_capstyle="round",
+            label=label if k == 0 else None,
+        )
     ax.plot(p.joints[:, 0], p.joints[:, 1], "o", color="k", ms=4, alpha=alpha)
     ax.plot(p.pads[:, 0], p.pads[:, 1], "s", color="C3", ms=5, alpha=alpha)
     ax.plot(*p.com, "+", color="k", ms=7, alpha=alpha)
@@ -144,8 +160,9 @@ def plot_snapshots(df: pd.DataFrame, times, robot: Robot, title: str) -> Figure:
     for k, t in enumerate(times):
         row = df.iloc[int(np.argmin(np.abs(df.t - t)))]
         c = cmap(k / max(1, len(times) - 1))
-        _draw_robot(ax, pose(row.x, row.y, row.theta, _shape(row, robot), robot), color=c, alpha=0.85,
-                    label=f"t = {t:g} s")
+        _draw_robot(
+            ax, pose(row.x, row.y, row.theta, _shape(row, robot), robot), color=c, alpha=0.85, label=f"t = {t:g} s"
+        )
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -155,8 +172,9 @@ def plot_snapshots(df: pd.DataFrame, times, robot: Robot, title: str) -> Figure:
     return fig
 
 
-def plot_frames_and_trace(df: pd.DataFrame, cycles: pd.DataFrame | None, robot: Robot, frame_times, title: str,
-                          ncol: int = 4) -> Figure:
+def plot_frames_and_trace(
+    df: pd.DataFrame, cycles: pd.DataFrame | None, robot: Robot, frame_times, title: str, ncol: int = 4
+) -> Figure:
     """Figs. 7, 10 and 11: a grid of frames (robot and CoM path so far), then the CoM over many cycles.
 
     Figs. 7 and 11 replace the paper's Webots renderings; Fig. 10 passes ``cycles=None`` (no trace panel).
@@ -166,8 +184,10 @@ def plot_frames_and_trace(df: pd.DataFrame, cycles: pd.DataFrame | None, robot: 
     extra = 0 if cycles is None else 1
     fig = plt.figure(figsize=(10, 2.3 * nrow + 3.2 * extra))
     gs = fig.add_gridspec(nrow + extra, ncol, height_ratios=[1] * nrow + [1.4] * extra)
-    poses = [pose(r.x, r.y, r.theta, [r.phi], robot) for r in
-             (df.iloc[int(np.argmin(np.abs(df.t - t)))] for t in frame_times)]
+    poses = [
+        pose(r.x, r.y, r.theta, [r.phi], robot)
+        for r in (df.iloc[int(np.argmin(np.abs(df.t - t)))] for t in frame_times)
+    ]
     pts = np.concatenate([np.concatenate([p.ends.reshape(-1, 2), p.pads]) for p in poses])
     lo, hi = pts.min(0) - 0.2, pts.max(0) + 0.2
     for k, (t, p) in enumerate(zip(frame_times, poses)):
@@ -220,8 +240,13 @@ def plot_three_link(df: pd.DataFrame, robot: Robot, times, summary: pd.DataFrame
     ax.plot(df.x, df.y, "-", color="0.5", lw=1)
     for k, t in enumerate(times):
         row = df.iloc[int(np.argmin(np.abs(df.t - t)))]
-        _draw_robot(ax, pose(row.x, row.y, row.theta, _shape(row, robot), robot),
-                    color=cmap(k / max(1, len(times) - 1)), alpha=0.85, label=f"t = {t:g} s")
+        _draw_robot(
+            ax,
+            pose(row.x, row.y, row.theta, _shape(row, robot), robot),
+            color=cmap(k / max(1, len(times) - 1)),
+            alpha=0.85,
+            label=f"t = {t:g} s",
+        )
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -295,13 +320,25 @@ def plot_roller_comparison(panels: dict, n_snap: int = 8) -> Figure:
         d = panels[key]
         ax.plot(d["viscous"].x, d["viscous"].y, "--", color="C0", lw=2, label="viscous robot")
         ax.plot(d["exact"].x, d["exact"].y, "-", color="C3", lw=2, label="roller racer, exact (no slip)")
-        ax.plot(d["penalty"].x, d["penalty"].y, "-", color="C2", lw=1, label=d.get("penalty_label", "roller racer, penalty"))
+        ax.plot(
+            d["penalty"].x, d["penalty"].y, "-", color="C2", lw=1, label=d.get("penalty_label", "roller racer, penalty")
+        )
         ex = d["exact"]
         idx = np.linspace(0, len(ex) - 1, n_snap).astype(int)
         span = max(np.ptp(ex.x), np.ptp(ex.y), np.ptp(d["penalty"].x), np.ptp(d["penalty"].y), 1.0)
         u = 0.06 * span
-        ax.quiver(ex.x.iloc[idx], ex.y.iloc[idx], u * np.cos(ex.theta.iloc[idx]), u * np.sin(ex.theta.iloc[idx]),
-                  angles="xy", scale_units="xy", scale=1, color="C3", width=0.004, label="body frame (exact)")
+        ax.quiver(
+            ex.x.iloc[idx],
+            ex.y.iloc[idx],
+            u * np.cos(ex.theta.iloc[idx]),
+            u * np.sin(ex.theta.iloc[idx]),
+            angles="xy",
+            scale_units="xy",
+            scale=1,
+            color="C3",
+            width=0.004,
+            label="body frame (exact)",
+        )
         ax.plot(0, 0, "ko", ms=4)
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
@@ -358,8 +395,13 @@ def plot_sensitivity(sens: pd.DataFrame) -> Figure:
     ax = axes[1]
     for k, q in enumerate(("x_gait_net_y", "x_gait_net_theta")):
         d = lk[lk.quantity == q]
-        ax.semilogy(d.value.astype(float), np.abs(d.result), "o-", color=f"C{k + 2}",
-                    label={"x_gait_net_y": r"x-gait $|y\Delta|$ (m)", "x_gait_net_theta": r"x-gait $|\theta\Delta|$ (rad)"}[q])
+        ax.semilogy(
+            d.value.astype(float),
+            np.abs(d.result),
+            "o-",
+            color=f"C{k + 2}",
+            label={"x_gait_net_y": r"x-gait $|y\Delta|$ (m)", "x_gait_net_theta": r"x-gait $|\theta\Delta|$ (rad)"}[q],
+        )
     ax.axhline(5e-4, color="k", ls=":", lw=1, label="5e-4 (printed 0)")
     ax.axvline(10, color="0.5", ls="--", lw=1, label="paper: 10 s")
     ax.set_xlabel("locked duration (s)")
@@ -418,19 +460,21 @@ def _read(path) -> pd.DataFrame:
 
 
 def _model(path):
-    from .derivation import load_derivation
-    from .numeric import compile_model
+    from paperrepro.model.derivation import load_derivation
+    from paperrepro.model.numeric import compile_model
 
     return compile_model(load_derivation(str(path)))
 
 
 def figure_02(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import y_gait_from
+    from paperrepro.setup import y_gait_from
 
     g = y_gait_from(cfg)
     t = np.linspace(0, g.duration, 3001)
     phi, dphi, ddphi = g(t)
-    return plot_input(t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{cfg['sigmoid']}', s = {cfg['s']:g} 1/s)")
+    return plot_input(
+        t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{cfg['sigmoid']}', s = {cfg['s']:g} 1/s)"
+    )
 
 
 def figure_03(inputs: dict, cfg: dict) -> Figure:
@@ -438,32 +482,32 @@ def figure_03(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_04(inputs: dict, cfg: dict) -> Figure:
-    from .derivation import load_derivation
+    from paperrepro.model.derivation import load_derivation
 
     der = load_derivation(str(inputs["derivation"]))
-    derived_fn, printed_fn = analysis.gamma_p_functions(der)
+    derived_fn, printed_fn = gamma_p_functions(der)
     dL = np.linspace(-2, 2, 161)
     ratio = np.logspace(-1, 1, 121)
-    grids = [analysis.push_sign_boundary(f, dL, ratio) for f in (derived_fn, printed_fn)]
+    grids = [push_sign_boundary(f, dL, ratio) for f in (derived_fn, printed_fn)]
     ex = {"dL": -1 / 3, "ratio": 0.5}
     for key, f in (("derived", derived_fn), ("printed", printed_fn)):
-        ex[key] = float(analysis.push_sign_boundary(f, np.array([ex["dL"]]), np.array([ex["ratio"]]))[0, 0])
+        ex[key] = float(push_sign_boundary(f, np.array([ex["dL"]]), np.array([ex["ratio"]]))[0, 0])
     return plot_push_regions(dL, ratio, grids[0], grids[1], ex)
 
 
 def figure_05(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import y_gait_robot
+    from paperrepro.setup import y_gait_robot
 
     df = _read(inputs["y_gait"])
     model = _model(inputs["derivation"])
     robot = y_gait_robot(cfg)
-    push = analysis.push_along(model, robot, df.phi.to_numpy())[:, 1, 0]
-    drift = -analysis.drift_along(model, robot, df.phi.to_numpy())[:, 1, 1]
+    push = push_along(model, robot, df.phi.to_numpy())[:, 1, 0]
+    drift = -drift_along(model, robot, df.phi.to_numpy())[:, 1, 1]
     return plot_y_gait_terms(df, push, drift)
 
 
 def figure_06(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import y_gait_robot
+    from paperrepro.setup import y_gait_robot
 
     k, b = cfg["kappa"], cfg["b"]
     times = [0.0, b, k, k + b, 2 * k]
@@ -471,22 +515,27 @@ def figure_06(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_07(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import y_gait_robot
+    from paperrepro.setup import y_gait_robot
 
     k, b = cfg["kappa"], cfg["b"]
     times = [0.0, b / 2, b, (b + k) / 2, k, k + b / 2, k + b, 2 * k]
-    return plot_frames_and_trace(_read(inputs["y_gait"]), _read(inputs["y_gait_cycles"]), y_gait_robot(cfg), times,
-                                 "y-gait: shape changes over one cycle and the centre of mass over several (Fig. 7)")
+    return plot_frames_and_trace(
+        _read(inputs["y_gait"]),
+        _read(inputs["y_gait_cycles"]),
+        y_gait_robot(cfg),
+        times,
+        "y-gait: shape changes over one cycle and the centre of mass over several (Fig. 7)",
+    )
 
 
 def figure_08(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import x_gait_robot
+    from paperrepro.setup import x_gait_robot
 
     model = _model(inputs["derivation"])
     robot = x_gait_robot(cfg)
     phis = np.linspace(-np.pi, np.pi, 721)
-    diag = np.array([np.diag(m) for m in analysis.drift_along(model, robot, phis)])
-    return plot_drift_terms(phis, diag, analysis.drift_averages(model, robot))
+    diag = np.array([np.diag(m) for m in drift_along(model, robot, phis)])
+    return plot_drift_terms(phis, diag, drift_averages(model, robot))
 
 
 def figure_09(inputs: dict, cfg: dict) -> Figure:
@@ -494,44 +543,64 @@ def figure_09(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_10(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import x_gait_from, x_gait_robot
+    from paperrepro.setup import x_gait_from, x_gait_robot
 
     times = [float(t) for t in x_gait_from(cfg).breaks]
-    return plot_frames_and_trace(_read(inputs["x_gait"]), None, x_gait_robot(cfg), times,
-                                 "Net motion along x: the robot at the end of each section, CoM path so far (Fig. 10)",
-                                 ncol=6)
+    return plot_frames_and_trace(
+        _read(inputs["x_gait"]),
+        None,
+        x_gait_robot(cfg),
+        times,
+        "Net motion along x: the robot at the end of each section, CoM path so far (Fig. 10)",
+        ncol=6,
+    )
 
 
 def figure_11(inputs: dict, cfg: dict) -> Figure:
-    from .experiments import x_gait_from, x_gait_robot
+    from paperrepro.setup import x_gait_from, x_gait_robot
 
     br = [float(t) for t in x_gait_from(cfg).breaks]
-    return plot_frames_and_trace(_read(inputs["x_gait"]), _read(inputs["x_gait_cycles"]), x_gait_robot(cfg), br[::2],
-                                 "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)")
+    return plot_frames_and_trace(
+        _read(inputs["x_gait"]),
+        _read(inputs["x_gait_cycles"]),
+        x_gait_robot(cfg),
+        br[::2],
+        "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)",
+    )
 
 
 def figure_12(inputs: dict, cfg: dict) -> Figure:
     lab = f"roller racer, penalty (mu = {cfg['roller_mu']:g}, nu = {cfg['roller_nu']:g})"
     panels = {
-        "a": {"viscous": _read(inputs["y_gait"]), "exact": _read(inputs["roller_exact_y_gait"]),
-              "penalty": _read(inputs["roller_y_gait"]), "title": "(a) y-gait (Eq. 27)", "penalty_label": lab},
-        "b": {"viscous": _read(inputs["x_gait"]), "exact": _read(inputs["roller_exact_x_gait"]),
-              "penalty": _read(inputs["roller_x_gait"]), "title": "(b) x-gait (Eq. 30)", "penalty_label": lab},
+        "a": {
+            "viscous": _read(inputs["y_gait"]),
+            "exact": _read(inputs["roller_exact_y_gait"]),
+            "penalty": _read(inputs["roller_y_gait"]),
+            "title": "(a) y-gait (Eq. 27)",
+            "penalty_label": lab,
+        },
+        "b": {
+            "viscous": _read(inputs["x_gait"]),
+            "exact": _read(inputs["roller_exact_x_gait"]),
+            "penalty": _read(inputs["roller_x_gait"]),
+            "title": "(b) x-gait (Eq. 30)",
+            "penalty_label": lab,
+        },
     }
     return plot_roller_comparison(panels)
 
 
 def _sweep_figure(gait: str):
     def make(inputs: dict, cfg: dict) -> Figure:
-        from .derivation import load_derivation
+        from paperrepro.model.derivation import load_derivation
 
         df = _read(inputs["sweep"])
         boundary = None
         if gait == "y_gait":
-            derived_fn, _ = analysis.gamma_p_functions(load_derivation(str(inputs["derivation"])))
+            derived_fn, _ = gamma_p_functions(load_derivation(str(inputs["derivation"])))
             bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
             bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)
-            boundary = (bdL, bratio, analysis.push_sign_boundary(derived_fn, bdL, bratio), cfg["B"] - cfg["A"])
+            boundary = (bdL, bratio, push_sign_boundary(derived_fn, bdL, bratio), cfg["B"] - cfg["A"])
         return plot_sweep(df, gait, boundary)
 
     return make
@@ -546,7 +615,7 @@ def figure_roller_convergence(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_three_link(inputs: dict, cfg: dict) -> Figure:
-    from .three_link import three_link_robot
+    from paperrepro.studies.three_link import three_link_robot
 
     df = _read(inputs["three_link_y_gait"])
     k = cfg["kappa"]
@@ -554,8 +623,10 @@ def figure_three_link(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_optimised(inputs: dict, cfg: dict) -> Figure:
-    return plot_optimised(_read(inputs["x_gait"]), {"optimum per unit time": _read(inputs["time"]),
-                                                    "optimum per unit energy": _read(inputs["energy"])})
+    return plot_optimised(
+        _read(inputs["x_gait"]),
+        {"optimum per unit time": _read(inputs["time"]), "optimum per unit energy": _read(inputs["energy"])},
+    )
 
 
 FIGURES = {
@@ -569,8 +640,10 @@ FIGURES = {
     "09": (figure_09, ("x_gait",)),
     "10": (figure_10, ("x_gait",)),
     "11": (figure_11, ("x_gait", "x_gait_cycles")),
-    "12": (figure_12, ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait",
-                       "roller_exact_x_gait")),
+    "12": (
+        figure_12,
+        ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"),
+    ),
     "roller_convergence": (figure_roller_convergence, ("convergence", "curves")),
     "sensitivity": (figure_sensitivity, ("sensitivity",)),
     "sweep_y_gait": (_sweep_figure("y_gait"), ("sweep", "derivation")),
@@ -588,18 +661,18 @@ def make_figure(number: str, inputs: dict, cfg: dict) -> Figure:
     return FIGURES[number][0](inputs, cfg)
 
 
-_ROBOT = ("M", "J", "L", "mu", "nu", "d")
-_STEP = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
+ROBOT_KEYS = ("M", "J", "L", "mu", "nu", "d")
+STEP_KEYS = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
 _FIG_PARAMS = {
-    "02": _STEP,
-    "05": _ROBOT,
-    "06": _ROBOT + ("b", "kappa"),
-    "07": _ROBOT + ("b", "kappa"),
-    "08": _ROBOT,
-    "10": _ROBOT + _STEP + ("x_period",),
-    "11": _ROBOT + _STEP + ("x_period",),
+    "02": STEP_KEYS,
+    "05": ROBOT_KEYS,
+    "06": ROBOT_KEYS + ("b", "kappa"),
+    "07": ROBOT_KEYS + ("b", "kappa"),
+    "08": ROBOT_KEYS,
+    "10": ROBOT_KEYS + STEP_KEYS + ("x_period",),
+    "11": ROBOT_KEYS + STEP_KEYS + ("x_period",),
     "12": ("roller_mu", "roller_nu"),
-    "three_link": _ROBOT + ("b", "kappa"),
+    "three_link": ROBOT_KEYS + ("b", "kappa"),
 }
 """Config keys each figure uses beyond its input files (so a change reruns exactly those figures)."""
 

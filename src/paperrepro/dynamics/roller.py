@@ -1,0 +1,192 @@
+"""The roller racer of Sec. 4.6: the paper's penalty model and an exact nonholonomic model.
+
+Penalty model (the paper's)
+    The viscous robot with ``mu = 0`` and a large ``nu`` (10000): sideways slip of
+    each pad is resisted by a stiff viscous force.  Simulated by
+    :func:`paperrepro.dynamics.simulation.simulate` with the stiff integrator.
+
+Exact model
+    A wheel at each pad that cannot slip sideways and rolls freely along its
+    link: ``v_perp_i = 0`` (Eq. 4) at every pad, no friction.  In the body
+    frame the constraints read ``C(phi) xi + c(phi) phi_dot = 0`` with ``C``
+    the ``2 x 3`` matrix of the ``xi``-coefficients of ``v_perp`` taken from the
+    same symbolic kinematics as the viscous model.  With ``phi`` prescribed one
+    fiber degree of freedom is left:
+
+    ``xi = N(phi) s + xi_p(phi) phi_dot``,  ``N = C_1 x C_2``,
+    ``xi_p = -C^T (C C^T)^{-1} c``,
+
+    so the constraints hold by construction.  The Lagrange-d'Alembert
+    equations (the fiber rows of Eq. 9 with constraint forces ``C^T lambda``)
+    projected on ``N`` remove the multipliers and give one ODE for ``s``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import sympy as sp
+from scipy.integrate import solve_ivp
+
+from paperrepro.dynamics.gaits import Gait
+from paperrepro.dynamics.simulation import Integrator, SimulationError, time_grid
+from paperrepro.model.derivation import UPMDerivation
+from paperrepro.model.numeric import compiled
+from paperrepro.model.robot import Robot
+from paperrepro.model.trig import canon
+
+EXACT = Integrator("DOP853", 1e-11, 1e-13)
+
+
+class ExactRoller:
+    """Compiled exact roller-racer model for two links (one shape variable).
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        The two-link derivation (kinematics and mass matrix are reused).
+    """
+
+    def __init__(self, der: UPMDerivation):
+        if der.m != 1:
+            raise ValueError("the exact roller racer is implemented for two links (one shape variable)")
+        phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
+        vperp = der.pad_velocity["perp"]
+        C = sp.Matrix([[canon(sp.diff(v, q)) for q in der.xi] for v in vperp])
+        c = sp.Matrix([canon(sp.diff(v, dphi)) for v in vperp])
+        N = C[0, :].T.cross(C[1, :].T).applyfunc(canon)
+        G = C * C.T
+        # explicit 2x2 inverse (a symbolic .inv() with its simplification is needlessly slow)
+        det = G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
+        G_inv = sp.Matrix([[G[1, 1], -G[0, 1]], [-G[1, 0], G[0, 0]]]) / det
+        xi_p = -C.T * G_inv * c
+        s, ds = sp.symbols("s ds", real=True)
+        xi_sub = N * s + xi_p * dphi
+        # time derivative of xi along the motion: d/dt = ds d/ds + dphi d/dphi + ddphi d/d(dphi)
+        xi_dot = N * ds + sp.diff(N, phi) * dphi * s + sp.diff(xi_p, phi) * dphi**2 + xi_p * ddphi
+        Mtot = der.mass_matrix[0, 0]
+        m_tt = der.mass_matrix[2, 2]
+        m_tp = der.mass_matrix[2, 3]
+        om = xi_sub[2]
+        E = sp.Matrix(
+            [
+                Mtot * (xi_dot[0] - om * xi_sub[1]),
+                Mtot * (xi_dot[1] + om * xi_sub[0]),
+                m_tt * xi_dot[2] + sp.diff(m_tt, phi) * dphi * om + m_tp * ddphi + sp.diff(m_tp, phi) * dphi**2,
+            ]
+        )
+        # E is linear in ds through xi_dot = N ds + ...: the coefficient is N^T diag(M, M, m_tt) N
+        lin = Mtot * (N[0] ** 2 + N[1] ** 2) + m_tt * N[2] ** 2
+        rest = (N.T * E.subs(ds, 0))[0]
+        ds_expr = -rest / lin
+        params = der.param_symbols()
+        args = [s, phi, dphi, ddphi, params]
+        self._ds = sp.lambdify(args, ds_expr, modules="math", cse=True)
+        self._xi = sp.lambdify([s, phi, dphi, params], list(xi_sub), modules="math", cse=True)
+        self._vperp = sp.lambdify([list(der.xi), phi, dphi, params], vperp, modules="numpy", cse=True)
+        self._kin = sp.lambdify([list(der.xi), phi, dphi, params], der.kinetic, modules="numpy", cse=True)
+        self.N, self.xi_p, self.C, self.c = N, xi_p, C, c
+
+    def rates(self, s, phi, dphi, ddphi, params):
+        """``(xi_x, xi_y, omega, s_dot)`` for the constrained state."""
+        xi = self._xi(s, phi, dphi, params)
+        return xi, self._ds(s, phi, dphi, ddphi, params)
+
+    def side_velocity(self, xi, phi, dphi, params) -> np.ndarray:
+        """Sideways pad velocities ``v_perp_i`` (m/s), Eq. 4: zero on the exact model."""
+        return np.asarray(self._vperp(xi, phi, dphi, params), dtype=float)
+
+    def kinetic(self, xi, phi, dphi, params) -> np.ndarray:
+        """Kinetic energy (J)."""
+        return np.asarray(self._kin(xi, phi, dphi, params), dtype=float)
+
+
+def exact_roller(der: UPMDerivation) -> ExactRoller:
+    """Compile (once per process and derivation) the exact roller model."""
+    return compiled(ExactRoller, der)
+
+
+def simulate_exact(
+    model: ExactRoller,
+    gait: Gait,
+    robot: Robot,
+    name: str = "roller_exact",
+    dt: float = 0.01,
+    integrator: Integrator = EXACT,
+) -> pd.DataFrame:
+    """Integrate the exact roller racer from rest at the origin.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The columns of :data:`paperrepro.dynamics.simulation.COLUMNS` (``dissipated`` and
+        ``work`` are 0 and NaN: no dissipation, work not tracked) plus
+        ``side_velocity``, the largest ``|v_perp|`` over the two pads (m/s).
+
+    Raises
+    ------
+    SimulationError
+        On integrator failure, naming ``name`` and the time reached.
+    """
+    params = robot.values()
+    duration = float(gait.duration)
+    t_out = time_grid(duration, dt)
+
+    def fun(t, y):
+        p, dp, ddp = gait.at(t)
+        xi, ds = model.rates(y[3], p, dp, ddp, params)
+        c, s = np.cos(y[2]), np.sin(y[2])
+        return [c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2], ds]
+
+    y = np.zeros(4)
+    out = np.empty((len(t_out), 4))
+    filled = np.zeros(len(t_out), dtype=bool)
+    breaks = gait.breaks
+    for t0, t1 in zip(breaks[:-1], breaks[1:]):
+        sol = solve_ivp(
+            fun, (t0, t1), y, method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True
+        )
+        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+            reached = float(sol.t[-1]) if sol.t.size else t0
+            raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}")
+        sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
+        out[sel] = sol.sol(t_out[sel]).T
+        filled |= sel
+        y = sol.y[:, -1]
+    phi, dphi, _ = gait(t_out)
+    xi = np.array([model._xi(s, p, dp, params) for s, p, dp in zip(out[:, 3], phi, dphi)])
+    th = out[:, 2]
+    dx = np.cos(th) * xi[:, 0] - np.sin(th) * xi[:, 1]
+    dy = np.sin(th) * xi[:, 0] + np.cos(th) * xi[:, 1]
+    side = np.abs(model.side_velocity([xi[:, 0], xi[:, 1], xi[:, 2]], phi, dphi, params)).max(axis=0)
+    kin = model.kinetic([xi[:, 0], xi[:, 1], xi[:, 2]], phi, dphi, params)
+    return pd.DataFrame(
+        {
+            "t": t_out,
+            "x": out[:, 0],
+            "y": out[:, 1],
+            "theta": th,
+            "phi": phi,
+            "dx": dx,
+            "dy": dy,
+            "dtheta": xi[:, 2],
+            "dphi": dphi,
+            "kinetic": kin,
+            "dissipated": 0.0,
+            "work": np.nan,
+            "side_velocity": side,
+        }
+    )
+
+
+def trajectory_distance(a: pd.DataFrame, b: pd.DataFrame, L: float = 1.0) -> np.ndarray:
+    """Pointwise distance between two trajectories on the same grid: ``|dc| + L |dtheta|`` (m)."""
+    if len(a) != len(b) or not np.allclose(a.t, b.t):
+        raise ValueError("trajectories must share their time grid")
+    return np.hypot(a.x - b.x, a.y - b.y).to_numpy() + L * np.abs(a.theta - b.theta).to_numpy()
+
+
+def agreement_time(t: np.ndarray, dist: np.ndarray, tol: float = 1e-2) -> float:
+    """Last time up to which ``dist <= tol`` holds continuously from t = 0 (s)."""
+    bad = np.nonzero(dist > tol)[0]
+    return float(t[-1]) if bad.size == 0 else float(t[bad[0] - 1] if bad[0] > 0 else t[0])

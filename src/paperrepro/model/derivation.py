@@ -1,0 +1,376 @@
+"""Symbolic derivation of the equations of motion of an n_L-link UPM system.
+
+Implements Sec. 2 of the paper (Eqs. 1-16) with sympy, for any number of links
+``n_L >= 2``.  Nothing here is copied from the paper's printed results: the
+equations are built from the kinematics (Eqs. 1-4), the kinetic energy
+(Eq. 6) and the Rayleigh dissipation function (Eq. 5).
+
+Conventions (tested against Eqs. 1-5 in ``tests/test_derivation.py``)
+---------------------------------------------------------------------
+* Link ``i`` has absolute angle ``alpha_i``, unit vector
+  ``e_i = (cos alpha_i, sin alpha_i)``, centre ``p_i``, half-length ``L_i``.
+  Joint ``i`` connects the front end of link ``i`` to the back end of link
+  ``i+1``: ``p_i + L_i e_i = p_{i+1} - L_{i+1} e_{i+1}``.
+* ``theta = mean(alpha_i)`` and ``phi_i = (alpha_{i+1} - alpha_i) / n_L``
+  (Eq. 1); for two links ``alpha_1 = theta - phi``, ``alpha_2 = theta + phi``.
+* Pad ``i`` sits at ``p_i + d_i e_i``: ``d_i`` is a signed distance along the
+  link's own unit vector, so ``d_1 = -d_2`` puts both pads at the same distance
+  from the joint (Eq. 25) and ``d_1 = d_2`` gives identical links (Eq. 29).
+* Friction: ``-mu_i v_par`` along the link, ``-nu_i v_perp`` across it (Eqs. 3-5).
+* Body frame (Eq. 14): origin at the system's centre of mass, first axis at
+  angle ``theta``.  ``xi = (xi_x, xi_y, omega) = (R(theta)^T c_dot, theta_dot)``.
+
+Reduced equations (Eq. 16)
+--------------------------
+Because the origin is the centre of mass, the reduced mass matrix is
+block-diagonal: ``M_tot`` on both translations and the rotation/shape block
+``M_s(phi)``.  The fiber equations are therefore
+
+* translation: ``M_tot * a = -dP/dxi`` where ``a = R(theta)^T c_ddot`` is the
+  inertial acceleration of the centre of mass expressed in the body frame;
+* rotation: ``d/dt(dT/d theta_dot) = -dP/d theta_dot``.
+
+Following Sec. 4.2 of the paper ("solve for the accelerations of the fiber
+variables, then represent them in the body frame by Eq. 14") the left-hand
+side of Eq. 16 is read as ``(R^T c_ddot, theta_ddot)``.  The true time
+derivative of the body velocity differs by ``omega x xi`` (quadratic terms
+``+omega*xi_y`` and ``-omega*xi_x``); the simulation integrates inertial
+coordinates, so the choice only affects how coefficients are tabulated, not
+trajectories.
+
+Each coefficient is built directly from this block structure (one scalar
+division, no matrix inversion, no ``solve``) and simplified on its own.
+"""
+
+from __future__ import annotations
+
+import pickle
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import sympy as sp
+
+from paperrepro.model.trig import Trig, TrigVec, simplify_ratio
+
+# Fiber equations in the order of Eq. (16)
+FIBER = ("x", "y", "theta")
+
+
+@dataclass
+class UPMDerivation:
+    """Result of :func:`derive_upm`: symbols and reduced-equation coefficients.
+
+    All expressions depend on the shape ``phi`` and the link/pad symbols only
+    (G-invariance, Sec. 2.6).
+
+    Attributes
+    ----------
+    n_links : int
+        Number of links n_L.
+    params : dict[str, list[sympy.Symbol]]
+        Per-link symbols ``M, J, L, mu, nu, d`` (units kg, kg m^2, m, N s/m,
+        N s/m, m).
+    phi, dphi, ddphi : list[sympy.Symbol]
+        Shape angles ``phi_j`` (rad) and their first and second derivatives.
+    xi : list[sympy.Symbol]
+        Body velocities ``(xi_x, xi_y, omega)``.
+    mass_matrix : sympy.Matrix
+        Reduced mass matrix ``M~(r)`` of Eq. (13) in the velocity order
+        ``(xi_x, xi_y, omega, dphi_1..dphi_m)``.
+    damping_matrix : sympy.Matrix
+        Reduced Rayleigh matrix ``D~(r)`` of Eq. (15), same order.
+    drift : sympy.Matrix
+        3x3 drift coefficients ``A~_D`` (Eq. 16): rows x, y, theta equation,
+        columns ``xi_x, xi_y, omega``.
+    push : sympy.Matrix
+        3x2m push coefficients ``A~_P``: columns ``dphi_1..dphi_m``, then
+        ``ddphi_1..ddphi_m``.
+    cross : dict[tuple[int, str, str], sympy.Expr]
+        Cross-term coefficients: key ``(row, var1, var2)``; the term in the
+        acceleration is ``coef * var1 * var2``.
+    accel : sympy.Matrix
+        Body-frame fiber accelerations ``(a_x, a_y, theta_ddot)``.
+    rayleigh : sympy.Expr
+        Rayleigh function ``P`` of Eq. (5) in body velocities.
+    kinetic : sympy.Expr
+        Kinetic energy ``T`` (Eq. 6) in body velocities.
+    torque : list[sympy.Expr]
+        Shape torques ``tau_j`` from the base-variable rows of Eq. (9), with
+        ``theta_ddot`` substituted from the fiber equation.
+    pad_velocity : dict[str, list[sympy.Expr]]
+        ``"par"``/``"perp"``: pad velocities ``v_i`` (Eqs. 3-4) in body
+        velocities.
+    """
+
+    n_links: int
+    params: dict
+    phi: list
+    dphi: list
+    ddphi: list
+    xi: list
+    alpha_body: list
+    mass_matrix: sp.Matrix
+    damping_matrix: sp.Matrix
+    drift: sp.Matrix
+    push: sp.Matrix
+    cross: dict
+    accel: sp.Matrix
+    rayleigh: sp.Expr
+    kinetic: sp.Expr
+    torque: list
+    pad_velocity: dict
+    body_positions: list = field(default_factory=list)
+
+    @property
+    def m(self) -> int:
+        """Number of shape variables, ``n_L - 1``."""
+        return self.n_links - 1
+
+    def param_symbols(self) -> list:
+        """Flat list of per-link symbols in the order M, J, L, mu, nu, d."""
+        return [s for key in ("M", "J", "L", "mu", "nu", "d") for s in self.params[key]]
+
+
+def _link_symbols(n: int) -> dict:
+    pos = dict(positive=True)
+    return {
+        "M": list(sp.symbols(f"M1:{n + 1}", **pos)),
+        "J": list(sp.symbols(f"J1:{n + 1}", **pos)),
+        "L": list(sp.symbols(f"L1:{n + 1}", **pos)),
+        "mu": list(sp.symbols(f"mu1:{n + 1}", nonnegative=True)),
+        "nu": list(sp.symbols(f"nu1:{n + 1}", nonnegative=True)),
+        "d": list(sp.symbols(f"d1:{n + 1}", real=True)),
+    }
+
+
+def shape_map(n: int) -> sp.Matrix:
+    """Matrix ``B`` with ``alpha - theta = B phi`` (inverse of Eq. 1).
+
+    Parameters
+    ----------
+    n : int
+        Number of links.
+
+    Returns
+    -------
+    sympy.Matrix
+        ``n x (n-1)`` rational matrix.
+    """
+    a = sp.symbols(f"a1:{n + 1}")
+    th = sp.Symbol("th")
+    ph = sp.symbols(f"p1:{n}")
+    eqs = [sp.Eq(th, sum(a) / n)] + [sp.Eq(ph[i], (a[i + 1] - a[i]) / n) for i in range(n - 1)]
+    sol = sp.solve(eqs, a, dict=True)[0]
+    B = sp.zeros(n, n - 1)
+    for i in range(n):
+        rel = sp.expand(sol[a[i]] - th)
+        for j in range(n - 1):
+            B[i, j] = rel.coeff(ph[j])
+    return B
+
+
+def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
+    """Derive the reduced equations of motion (Eq. 16) of an n_L-link UPM system.
+
+    Parameters
+    ----------
+    n_links : int
+        Number of links, ``n_L >= 2``.
+    identical : bool
+        If True, all links share the paper's symbols ``M, J, L, mu, nu`` from
+        the start (pads ``d_i`` stay general).  Same equations as substituting
+        identical links at the end (tested for two links), but the
+        intermediate expressions are far smaller: this is what makes three
+        links take seconds instead of minutes.
+
+    Returns
+    -------
+    UPMDerivation
+        Symbols, reduced mass and damping matrices, drift/push/cross
+        coefficients, accelerations, energies and shape torques.
+
+    Raises
+    ------
+    ValueError
+        If ``n_links < 2``.
+    """
+    if int(n_links) != n_links or n_links < 2:
+        raise ValueError(f"n_links must be an integer >= 2, got {n_links!r}")
+    n = int(n_links)
+    m = n - 1
+    P = _link_symbols(n)
+    if identical:
+        for key, sym in (("M", M), ("J", J), ("L", L), ("mu", mu), ("nu", nu)):
+            P[key] = [sym] * n
+    phi = list(sp.symbols(f"phi1:{n}", real=True))
+    dphi = list(sp.symbols(f"dphi1:{n}", real=True))
+    ddphi = list(sp.symbols(f"ddphi1:{n}", real=True))
+    xi_x, xi_y, omega = sp.symbols("xi_x xi_y omega", real=True)
+    vel = [xi_x, xi_y, omega] + dphi  # velocity order of the reduced matrices
+
+    B = shape_map(n)
+    beta = [sum(B[i, j] * phi[j] for j in range(m)) for i in range(n)]  # alpha_i - theta
+    # Integer wave vectors: alpha_i - theta = k_i . phi with k_i integer (Eq. 1).
+    waves = [tuple(int(B[i, j]) for j in range(m)) for i in range(n)]
+    u = [TrigVec.unit(k) for k in waves]
+
+    # Link centres in the body frame, relative to the centre of mass.
+    q = [TrigVec.zero(m)]
+    for i in range(n - 1):
+        q.append(q[i] + u[i] * P["L"][i] + u[i + 1] * P["L"][i + 1])
+    # Masses as total mass times fractions, the last fraction eliminated, so every
+    # coefficient stays a polynomial and sum_i M_i rho_i = 0 cancels exactly under expand.
+    Mtot = sum(P["M"])
+    if identical:
+        m_total, frac = Mtot, [sp.Rational(1, n)] * n
+        masses = list(P["M"])
+    else:
+        m_total = sp.Symbol("M_total", positive=True)
+        frac = list(sp.symbols(f"f1:{n}", positive=True))
+        frac.append(1 - sum(frac))
+        masses = [f * m_total for f in frac]
+    com = TrigVec.zero(m)
+    for i in range(n):
+        com = com + q[i] * frac[i]
+    rho = [qi - com for qi in q]
+
+    def physical(trig: Trig) -> Trig:
+        """Mass fractions back to link masses, coefficient by coefficient."""
+        if identical:
+            return trig
+        to_masses = {m_total: Mtot, **{f: P["M"][i] / Mtot for i, f in enumerate(frac[:-1])}}
+        return trig.map(lambda c: sp.cancel(c.subs(to_masses)) if c.has(m_total, *frac[:-1]) else c)
+
+    xi_vec = TrigVec(Trig.const(m, xi_x), Trig.const(m, xi_y))
+
+    def body_velocity(point: TrigVec) -> TrigVec:
+        """Body-frame velocity of a point fixed in a link (Eq. 3-4 before projection)."""
+        v = xi_vec + point.perp() * omega
+        for j in range(m):
+            v = v + point.diff(j) * dphi[j]
+        return v
+
+    v_par, v_perp = [], []
+    kinetic_t = Trig(m)
+    rayleigh_t = Trig(m)
+    for i in range(n):
+        w = body_velocity(rho[i] + u[i] * P["d"][i])
+        vp, vq = u[i].dot(w), u[i].perp().dot(w)
+        v_par.append(physical(vp).expr(phi))
+        v_perp.append(physical(vq).expr(phi))
+        rayleigh_t = rayleigh_t + (vp * vp) * (P["mu"][i] / 2) + (vq * vq) * (P["nu"][i] / 2)
+        vc = body_velocity(rho[i])
+        link_rate = omega + sum(B[i, j] * dphi[j] for j in range(m))
+        kinetic_t = kinetic_t + vc.dot(vc) * (masses[i] / 2) + Trig.const(m, P["J"][i] * link_rate**2 / 2)
+    kinetic = physical(kinetic_t).expr(phi)
+    rayleigh = physical(rayleigh_t).expr(phi)
+    rho = [TrigVec(physical(r.x), physical(r.y)).matrix(phi) for r in rho]
+
+    def second(trig: Trig, a, b) -> sp.Expr:
+        return physical(trig.map(lambda c: sp.diff(c, a, b))).expr(phi)
+
+    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: second(kinetic_t, vel[r], vel[c]))
+    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: second(rayleigh_t, vel[r], vel[c]))
+    # Block structure: translation decouples from rotation and shape.
+    for r in (0, 1):
+        for c in range(len(vel)):
+            if c != r:
+                assert Mred[r, c] == 0, "centre-of-mass frame must decouple translation"
+        assert sp.simplify(Mred[r, r] - Mtot) == 0
+
+    m_tt = Mred[2, 2]
+    m_tp = [Mred[2, 3 + j] for j in range(m)]
+    drift = sp.zeros(3, 3)
+    push = sp.zeros(3, 2 * m)
+    for r in range(3):
+        inertia = Mtot if r < 2 else m_tt
+        for c in range(3):
+            drift[r, c] = simplify_ratio(-Dred[r, c] / inertia)
+        for j in range(m):
+            push[r, j] = simplify_ratio(-Dred[r, 3 + j] / inertia)
+    for j in range(m):
+        push[2, m + j] = simplify_ratio(-m_tp[j] / m_tt)
+    # Cross terms of the rotation row: -(d/dt dT/d omega - m_tt*theta_dd - m_tp*phi_dd)/m_tt
+    cross = {}
+    s_dot = [omega] + dphi
+    s_names = ["omega"] + [str(s) for s in dphi]
+    row_mass = [m_tt] + m_tp
+    quad = {}
+    for i_s in range(len(s_dot)):
+        for j in range(m):
+            coef = sp.diff(row_mass[i_s], phi[j])
+            if coef != 0:
+                key = tuple(sorted((s_names[i_s], str(dphi[j]))))
+                quad[key] = quad.get(key, 0) + coef
+    for key, coef in quad.items():
+        c = simplify_ratio(-coef / m_tt)
+        if c != 0:
+            cross[(2, key[0], key[1])] = c
+
+    name_to_sym = dict(zip(s_names, s_dot))
+    accel = sp.zeros(3, 1)
+    for r in range(3):
+        expr = sum(drift[r, c] * vel[c] for c in range(3))
+        expr += sum(push[r, j] * dphi[j] + push[r, m + j] * ddphi[j] for j in range(m))
+        expr += sum(c * name_to_sym[a] * name_to_sym[b] for (rr, a, b), c in cross.items() if rr == r)
+        accel[r] = expr
+
+    # Shape torques: base rows of Eq. (9), tau_j = d/dt(dT/d dphi_j) - dT/dphi_j + dP/d dphi_j
+    theta_dd = accel[2]
+    s_dd = [theta_dd] + ddphi
+    torque = []
+    for j in range(m):
+        k = 3 + j
+        dd = sum(Mred[k, 2 + i] * s_dd[i] for i in range(len(s_dot)))
+        rate = sum(sp.diff(Mred[k, 2 + i], phi[jj]) * dphi[jj] * s_dot[i] for i in range(len(s_dot)) for jj in range(m))
+        dT_dphi = sp.diff(kinetic, phi[j])
+        torque.append(dd + rate - dT_dphi + sp.diff(rayleigh, dphi[j]))
+
+    return UPMDerivation(
+        n_links=n,
+        params=P,
+        phi=phi,
+        dphi=dphi,
+        ddphi=ddphi,
+        xi=[xi_x, xi_y, omega],
+        alpha_body=beta,
+        mass_matrix=Mred,
+        damping_matrix=Dred,
+        drift=drift,
+        push=push,
+        cross=cross,
+        accel=accel,
+        rayleigh=rayleigh,
+        kinetic=kinetic,
+        torque=torque,
+        pad_velocity={"par": v_par, "perp": v_perp},
+        body_positions=rho,
+    )
+
+
+# Two-link, identical links (Sec. 4): symbols as in the paper.
+M, J, L, mu, nu, d = sp.symbols("M J L mu nu d", positive=True)
+
+
+d1, d2 = sp.symbols("d1 d2", real=True)
+
+
+def save_derivation(der: UPMDerivation, path: str | Path) -> None:
+    """Pickle a derivation (sympy objects pickle exactly)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    with open(tmp, "wb") as fh:
+        pickle.dump(der, fh, protocol=pickle.HIGHEST_PROTOCOL)
+    tmp.replace(path)
+
+
+@lru_cache(maxsize=8)
+def load_derivation(path: str | Path) -> UPMDerivation:
+    """Load a pickled derivation written by :func:`save_derivation`."""
+    with open(path, "rb") as fh:
+        der = pickle.load(fh)
+    if not isinstance(der, UPMDerivation):
+        raise TypeError(f"{path} does not hold a UPMDerivation")
+    return der

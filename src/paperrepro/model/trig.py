@@ -1,0 +1,317 @@
+"""Exact trigonometric-polynomial algebra used by the derivation (Sec. 2, Eqs. 6-16).
+
+Coefficients of the equations of motion are ratios of trigonometric polynomials in the
+shape angles ``phi``; :class:`Trig` keeps them as sums ``c_k cos(k.phi) + s_k sin(k.phi)``
+with integer wave vectors, so products are exact and cancellations vanish identically,
+and :func:`ratio_parity` decides the parity under ``phi -> -phi`` (Lemma 2, Table 1).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+from sympy.simplify.fu import TR8
+
+
+def canon(expr: sp.Expr) -> sp.Expr:
+    """Canonical trigonometric polynomial: products of sin/cos turned into sums.
+
+    ``TR8`` (product-to-sum) followed by ``expand`` is exact and cheap, and makes
+    every term that cancels vanish identically, unlike a blanket ``simplify``.
+    """
+    num, den = sp.fraction(sp.together(sp.expand(expr)))
+    num = sp.expand(TR8(sp.expand(num)))
+    if num == 0:
+        return sp.Integer(0)
+    return num / sp.expand(TR8(sp.expand(den)))
+
+
+def _trig_linear(expr: sp.Expr) -> bool:
+    """True if no term of the expanded ``expr`` multiplies two sin/cos factors."""
+    for term in sp.Add.make_args(expr):
+        count = 0
+        for f in sp.Mul.make_args(term):
+            base, exp = f.as_base_exp()
+            if isinstance(base, (sp.sin, sp.cos)):
+                count += int(exp) if exp.is_Integer and exp > 0 else 2
+        if count > 1:
+            return False
+    return True
+
+
+def has_nested_fraction(expr: sp.Expr) -> bool:
+    """True if ``expr`` contains a reciprocal of a sum (a fraction inside a sum)."""
+    return any(p.exp.is_negative and p.base.is_Add for p in expr.atoms(sp.Pow))
+
+
+def simplify_ratio(expr: sp.Expr) -> sp.Expr:
+    """Simplify one coefficient: canonical numerator over canonical denominator.
+
+    The derivation produces ratios of trigonometric polynomials that are already
+    linear in sin/cos (see :class:`Trig`), so ``expand`` alone is canonical and
+    exact; ``together``/``TR8`` run only where a nested fraction or a product of
+    trigonometric factors is actually present.
+    """
+    num, den = sp.fraction(expr)
+    if has_nested_fraction(num) or has_nested_fraction(den):
+        num, den = sp.fraction(sp.together(expr))
+    num, den = sp.expand(num), sp.expand(den)
+    if not _trig_linear(num):
+        num = sp.expand(TR8(num))
+    if not _trig_linear(den):
+        den = sp.expand(TR8(den))
+    if num == 0:
+        return sp.Integer(0)
+    return sp.factor_terms(num) / sp.factor_terms(den)
+
+
+def canon_coefficient(expr: sp.Expr) -> sp.Expr:
+    """Canonical polynomial coefficient (the construction keeps coefficients polynomial)."""
+    return sp.expand(expr)
+
+
+class Trig:
+    """Trigonometric polynomial ``sum_k c_k cos(k.phi) + s_k sin(k.phi)``.
+
+    ``k`` runs over integer wave vectors (the link angles of Eq. 1 are integer
+    combinations of the shape angles), normalised so that the first non-zero
+    entry is positive; coefficients are expanded sympy polynomials free of
+    ``phi``.  Products use the product-to-sum identities on the wave vectors,
+    so the kinetic energy and Rayleigh function come out canonical (every
+    cancelling term is an exact zero) without calling ``TR8``/``simplify``
+    on large expanded expressions -- the cost that made three links slow.
+    """
+
+    __slots__ = ("m", "terms")
+
+    def __init__(self, m: int, terms: dict | None = None):
+        self.m = m
+        self.terms = terms or {}
+
+    @classmethod
+    def const(cls, m: int, c) -> Trig:
+        return cls(m)._add((0,) * m, sp.sympify(c), sp.Integer(0))
+
+    def _add(self, k: tuple, c, s) -> Trig:
+        nz = next((v for v in k if v != 0), 0)
+        if nz < 0:
+            k, s = tuple(-v for v in k), -s
+        if nz == 0:
+            s = sp.Integer(0)
+        oc, os_ = self.terms.get(k, (sp.Integer(0), sp.Integer(0)))
+        c, s = canon_coefficient(oc + c), canon_coefficient(os_ + s)
+        if c == 0 and s == 0:
+            self.terms.pop(k, None)
+        else:
+            self.terms[k] = (c, s)
+        return self
+
+    def __add__(self, other: Trig) -> Trig:
+        out = Trig(self.m, dict(self.terms))
+        for k, (c, s) in other.terms.items():
+            out._add(k, c, s)
+        return out
+
+    def __neg__(self) -> Trig:
+        return self.map(lambda c: -c)
+
+    def __sub__(self, other: Trig) -> Trig:
+        return self + (-other)
+
+    def __mul__(self, other) -> Trig:
+        if not isinstance(other, Trig):
+            return self.map(lambda c: c * other)
+        out = Trig(self.m)
+        half = sp.Rational(1, 2)
+        for ka, (ca, sa) in self.terms.items():
+            for kb, (cb, sb) in other.terms.items():
+                kp = tuple(x + y for x, y in zip(ka, kb))
+                km = tuple(x - y for x, y in zip(ka, kb))
+                # cos A cos B, sin A sin B, sin A cos B, cos A sin B
+                out._add(kp, half * (ca * cb - sa * sb), half * (sa * cb + ca * sb))
+                out._add(km, half * (ca * cb + sa * sb), half * (sa * cb - ca * sb))
+        return out
+
+    def map(self, f) -> Trig:
+        """Apply ``f`` to every coefficient."""
+        out = Trig(self.m)
+        for k, (c, s) in self.terms.items():
+            out._add(k, f(c), f(s))
+        return out
+
+    def diff(self, j: int) -> Trig:
+        """Derivative with respect to ``phi_j`` (coefficients are phi-free)."""
+        out = Trig(self.m)
+        for k, (c, s) in self.terms.items():
+            if k[j]:
+                out._add(k, k[j] * s, -k[j] * c)
+        return out
+
+    def flipped(self, js) -> Trig:
+        """The polynomial with ``phi_j -> -phi_j`` for every ``j`` in ``js``."""
+        out = Trig(self.m)
+        for k, (c, s) in self.terms.items():
+            out._add(tuple(-v if j in js else v for j, v in enumerate(k)), c, s)
+        return out
+
+    @classmethod
+    def from_expr(cls, expr: sp.Expr, phi: list) -> Trig:
+        """Parse an expression linear in sin/cos of integer combinations of ``phi``.
+
+        Raises
+        ------
+        ValueError
+            If a term multiplies two trigonometric factors or an argument is
+            not an integer combination of ``phi``.
+        """
+        m = len(phi)
+        out = cls(m)
+        for term in sp.Add.make_args(sp.expand(expr)):
+            trig = [f for f in sp.Mul.make_args(term) if isinstance(f, (sp.sin, sp.cos))]
+            if len(trig) > 1 or any(
+                isinstance(f.as_base_exp()[0], (sp.sin, sp.cos)) and f.as_base_exp()[1] != 1
+                for f in sp.Mul.make_args(term)
+            ):
+                raise ValueError(f"not linear in sin/cos: {term}")
+            if not trig:
+                out._add((0,) * m, term, sp.Integer(0))
+                continue
+            f = trig[0]
+            coef = term / f
+            k = tuple(f.args[0].coeff(p) for p in phi)
+            if any(not v.is_Integer for v in k) or sp.expand(f.args[0] - sum(v * p for v, p in zip(k, phi))) != 0:
+                raise ValueError(f"argument is not an integer combination of phi: {f}")
+            k = tuple(int(v) for v in k)
+            if isinstance(f, sp.cos):
+                out._add(k, coef, sp.Integer(0))
+            else:
+                out._add(k, sp.Integer(0), coef)
+        return out
+
+    def is_zero(self) -> bool:
+        return not self.terms
+
+    def expr(self, phi: list) -> sp.Expr:
+        total = sp.Integer(0)
+        for k, (c, s) in self.terms.items():
+            arg = sum(v * p for v, p in zip(k, phi))
+            total += c * sp.cos(arg) + s * sp.sin(arg)
+        return total
+
+
+class TrigVec:
+    """Planar vector with :class:`Trig` components."""
+
+    __slots__ = ("x", "y")
+
+    def __init__(self, x: Trig, y: Trig):
+        self.x, self.y = x, y
+
+    @classmethod
+    def zero(cls, m: int) -> TrigVec:
+        return cls(Trig(m), Trig(m))
+
+    @classmethod
+    def unit(cls, k: tuple) -> TrigVec:
+        """``(cos(k.phi), sin(k.phi))``."""
+        m = len(k)
+        return cls(Trig(m)._add(k, sp.Integer(1), sp.Integer(0)), Trig(m)._add(k, sp.Integer(0), sp.Integer(1)))
+
+    def __add__(self, o: TrigVec) -> TrigVec:
+        return TrigVec(self.x + o.x, self.y + o.y)
+
+    def __sub__(self, o: TrigVec) -> TrigVec:
+        return TrigVec(self.x - o.x, self.y - o.y)
+
+    def __mul__(self, c) -> TrigVec:
+        return TrigVec(self.x * c, self.y * c)
+
+    def perp(self) -> TrigVec:
+        """Rotation by +90 degrees (the matrix ``[[0, -1], [1, 0]]``)."""
+        return TrigVec(-self.y, self.x)
+
+    def diff(self, j: int) -> TrigVec:
+        return TrigVec(self.x.diff(j), self.y.diff(j))
+
+    def dot(self, o: TrigVec) -> Trig:
+        return self.x * o.x + self.y * o.y
+
+    def matrix(self, phi: list) -> sp.Matrix:
+        return sp.Matrix([self.x.expr(phi), self.y.expr(phi)])
+
+
+def _definite_parity(T: Trig, Tf: Trig) -> int | None:
+    """``1`` if ``Tf == T``, ``-1`` if ``Tf == -T``, else None (coefficients are canonical, so ``==`` is exact)."""
+    if Tf.terms == T.terms:
+        return 1
+    if Tf.terms == (-T).terms:
+        return -1
+    return None
+
+
+def _numeric_parity(expr: sp.Expr, phi: list, flip, seed: int = 7) -> int | None:
+    """Parity suggested by one random point: ``1``, ``-1``, or None when it proves "neither".
+
+    A point where ``f(-)`` differs from both ``f`` and ``-f`` by more than
+    ``1e-6`` of the values (far above the ~1e-15 rounding) is a counterexample
+    and proves "neither"; otherwise the suggested sign only orders the exact
+    tests.  Returns ``0`` when the point says nothing (zero or not finite).
+    """
+    rng = np.random.default_rng(seed)
+    syms = sorted(expr.free_symbols, key=str)
+    pt = {v: sp.Float(rng.uniform(0.3, 1.7)) for v in syms}
+    flip_syms = {phi[j] for j in flip}
+    flipped = {v: (-pt[v] if v in flip_syms else pt[v]) for v in syms}
+    try:
+        a, b = complex(expr.xreplace(pt)), complex(expr.xreplace(flipped))
+    except (TypeError, ZeroDivisionError):
+        return 0
+    scale = max(abs(a), abs(b))
+    if not (np.isfinite(scale) and scale > 0):
+        return 0
+    even, odd = abs(a - b) <= 1e-6 * scale, abs(a + b) <= 1e-6 * scale
+    if not even and not odd:
+        return None
+    return 1 if even else -1
+
+
+def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
+    """Parity of a ratio of trigonometric polynomials under ``phi_j -> -phi_j``, j in ``flip``.
+
+    Exact: with ``f = N / D``, ``f`` is even iff ``N(-) D - N D(-) = 0`` and
+    odd iff ``N(-) D + N D(-) = 0``, evaluated in the :class:`Trig` algebra
+    (no ``TR8``); when ``N`` and ``D`` each have a definite parity (compared
+    term by term) the product of the two is returned without multiplying,
+    a numeric counterexample settles "neither" before the products, and a
+    numeric hint decides which product to form first.
+    Returns ``0`` if ``f`` vanishes, ``None`` if neither.
+    """
+    num, den = sp.fraction(sp.together(expr)) if has_nested_fraction(expr) else sp.fraction(expr)
+    N, D = Trig.from_expr(num, phi), Trig.from_expr(den, phi)
+    if N.is_zero():
+        return 0
+    Nf, Df = N.flipped(flip), D.flipped(flip)
+    # numerator and denominator of definite parity (the usual case): a comparison of canonical terms
+    pn, pd = _definite_parity(N, Nf), _definite_parity(D, Df)
+    if pn is not None and pd is not None:
+        return pn * pd
+    hint = _numeric_parity(expr, phi, flip)
+    if hint is None:
+        return None
+    for sign in (1, -1) if hint >= 0 else (-1, 1):  # the suggested sign first, both exactly
+        if (Nf * D - (N * Df) * sign).is_zero():
+            return sign
+    return None
+
+
+def check_numerically(a: sp.Expr, b: sp.Expr, symbols, n: int = 6, seed: int = 0) -> float:
+    """Max |a - b| at ``n`` random points (used to guard every simplification)."""
+    rng = np.random.default_rng(seed)
+    syms = sorted(symbols, key=str)
+    fa = sp.lambdify(syms, a, "numpy")
+    fb = sp.lambdify(syms, b, "numpy")
+    worst = 0.0
+    for _ in range(n):
+        vals = rng.uniform(0.2, 1.7, size=len(syms))
+        worst = max(worst, abs(complex(fa(*vals)) - complex(fb(*vals))))
+    return worst

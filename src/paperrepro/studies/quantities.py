@@ -1,0 +1,138 @@
+"""Quantities the claims are judged on, computed from simulations and the derivation:
+net motion, drift averages (Sec. 4.5.2), locked-section rest ratios, the push-term sign
+boundary of Fig. 4 (Eq. 26).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pandas as pd
+
+from paperrepro.model.derivation import FIBER
+from paperrepro.model.robot import Robot
+
+if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
+    from paperrepro.model.derivation import UPMDerivation
+    from paperrepro.model.numeric import CompiledModel
+
+
+"""Fiber coordinates (same order as :data:`paperrepro.model.derivation.FIBER`)."""
+
+
+def net_motion(df: pd.DataFrame, t0: float | None = None, t1: float | None = None) -> dict[str, float]:
+    """Net change ``g(t1) - g(t0)`` of ``x, y, theta`` (m, m, rad); ends by default."""
+    t = df.t.to_numpy()
+    i0 = 0 if t0 is None else int(np.argmin(np.abs(t - t0)))
+    i1 = len(t) - 1 if t1 is None else int(np.argmin(np.abs(t - t1)))
+    return {k: float(df[k].iloc[i1] - df[k].iloc[i0]) for k in ("x", "y", "theta")}
+
+
+def drift_averages(model: CompiledModel, robot: Robot, n: int = 4096) -> dict[str, float]:
+    """Averages of the diagonal drift terms over ``|phi| <= pi`` (Sec. 4.5.2), 1/s.
+
+    The drift terms are smooth and 2 pi-periodic in ``phi``, so the periodic
+    trapezoid rule (``n`` points, endpoint excluded) is spectrally accurate.
+    """
+    phis = np.linspace(-np.pi, np.pi, n, endpoint=False)
+    diag = np.array([np.diag(model.drift([p], robot.values())) for p in phis])
+    return {k: float(v) for k, v in zip(FIBER, diag.mean(axis=0))}
+
+
+def drift_along(model: CompiledModel, robot: Robot, phi: np.ndarray) -> np.ndarray:
+    """Drift matrices along a shape history, shape (len(phi), 3, 3)."""
+    return np.array([model.drift([p], robot.values()) for p in np.asarray(phi)])
+
+
+def push_along(model: CompiledModel, robot: Robot, phi: np.ndarray) -> np.ndarray:
+    """Push matrices along a shape history, shape (len(phi), 3, 2m)."""
+    return np.array([model.push([p], robot.values()) for p in np.asarray(phi)])
+
+
+def locked_rest_ratios(df: pd.DataFrame, locked: list[tuple[float, float]]) -> pd.DataFrame:
+    """How far the robot has come to rest at the end of each locked section.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        A simulation table.
+    locked : list of (start, end)
+        Locked sections (s).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``start, end, speed_start, speed_end, ratio`` where speed is
+        ``sqrt(x_dot^2 + y_dot^2 + (L theta_dot)^2)`` with L = 1 m, and ratio
+        the end/start quotient (``exp(-5)`` = five time constants).
+    """
+    t = df.t.to_numpy()
+    speed = np.sqrt(df.dx**2 + df.dy**2 + df.dtheta**2).to_numpy()
+    rows = []
+    for a, b in locked:
+        i0, i1 = int(np.argmin(np.abs(t - a))), int(np.argmin(np.abs(t - b)))
+        s0, s1 = float(speed[i0]), float(speed[i1])
+        rows.append({"start": a, "end": b, "speed_start": s0, "speed_end": s1, "ratio": s1 / s0 if s0 > 0 else 0.0})
+    return pd.DataFrame(rows)
+
+
+def locked_sections(gait) -> list[tuple[float, float]]:
+    """Locked sections of a gait: the gaps between its active intervals, up to its end."""
+    active = sorted(gait.active_intervals())
+    out = []
+    for (_, b0), (a1, _) in zip(active, active[1:] + [(gait.duration, None)]):
+        if a1 > b0:
+            out.append((b0, a1))
+    return out
+
+
+def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 400) -> np.ndarray:
+    """``phi_allowable``: the largest ``phi`` in ``(0, pi/2]`` before ``Gamma_p`` changes sign (Fig. 4).
+
+    Parameters
+    ----------
+    gamma_p : callable
+        ``gamma_p(phi, dL, ratio)`` with ``L = mu = M = 1`` (``Gamma_p``
+        scaled by ``mu L / M``), vectorised.
+    dL, ratio : ndarray
+        Grids of ``d/L`` and ``nu/mu``.
+    n_phi : int
+        Resolution in ``phi`` (the boundary is located to ``pi / (2 n_phi)`` rad).
+
+    Returns
+    -------
+    ndarray, shape (len(ratio), len(dL))
+        ``phi_allowable`` (rad); ``pi/2`` where the sign does not change.
+    """
+    phis = np.linspace(1e-6, np.pi / 2, n_phi)
+    P, D = np.meshgrid(phis, np.asarray(dL, dtype=float), indexing="ij")
+    out = np.empty((len(ratio), len(dL)))
+    for k, r in enumerate(np.asarray(ratio, dtype=float)):  # one nu/mu row at a time keeps memory small
+        vals = np.broadcast_to(gamma_p(P, D, r), P.shape)
+        changed = np.sign(vals) != np.sign(vals[0])
+        first = np.where(changed.any(axis=0), changed.argmax(axis=0), n_phi - 1)
+        out[k] = phis[first]
+    return out
+
+
+def gamma_p_functions(der: UPMDerivation):
+    """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26."""
+    import sympy as sp
+
+    from paperrepro.model.derivation import L, M, d, mu, nu
+    from paperrepro.model.erratum import PRINTED
+    from paperrepro.model.erratum import phi as phi_p
+    from paperrepro.model.tables import coefficient_table
+
+    derived = next(
+        r["expr"] for r in coefficient_table(der, "d1=-d2") if r["equation"] == "y" and r["term"] == "push_dphi1"
+    )
+    derived = derived.subs(der.phi[0], phi_p)
+    printed = next(p.printed for p in PRINTED if p.term == "Gamma_p")
+    x, r = sp.symbols("dL ratio")
+    out = []
+    for e in (derived, printed):
+        e = e.subs({L: 1, M: 1, mu: 1}).subs({d: x, nu: r})
+        out.append(sp.lambdify((phi_p, x, r), e, "numpy"))
+    return tuple(out)
