@@ -4,20 +4,20 @@
 # override gives a run named after it (or pass run=NAME).
 
 # Robot, Eq. (21): two identical links
-M: 1.0            # link mass (kg)
-J: 0.08333333333333333   # link inertia about its centre, 1/12 (kg m^2)
-L: 1.0            # link half-length (m)
+mass: 1.0            # link mass (kg)
+inertia: 0.08333333333333333   # link inertia about its centre, 1/12 (kg m^2)
+half_length: 1.0            # link half-length (m)
 mu: 0.5           # viscous coefficient along a link (N s/m)
 nu: 1.0           # viscous coefficient across a link (N s/m)
-d: 1.0            # pad distance from the link centre (m); y-gait d1=-d, d2=d; x-gait d1=d2=d
+pad: 1.0            # pad distance from the link centre (m); y-gait d1=-d, d2=d; x-gait d1=d2=d
 
 # Inputs, Eq. (17)-(18), (27), (30)
 sigmoid: logistic # reading of the garbled Eq. (17): logistic | logistic_normalised | quintic
-s: 5.0            # logistic slope (1/s)
-a: 0.0            # active section start (s)
-b: 5.0            # active section end (s)
-A: 0.0            # shape before the active section (rad)
-B: 1.0            # shape after the active section (rad)
+slope: 5.0            # logistic slope (1/s)
+active_start: 0.0            # active section start (s)
+active_end: 5.0            # active section end (s)
+phi_from: 0.0            # shape before the active section (rad)
+phi_to: 1.0            # shape after the active section (rad)
 kappa: 15.0       # shift of Eq. (18) (s); y-gait lasts 2*kappa
 x_period: 30.0    # shift between x-gait segments, Eq. (30) (s); x-gait lasts 4*x_period
 

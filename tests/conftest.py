@@ -30,10 +30,10 @@ def paper_cfg():
 
 # Tiny gaits for end-to-end runs: 1 s active sections, 2 s shifts; the paper's structure.
 TINY = {
-    "b": 1.0,
+    "active_end": 1.0,
     "kappa": 2.0,
     "x_period": 4.0,
-    "s": 12.0,
+    "slope": 12.0,
     "fig3_a": 0.1,
     "fig3_b": 1.0,
     "fig3_duration": 2.0,

@@ -33,16 +33,16 @@ def test_schema_documents_every_key():
     [
         ({"foo": 1}, "unknown config key 'foo'"),
         ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0"),
-        ({"M": -1}, r"config key 'M' = -1.0 is out of range: must be a number > 0"),
-        ({"J": 0}, r"config key 'J' = 0.0 is out of range: must be a number > 0"),
-        ({"L": 0.0}, r"config key 'L' = 0.0 is out of range"),
+        ({"mass": -1}, r"config key 'mass' = -1.0 is out of range: must be a number > 0"),
+        ({"inertia": 0}, r"config key 'inertia' = 0.0 is out of range: must be a number > 0"),
+        ({"half_length": 0.0}, r"config key 'half_length' = 0.0 is out of range"),
         ({"mu": -0.1}, r"config key 'mu' = -0.1 is out of range: must be a number >= 0"),
         ({"nu": -2}, r"config key 'nu' = -2.0 is out of range"),
         ({"mu": 0, "nu": 0}, "'mu' and 'nu' are both 0"),
-        ({"s": 0}, r"config key 's' = 0.0 is out of range: must be a number > 0"),
-        ({"a": 5, "b": 5}, "the sigmoid needs a < b"),
-        ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > b = 5.0"),
-        ({"x_period": 10}, r"config key 'x_period' = 10.0 is out of range: must be >= kappa \+ b - a"),
+        ({"slope": 0}, r"config key 'slope' = 0.0 is out of range: must be a number > 0"),
+        ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
+        ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > active_end = 5.0"),
+        ({"x_period": 10}, r"config key 'x_period' = 10.0 is out of range: must be >= kappa \+ active_end - active_start"),
         ({"fig3_a": 6}, "the sigmoid needs a < b"),
         ({"sigmoid": "tanh"}, "config key 'sigmoid' = 'tanh' is not allowed: must be one of logistic"),
         ({"cycles": 1.5}, "config key 'cycles': 1.5 is not an integer"),
@@ -72,5 +72,5 @@ def test_run_names():
     assert check_config({"mu": 0.3, "nu": 2})["run"] == "mu-0.3_nu-2"
     assert check_config({"mu": 0.3, "run": "mine"})["run"] == "mine"
     assert check_config({"run": 42})["run"] == "42"
-    name = check_config({"sigmoid": "quintic", "s": 7.5})["run"]
-    assert name == "s-7.5_sigmoid-quintic" and re.fullmatch(r"[\w.=+-]+", name)
+    name = check_config({"sigmoid": "quintic", "slope": 7.5})["run"]
+    assert name == "slope-7.5_sigmoid-quintic" and re.fullmatch(r"[\w.=+-]+", name)

@@ -51,13 +51,13 @@ def test_time_optimum_resimulated_meets_constraints_and_beats_paper(model2, pape
     last = df.iloc[-1]
     assert abs(last.y) <= TOL_Y
     assert abs(last.theta) <= TOL_THETA
-    assert np.sqrt(last.dx**2 + last.dy**2 + (paper_cfg["L"] * last.dtheta) ** 2) <= TOL_REST
+    assert np.sqrt(last.dx**2 + last.dy**2 + (paper_cfg["half_length"] * last.dtheta) ** 2) <= TOL_REST
     paper = resimulate(model2, paper_design(paper_cfg), paper_cfg)
     assert last.x / last.t < paper.x.iloc[-1] / paper.t.iloc[-1]  # further along -x per second
     # the design respects every bound and the logistic edge condition
     d = res["design"]
     assert 0.2 <= d.B <= 1.5 and 2 <= d.s <= 20 and 1 <= d.active <= 10 and 2 - 1e-9 <= d.locked <= 30
-    assert abs(d.d1) <= paper_cfg["L"] and abs(d.d2) <= paper_cfg["L"]
+    assert abs(d.d1) <= paper_cfg["half_length"] and abs(d.d2) <= paper_cfg["half_length"]
     assert d.s * d.active / 2 >= 10 * (1 - 1e-9)
 
 

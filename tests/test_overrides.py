@@ -57,7 +57,7 @@ def test_override_run_is_isolated(project):
     before = tree_hashes(project / "results" / "tiny") | {
         "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()
     }
-    sm(project, config=TINY | {"run": "soft", "mu": 0.3, "nu": 2, "d": 0.5})
+    sm(project, config=TINY | {"run": "soft", "mu": 0.3, "nu": 2, "pad": 0.5})
     after = tree_hashes(project / "results" / "tiny") | {
         "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()
     }
@@ -93,7 +93,7 @@ def test_noop_rerun_does_nothing(project):
     "change, expected, absent",
     [
         (
-            {"s": 9.0},
+            {"slope": 9.0},
             {"simulate_experiment", "plot_fig05", "compute_claims", "build_report", "study_roller"},
             {"derive_equations", "tabulate_terms", "compare_erratum", "plot_fig04", "plot_fig08"},
         ),
@@ -118,12 +118,12 @@ def test_parameter_change_reruns_exactly_its_rules(project, change, expected, ab
     [
         ({"foo": 1}, "unknown config key 'foo'"),
         ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0"),
-        ({"M": -1}, "config key 'M' = -1.0 is out of range: must be a number > 0"),
+        ({"mass": -1}, "config key 'mass' = -1.0 is out of range: must be a number > 0"),
         ({"nu": -1}, "config key 'nu' = -1.0 is out of range: must be a number >= 0"),
         ({"mu": 0, "nu": 0}, "'mu' and 'nu' are both 0"),
-        ({"a": 5, "b": 5}, "the sigmoid needs a < b"),
+        ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
         ({"kappa": 0.5}, "Eq. 18 needs kappa > b"),
-        ({"s": 0}, "config key 's' = 0.0 is out of range: must be a number > 0"),
+        ({"slope": 0}, "config key 'slope' = 0.0 is out of range: must be a number > 0"),
         ({"run": "../evil"}, "config key 'run' = '../evil' is not allowed"),
         ({"run": "paper", "mu": 0.3}, "'paper' is reserved for the paper's parameters"),
     ],

@@ -137,7 +137,7 @@ def test_three_link_y_gait_moves_along_y_only_with_derived_pads(model3, paper_cf
     df = simulate(model3, three_link_y_gait(paper_cfg), three_link_robot(paper_cfg), name="three_link_y_gait")
     assert max(np.max(np.abs(df.x)), np.max(np.abs(df.theta))) <= 1e-9
     assert abs(df.y.iloc[-1]) > 1e-2
-    assert_allclose(df.phi.max(), joint_amplitude(paper_cfg["B"]), rtol=1e-3)
+    assert_allclose(df.phi.max(), joint_amplitude(paper_cfg["phi_to"]), rtol=1e-3)
     off = three_link_robot(paper_cfg, pads=(-1.0, 0.3, 1.0))
     bad = simulate(model3, three_link_y_gait(paper_cfg), off, name="three_link_off_pads")
     assert max(np.max(np.abs(bad.x)), np.max(np.abs(bad.theta))) > 1e-4

@@ -89,7 +89,20 @@ def test_bad_config_fails_before_any_rule(project):
 def test_one_letter_overrides_name_the_run(project):
     """DESIGN.md's override keys M, J, L, d, s parse on the command line (snakemake#3015 guard)."""
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", "M=2", "d=0.5", "s=4", "J=0.1", "L=1.5"],
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "-n",
+            "--cores",
+            "1",
+            "--config",
+            "mass=2",
+            "pad=0.5",
+            "slope=4",
+            "inertia=0.1",
+            "half_length=1.5",
+        ],
         cwd=project,
         capture_output=True,
         text=True,

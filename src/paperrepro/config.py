@@ -95,15 +95,18 @@ def _cross_checks(cfg: dict) -> None:
         if not cond:
             raise ConfigError(msg)
 
-    need(cfg["a"] < cfg["b"], f"config keys 'a' = {cfg['a']} and 'b' = {cfg['b']}: the sigmoid needs a < b")
     need(
-        cfg["kappa"] > cfg["b"],
-        f"config key 'kappa' = {cfg['kappa']} is out of range: Eq. 18 needs kappa > b = {cfg['b']}",
+        cfg["active_start"] < cfg["active_end"],
+        f"config keys 'active_start' = {cfg['active_start']} and 'active_end' = {cfg['active_end']}: the sigmoid needs active_start < active_end (a < b in Eq. 17)",
     )
     need(
-        cfg["x_period"] >= cfg["kappa"] + cfg["b"] - cfg["a"],
-        f"config key 'x_period' = {cfg['x_period']} is out of range: must be >= kappa + b - a "
-        f"= {cfg['kappa'] + cfg['b'] - cfg['a']} so the x-gait's segments do not overlap",
+        cfg["kappa"] > cfg["active_end"],
+        f"config key 'kappa' = {cfg['kappa']} is out of range: Eq. 18 needs kappa > active_end = {cfg['active_end']}",
+    )
+    need(
+        cfg["x_period"] >= cfg["kappa"] + cfg["active_end"] - cfg["active_start"],
+        f"config key 'x_period' = {cfg['x_period']} is out of range: must be >= kappa + active_end - active_start "
+        f"= {cfg['kappa'] + cfg['active_end'] - cfg['active_start']} so the x-gait's segments do not overlap",
     )
     need(
         cfg["fig3_a"] < cfg["fig3_b"],
@@ -126,7 +129,10 @@ def _cross_checks(cfg: dict) -> None:
         f"config keys 'sweep_ratio_min' = {cfg['sweep_ratio_min']} and 'sweep_ratio_max' = "
         f"{cfg['sweep_ratio_max']}: need min < max",
     )
-    need(abs(cfg["A"]) <= math.pi, f"config key 'A' = {cfg['A']} is out of range: must be a number with |A| <= pi")
+    need(
+        abs(cfg["phi_from"]) <= math.pi,
+        f"config key 'phi_from' = {cfg['phi_from']} is out of range: must be a number with |phi_from| <= pi",
+    )
     for key, dur in (
         ("kappa", 2 * cfg["kappa"]),
         ("x_period", 4 * cfg["x_period"]),

@@ -314,7 +314,7 @@ rule plot_sweep:
         "../envs/paperrepro.yaml"
     params:
         number=lambda wildcards: f"sweep_{wildcards.gait}",
-        values=lambda wildcards: {"B": config["B"], "A": config["A"]},
+        values=lambda wildcards: {"phi_to": config["phi_to"], "phi_from": config["phi_from"]},
     script:
         "../scripts/plot_figure.py"
 

@@ -13,17 +13,17 @@ properties:
       parameters give `paper`, any override gives a name made from the overrides.
     pattern: "^[A-Za-z0-9][A-Za-z0-9._=+-]*$"
     maxLength: 80
-  M:
+  mass:
     type: number
     exclusiveMinimum: 0
     default: 1.0
     description: "Mass of each link, M (kg), Eq. 21."
-  J:
+  inertia:
     type: number
     exclusiveMinimum: 0
     default: 0.08333333333333333
     description: "Inertia of each link about its centre, J (kg m^2), Eq. 21 (1/12)."
-  L:
+  half_length:
     type: number
     exclusiveMinimum: 0
     default: 1.0
@@ -38,7 +38,7 @@ properties:
     minimum: 0
     default: 1.0
     description: "Viscous coefficient across a link, nu (N s/m), Eq. 21."
-  d:
+  pad:
     type: number
     minimum: -10
     maximum: 10
@@ -46,7 +46,7 @@ properties:
     description: >
       Pad distance from each link centre, d (m), Eq. 21. y-gait pads
       d1 = -d, d2 = +d (Eq. 25); x-gait pads d1 = d2 = d (Eq. 29).
-  s:
+  slope:
     type: number
     exclusiveMinimum: 0
     maximum: 200
@@ -57,21 +57,21 @@ properties:
     enum: [logistic, logistic_normalised, quintic]
     default: logistic
     description: "Reading of the garbled Eq. 17 (see config/README.md)."
-  a:
+  active_start:
     type: number
     minimum: 0
     default: 0.0
     description: "Start of the first active section, a (s), Eqs. 27 and 30."
-  b:
+  active_end:
     type: number
     exclusiveMinimum: 0
     default: 5.0
     description: "End of the first active section, b (s), must be > a."
-  A:
+  phi_from:
     type: number
     default: 0.0
     description: "Shape before the active section, A (rad)."
-  B:
+  phi_to:
     type: number
     minimum: -3.14159
     maximum: 3.14159

@@ -473,7 +473,7 @@ def figure_02(inputs: dict, cfg: dict) -> Figure:
     t = np.linspace(0, g.duration, 3001)
     phi, dphi, ddphi = g(t)
     return plot_input(
-        t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{cfg['sigmoid']}', s = {cfg['s']:g} 1/s)"
+        t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{cfg['sigmoid']}', s = {cfg['slope']:g} 1/s)"
     )
 
 
@@ -509,7 +509,7 @@ def figure_05(inputs: dict, cfg: dict) -> Figure:
 def figure_06(inputs: dict, cfg: dict) -> Figure:
     from paperrepro.setup import y_gait_robot
 
-    k, b = cfg["kappa"], cfg["b"]
+    k, b = cfg["kappa"], cfg["active_end"]
     times = [0.0, b, k, k + b, 2 * k]
     return plot_snapshots(_read(inputs["y_gait"]), times, y_gait_robot(cfg), "Net motion along y (Fig. 6)")
 
@@ -517,7 +517,7 @@ def figure_06(inputs: dict, cfg: dict) -> Figure:
 def figure_07(inputs: dict, cfg: dict) -> Figure:
     from paperrepro.setup import y_gait_robot
 
-    k, b = cfg["kappa"], cfg["b"]
+    k, b = cfg["kappa"], cfg["active_end"]
     times = [0.0, b / 2, b, (b + k) / 2, k, k + b / 2, k + b, 2 * k]
     return plot_frames_and_trace(
         _read(inputs["y_gait"]),
@@ -600,7 +600,7 @@ def _sweep_figure(gait: str):
             derived_fn, _ = gamma_p_functions(load_derivation(str(inputs["derivation"])))
             bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
             bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)
-            boundary = (bdL, bratio, push_sign_boundary(derived_fn, bdL, bratio), cfg["B"] - cfg["A"])
+            boundary = (bdL, bratio, push_sign_boundary(derived_fn, bdL, bratio), cfg["phi_to"] - cfg["phi_from"])
         return plot_sweep(df, gait, boundary)
 
     return make
@@ -619,7 +619,7 @@ def figure_three_link(inputs: dict, cfg: dict) -> Figure:
 
     df = _read(inputs["three_link_y_gait"])
     k = cfg["kappa"]
-    return plot_three_link(df, three_link_robot(cfg), [0.0, cfg["b"], k, k + cfg["b"], 2 * k])
+    return plot_three_link(df, three_link_robot(cfg), [0.0, cfg["active_end"], k, k + cfg["active_end"], 2 * k])
 
 
 def figure_optimised(inputs: dict, cfg: dict) -> Figure:
@@ -661,18 +661,18 @@ def make_figure(number: str, inputs: dict, cfg: dict) -> Figure:
     return FIGURES[number][0](inputs, cfg)
 
 
-ROBOT_KEYS = ("M", "J", "L", "mu", "nu", "d")
-STEP_KEYS = ("sigmoid", "s", "a", "b", "A", "B", "kappa")
+ROBOT_KEYS = ("mass", "inertia", "half_length", "mu", "nu", "pad")
+STEP_KEYS = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")
 _FIG_PARAMS = {
     "02": STEP_KEYS,
     "05": ROBOT_KEYS,
-    "06": ROBOT_KEYS + ("b", "kappa"),
-    "07": ROBOT_KEYS + ("b", "kappa"),
+    "06": ROBOT_KEYS + ("active_end", "kappa"),
+    "07": ROBOT_KEYS + ("active_end", "kappa"),
     "08": ROBOT_KEYS,
     "10": ROBOT_KEYS + STEP_KEYS + ("x_period",),
     "11": ROBOT_KEYS + STEP_KEYS + ("x_period",),
     "12": ("roller_mu", "roller_nu"),
-    "three_link": ROBOT_KEYS + ("b", "kappa"),
+    "three_link": ROBOT_KEYS + ("active_end", "kappa"),
 }
 """Config keys each figure uses beyond its input files (so a change reruns exactly those figures)."""
 

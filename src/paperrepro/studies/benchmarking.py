@@ -171,7 +171,9 @@ def run_benchmarks(
         def robot_of(i, name=name):
             g = grid.iloc[i]
             d1 = -g.d if name == "y_gait" else g.d
-            return Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"], mu=g.mu, nu=g.nu, d1=d1, d2=g.d)
+            return Robot.two_link(
+                M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"], mu=g.mu, nu=g.nu, d1=d1, d2=g.d
+            )
 
         t0 = time.perf_counter()
         for i in sample:

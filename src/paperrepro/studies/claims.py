@@ -120,7 +120,7 @@ def claims_table(inputs: dict) -> pd.DataFrame:
 
     der, model, cfg, sims, sym = (inputs[k] for k in ("der", "model", "cfg", "sims", "symmetry"))
     claims: list[Claim] = []
-    reading = f"Eq. 17 read as '{cfg['sigmoid']}' with s = {cfg['s']:g} 1/s"
+    reading = f"Eq. 17 read as '{cfg['sigmoid']}' with s = {cfg['slope']:g} 1/s"
 
     # --- Proposition 1 (Fig. 3) ---------------------------------------------------------
     res = dict(zip(sym.loc[sym.kind == "numeric", "quantity"], sym.loc[sym.kind == "numeric", "residual"]))
@@ -183,11 +183,16 @@ def claims_table(inputs: dict) -> pd.DataFrame:
             "term (dphi * dtheta) does not vanish, as the paper notes; it is harmless from rest.",
         )
     )
-    p = {k: cfg[k] for k in ("M", "J", "L", "mu", "nu", "d")}
-    box = np.linspace(-p["d"], p["d"], 41)
+    p = {k: cfg[k] for k in ("mass", "inertia", "half_length", "mu", "nu", "pad")}
+    box = np.linspace(-p["pad"], p["pad"], 41)
     xpush = sp.lambdify(
         (sym_d1, sym_d2, der.phi[0]),
-        gen[("x", "push_dphi1")].subs({sp.Symbol(k, positive=True): p[k] for k in ("M", "J", "L", "mu", "nu")}),
+        gen[("x", "push_dphi1")].subs(
+            {
+                sp.Symbol(sym, positive=True): p[key]
+                for sym, key in (("M", "mass"), ("J", "inertia"), ("L", "half_length"), ("mu", "mu"), ("nu", "nu"))
+            }
+        ),
         "numpy",
     )
     D1, D2 = np.meshgrid(box, box, indexing="ij")
@@ -334,7 +339,7 @@ def claims_table(inputs: dict) -> pd.DataFrame:
     )
     worst = float(lr.ratio.max())
     target = math.exp(-5)
-    locked_len = cfg["kappa"] - (cfg["b"] - cfg["a"])
+    locked_len = cfg["kappa"] - (cfg["active_end"] - cfg["active_start"])
     claims.append(
         Claim(
             "locked_duration",
@@ -490,14 +495,55 @@ def claims_table(inputs: dict) -> pd.DataFrame:
 
 # Claims whose paper value holds only for the paper's parameters -> which config keys matter.
 DEPENDS_ON = {
-    "y_gait_net_y": ("M", "J", "L", "mu", "nu", "d", "sigmoid", "s", "a", "b", "A", "B", "kappa"),
-    "x_gait_net_x": ("M", "J", "L", "mu", "nu", "d", "sigmoid", "s", "a", "b", "A", "B", "kappa", "x_period"),
-    "drift_time_constants": ("M", "J", "L", "mu", "nu", "d"),
-    "drift_average_x": ("M", "J", "L", "mu", "nu", "d"),
-    "drift_average_y": ("M", "J", "L", "mu", "nu", "d"),
-    "drift_average_theta": ("M", "J", "L", "mu", "nu", "d"),
-    "y_gait_time_constant": ("M", "mu", "nu", "B"),
-    "locked_duration": ("M", "J", "L", "mu", "nu", "d", "a", "b", "kappa", "x_period", "B"),
+    "y_gait_net_y": (
+        "mass",
+        "inertia",
+        "half_length",
+        "mu",
+        "nu",
+        "pad",
+        "sigmoid",
+        "slope",
+        "active_start",
+        "active_end",
+        "phi_from",
+        "phi_to",
+        "kappa",
+    ),
+    "x_gait_net_x": (
+        "mass",
+        "inertia",
+        "half_length",
+        "mu",
+        "nu",
+        "pad",
+        "sigmoid",
+        "slope",
+        "active_start",
+        "active_end",
+        "phi_from",
+        "phi_to",
+        "kappa",
+        "x_period",
+    ),
+    "drift_time_constants": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
+    "drift_average_x": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
+    "drift_average_y": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
+    "drift_average_theta": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
+    "y_gait_time_constant": ("mass", "mu", "nu", "phi_to"),
+    "locked_duration": (
+        "mass",
+        "inertia",
+        "half_length",
+        "mu",
+        "nu",
+        "pad",
+        "active_start",
+        "active_end",
+        "kappa",
+        "x_period",
+        "phi_to",
+    ),
 }
 
 

@@ -36,21 +36,23 @@ from paperrepro.setup import (
 )
 
 _KEYS = {
-    "fig3_forward": ROBOT_KEYS + ("sigmoid", "s", "fig3_a", "fig3_b", "fig3_B", "fig3_duration") + SAMPLING_KEYS,
+    "fig3_forward": ROBOT_KEYS + ("sigmoid", "slope", "fig3_a", "fig3_b", "fig3_B", "fig3_duration") + SAMPLING_KEYS,
     "y_gait": ROBOT_KEYS + STEP_KEYS + SAMPLING_KEYS,
     "x_gait": ROBOT_KEYS + STEP_KEYS + ("x_period",) + SAMPLING_KEYS,
-    "roller_y_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + STEP_KEYS,
-    "roller_x_gait": ("M", "J", "L", "d", "roller_mu", "roller_nu", "dt") + STEP_KEYS + ("x_period",),
+    "roller_y_gait": ("mass", "inertia", "half_length", "pad", "roller_mu", "roller_nu", "dt") + STEP_KEYS,
+    "roller_x_gait": ("mass", "inertia", "half_length", "pad", "roller_mu", "roller_nu", "dt")
+    + STEP_KEYS
+    + ("x_period",),
 }
 
 
 _KEYS["fig3_reverse"] = _KEYS["fig3_forward"]
 
 
-_KEYS["roller_exact_y_gait"] = ("M", "J", "L", "d", "dt") + STEP_KEYS
+_KEYS["roller_exact_y_gait"] = ("mass", "inertia", "half_length", "pad", "dt") + STEP_KEYS
 
 
-_KEYS["roller_exact_x_gait"] = ("M", "J", "L", "d", "dt") + STEP_KEYS + ("x_period",)
+_KEYS["roller_exact_x_gait"] = ("mass", "inertia", "half_length", "pad", "dt") + STEP_KEYS + ("x_period",)
 
 
 _KEYS["y_gait_cycles"] = _KEYS["y_gait"] + ("cycles",)

@@ -115,7 +115,12 @@ class Design:
 def paper_design(cfg: dict) -> Design:
     """The paper's x-gait (Eq. 30, pads d1 = d2 = d) as a :class:`Design`."""
     return Design(
-        cfg["B"] - cfg["A"], cfg["s"], cfg["b"] - cfg["a"], cfg["kappa"] - (cfg["b"] - cfg["a"]), cfg["d"], cfg["d"]
+        cfg["phi_to"] - cfg["phi_from"],
+        cfg["slope"],
+        cfg["active_end"] - cfg["active_start"],
+        cfg["kappa"] - (cfg["active_end"] - cfg["active_start"]),
+        cfg["pad"],
+        cfg["pad"],
     )
 
 
@@ -127,7 +132,9 @@ def design_gait(x: Design, kind: str = "logistic") -> gaits.Gait:
 
 def design_robot(x: Design, cfg: dict) -> Robot:
     """Eq. 21 links with the design's pads."""
-    return Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"], mu=cfg["mu"], nu=cfg["nu"], d1=x.d1, d2=x.d2)
+    return Robot.two_link(
+        M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"], mu=cfg["mu"], nu=cfg["nu"], d1=x.d1, d2=x.d2
+    )
 
 
 def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, atol: float = 1e-10) -> dict:
@@ -148,7 +155,7 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
         name="optimised_x_gait evaluation",
         integrator=Integrator("LSODA", rtol, atol),
     )
-    speed = float(np.sqrt(y[3] ** 2 + y[4] ** 2 + (cfg["L"] * y[5]) ** 2))
+    speed = float(np.sqrt(y[3] ** 2 + y[4] ** 2 + (cfg["half_length"] * y[5]) ** 2))
     return {
         "x": float(y[0]),
         "y": float(y[1]),
@@ -173,8 +180,8 @@ def meets_constraints(x: Design, e: dict) -> bool:
 
 def _bounds(cfg: dict) -> dict:
     b = dict(BOUNDS)
-    b["d1"] = (BOUNDS["d1"][0] * cfg["L"], BOUNDS["d1"][1] * cfg["L"])
-    b["d2"] = (BOUNDS["d2"][0] * cfg["L"], BOUNDS["d2"][1] * cfg["L"])
+    b["d1"] = (BOUNDS["d1"][0] * cfg["half_length"], BOUNDS["d1"][1] * cfg["half_length"])
+    b["d2"] = (BOUNDS["d2"][0] * cfg["half_length"], BOUNDS["d2"][1] * cfg["half_length"])
     return b
 
 
@@ -328,7 +335,7 @@ def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.
             "theta": float(last.theta - df.theta.iloc[0]),
             "duration": float(last.t - df.t.iloc[0]),
             "dissipated": float(last.dissipated - df.dissipated.iloc[0]),
-            "end_speed": float(np.sqrt(last.dx**2 + last.dy**2 + (cfg["L"] * last.dtheta) ** 2)),
+            "end_speed": float(np.sqrt(last.dx**2 + last.dy**2 + (cfg["half_length"] * last.dtheta) ** 2)),
         }
         e["per_time"] = e["x"] / e["duration"]
         e["per_energy"] = e["x"] / e["dissipated"]

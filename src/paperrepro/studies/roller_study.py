@@ -100,8 +100,8 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
     roller = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     robots = {"y_gait": y_gait_robot(cfg, **roller), "x_gait": x_gait_robot(cfg, **roller)}
     perturbed = {
-        "y_gait": y_gait_from(cfg | {"s": cfg["s"] * 1.01}),
-        "x_gait": x_gait_from(cfg | {"s": cfg["s"] * 1.01}),
+        "y_gait": y_gait_from(cfg | {"slope": cfg["slope"] * 1.01}),
+        "x_gait": x_gait_from(cfg | {"slope": cfg["slope"] * 1.01}),
     }
     pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     exact = exact_roller(der)

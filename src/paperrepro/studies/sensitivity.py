@@ -126,7 +126,7 @@ def sensitivity_study(
     from paperrepro.setup import x_gait_robot
 
     rows = []
-    base_locked = cfg["kappa"] - (cfg["b"] - cfg["a"])
+    base_locked = cfg["kappa"] - (cfg["active_end"] - cfg["active_start"])
 
     def add(factor, value, quantities, baseline):
         for q, v in quantities.items():
@@ -165,12 +165,17 @@ def sensitivity_study(
         add("sigmoid", kind, q, kind == cfg["sigmoid"])
     if cfg["sigmoid"] != "quintic":
         for s in s_grid:
-            add("s", s, gait_q(cfg | {"s": cfg["s"] if np.isclose(s, cfg["s"]) else s}), np.isclose(s, cfg["s"]))
+            add(
+                "s",
+                s,
+                gait_q(cfg | {"slope": cfg["slope"] if np.isclose(s, cfg["slope"]) else s}),
+                np.isclose(s, cfg["slope"]),
+            )
     for locked in locked_grid:
         if np.isclose(locked, base_locked):
             c = cfg
         else:
-            kappa = (cfg["b"] - cfg["a"]) + locked
+            kappa = (cfg["active_end"] - cfg["active_start"]) + locked
             c = cfg | {"kappa": kappa, "x_period": 2 * kappa}
         add("locked_duration", locked, gait_q(c), np.isclose(locked, base_locked))
     avg = drift_averages(compile_model(der, x_gait_robot(cfg)), x_gait_robot(cfg))

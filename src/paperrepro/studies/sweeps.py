@@ -44,7 +44,7 @@ def sweep_grid(cfg: dict) -> pd.DataFrame:
     df.insert(0, "point", np.arange(len(df)))
     df["mu"] = cfg["mu"]
     df["nu"] = df.ratio * cfg["mu"]
-    df["d"] = df.dL * cfg["L"]
+    df["d"] = df.dL * cfg["half_length"]
     order = np.argsort((df.nu * (1 + df.dL**2)).to_numpy(), kind="stable")
     chunk = np.empty(len(df), dtype=int)
     for k, idx in enumerate(np.array_split(order, cfg["sweep_chunks"])):
@@ -57,7 +57,7 @@ def batch_model(der, cfg: dict) -> BatchModel:
     """The run's :class:`BatchModel` (its links ``M, J, L``), compiled once per process (chunks and benchmarks)."""
     from paperrepro.dynamics.batch import BatchModel
 
-    return compiled(BatchModel, der, links=Robot.two_link(M=cfg["M"], J=cfg["J"], L=cfg["L"]))
+    return compiled(BatchModel, der, links=Robot.two_link(M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"]))
 
 
 def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
@@ -79,9 +79,9 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:
     d = pts.d.to_numpy()
     link = lambda v: (v, v)  # noqa: E731  identical links
     robots = {
-        "M": link(cfg["M"]),
-        "J": link(cfg["J"]),
-        "L": link(cfg["L"]),
+        "M": link(cfg["mass"]),
+        "J": link(cfg["inertia"]),
+        "L": link(cfg["half_length"]),
         "mu": link(pts.mu.to_numpy()),
         "nu": link(pts.nu.to_numpy()),
     }

@@ -132,9 +132,9 @@ def _coefficient(expr: sp.Expr, var: sp.Expr, allvars) -> sp.Expr:
 
 def three_link_robot(p: dict, pads=None) -> Robot:
     """Three identical Eq. 21 links; pads ``(-d, 0, d)`` (the y-gait pads) unless given."""
-    d = p["d"]
+    d = p["pad"]
     pads = (-d, 0.0, d) if pads is None else tuple(d * v for v in pads)
-    return Robot.identical(3, M=p["M"], J=p["J"], L=p["L"], mu=p["mu"], nu=p["nu"], d=pads)
+    return Robot.identical(3, M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p["mu"], nu=p["nu"], d=pads)
 
 
 def three_link_y_gait(p: dict) -> list[gaits.Gait]:
@@ -143,13 +143,13 @@ def three_link_y_gait(p: dict) -> list[gaits.Gait]:
     Both joints follow the two-link y-gait's timing (``a, b, s, kappa``,
     period ``2 kappa``), so the robot folds into an arc and back.
     """
-    amp = joint_amplitude(p["B"]) - joint_amplitude(p["A"])
+    amp = joint_amplitude(p["phi_to"]) - joint_amplitude(p["phi_from"])
     base = gaits.y_gait(
-        p["a"],
-        p["b"],
-        joint_amplitude(p["A"]),
-        joint_amplitude(p["A"]) + amp,
-        p["s"],
+        p["active_start"],
+        p["active_end"],
+        joint_amplitude(p["phi_from"]),
+        joint_amplitude(p["phi_from"]) + amp,
+        p["slope"],
         p["kappa"],
         2 * p["kappa"],
         p["sigmoid"],
@@ -166,9 +166,11 @@ def prop1_inputs(p: dict) -> list[gaits.Gait]:
     """
     B3 = joint_amplitude(p["fig3_B"])
     dur = p["fig3_duration"]
-    g1 = gaits.Gait((gaits.sigmoid_step(p["fig3_a"], p["fig3_b"], 0.0, B3, p["s"], p["sigmoid"]),), dur, "prop1_phi1")
+    g1 = gaits.Gait(
+        (gaits.sigmoid_step(p["fig3_a"], p["fig3_b"], 0.0, B3, p["slope"], p["sigmoid"]),), dur, "prop1_phi1"
+    )
     g2 = gaits.Gait(
-        (gaits.sigmoid_step(p["fig3_a"] + 1.5, p["fig3_b"] + 1.5, 0.0, -B3 / 2, p["s"], p["sigmoid"]),),
+        (gaits.sigmoid_step(p["fig3_a"] + 1.5, p["fig3_b"] + 1.5, 0.0, -B3 / 2, p["slope"], p["sigmoid"]),),
         dur,
         "prop1_phi2",
     )
