@@ -1,0 +1,34 @@
+"""The package's structure (ARCHITECTURE.md): no private names cross a module boundary.
+
+The layer contracts themselves are checked by ``lint-imports`` (pyproject.toml); this test adds
+what import-linter cannot see: ``from paperrepro.x import _name`` makes a private helper part of
+another module's interface.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SOURCES = sorted((ROOT / "src" / "paperrepro").rglob("*.py")) + sorted((ROOT / "workflow" / "scripts").glob("*.py"))
+
+
+def private_imports(path: Path) -> list[str]:
+    """``module._name`` for every private name imported from another paperrepro module."""
+    found = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith("paperrepro")):
+            found += [f"{node.module}.{a.name}" for a in node.names if a.name.startswith("_")]
+    return found
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_no_private_names_cross_modules(path):
+    assert private_imports(path) == []
+
+
+def test_the_check_sees_a_private_import(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text("from paperrepro.model.trig import _hidden\n")
+    assert private_imports(bad) == ["paperrepro.model.trig._hidden"]
