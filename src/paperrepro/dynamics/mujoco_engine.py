@@ -1,0 +1,595 @@
+"""The robot in an independent physics engine (MuJoCo), in place of the paper's Webots (Figs. 7 and 11).
+
+Nothing here uses the symbolic derivation: MuJoCo builds its own equations of motion from the bodies,
+joints, masses and inertias of an MJCF model, and this module only adds the two things MuJoCo has no
+element for -- the anisotropic viscous pad forces (Sec. 2.3) and the prescribed shape (Sec. 3.1).
+
+Model
+-----
+* Link 1 carries the planar base joints (slide x, slide y, hinge z at its centre); link ``i + 1`` is a
+  child of link ``i`` joined by a hinge at the front end of link ``i`` = back end of link ``i + 1``
+  (the derivation's convention: ``p_i + L_i e_i = p_{i+1} - L_{i+1} e_{i+1}``).  Generalised
+  coordinates ``(x_1, y_1, alpha_1, beta_1 .. beta_{n-1})`` with ``beta_j = alpha_{j+1} - alpha_j``.
+* Mass ``M_i`` and inertia ``J_i`` (about the link centre, z axis) are set explicitly; gravity off,
+  contacts off.  One site per pad at ``d_i`` along the link (signed, Eq. 3).
+* Pad force (Eqs. 3-5): every evaluation of the dynamics reads each pad site's velocity ``v`` from
+  MuJoCo's body velocities and applies ``-mu v_par e_i - nu v_perp n_i`` at the site
+  (``xfrc_applied``: the force, and its moment about the body's centre of mass).
+* Shape input (Eq. 1): ``beta_j = n_L phi_j(t)`` by computed torque.  The hinge accelerations respond
+  linearly to the hinge torques, ``beta_ddot = a_0 + G tau`` with ``G`` the hinge block of ``M^-1``;
+  the torque is solved for the demanded ``beta_ddot = n_L phi_ddot + k_d (n_L phi_dot - beta_dot) +
+  k_p (n_L phi - beta)``.
+* Integration: MuJoCo's own RK4 (``integrator="RK4"``, step ``h``).  Forces and torques are computed in
+  MuJoCo's control callback, so they are re-evaluated at every Runge-Kutta stage (4th order).  The input
+  work ``int tau . beta_dot dt`` and the dissipated energy ``int 2P dt`` (Eq. 5) are integrated by the
+  same RK4 as two activation states (integrator actuators that apply no force).
+
+Outputs use the paper's coordinates (Eqs. 1-2): ``(x, y)`` the centre of mass of the whole system
+(MuJoCo's subtree centre of mass), ``theta`` the mean absolute link angle, ``phi_j = beta_j / n_L``.
+
+Roller racer (``mu = 0, nu = 1e4``, Sec. 4.6) is stiff for RK4 (stable only for ``h`` below ~2.5e-4 s).
+:func:`simulate_mujoco` with ``formulation="implicit"`` moves the pad damping into MuJoCo: each pad
+component is a general actuator on a site transmission with velocity bias ``-nu v_perp`` (and ``-mu
+v_par``), which MuJoCo's ``implicitfast`` integrator treats implicitly; the computed torque then
+targets the implicit velocity update, ``(M + h D)^-1``.  That integrator is first order.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+__all__ = [
+    "EngineError",
+    "EngineSettings",
+    "link_parameters",
+    "build_mjcf",
+    "MujocoRobot",
+    "simulate_mujoco",
+    "FORMULATIONS",
+]
+
+FORMULATIONS = ("rk4", "implicit")
+
+
+try:  # the per-stage arithmetic runs ~0.5 million times per x-gait: compiled when numba is there
+    from numba import njit
+except ImportError:  # pragma: no cover - same code, interpreted
+
+    def njit(*args, **kw):
+        return args[0] if args and callable(args[0]) else (lambda f: f)
+
+
+@njit(cache=True)
+def _pad_kernel(site_xpos, site_xmat, cvel, subtree_com, xipos, sites, bodies, roots, mu, nu, xfrc, out):
+    """Pad forces of Eqs. 3-5 into ``xfrc`` (force and moment about each body's centre of mass).
+
+    Each pad's velocity is its body's spatial velocity ``cvel = [omega; v]`` (MuJoCo's, at the root's
+    subtree centre of mass) moved to the site; ``e``/``n`` are the site frame's x/y axes.  ``out[i]`` gets
+    ``(f_x, f_y, v_par, v_perp)``.  Returns the dissipated power ``2P = sum mu v_par^2 + nu v_perp^2`` (W).
+    """
+    power = 0.0
+    for i in range(sites.size):
+        s, b, r = sites[i], bodies[i], roots[i]
+        px, py = site_xpos[s, 0], site_xpos[s, 1]
+        ex, ey, nx, ny = site_xmat[s, 0], site_xmat[s, 3], site_xmat[s, 1], site_xmat[s, 4]
+        w = cvel[b, 2]
+        vx = cvel[b, 3] - w * (py - subtree_com[r, 1])
+        vy = cvel[b, 4] + w * (px - subtree_com[r, 0])
+        vpar = vx * ex + vy * ey
+        vperp = vx * nx + vy * ny
+        fx = -mu[i] * vpar * ex - nu[i] * vperp * nx
+        fy = -mu[i] * vpar * ey - nu[i] * vperp * ny
+        xfrc[b, 0] = fx
+        xfrc[b, 1] = fy
+        xfrc[b, 5] = (px - xipos[b, 0]) * fy - (py - xipos[b, 1]) * fx
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = fx, fy, vpar, vperp
+        power += mu[i] * vpar * vpar + nu[i] * vperp * vperp
+    return power
+
+
+@njit(cache=True)
+def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc, torque):
+    """Computed torque: solve ``gain @ tau = demand - a0[hinge]`` (Gaussian elimination, k <= a few).
+
+    ``desired`` rows are ``beta, beta_dot, beta_ddot`` (rad, rad/s, rad/s^2) per hinge.  Writes the
+    torques (N m) into ``qfrc`` and ``torque``; returns the input power ``tau . beta_dot`` (W).
+    """
+    k = hinge_v.size
+    a = gain.copy()
+    rhs = np.empty(k)
+    for j in range(k):
+        q, v = qpos[hinge_q[j]], qvel[hinge_v[j]]
+        rhs[j] = desired[2, j] + kd * (desired[1, j] - v) + kp * (desired[0, j] - q) - a0[hinge_v[j]]
+    for c in range(k):
+        for r in range(c + 1, k):
+            f = a[r, c] / a[c, c]
+            for cc in range(c, k):
+                a[r, cc] -= f * a[c, cc]
+            rhs[r] -= f * rhs[c]
+    power = 0.0
+    for c in range(k - 1, -1, -1):
+        acc = rhs[c]
+        for cc in range(c + 1, k):
+            acc -= a[c, cc] * torque[cc]
+        torque[c] = acc / a[c, c]
+    for j in range(k):
+        qfrc[hinge_v[j]] = torque[j]
+        power += torque[j] * qvel[hinge_v[j]]
+    return power
+
+
+class EngineError(RuntimeError):
+    """The MuJoCo run failed (non-finite state); the message names the run and the time reached."""
+
+
+@dataclass(frozen=True)
+class EngineSettings:
+    """Integration and tracking settings of a MuJoCo run.
+
+    Parameters
+    ----------
+    h : float
+        Integrator step (s).
+    kp, kd : float
+        Proportional (1/s^2) and derivative (1/s) gains of the computed-torque shape tracking.
+    formulation : str
+        ``"rk4"``: pad forces applied every RK4 stage (default); ``"implicit"``: pad damping as MuJoCo
+        actuators integrated by ``implicitfast`` (for the stiff roller racer).
+    """
+
+    h: float = 1e-3
+    kp: float = 400.0
+    kd: float = 40.0
+    formulation: str = "rk4"
+
+    def __post_init__(self):
+        if not self.h > 0:
+            raise ValueError(f"step h must be > 0 s, got {self.h}")
+        if self.formulation not in FORMULATIONS:
+            raise ValueError(f"formulation must be one of {FORMULATIONS}, got {self.formulation!r}")
+
+
+def link_parameters(robot) -> dict:
+    """Per-link arrays ``M, J, L, mu, nu, d`` of a robot (the project's ``Robot`` or any object with them).
+
+    Accepts the paper's field names (``M, J, L, mu, nu, d``) or the config's (``mass, inertia,
+    half_length, mu, nu, pad``).
+    """
+    names = {"M": "mass", "J": "inertia", "L": "half_length", "mu": "mu", "nu": "nu", "d": "pad"}
+    out = {}
+    for key, alt in names.items():
+        val = getattr(robot, key, None)
+        val = getattr(robot, alt) if val is None else val
+        out[key] = np.atleast_1d(np.asarray(val, dtype=float))
+    n = out["M"].size
+    if n < 2 or any(v.size != n for v in out.values()):
+        raise ValueError(f"robot needs >= 2 links and one value per link for M, J, L, mu, nu, d, got {out}")
+    return out
+
+
+def _link_xml(i: int, p: dict, implicit: bool, inner: str) -> str:
+    """MJCF of body ``link{i}`` (0-based) and, nested inside, the links after it."""
+    M, J, L, d = (float(p[k][i]) for k in ("M", "J", "L", "d"))
+    if i == 0:
+        joints = (
+            '<joint name="x" type="slide" axis="1 0 0"/><joint name="y" type="slide" axis="0 1 0"/>'
+            '<joint name="alpha1" type="hinge" axis="0 0 1"/>'
+        )
+        pos = "0 0 0"
+    else:
+        joints = f'<joint name="beta{i}" type="hinge" axis="0 0 1" pos="{-L!r} 0 0"/>'
+        pos = f"{float(p['L'][i - 1]) + L!r} 0 0"
+    width = 0.04 * float(np.max(p["L"]))
+    # x, y inertias only need to be valid (a + b >= c): the links rotate about z only
+    return (
+        f'<body name="link{i + 1}" pos="{pos}">{joints}'
+        f'<inertial pos="0 0 0" mass="{M!r}" diaginertia="{J!r} {J!r} {J!r}"/>'
+        f'<geom type="capsule" fromto="{-L!r} 0 0 {L!r} 0 0" size="{width!r}" rgba="0.2 0.4 0.8 1"/>'
+        f'<site name="pad{i + 1}" pos="{d!r} 0 0" type="box" size="{2 * width!r} {2 * width!r} {width!r}" '
+        f'rgba="0.85 0.3 0.1 1"/>{inner}</body>'
+    )
+
+
+def build_mjcf(robot, h: float = 1e-3, formulation: str = "rk4") -> str:
+    """MJCF text of the n_L-link robot (see the module notes).
+
+    Parameters
+    ----------
+    robot : Robot
+        Link parameters (:func:`link_parameters`).
+    h : float
+        Integrator step (s).
+    formulation : str
+        One of :data:`FORMULATIONS`; ``"implicit"`` adds the pad-damping actuators.
+    """
+    p = link_parameters(robot)
+    n = p["M"].size
+    implicit = formulation == "implicit"
+    inner = ""
+    for i in reversed(range(n)):
+        inner = _link_xml(i, p, implicit, inner)
+    acts = [
+        '<general name="work" joint="beta1" dyntype="integrator" gainprm="0" biastype="none"/>',
+        '<general name="dissipated" joint="beta1" dyntype="integrator" gainprm="0" biastype="none"/>',
+    ]
+    if implicit:
+        for i in range(n):
+            for axis, coef in (("1 0 0 0 0 0", p["mu"][i]), ("0 1 0 0 0 0", p["nu"][i])):
+                acts.append(
+                    f'<general site="pad{i + 1}" gear="{axis}" gaintype="fixed" gainprm="0" '
+                    f'biastype="affine" biasprm="0 0 {-float(coef)!r}"/>'
+                )
+    integrator = "implicitfast" if implicit else "RK4"
+    span = float(np.sum(p["L"]))
+    return (
+        '<mujoco model="upm_robot"><compiler angle="radian" inertiafromgeom="false" autolimits="true"/>'
+        f'<option timestep="{h!r}" integrator="{integrator}" gravity="0 0 0"><flag contact="disable"/></option>'
+        '<visual><global offwidth="640" offheight="480"/></visual>'
+        '<worldbody><light pos="0 0 20" dir="0 0 -1" directional="true"/>'
+        f'<camera name="top" pos="0 0 {4 * span!r}" xyaxes="1 0 0 0 1 0"/>{inner}</worldbody>'
+        f"<actuator>{''.join(acts)}</actuator></mujoco>"
+    )
+
+
+class MujocoRobot:
+    """A compiled MuJoCo model of the robot with the pad forces and the shape input attached.
+
+    Parameters
+    ----------
+    robot : Robot
+        Link parameters (:func:`link_parameters`).
+    inputs : Gait or list of Gait, optional
+        Shape inputs ``phi_j(t)`` (one per joint; :class:`paperrepro.gaits.Gait` or any object with
+        ``at(t) -> (phi, dphi, ddphi)``).  Without inputs the hinges are free (no torque).
+    settings : EngineSettings
+    """
+
+    def __init__(self, robot, inputs=None, settings: EngineSettings = EngineSettings()):
+        import mujoco
+
+        self.mujoco = mujoco
+        self.params = link_parameters(robot)
+        self.n = self.params["M"].size
+        self.settings = settings
+        self.model = m = mujoco.MjModel.from_xml_string(build_mjcf(robot, settings.h, settings.formulation))
+        self.data = d = mujoco.MjData(m)
+        if inputs is not None and not isinstance(inputs, (list, tuple)):
+            inputs = [inputs]
+        if inputs is not None and len(inputs) != self.n - 1:
+            raise ValueError(f"{self.n} links need {self.n - 1} shape inputs, got {len(inputs)}")
+        self.inputs = self.active = inputs
+        self.bodies = np.array([m.body(f"link{i + 1}").id for i in range(self.n)])
+        self.sites = np.array([m.site(f"pad{i + 1}").id for i in range(self.n)])
+        self.roots = m.body_rootid[self.bodies].copy()
+        self.hinge_q = np.array([m.jnt_qposadr[m.joint(f"beta{j}").id] for j in range(1, self.n)])
+        self.hinge_v = np.array([m.jnt_dofadr[m.joint(f"beta{j}").id] for j in range(1, self.n)])
+        self._unit = np.zeros((self.n - 1, m.nv))
+        self._unit[np.arange(self.n - 1), self.hinge_v] = 1.0
+        self._minv = np.zeros_like(self._unit)
+        self._desired_buf = np.zeros((3, self.n - 1))
+        self._pads = np.zeros((self.n, 4))
+        # theta = alpha_1 + sum_j beta_j (n - j) / n  (Eq. 1 with alpha_{i+1} = alpha_i + beta_j)
+        self.theta_weights = (self.n - np.arange(1, self.n)) / self.n
+        self.torque = np.zeros(self.n - 1)
+        # views into MjData's buffers (valid for its lifetime; attribute access costs ~1 us each)
+        self._views = (d.site_xpos, d.site_xmat, d.cvel, d.subtree_com, d.xipos)
+        self._qpos, self._qvel, self._qfrc, self._qacc, self._ctrl = (
+            d.qpos,
+            d.qvel,
+            d.qfrc_applied,
+            d.qacc_smooth,
+            d.ctrl,
+        )
+        self._xfrc = d.xfrc_applied
+        first = int(self.hinge_v[0])
+        if not np.array_equal(self.hinge_v, np.arange(first, first + self.n - 1)):
+            raise RuntimeError("hinge dofs are expected to be contiguous in MuJoCo's dof order")
+        self._hinges = slice(first, first + self.n - 1)
+        self._gain = self._minv[:, self._hinges]  # a view: mj_solveM refreshes it in place
+        self._mu, self._nu = self.params["mu"], self.params["nu"]
+        self._rk4 = settings.formulation == "rk4"
+
+    # -- pad forces -------------------------------------------------------------------------------
+    def pad_forces(self):
+        """Viscous pad forces ``-mu v_par e - nu v_perp n`` at the current state (no side effects).
+
+        Needs MuJoCo's position and velocity stages (after ``mj_forward``).
+
+        Returns
+        -------
+        force : ndarray, shape (n, 2)
+            World-frame force on each pad (N).
+        vel : ndarray, shape (n, 2)
+            ``(v_par, v_perp)`` of each pad (m/s, Eqs. 3-4).
+        power : float
+            Dissipated power ``2P`` (W, Eq. 5).
+        """
+        scratch = np.zeros_like(self.data.xfrc_applied)
+        out = np.zeros((self.n, 4))
+        power = _pad_kernel(
+            *self._views, self.sites, self.bodies, self.roots, self.params["mu"], self.params["nu"], scratch, out
+        )
+        return out[:, :2].copy(), out[:, 2:].copy(), float(power)
+
+    # -- shape input ------------------------------------------------------------------------------
+    def _desired(self, t):
+        """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
+        buf = self._desired_buf
+        for j, g in enumerate(self.active):
+            p, dp, ddp = g.at(t)
+            buf[0, j], buf[1, j], buf[2, j] = self.n * p, self.n * dp, self.n * ddp
+        return buf
+
+    def _implicit_response(self):
+        """``(a_0, G)`` of MuJoCo's ``implicitfast`` update ``(M - h dF/dqvel)^-1 F``.
+
+        The pads' damping is ``dF/dqvel = -sum_k c_k m_k m_k^T`` with actuator moments ``m_k``.
+        """
+        mj, m, d = self.mujoco, self.model, self.data
+        mass = np.zeros((m.nv, m.nv))
+        mj.mj_fullM(m, d, mass)
+        mom = np.zeros((m.nu, m.nv))
+        mj.mju_sparse2dense(mom, d.actuator_moment, d.moment_rownnz, d.moment_rowadr, d.moment_colind)
+        mass += m.opt.timestep * (mom[2:].T * -m.actuator_biasprm[2:, 2]) @ mom[2:]
+        inv = np.linalg.inv(mass)
+        return inv @ d.qfrc_smooth, inv[np.ix_(self.hinge_v, self.hinge_v)]
+
+    def control(self, m, d):
+        """MuJoCo control callback (every RK4 stage): pad forces, computed hinge torque, energy rates.
+
+        Hinge accelerations respond linearly to hinge torques: with zero torque MuJoCo's smooth
+        acceleration gives ``a_0``; the hinge block of ``M^-1`` (``mj_solveM``) gives the response.
+        """
+        mj = self.mujoco
+        qfrc = self._qfrc
+        qfrc[self._hinges] = 0.0
+        if self._rk4:
+            power = _pad_kernel(
+                *self._views, self.sites, self.bodies, self.roots, self._mu, self._nu, self._xfrc, self._pads
+            )
+        else:
+            power = float(np.sum(-m.actuator_biasprm[2:, 2] * d.actuator_velocity[2:] ** 2))
+        work = 0.0
+        if self.active is not None:
+            if self._rk4:
+                mj.mj_fwdAcceleration(m, d)
+                mj.mj_solveM(m, d, self._minv, self._unit)
+                a0, gain = self._qacc, self._gain
+            else:
+                mj.mj_fwdActuation(m, d)
+                mj.mj_fwdAcceleration(m, d)
+                a0, gain = self._implicit_response()
+            s = self.settings
+            work = _torque_kernel(
+                a0,
+                gain,
+                self._qpos,
+                self._qvel,
+                self.hinge_q,
+                self.hinge_v,
+                self._desired(d.time),
+                s.kp,
+                s.kd,
+                qfrc,
+                self.torque,
+            )
+        ctrl = self._ctrl
+        ctrl[0] = work
+        ctrl[1] = power
+
+    # -- state in the paper's coordinates ---------------------------------------------------------
+    def set_state(self, x, y, theta, phi, dx=0.0, dy=0.0, dtheta=0.0, dphi=None) -> None:
+        """Place the robot at ``(x, y, theta, phi)`` (Eqs. 1-2) with velocities ``(dx, dy, dtheta, dphi)``.
+
+        Zero energy integrals.  Velocities are mapped to MuJoCo's through its centre-of-mass Jacobian.
+        """
+        mj, m, d = self.mujoco, self.model, self.data
+        phi = np.atleast_1d(np.asarray(phi, dtype=float))
+        dphi = np.zeros_like(phi) if dphi is None else np.atleast_1d(np.asarray(dphi, dtype=float))
+        mj.mj_resetData(m, d)
+        d.qpos[self.hinge_q] = self.n * phi
+        d.qpos[2] = theta - self.theta_weights @ d.qpos[self.hinge_q]
+        mj.mj_fwdPosition(m, d)
+        d.qpos[0:2] = np.array([x, y]) - d.subtree_com[self.bodies[0], :2]
+        mj.mj_fwdPosition(m, d)
+        d.qvel[:] = np.linalg.solve(self._velocity_map(), np.concatenate([[dx, dy, dtheta], dphi]))
+        d.act[:] = 0.0
+        mj.mj_forward(m, d)
+
+    def jump_shape(self, phi, dphi) -> None:
+        """Set the shape to ``phi, dphi`` keeping ``x, y, theta``, their rates, the time and the energy integrals.
+
+        The logistic reading of Eq. (17) jumps by ``~3.7e-6 (B - A)`` at ``a`` and ``b``; like the
+        derivation's integration (which restarts at breakpoints with the fiber state continuous), the
+        jump moves no centre of mass and no mean angle.
+        """
+        mj, d = self.mujoco, self.data
+        mj.mj_fwdPosition(self.model, d)
+        st = self.state()
+        act, now = d.act.copy(), d.time
+        self.set_state(st["x"], st["y"], st["theta"], phi, st["dx"], st["dy"], st["dtheta"], dphi)
+        d.act[:] = act
+        d.time = now
+
+    def _velocity_map(self) -> np.ndarray:
+        """Matrix taking MuJoCo's ``qvel`` to ``(x_dot, y_dot, theta_dot, phi_dot_j)`` at the current pose."""
+        m, d = self.model, self.data
+        jac = np.zeros((3, m.nv))
+        self.mujoco.mj_jacSubtreeCom(m, d, jac, self.bodies[0])
+        rows = np.zeros((m.nv, m.nv))
+        rows[0:2] = jac[0:2]
+        rows[2, 2] = 1.0
+        rows[2, self.hinge_v] = self.theta_weights
+        rows[3 + np.arange(self.n - 1), self.hinge_v] = 1.0 / self.n
+        return rows
+
+    def state(self) -> dict:
+        """Current ``x, y, theta, phi, phi2..`` and their rates, after ``mj_fwdPosition`` (paper's coordinates)."""
+        d = self.data
+        beta = d.qpos[self.hinge_q]
+        rates = self._velocity_map() @ d.qvel
+        out = {
+            "x": d.subtree_com[self.bodies[0], 0],
+            "y": d.subtree_com[self.bodies[0], 1],
+            "theta": d.qpos[2] + self.theta_weights @ beta,
+        }
+        names = ["phi"] + [f"phi{j}" for j in range(2, self.n)]
+        for j, key in enumerate(names):
+            out[key] = beta[j] / self.n
+        out.update(dx=rates[0], dy=rates[1], dtheta=rates[2])
+        for j, key in enumerate(names):
+            out["d" + key] = rates[3 + j]
+        return out
+
+    def kinetic(self) -> float:
+        """Kinetic energy ``T = qvel . M qvel / 2`` (J) from MuJoCo's mass matrix."""
+        out = np.zeros(self.model.nv)
+        self.mujoco.mj_mulM(self.model, self.data, out, self.data.qvel)
+        return 0.5 * float(out @ self.data.qvel)
+
+    def link_poses(self) -> np.ndarray:
+        """``(n, 3)``: each link's centre ``x, y`` (m) and absolute angle ``alpha_i`` (rad)."""
+        d = self.data
+        alpha = d.qpos[2] + np.concatenate([[0.0], np.cumsum(d.qpos[self.hinge_q])])
+        return np.column_stack([d.xpos[self.bodies, :2], alpha])
+
+    def warnings(self) -> int:
+        """Number of MuJoCo's bad-state warnings (non-finite qpos/qvel/qacc) raised so far."""
+        mj = self.mujoco
+        return sum(
+            int(self.data.warning[w].number)
+            for w in (mj.mjtWarning.mjWARN_BADQPOS, mj.mjtWarning.mjWARN_BADQVEL, mj.mjtWarning.mjWARN_BADQACC)
+        )
+
+
+class _Segments:
+    """The inputs restricted to the piece between breakpoints that holds ``[t0, t1]`` (``Gait.segment``).
+
+    Exact there (inactive steps are constant) and cheaper per call; the full inputs when a breakpoint
+    falls inside ``(t0, t1)`` or an input has no breakpoints.
+    """
+
+    def __init__(self, inputs):
+        self.inputs = inputs
+        ok = all(hasattr(g, "segment") and hasattr(g, "breaks") for g in inputs)
+        self.breaks = np.unique(np.concatenate([np.asarray(g.breaks, float) for g in inputs])) if ok else None
+        self.cache = {}
+
+    def at(self, t0: float, t1: float):
+        if self.breaks is None:
+            return self.inputs
+        k = int(np.searchsorted(self.breaks, t0 + 1e-9, side="right")) - 1
+        if k < 0 or k + 1 >= self.breaks.size or self.breaks[k + 1] < t1 - 1e-9:
+            return self.inputs
+        if k not in self.cache:
+            lo, hi = self.breaks[k], self.breaks[k + 1]
+            self.cache[k] = [g.segment(lo, hi) for g in self.inputs]
+        return self.cache[k]
+
+
+def _follow_jump(eng: MujocoRobot, t: float, tol: float = 1e-12) -> None:
+    """At a breakpoint ``t`` where an input jumps (:meth:`MujocoRobot.jump_shape`), move the shape onto it."""
+    eng.mujoco.mj_fwdPosition(eng.model, eng.data)
+    want = eng._desired(t + 1e-12) / eng.n
+    have = eng.data.qpos[eng.hinge_q] / eng.n
+    if np.max(np.abs(want[0] - have)) > tol:
+        eng.jump_shape(want[0].copy(), want[1].copy())
+
+
+def _sample(eng: MujocoRobot, t: float) -> dict:
+    eng.mujoco.mj_fwdPosition(eng.model, eng.data)
+    row = {"t": t, **eng.state()}
+    row.update(kinetic=eng.kinetic(), work=float(eng.data.act[0]), dissipated=float(eng.data.act[1]))
+    if eng.inputs is not None:
+        want = eng._desired(max(t - 1e-12, 0.0))[0] / eng.n  # left limit: a jump is followed on the next step
+        row["tracking"] = float(np.max(np.abs(eng.data.qpos[eng.hinge_q] / eng.n - want)))
+    for i, (cx, cy, ang) in enumerate(eng.link_poses(), start=1):
+        row.update({f"link{i}_x": cx, f"link{i}_y": cy, f"link{i}_angle": ang})
+    return row
+
+
+def simulate_mujoco(
+    robot,
+    inputs,
+    t_end: float | None = None,
+    dt: float = 0.01,
+    h: float = 1e-3,
+    name: str = "mujoco",
+    settings: EngineSettings | None = None,
+) -> pd.DataFrame:
+    """Run the shape input on the MuJoCo model from rest at the origin (Sec. 3.2).
+
+    Parameters
+    ----------
+    robot : Robot
+        Link parameters (:func:`link_parameters`); two or more links.
+    inputs : Gait or list of Gait
+        Shape inputs ``phi_j(t)`` (rad), one per joint.
+    t_end : float, optional
+        End time (s); default the first input's ``duration``.
+    dt : float
+        Sampling interval (s); a whole number of steps ``h``.
+    h : float
+        Integrator step (s); ignored if ``settings`` is given.
+    name : str
+        Run name for error messages.
+    settings : EngineSettings, optional
+        Step, tracking gains and formulation.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Every ``dt``: ``t`` (s); ``x, y`` (m) centre of mass; ``theta`` (rad) mean link angle; ``phi``
+        (and ``phi2``.. for more links) (rad); their rates ``dx, dy, dtheta, dphi..``; ``kinetic`` (J);
+        ``work`` (J) input work ``int tau . beta_dot dt``; ``dissipated`` (J) ``int 2P dt``;
+        ``tracking`` (rad) ``max_j |phi_j - phi_j,input|``; ``link{i}_x, link{i}_y`` (m) and
+        ``link{i}_angle`` (rad) for drawing.  ``attrs``: ``runtime_s``, ``h``, ``formulation``.
+
+    Raises
+    ------
+    EngineError
+        If the state becomes non-finite; the message names ``name`` and the time reached.
+    """
+    settings = settings or EngineSettings(h=h)
+    inputs = list(inputs) if isinstance(inputs, (list, tuple)) else [inputs]
+    t_end = float(inputs[0].duration if t_end is None else t_end)
+    per = int(round(dt / settings.h))
+    n_out = int(round(t_end / dt))
+    if (
+        per < 1
+        or not math.isclose(per * settings.h, dt, rel_tol=1e-9)
+        or not math.isclose(n_out * dt, t_end, rel_tol=1e-9)
+    ):
+        raise ValueError(f"dt = {dt} s must be a whole number of steps h = {settings.h} s and divide t_end = {t_end} s")
+    eng = MujocoRobot(robot, inputs, settings)
+    start = time.perf_counter()
+    phi0 = [g.at(0.0) for g in inputs]
+    eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] / 1.0 for p in phi0])
+    rows = [_sample(eng, 0.0)]
+    pieces = _Segments(inputs)
+    eng.mujoco.set_mjcb_control(eng.control)
+    try:
+        for k in range(1, n_out + 1):
+            active = pieces.at((k - 1) * dt, k * dt)
+            if active is not eng.active:
+                eng.active = active
+                _follow_jump(eng, (k - 1) * dt)
+            eng.mujoco.mj_step(eng.model, eng.data, nstep=per)
+            bad = eng.warnings() or not (np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel)))
+            if bad:
+                raise EngineError(
+                    f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
+                    f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
+                )
+            rows.append(_sample(eng, k * dt))
+    finally:
+        eng.mujoco.set_mjcb_control(None)
+    df = pd.DataFrame(rows)
+    df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
+    df.attrs.update(runtime_s=time.perf_counter() - start, h=settings.h, formulation=settings.formulation)
+    return df
