@@ -263,6 +263,7 @@ class MujocoRobot:
         if inputs is not None and len(inputs) != self.n - 1:
             raise ValueError(f"{self.n} links need {self.n - 1} shape inputs, got {len(inputs)}")
         self.inputs = self.active = inputs
+        self.window = (-math.inf, math.inf)  # inputs are evaluated at times clipped into it (one-sided limits)
         self.bodies = np.array([m.body(f"link{i + 1}").id for i in range(self.n)])
         self.sites = np.array([m.site(f"pad{i + 1}").id for i in range(self.n)])
         self.roots = m.body_rootid[self.bodies].copy()
@@ -320,6 +321,7 @@ class MujocoRobot:
     def _desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
         buf = self._desired_buf
+        t = min(max(t, self.window[0]), self.window[1])
         for j, g in enumerate(self.active):
             p, dp, ddp = g.at(t)
             buf[0, j], buf[1, j], buf[2, j] = self.n * p, self.n * dp, self.n * ddp
@@ -459,19 +461,29 @@ class MujocoRobot:
         return np.column_stack([d.xpos[self.bodies, :2], alpha])
 
     def warnings(self) -> int:
-        """Number of MuJoCo's bad-state warnings (non-finite qpos/qvel/qacc) raised so far."""
+        """Number of MuJoCo's bad-state warnings (non-finite qpos/qvel/qacc/ctrl) raised so far."""
         mj = self.mujoco
         return sum(
             int(self.data.warning[w].number)
-            for w in (mj.mjtWarning.mjWARN_BADQPOS, mj.mjtWarning.mjWARN_BADQVEL, mj.mjtWarning.mjWARN_BADQACC)
+            for w in (
+                mj.mjtWarning.mjWARN_BADQPOS,
+                mj.mjtWarning.mjWARN_BADQVEL,
+                mj.mjtWarning.mjWARN_BADQACC,
+                mj.mjtWarning.mjWARN_BADCTRL,
+            )
         )
+
+
+_EDGE = 1e-12  # s: inputs are evaluated this far inside their piece, i.e. as one-sided limits at its ends
 
 
 class _Segments:
     """The inputs restricted to the piece between breakpoints that holds ``[t0, t1]`` (``Gait.segment``).
 
-    Exact there (inactive steps are constant) and cheaper per call; the full inputs when a breakpoint
-    falls inside ``(t0, t1)`` or an input has no breakpoints.
+    Exact there (inactive steps are constant) and cheaper per call.  Returns the pieces and the piece's
+    time window: the RK4 stages at a piece's ends see the input's one-sided limits from inside the piece
+    (the logistic reading of Eq. 17 jumps at ``a`` and ``b``, and a stage sitting on the jump would see
+    the other side).  Without breakpoints (or with one inside ``(t0, t1)``) the full inputs, unbounded.
     """
 
     def __init__(self, inputs):
@@ -481,14 +493,15 @@ class _Segments:
         self.cache = {}
 
     def at(self, t0: float, t1: float):
+        whole = (self.inputs, -math.inf, math.inf)
         if self.breaks is None:
-            return self.inputs
+            return whole
         k = int(np.searchsorted(self.breaks, t0 + 1e-9, side="right")) - 1
         if k < 0 or k + 1 >= self.breaks.size or self.breaks[k + 1] < t1 - 1e-9:
-            return self.inputs
+            return whole
         if k not in self.cache:
-            lo, hi = self.breaks[k], self.breaks[k + 1]
-            self.cache[k] = [g.segment(lo, hi) for g in self.inputs]
+            lo, hi = float(self.breaks[k]), float(self.breaks[k + 1])
+            self.cache[k] = ([g.segment(lo, hi) for g in self.inputs], lo + _EDGE, hi - _EDGE)
         return self.cache[k]
 
 
@@ -572,23 +585,28 @@ def simulate_mujoco(
     eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] / 1.0 for p in phi0])
     rows = [_sample(eng, 0.0)]
     pieces = _Segments(inputs)
+    messages = []
+    previous = eng.mujoco.get_mju_user_warning()
+    eng.mujoco.set_mju_user_warning(messages.append)  # MuJoCo's default writes MUJOCO_LOG.TXT into the cwd
     eng.mujoco.set_mjcb_control(eng.control)
     try:
         for k in range(1, n_out + 1):
-            active = pieces.at((k - 1) * dt, k * dt)
+            active, lo, hi = pieces.at((k - 1) * dt, k * dt)
             if active is not eng.active:
-                eng.active = active
+                eng.active, eng.window = active, (lo, hi)
                 _follow_jump(eng, (k - 1) * dt)
             eng.mujoco.mj_step(eng.model, eng.data, nstep=per)
-            bad = eng.warnings() or not (np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel)))
-            if bad:
+            finite = np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel))
+            if messages or eng.warnings() or not finite:
                 raise EngineError(
                     f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
                     f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
+                    + (f": {messages[0].strip()}" if messages else "")
                 )
             rows.append(_sample(eng, k * dt))
     finally:
         eng.mujoco.set_mjcb_control(None)
+        eng.mujoco.set_mju_user_warning(previous)
     df = pd.DataFrame(rows)
     df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
     df.attrs.update(runtime_s=time.perf_counter() - start, h=settings.h, formulation=settings.formulation)

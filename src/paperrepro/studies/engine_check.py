@@ -28,7 +28,18 @@ import pandas as pd
 
 from ..dynamics.mujoco_engine import EngineSettings, simulate_mujoco
 
-__all__ = ["QUANTITIES", "COLUMNS", "STEPS", "TOLERANCE", "mujoco_runs", "engine_check", "engine_claims"]
+__all__ = [
+    "QUANTITIES",
+    "COLUMNS",
+    "STEPS",
+    "TOLERANCE",
+    "FLOOR",
+    "REFERENCE_RTOL",
+    "our_runs",
+    "mujoco_runs",
+    "engine_check",
+    "engine_claims",
+]
 
 QUANTITIES = ("x", "y", "theta", "work", "dissipated")
 STEPS = (2e-3, 1e-3)
@@ -37,8 +48,12 @@ TOLERANCE = 1e-6
 """Agreement tolerance (m, rad) on the fine-step final x, y, theta: 2.5e-6 of the gaits' ~0.4 m net motion;
 the measured differences are ~1e-9 (x-gait) and below (y-gait), so a real derivation error of that size
 would show."""
-FLOOR = 1e-10
-"""Differences below this (our LSODA's rtol) do not measure MuJoCo's error: no order is computed."""
+FLOOR = 1e-11
+"""Differences below this do not measure MuJoCo's error (they are at the reference's own error): no order."""
+REFERENCE_RTOL = 1e-12
+"""LSODA tolerance of our reference runs (:func:`our_runs`).  At the pipeline's rtol = 1e-10 our y-gait's final
+y is 1.05e-10 off the converged value, which is larger than MuJoCo's own error at h = 1e-3 s, so the
+observed order would measure our integrator instead of MuJoCo's."""
 COLUMNS = [
     "gait",
     "t",
@@ -54,6 +69,30 @@ COLUMNS = [
     "runtime_coarse_s",
     "runtime_fine_s",
 ]
+
+
+def our_runs(der, cases: dict, dt: float = 0.01, rtol: float = REFERENCE_RTOL) -> dict:
+    """Our integration of Eq. (16) for every case, at the reference tolerance (``atol = rtol / 100``).
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        The derivation (two or three links, matching the cases' robots).
+    cases : dict
+        ``gait name -> (robot, inputs)``.
+
+    Returns
+    -------
+    dict
+        ``gait name -> simulation table`` (:func:`paperrepro.dynamics.simulation.simulate`).
+    """
+    from ..dynamics.simulation import Integrator, simulate_specialised
+
+    integ = Integrator(rtol=rtol, atol=rtol / 100)
+    return {
+        name: simulate_specialised(der, inputs, robot, name=name, dt=dt, integrator=integ)
+        for name, (robot, inputs) in cases.items()
+    }
 
 
 def mujoco_runs(

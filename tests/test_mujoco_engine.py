@@ -1,0 +1,159 @@
+"""MuJoCo engine (issue 17): conventions, pad forces, shape tracking, energy balance, agreement with Eq. (16)."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from paperrepro.dynamics import gaits
+from paperrepro.dynamics.mujoco_engine import EngineError, EngineSettings, MujocoRobot, build_mjcf, simulate_mujoco
+from paperrepro.model.kinematics import link_angles, pose
+from paperrepro.model.robot import Robot
+
+# Tiny gaits (1 s active sections, 2 s locked): the paper's structure at a fraction of the cost.
+TINY = dict(b=1.0, kappa=2.0, s=12.0)
+
+
+def tiny_x_gait(kind="logistic"):
+    return gaits.x_gait(period=4.0, duration=16.0, kind=kind, **TINY)
+
+
+def random_robot(rng, n=2):
+    return Robot(
+        tuple(rng.uniform(0.5, 2.0, n)),
+        tuple(rng.uniform(0.05, 0.3, n)),
+        tuple(rng.uniform(0.5, 1.5, n)),
+        tuple(rng.uniform(0.1, 2.0, n)),
+        tuple(rng.uniform(0.1, 2.0, n)),
+        tuple(rng.uniform(-1.5, 1.5, n)),
+    )
+
+
+def random_state(rng, n):
+    return rng.normal(size=3), rng.uniform(-0.8, 0.8, n - 1), rng.normal(size=3), rng.normal(size=n - 1)
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_state_round_trip_and_link_poses_follow_our_conventions(n):
+    """Eqs. 1-2: MuJoCo's bodies sit where our kinematics puts the links for the same (x, y, theta, phi)."""
+    rng = np.random.default_rng(n)
+    robot = random_robot(rng, n)
+    eng = MujocoRobot(robot)
+    for _ in range(4):
+        g, phi, dg, dphi = random_state(rng, n)
+        eng.set_state(*g, phi, *dg, dphi)
+        st = eng.state()
+        names = ["phi"] + [f"phi{j}" for j in range(2, n)]
+        got = [st[k] for k in ("x", "y", "theta", *names, "dx", "dy", "dtheta")] + [st["d" + k] for k in names]
+        assert_allclose(got, np.concatenate([g, phi, dg, dphi]), atol=1e-12)  # exact linear maps: round-off only
+        ours = pose(*g, phi, robot)
+        poses = eng.link_poses()
+        assert_allclose(poses[:, :2], ours.centres, atol=1e-12)
+        assert_allclose(poses[:, 2], link_angles(g[2], phi), atol=1e-12)
+        assert_allclose(eng.data.site_xpos[eng.sites, :2], ours.pads, atol=1e-12)
+
+
+def _rayleigh_matrix(der):
+    """D~(phi, params) of Eq. (15): the generalised pad forces are -D~ (xi, phi_dot) in the body frame."""
+    import sympy as sp
+
+    return sp.lambdify([der.phi, der.param_symbols()], der.damping_matrix, "numpy")
+
+
+def test_pad_force_equals_our_rayleigh_force(der2):
+    """MuJoCo's pad forces, projected on (x, y, theta, phi), equal -dP/dq_dot from the derivation (Eq. 5)."""
+    rng = np.random.default_rng(7)
+    damping = _rayleigh_matrix(der2)
+    for _ in range(5):
+        robot = random_robot(rng)
+        eng = MujocoRobot(robot)
+        g, phi, dg, dphi = random_state(rng, 2)
+        eng.set_state(*g, phi, *dg, dphi)
+        force, vel, power = eng.pad_forces()
+        c, s = np.cos(g[2]), np.sin(g[2])
+        rot = np.array([[c, s], [-s, c]])  # Eq. 14: inertial -> body frame
+        pads = eng.data.site_xpos[eng.sites, :2]
+        arm = pads - g[:2]
+        eps = 1e-6  # central difference of our kinematics: error ~eps^2
+        dpads = (pose(*g, phi + eps, robot).pads - pose(*g, phi - eps, robot).pads) / (2 * eps)
+        generalised = np.array(
+            [*(rot @ force.sum(0)), np.sum(arm[:, 0] * force[:, 1] - arm[:, 1] * force[:, 0]), np.sum(force * dpads)]
+        )
+        xi = np.array([*(rot @ dg[:2]), dg[2]])
+        expected = -np.asarray(damping(list(phi), robot.values()), float) @ np.concatenate([xi, dphi])
+        assert_allclose(generalised, expected, rtol=1e-7, atol=1e-8)  # finite-difference error ~1e-10
+        assert_allclose(power, -expected @ np.concatenate([xi, dphi]), rtol=1e-7)  # 2P = q_dot . D q_dot
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_prescribed_angle_tracks_the_input(n):
+    """Computed torque holds every phi_j on its input to 1e-7 rad (measured: 1e-9 at h = 2.5e-3 s)."""
+    robot = Robot.identical(n, d=np.linspace(-1, 1, n))
+    inputs = [gaits.y_gait(duration=4.0, **TINY).scaled(0.7 + 0.2 * j) for j in range(n - 1)]
+    df = simulate_mujoco(robot, inputs, h=2.5e-3)
+    assert df.tracking.max() < 1e-7
+    want = np.column_stack([g(df.t.to_numpy())[0] for g in inputs])
+    names = ["phi"] + [f"phi{j}" for j in range(2, n)]
+    inside = ~np.isin(df.t.round(9), np.round(np.concatenate([g.breaks for g in inputs]), 9))
+    assert_allclose(df.loc[inside, names].to_numpy(), want[inside], atol=1e-7)  # off the logistic's jumps
+
+
+def test_energy_balance():
+    """Input work = dissipated energy + kinetic energy at every sample (smooth quintic input: no jumps).
+
+    Measured residual 4e-9 J of 44 J at h = 1e-3 s; 1e-7 J allows for RK4's error at h = 2.5e-3 s (1.8e-7).
+    """
+    robot = Robot.two_link(d1=1.0, d2=1.0, mu=0.3, nu=1.7)
+    df = simulate_mujoco(robot, tiny_x_gait("quintic"), h=2.5e-3)
+    assert df.work.iloc[-1] > 1.0  # the gait does work
+    assert_allclose(df.work, df.dissipated + df.kinetic, atol=5e-7)
+
+
+def test_agreement_with_our_simulation_shrinks_with_the_step(der2):
+    """Same robot and gait in both engines: the difference is small and falls ~h^4 (RK4) as h halves."""
+    from paperrepro.dynamics.simulation import Integrator, simulate_specialised
+
+    robot = Robot.two_link(d1=1.0, d2=1.0, mu=0.3, nu=1.7)
+    gait = gaits.x_gait(period=4.0, duration=8.0, **TINY)  # the first two of the four sections
+    ours = simulate_specialised(der2, gait, robot, integrator=Integrator(rtol=1e-12, atol=1e-14))
+    errs = []
+    for h in (5e-3, 2.5e-3):
+        df = simulate_mujoco(robot, gait, h=h)
+        errs.append(np.abs(df[["x", "y", "theta"]].to_numpy() - ours[["x", "y", "theta"]].to_numpy()).max())
+    assert errs[0] < 1e-5  # measured ~1e-6 (x-gait's full 16 s: 1.7e-6 over a net motion of 1.85 m)
+    assert errs[1] < errs[0] / 8  # at least order 3 (measured 16x: order 4)
+
+
+def test_non_finite_state_raises_with_time_reached():
+    """The roller racer (nu = 1e4) is beyond RK4's stability at h = 1e-3 s: a clear error, not garbage."""
+    robot = Robot.two_link(d1=1.0, d2=1.0, mu=0.0, nu=1e4)
+    with pytest.raises(EngineError, match=r"non-finite before t = \d+\.\d+ s .*h = 0.001 s"):
+        simulate_mujoco(robot, tiny_x_gait(), t_end=1.0, name="roller")
+
+
+def test_implicit_formulation_keeps_the_roller_racer_stable():
+    """Pad damping as MuJoCo actuators under implicitfast: stable where RK4 is not, and still tracking."""
+    robot = Robot.two_link(d1=1.0, d2=1.0, mu=0.0, nu=1e4)
+    df = simulate_mujoco(robot, tiny_x_gait(), t_end=1.0, settings=EngineSettings(h=1e-3, formulation="implicit"))
+    assert np.all(np.isfinite(df[["x", "y", "theta"]].to_numpy()))
+    assert df.tracking.max() < 1e-3  # first-order integrator: tracking error ~h
+
+
+def test_inputs_and_steps_are_checked():
+    robot = Robot.two_link()
+    with pytest.raises(ValueError, match="3 links need 2 shape inputs"):
+        MujocoRobot(Robot.identical(3), [gaits.y_gait()])
+    with pytest.raises(ValueError, match="whole number of steps"):
+        simulate_mujoco(robot, gaits.y_gait(), dt=0.01, h=3e-3)
+    with pytest.raises(ValueError, match="formulation must be one of"):
+        EngineSettings(formulation="euler")
+
+
+def test_model_has_the_robot_s_masses_and_inertias():
+    """The MJCF sets Eq. 21's masses and z-inertias explicitly (not from the drawing geoms)."""
+    import mujoco
+
+    robot = Robot((1.0, 2.0), (0.1, 0.2), (1.0, 0.5), (0.5, 0.5), (1.0, 1.0), (0.3, -0.2))
+    m = mujoco.MjModel.from_xml_string(build_mjcf(robot))
+    assert_allclose(m.body_mass[1:], robot.M)
+    assert_allclose(m.body_inertia[1:, 2], robot.J)
+    assert_allclose(m.opt.gravity, 0.0)
