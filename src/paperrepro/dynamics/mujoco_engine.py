@@ -24,14 +24,25 @@ Model
   work ``int tau . beta_dot dt`` and the dissipated energy ``int 2P dt`` (Eq. 5) are integrated by the
   same RK4 as two activation states (integrator actuators that apply no force).
 
+Inputs are evaluated piece by piece between their breakpoints (``Gait.segment``), as one-sided limits
+inside each piece.  The logistic reading of Eq. (17) jumps by ``3.7e-6 (B - A)`` at ``a`` and ``b``
+(``2.5e-3 (B - A)`` for ``s (b - a) = 12``); at a breakpoint the shape is moved onto the jump with the
+centre of mass, ``theta`` and their rates unchanged (:meth:`MujocoRobot.jump_shape`), which is what our
+integration of Eq. (16) does when it restarts there.  The jump does no work in either engine, so with
+this reading ``work - dissipated - kinetic`` is the same small non-zero number in both; a continuous
+reading (``quintic``) balances to the integration error.
+
 Outputs use the paper's coordinates (Eqs. 1-2): ``(x, y)`` the centre of mass of the whole system
 (MuJoCo's subtree centre of mass), ``theta`` the mean absolute link angle, ``phi_j = beta_j / n_L``.
 
-Roller racer (``mu = 0, nu = 1e4``, Sec. 4.6) is stiff for RK4 (stable only for ``h`` below ~2.5e-4 s).
-:func:`simulate_mujoco` with ``formulation="implicit"`` moves the pad damping into MuJoCo: each pad
+Roller racer (``mu = 0, nu = 1e4``, Sec. 4.6).  Explicit RK4 diverges at every step tried down to
+``h = 2e-4`` s (the lateral pad damping over the link's effective mass at its end, ``nu / (M/13)``,
+needs ``h`` of order 2e-5 s).  ``formulation="implicit"`` moves the pad damping into MuJoCo: each pad
 component is a general actuator on a site transmission with velocity bias ``-nu v_perp`` (and ``-mu
-v_par``), which MuJoCo's ``implicitfast`` integrator treats implicitly; the computed torque then
-targets the implicit velocity update, ``(M + h D)^-1``.  That integrator is first order.
+v_par``), which MuJoCo's ``implicitfast`` integrator treats implicitly; the computed torque then targets
+the implicit velocity update ``(M + h D)^-1``.  It is stable at ``h = 1e-3`` s but first order: the
+x-gait's ``x(10 s)`` is 0.12, 0.062 and 0.025 m off our stiff integration at ``h`` = 1e-3, 5e-4 and
+2e-4 s, and the roller's ill-conditioned motion multiplies that to metres by ``t = 30`` s.
 """
 
 from __future__ import annotations
@@ -526,6 +537,41 @@ def _sample(eng: MujocoRobot, t: float) -> dict:
     return row
 
 
+def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float) -> list:
+    """Step ``per`` RK4 steps per sample, ``n_out`` samples; MuJoCo's callbacks set only for the run.
+
+    The control callback is process-wide in MuJoCo, so it is installed here and always removed; MuJoCo's
+    warnings (its default handler writes MUJOCO_LOG.TXT into the working directory) are collected and
+    end the run with an :class:`EngineError`.
+    """
+    mj, settings = eng.mujoco, eng.settings
+    rows = [_sample(eng, 0.0)]
+    pieces = _Segments(inputs)
+    messages = []
+    previous = mj.get_mju_user_warning()
+    mj.set_mju_user_warning(messages.append)
+    mj.set_mjcb_control(eng.control)
+    try:
+        for k in range(1, n_out + 1):
+            active, lo, hi = pieces.at((k - 1) * dt, k * dt)
+            if active is not eng.active:
+                eng.active, eng.window = active, (lo, hi)
+                _follow_jump(eng, (k - 1) * dt)
+            mj.mj_step(eng.model, eng.data, nstep=per)
+            finite = np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel))
+            if messages or eng.warnings() or not finite:
+                raise EngineError(
+                    f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
+                    f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
+                    + (f": {messages[0].strip()}" if messages else "")
+                )
+            rows.append(_sample(eng, k * dt))
+    finally:
+        mj.set_mjcb_control(None)
+        mj.set_mju_user_warning(previous)
+    return rows
+
+
 def simulate_mujoco(
     robot,
     inputs,
@@ -582,31 +628,8 @@ def simulate_mujoco(
     eng = MujocoRobot(robot, inputs, settings)
     start = time.perf_counter()
     phi0 = [g.at(0.0) for g in inputs]
-    eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] / 1.0 for p in phi0])
-    rows = [_sample(eng, 0.0)]
-    pieces = _Segments(inputs)
-    messages = []
-    previous = eng.mujoco.get_mju_user_warning()
-    eng.mujoco.set_mju_user_warning(messages.append)  # MuJoCo's default writes MUJOCO_LOG.TXT into the cwd
-    eng.mujoco.set_mjcb_control(eng.control)
-    try:
-        for k in range(1, n_out + 1):
-            active, lo, hi = pieces.at((k - 1) * dt, k * dt)
-            if active is not eng.active:
-                eng.active, eng.window = active, (lo, hi)
-                _follow_jump(eng, (k - 1) * dt)
-            eng.mujoco.mj_step(eng.model, eng.data, nstep=per)
-            finite = np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel))
-            if messages or eng.warnings() or not finite:
-                raise EngineError(
-                    f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
-                    f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
-                    + (f": {messages[0].strip()}" if messages else "")
-                )
-            rows.append(_sample(eng, k * dt))
-    finally:
-        eng.mujoco.set_mjcb_control(None)
-        eng.mujoco.set_mju_user_warning(previous)
+    eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] for p in phi0])
+    rows = _march(eng, inputs, dt, per, n_out, name, t_end)
     df = pd.DataFrame(rows)
     df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
     df.attrs.update(runtime_s=time.perf_counter() - start, h=settings.h, formulation=settings.formulation)

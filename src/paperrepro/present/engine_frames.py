@@ -202,7 +202,13 @@ def _choose(backend: str) -> str | None:
 
 
 def plot_engine_frames(
-    cycle: pd.DataFrame, cycles: pd.DataFrame, robot, frame_times, title: str, backend: str = "auto", ncol: int = 4
+    cycle: pd.DataFrame,
+    cycles: pd.DataFrame,
+    robot,
+    frame_times,
+    title: str,
+    backend: str = "auto",
+    ncol: int | None = None,
 ) -> Figure:
     """Figs. 7 and 11 from MuJoCo: frames over one cycle (CoM path so far in grey), then the CoM over many.
 
@@ -219,6 +225,8 @@ def plot_engine_frames(
     title : str
     backend : str
         ``"auto"`` (render if a GL backend works, else draw), ``"renderer"`` or ``"matplotlib"``.
+    ncol : int, optional
+        Frames per row; default 4, or 3 when that fills the rows (Fig. 11's nine frames).
 
     Returns
     -------
@@ -228,6 +236,7 @@ def plot_engine_frames(
     p = link_parameters(robot)
     gl = _choose(backend)
     rows = _rows_at(cycle, frame_times)
+    ncol = ncol or (3 if len(rows) % 4 and not len(rows) % 3 else 4)
     centre, w, h = _view(rows, p)
     images = render_rows(robot, rows, centre, w, h, gl=gl) if gl else None
     nrow = int(np.ceil(len(rows) / ncol))
