@@ -607,7 +607,7 @@ def simulate_mujoco(
         (and ``phi2``.. for more links) (rad); their rates ``dx, dy, dtheta, dphi..``; ``kinetic`` (J);
         ``work`` (J) input work ``int tau . beta_dot dt``; ``dissipated`` (J) ``int 2P dt``;
         ``tracking`` (rad) ``max_j |phi_j - phi_j,input|``; ``link{i}_x, link{i}_y`` (m) and
-        ``link{i}_angle`` (rad) for drawing.  ``attrs``: ``runtime_s``, ``h``, ``formulation``.
+        ``link{i}_angle`` (rad) for drawing.  ``attrs``: ``runtime_s`` (wall) and ``cpu_s`` (this process's CPU time), ``h``, ``formulation``.
 
     Raises
     ------
@@ -626,11 +626,16 @@ def simulate_mujoco(
     ):
         raise ValueError(f"dt = {dt} s must be a whole number of steps h = {settings.h} s and divide t_end = {t_end} s")
     eng = MujocoRobot(robot, inputs, settings)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     phi0 = [g.at(0.0) for g in inputs]
     eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] for p in phi0])
     rows = _march(eng, inputs, dt, per, n_out, name, t_end)
     df = pd.DataFrame(rows)
     df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
-    df.attrs.update(runtime_s=time.perf_counter() - start, h=settings.h, formulation=settings.formulation)
+    df.attrs.update(
+        runtime_s=time.perf_counter() - start,
+        cpu_s=time.process_time() - cpu,
+        h=settings.h,
+        formulation=settings.formulation,
+    )
     return df
