@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
-from paperrepro.studies.engine_check import COLUMNS, QUANTITIES, engine_check, engine_claims, mujoco_runs
+from paperrepro.studies.engine_check import COLUMNS, QUANTITIES, cases_from, engine_check, engine_claims, mujoco_runs
 
 
 def table(t, **vals):
@@ -86,3 +86,12 @@ def test_real_runs_give_rk4_order():
     assert 3.0 < tab.loc["y", "order"] < 5.0  # RK4; the reference's own error (1/39 of the fine) shifts it slightly
     claims = {c["claim_id"]: c for c in engine_claims(engine_check(ref, runs))}
     assert claims["engine_agrees_y_gait"]["status"] == "reproduced"
+
+
+def test_cases_come_from_the_config(paper_cfg):
+    cases = cases_from(paper_cfg)
+    assert set(cases) == {"y_gait", "x_gait"}
+    d = paper_cfg["d"]
+    assert cases["y_gait"][0].d == (-d, d)  # Eq. 25
+    assert cases["x_gait"][0].d == (d, d)  # Eq. 29
+    assert cases["x_gait"][1].duration == 4 * paper_cfg["x_period"]

@@ -35,6 +35,7 @@ __all__ = [
     "TOLERANCE",
     "FLOOR",
     "REFERENCE_RTOL",
+    "cases_from",
     "our_runs",
     "mujoco_runs",
     "engine_check",
@@ -69,6 +70,20 @@ COLUMNS = [
     "runtime_coarse_s",
     "runtime_fine_s",
 ]
+
+
+def cases_from(cfg: dict) -> dict:
+    """The checked gaits from the run's configuration: ``{"y_gait": (robot, gait), "x_gait": (robot, gait)}``.
+
+    Same robots and inputs as the experiments ``y_gait`` (pads ``d1 = -d, d2 = d``, Eq. 27) and ``x_gait``
+    (pads ``d1 = d2 = d``, Eq. 30), built by :mod:`paperrepro.setup`.
+    """
+    from .. import setup
+
+    return {
+        "y_gait": (setup.y_gait_robot(cfg), setup.y_gait_from(cfg)),
+        "x_gait": (setup.x_gait_robot(cfg), setup.x_gait_from(cfg)),
+    }
 
 
 def our_runs(der, cases: dict, dt: float = 0.01, rtol: float = REFERENCE_RTOL) -> dict:
