@@ -91,7 +91,7 @@ def test_real_runs_give_rk4_order():
 def test_cases_come_from_the_config(paper_cfg):
     cases = cases_from(paper_cfg)
     assert set(cases) == {"y_gait", "x_gait"}
-    d = paper_cfg["d"]
+    d = paper_cfg["pad"]
     assert cases["y_gait"][0].d == (-d, d)  # Eq. 25
     assert cases["x_gait"][0].d == (d, d)  # Eq. 29
     assert cases["x_gait"][1].duration == 4 * paper_cfg["x_period"]
