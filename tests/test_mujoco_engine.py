@@ -157,3 +157,33 @@ def test_model_has_the_robot_s_masses_and_inertias():
     assert_allclose(m.body_mass[1:], robot.M)
     assert_allclose(m.body_inertia[1:, 2], robot.J)
     assert_allclose(m.opt.gravity, 0.0)
+
+
+class Wrapped:
+    """An input that is only callable through ``at`` (no step table): the engine's generic path."""
+
+    def __init__(self, gait):
+        self.gait, self.duration = gait, gait.duration
+
+    def at(self, t):
+        return self.gait.at(t)
+
+
+@pytest.mark.parametrize("kind", ["logistic", "logistic_normalised", "quintic"])
+def test_compiled_inputs_equal_the_gait(kind):
+    """The engine's compiled step table gives n_L (phi, phi_dot, phi_ddot) exactly as Gait.at, at any time."""
+    gait = gaits.x_gait(kind=kind, b=3.0, s=3.0)
+    fast, generic = MujocoRobot(Robot.two_link(), [gait]), MujocoRobot(Robot.two_link(), [Wrapped(gait)])
+    times = np.concatenate([np.random.default_rng(1).uniform(-1.0, 121.0, 300), gait.breaks])
+    for t in times:
+        want = 2.0 * np.array(gait.at(t))
+        assert_allclose(fast.desired(t)[:, 0], want, rtol=1e-14, atol=1e-14)  # same formulas, compiled
+        assert_allclose(generic.desired(t)[:, 0], want, rtol=0, atol=0)
+
+
+def test_generic_inputs_run_like_gaits():
+    """Any object with ``at(t)`` and ``duration`` drives the engine the same way (no breakpoints used)."""
+    gait = gaits.y_gait(kind="quintic", duration=4.0, **TINY)
+    a = simulate_mujoco(Robot.two_link(), gait, h=5e-3)
+    b = simulate_mujoco(Robot.two_link(), Wrapped(gait), h=5e-3)
+    assert_allclose(b[["x", "y", "theta"]], a[["x", "y", "theta"]], atol=1e-9)  # C^2 input: piecewise = whole

@@ -103,6 +103,66 @@ def _pad_kernel(site_xpos, site_xmat, cvel, subtree_com, xipos, sites, bodies, r
     return power
 
 
+_KINDS = {"logistic": 0, "logistic_normalised": 1, "quintic": 2}
+"""Codes of the readings of Eq. (17) (:data:`paperrepro.dynamics.gaits.SIGMOIDS`) in :func:`step_table`."""
+
+
+def step_table(pieces):
+    """Offsets ``(k,)`` and a step table ``(rows, 9)`` of the inputs for :func:`_inputs_kernel`, or ``None``.
+
+    A row is ``(input j, a, b, A, B, s, shift, sign, reading code)`` of one :class:`~paperrepro.dynamics.gaits.Step`;
+    ``None`` when an input is not a project ``Gait`` of known readings (then ``Gait.at``-like calls are used).
+    """
+    rows = []
+    for j, g in enumerate(pieces):
+        if not hasattr(g, "steps") or not all(getattr(st, "kind", None) in _KINDS for st in g.steps):
+            return None
+        rows += [[j, st.a, st.b, st.A, st.B, st.s, st.shift, st.sign, _KINDS[st.kind]] for st in g.steps]
+    offsets = np.array([float(g.offset) for g in pieces])
+    return offsets, np.array(rows, dtype=float).reshape(-1, 9)
+
+
+@njit(cache=True)
+def _inputs_kernel(t, offsets, table, scale, out):
+    """``out = scale * (phi, phi_dot, phi_ddot)`` (3, k) at ``t``: the sum of the table's steps, as ``Step.at``."""
+    for j in range(out.shape[1]):
+        out[0, j] = offsets[j]
+        out[1, j] = 0.0
+        out[2, j] = 0.0
+    for r in range(table.shape[0]):
+        j = int(table[r, 0])
+        a, b, lo_val, hi_val, s, sign = table[r, 1], table[r, 2], table[r, 3], table[r, 4], table[r, 5], table[r, 7]
+        u = t - table[r, 6]
+        if u <= a:
+            out[0, j] += sign * lo_val
+            continue
+        if u >= b:
+            out[0, j] += sign * hi_val
+            continue
+        if table[r, 8] == 2.0:  # quintic
+            w = b - a
+            x = (u - a) / w
+            g = x**3 * (10.0 - 15.0 * x + 6.0 * x * x)
+            dg = 30.0 * x * x * (1.0 - x) ** 2 / w
+            ddg = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (w * w)
+        else:
+            g = 0.5 * (1.0 + np.tanh(0.5 * s * (u - 0.5 * (a + b))))
+            dg = s * g * (1.0 - g)
+            ddg = s * s * g * (1.0 - g) * (1.0 - 2.0 * g)
+            if table[r, 8] == 1.0:  # logistic_normalised
+                edge = 1.0 / (1.0 + np.exp(s * 0.5 * (b - a)))
+                span = 1.0 - 2.0 * edge
+                g, dg, ddg = (g - edge) / span, dg / span, ddg / span
+        k = sign * (hi_val - lo_val)
+        out[0, j] += sign * lo_val + k * g
+        out[1, j] += k * dg
+        out[2, j] += k * ddg
+    for j in range(out.shape[1]):
+        out[0, j] *= scale
+        out[1, j] *= scale
+        out[2, j] *= scale
+
+
 @njit(cache=True)
 def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc, torque):
     """Computed torque: solve ``gain @ tau = demand - a0[hinge]`` (Gaussian elimination, k <= a few).
@@ -273,8 +333,8 @@ class MujocoRobot:
             inputs = [inputs]
         if inputs is not None and len(inputs) != self.n - 1:
             raise ValueError(f"{self.n} links need {self.n - 1} shape inputs, got {len(inputs)}")
-        self.inputs = self.active = inputs
-        self.window = (-math.inf, math.inf)  # inputs are evaluated at times clipped into it (one-sided limits)
+        self.inputs = inputs
+        self.set_active(inputs)
         self.bodies = np.array([m.body(f"link{i + 1}").id for i in range(self.n)])
         self.sites = np.array([m.site(f"pad{i + 1}").id for i in range(self.n)])
         self.roots = m.body_rootid[self.bodies].copy()
@@ -329,10 +389,18 @@ class MujocoRobot:
         return out[:, :2].copy(), out[:, 2:].copy(), float(power)
 
     # -- shape input ------------------------------------------------------------------------------
-    def _desired(self, t):
+    def set_active(self, pieces, window=(-math.inf, math.inf)) -> None:
+        """Inputs to follow from now on (one piece of each, see ``_Segments``) and the time window they hold in."""
+        self.active, self.window = pieces, window
+        self._table = None if pieces is None else step_table(pieces)
+
+    def desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
         buf = self._desired_buf
         t = min(max(t, self.window[0]), self.window[1])
+        if self._table is not None:
+            _inputs_kernel(t, *self._table, float(self.n), buf)
+            return buf
         for j, g in enumerate(self.active):
             p, dp, ddp = g.at(t)
             buf[0, j], buf[1, j], buf[2, j] = self.n * p, self.n * dp, self.n * ddp
@@ -385,7 +453,7 @@ class MujocoRobot:
                 self._qvel,
                 self.hinge_q,
                 self.hinge_v,
-                self._desired(d.time),
+                self.desired(d.time),
                 s.kp,
                 s.kd,
                 qfrc,
@@ -519,7 +587,7 @@ class _Segments:
 def _follow_jump(eng: MujocoRobot, t: float, tol: float = 1e-12) -> None:
     """At a breakpoint ``t`` where an input jumps (:meth:`MujocoRobot.jump_shape`), move the shape onto it."""
     eng.mujoco.mj_fwdPosition(eng.model, eng.data)
-    want = eng._desired(t + 1e-12) / eng.n
+    want = eng.desired(t + 1e-12) / eng.n
     have = eng.data.qpos[eng.hinge_q] / eng.n
     if np.max(np.abs(want[0] - have)) > tol:
         eng.jump_shape(want[0].copy(), want[1].copy())
@@ -530,7 +598,7 @@ def _sample(eng: MujocoRobot, t: float) -> dict:
     row = {"t": t, **eng.state()}
     row.update(kinetic=eng.kinetic(), work=float(eng.data.act[0]), dissipated=float(eng.data.act[1]))
     if eng.inputs is not None:
-        want = eng._desired(max(t - 1e-12, 0.0))[0] / eng.n  # left limit: a jump is followed on the next step
+        want = eng.desired(max(t - 1e-12, 0.0))[0] / eng.n  # left limit: a jump is followed on the next step
         row["tracking"] = float(np.max(np.abs(eng.data.qpos[eng.hinge_q] / eng.n - want)))
     for i, (cx, cy, ang) in enumerate(eng.link_poses(), start=1):
         row.update({f"link{i}_x": cx, f"link{i}_y": cy, f"link{i}_angle": ang})
@@ -555,7 +623,7 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
         for k in range(1, n_out + 1):
             active, lo, hi = pieces.at((k - 1) * dt, k * dt)
             if active is not eng.active:
-                eng.active, eng.window = active, (lo, hi)
+                eng.set_active(active, (lo, hi))
                 _follow_jump(eng, (k - 1) * dt)
             mj.mj_step(eng.model, eng.data, nstep=per)
             finite = np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel))
