@@ -1,12 +1,30 @@
-"""Roller racer: exact no-slip model invariants and the penalty model's convergence to it."""
+"""Roller racer: the exact no-slip model against an independent formulation, invariants, penalty convergence.
+
+The null-space form of :mod:`paperrepro.dynamics.roller` satisfies the constraints by construction,
+so slip-free motion and (for a locked shape) constant kinetic energy hold whatever its equation for
+``s_dot``; only a second formulation checks that equation. Here: Lagrange multipliers for the
+constraint forces on the inertial Lagrangian of :mod:`paperrepro.model.naive`.
+"""
+
+import copy
 
 import numpy as np
 import pytest
+import sympy as sp
+from scipy.integrate import solve_ivp
 
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.roller import exact_roller, simulate_exact, trajectory_distance
 from paperrepro.dynamics.simulation import STIFF, simulate
+from paperrepro.model.naive import inertial_lagrangian, linear_system
 from paperrepro.model.robot import Robot
+
+# Short quintic gait (C^2, no impulsive motion at the step edges) and an unequal-link robot
+SHORT = gaits.Gait(gaits.gait_segment(0, 2, 0, 0.8, 6, 3, kind="quintic"), 5.0, "short")
+UNEQUAL = Robot((1.3, 0.7), (0.11, 0.05), (0.9, 1.2), (0.0, 0.0), (0.0, 0.0), (1.0, 1.0))
+# Both integrations run at rtol 1e-11: the trajectories agree to 1.3e-10 m (measured, worst of
+# three pad cases, the multipliers' constraint drift included), so about 10x that.
+AGREE = 1e-9
 
 
 @pytest.fixture(scope="module")
@@ -14,8 +32,85 @@ def exact(der2):
     return exact_roller(der2)
 
 
+@pytest.fixture(scope="module")
+def multiplier_accel():
+    """``q_dd(y, phi, dphi, ddphi, params)``: Euler-Lagrange with constraint forces ``C^T lambda``.
+
+    ``A q_dd = b + C^T lambda`` (fiber rows of Eq. 9, no friction) together with the time
+    derivative of the constraints ``v_perp_i = C_i q_dot + c_i phi_dot = 0`` (Eq. 4),
+    ``C q_dd + g = 0``, solved for ``q_dd`` and ``lambda`` at every call.
+    """
+    lag = inertial_lagrangian()
+    A, b = linear_system(lag)
+    C = sp.Matrix([[sp.diff(v, dq) for dq in lag.dq] for v in lag.side_velocity])
+    coords, rates = [*lag.q, lag.phi, lag.dphi], [*lag.dq, lag.dphi, lag.ddphi]
+    g = sp.Matrix([sum(sp.diff(v, x) * r for x, r in zip(coords, rates)) for v in lag.side_velocity])
+    f = sp.lambdify([*lag.q, *lag.dq, lag.phi, lag.dphi, lag.ddphi, *lag.params], [A, b, C, g], "numpy", cse=True)
+
+    def accel(y, phi, dphi, ddphi, params):
+        A_, b_, C_, g_ = (np.array(v, float) for v in f(*y, phi, dphi, ddphi, *params))
+        kkt = np.block([[A_, -C_.T], [C_, np.zeros((2, 2))]])
+        return np.linalg.solve(kkt, np.concatenate([b_.ravel(), -g_.ravel()]))[:3]
+
+    return accel
+
+
+def _simulate_multipliers(accel, gait, robot, t_out):
+    """``(x, y, theta)`` at ``t_out`` from rest, segment by segment between the gait's breakpoints."""
+    params = robot.values()
+
+    def fun(t, y):
+        p, dp, ddp = gait.at(t)
+        return np.concatenate([y[3:], accel(y, p, dp, ddp, params)])
+
+    y, out, filled = np.zeros(6), np.empty((len(t_out), 3)), np.zeros(len(t_out), dtype=bool)
+    for t0, t1 in zip(gait.breaks[:-1], gait.breaks[1:]):
+        sol = solve_ivp(fun, (t0, t1), y, method="DOP853", rtol=1e-11, atol=1e-13, dense_output=True)
+        sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
+        out[sel], filled, y = sol.sol(t_out[sel])[:3].T, filled | sel, sol.y[:, -1]
+    return out
+
+
+def _distance(df, ref):
+    return float(np.max(np.hypot(df.x - ref[:, 0], df.y - ref[:, 1]) + np.abs(df.theta - ref[:, 2])))
+
+
+@pytest.fixture(scope="module")
+def multiplier_runs(multiplier_accel):
+    """The independent trajectories for three pad cases (symmetric, identical, general)."""
+    t_out = np.round(np.arange(501) * 0.01, 10)
+    pads = [(1.0, 1.0), (-1.0, 1.0), (0.3, 0.8)]
+    return {p: _simulate_multipliers(multiplier_accel, SHORT, UNEQUAL.replace(d=p), t_out) for p in pads}
+
+
+@pytest.mark.parametrize("pads", [(1.0, 1.0), (-1.0, 1.0), (0.3, 0.8)])
+def test_exact_model_equals_lagrange_multipliers(exact, multiplier_runs, pads):
+    df = simulate_exact(exact, SHORT, UNEQUAL.replace(d=pads))
+    assert np.abs(multiplier_runs[pads]).max() > 0.1  # it moves
+    assert _distance(df, multiplier_runs[pads]) <= AGREE
+
+
+def _ds_zero(ds):
+    return lambda *a: 0.0
+
+
+def _ds_half(ds):
+    return lambda *a: 0.5 * ds(*a)
+
+
+@pytest.mark.parametrize("pads", [(1.0, 1.0), (-1.0, 1.0)])
+@pytest.mark.parametrize("mutate", [_ds_zero, _ds_half])
+def test_comparison_fails_on_a_wrong_fiber_equation(exact, multiplier_runs, mutate, pads):
+    """With ``s_dot`` replaced by 0 or halved the trajectories part by > 0.1 m (measured 0.46 to 11)."""
+    wrong = copy.copy(exact)
+    wrong._ds = mutate(exact._ds)
+    df = simulate_exact(wrong, SHORT, UNEQUAL.replace(d=pads))
+    assert _distance(df, multiplier_runs[pads]) > 0.1
+
+
 @pytest.mark.parametrize("pads", [(-1.0, 1.0), (1.0, 1.0), (0.3, 0.8)])
 def test_no_sideways_slip_along_exact_solution(exact, pads):
+    """Holds by construction of the null space; guards the evaluation of v_perp and of the velocities."""
     robot = Robot.two_link(mu=0.0, nu=0.0, d1=pads[0], d2=pads[1])
     df = simulate_exact(exact, gaits.x_gait(kind="quintic"), robot)
     assert df.side_velocity.max() <= 1e-8
@@ -23,6 +118,7 @@ def test_no_sideways_slip_along_exact_solution(exact, pads):
 
 
 def test_kinetic_energy_constant_while_locked(exact):
+    """No friction, locked shape: T constant (holds for ds = 0 too; the multiplier test carries s_dot)."""
     robot = Robot.two_link(mu=0.0, nu=0.0, d1=1.0, d2=1.0)
     g = gaits.x_gait()
     df = simulate_exact(exact, g, robot)

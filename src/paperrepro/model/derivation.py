@@ -51,6 +51,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from paperrepro.model.robot import PARAMETERS
 from paperrepro.model.trig import Trig, TrigVec, simplify_ratio
 
 # Fiber equations in the order of Eq. (16)
@@ -128,8 +129,8 @@ class UPMDerivation:
         return self.n_links - 1
 
     def param_symbols(self) -> list:
-        """Flat list of per-link symbols in the order M, J, L, mu, nu, d."""
-        return [s for key in ("M", "J", "L", "mu", "nu", "d") for s in self.params[key]]
+        """Flat list of per-link symbols in the order of :data:`paperrepro.model.robot.PARAMETERS`."""
+        return [s for key in PARAMETERS for s in self.params[key]]
 
 
 def _link_symbols(n: int) -> dict:

@@ -7,12 +7,12 @@ half-length ``L``, friction ``mu`` along and ``nu`` across the link, pad ``d``).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
-if TYPE_CHECKING:  # sympy is imported where code is generated, so Robot stays a light import
-    pass
+#: Order of the per-link parameters everywhere a flat parameter list is used
+#: (:meth:`Robot.values`, :meth:`paperrepro.model.derivation.UPMDerivation.param_symbols`).
+PARAMETERS = ("M", "J", "L", "mu", "nu", "d")
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,7 @@ class Robot:
 
     def __post_init__(self):
         n = len(self.M)
-        for key in ("J", "L", "mu", "nu", "d"):
+        for key in PARAMETERS[1:]:
             if len(getattr(self, key)) != n:
                 raise ValueError(f"Robot.{key} must have {n} entries like Robot.M")
         for key, lo, strict in (("M", 0, True), ("J", 0, True), ("L", 0, True), ("mu", 0, False), ("nu", 0, False)):
@@ -69,12 +69,12 @@ class Robot:
         return cls((M,) * n, (J,) * n, (L,) * n, (mu,) * n, (nu,) * n, d)
 
     def values(self) -> list[float]:
-        """Flat parameter list matching :meth:`UPMDerivation.param_symbols`."""
-        return [float(v) for key in ("M", "J", "L", "mu", "nu", "d") for v in getattr(self, key)]
+        """Flat parameter list in the order of :data:`PARAMETERS`, link by link within each."""
+        return [float(v) for key in PARAMETERS for v in getattr(self, key)]
 
     def replace(self, **kw) -> Robot:
         """Copy with fields replaced (each a tuple, or a scalar broadcast to all links)."""
-        vals = {k: getattr(self, k) for k in ("M", "J", "L", "mu", "nu", "d")}
+        vals = {k: getattr(self, k) for k in PARAMETERS}
         for k, v in kw.items():
             vals[k] = tuple(np.broadcast_to(np.asarray(v, dtype=float), (self.n_links,)).tolist())
         return Robot(**vals)
