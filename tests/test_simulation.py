@@ -5,7 +5,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from paperrepro.dynamics import gaits
-from paperrepro.dynamics.simulation import COLUMNS, SimulationError, simulate
+from paperrepro.dynamics.simulation import COLUMNS, VISCOUS, Integrator, SimulationError, simulate
 from paperrepro.model.robot import Robot
 from paperrepro.studies.experiments import build_experiment, experiment_params
 
@@ -19,18 +19,23 @@ def _run(model, name, cfg, **over):
 @pytest.mark.parametrize("kind", ["quintic", "logistic"])
 @pytest.mark.parametrize("name", ["y_gait", "x_gait", "fig3_forward"])
 def test_energy_balance(model2, paper_cfg, name, kind):
-    """Actuator work = dissipated energy + change of kinetic energy (rel. error <= 1e-6)."""
+    """Actuator work = dissipated energy + change of kinetic energy at every sample.
+
+    Both sides are integrated at rtol 1e-10: worst measured 1.8e-8 of the total work (logistic
+    x-gait, its steep edges), so 2e-7.
+    """
     df = _run(model2, name, paper_cfg, sigmoid=kind)
     work = df.work.to_numpy()
     balance = df.dissipated.to_numpy() + df.kinetic.to_numpy() - df.kinetic.iloc[0]
     assert work[-1] > 0
-    assert np.max(np.abs(work - balance)) <= 1e-6 * work[-1]
+    assert np.max(np.abs(work - balance)) <= 2e-7 * work[-1]
 
 
 def test_energy_balance_general_robot(model2):
     robot = Robot((1.3, 0.7), (0.11, 0.05), (0.9, 1.2), (0.4, 0.8), (1.1, 1.7), (-0.3, 0.6))
     df = simulate(model2, gaits.y_gait(kind="quintic"), robot)
-    assert abs(df.work.iloc[-1] - df.dissipated.iloc[-1] - df.kinetic.iloc[-1]) <= 1e-6 * df.work.iloc[-1]
+    # energy balance at the end, unequal links: measured 1.2e-10 of the work
+    assert abs(df.work.iloc[-1] - df.dissipated.iloc[-1] - df.kinetic.iloc[-1]) <= 1e-9 * df.work.iloc[-1]
 
 
 @pytest.mark.parametrize("offset", [0.0, 0.7])
@@ -53,18 +58,22 @@ def test_prop1_parity_fig3(model2, paper_cfg):
     rev = _run(model2, "fig3_reverse", paper_cfg)
     assert np.max(np.abs(fwd.x)) > 1e-3 and np.max(np.abs(fwd.theta)) > 1e-3  # non-trivial motion
     assert_allclose(rev.phi, -fwd.phi, atol=0)
-    assert np.max(np.abs(fwd.x - rev.x)) <= 1e-9
-    assert np.max(np.abs(fwd.y + rev.y)) <= 1e-9
-    assert np.max(np.abs(fwd.theta + rev.theta)) <= 1e-9
+    # the mirrored run takes the mirrored steps: measured difference exactly 0, 1e-12 allows rounding
+    assert np.max(np.abs(fwd.x - rev.x)) <= 1e-12
+    assert np.max(np.abs(fwd.y + rev.y)) <= 1e-12
+    assert np.max(np.abs(fwd.theta + rev.theta)) <= 1e-12
 
 
 @pytest.mark.parametrize("name", ["y_gait", "x_gait"])
 def test_tolerance_converged(model2, paper_cfg, name):
-    """Tightening rtol and atol tenfold moves the final (x, y, theta) by < 1e-6."""
+    """Self-convergence: tightening rtol and atol tenfold moves the final (x, y, theta) by < 1e-9.
+
+    Measured 8.5e-12 (y-gait) and 1.0e-10 (x-gait), so about 10x the worse.
+    """
     base = _run(model2, name, paper_cfg)
     tight = _run(model2, name, paper_cfg, rtol=paper_cfg["rtol"] / 10, atol=paper_cfg["atol"] / 10)
     cols = ["x", "y", "theta"]
-    assert np.max(np.abs(base[cols].iloc[-1].to_numpy() - tight[cols].iloc[-1].to_numpy())) < 1e-6
+    assert np.max(np.abs(base[cols].iloc[-1].to_numpy() - tight[cols].iloc[-1].to_numpy())) < 1e-9
 
 
 def test_output_grid_and_columns(model2, paper_cfg):
@@ -79,10 +88,32 @@ class _BrokenGait(gaits.Gait):
         return (float("nan"), 0.0, 0.0) if t > 2.0 else (0.1 * t, 0.1, 0.0)
 
 
-def test_failure_names_experiment_and_time(model2):
+def test_non_finite_state_is_named(model2):
+    """LSODA integrates through NaN and reports success; the run must fail as a non-finite state."""
     g = _BrokenGait((gaits.sigmoid_step(0, 5, 0, 1),), 10.0, "broken")
-    with pytest.raises(SimulationError, match=r"simulation 'broken_run' failed at t = \d+\.\d+ s \(of 10.0 s\)"):
+    with pytest.raises(
+        SimulationError, match=r"'broken_run' failed at t = \d+\.\d+ s \(of 10.0 s\): non-finite state"
+    ) as err:
         simulate(model2, g, Robot.two_link(), name="broken_run")
+    assert "Integration successful" not in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "robot, integrator, reason",
+    [
+        # a pad force 1e12 times the inertia: the corrector cannot converge at any step size
+        (Robot.two_link(nu=1e12), VISCOUS, r"step size underflow: repeated corrector convergence failures"),
+        (Robot.two_link(), Integrator("LSODA", 1e-20, 1e-22), r"excess accuracy requested"),
+    ],
+    ids=["blow-up", "tolerance"],
+)
+def test_failure_says_why_and_when(model2, robot, integrator, reason):
+    with pytest.raises(
+        SimulationError, match=r"simulation 'doomed' failed at t = (\d+\.\d+) s \(of 30.0 s\): " + reason
+    ) as err:
+        simulate(model2, gaits.y_gait(), robot, name="doomed", integrator=integrator)
+    reached = float(str(err.value).split("t = ")[1].split(" s")[0])
+    assert 0.0 <= reached < 30.0
 
 
 def test_wrong_number_of_inputs(model2):
@@ -98,15 +129,18 @@ def test_robot_validation():
 
 
 def test_final_state_is_the_last_sample(model2, paper_cfg):
-    """final_state integrates the same segments as simulate without sampling: same end (1e-9)."""
+    """final_state integrates the same segments as simulate without sampling.
+
+    Only LSODA's interpolation to the samples differs: measured 1.9e-11 (state), 3.9e-11 (energies, rel.).
+    """
     from paperrepro.dynamics.simulation import final_state
 
     p = experiment_params("x_gait", paper_cfg)
     robot, gait, integ = build_experiment("x_gait", p)
     df = simulate(model2, gait, robot, integrator=integ)
     end = final_state(model2, gait, robot, integrator=integ)
-    assert_allclose(end[:6], df[["x", "y", "theta", "dx", "dy", "dtheta"]].iloc[-1].to_numpy(), atol=1e-9)
-    assert_allclose(end[6:], df[["dissipated", "work"]].iloc[-1].to_numpy(), rtol=1e-9)
+    assert_allclose(end[:6], df[["x", "y", "theta", "dx", "dy", "dtheta"]].iloc[-1].to_numpy(), atol=2e-10)
+    assert_allclose(end[6:], df[["dissipated", "work"]].iloc[-1].to_numpy(), rtol=4e-10)
 
 
 @pytest.mark.parametrize("kind", ["logistic", "quintic"])
@@ -115,7 +149,7 @@ def test_flat_start_of_a_step_is_not_stepped_over(model2, kind):
 
     Unbounded, LSODA's first step jumps the whole transition and reports no motion at all;
     bounded by Gait.max_step, the net motion and the dissipated energy agree with DOP853 at
-    rtol 1e-11 to 1e-6 (relative for the energy).
+    rtol 1e-11 (measured 4.0e-9 m and 4.8e-9 relative, the loose LSODA's rtol 1e-8), so 5e-8.
     """
     from paperrepro.dynamics.simulation import Integrator, final_state
 
@@ -124,8 +158,8 @@ def test_flat_start_of_a_step_is_not_stepped_over(model2, kind):
     loose = final_state(model2, g, robot, integrator=Integrator("LSODA", 1e-8, 1e-10))
     ref = final_state(model2, g, robot, integrator=Integrator("DOP853", 1e-11, 1e-13))
     assert ref[6] > 1.0  # the step dissipates energy: there is motion to miss
-    assert_allclose(loose[:3], ref[:3], atol=1e-6)
-    assert_allclose(loose[6], ref[6], rtol=1e-6)
+    assert_allclose(loose[:3], ref[:3], atol=5e-8)
+    assert_allclose(loose[6], ref[6], rtol=5e-8)
 
 
 def test_duration_a_hair_off_the_grid(model2):

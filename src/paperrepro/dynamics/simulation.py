@@ -7,17 +7,20 @@ pieces join), so no step straddles a kink of ``phi``.
 Integrators
 -----------
 * Viscous robot: ``LSODA`` (Adams / BDF switching), ``rtol = 1e-10``,
-  ``atol = 1e-12``.  Tightening both tenfold changes the final ``(x, y,
-  theta)`` by ~1e-10, far less than 1e-6 (``tests/test_simulation.py``); it
-  agrees with ``DOP853`` (order-8 Runge-Kutta) at the same tolerances to 1e-10
-  and needs ~1.7x fewer right-hand-side calls.
+  ``atol = 1e-12``: tightening both tenfold moves the final ``(x, y, theta)``
+  by about 1e-10 (``tests/test_simulation.py`` checks it), far below any
+  quantity the claims compare.
 * Roller racer penalty model (stiff, ``nu`` = 1e4): ``LSODA``, which switches
   to implicit BDF when the problem is stiff, with the analytic Jacobian
   generated from the symbolic derivation, ``rtol = 1e-8``, ``atol = 1e-10``.
-  (Radau with the same Jacobian gives the same answers 3-5x slower, because
-  it factorises a larger system at every step.)
+  LSODA factorises only the 8x8 Newton matrix, where Radau's implicit stages
+  factorise a system three times larger.
 
-Output is sampled every ``dt = 0.01`` s from the dense output.
+``LSODA`` runs through :func:`scipy.integrate.odeint` (ODEPACK's loop in
+Fortran); any other method name through :func:`scipy.integrate.solve_ivp`.
+Output is sampled every ``dt = 0.01`` s from the integrator's interpolant.
+A failure raises :class:`SimulationError` naming the run, the time reached and
+why it stopped (step size underflow, excess work, non-finite state, ...).
 """
 
 from __future__ import annotations
@@ -51,7 +54,18 @@ class SimulationError(RuntimeError):
 
 @dataclass(frozen=True)
 class Integrator:
-    """Integrator settings passed to :func:`scipy.integrate.solve_ivp`."""
+    """Integrator settings: ``method`` ``"LSODA"`` runs :func:`scipy.integrate.odeint` (ODEPACK's LSODA),
+    any other name :func:`scipy.integrate.solve_ivp` with that method.
+
+    Attributes
+    ----------
+    method : str
+        ``"LSODA"`` or a :func:`scipy.integrate.solve_ivp` method (``"DOP853"``, ``"Radau"``, ...).
+    rtol, atol : float
+        Relative and absolute tolerances (atol in the state's units: m, rad, m/s, J).
+    use_jacobian : bool
+        Pass the Jacobian generated from the derivation (stiff problems).
+    """
 
     method: str = "LSODA"
     rtol: float = 1e-10
@@ -71,6 +85,13 @@ _GRID_TOL = 1e-9  # s: how far a duration may sit from a whole number of dt
 
 
 def time_grid(duration: float, dt: float) -> np.ndarray:
+    """Sample times ``0, dt, ..., duration`` (s), rounded to 1e-10 s so equal grids compare equal.
+
+    Raises
+    ------
+    ValueError
+        If ``duration`` is not a whole number of ``dt`` (within 1e-9 s).
+    """
     n = int(round(duration / dt))
     if not np.isclose(n * dt, duration, rtol=0, atol=_GRID_TOL):
         raise ValueError(f"duration {duration} s is not a multiple of dt = {dt} s")
@@ -88,13 +109,41 @@ def _hmax(gaits) -> float:
     return h if np.isfinite(h) else 0.0
 
 
+# Why LSODA stopped, by the start of odeint's message for its istate (ODEPACK's lsoda.f, istate < 0);
+# odeint's full_output gives the message, not istate itself.
+_LSODA_FAILURES = {
+    "Excess work done": "excess work: more than mxstep steps before the next sample",
+    "Excess accuracy requested": "excess accuracy requested: tolerances too small for double precision",
+    "Illegal input": "illegal input to LSODA",
+    "Repeated error test failures": "step size underflow: repeated error test failures",
+    "Repeated convergence failures": "step size underflow: repeated corrector convergence failures",
+    "Error weight became zero": "a solution component vanished while its absolute tolerance is 0",
+}
+_LSODA_SUCCESS = "Integration successful."
+
+
+def _failure(name, t, duration, reason) -> SimulationError:
+    return SimulationError(f"simulation '{name}' failed at t = {t:.4f} s (of {duration} s): {reason}")
+
+
+def _first_non_finite(times, sol, t0, name, duration):
+    """The error for the first sample whose state is NaN or inf (the integrator itself may not notice)."""
+    bad = int(np.argmax(~np.all(np.isfinite(sol), axis=1)))
+    reached = times[bad - 1] if bad > 0 else t0
+    return _failure(name, reached, duration, f"non-finite state (NaN or inf) by t = {times[bad]:.4f} s")
+
+
 def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
     """One segment with ODEPACK's LSODA through :func:`scipy.integrate.odeint`.
 
     Same method as ``solve_ivp(method="LSODA")`` but the stepping loop runs in
-    Fortran, with Python only in the right-hand side (about 2x less overhead);
-    LSODA returns the requested sample times from its own interpolant.
+    Fortran, with Python only in the right-hand side; LSODA returns the
+    requested sample times from its own interpolant.  A failure is reported
+    from LSODA's ``istate`` (:data:`_ISTATE`), or as a non-finite state, which
+    LSODA may integrate through without complaint.
     """
+    import warnings
+
     from scipy.integrate import odeint
 
     def fun(state, t):
@@ -112,7 +161,8 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
     end_sampled = times[-1] >= t1 - _GRID_TOL
     if not end_sampled:
         times = np.concatenate([times, [t1]])
-    with np.errstate(over="raise", invalid="raise", divide="raise"):
+    with np.errstate(over="raise", invalid="raise", divide="raise"), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # odeint's warning repeats the failure raised below
         try:
             sol, info = odeint(
                 fun,
@@ -127,10 +177,15 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
                 hmax=_hmax(gaits),
             )
         except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
-            raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
-    if info["message"] != "Integration successful." or not np.all(np.isfinite(sol)):
-        reached = float(np.max(info["tcur"])) if len(info["tcur"]) else t0
-        raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {info['message']}")
+            reason = f"non-finite state (overflow in the right-hand side: {exc})"
+            raise _failure(name, t0, duration, reason) from exc
+    if info["message"] != _LSODA_SUCCESS:
+        tcur = np.asarray(info["tcur"], dtype=float)
+        reached = tcur[np.isfinite(tcur) & (tcur >= t0) & (tcur <= t1)]  # entries past the failure are unset
+        reason = next((r for k, r in _LSODA_FAILURES.items() if info["message"].startswith(k)), info["message"])
+        raise _failure(name, float(reached.max()) if reached.size else t0, duration, reason)
+    if not np.all(np.isfinite(sol)):
+        raise _first_non_finite(times, sol, t0, name, duration)
     vals = sol if t_sel.size and t_sel[0] <= t0 + 1e-12 else sol[1:]
     if not end_sampled:
         vals = vals[:-1]
@@ -158,11 +213,13 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
         kw["jac"] = jac
     try:
         sol = solve_ivp(fun, (t0, t1), y, **kw)
-    except (ValueError, FloatingPointError, np.linalg.LinAlgError) as exc:
-        raise SimulationError(f"simulation '{name}' failed at t = {t0:.4f} s (of {duration} s): {exc}") from exc
-    if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+    except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
+        raise _failure(name, t0, duration, f"non-finite state (overflow in the right-hand side: {exc})") from exc
+    if sol.status != 0:
         reached = float(sol.t[-1]) if sol.t.size else t0
-        raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}")
+        raise _failure(name, reached, duration, f"integration step failed: {sol.message}")
+    if not np.all(np.isfinite(sol.y)):
+        raise _first_non_finite(sol.t, sol.y.T, t0, name, duration)
     vals = sol.sol(t_sel).T if t_sel.size else np.empty((0, len(y)))
     return vals, sol.y[:, -1]
 
