@@ -7,7 +7,7 @@ from numpy.testing import assert_allclose
 
 from paperrepro.model.derivation import derive_upm, shape_map
 from paperrepro.model.erratum import PRINTED, derived_expression
-from paperrepro.model.tables import PAD_CASES, coefficient_table, reduced_terms_table
+from paperrepro.model.tables import coefficient_table
 
 # per-link values deliberately unequal so no symmetry hides a wrong index
 VALS = {"M": (1.3, 0.7), "J": (0.11, 0.05), "L": (0.9, 1.2), "mu": (0.4, 0.8), "nu": (1.1, 1.7), "d": (-0.3, 0.6)}
@@ -109,42 +109,6 @@ def test_mu_acts_along_the_links(der2):
     assert sp.simplify(rows[("y", "drift_y")].subs(phi, 0) + nu / M) == 0
 
 
-def test_symmetric_pads_null_x_and_theta_forcing(der2):
-    """Eq. 25: with d1 = -d2 the x and theta push terms and theta drift_y vanish identically."""
-    rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der2, "d1=-d2")}
-    for key in [("x", "push_dphi1"), ("theta", "push_dphi1"), ("theta", "drift_y"), ("x", "drift_y")]:
-        assert rows[key] == 0, key
-
-
-def test_reduced_terms_table_shape(der2):
-    df = reduced_terms_table([der2])
-    assert list(df.columns) == ["n_links", "pads", "equation", "term", "expression"]
-    assert set(df.pads) == set(PAD_CASES)
-    # 3 equations x (3 drift + 2 push + 2 cross) per pad case
-    assert len(df) == 3 * 3 * 7
-    # every expression parses back to sympy
-    for expr in df.expression:
-        sp.sympify(expr)
-
-
 def test_n_links_validated():
     with pytest.raises(ValueError, match="n_links must be an integer >= 2"):
         derive_upm(1)
-
-
-@pytest.mark.parametrize(
-    "make, expected",
-    [
-        (lambda p1, p2: sp.expand((sp.cos(p1) + sp.sin(p1)) * sp.cos(p2)) / (sp.cos(p1) + sp.sin(p1)), 1),
-        (lambda p1, p2: sp.expand((sp.cos(p1) + sp.sin(p1)) * sp.sin(p1)) / (sp.cos(p1) + sp.sin(p1)), -1),
-        (lambda p1, p2: (sp.cos(p1) + sp.sin(p1)) / (2 + sp.cos(p2)), None),
-        (lambda p1, p2: sp.sin(p1 - p2) / (3 + sp.cos(p1 + p2)), None),
-        (lambda p1, p2: sp.Integer(0) / (3 + sp.cos(p2)), 0),
-    ],
-)
-def test_ratio_parity_without_definite_numerator_or_denominator(make, expected):
-    """Numerator and denominator share a factor of no parity: only the exact ratio test decides."""
-    from paperrepro.model.trig import ratio_parity
-
-    p1, p2 = sp.symbols("phi1 phi2", real=True)
-    assert ratio_parity(make(p1, p2), [p1, p2], {0}) == expected

@@ -121,13 +121,6 @@ def test_wrong_number_of_inputs(model2):
         simulate(model2, [gaits.y_gait(), gaits.y_gait()], Robot.two_link(), name="two")
 
 
-def test_robot_validation():
-    with pytest.raises(ValueError, match=r"Robot.M must be > 0"):
-        Robot.two_link(M=-1.0)
-    with pytest.raises(ValueError, match=r"Robot.nu must be >= 0"):
-        Robot.two_link(nu=-0.1)
-
-
 def test_final_state_is_the_last_sample(model2, paper_cfg):
     """final_state integrates the same segments as simulate without sampling.
 

@@ -1,0 +1,85 @@
+"""Trigonometric-polynomial algebra: exact products, derivatives, parsing, canonical forms, parity (Lemma 2)."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from paperrepro.model.trig import Trig, TrigVec, canon, ratio_parity, simplify_ratio
+
+P1, P2 = sp.symbols("phi1 phi2", real=True)
+PHI = [P1, P2]
+
+
+def _value(expr, point):
+    return float(expr.subs({P1: point[0], P2: point[1]}))
+
+
+EXPRS = [
+    3 * sp.cos(P1) + sp.sin(P1 - 2 * P2) / 2,
+    sp.Symbol("L") * sp.cos(2 * P1 + P2) - 1,
+    sp.sin(P2),
+]
+
+
+@pytest.mark.parametrize("a", EXPRS)
+@pytest.mark.parametrize("b", EXPRS)
+def test_product_is_exact(a, b):
+    """Product-to-sum on the wave vectors equals the product of the expressions (rounding only, 1e-13)."""
+    a, b = (e.subs(sp.Symbol("L"), sp.Rational(7, 5)) for e in (a, b))
+    prod = (Trig.from_expr(a, PHI) * Trig.from_expr(b, PHI)).expr(PHI)
+    for point in np.random.default_rng(0).uniform(-3, 3, size=(4, 2)):
+        assert abs(_value(prod, point) - _value(a, point) * _value(b, point)) <= 1e-13
+
+
+def test_cancellation_is_an_exact_zero():
+    c = Trig.from_expr(sp.cos(P1), PHI)
+    s = Trig.from_expr(sp.sin(P1), PHI)
+    assert (c * c + s * s - Trig.const(2, 1)).is_zero()
+
+
+@pytest.mark.parametrize("expr", EXPRS)
+def test_derivative_and_flip(expr):
+    t = Trig.from_expr(expr, PHI)
+    assert sp.expand(t.diff(1).expr(PHI) - sp.diff(expr, P2)) == 0
+    assert sp.expand(sp.expand_trig(t.flipped({0}).expr(PHI) - expr.subs(P1, -P1))) == 0
+
+
+def test_vector_perp_and_dot():
+    u = TrigVec.unit((1, 0))
+    assert (u.dot(u) - Trig.const(2, 1)).is_zero()  # unit vector
+    assert u.dot(u.perp()).is_zero()  # perpendicular
+
+
+def test_parse_rejects_products_and_non_integer_waves():
+    with pytest.raises(ValueError, match="not linear in sin/cos"):
+        Trig.from_expr(sp.sin(P1) * sp.cos(P2), PHI)
+    with pytest.raises(ValueError, match="not an integer combination of phi"):
+        Trig.from_expr(sp.sin(P1 / 2), PHI)
+
+
+def test_canon_and_simplify_ratio():
+    assert canon(sp.sin(P1) ** 2 + sp.cos(P1) ** 2 - 1) == 0
+    ratio = (sp.cos(P1) ** 2 - sp.sin(P1) ** 2) / (1 + sp.cos(P2) ** 2)
+    out = simplify_ratio(ratio)
+    for point in np.random.default_rng(1).uniform(-3, 3, size=(4, 2)):
+        assert abs(_value(out, point) - _value(ratio, point)) <= 1e-14  # rounding only
+    assert not any(
+        isinstance(f, sp.Pow) and f.exp > 1 and isinstance(f.base, sp.cos) for f in sp.preorder_traversal(out)
+    )
+
+
+@pytest.mark.parametrize(
+    "make, expected",
+    [
+        (lambda p1, p2: sp.expand((sp.cos(p1) + sp.sin(p1)) * sp.cos(p2)) / (sp.cos(p1) + sp.sin(p1)), 1),
+        (lambda p1, p2: sp.expand((sp.cos(p1) + sp.sin(p1)) * sp.sin(p1)) / (sp.cos(p1) + sp.sin(p1)), -1),
+        (lambda p1, p2: (sp.cos(p1) + sp.sin(p1)) / (2 + sp.cos(p2)), None),
+        (lambda p1, p2: sp.sin(p1 - p2) / (3 + sp.cos(p1 + p2)), None),
+        (lambda p1, p2: sp.Integer(0) / (3 + sp.cos(p2)), 0),
+        (lambda p1, p2: sp.cos(p1) / (2 + sp.sin(p2)), 1),
+        (lambda p1, p2: sp.sin(p1) / (2 + sp.cos(p1)), -1),
+    ],
+)
+def test_ratio_parity(make, expected):
+    """Definite numerator and denominator, and shared factors of no parity that only the exact ratio test decides."""
+    assert ratio_parity(make(P1, P2), PHI, {0}) == expected
