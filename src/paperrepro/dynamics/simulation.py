@@ -374,9 +374,9 @@ def simulate(
 def simulate_specialised(der, gait: Gait | list, robot: Robot, **kw) -> pd.DataFrame:
     """:func:`simulate` with the model specialised to ``robot`` (compiled once per process and robot).
 
-    The compile (~0.1-0.3 s) is repaid by a right-hand side about 8x cheaper
-    per call; use :func:`simulate` with a shared model when many robots each
-    run only briefly.
+    Specialising costs a compile per robot and makes every right-hand-side call
+    cheaper (the fixed numbers are folded into the generated code); use
+    :func:`simulate` with a shared model when many robots each run only briefly.
     """
     from paperrepro.model.numeric import compile_model
 

@@ -182,8 +182,7 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
         If True, all links share the paper's symbols ``M, J, L, mu, nu`` from
         the start (pads ``d_i`` stay general).  Same equations as substituting
         identical links at the end (tested for two links), but the
-        intermediate expressions are far smaller: this is what makes three
-        links take seconds instead of minutes.
+        intermediate expressions are far smaller, which keeps three links cheap.
 
     Returns
     -------
@@ -198,88 +197,162 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     """
     if int(n_links) != n_links or n_links < 2:
         raise ValueError(f"n_links must be an integer >= 2, got {n_links!r}")
-    n = int(n_links)
-    m = n - 1
-    P = _link_symbols(n)
-    if identical:
-        for key, sym in (("M", M), ("J", J), ("L", L), ("mu", mu), ("nu", nu)):
-            P[key] = [sym] * n
-    phi = list(sp.symbols(f"phi1:{n}", real=True))
-    dphi = list(sp.symbols(f"dphi1:{n}", real=True))
-    ddphi = list(sp.symbols(f"ddphi1:{n}", real=True))
-    xi_x, xi_y, omega = sp.symbols("xi_x xi_y omega", real=True)
-    vel = [xi_x, xi_y, omega] + dphi  # velocity order of the reduced matrices
+    ctx = _Context.build(int(n_links), identical)
+    energies = _energies(ctx)
+    vel = [*ctx.xi, *ctx.dphi]  # velocity order of the reduced matrices
+    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: ctx.second(energies["kinetic_t"], vel[r], vel[c]))
+    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: ctx.second(energies["rayleigh_t"], vel[r], vel[c]))
+    _check_block_structure(Mred, sum(ctx.P["M"]))
+    drift, push, cross = _coefficients(ctx, Mred, Dred)
+    accel = _accelerations(ctx, drift, push, cross)
+    torque = _torques(ctx, Mred, accel[2], energies["kinetic"], energies["rayleigh"])
+    return UPMDerivation(
+        n_links=ctx.n,
+        params=ctx.P,
+        phi=ctx.phi,
+        dphi=ctx.dphi,
+        ddphi=ctx.ddphi,
+        xi=ctx.xi,
+        alpha_body=ctx.beta,
+        mass_matrix=Mred,
+        damping_matrix=Dred,
+        drift=drift,
+        push=push,
+        cross=cross,
+        accel=accel,
+        rayleigh=energies["rayleigh"],
+        kinetic=energies["kinetic"],
+        torque=torque,
+        pad_velocity={"par": energies["v_par"], "perp": energies["v_perp"]},
+        body_positions=energies["rho"],
+    )
 
-    B = shape_map(n)
-    beta = [sum(B[i, j] * phi[j] for j in range(m)) for i in range(n)]  # alpha_i - theta
-    # Integer wave vectors: alpha_i - theta = k_i . phi with k_i integer (Eq. 1).
-    waves = [tuple(int(B[i, j]) for j in range(m)) for i in range(n)]
-    u = [TrigVec.unit(k) for k in waves]
 
-    # Link centres in the body frame, relative to the centre of mass.
-    q = [TrigVec.zero(m)]
-    for i in range(n - 1):
-        q.append(q[i] + u[i] * P["L"][i] + u[i + 1] * P["L"][i + 1])
-    # Masses as total mass times fractions, the last fraction eliminated, so every
-    # coefficient stays a polynomial and sum_i M_i rho_i = 0 cancels exactly under expand.
-    Mtot = sum(P["M"])
-    if identical:
-        m_total, frac = Mtot, [sp.Rational(1, n)] * n
-        masses = list(P["M"])
-    else:
-        m_total = sp.Symbol("M_total", positive=True)
-        frac = list(sp.symbols(f"f1:{n}", positive=True))
-        frac.append(1 - sum(frac))
-        masses = [f * m_total for f in frac]
-    com = TrigVec.zero(m)
-    for i in range(n):
-        com = com + q[i] * frac[i]
-    rho = [qi - com for qi in q]
+@dataclass
+class _Context:
+    """Symbols and body-frame kinematics shared by the steps of :func:`derive_upm`."""
 
-    def physical(trig: Trig) -> Trig:
-        """Mass fractions back to link masses, coefficient by coefficient."""
+    n: int
+    identical: bool
+    P: dict
+    phi: list
+    dphi: list
+    ddphi: list
+    xi: list
+    B: sp.Matrix
+    beta: list
+    u: list
+    rho: list
+    masses: list
+    to_masses: dict
+
+    @property
+    def m(self) -> int:
+        return self.n - 1
+
+    @classmethod
+    def build(cls, n: int, identical: bool) -> _Context:
+        m = n - 1
+        P = _link_symbols(n)
         if identical:
+            for key, sym in (("M", M), ("J", J), ("L", L), ("mu", mu), ("nu", nu)):
+                P[key] = [sym] * n
+        phi = list(sp.symbols(f"phi1:{n}", real=True))
+        B = shape_map(n)
+        # Integer wave vectors: alpha_i - theta = k_i . phi with k_i integer (Eq. 1).
+        u = [TrigVec.unit(tuple(int(B[i, j]) for j in range(m))) for i in range(n)]
+        # Link centres in the body frame, relative to the centre of mass.
+        q = [TrigVec.zero(m)]
+        for i in range(n - 1):
+            q.append(q[i] + u[i] * P["L"][i] + u[i + 1] * P["L"][i + 1])
+        # Masses as total mass times fractions, the last fraction eliminated, so every
+        # coefficient stays a polynomial and sum_i M_i rho_i = 0 cancels exactly under expand.
+        Mtot = sum(P["M"])
+        if identical:
+            frac, masses, to_masses = [sp.Rational(1, n)] * n, list(P["M"]), {}
+        else:
+            m_total = sp.Symbol("M_total", positive=True)
+            frac = list(sp.symbols(f"f1:{n}", positive=True))
+            frac.append(1 - sum(frac))
+            masses = [f * m_total for f in frac]
+            to_masses = {m_total: Mtot, **{f: P["M"][i] / Mtot for i, f in enumerate(frac[:-1])}}
+        com = TrigVec.zero(m)
+        for i in range(n):
+            com = com + q[i] * frac[i]
+        return cls(
+            n=n,
+            identical=identical,
+            P=P,
+            phi=phi,
+            dphi=list(sp.symbols(f"dphi1:{n}", real=True)),
+            ddphi=list(sp.symbols(f"ddphi1:{n}", real=True)),
+            xi=list(sp.symbols("xi_x xi_y omega", real=True)),
+            B=B,
+            beta=[sum(B[i, j] * phi[j] for j in range(m)) for i in range(n)],  # alpha_i - theta
+            u=u,
+            rho=[qi - com for qi in q],
+            masses=masses,
+            to_masses=to_masses,
+        )
+
+    def physical(self, trig: Trig) -> Trig:
+        """Mass fractions back to link masses, coefficient by coefficient."""
+        if self.identical:
             return trig
-        to_masses = {m_total: Mtot, **{f: P["M"][i] / Mtot for i, f in enumerate(frac[:-1])}}
-        return trig.map(lambda c: sp.cancel(c.subs(to_masses)) if c.has(m_total, *frac[:-1]) else c)
+        keys = tuple(self.to_masses)
+        return trig.map(lambda c: sp.cancel(c.subs(self.to_masses)) if c.has(*keys) else c)
 
-    xi_vec = TrigVec(Trig.const(m, xi_x), Trig.const(m, xi_y))
-
-    def body_velocity(point: TrigVec) -> TrigVec:
+    def body_velocity(self, point: TrigVec) -> TrigVec:
         """Body-frame velocity of a point fixed in a link (Eq. 3-4 before projection)."""
-        v = xi_vec + point.perp() * omega
-        for j in range(m):
-            v = v + point.diff(j) * dphi[j]
+        xi_x, xi_y, omega = self.xi
+        v = TrigVec(Trig.const(self.m, xi_x), Trig.const(self.m, xi_y)) + point.perp() * omega
+        for j in range(self.m):
+            v = v + point.diff(j) * self.dphi[j]
         return v
 
+    def second(self, trig: Trig, a, b) -> sp.Expr:
+        """Second derivative of a quadratic form in the velocities, as an expression in phi."""
+        return self.physical(trig.map(lambda c: sp.diff(c, a, b))).expr(self.phi)
+
+
+def _energies(ctx: _Context) -> dict:
+    """Pad velocities (Eqs. 3-4), kinetic energy (Eq. 6) and Rayleigh function (Eq. 5)."""
+    P, m, omega = ctx.P, ctx.m, ctx.xi[2]
     v_par, v_perp = [], []
-    kinetic_t = Trig(m)
-    rayleigh_t = Trig(m)
-    for i in range(n):
-        w = body_velocity(rho[i] + u[i] * P["d"][i])
-        vp, vq = u[i].dot(w), u[i].perp().dot(w)
-        v_par.append(physical(vp).expr(phi))
-        v_perp.append(physical(vq).expr(phi))
+    kinetic_t, rayleigh_t = Trig(m), Trig(m)
+    for i in range(ctx.n):
+        w = ctx.body_velocity(ctx.rho[i] + ctx.u[i] * P["d"][i])
+        vp, vq = ctx.u[i].dot(w), ctx.u[i].perp().dot(w)
+        v_par.append(ctx.physical(vp).expr(ctx.phi))
+        v_perp.append(ctx.physical(vq).expr(ctx.phi))
         rayleigh_t = rayleigh_t + (vp * vp) * (P["mu"][i] / 2) + (vq * vq) * (P["nu"][i] / 2)
-        vc = body_velocity(rho[i])
-        link_rate = omega + sum(B[i, j] * dphi[j] for j in range(m))
-        kinetic_t = kinetic_t + vc.dot(vc) * (masses[i] / 2) + Trig.const(m, P["J"][i] * link_rate**2 / 2)
-    kinetic = physical(kinetic_t).expr(phi)
-    rayleigh = physical(rayleigh_t).expr(phi)
-    rho = [TrigVec(physical(r.x), physical(r.y)).matrix(phi) for r in rho]
+        vc = ctx.body_velocity(ctx.rho[i])
+        link_rate = omega + sum(ctx.B[i, j] * ctx.dphi[j] for j in range(m))
+        kinetic_t = kinetic_t + vc.dot(vc) * (ctx.masses[i] / 2) + Trig.const(m, P["J"][i] * link_rate**2 / 2)
+    return {
+        "v_par": v_par,
+        "v_perp": v_perp,
+        "kinetic_t": kinetic_t,
+        "rayleigh_t": rayleigh_t,
+        "kinetic": ctx.physical(kinetic_t).expr(ctx.phi),
+        "rayleigh": ctx.physical(rayleigh_t).expr(ctx.phi),
+        "rho": [TrigVec(ctx.physical(r.x), ctx.physical(r.y)).matrix(ctx.phi) for r in ctx.rho],
+    }
 
-    def second(trig: Trig, a, b) -> sp.Expr:
-        return physical(trig.map(lambda c: sp.diff(c, a, b))).expr(phi)
 
-    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: second(kinetic_t, vel[r], vel[c]))
-    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: second(rayleigh_t, vel[r], vel[c]))
-    # Block structure: translation decouples from rotation and shape.
+def _check_block_structure(Mred: sp.Matrix, Mtot) -> None:
+    """The centre-of-mass frame decouples translation from rotation and shape (Sec. 2, Eq. 13)."""
     for r in (0, 1):
-        for c in range(len(vel)):
+        for c in range(Mred.shape[1]):
             if c != r:
                 assert Mred[r, c] == 0, "centre-of-mass frame must decouple translation"
         assert sp.simplify(Mred[r, r] - Mtot) == 0
 
+
+def _coefficients(ctx: _Context, Mred: sp.Matrix, Dred: sp.Matrix):
+    """Drift, push and cross coefficients of Eq. (16), each simplified on its own."""
+    m, phi, dphi = ctx.m, ctx.phi, ctx.dphi
+    Mtot = sum(ctx.P["M"])
     m_tt = Mred[2, 2]
     m_tp = [Mred[2, 3 + j] for j in range(m)]
     drift = sp.zeros(3, 3)
@@ -293,61 +366,48 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     for j in range(m):
         push[2, m + j] = simplify_ratio(-m_tp[j] / m_tt)
     # Cross terms of the rotation row: -(d/dt dT/d omega - m_tt*theta_dd - m_tp*phi_dd)/m_tt
-    cross = {}
-    s_dot = [omega] + dphi
     s_names = ["omega"] + [str(s) for s in dphi]
     row_mass = [m_tt] + m_tp
     quad = {}
-    for i_s in range(len(s_dot)):
+    for i_s in range(len(s_names)):
         for j in range(m):
             coef = sp.diff(row_mass[i_s], phi[j])
             if coef != 0:
                 key = tuple(sorted((s_names[i_s], str(dphi[j]))))
                 quad[key] = quad.get(key, 0) + coef
+    cross = {}
     for key, coef in quad.items():
         c = simplify_ratio(-coef / m_tt)
         if c != 0:
             cross[(2, key[0], key[1])] = c
+    return drift, push, cross
 
-    name_to_sym = dict(zip(s_names, s_dot))
+
+def _accelerations(ctx: _Context, drift, push, cross) -> sp.Matrix:
+    """Body-frame fiber accelerations ``(a_x, a_y, theta_ddot)`` of Eq. (16)."""
+    m, vel = ctx.m, [*ctx.xi, *ctx.dphi]
+    name_to_sym = dict(zip(["omega"] + [str(s) for s in ctx.dphi], [ctx.xi[2]] + ctx.dphi))
     accel = sp.zeros(3, 1)
     for r in range(3):
         expr = sum(drift[r, c] * vel[c] for c in range(3))
-        expr += sum(push[r, j] * dphi[j] + push[r, m + j] * ddphi[j] for j in range(m))
+        expr += sum(push[r, j] * ctx.dphi[j] + push[r, m + j] * ctx.ddphi[j] for j in range(m))
         expr += sum(c * name_to_sym[a] * name_to_sym[b] for (rr, a, b), c in cross.items() if rr == r)
         accel[r] = expr
+    return accel
 
-    # Shape torques: base rows of Eq. (9), tau_j = d/dt(dT/d dphi_j) - dT/dphi_j + dP/d dphi_j
-    theta_dd = accel[2]
-    s_dd = [theta_dd] + ddphi
+
+def _torques(ctx: _Context, Mred: sp.Matrix, theta_dd, kinetic, rayleigh) -> list:
+    """Shape torques: base rows of Eq. (9), ``tau_j = d/dt(dT/d dphi_j) - dT/dphi_j + dP/d dphi_j``."""
+    m, phi, dphi = ctx.m, ctx.phi, ctx.dphi
+    s_dot = [ctx.xi[2]] + dphi
+    s_dd = [theta_dd] + ctx.ddphi
     torque = []
     for j in range(m):
         k = 3 + j
         dd = sum(Mred[k, 2 + i] * s_dd[i] for i in range(len(s_dot)))
         rate = sum(sp.diff(Mred[k, 2 + i], phi[jj]) * dphi[jj] * s_dot[i] for i in range(len(s_dot)) for jj in range(m))
-        dT_dphi = sp.diff(kinetic, phi[j])
-        torque.append(dd + rate - dT_dphi + sp.diff(rayleigh, dphi[j]))
-
-    return UPMDerivation(
-        n_links=n,
-        params=P,
-        phi=phi,
-        dphi=dphi,
-        ddphi=ddphi,
-        xi=[xi_x, xi_y, omega],
-        alpha_body=beta,
-        mass_matrix=Mred,
-        damping_matrix=Dred,
-        drift=drift,
-        push=push,
-        cross=cross,
-        accel=accel,
-        rayleigh=rayleigh,
-        kinetic=kinetic,
-        torque=torque,
-        pad_velocity={"par": v_par, "perp": v_perp},
-        body_positions=rho,
-    )
+        torque.append(dd + rate - sp.diff(kinetic, phi[j]) + sp.diff(rayleigh, dphi[j]))
+    return torque
 
 
 # Two-link, identical links (Sec. 4): symbols as in the paper.

@@ -13,9 +13,9 @@ symbolically, for the implicit (stiff) integrator used by the roller racer.
 
 A model can be *specialised* to fixed parameter values (``fixed=``): the
 numbers are substituted before common subexpression elimination, so the
-generated right-hand side only carries the free parameters (for a fixed
-two-link robot a call costs about 1.8 us instead of 15 us).  A specialised model refuses
-parameter vectors that disagree with its fixed values.
+generated right-hand side only carries the free parameters and the products
+of fixed numbers are folded once at compile time instead of at every call.
+A specialised model refuses parameter vectors that disagree with its fixed values.
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ PAD_CASES = {
 
 
 # Three identical links: identical pads, and the front-back mirror-symmetric pads
-# (link 1 the mirror image of link 3, middle pad at the centre; see three_link.py).
+# (link 1 the mirror image of link 3, middle pad at the centre; see paperrepro.studies.three_link).
 PAD_CASES_3 = {
     "general": {},
     "d1=d2=d3": {"d1": d, "d2": d, "d3": d},

@@ -302,16 +302,3 @@ def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
         if (Nf * D - (N * Df) * sign).is_zero():
             return sign
     return None
-
-
-def check_numerically(a: sp.Expr, b: sp.Expr, symbols, n: int = 6, seed: int = 0) -> float:
-    """Max |a - b| at ``n`` random points (used to guard every simplification)."""
-    rng = np.random.default_rng(seed)
-    syms = sorted(symbols, key=str)
-    fa = sp.lambdify(syms, a, "numpy")
-    fb = sp.lambdify(syms, b, "numpy")
-    worst = 0.0
-    for _ in range(n):
-        vals = rng.uniform(0.2, 1.7, size=len(syms))
-        worst = max(worst, abs(complex(fa(*vals)) - complex(fb(*vals))))
-    return worst
