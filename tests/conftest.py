@@ -28,7 +28,8 @@ def paper_cfg():
     return check_config({})
 
 
-# Tiny gaits for end-to-end runs: 1 s active sections, 2 s shifts; the paper's structure.
+# Tiny config for end-to-end runs: every stage small. Gaits with 1 s active sections and 2 s shifts
+# (the paper's structure), a 3 x 2 sweep, 2-point sensitivity grids and a 3-iteration optimiser budget.
 TINY = {
     "active_end": 1.0,
     "kappa": 2.0,
@@ -37,6 +38,10 @@ TINY = {
     "fig3_a": 0.1,
     "fig3_b": 1.0,
     "fig3_duration": 2.0,
+    "sweep_n_dL": 3,
+    "sweep_n_ratio": 2,
+    "sensitivity_n": 2,
+    "optimise_maxiter": 3,
 }
 
 
