@@ -14,10 +14,10 @@ def test_step_derivatives_match_finite_differences(kind):
     h = 1e-5
     f, df, ddf = st(t)
     fp, fm = st(t + h)[0], st(t - h)[0]
-    # central differences: O(h^2) truncation, O(eps/h) rounding -> 1e-7 is safe
-    assert_allclose(df, (fp - fm) / (2 * h), atol=1e-7)
+    # central differences, O(h^2) truncation and O(eps/h) rounding: measured 8.1e-11 and 1.9e-10
+    assert_allclose(df, (fp - fm) / (2 * h), atol=1e-9)
     dfp, dfm = st(t + h)[1], st(t - h)[1]
-    assert_allclose(ddf, (dfp - dfm) / (2 * h), atol=1e-6)
+    assert_allclose(ddf, (dfp - dfm) / (2 * h), atol=2e-9)
 
 
 @pytest.mark.parametrize("kind", gaits.SIGMOIDS)
@@ -35,16 +35,17 @@ def test_quintic_is_c2_at_both_ends():
     eps = 1e-7
     for t in (eps, 5 - eps):
         f, df, ddf = st(np.array([t]))
-        assert abs(df[0]) < 1e-9 and abs(ddf[0]) < 1e-5
+        # exact values there: 30 u^2/h = 2.4e-15 and 60 u/h^2 = 4.8e-8 (u = eps/h), vanishing with eps
+        assert abs(df[0]) < 3e-15 and abs(ddf[0]) < 5e-8
 
 
 def test_logistic_jump_is_the_documented_size():
     # s (b - a)/2 = 12.5 -> f(a+) - A = (B - A)/(1 + e^12.5)
     st = gaits.sigmoid_step(0.0, 5.0, 0.0, 1.0, s=5.0, kind="logistic")
     jump = st(np.array([1e-12]))[0][0]
-    assert_allclose(jump, 1 / (1 + np.exp(12.5)), rtol=1e-6)
+    assert_allclose(jump, 1 / (1 + np.exp(12.5)), rtol=1e-10)  # measured 8.5e-12 (the 1e-12 s offset)
     normalised = gaits.sigmoid_step(0.0, 5.0, 0.0, 1.0, s=5.0, kind="logistic_normalised")
-    assert abs(normalised(np.array([1e-12]))[0][0]) < 1e-10
+    assert abs(normalised(np.array([1e-12]))[0][0]) < 1e-15  # measured 3e-17: continuous
 
 
 @pytest.mark.parametrize("kind", gaits.SIGMOIDS)
@@ -53,22 +54,23 @@ def test_scalar_path_equals_vectorised(kind):
     t = np.linspace(0, 120, 997)
     vec = np.array(g(t))
     scal = np.array([g.at(tt) for tt in t]).T
-    assert_allclose(scal, vec, atol=1e-13)
+    assert_allclose(scal, vec, atol=3e-14)  # math.tanh vs np.tanh rounding: measured 2.8e-15
 
 
 def test_eq18_segment_is_cyclic_and_piecewise():
     g = gaits.y_gait()
     phi, dphi, _ = g(np.array([0.0, 5.0, 10.0, 15.0, 20.0, 30.0]))
-    assert_allclose(phi, [0, 1, 1, 1, 0, 0], atol=1e-5)
-    assert_allclose(dphi, 0.0, atol=1e-4)
+    # breakpoints and locked sections: the pieces' constants exactly (measured 0)
+    assert_allclose(phi, [0, 1, 1, 1, 0, 0], atol=1e-15)
+    assert_allclose(dphi, 0.0, atol=1e-15)
     assert_allclose(g.breaks, [0, 5, 15, 20, 30])
 
 
 def test_x_gait_sign_sequence_and_mirror():
     g = gaits.x_gait()
     mids = np.array([10.0, 40.0, 70.0, 100.0])  # locked sections of the four segments
-    assert_allclose(g(mids)[0], [1, -1, -1, 1], atol=1e-5)
-    assert_allclose(g(np.array([0.0, 30.0, 60.0, 90.0, 120.0]))[0], 0.0, atol=1e-5)
+    assert_allclose(g(mids)[0], [1, -1, -1, 1], atol=1e-15)  # locked: exact (measured 0)
+    assert_allclose(g(np.array([0.0, 30.0, 60.0, 90.0, 120.0]))[0], 0.0, atol=1e-15)
 
 
 def test_reverse_is_definition_4():
