@@ -113,7 +113,7 @@ def test_no_sideways_slip_along_exact_solution(exact, pads):
     """Holds by construction of the null space; guards the evaluation of v_perp and of the velocities."""
     robot = Robot.two_link(mu=0.0, nu=0.0, d1=pads[0], d2=pads[1])
     df = simulate_exact(exact, gaits.x_gait(kind="quintic"), robot)
-    assert df.side_velocity.max() <= 1e-8
+    assert df.side_velocity.max() <= 3e-14  # constraints hold to rounding: measured 2.5e-15 m/s
     assert np.hypot(df.dx, df.dy).max() > 1e-2  # it does move
 
 
@@ -125,7 +125,7 @@ def test_kinetic_energy_constant_while_locked(exact):
     for a, b in [(5.0, 15.0), (35.0, 45.0), (65.0, 75.0)]:
         k = df[(df.t >= a + 0.5) & (df.t <= b)].kinetic.to_numpy()  # logistic tail has died out by a + 0.5 s
         assert k.mean() > 1e-3
-        assert np.ptp(k) <= 1e-9 * k.mean()
+        assert np.ptp(k) <= 1e-14 * k.mean()  # measured exactly 0: a locked shape gives s_dot = 0
 
 
 def test_penalty_converges_to_exact_at_rate_one_over_nu(der2, model2, exact):
