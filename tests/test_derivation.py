@@ -9,6 +9,10 @@ from paperrepro.model.derivation import derive_upm, shape_map
 from paperrepro.model.erratum import PRINTED, derived_expression
 from paperrepro.model.tables import coefficient_table
 
+# Pad and centre rates come from central differences (h = 1e-6: truncation ~1e-12, rounding ~1e-10);
+# measured relative errors 4.4e-10 (Rayleigh) and 1.2e-10 (kinetic), so about 10x those.
+FD_RTOL = 5e-9
+
 # per-link values deliberately unequal so no symmetry hides a wrong index
 VALS = {"M": (1.3, 0.7), "J": (0.11, 0.05), "L": (0.9, 1.2), "mu": (0.4, 0.8), "nu": (1.1, 1.7), "d": (-0.3, 0.6)}
 
@@ -62,7 +66,7 @@ def test_rayleigh_equals_pad_velocity_sum(der2, seed):
         v_par, v_perp = e @ v, np.array([-e[1], e[0]]) @ v  # Eqs. 3-4
         P += 0.5 * (VALS["mu"][i] * v_par**2 + VALS["nu"][i] * v_perp**2)
     sub = _subs(der2, q) | _body_velocities(der2, q, qd)
-    assert_allclose(float(der2.rayleigh.subs(sub)), P, rtol=1e-8)
+    assert_allclose(float(der2.rayleigh.subs(sub)), P, rtol=FD_RTOL)
 
 
 @pytest.mark.parametrize("seed", [3, 4])
@@ -73,7 +77,7 @@ def test_kinetic_energy_equals_link_sum(der2, seed):
         v, w = centre_rates[i], angle_rates[i]
         T += 0.5 * (VALS["M"][i] * v @ v + VALS["J"][i] * w**2)
     sub = _subs(der2, q) | _body_velocities(der2, q, qd)
-    assert_allclose(float(der2.kinetic.subs(sub)), T, rtol=1e-8)
+    assert_allclose(float(der2.kinetic.subs(sub)), T, rtol=FD_RTOL)
 
 
 def test_mass_matrix_equals_printed_kinetic_energy(der2):
