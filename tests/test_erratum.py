@@ -218,3 +218,13 @@ def test_zero_test_is_exact():
     assert erratum._is_zero(s**2 + c**2 - 1)
     assert not erratum._is_zero(s**2 - c**2)
     assert not erratum._is_zero(sp.Integer(0) + 1e-6 * s)
+
+
+@pytest.mark.e2e
+def test_pipeline_erratum_file_has_the_pinned_verdicts(tiny_project):
+    """The erratum table the pipeline writes carries the verdicts pinned above, in order."""
+    import pandas as pd
+
+    df = pd.read_csv(tiny_project / "results" / "tiny" / "derive" / "erratum.csv")
+    assert [(r.location, r.term, bool(r.agrees)) for r in df.itertuples()] == [e[:3] for e in EXPECTED]
+    assert [category(r) for r in df.fillna({"note": ""}).itertuples()] == [e[3] for e in EXPECTED]

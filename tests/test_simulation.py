@@ -167,3 +167,29 @@ def test_duration_off_the_grid_is_refused(model2):
     g = gaits.Gait((gaits.sigmoid_step(0.0, 5.0, 0.0, 0.5),), 5.005, "off")
     with pytest.raises(ValueError, match=r"duration 5.005 s is not a multiple of dt = 0.01 s"):
         simulate(model2, g, Robot.two_link())
+
+
+@pytest.mark.e2e
+@pytest.mark.parametrize("name", ["fig3_forward", "y_gait", "x_gait", "roller_y_gait"])
+def test_pipeline_simulation_is_the_configured_one(tiny_project, name):
+    """The tiny run's simulation file holds the simulation of its own config (parameters passed through).
+
+    Same code in-process, so the only difference is the CSV's 12 significant digits (at most 5e-12
+    relative); and the file keeps the energy balance (work = dissipated + change of kinetic energy,
+    2e-7 as above; the stiff roller penalty model at rtol 1e-8: measured 8.4e-5 on the paper run, so 1e-3).
+    """
+    import pandas as pd
+
+    from paperrepro.config import check_config
+    from paperrepro.studies.experiments import run_experiment
+
+    from .conftest import TINY
+
+    run = tiny_project / "results" / "tiny"
+    df = pd.read_csv(run / "simulate" / f"{name}.csv")
+    cfg = check_config(TINY | {"run": "tiny"})
+    ref = run_experiment(name, experiment_params(name, cfg), str(tiny_project / "results" / "symbolic" / "upm_n2.pkl"))
+    cols = ["t", "x", "y", "theta", "phi", "dissipated", "work"]
+    assert_allclose(df[cols].to_numpy(), ref[cols].to_numpy(), rtol=1e-11, atol=1e-13)
+    balance = df.dissipated + df.kinetic - df.kinetic.iloc[0]
+    assert np.max(np.abs(df.work - balance)) <= (1e-3 if name.startswith("roller") else 2e-7) * df.work.iloc[-1]
