@@ -79,7 +79,7 @@ class Trig:
     ``phi``.  Products use the product-to-sum identities on the wave vectors,
     so the kinetic energy and Rayleigh function come out canonical (every
     cancelling term is an exact zero) without calling ``TR8``/``simplify``
-    on large expanded expressions -- the cost that made three links slow.
+    on large expanded expressions, whose cost grows quickly with the number of links.
     """
 
     __slots__ = ("m", "terms")
