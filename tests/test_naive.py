@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from paperrepro.model.naive import inertial_lagrangian, linear_system, naive_model
+from paperrepro.model.naive import inertial_lagrangian, naive_model
 from paperrepro.model.numeric import CompiledModel
 from paperrepro.model.robot import PARAMETERS
 
@@ -28,7 +28,7 @@ MUTATION_FLOOR = 1e-2
 def naive_accel():
     """``f(state6, phi, dphi, ddphi, params) -> (x_dd, y_dd, theta_dd)`` from the inertial Lagrangian."""
     lag = inertial_lagrangian()
-    A, b = linear_system(lag)
+    A, b = sp.linear_eq_to_matrix(lag.equations, lag.ddq)  # fiber rows as A q_dd = b
     args = [*lag.q, *lag.dq, lag.phi, lag.dphi, lag.ddphi, *lag.params]
     fA = sp.lambdify(args, A, "numpy", cse=True)
     fb = sp.lambdify(args, b, "numpy", cse=True)

@@ -16,7 +16,7 @@ from scipy.integrate import solve_ivp
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.roller import exact_roller, simulate_exact, trajectory_distance
 from paperrepro.dynamics.simulation import STIFF, simulate
-from paperrepro.model.naive import inertial_lagrangian, linear_system
+from paperrepro.model.naive import inertial_lagrangian
 from paperrepro.model.robot import Robot
 
 # Short quintic gait (C^2, no impulsive motion at the step edges) and an unequal-link robot
@@ -41,7 +41,7 @@ def multiplier_accel():
     ``C q_dd + g = 0``, solved for ``q_dd`` and ``lambda`` at every call.
     """
     lag = inertial_lagrangian()
-    A, b = linear_system(lag)
+    A, b = sp.linear_eq_to_matrix(lag.equations, lag.ddq)  # fiber rows as A q_dd = b
     C = sp.Matrix([[sp.diff(v, dq) for dq in lag.dq] for v in lag.side_velocity])
     coords, rates = [*lag.q, lag.phi, lag.dphi], [*lag.dq, lag.dphi, lag.ddphi]
     g = sp.Matrix([sum(sp.diff(v, x) * r for x, r in zip(coords, rates)) for v in lag.side_velocity])

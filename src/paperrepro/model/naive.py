@@ -104,11 +104,6 @@ def inertial_lagrangian() -> InertialLagrangian:
     )
 
 
-def linear_system(lag: InertialLagrangian):
-    """The fiber rows as ``A(q, phi) q_ddot = b``: ``(A, b)`` as sympy matrices (no solve)."""
-    return sp.linear_eq_to_matrix(lag.equations, lag.ddq)
-
-
 def naive_model():
     """The naive baseline's right-hand side: sympy-solved accelerations, lambdify without cse.
 
