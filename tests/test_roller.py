@@ -15,7 +15,7 @@ from scipy.integrate import solve_ivp
 
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.roller import exact_roller, simulate_exact, trajectory_distance
-from paperrepro.dynamics.simulation import STIFF, simulate
+from paperrepro.dynamics.simulation import STIFF, SimulationError, simulate
 from paperrepro.model.naive import inertial_lagrangian
 from paperrepro.model.robot import Robot
 
@@ -153,3 +153,18 @@ def test_exact_model_rejects_more_links():
 
     with pytest.raises(ValueError, match="two links"):
         ExactRoller(SimpleNamespace(m=2))
+
+
+class _BrokenGait(gaits.Gait):
+    def at(self, t):
+        return (float("nan"), 0.0, 0.0) if t > 1.0 else (0.1 * t, 0.1, 0.0)
+
+
+def test_failure_says_why_and_when(exact):
+    g = _BrokenGait((gaits.sigmoid_step(0, 2, 0, 0.5),), 3.0, "broken")
+    with pytest.raises(
+        SimulationError, match=r"simulation 'broken_roller' failed at t = \d+\.\d+ s \(of 3.0 s\): "
+    ) as err:
+        simulate_exact(exact, g, UNEQUAL, name="broken_roller")
+    assert "successfully" not in str(err.value)
+    assert any(why in str(err.value) for why in ("non-finite state", "integration step failed"))

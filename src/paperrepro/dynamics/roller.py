@@ -29,7 +29,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from paperrepro.dynamics.gaits import Gait
-from paperrepro.dynamics.simulation import Integrator, SimulationError, time_grid
+from paperrepro.dynamics.simulation import Integrator, failure, non_finite_failure, time_grid
 from paperrepro.model.derivation import UPMDerivation
 from paperrepro.model.numeric import compiled
 from paperrepro.model.robot import Robot
@@ -146,9 +146,11 @@ def simulate_exact(
         sol = solve_ivp(
             fun, (t0, t1), y, method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True
         )
-        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+        if sol.status != 0:
             reached = float(sol.t[-1]) if sol.t.size else t0
-            raise SimulationError(f"simulation '{name}' failed at t = {reached:.4f} s (of {duration} s): {sol.message}")
+            raise failure(name, reached, duration, f"integration step failed: {sol.message}")
+        if not np.all(np.isfinite(sol.y)):
+            raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
         sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
         out[sel] = sol.sol(t_out[sel]).T
         filled |= sel

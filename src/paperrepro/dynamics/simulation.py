@@ -122,15 +122,16 @@ _LSODA_FAILURES = {
 _LSODA_SUCCESS = "Integration successful."
 
 
-def _failure(name, t, duration, reason) -> SimulationError:
+def failure(name: str, t: float, duration: float, reason: str) -> SimulationError:
+    """The error for run ``name`` stopped at ``t`` (s) of ``duration`` (s), saying why."""
     return SimulationError(f"simulation '{name}' failed at t = {t:.4f} s (of {duration} s): {reason}")
 
 
-def _first_non_finite(times, sol, t0, name, duration):
+def non_finite_failure(times, sol, t0: float, name: str, duration: float) -> SimulationError:
     """The error for the first sample whose state is NaN or inf (the integrator itself may not notice)."""
     bad = int(np.argmax(~np.all(np.isfinite(sol), axis=1)))
     reached = times[bad - 1] if bad > 0 else t0
-    return _failure(name, reached, duration, f"non-finite state (NaN or inf) by t = {times[bad]:.4f} s")
+    return failure(name, reached, duration, f"non-finite state (NaN or inf) by t = {times[bad]:.4f} s")
 
 
 def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
@@ -178,14 +179,14 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
             )
         except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
             reason = f"non-finite state (overflow in the right-hand side: {exc})"
-            raise _failure(name, t0, duration, reason) from exc
+            raise failure(name, t0, duration, reason) from exc
     if info["message"] != _LSODA_SUCCESS:
         tcur = np.asarray(info["tcur"], dtype=float)
         reached = tcur[np.isfinite(tcur) & (tcur >= t0) & (tcur <= t1)]  # entries past the failure are unset
         reason = next((r for k, r in _LSODA_FAILURES.items() if info["message"].startswith(k)), info["message"])
-        raise _failure(name, float(reached.max()) if reached.size else t0, duration, reason)
+        raise failure(name, float(reached.max()) if reached.size else t0, duration, reason)
     if not np.all(np.isfinite(sol)):
-        raise _first_non_finite(times, sol, t0, name, duration)
+        raise non_finite_failure(times, sol, t0, name, duration)
     vals = sol if t_sel.size and t_sel[0] <= t0 + 1e-12 else sol[1:]
     if not end_sampled:
         vals = vals[:-1]
@@ -214,12 +215,12 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
     try:
         sol = solve_ivp(fun, (t0, t1), y, **kw)
     except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
-        raise _failure(name, t0, duration, f"non-finite state (overflow in the right-hand side: {exc})") from exc
+        raise failure(name, t0, duration, f"non-finite state (overflow in the right-hand side: {exc})") from exc
     if sol.status != 0:
         reached = float(sol.t[-1]) if sol.t.size else t0
-        raise _failure(name, reached, duration, f"integration step failed: {sol.message}")
+        raise failure(name, reached, duration, f"integration step failed: {sol.message}")
     if not np.all(np.isfinite(sol.y)):
-        raise _first_non_finite(sol.t, sol.y.T, t0, name, duration)
+        raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
     vals = sol.sol(t_sel).T if t_sel.size else np.empty((0, len(y)))
     return vals, sol.y[:, -1]
 
