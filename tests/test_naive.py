@@ -1,9 +1,10 @@
 """Independent check of the right-hand side: inertial Euler-Lagrange against the body-frame model (Eq. 16).
 
 The two formulations share no code but the paper's kinematics (Eqs. 1-5). The energy balance of
-test_simulation cannot see a force that does no work (a wrong cross term, mu and nu exchanged on a
-path where both pads slip alike); this comparison can. Each mutation of the generated model below must
-make the comparison fail, so the test is shown to be able to.
+test_simulation holds for any model consistent with its own Rayleigh function (mu and nu exchanged
+included) and cannot see a force that does no work (a wrong cross term); this comparison sees both.
+Each mutation of the generated model below must make the comparison fail, so the test is shown to be
+able to.
 """
 
 import dataclasses
