@@ -1,34 +1,66 @@
-"""Analysis: Proposition 1 / Table 1 and the paper's claims, from pipeline outputs.
+"""The paper's claims and our findings, one small check per claim, and the causes of the failures.
 
-Nothing here holds a reproduced number: every value is computed from the
-symbolic derivation or from simulation tables.  The paper's printed values sit
-in :data:`PAPER` (one place, with where they are printed) and are only ever
-compared against.
+Every claim is catalogued in :mod:`paperrepro.catalogue.claims` (id, section, kind, measure,
+tolerance rule, config keys, inputs); its check here is a function of an :class:`Evidence`
+(pipeline outputs) returning an :class:`Outcome`.  Nothing here holds a reproduced number:
+values come from the derivation, simulations and study tables; the paper's printed values sit in
+:data:`paperrepro.catalogue.claims.PAPER` and are only compared against.  Tolerances come from
+the catalogue's rules (:data:`~paperrepro.catalogue.claims.TOLERANCE_RULES`), applied here.
+
+A ``not_reproduced`` row names its cause: an id of ``causes.csv``, found by the detectors at the
+end of this module (each returns a cause only when the evidence shows it).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from functools import cached_property
 
 import numpy as np
 import pandas as pd
 
+from paperrepro.catalogue.claims import (
+    CHECKS,
+    CLAIM_EXPERIMENTS,
+    CLAIMS,
+    PAPER,
+    TOLERANCE_RULES,
+    check,
+    printed_tolerance,
+    rule_tolerance,
+)
 from paperrepro.model.derivation import FIBER
 from paperrepro.studies.quantities import (
     drift_along,
     drift_averages,
+    exponential_rate,
+    gamma_functions,
+    gamma_p_functions,
     locked_rest_ratios,
     locked_sections,
     net_motion,
+    pad_solutions,
+    printed_drift_averages,
     push_along,
+    sign_boundary,
+    y_equation_net,
 )
 from paperrepro.studies.symmetry import choice_label, valid_choices
 
-if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
-    pass
-
+__all__ = [
+    "CLAIM_COLUMNS",
+    "CAUSE_COLUMNS",
+    "CLAIM_EXPERIMENTS",
+    "Evidence",
+    "Outcome",
+    "claims_table",
+    "claims_from_files",
+    "claim_params",
+    "headline",
+    "headline_from_files",
+    "tolerance_rules",
+]
 
 CLAIM_COLUMNS = [
     "claim_id",
@@ -41,536 +73,872 @@ CLAIM_COLUMNS = [
     "tolerance",
     "status",
     "interpretation",
+    "kind",
+    "measure",
+    "cause",
 ]
-
-
-# The paper's printed values (DESIGN.md section 5), compared against, never used to compute.
-PAPER = {
-    "table1_choice": (1, -1, -1),
-    "y_gait_net_y": 0.372,
-    "x_gait_net_x": -0.452,
-    "x_gait_net_y": 0.0,
-    "x_gait_net_theta": 0.0,
-    "drift_averages": {"x": 3.91, "y": 0.75, "theta": 0.75},
-    "locked_duration": 10.0,
-    "y_gait_tau_max": 2.0,
-}
-
-
-# Half a unit of the last printed digit: the tightest tolerance the print supports.
-PRINT_TOL = {3: 5e-4, 2: 5e-3}
+CAUSE_COLUMNS = ["cause_id", "description", "evidence", "claims"]
+_SWAP, _LOCK, _SLOPE, _LABELS, _ROLLER = (
+    "printed_mu_nu_swap",
+    "locking_too_short",
+    "slope_unmatched",
+    "drift_labels_swapped",
+    "roller_keeps_energy",
+)
 
 
 @dataclass
-class Claim:
-    claim_id: str
-    section: str
-    description: str
+class Outcome:
+    """What a check found: values, whether the claim holds, and the causes that could explain a failure."""
+
     paper_value: object
     reproduced_value: object
-    tolerance: float | str
-    status: str
+    holds: bool
+    tolerance: object
     interpretation: str
-
-    def row(self) -> dict:
-        pv, rv = self.paper_value, self.reproduced_value
-        numeric = isinstance(pv, (int, float)) and isinstance(rv, (int, float)) and not isinstance(pv, bool)
-        abs_err = abs(rv - pv) if numeric else np.nan
-        rel_err = abs_err / abs(pv) if numeric and pv != 0 else np.nan
-        return {
-            "claim_id": self.claim_id,
-            "section": self.section,
-            "description": self.description,
-            "paper_value": pv,
-            "reproduced_value": rv,
-            "abs_error": abs_err,
-            "rel_error": rel_err,
-            "tolerance": self.tolerance,
-            "status": self.status,
-            "interpretation": self.interpretation,
-        }
+    causes: tuple = ()
 
 
-def _numeric(cid, section, desc, paper, value, tol, interp, compare_abs=False) -> Claim:
-    got = abs(value) if compare_abs else value
-    ok = abs(got - paper) <= tol
-    return Claim(cid, section, desc, paper, float(got), tol, "reproduced" if ok else "not_reproduced", interp)
-
-
-def claims_table(inputs: dict) -> pd.DataFrame:
-    """Every claim of DESIGN.md section 5 plus our own, computed from pipeline outputs.
+class Evidence:
+    """The pipeline outputs the checks read, with the quantities several checks share.
 
     Parameters
     ----------
-    inputs : dict
-        ``der`` (UPMDerivation), ``model`` (CompiledModel), ``cfg`` (validated
-        config), ``sims`` (experiment name -> DataFrame), ``symmetry``
-        (symmetry table with residuals), ``paper_parameters`` (dict claim
-        group -> bool, whether the run uses the paper's values for it).
+    der : UPMDerivation
+        Two-link derivation.
+    cfg : dict
+        Validated configuration of the run.
+    sims : dict
+        Experiment name -> simulation DataFrame (any of :data:`CLAIM_EXPERIMENTS`).
+    tables : dict
+        ``symmetry``, ``sensitivity``, ``roller_summary``, ``three_link_summary``, ``erratum``
+        -> DataFrame (any subset).
+    model : CompiledModel, optional
+        Compiled from ``der`` when not given.
+    """
+
+    def __init__(self, der, cfg: dict, sims: dict, tables: dict, model=None):
+        self.der, self.cfg, self.sims, self.tables = der, dict(cfg), dict(sims), dict(tables)
+        self._model = model
+
+    def has(self, name: str) -> bool:
+        return name == "derivation" or name in self.sims or name in self.tables
+
+    @cached_property
+    def model(self):
+        from paperrepro.model.numeric import compile_model
+
+        return self._model if self._model is not None else compile_model(self.der)
+
+    @cached_property
+    def gammas(self) -> dict:
+        return gamma_functions(self.der, self.cfg)
+
+    @cached_property
+    def drift_avg(self) -> dict:
+        from paperrepro.setup import x_gait_robot
+
+        return drift_averages(self.model, x_gait_robot(self.cfg))
+
+    @property
+    def locked(self) -> float:
+        """Length of a locked section (s): ``kappa - (b - a)``."""
+        return self.cfg["kappa"] - (self.cfg["active_end"] - self.cfg["active_start"])
+
+    def x_segments(self) -> list[dict]:
+        """Net motion of the x-gait's four composite sections a, b, c, d (Sec. 4.5.3)."""
+        P = self.cfg["x_period"]
+        return [net_motion(self.sims["x_gait"], k * P, (k + 1) * P) for k in range(4)]
+
+
+# --- tolerance rules, applied once --------------------------------------------------------------
+
+
+def _printed(paper: str, value: float, interp: str, causes=()) -> Outcome:
+    """Numeric claim judged at half a unit of the printed number's last digit."""
+    tol = printed_tolerance(paper)
+    return Outcome(float(paper), float(value), abs(value - float(paper)) <= tol, tol, interp, tuple(causes))
+
+
+def _zero(rule: str, value: float, interp: str, causes=(), paper=0.0) -> Outcome:
+    """A quantity the paper says vanishes, judged by ``rule``."""
+    tol = rule_tolerance(rule)
+    return Outcome(paper, float(value), abs(value) <= tol, tol, interp, tuple(causes))
+
+
+def _exact(paper: str, ours: str, holds: bool, interp: str, causes=()) -> Outcome:
+    """A symbolic, sign or count statement: holds or not, no tolerance."""
+    return Outcome(paper, ours, bool(holds), "exact", interp, tuple(causes))
+
+
+# --- Proposition 1, Table 1, pads ----------------------------------------------------------------
+
+
+def _prop1(ev: Evidence, key: str, var: str) -> Outcome:
+    sym = ev.tables["symmetry"]
+    num = sym[sym.kind == "numeric"]
+    res = dict(zip(num.quantity, num.residual))
+    return _zero(
+        "symmetry", res[key], f"max residual over the Fig. 3 run; motion scale max|{var}| = {res[f'max|{var}(r)|']:.3g}"
+    )
+
+
+@check("prop1_x_even")
+def prop1_x_even(ev):
+    return _prop1(ev, "max|x(r) - x(r_bar)|", "x")
+
+
+@check("prop1_y_odd")
+def prop1_y_odd(ev):
+    return _prop1(ev, "max|y(r) + y(r_bar)|", "y")
+
+
+@check("prop1_theta_odd")
+def prop1_theta_odd(ev):
+    return _prop1(ev, "max|theta(r) + theta(r_bar)|", "theta")
+
+
+@check("table1_unique_choice")
+def table1_unique_choice(ev):
+    sym = ev.tables["symmetry"]
+    valid, paper = valid_choices(sym, "general"), choice_label(PAPER["table1_choice"])
+    others = {p: ", ".join(valid_choices(sym, p)) for p in ("d1=-d2", "d1=d2")}
+    return _exact(
+        paper,
+        "; ".join(valid),
+        valid == [paper],
+        "parity of every drift, push and cross coefficient, general pads. Valid for d1 = -d2: "
+        f"{others['d1=-d2']}; for d1 = d2: {others['d1=d2']} (x, theta vanish for d1 = -d2, their sign is free).",
+    )
+
+
+def _solutions_text(sols: list) -> str:
+    return "; ".join(", ".join(f"{k} = {v}" for k, v in s.items()) for s in sols) or "no solution"
+
+
+@check("pads_y_gait")
+def pads_y_gait(ev):
+    sols = pad_solutions(ev.der, [("x", "push_dphi1"), ("theta", "drift_y"), ("theta", "push_dphi1")])
+    ok = any(s and all(str(k) == "d1" and str(v) == "-d2" for k, v in s.items()) for s in sols)
+    return _exact(
+        "d1 = -d2",
+        _solutions_text(sols),
+        ok,
+        "derived x push = theta drift_y = theta push = 0 identically in phi, solved for (d1, d2). The theta cross "
+        "term does not vanish, as the paper notes; it is harmless from rest.",
+    )
+
+
+@check("pads_x_gait")
+def pads_x_gait(ev):
+    p, box = ev.cfg, np.linspace(-ev.cfg["pad"], ev.cfg["pad"], 21)
+    best = max(
+        ((abs(ev.model.push([0.5], _robot(p, d1, d2).values())[0, 0]), d1, d2) for d1 in box for d2 in box),
+        key=lambda r: r[0],
+    )
+    return _exact(
+        "d1 = d2",
+        f"argmax at d1 = {best[1]:g}, d2 = {best[2]:g}",
+        bool(np.isclose(best[1], best[2])),
+        "|x push| over the box |d_i| <= d at phi = 0.5 rad; derived x push is nu (d1 + d2) sin(phi) / 2M (the paper "
+        "prints mu).",
+    )
+
+
+def _robot(p: dict, d1: float, d2: float):
+    from paperrepro.model.robot import Robot
+
+    return Robot.two_link(M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p["mu"], nu=p["nu"], d1=d1, d2=d2)
+
+
+@check("x_conditions_unsatisfiable")
+def x_conditions_unsatisfiable(ev):
+    sols = pad_solutions(ev.der, [("y", "drift_x"), ("y", "push_dphi1"), ("theta", "drift_x"), ("theta", "push_dphi1")])
+    return _exact(
+        "no solution",
+        _solutions_text(sols),
+        not sols,
+        "y drift_x, y push, theta drift_x, theta push = 0 identically in phi (the theta cross term, never zero, "
+        "left out as in Sec. 4.4.1): the cos(3 phi) parts are L (nu - mu), independent of the pads.",
+    )
+
+
+# --- y-gait (Sec. 4.4) ------------------------------------------------------------------------------
+
+
+@check("y_gait_net_x_theta")
+def y_gait_net_x_theta(ev):
+    y = ev.sims["y_gait"]
+    worst = max(float(np.max(np.abs(y.x))), float(np.max(np.abs(y.theta))))
+    return _zero("symmetry", worst, "max |x|, |theta| over the y-gait, pads d1 = -d, d2 = d")
+
+
+@check("gamma_d_positive")
+def gamma_d_positive(ev):
+    gd = ev.gammas["derived"][0](np.linspace(-np.pi, np.pi, 4097))
+    low = min(ev.cfg["mu"], ev.cfg["nu"]) / ev.cfg["mass"]
+    return _exact(
+        "Gamma_d > 0",
+        f"min Gamma_d = {gd.min():.4g} 1/s over |phi| <= pi",
+        gd.min() > 0,
+        f"derived Gamma_d = (nu c^2 + mu s^2)/M >= min(mu, nu)/M = {low:.4g}.",
+    )
+
+
+@check("locked_exponential_decay")
+def locked_exponential_decay(ev):
+    from paperrepro.setup import y_gait_from
+
+    y, gd = ev.sims["y_gait"], ev.gammas["derived"][0]
+    worst, parts = 0.0, []
+    for a, b in locked_sections(y_gait_from(ev.cfg)):
+        sel = y[(y.t > a + 0.5) & (y.t <= b)]
+        rate, want = exponential_rate(sel.t, sel.dy), float(gd(sel.phi.iloc[0]))
+        worst = max(worst, abs(rate / want - 1))
+        parts.append(
+            f"[{a:g}, {b:g}] s: fitted {rate:.5g}, Gamma_d {want:.5g}, printed {ev.gammas['printed'][0](sel.phi.iloc[0]):.4g}"
+        )
+    tol = rule_tolerance("rate")
+    return Outcome(
+        "rate = Gamma_d", worst, worst <= tol, tol, "relative error of the decay rate of y_dot; " + "; ".join(parts)
+    )
+
+
+def _fig4_boundary(ev, dL: float, ratio: float, which: int) -> float:
+    gp = gamma_p_functions(ev.der)[which]
+    return sign_boundary(lambda ph: gp(ph, dL, ratio), np.pi / 2)
+
+
+@check("fig4_example")
+def fig4_example(ev):
+    ex = PAPER["fig4_example"]
+    derived, printed = (_fig4_boundary(ev, ex["dL"], ex["ratio"], k) for k in (0, 1))
+    return _exact(
+        "phi_allowable < pi/2 exists",
+        "no sign change in (0, pi/2]" if math.isnan(derived) else f"phi_allowable = {derived:.4f} rad",
+        not math.isnan(derived),
+        f"derived Gamma_p at d/L = -1/3, nu/mu = 1/2; the printed Gamma_p gives {printed:.4f} rad.",
+        (_SWAP,),
+    )
+
+
+@check("push_one_signed_dL1")
+def push_one_signed_dL1(ev):
+    p = ev.cfg
+    gp = ev.gammas["derived"][1]
+    bound = sign_boundary(gp, np.pi)
+    top = float(np.max(np.abs(ev.sims["y_gait"].phi)))
+    step = np.pi / 20000
+    ok = bound >= np.pi / 2 - step and top < bound
+    return _exact(
+        "|phi_1| <= pi/2",
+        f"first sign change of Gamma_p at {bound:.4f} rad; y-gait max |phi| = {top:.3g}",
+        ok,
+        f"derived Gamma_p at d/L = {p['pad'] / p['half_length']:g}, nu/mu = {p['nu'] / p['mu']:g}; the printed "
+        f"Gamma_p changes sign at {sign_boundary(ev.gammas['printed'][1], np.pi):.4f} rad.",
+    )
+
+
+def _tau_max(ev, which: str) -> float:
+    lo, hi = sorted((ev.cfg["phi_from"], ev.cfg["phi_to"]))
+    return float(1.0 / ev.gammas[which][0](np.linspace(lo, hi, 2001)).min())
+
+
+@check("y_gait_time_constant")
+def y_gait_time_constant(ev):
+    return _printed(
+        PAPER["y_gait_tau_max"],
+        _tau_max(ev, "derived"),
+        "max of 1/Gamma_d over the y-gait's range of phi, derived Gamma_d = (nu c^2 + mu s^2)/M; the paper prints "
+        f"'Gamma_p <= 2.0' (read as tau_d <= 2 s since T >= 5 tau = 10 s). Printed Gamma_d gives "
+        f"{_tau_max(ev, 'printed'):.4g} s.",
+        (_SWAP,),
+    )
+
+
+@check("y_gait_locked_sufficient")
+def y_gait_locked_sufficient(ev):
+    need = 5 * _tau_max(ev, "derived")
+    return _exact(
+        f"T = {ev.locked:g} s >= 5 tau_d",
+        f"5 tau_d = {need:.3f} s",
+        ev.locked >= need,
+        f"derived Gamma_d (printed: 5 tau_d = {5 * _tau_max(ev, 'printed'):.3f} s).",
+    )
+
+
+@check("y_gait_push_sign")
+def y_gait_push_sign(ev):
+    from paperrepro.setup import y_gait_robot
+
+    y = ev.sims["y_gait"]
+    robot = y_gait_robot(ev.cfg)
+    act = np.abs(y.dphi.to_numpy()) > 1e-6
+    push = push_along(ev.model, robot, y.phi.to_numpy()[act])[:, 1, 0]
+    gam = -drift_along(ev.model, robot, y.phi.to_numpy())[:, 1, 1]
+    ok = (np.all(push < 0) or np.all(push > 0)) and gam.min() > 0
+    return _exact(
+        "Gamma_p < 0, Gamma_d > 0",
+        f"Gamma_p in [{push.min():.3f}, {push.max():.3f}], Gamma_d >= {gam.min():.3f}",
+        ok,
+        "along the active sections (|dphi| > 1e-6); the sign of Gamma_p depends on the unstated orientation "
+        "convention, the one-sign property does not.",
+    )
+
+
+def _reading(ev) -> str:
+    return f"Eq. 17 read as '{ev.cfg['sigmoid']}' with s = {ev.cfg['slope']:g} 1/s"
+
+
+@check("y_gait_net_y")
+def y_gait_net_y(ev):
+    ny = net_motion(ev.sims["y_gait"])["y"]
+    return _printed(
+        PAPER["y_gait_net_y"],
+        abs(ny),
+        f"{_reading(ev)}; our y is {ny:+.4f} (orientation of Fig. 1 unstated: magnitudes compared).",
+        (_SLOPE,),
+    )
+
+
+@check("y_gait_first_half_larger")
+def y_gait_first_half_larger(ev):
+    y, k = ev.sims["y_gait"], ev.cfg["kappa"]
+    a, b = abs(net_motion(y, 0, k)["y"]), abs(net_motion(y, k, 2 * k)["y"])
+    return _exact("|yDa| > |yDb|", f"|yDa| = {a:.4f}, |yDb| = {b:.4f}", a > b, "halves split at t = kappa.")
+
+
+def _drift_halves(ev, which: str) -> tuple[float, float]:
+    y, k = ev.sims["y_gait"], ev.cfg["kappa"]
+    gd = ev.gammas[which][0]
+    return float(np.mean(gd(y.phi[y.t < k]))), float(np.mean(gd(y.phi[y.t >= k])))
+
+
+@check("y_gait_drift_higher_second")
+def y_gait_drift_higher_second(ev):
+    a, b = _drift_halves(ev, "derived")
+    return _exact("higher in the 2nd", f"mean Gamma_d {a:.3f} (1st), {b:.3f} (2nd) 1/s", b > a, "derived Gamma_d.")
+
+
+@check("y_gait_rest_after_locked")
+def y_gait_rest_after_locked(ev):
+    from paperrepro.setup import y_gait_from
+
+    worst = float(locked_rest_ratios(ev.sims["y_gait"], locked_sections(y_gait_from(ev.cfg))).ratio.max())
+    tol = rule_tolerance("rest")
+    return Outcome("at rest", worst, worst <= tol, tol, "worst end/start speed ratio of the y-gait's locked sections.")
+
+
+@check("fig7_y_cycles")
+def fig7_y_cycles(ev):
+    c = ev.sims["y_gait_cycles"]
+    worst = max(float(np.max(np.abs(c.x))), float(np.max(np.abs(c.theta))))
+    moved = abs(net_motion(c)["y"])
+    out = _zero("symmetry", worst, f"max |x|, |theta| over {ev.cfg.get('cycles', '?')} cycles; net y {moved:.4f} m")
+    out.holds = out.holds and moved > rule_tolerance("cancellation")
+    return out
+
+
+# --- drift time constants (Sec. 4.5.2) ------------------------------------------------------------
+
+
+@check("drift_time_constants")
+def drift_time_constants(ev):
+    paper, avg = PAPER["drift_averages"], ev.drift_avg
+    ok = all(abs(abs(avg[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
+    return _exact(
+        ", ".join(f"{k}: {v}" for k, v in paper.items()),
+        ", ".join(f"{k}: {abs(v):.3f}" for k, v in avg.items()),
+        ok,
+        "pads d1 = d2 = d; magnitudes of the diagonal drift terms, periodic trapezoid rule.",
+        (_LABELS,),
+    )
+
+
+def _drift_average(ev, k: str) -> Outcome:
+    return _printed(PAPER["drift_averages"][k], abs(ev.drift_avg[k]), "magnitude, the paper's label.", (_LABELS,))
+
+
+@check("drift_average_x")
+def drift_average_x(ev):
+    return _drift_average(ev, "x")
+
+
+@check("drift_average_y")
+def drift_average_y(ev):
+    return _drift_average(ev, "y")
+
+
+@check("drift_average_theta")
+def drift_average_theta(ev):
+    return _drift_average(ev, "theta")
+
+
+@check("locked_duration")
+def locked_duration(ev):
+    from paperrepro.setup import x_gait_from, y_gait_from
+
+    lr = pd.concat(
+        [
+            locked_rest_ratios(ev.sims["y_gait"], locked_sections(y_gait_from(ev.cfg))).assign(gait="y"),
+            locked_rest_ratios(ev.sims["x_gait"], locked_sections(x_gait_from(ev.cfg))).assign(gait="x"),
+        ]
+    )
+    worst, tol = float(lr.ratio.max()), rule_tolerance("rest")
+    return Outcome(
+        f"at rest after {PAPER['locked_duration']} s",
+        worst,
+        worst <= tol,
+        tol,
+        f"worst end/start speed ratio over {len(lr)} locked sections ({ev.locked:g} s; y-gait worst "
+        f"{lr[lr.gait == 'y'].ratio.max():.2e}, x-gait worst {lr[lr.gait == 'x'].ratio.max():.2e}).",
+        (_LOCK,),
+    )
+
+
+# --- x-gait (Secs. 4.5.3-4.5.4) ----------------------------------------------------------------------
+
+
+@check("x_gait_structure")
+def x_gait_structure(ev):
+    from paperrepro.setup import x_gait_from
+
+    g = x_gait_from(ev.cfg)
+    locked = locked_sections(g)
+    held = [g.at(0.5 * (a + b))[0] for a, b in locked]
+    nonzero = [abs(v) for v in held if abs(v) > 1e-9]
+    ok = len(g.active_intervals()) == 8 and len(locked) == 8 and np.ptp(nonzero) <= 1e-9
+    return _exact(
+        "8 active, 8 locked, equal |phi|",
+        f"{len(g.active_intervals())} active, {len(locked)} locked, held phi {', '.join(f'{v:.3g}' for v in held)}",
+        ok,
+        "Eq. 30 from the configuration; locked values at the sections' midpoints.",
+    )
+
+
+@check("x_gait_theta_restored_60")
+def x_gait_theta_restored_60(ev):
+    a, b, _, _ = ev.x_segments()
+    return _zero("cancellation", a["theta"] + b["theta"], _reading(ev), (_LOCK,))
+
+
+@check("x_gait_translated_at_60")
+def x_gait_translated_at_60(ev):
+    a, b, _, _ = ev.x_segments()
+    x, P = ev.sims["x_gait"], ev.cfg["x_period"]
+    straight = abs(float(x.phi.iloc[int(np.argmin(np.abs(x.t - 2 * P)))]))
+    tol = rule_tolerance("cancellation")
+    ok = abs(a["x"] + b["x"]) > tol and abs(a["y"] + b["y"]) > tol and straight <= 1e-9
+    return _exact(
+        "x, y != 0, phi = 0",
+        f"x {a['x'] + b['x']:.4f}, y {a['y'] + b['y']:.4f}, phi {straight:.1e}",
+        ok,
+        "net motion over [0, 2P]; nonzero = beyond the cancellation tolerance.",
+    )
+
+
+@check("x_gait_identity_x")
+def x_gait_identity_x(ev):
+    a, b, c, d = ev.x_segments()
+    return _zero("cancellation", a["x"] + b["x"] - c["x"] - d["x"], "residual of the identity", (_LOCK,))
+
+
+@check("x_gait_identity_y")
+def x_gait_identity_y(ev):
+    a, b, c, d = ev.x_segments()
+    return _zero("cancellation", a["y"] + b["y"] + c["y"] + d["y"], "residual of the identity", (_LOCK,))
+
+
+@check("x_gait_identity_theta")
+def x_gait_identity_theta(ev):
+    _, _, c, d = ev.x_segments()
+    return _zero("cancellation", c["theta"] + d["theta"], "residual of the identity", (_LOCK,))
+
+
+@check("x_gait_net_x")
+def x_gait_net_x(ev):
+    return _printed(PAPER["x_gait_net_x"], net_motion(ev.sims["x_gait"])["x"], f"{_reading(ev)}.", (_SLOPE,))
+
+
+@check("x_gait_net_y")
+def x_gait_net_y(ev):
+    return _zero("cancellation", net_motion(ev.sims["x_gait"])["y"], f"{_reading(ev)}.", (_LOCK,))
+
+
+@check("x_gait_net_theta")
+def x_gait_net_theta(ev):
+    return _zero("cancellation", net_motion(ev.sims["x_gait"])["theta"], f"{_reading(ev)}.", (_LOCK,))
+
+
+@check("fig11_x_cycles")
+def fig11_x_cycles(ev):
+    n = net_motion(ev.sims["x_gait_cycles"])
+    worst = max(abs(n["y"]), abs(n["theta"]))
+    out = _zero("cancellation", worst, f"max(|net y|, |net theta|) after the cycles; net x {n['x']:.4f} m", (_LOCK,))
+    out.holds = out.holds and abs(n["x"]) > rule_tolerance("cancellation")
+    return out
+
+
+# --- roller racer (Sec. 4.6), three links (Sec. 5) -----------------------------------------------------
+
+
+def _distance(df: pd.DataFrame) -> float:
+    n = net_motion(df)
+    return math.hypot(n["x"], n["y"])
+
+
+@check("roller_y_gait_no_motion")
+def roller_y_gait_no_motion(ev):
+    scale = _distance(ev.sims["y_gait"])
+    tol = rule_tolerance("no_motion") * scale
+    dist = _distance(ev.sims["roller_y_gait"])
+    return Outcome(0.0, dist, dist <= tol, tol, f"penalty model; viscous robot's distance {scale:.3f} m.")
+
+
+@check("roller_x_gait_larger")
+def roller_x_gait_larger(ev):
+    r, v = _distance(ev.sims["roller_x_gait"]), _distance(ev.sims["x_gait"])
+    return _exact("larger", f"{r:.4g} m vs {v:.4g} m", r > v, "net distance at the gait's end.")
+
+
+@check("three_link_verified")
+def three_link_verified(ev):
+    t = ev.tables["three_link_summary"]
+    holds = t.holds.astype(str).eq("True")
+    bad = "; ".join(t.quantity[~holds]) or "none"
+    return _exact("verified", f"{int(holds.sum())} of {len(t)} checks hold", bool(holds.all()), f"failing: {bad}.")
+
+
+@check("roller_exact_y_gait_no_motion")
+def roller_exact_y_gait_no_motion(ev):
+    return _zero("integrator", _distance(ev.sims["roller_exact_y_gait"]), "exact no-slip model, net distance (m).")
+
+
+@check("roller_penalty_is_roller_racer_x")
+def roller_penalty_is_roller_racer_x(ev):
+    ex, pe = ev.sims["roller_exact_x_gait"], ev.sims["roller_x_gait"]
+    gap = math.hypot(ex.x.iloc[-1] - pe.x.iloc[-1], ex.y.iloc[-1] - pe.y.iloc[-1])
+    return _zero("model_gap", gap, "end-position gap, penalty vs exact model (m).", (_ROLLER,))
+
+
+@check("roller_x_gait_at_rest")
+def roller_x_gait_at_rest(ev):
+    ex = ev.sims["roller_exact_x_gait"]
+    speed = float(np.hypot(ex.dx.iloc[-1], ex.dy.iloc[-1]))
+    return _zero("integrator", speed, "exact model end speed (m/s).", (_ROLLER,))
+
+
+# --- which expression the paper's numbers follow (findings) --------------------------------------------
+
+
+def _follows(paper: str, printed: float, derived: float, unit: str) -> Outcome:
+    tol = printed_tolerance(paper)
+    p_ok, d_ok = abs(printed - float(paper)) <= tol, abs(derived - float(paper)) <= tol
+    which = {(True, False): "the printed", (False, True): "the derived", (True, True): "both"}.get(
+        (p_ok, d_ok), "neither"
+    )
+    return Outcome(
+        float(paper),
+        float(printed),
+        p_ok,
+        tol,
+        f"printed expression gives {printed:.4g} {unit}, derived {derived:.4g} {unit}: the paper's number follows "
+        f"{which} expression (reproduced = the printed expression gives it).",
+    )
+
+
+@check("printed_y_gait_time_constant")
+def printed_y_gait_time_constant(ev):
+    return _follows(PAPER["y_gait_tau_max"], _tau_max(ev, "printed"), _tau_max(ev, "derived"), "s")
+
+
+@check("printed_fig4_example")
+def printed_fig4_example(ev):
+    ex = PAPER["fig4_example"]
+    derived, printed = (_fig4_boundary(ev, ex["dL"], ex["ratio"], k) for k in (0, 1))
+    return _exact(
+        "phi_allowable < pi/2 exists",
+        f"printed: {printed:.4f} rad; derived: " + ("none" if math.isnan(derived) else f"{derived:.4f} rad"),
+        not math.isnan(printed),
+        "the example's boundary exists with the printed Gamma_p (acos(sqrt(2/3)) = 0.6155 rad) and not with the "
+        "derived one: the example follows the printed (misprinted) Gamma_p.",
+    )
+
+
+@check("printed_y_gait_net_y")
+def printed_y_gait_net_y(ev):
+    from paperrepro.setup import y_gait_from
+
+    g = y_gait_from(ev.cfg)
+    printed, derived = (abs(y_equation_net(g, *ev.gammas[k])) for k in ("printed", "derived"))
+    return _follows(PAPER["y_gait_net_y"], printed, derived, "m")
+
+
+@check("printed_drift_averages")
+def printed_drift_averages_row(ev):
+    paper, pr = PAPER["drift_averages"], printed_drift_averages(ev.cfg)
+    direct = all(abs(abs(pr[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
+    return _exact(
+        ", ".join(f"{k}: {v}" for k, v in paper.items()),
+        "printed A_D: " + ", ".join(f"{k}: {abs(v):.3f}" for k, v in pr.items()),
+        direct,
+        "derived: " + ", ".join(f"{k}: {abs(v):.3f}" for k, v in ev.drift_avg.items()) + ". The paper's set of values "
+        "is the derived one with x and theta labels swapped, not the printed A_D's.",
+    )
+
+
+@check("printed_drift_higher_second")
+def printed_drift_higher_second(ev):
+    a, b = _drift_halves(ev, "printed")
+    return _exact(
+        "higher in the 2nd",
+        f"printed Gamma_d: {a:.3f} (1st), {b:.3f} (2nd) 1/s",
+        b > a,
+        "the statement follows the derived Gamma_d.",
+    )
+
+
+# --- assembling the table ---------------------------------------------------------------------------------
+
+
+def _row(spec, out: Outcome) -> dict:
+    pv, rv = out.paper_value, out.reproduced_value
+    numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (pv, rv))
+    abs_err = abs(rv - pv) if numeric else np.nan
+    return {
+        "claim_id": spec.claim_id,
+        "section": spec.section,
+        "description": spec.description,
+        "paper_value": pv,
+        "reproduced_value": rv,
+        "abs_error": abs_err,
+        "rel_error": abs_err / abs(pv) if numeric and pv != 0 else np.nan,
+        "tolerance": f"{out.tolerance:g} ({spec.rule})" if isinstance(out.tolerance, float) else out.tolerance,
+        "status": "reproduced" if out.holds else "not_reproduced",
+        "interpretation": out.interpretation,
+        "kind": spec.kind,
+        "measure": spec.measure,
+        "cause": "",
+    }
+
+
+def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Every catalogued claim whose inputs are present, with causes assigned.
 
     Returns
     -------
-    pandas.DataFrame
-        Columns :data:`CLAIM_COLUMNS`.
+    claims, causes : pandas.DataFrame
+        Columns :data:`CLAIM_COLUMNS` and :data:`CAUSE_COLUMNS`.
     """
-    import sympy as sp
-
-    from paperrepro.model.tables import coefficient_table
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-
-    der, model, cfg, sims, sym = (inputs[k] for k in ("der", "model", "cfg", "sims", "symmetry"))
-    claims: list[Claim] = []
-    reading = f"Eq. 17 read as '{cfg['sigmoid']}' with s = {cfg['slope']:g} 1/s"
-
-    # --- Proposition 1 (Fig. 3) ---------------------------------------------------------
-    res = dict(zip(sym.loc[sym.kind == "numeric", "quantity"], sym.loc[sym.kind == "numeric", "residual"]))
-    tol_parity = 1e-9
-    scale = {"x": res["max|x(r)|"], "y": res["max|y(r)|"], "theta": res["max|theta(r)|"]}
-    for cid, key, var, what in [
-        ("prop1_x_even", "max|x(r) - x(r_bar)|", "x", "x(r_bar) = x(r)"),
-        ("prop1_y_odd", "max|y(r) + y(r_bar)|", "y", "y(r_bar) = -y(r)"),
-        ("prop1_theta_odd", "max|theta(r) + theta(r_bar)|", "theta", "theta(r_bar) = -theta(r)"),
-    ]:
-        claims.append(
-            _numeric(
-                cid,
-                "Prop. 1, Fig. 3",
-                f"{what} for the Fig. 3 input and its reverse (max residual)",
-                0.0,
-                res[key],
-                tol_parity,
-                f"residual over the whole run; motion scale max|{var}| = {scale[var]:.3g}. Tolerance 1e-9: "
-                "integrator error, the symmetry is exact (mirror image of the robot).",
-            )
-        )
-
-    # --- Table 1 ------------------------------------------------------------------------
-    valid = valid_choices(sym, "general")
-    paper_choice = choice_label(PAPER["table1_choice"])
-    others = {p: valid_choices(sym, p) for p in ("d1=-d2", "d1=d2")}
-    claims.append(
-        Claim(
-            "table1_unique_choice",
-            "Sec. 4.3, Table 1",
-            "the only sign choice consistent with Eq. 16",
-            paper_choice,
-            "; ".join(valid),
-            "exact",
-            "reproduced" if valid == [paper_choice] else "not_reproduced",
-            "checked symbolically for general pads (every drift, push and cross coefficient's parity). "
-            f"For d1 = -d2 the valid choices are {', '.join(others['d1=-d2'])}; for d1 = d2: "
-            f"{', '.join(others['d1=d2'])} (x and theta vanish identically for d1 = -d2, so their sign is free).",
-        )
+    rows, candidates = [], {}
+    for spec in CLAIMS:
+        if not all(ev.has(r) for r in spec.reads):
+            continue
+        out = CHECKS[spec.claim_id](ev)
+        rows.append(_row(spec, out))
+        candidates[spec.claim_id] = out.causes
+    claims = pd.DataFrame(rows, columns=CLAIM_COLUMNS)
+    found = {c["cause_id"]: c for c in (detect(ev) for detect in CAUSE_DETECTORS) if c}
+    explained: dict[str, list[str]] = {k: [] for k in found}
+    for i, r in claims.iterrows():
+        hit = next((c for c in candidates[r.claim_id] if c in found), "") if r.status == "not_reproduced" else ""
+        claims.at[i, "cause"] = hit
+        if hit:
+            explained[hit].append(r.claim_id)
+    causes = pd.DataFrame(
+        [found[k] | {"claims": "; ".join(v)} for k, v in explained.items() if v], columns=CAUSE_COLUMNS
     )
-
-    # --- Pads (Eqs. 25, 29) ---------------------------------------------------------------
-    gen = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "general")}
-    sym_d1, sym_d2 = sp.symbols("d1 d2", real=True)
-    conds = [gen[("x", "push_dphi1")], gen[("theta", "drift_y")], gen[("theta", "push_dphi1")]]
-    sols = sp.solve([sp.numer(sp.together(c)) for c in conds], [sym_d1, sym_d2], dict=True)
-    sols_txt = "; ".join(", ".join(f"{k} = {v}" for k, v in s.items()) for s in sols)
-    is_sym = any(sp.simplify(s.get(sym_d1, sym_d1) + s.get(sym_d2, sym_d2)) == 0 for s in sols)
-    claims.append(
-        Claim(
-            "pads_y_gait",
-            "Eq. 25",
-            "d1 = -d2 nulls the x push, theta push and theta drift_y terms",
-            "d1 = -d2",
-            sols_txt,
-            "exact",
-            "reproduced" if is_sym else "not_reproduced",
-            "solved x push = theta drift_y = theta push = 0 for (d1, d2) with the derived terms. The theta cross "
-            "term (dphi * dtheta) does not vanish, as the paper notes; it is harmless from rest.",
-        )
-    )
-    p = {k: cfg[k] for k in ("mass", "inertia", "half_length", "mu", "nu", "pad")}
-    box = np.linspace(-p["pad"], p["pad"], 41)
-    xpush = sp.lambdify(
-        (sym_d1, sym_d2, der.phi[0]),
-        gen[("x", "push_dphi1")].subs(
-            {
-                sp.Symbol(sym, positive=True): p[key]
-                for sym, key in (("M", "mass"), ("J", "inertia"), ("L", "half_length"), ("mu", "mu"), ("nu", "nu"))
-            }
-        ),
-        "numpy",
-    )
-    D1, D2 = np.meshgrid(box, box, indexing="ij")
-    mag = np.abs(xpush(D1, D2, 0.5))
-    i, j = np.unravel_index(np.argmax(mag), mag.shape)
-    claims.append(
-        Claim(
-            "pads_x_gait",
-            "Eq. 29",
-            "d1 = d2 maximises the x push term over |d_i| <= d",
-            "d1 = d2",
-            f"argmax at d1 = {D1[i, j]:g}, d2 = {D2[i, j]:g}",
-            "exact",
-            "reproduced" if np.isclose(D1[i, j], D2[i, j]) else "not_reproduced",
-            "derived x push is proportional to nu (d1 + d2) sin(phi) (the paper prints mu); maximised on the "
-            "box |d_i| <= d at d1 = d2 = +-d, evaluated at phi = 0.5 rad.",
-        )
-    )
-
-    # --- y-gait ---------------------------------------------------------------------------
-    y = sims["y_gait"]
-    ny = net_motion(y)
-    claims.append(
-        _numeric(
-            "y_gait_net_y",
-            "Sec. 4.4.3",
-            "net y of the y-gait (Eq. 27), |y(30) - y(0)|",
-            PAPER["y_gait_net_y"],
-            ny["y"],
-            PRINT_TOL[3],
-            f"{reading}. Sign: our y is {ny['y']:+.4f}; the paper's Fig. 1 orientation (which link is link 1, "
-            "sense of phi) is not stated, so magnitudes are compared. Tolerance: half a unit of the last printed "
-            "digit. See sensitivity.csv (reading of Eq. 17, s) for how this moves.",
-            compare_abs=True,
-        )
-    )
-    drift_xt = max(float(np.max(np.abs(y.x))), float(np.max(np.abs(y.theta))))
-    claims.append(
-        _numeric(
-            "y_gait_net_x_theta",
-            "Sec. 4.4",
-            "x and theta stay 0 during the y-gait (max |x|, |theta|)",
-            0.0,
-            drift_xt,
-            1e-9,
-            "pads d1 = -d, d2 = d; exact zero forcing, tolerance = integrator error.",
-        )
-    )
-    ha, hb = net_motion(y, 0, cfg["kappa"]), net_motion(y, cfg["kappa"], 2 * cfg["kappa"])
-    claims.append(
-        Claim(
-            "y_gait_first_half_larger",
-            "Sec. 4.4.4",
-            "|y Delta_a| > |y Delta_b| (drift higher in the 2nd half)",
-            "|yDa| > |yDb|",
-            f"|yDa| = {abs(ha['y']):.4f}, |yDb| = {abs(hb['y']):.4f}",
-            "exact",
-            "reproduced" if abs(ha["y"]) > abs(hb["y"]) else "not_reproduced",
-            "halves split at t = kappa (15 s).",
-        )
-    )
-    ry = y_gait_robot(p)
-    drift_y = drift_along(model, ry, y.phi.to_numpy())[:, 1, 1]
-    gam_d = -drift_y
-    tau_max = float(1.0 / gam_d.min())
-    claims.append(
-        Claim(
-            "y_gait_time_constant",
-            "Sec. 4.4.3",
-            "largest time constant 1/Gamma_d along the y-gait <= 2 s, so 10 s locked sections (5 tau) suffice",
-            PAPER["y_gait_tau_max"],
-            tau_max,
-            "<= 2.0",
-            "reproduced" if tau_max <= PAPER["y_gait_tau_max"] else "not_reproduced",
-            "paper prints 'Gamma_p <= 2.0' (read as the time-constant bound tau_d <= 2 s, since T >= 5 tau = 10 s); "
-            "derived Gamma_d = (mu s^2 + nu c^2)/M.",
-        )
-    )
-    push_y = push_along(model, ry, y.phi.to_numpy())[:, 1, 0]
-    act = np.abs(y.dphi.to_numpy()) > 1e-6
-    one_sign = bool(np.all(push_y[act] < 0) or np.all(push_y[act] > 0))
-    claims.append(
-        Claim(
-            "y_gait_push_sign",
-            "Sec. 4.4.3",
-            "Gamma_p keeps one sign and Gamma_d > 0 for the whole y-gait",
-            "Gamma_p < 0, Gamma_d > 0",
-            f"Gamma_p in [{push_y[act].min():.3f}, {push_y[act].max():.3f}], Gamma_d >= {gam_d.min():.3f}",
-            "exact",
-            "reproduced" if one_sign and gam_d.min() > 0 else "not_reproduced",
-            "derived Gamma_p along the active sections (|dphi| > 1e-6). The paper says negative; the sign depends "
-            "on the unstated orientation convention, the one-sign property does not.",
-        )
-    )
-
-    # --- drift time constants (Sec. 4.5.2) ---------------------------------------------------
-    rx = x_gait_robot(p)
-    avg = drift_averages(model, rx)
-    tol_avg = PRINT_TOL[2]
-    paper_avg = PAPER["drift_averages"]
-    direct = all(abs(abs(avg[k]) - paper_avg[k]) <= tol_avg for k in FIBER)
-    perm = sorted(abs(v) for v in avg.values())
-    as_set = all(abs(a - b) <= tol_avg for a, b in zip(perm, sorted(paper_avg.values())))
-    claims.append(
-        Claim(
-            "drift_time_constants",
-            "Sec. 4.5.2",
-            "averages of the drift terms over |phi| <= pi (x, y, theta)",
-            "x: 3.91, y: 0.75, theta: 0.75",
-            ", ".join(f"{k}: {abs(v):.3f}" for k, v in avg.items()),
-            tol_avg,
-            "reproduced" if direct else "not_reproduced",
-            "pads d1 = d2 = d; magnitudes of the diagonal drift terms, periodic trapezoid rule. "
-            + (
-                "The values match the paper's only with the labels permuted: 3.91 is the theta average and 0.75 "
-                "the x and y averages."
-                if as_set and not direct
-                else ""
-            ),
-        )
-    )
-    for k in FIBER:
-        claims.append(
-            _numeric(
-                f"drift_average_{k}",
-                "Sec. 4.5.2",
-                f"average {k} drift term over |phi| <= pi (1/s)",
-                paper_avg[k],
-                avg[k],
-                tol_avg,
-                "magnitude compared; the paper's label for this entry. "
-                "Tolerance: half a unit of the last printed digit.",
-                compare_abs=True,
-            )
-        )
-
-    # --- locked duration ------------------------------------------------------------------------
-    x = sims["x_gait"]
-    lr = pd.concat(
-        [
-            locked_rest_ratios(y, locked_sections(y_gait_from(cfg))).assign(gait="y"),
-            locked_rest_ratios(x, locked_sections(x_gait_from(cfg))).assign(gait="x"),
-        ]
-    )
-    worst = float(lr.ratio.max())
-    target = math.exp(-5)
-    locked_len = cfg["kappa"] - (cfg["active_end"] - cfg["active_start"])
-    claims.append(
-        Claim(
-            "locked_duration",
-            "Sec. 4.5.2",
-            f"a {locked_len:g} s locked section lets the robot come to rest "
-            "(speed falls below exp(-5) of its value at the start of the section)",
-            f"at rest after {PAPER['locked_duration']:g} s",
-            worst,
-            f"ratio <= exp(-5) = {target:.4f}",
-            "reproduced" if worst <= target else "not_reproduced",
-            f"worst end/start speed ratio over the {len(lr)} locked sections of both gaits "
-            f"(y-gait worst {lr[lr.gait == 'y'].ratio.max():.2e}, x-gait worst {lr[lr.gait == 'x'].ratio.max():.2e}). "
-            "Five time constants (exp(-5)) is the paper's own criterion (Sec. 4.4.2).",
-        )
-    )
-
-    # --- x-gait ---------------------------------------------------------------------------------
-    nx = net_motion(x)
-    interp_x = (
-        f"{reading}; pads d1 = d2 = d. Tolerance: half a unit of the last printed digit; a printed 0 is "
-        "the paper's exact-cancellation argument, so the residual is compared with 5e-4 as well."
-    )
-    claims.append(
-        _numeric(
-            "x_gait_net_x",
-            "Sec. 4.5.4",
-            "net x of the x-gait (Eq. 30)",
-            PAPER["x_gait_net_x"],
-            nx["x"],
-            PRINT_TOL[3],
-            interp_x,
-        )
-    )
-    claims.append(
-        _numeric(
-            "x_gait_net_y",
-            "Sec. 4.5.4",
-            "net y of the x-gait",
-            PAPER["x_gait_net_y"],
-            nx["y"],
-            PRINT_TOL[3],
-            interp_x + " The residual comes from the robot not being fully at rest at "
-            "the section ends; see the locked-duration sensitivity.",
-        )
-    )
-    claims.append(
-        _numeric(
-            "x_gait_net_theta",
-            "Sec. 4.5.4",
-            "net theta of the x-gait",
-            PAPER["x_gait_net_theta"],
-            nx["theta"],
-            PRINT_TOL[3],
-            interp_x,
-        )
-    )
-    th60 = net_motion(x, 0, 2 * cfg["x_period"])["theta"]
-    claims.append(
-        _numeric(
-            "x_gait_theta_restored_60",
-            "Sec. 4.5.4",
-            "theta(60 s) - theta(0) = 0 (orientation restored after the first two subsections)",
-            0.0,
-            th60,
-            PRINT_TOL[3],
-            interp_x,
-        )
-    )
-
-    # --- roller racer ------------------------------------------------------------------------------
-    if "roller_y_gait" in sims:
-        ry_net = net_motion(sims["roller_y_gait"])
-        dist = math.hypot(ry_net["x"], ry_net["y"])
-        tol = 0.01 * abs(ny["y"])
-        claims.append(
-            _numeric(
-                "roller_y_gait_no_motion",
-                "Sec. 4.6, Fig. 12a",
-                "roller racer: no net motion for the y-gait (net distance, m)",
-                0.0,
-                dist,
-                tol,
-                f"penalty model mu = {cfg['roller_mu']:g}, nu = {cfg['roller_nu']:g}. 'No motion' judged against "
-                f"the viscous robot: tolerance 1% of its |y Delta| = {abs(ny['y']):.3f} m.",
-            )
-        )
-    if "roller_x_gait" in sims:
-        rx_df = sims["roller_x_gait"]
-        rx_net = net_motion(rx_df)
-        d_roll, d_visc = math.hypot(rx_net["x"], rx_net["y"]), math.hypot(nx["x"], nx["y"])
-        end_speed = float(np.hypot(rx_df.dx.iloc[-1], rx_df.dy.iloc[-1]))
-        claims.append(
-            Claim(
-                "roller_x_gait_larger",
-                "Sec. 4.6, Fig. 12b",
-                "roller racer moves further than the viscous robot under the x-gait",
-                "larger",
-                f"{d_roll:.4g} m vs {d_visc:.4g} m",
-                "exact",
-                "reproduced" if d_roll > d_visc else "not_reproduced",
-                f"net distance at t = {rx_df.t.iloc[-1]:g} s. The roller racer is not at rest then (speed "
-                f"{end_speed:.3g} m/s: nothing dissipates along its wheels), so its 'net motion' depends on when "
-                "it is measured; see the roller-racer section.",
-            )
-        )
-    if "roller_exact_y_gait" in sims:
-        e = net_motion(sims["roller_exact_y_gait"])
-        claims.append(
-            _numeric(
-                "roller_exact_y_gait_no_motion",
-                "Sec. 4.6, Fig. 12a",
-                "exact no-slip roller racer: no net motion for the y-gait (net distance, m)",
-                0.0,
-                math.hypot(e["x"], e["y"]),
-                1e-6,
-                "exact nonholonomic model (v_perp = 0 at both pads); tolerance 1e-6 m, integrator level.",
-            )
-        )
-    if "roller_exact_x_gait" in sims and "roller_x_gait" in sims:
-        ex, pe = sims["roller_exact_x_gait"], sims["roller_x_gait"]
-        gap = math.hypot(ex.x.iloc[-1] - pe.x.iloc[-1], ex.y.iloc[-1] - pe.y.iloc[-1])
-        claims.append(
-            _numeric(
-                "roller_penalty_is_roller_racer_x",
-                "Sec. 4.6",
-                "the penalty model (nu = "
-                f"{cfg['roller_nu']:g}) stands for the roller racer under the x-gait: end-position gap to the "
-                "exact no-slip model (m)",
-                0.0,
-                gap,
-                1e-2,
-                "implicit in the paper's use of nu = 10000. Tolerance 1e-2 m. See the convergence study: the "
-                "gap shrinks as nu grows only on short horizons.",
-            )
-        )
-        speed = float(np.hypot(ex.dx.iloc[-1], ex.dy.iloc[-1]))
-        claims.append(
-            _numeric(
-                "roller_x_gait_at_rest",
-                "Sec. 4.6, Fig. 12b",
-                "the roller racer is at rest at the end of the "
-                "x-gait, so its end position is a net motion (exact model end speed, m/s)",
-                0.0,
-                speed,
-                1e-6,
-                "implicit in the paper treating the end position as net motion; the exact roller racer keeps "
-                "its kinetic energy in locked sections (no dissipation), so it cannot come to rest.",
-            )
-        )
-    out = pd.DataFrame([c.row() for c in claims], columns=CLAIM_COLUMNS)
-    return _mark_parameter_dependence(out, inputs.get("paper_parameters", {}))
-
-
-# Claims whose paper value holds only for the paper's parameters -> which config keys matter.
-DEPENDS_ON = {
-    "y_gait_net_y": (
-        "mass",
-        "inertia",
-        "half_length",
-        "mu",
-        "nu",
-        "pad",
-        "sigmoid",
-        "slope",
-        "active_start",
-        "active_end",
-        "phi_from",
-        "phi_to",
-        "kappa",
-    ),
-    "x_gait_net_x": (
-        "mass",
-        "inertia",
-        "half_length",
-        "mu",
-        "nu",
-        "pad",
-        "sigmoid",
-        "slope",
-        "active_start",
-        "active_end",
-        "phi_from",
-        "phi_to",
-        "kappa",
-        "x_period",
-    ),
-    "drift_time_constants": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
-    "drift_average_x": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
-    "drift_average_y": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
-    "drift_average_theta": ("mass", "inertia", "half_length", "mu", "nu", "pad"),
-    "y_gait_time_constant": ("mass", "mu", "nu", "phi_to"),
-    "locked_duration": (
-        "mass",
-        "inertia",
-        "half_length",
-        "mu",
-        "nu",
-        "pad",
-        "active_start",
-        "active_end",
-        "kappa",
-        "x_period",
-        "phi_to",
-    ),
-}
+    return _mark_parameter_dependence(claims, differing or {}), causes
 
 
 def _mark_parameter_dependence(df: pd.DataFrame, differing: dict) -> pd.DataFrame:
-    """Claims whose paper value assumes parameters this run changed become ``qualitative``."""
-    if not differing:
-        return df
+    """Claims whose paper value assumes parameters this run changed become ``qualitative`` (not judged)."""
+    from paperrepro.catalogue.claims import spec
+
     df = df.copy()
     for i, cid in enumerate(df.claim_id):
-        keys = [k for k in DEPENDS_ON.get(cid, ()) if k in differing]
-        if keys and df.at[i, "status"] != "qualitative":
-            changed = ", ".join(
-                f"{k} = {differing[k][0]:g} (paper {differing[k][1]:g})"
-                if isinstance(differing[k][0], float)
-                else f"{k} = {differing[k][0]} (paper {differing[k][1]})"
-                for k in keys
-            )
-            df.at[i, "interpretation"] = (
-                f"paper value assumes the paper's parameters; this run changes {changed}, so it is shown for "
-                f"comparison, not judged (status without the change: {df.at[i, 'status']}). "
-                + df.at[i, "interpretation"]
-            )
-            df.at[i, "status"] = "qualitative"
+        keys = [k for k in spec(cid).depends if k in differing]
+        if not keys or df.at[i, "status"] == "qualitative":
+            continue
+        changed = ", ".join(f"{k} = {differing[k][0]} (paper {differing[k][1]})" for k in keys)
+        df.at[i, "interpretation"] = (
+            f"paper value assumes the paper's parameters; this run changes {changed}, so it is shown for comparison, "
+            f"not judged (status without the change: {df.at[i, 'status']}). " + df.at[i, "interpretation"]
+        )
+        df.at[i, "status"], df.at[i, "cause"] = "qualitative", ""
     return df
 
 
-CLAIM_EXPERIMENTS = ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
+# --- causes, found from the evidence ----------------------------------------------------------------------
+
+
+def _cause(cause_id: str, description: str, evidence: str) -> dict:
+    return {"cause_id": cause_id, "description": description, "evidence": evidence}
+
+
+def _labels_swapped(ev: Evidence) -> dict | None:
+    """The drift averages match the paper's only as a set: the printed labels are permuted."""
+    paper, avg = PAPER["drift_averages"], ev.drift_avg
+    tol = max(printed_tolerance(v) for v in paper.values())
+    ours, theirs = sorted(abs(v) for v in avg.values()), sorted(float(v) for v in paper.values())
+    same_set = all(abs(a - b) <= tol for a, b in zip(ours, theirs))
+    direct = all(abs(abs(avg[k]) - float(paper[k])) <= tol for k in FIBER)
+    if not same_set or direct:
+        return None
+    big = max(avg, key=lambda k: abs(avg[k]))
+    return _cause(
+        _LABELS,
+        f"the printed drift averages are ours with the labels permuted: {abs(avg[big]):.3f} is the {big} average, "
+        f"0.75 the others (paper: x 3.91, y = theta 0.75)",
+        "analyse/sensitivity.csv rows factor='none (robot only)', quantity=drift_average_*; claims.csv "
+        "drift_average_* (sorted values agree)",
+    )
+
+
+def _locking_too_short(ev: Evidence) -> dict | None:
+    """The x-gait's residuals decay with the locked duration and vanish in the long-rest limit."""
+    from paperrepro.studies.sensitivity import residual_decay_rate
+
+    sens = ev.tables.get("sensitivity")
+    if sens is None:
+        return None
+    tol = rule_tolerance("cancellation")
+    d = sens[(sens.factor == "locked_duration") & sens.quantity.isin(["x_gait_net_y", "x_gait_net_theta"])]
+    d = d.assign(value=d.value.astype(float))
+    longest = d[d.value == d.value.max()]
+    base = d[np.isclose(d.value, ev.locked)]
+    if longest.empty or not (longest.result.abs() <= tol).all() or (base.result.abs() <= tol).all():
+        return None
+    rate = residual_decay_rate(sens, "x_gait_net_y")
+    need = ev.locked + math.log(float(base.result.abs().max()) / tol) / rate if rate > 0 and len(base) else math.nan
+    return _cause(
+        _LOCK,
+        f"{ev.locked:g} s of locking is too short for the x-gait: its y, theta residuals decay as exp(-{rate:.3f} t) "
+        f"with the locked duration (time constant {1 / rate:.2f} s), fall below 5e-4 only after ~{need:.0f} s and are "
+        f"{float(longest.result.abs().max()):.1e} at {longest.value.iloc[0]:g} s: the paper's cancellation argument "
+        "holds in the long-rest limit",
+        "analyse/sensitivity.csv rows factor=locked_duration, quantity=x_gait_net_y and x_gait_net_theta",
+    )
+
+
+def _printed_swap(ev: Evidence) -> dict | None:
+    """The erratum shows the printed Eq. 26 with mu and nu swapped."""
+    err = ev.tables.get("erratum")
+    if err is None:
+        return None
+    rows = err[(err.location == "Eq. 26") & ~err.agrees.astype(str).eq("True") & err.note.str.contains("mu and nu")]
+    if rows.empty:
+        return None
+    return _cause(
+        _SWAP,
+        "the paper's Eq. 26 is printed with mu and nu swapped (Gamma_p also with s^2 and c^2 swapped), and its "
+        "numbers follow the misprint: min Gamma_d = mu/M = 0.5 at phi = 0 gives its 2.0 s",
+        "derive/erratum.csv rows location='Eq. 26', term=" + ", ".join(rows.term) + "; claims.csv printed_* rows",
+    )
+
+
+def _crossings(d: pd.DataFrame, target: float) -> list[float]:
+    s, v = d.value.astype(float).to_numpy(), d.result.to_numpy() - target
+    return [
+        float(s[i] - v[i] * (s[i + 1] - s[i]) / (v[i + 1] - v[i])) for i in range(len(s) - 1) if v[i] * v[i + 1] <= 0
+    ]
+
+
+def _slope_unmatched(ev: Evidence) -> dict | None:
+    """No slope s of the sensitivity grid gives both printed distances."""
+    sens = ev.tables.get("sensitivity")
+    if sens is None:
+        return None
+    q = {
+        k: sens[(sens.factor == "s") & (sens.quantity == k)].sort_values("value", key=lambda c: c.astype(float))
+        for k in ("y_gait_net_y", "x_gait_net_x")
+    }
+    if any(len(v) < 2 for v in q.values()):
+        return None
+    sy = _crossings(q["y_gait_net_y"], float(PAPER["y_gait_net_y"]))
+    sx = _crossings(q["x_gait_net_x"], float(PAPER["x_gait_net_x"]))
+    grid = q["y_gait_net_y"].value.astype(float).to_numpy()
+
+    def at(name, s):
+        return float(np.interp(s, grid, q[name].result.to_numpy()))
+
+    tol = printed_tolerance(PAPER["y_gait_net_y"])
+    if any(abs(at("x_gait_net_x", s) - float(PAPER["x_gait_net_x"])) <= tol for s in sy):
+        return None
+    y_txt = ", ".join(f"{s:.2f}" for s in sy) or "none on the grid"
+    x_txt = ", ".join(f"{s:.2f}" for s in sx) or "none on the grid"
+    xy = ", ".join(f"{at('x_gait_net_x', s):.3f}" for s in sy)
+    yx = ", ".join(f"{at('y_gait_net_y', s):.3f}" for s in sx)
+    return _cause(
+        _SLOPE,
+        f"no single slope s of Eq. 17 matches both printed distances: y Delta = 0.372 needs s ~ {y_txt} 1/s "
+        f"(x Delta there {xy}); x Delta = -0.452 needs s ~ {x_txt} (y Delta there {yx})",
+        "analyse/sensitivity.csv rows factor=s, quantity=y_gait_net_y and x_gait_net_x",
+    )
+
+
+def _roller_keeps_energy(ev: Evidence) -> dict | None:
+    """The roller racer dissipates nothing along its wheels: no rest, end position ill-conditioned."""
+    t = ev.tables.get("roller_summary")
+    if t is None:
+        return None
+    x = t[(t.gait == "x_gait") & (t.model == "exact")]
+    shift = t[(t.gait == "x_gait") & t.model.str.contains(r"s \+1%")].shift_from_baseline
+    if x.empty or x.at_rest.astype(str).eq("True").all():
+        return None
+    return _cause(
+        _ROLLER,
+        f"the roller racer keeps its kinetic energy in locked sections (x-gait end speed {float(x.end_speed.iloc[0]):.3g} "
+        f"m/s), so its end position is no net motion and shifts by up to {float(shift.max()):.3g} m for s + 1 %",
+        "analyse/roller_summary.csv rows gait=x_gait (at_rest, shift_from_baseline)",
+    )
+
+
+CAUSE_DETECTORS = (_printed_swap, _locking_too_short, _slope_unmatched, _labels_swapped, _roller_keeps_energy)
+
+
+# --- headline, files ------------------------------------------------------------------------------------------
+
+
+def headline(claims: pd.DataFrame, causes: pd.DataFrame) -> dict:
+    """Counts for the report: paper claims by measure and status, causes behind their failures, findings apart."""
+    paper, found = claims[claims.kind == "paper"], claims[claims.kind == "finding"]
+    by = {m: paper[paper.measure == m].status.value_counts().to_dict() for m in ("numeric", "qualitative")}
+    failed = paper[paper.status == "not_reproduced"]
+    ids = sorted(c for c in failed.cause.fillna("") if c)
+    distinct = list(dict.fromkeys(ids))
+    unexplained = int((failed.cause.fillna("") == "").sum())
+    desc = dict(zip(causes.cause_id, causes.description)) if len(causes) else {}
+    text = (
+        f"{int((paper.status == 'reproduced').sum())} of {len(paper)} paper claims reproduced "
+        f"({by['numeric'].get('reproduced', 0)} of {sum(by['numeric'].values())} numeric, "
+        f"{by['qualitative'].get('reproduced', 0)} of {sum(by['qualitative'].values())} qualitative); "
+        f"{len(failed)} not reproduced, from {len(distinct)} causes: {', '.join(distinct) or 'none'}"
+        + (f" ({unexplained} without a cause)" if unexplained else "")
+        + f". Findings apart: {int((found.status == 'reproduced').sum())} of {len(found)} hold."
+    )
+    return {
+        "paper": by,
+        "paper_total": len(paper),
+        "paper_not_reproduced": len(failed),
+        "causes": {c: desc.get(c, "") for c in distinct},
+        "unexplained": unexplained,
+        "findings": found.status.value_counts().to_dict(),
+        "text": text,
+    }
+
+
+def headline_from_files(claims_path, causes_path) -> dict:
+    """:func:`headline` from ``claims.csv`` and ``causes.csv``."""
+    causes = pd.read_csv(causes_path) if causes_path else pd.DataFrame(columns=CAUSE_COLUMNS)
+    return headline(pd.read_csv(claims_path, keep_default_na=False), causes)
+
+
+def tolerance_rules() -> pd.DataFrame:
+    """The tolerance rules, once each (for the report)."""
+    return pd.DataFrame(
+        [{"rule": k, "tolerance": "" if v[0] is None else v[0], "statement": v[1]} for k, v in TOLERANCE_RULES.items()]
+    )
 
 
 def claim_params(cfg: dict) -> dict:
@@ -581,19 +949,19 @@ def claim_params(cfg: dict) -> dict:
     return {"cfg": {k: v for k, v in cfg.items() if k != "run"}, "differing": {k: list(v) for k, v in diff.items()}}
 
 
-def claims_from_files(paths: dict, values: dict) -> pd.DataFrame:
-    """``claims.csv`` from rule inputs (derivation pickle, symmetry table, simulations)."""
-    from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model
+def claims_from_files(paths: dict, values: dict) -> dict:
+    """Rule compute_claims: ``{"claims": claims.csv, "causes": causes.csv}`` from the rule's inputs.
 
-    der = load_derivation(str(paths["derivation"]))
-    sims = {name: pd.read_csv(paths[name]) for name in CLAIM_EXPERIMENTS if name in paths}
-    inputs = {
-        "der": der,
-        "model": compile_model(der),
-        "cfg": dict(values["cfg"]),
-        "sims": sims,
-        "symmetry": pd.read_csv(paths["symmetry"]),
-        "paper_parameters": {k: tuple(v) for k, v in dict(values.get("differing", {})).items()},
-    }
-    return claims_table(inputs)
+    ``paths``: ``derivation`` (pickle), the experiments of :data:`CLAIM_EXPERIMENTS` and the tables of
+    :data:`paperrepro.catalogue.claims.CLAIM_TABLES` by name (any missing one drops the claims that
+    read it); ``values``: :func:`claim_params` of the run.
+    """
+    from paperrepro.catalogue.claims import CLAIM_TABLES
+    from paperrepro.model.derivation import load_derivation
+
+    sims = {n: pd.read_csv(paths[n]) for n in CLAIM_EXPERIMENTS if n in paths}
+    tables = {n: pd.read_csv(paths[n]) for n in CLAIM_TABLES if n in paths}
+    ev = Evidence(load_derivation(str(paths["derivation"])), dict(values["cfg"]), sims, tables)
+    differing = {k: tuple(v) for k, v in dict(values.get("differing", {})).items()}
+    claims, causes = claims_table(ev, differing)
+    return {"claims": claims, "causes": causes}

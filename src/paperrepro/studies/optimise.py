@@ -358,15 +358,18 @@ def comparison_table(paper_sim: pd.DataFrame, optimised: dict, cfg: dict) -> pd.
     return out
 
 
-def optimise_from_files(derivation_path, cfg: dict, objective: str) -> dict[str, pd.DataFrame]:
-    """Rule optimise_gait: the optimum's result table and the optimiser's evaluation history."""
+def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int = 40) -> dict[str, pd.DataFrame]:
+    """Rule optimise_gait: the optimum's result table and the optimiser's evaluation history.
+
+    ``maxiter`` is the SLSQP iteration budget (config ``optimise_maxiter``, default 40).
+    """
     from paperrepro.model.derivation import load_derivation
     from paperrepro.model.numeric import compile_model
 
     der = load_derivation(str(derivation_path))
     # specialised to the run's links; the pads d1, d2 are design variables and stay free
     model = compile_model(der, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
-    res = optimise_x_gait(model, cfg, objective)
+    res = optimise_x_gait(model, cfg, objective, maxiter=maxiter)
     return {"result": result_table(res, objective), "history": res["history"]}
 
 

@@ -136,3 +136,126 @@ def gamma_p_functions(der: UPMDerivation):
         e = e.subs({L: 1, M: 1, mu: 1}).subs({d: x, nu: r})
         out.append(sp.lambdify((phi_p, x, r), e, "numpy"))
     return tuple(out)
+
+
+def _params(p: dict) -> dict:
+    """The derivation's link symbols -> the run's values (Eq. 21 keys of the config)."""
+    from paperrepro.model.derivation import J, L, M, d, mu, nu
+
+    return {M: p["mass"], J: p["inertia"], L: p["half_length"], mu: p["mu"], nu: p["nu"], d: p["pad"]}
+
+
+def gamma_functions(der: UPMDerivation, p: dict) -> dict:
+    """``Gamma_d(phi)``, ``Gamma_p(phi)`` of Eq. 26 (pads ``d = -d1 = d2``) at the run's parameters.
+
+    Returns
+    -------
+    dict
+        ``"derived"`` and ``"printed"`` -> ``(Gamma_d, Gamma_p)``, vectorised callables of
+        ``phi`` (rad) in 1/s and m/s per rad/s; the printed pair is the paper's Eq. 26 as
+        transcribed in :data:`paperrepro.model.erratum.PRINTED`.
+    """
+    import sympy as sp
+
+    from paperrepro.model.erratum import PRINTED, derived_expression
+    from paperrepro.model.erratum import phi as phi_p
+
+    sub = _params(p)
+    printed = {e.term: e.printed for e in PRINTED if e.location == "Eq. 26"}
+    out = {}
+    for label, exprs in (
+        ("derived", [derived_expression(der, t, "d1=-d2") for t in ("Gamma_d", "Gamma_p")]),
+        ("printed", [printed["Gamma_d"], printed["Gamma_p"]]),
+    ):
+        fns = [sp.lambdify(phi_p, e.subs(sub), "numpy") for e in exprs]
+        out[label] = tuple(lambda ph, f=f: np.broadcast_to(f(np.asarray(ph, float)), np.shape(ph)) for f in fns)
+    return out
+
+
+def printed_drift_averages(p: dict, n: int = 4096) -> dict[str, float]:
+    """Averages over ``|phi| <= pi`` of the diagonal of the *printed* A_D of Sec. 4.5.2 (1/s)."""
+    import sympy as sp
+
+    from paperrepro.model.erratum import PRINTED
+    from paperrepro.model.erratum import phi as phi_p
+
+    phis = np.linspace(-np.pi, np.pi, n, endpoint=False)
+    terms = {e.term: e.printed for e in PRINTED if e.location.startswith("Sec. 4.5.2")}
+    sub = _params(p)
+    out = {}
+    for k in FIBER:
+        f = sp.lambdify(phi_p, terms[f"{k}:drift_{k}"].subs(sub), "numpy")
+        out[k] = float(np.mean(np.broadcast_to(f(phis), phis.shape)))
+    return out
+
+
+def sign_boundary(f, phi_max: float = np.pi, n: int = 20001) -> float:
+    """First ``phi`` in ``(0, phi_max]`` where ``f(phi)`` leaves the sign it has just above 0 (rad).
+
+    Returns ``nan`` if the sign never changes; located to ``phi_max / (n - 1)``.
+    """
+    phis = np.linspace(phi_max / (n - 1), phi_max, n - 1)
+    vals = np.sign(f(phis))
+    ref = vals[np.nonzero(vals)[0][0]] if np.any(vals) else 0.0
+    changed = np.nonzero((vals != ref) & (vals != 0))[0]
+    return float(phis[changed[0]]) if len(changed) else float("nan")
+
+
+def pad_solutions(der: UPMDerivation, terms) -> list[dict]:
+    """Pads ``(d1, d2)`` making every listed coefficient vanish identically in ``phi`` (sympy).
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        Two-link derivation.
+    terms : sequence of (equation, term)
+        Rows of the general-pads coefficient table (e.g. ``("x", "push_dphi1")``).
+
+    Returns
+    -------
+    list of dict
+        :func:`sympy.solve` solutions for ``d1, d2`` of the equations "every harmonic
+        ``cos(k phi)``, ``sin(k phi)`` of each numerator vanishes" (link parameters
+        stay symbols, positive, and anisotropic, ``mu != nu``); empty when no placement
+        satisfies them all, including when a condition involves the link parameters only.
+    """
+    import sympy as sp
+    from sympy.simplify.fu import TR8
+
+    from paperrepro.model.derivation import d1, d2
+    from paperrepro.model.tables import coefficient_table
+
+    gen = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "general")}
+    eqs = []
+    for key in terms:
+        num = sp.expand(TR8(sp.expand(sp.numer(sp.together(gen[tuple(key)])))))
+        atoms = sorted((a for a in num.atoms(sp.sin, sp.cos) if der.phi[0] in a.free_symbols), key=str)
+        eqs += [num.coeff(a) for a in atoms] + [num.subs({a: 0 for a in atoms})]
+    eqs = [sp.factor(e) for e in eqs if sp.expand(e) != 0]
+    if any(not e.free_symbols & {d1, d2} for e in eqs):
+        return []  # a condition on the link parameters alone (e.g. L (mu - nu) = 0): no pad placement helps
+    return sp.solve(eqs, [d1, d2], dict=True) if eqs else [{}]
+
+
+def y_equation_net(gait, gamma_d, gamma_p, rtol: float = 1e-10) -> float:
+    """Net ``y`` of ``y_dd + Gamma_d y_d = Gamma_p phi_d`` (Eq. 26) from rest over the gait (m)."""
+    from scipy.integrate import solve_ivp
+
+    def rhs(t, z):
+        ph, dph, _ = gait.at(t)
+        return [z[1], -float(gamma_d(ph)) * z[1] + float(gamma_p(ph)) * dph]
+
+    z = np.zeros(2)
+    br = gait.breaks
+    for t0, t1 in zip(br[:-1], br[1:]):
+        z = solve_ivp(rhs, (t0, t1), z, rtol=rtol, atol=1e-12, max_step=gait.max_step()).y[:, -1]
+    return float(z[0])
+
+
+def exponential_rate(t: np.ndarray, v: np.ndarray, floor: float = 1e-6) -> float:
+    """Decay rate (1/s) of ``|v|`` fitted as ``exp(-rate t)`` where ``|v| > floor max|v|`` (least squares)."""
+    a = np.abs(np.asarray(v, float))
+    ok = a > floor * a.max() if a.size and a.max() > 0 else np.zeros(a.shape, bool)
+    if ok.sum() < 3:
+        return float("nan")
+    return float(-np.polyfit(np.asarray(t, float)[ok], np.log(a[ok]), 1)[0])

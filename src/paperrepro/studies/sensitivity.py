@@ -21,14 +21,34 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from paperrepro.catalogue.claims import PAPER
 from paperrepro.dynamics.gaits import SIGMOIDS
-from paperrepro.studies.claims import PAPER
 from paperrepro.studies.quantities import drift_averages, net_motion
 
-__all__ = ["sensitivity_study", "S_GRID", "LOCKED_GRID"]
+__all__ = ["sensitivity_study", "S_GRID", "LOCKED_GRID", "grid_subset", "residual_decay_rate"]
 
 S_GRID = (2.0, 3.0, 4.0, 5.0, 7.5, 10.0, 15.0, 20.0)
 LOCKED_GRID = (5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0)
+
+
+def grid_subset(grid, n: int) -> tuple:
+    """``n`` points taken evenly from ``grid`` (config ``sensitivity_n``), both ends included.
+
+    Raises
+    ------
+    ValueError
+        If ``n < 2`` (the ends) or ``n`` exceeds the grid.
+    """
+    grid = tuple(grid)
+    if not 2 <= n <= len(grid):
+        raise ValueError(f"sensitivity_n must be between 2 and {len(grid)}, got {n}")
+    return tuple(grid[i] for i in np.unique(np.round(np.linspace(0, len(grid) - 1, n)).astype(int)))
+
+
+def _paper_number(quantity: str) -> float:
+    """The paper's printed value of a sensitivity quantity (nan where it prints none)."""
+    v = PAPER.get(quantity)
+    return float(v) if isinstance(v, str) else np.nan
 
 
 def _claims_from(ny: dict, nx: dict) -> dict:
@@ -97,7 +117,13 @@ def _baseline_roller_quantities(sims: dict) -> dict:
 
 
 def sensitivity_study(
-    der, cfg: dict, s_grid=S_GRID, locked_grid=LOCKED_GRID, roller: bool = True, baseline: dict | None = None
+    der,
+    cfg: dict,
+    s_grid=S_GRID,
+    locked_grid=LOCKED_GRID,
+    roller: bool = True,
+    baseline: dict | None = None,
+    n: int | None = None,
 ) -> pd.DataFrame:
     """Every numeric claim under every factor value.
 
@@ -115,6 +141,9 @@ def sensitivity_study(
         The run's own experiments (``y_gait``, ``x_gait``, ``roller_{y,x}_gait``,
         ``roller_exact_{y,x}_gait`` DataFrames): the rows at the run's setting
         are read from them instead of integrated again (the same integration).
+    n : int, optional
+        Config ``sensitivity_n``: use :func:`grid_subset` ``(grid, n)`` of both grids
+        (default: the grids as given; the workflow passes the config's value, default 8).
 
     Returns
     -------
@@ -125,19 +154,21 @@ def sensitivity_study(
     from paperrepro.model.numeric import compile_model
     from paperrepro.setup import x_gait_robot
 
+    if n is not None:
+        s_grid, locked_grid = grid_subset(s_grid, n), grid_subset(locked_grid, n)
     rows = []
     base_locked = cfg["kappa"] - (cfg["active_end"] - cfg["active_start"])
 
     def add(factor, value, quantities, baseline):
         for q, v in quantities.items():
-            paper = PAPER.get(q, np.nan)
+            paper = _paper_number(q)
             rows.append(
                 {
                     "factor": factor,
                     "value": value,
                     "quantity": q,
                     "result": float(v),
-                    "paper_value": paper if isinstance(paper, float) else np.nan,
+                    "paper_value": paper,
                     "baseline": bool(baseline),
                 }
             )
@@ -186,7 +217,7 @@ def sensitivity_study(
                 "value": "any",
                 "quantity": f"drift_average_{k}",
                 "result": abs(v),
-                "paper_value": PAPER["drift_averages"][k],
+                "paper_value": float(PAPER["drift_averages"][k]),
                 "baseline": True,
             }
         )
