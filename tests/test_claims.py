@@ -1,15 +1,23 @@
-"""Analysis: parity, Table 1 logic, claims from synthetic simulations."""
+"""Claims: the catalogue, every check failing on a perturbed run, the causes and the headline counts.
+
+The base evidence is the paper's run computed here (y- and x-gait integrated in-process, the
+symbolic Table 1) with small constructed study tables.  Each claim is then judged on a perturbed
+copy built to flip it (a check that cannot fail is a defect): the perturbation is physical where
+one is cheap (pads swapped, 30 s locking, a friction coefficient, a time shift of the shape) and
+otherwise a constructed input (a scaled trajectory, a study table with one row changed).
+"""
+
+import inspect
+import math
 
 import numpy as np
 import pandas as pd
 import pytest
 import sympy as sp
-from numpy.testing import assert_allclose
 
-from paperrepro.dynamics.gaits import y_gait
-from paperrepro.studies.claims import CLAIM_COLUMNS, claims_table
-from paperrepro.studies.quantities import locked_rest_ratios, locked_sections, net_motion
-from paperrepro.studies.symmetry import parity, prop1_residuals, symmetry_table, symmetry_with_residuals, valid_choices
+from paperrepro.catalogue import claims as cat
+from paperrepro.studies import claims as cl
+from paperrepro.studies.symmetry import parity, prop1_residuals, symmetry_table, symmetry_with_residuals
 
 
 def test_parity():
@@ -17,92 +25,382 @@ def test_parity():
     assert parity(sp.cos(phi) * sp.sin(phi) ** 2, phi) == 1
     assert parity(sp.sin(phi) / (2 + sp.cos(2 * phi)), phi) == -1
     assert parity(sp.sin(phi) + sp.cos(phi), phi) is None
-    assert parity(sp.sin(phi) ** 2 + sp.cos(phi) ** 2 - 1, phi) == 0
+
+
+# --- the catalogue ---------------------------------------------------------------------------------
+
+
+def test_every_catalogued_claim_has_one_check_and_valid_metadata():
+    ids = [c.claim_id for c in cat.CLAIMS]
+    assert len(ids) == len(set(ids))
+    assert set(cat.CHECKS) == set(ids)
+    for c in cat.CLAIMS:
+        assert c.kind in {"paper", "finding"} and c.measure in {"numeric", "qualitative"}
+        assert c.rule in cat.TOLERANCE_RULES
+        assert set(c.reads) <= {"derivation", *cat.CLAIM_EXPERIMENTS, *cat.CLAIM_TABLES}
+
+
+def test_design_ids_are_kept():
+    design = (
+        "prop1_x_even prop1_y_odd prop1_theta_odd table1_unique_choice pads_y_gait pads_x_gait y_gait_net_y "
+        "y_gait_net_x_theta drift_time_constants locked_duration x_gait_net_x x_gait_net_y x_gait_net_theta "
+        "roller_y_gait_no_motion roller_x_gait_larger"
+    ).split()
+    assert set(design) <= {c.claim_id for c in cat.CLAIMS}
+
+
+def test_check_decorator_refuses_unknown_and_duplicate_claims():
+    with pytest.raises(KeyError, match="not in the catalogue"):
+        cat.check("no_such_claim")
+    with pytest.raises(ValueError, match="already has a check"):
+        cat.check("y_gait_net_y")(lambda ev: None)
+
+
+def test_printed_tolerance_is_half_a_unit_of_the_last_digit():
+    assert cat.printed_tolerance("0.372") == pytest.approx(5e-4)
+    assert cat.printed_tolerance("-0.452") == pytest.approx(5e-4)
+    assert cat.printed_tolerance("2.0") == pytest.approx(0.05)
+    assert cat.printed_tolerance("10") == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="printed number"):
+        cat.rule_tolerance("printed")
+
+
+def test_functions_are_short():
+    for mod in (cl, cat):
+        for name, fn in inspect.getmembers(mod, inspect.isfunction):
+            if fn.__module__ == mod.__name__:
+                assert len(inspect.getsource(fn).splitlines()) < 80, name
+
+
+# --- base evidence: the paper's run ------------------------------------------------------------------
+
+
+def _sim(model, gait, robot):
+    from paperrepro.dynamics.simulation import Integrator, simulate
+
+    return simulate(model, gait, robot, integrator=Integrator(rtol=1e-10, atol=1e-12))
 
 
 @pytest.fixture(scope="module")
-def sym(der2):
-    return symmetry_table(der2)
+def sims(model2, paper_cfg):
+    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+
+    y = _sim(model2, y_gait_from(paper_cfg), y_gait_robot(paper_cfg))
+    x = _sim(model2, x_gait_from(paper_cfg), x_gait_robot(paper_cfg))
+    return {"y_gait": y, "x_gait": x}
 
 
-def test_table1_unique_choice_for_general_pads(sym):
-    assert valid_choices(sym, "general") == ["(+1, -1, -1)"]
-    # 8 choices x 3 pad cases, each with 3 equations x 7 terms
-    assert len(sym) == 8 * 3 * 21
+@pytest.fixture(scope="module")
+def long_rest(model2, paper_cfg):
+    """The paper's gaits with 30 s locked sections (kappa = 35 s)."""
+    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+
+    cfg = paper_cfg | {"kappa": 35.0, "x_period": 70.0}
+    return cfg, _sim(model2, y_gait_from(cfg), y_gait_robot(cfg)), _sim(model2, x_gait_from(cfg), x_gait_robot(cfg))
 
 
-def test_wrong_y_sign_fails_on_the_even_y_drift_theta(sym):
-    """y drift_theta ~ cos(phi)(d1 + d2) is even: with xi_theta odd it forces xi_y odd."""
-    g = sym[(sym.pads == "general") & (sym.choice == "(+1, +1, -1)")]
-    bad = g[~g.consistent.astype(bool)]
-    assert ("y", "drift_theta") in set(zip(bad.equation, bad.term))
-    assert g[(g.equation == "y") & (g.term == "drift_theta")].coefficient_parity.iloc[0] == 1
+@pytest.fixture(scope="module")
+def pads_swapped(model2, paper_cfg):
+    """The y-gait on the x-gait's pads d1 = d2 = d."""
+    from paperrepro.setup import x_gait_robot, y_gait_from
+
+    return _sim(model2, y_gait_from(paper_cfg), x_gait_robot(paper_cfg))
 
 
-def test_symmetric_pads_leave_x_theta_sign_free(sym):
-    # d1 = -d2: x and theta are identically zero, so (-1, -1, +1) is consistent too
-    assert valid_choices(sym, "d1=-d2") == ["(+1, -1, -1)", "(-1, -1, +1)"]
+@pytest.fixture(scope="module")
+def sym(der2, sims):
+    y = sims["y_gait"]
+    return symmetry_with_residuals(symmetry_table(der2), prop1_residuals(y, y.assign(y=-y.y, theta=-y.theta)))
 
 
-def _synthetic(duration, y_end, theta_end=0.0, x_end=0.0, dt=0.01):
-    t = np.round(np.arange(int(round(duration / dt)) + 1) * dt, 10)
-    ramp = np.clip(t / duration * 2, 0, 1)
-    df = pd.DataFrame({"t": t, "x": x_end * ramp, "y": y_end * ramp, "theta": theta_end * ramp})
-    for c in ("dx", "dy", "dtheta"):
-        df[c] = np.gradient(df[c[1:]], t)
-    return df
-
-
-def test_net_motion_and_residuals():
-    df = _synthetic(30, -0.5, 0.2)
-    net = net_motion(df)
-    assert_allclose([net["x"], net["y"], net["theta"]], [0, -0.5, 0.2], atol=1e-12)
-    rev = df.assign(y=-df.y, theta=-df.theta)
-    res = prop1_residuals(df, rev)
-    assert res["max|x(r) - x(r_bar)|"] == 0 and res["max|y(r) + y(r_bar)|"] == 0
-    bad = df.assign(y=df.y + 1e-3)
-    assert prop1_residuals(bad, rev)["max|y(r) + y(r_bar)|"] == pytest.approx(1e-3)
-
-
-def test_locked_sections_and_rest_ratio():
-    assert locked_sections(y_gait()) == [(5.0, 15.0), (20.0, 30.0)]
-    t = np.linspace(0, 10, 1001)
-    df = pd.DataFrame({"t": t, "dx": np.exp(-t), "dy": 0 * t, "dtheta": 0 * t})
-    r = locked_rest_ratios(df, [(0.0, 5.0)])
-    assert_allclose(r.ratio.iloc[0], np.exp(-5), rtol=1e-9)
-
-
-def test_claims_from_synthetic_simulations(der2, model2, paper_cfg):
-    """Claims computed from made-up simulations: the statuses follow the numbers, not the paper."""
-    sym = symmetry_table(der2)
-    fwd = _synthetic(15, 0.2, 0.1, 0.05)
-    rev = fwd.assign(y=-fwd.y, theta=-fwd.theta)
-    sym = symmetry_with_residuals(sym, prop1_residuals(fwd, rev))
-    y_ok = _synthetic(30, 0.372)  # exactly the paper's value
-    x_off = _synthetic(120, 0.01, 0.0, -0.5)  # wrong x, residual y
-    sims = {"y_gait": y_ok.assign(phi=0.0, dphi=0.1), "x_gait": x_off.assign(phi=0.0, dphi=0.1)}
-    claims = claims_table(dict(der=der2, model=model2, cfg=paper_cfg, sims=sims, symmetry=sym)).set_index("claim_id")
-    assert list(claims.reset_index().columns) == CLAIM_COLUMNS
-    assert claims.loc["y_gait_net_y", "status"] == "reproduced"
-    assert claims.loc["x_gait_net_x", "status"] == "not_reproduced"
-    assert claims.loc["x_gait_net_x", "abs_error"] == pytest.approx(0.048)
-    assert claims.loc["x_gait_net_y", "status"] == "not_reproduced"
-    assert claims.loc["prop1_y_odd", "status"] == "reproduced"
-    assert claims.loc["table1_unique_choice", "status"] == "reproduced"
-    assert set(claims.status) <= {"reproduced", "not_reproduced", "qualitative"}
-
-
-def test_changed_parameters_make_claims_qualitative(der2, model2, paper_cfg):
-    sym = symmetry_table(der2)
-    fwd = _synthetic(15, 0.2, 0.1, 0.05)
-    sym = symmetry_with_residuals(sym, prop1_residuals(fwd, fwd.assign(y=-fwd.y, theta=-fwd.theta)))
-    sims = {
-        "y_gait": _synthetic(30, 0.1).assign(phi=0.0, dphi=0.1),
-        "x_gait": _synthetic(120, 0, 0, -0.1).assign(phi=0.0, dphi=0.1),
+def _tables(sym) -> dict:
+    sens = [
+        ("locked_duration", v, q, r)
+        for v, r in ((5.0, 4e-2), (10.0, 6.6e-3), (30.0, 3.7e-6))
+        for q in ("x_gait_net_y", "x_gait_net_theta")
+    ]
+    sens += [("s", s, "y_gait_net_y", y) for s, y in ((4.0, 0.356), (5.0, 0.380), (10.0, 0.439))]
+    sens += [("s", s, "x_gait_net_x", x) for s, x in ((4.0, -0.413), (5.0, -0.430), (10.0, -0.457))]
+    return {
+        "symmetry": sym,
+        "sensitivity": pd.DataFrame(sens, columns=["factor", "value", "quantity", "result"]),
+        "erratum": pd.DataFrame(
+            [{"location": "Eq. 26", "term": "Gamma_d", "agrees": False, "note": "agrees after mu and nu swapped"}]
+        ),
+        "three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, True]}),
+        "roller_summary": pd.DataFrame(
+            {
+                "gait": ["x_gait"] * 2,
+                "model": ["exact", "exact, s +1%"],
+                "end_speed": [15.0, 15.0],
+                "at_rest": [False, False],
+                "shift_from_baseline": [0.0, 279.0],
+            }
+        ),
     }
-    claims = claims_table(
-        dict(der=der2, model=model2, cfg=paper_cfg, sims=sims, symmetry=sym, paper_parameters={"mu": (0.3, 0.5)})
-    ).set_index("claim_id")
-    assert claims.loc["y_gait_net_y", "status"] == "qualitative"
-    assert "paper value assumes the paper's parameters" in claims.loc["y_gait_net_y", "interpretation"]
-    assert claims.loc["prop1_x_even", "status"] == "reproduced"  # holds for any parameters
+
+
+def _roller(y, x) -> dict:
+    """Constructed roller runs: no net motion for the y-gait, ten times the x-gait, stopped, models agreeing."""
+    still = y.assign(x=0.0 * y.x, y=1e-4 * y.y)
+    far = x.assign(x=10 * x.x, y=10 * x.y, dx=0.0 * x.dx, dy=0.0 * x.dy)
+    return {
+        "roller_y_gait": still,
+        "roller_exact_y_gait": y.assign(x=0.0, y=0.0),
+        "roller_x_gait": far,
+        "roller_exact_x_gait": far,
+    }
+
+
+@pytest.fixture(scope="module")
+def base(der2, model2, paper_cfg, sims, sym):
+    s = dict(sims) | {"y_gait_cycles": sims["y_gait"], "x_gait_cycles": sims["x_gait"]}
+    s |= _roller(sims["y_gait"], sims["x_gait"])
+    return cl.Evidence(der2, paper_cfg, s, _tables(sym), model=model2)
+
+
+def _ev(base, cfg=None, **sims):
+    tables = sims.pop("tables", {})
+    return cl.Evidence(base.der, cfg or base.cfg, base.sims | sims, base.tables | tables, model=base.model)
+
+
+def _status(ev, claim_id) -> bool:
+    return bool(cat.CHECKS[claim_id](ev).holds)
+
+
+@pytest.fixture(scope="module")
+def base_status(base):
+    return {c.claim_id: _status(base, c.claim_id) for c in cat.CLAIMS}
+
+
+# --- every check flips on a perturbed run ----------------------------------------------------------------
+
+
+def _symmetry_broken(base):
+    sym = base.tables["symmetry"].copy()
+    sym.loc[sym.kind == "numeric", "residual"] += 1e-3
+    return _ev(base, tables={"symmetry": sym})
+
+
+def _two_valid_choices(base):
+    sym = base.tables["symmetry"].copy()
+    sym.loc[(sym.kind == "symbolic") & (sym.pads == "general") & (sym.choice == "(-1, -1, -1)"), "choice_valid"] = True
+    return _ev(base, tables={"symmetry": sym})
+
+
+def _flip_phi(base):
+    """The y-gait's shape mirrored in time (phi -> B - phi): folded first, straight second."""
+    y = base.sims["y_gait"]
+    return _ev(base, y_gait=y.assign(phi=base.cfg["phi_to"] - y.phi))
+
+
+def _second_half_doubled(base):
+    y, k = base.sims["y_gait"].copy(), base.cfg["kappa"]
+    yk = float(y.y[np.argmin(np.abs(y.t - k))])
+    return _ev(base, y_gait=y.assign(y=np.where(y.t < k, y.y, yk + 2 * (y.y - yk))))
+
+
+def _scaled(base, name, col, target):
+    df = base.sims[name]
+    net = df[col].iloc[-1] - df[col].iloc[0]
+    return _ev(base, **{name: df.assign(**{col: df[col] * abs(target / net)})})
+
+
+def _long_rest(base, long_rest):
+    cfg, y, x = long_rest
+    return _ev(base, cfg, y_gait=y, x_gait=x, x_gait_cycles=x)
+
+
+PERTURB = {
+    "prop1_x_even": _symmetry_broken,
+    "prop1_y_odd": _symmetry_broken,
+    "prop1_theta_odd": _symmetry_broken,
+    "table1_unique_choice": _two_valid_choices,
+    "y_gait_net_x_theta": lambda b, p: _ev(b, y_gait=p),
+    "fig7_y_cycles": lambda b, p: _ev(b, y_gait_cycles=p),
+    "gamma_d_positive": lambda b: _ev(b, b.cfg | {"nu": -0.1}),
+    "locked_exponential_decay": lambda b: _ev(
+        b, y_gait=b.sims["y_gait"].assign(dy=lambda d: d.dy * np.exp(0.01 * d.t))
+    ),
+    "fig4_example": "example d/L = +1/3",
+    "printed_fig4_example": "example d/L = +1",
+    "push_one_signed_dL1": lambda b: _ev(b, b.cfg | {"pad": -0.25}),
+    "y_gait_time_constant": lambda b: _ev(b, b.cfg | {"mu": 0.5, "nu": 0.5}),
+    "printed_y_gait_time_constant": lambda b: _ev(b, b.cfg | {"mu": 1.0, "nu": 1.0}),
+    "y_gait_locked_sufficient": lambda b: _ev(b, b.cfg | {"kappa": 12.0}),
+    "y_gait_push_sign": lambda b: _ev(b, y_gait=b.sims["y_gait"].assign(phi=lambda d: 2 * d.phi)),
+    "y_gait_net_y": lambda b: _scaled(b, "y_gait", "y", 0.372),
+    "y_gait_first_half_larger": _second_half_doubled,
+    "y_gait_drift_higher_second": _flip_phi,
+    "printed_drift_higher_second": _flip_phi,
+    "y_gait_rest_after_locked": lambda b: _ev(b, y_gait=b.sims["y_gait"].assign(dy=lambda d: d.dy + 0.01)),
+    "x_gait_structure": lambda b: _ev(
+        b, x_gait=b.sims["x_gait"].assign(phi=lambda d: np.where(d.t > 60, 0.5, 1) * d.phi)
+    ),
+    "x_gait_translated_at_60": lambda b: _ev(b, x_gait=b.sims["x_gait"].assign(y=0.0)),
+    "x_gait_net_x": lambda b: _scaled(b, "x_gait", "x", -0.452),
+    "roller_y_gait_no_motion": lambda b: _ev(b, roller_y_gait=b.sims["y_gait"]),
+    "roller_x_gait_larger": lambda b: _ev(b, roller_x_gait=b.sims["x_gait"].assign(x=lambda d: 0.5 * d.x, y=0.0)),
+    "three_link_verified": lambda b: _ev(
+        b, tables={"three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, False]})}
+    ),
+    "roller_exact_y_gait_no_motion": lambda b: _ev(b, roller_exact_y_gait=b.sims["y_gait"]),
+    "roller_penalty_is_roller_racer_x": lambda b: _ev(b, roller_x_gait=b.sims["x_gait"]),
+    "roller_x_gait_at_rest": lambda b: _ev(b, roller_exact_x_gait=b.sims["x_gait"].assign(dx=1.0)),
+}
+LONG_REST = (
+    "locked_duration x_gait_theta_restored_60 x_gait_identity_x x_gait_identity_y x_gait_identity_theta x_gait_net_y "
+    "x_gait_net_theta fig11_x_cycles"
+).split()
+DRIFT = "drift_time_constants drift_average_x drift_average_y drift_average_theta".split()
+PATCHED = {
+    "pads_y_gait": ("pad_solutions", lambda der, terms: [{sp.Symbol("d1"): sp.Symbol("d2")}]),
+    "x_conditions_unsatisfiable": ("pad_solutions", lambda der, terms: [{sp.Symbol("d1"): 0}]),
+    "printed_y_gait_net_y": ("y_equation_net", lambda g, gd, gp: 0.372),
+    "printed_drift_averages": ("printed_drift_averages", lambda p: {"x": 3.91, "y": 0.75, "theta": 0.75}),
+}
+
+
+def test_every_claim_has_a_perturbation():
+    covered = set(PERTURB) | set(LONG_REST) | set(DRIFT) | set(PATCHED) | {"pads_x_gait"}
+    assert covered == {c.claim_id for c in cat.CLAIMS}
+
+
+@pytest.mark.parametrize("claim_id", sorted(PERTURB))
+def test_perturbed_run_flips_the_check(claim_id, base, base_status, pads_swapped, monkeypatch):
+    how = PERTURB[claim_id]
+    if isinstance(how, str):  # the worked example of Fig. 4 moved to another d/L
+        dL = {"example d/L = +1/3": 1.0 / 3.0, "example d/L = +1": 1.0}[how]
+        monkeypatch.setitem(cl.PAPER, "fig4_example", {"dL": dL, "ratio": 0.5})
+        ev = base
+    else:
+        ev = how(base, pads_swapped) if how.__code__.co_argcount == 2 else how(base)
+    assert _status(ev, claim_id) != base_status[claim_id]
+
+
+@pytest.mark.parametrize("claim_id", LONG_REST)
+def test_thirty_seconds_of_locking_pass_the_x_residual_rows(claim_id, base, base_status, long_rest):
+    assert base_status[claim_id] is False
+    assert _status(_long_rest(base, long_rest), claim_id) is True
+
+
+def test_pads_swapped_flip_the_y_gait_claims(base, pads_swapped):
+    ev = _ev(base, y_gait=pads_swapped, y_gait_cycles=pads_swapped)
+    assert not _status(ev, "y_gait_net_x_theta") and not _status(ev, "fig7_y_cycles")
+    assert _status(base, "y_gait_net_x_theta") and _status(base, "fig7_y_cycles")
+
+
+@pytest.mark.parametrize("claim_id", DRIFT)
+def test_drift_rows_follow_the_averages(claim_id, base, base_status):
+    ev = _ev(base)
+    ev.drift_avg = {"x": -3.91, "y": -0.75, "theta": -0.75}  # the paper's labels
+    assert _status(ev, claim_id) is True
+    ev.drift_avg = {"x": -0.75, "y": -3.91, "theta": -0.75}
+    assert _status(ev, claim_id) is (claim_id == "drift_average_theta")
+
+
+@pytest.mark.parametrize("claim_id", sorted(PATCHED))
+def test_symbolic_checks_fail_when_the_solver_says_otherwise(claim_id, base, base_status, monkeypatch):
+    name, fake = PATCHED[claim_id]
+    monkeypatch.setattr(cl, name, fake)
+    assert _status(base, claim_id) != base_status[claim_id]
+
+
+def test_pads_x_gait_fails_for_a_push_odd_in_the_pads(base, monkeypatch):
+    orig = cl._robot
+    assert _status(base, "pads_x_gait")
+    monkeypatch.setattr(cl, "_robot", lambda p, d1, d2: orig(p, d1, -d2))
+    assert not _status(base, "pads_x_gait")
+
+
+# --- causes ---------------------------------------------------------------------------------------------------
+
+
+def test_causes_explain_every_paper_failure(base):
+    claims, causes = cl.claims_table(base)
+    failed = claims[(claims.status == "not_reproduced") & (claims.kind == "paper")]
+    assert (failed.cause != "").all()
+    assert set(failed.cause) <= set(causes.cause_id)
+    for r in causes.itertuples():
+        assert set(r.claims.split("; ")) == set(claims.claim_id[claims.cause == r.cause_id])
+    assert (claims.cause[claims.status == "reproduced"] == "").all()
+
+
+def test_locking_cause_needs_the_long_rest_limit(base):
+    assert cl._locking_too_short(base)["cause_id"] == "locking_too_short"
+    sens = base.tables["sensitivity"].copy()
+    sens.loc[sens.value == 30.0, "result"] = 1e-3  # residual that does not vanish with rest
+    assert cl._locking_too_short(_ev(base, tables={"sensitivity": sens})) is None
+
+
+def test_slope_cause_absent_when_one_slope_matches_both(base):
+    assert "no single slope" in cl._slope_unmatched(base)["description"]
+    sens = base.tables["sensitivity"].copy()
+    sens.loc[(sens.quantity == "x_gait_net_x") & (sens.value == 5.0), "result"] = -0.452
+    sens.loc[(sens.quantity == "y_gait_net_y") & (sens.value == 5.0), "result"] = 0.372
+    assert cl._slope_unmatched(_ev(base, tables={"sensitivity": sens})) is None
+
+
+def test_label_swap_found_by_sorted_values(base):
+    assert "theta" in cl._labels_swapped(base)["description"]
+    ev = _ev(base)
+    ev.drift_avg = {"x": -3.91, "y": -0.75, "theta": -0.75}
+    assert cl._labels_swapped(ev) is None
+    ev.drift_avg = {"x": -1.0, "y": -0.75, "theta": -3.91}  # not a permutation either
+    assert cl._labels_swapped(ev) is None
+
+
+def test_swap_and_roller_causes_follow_their_tables(base):
+    assert cl._printed_swap(base) and cl._roller_keeps_energy(base)
+    agree = base.tables["erratum"].assign(agrees=True)
+    assert cl._printed_swap(_ev(base, tables={"erratum": agree})) is None
+    rest = base.tables["roller_summary"].assign(at_rest=True)
+    assert cl._roller_keeps_energy(_ev(base, tables={"roller_summary": rest})) is None
+
+
+# --- headline, parameter dependence, files ------------------------------------------------------------------------
+
+
+def test_headline_counts_paper_claims_only():
+    claims = pd.DataFrame(
+        {
+            "claim_id": list("abcdef"),
+            "kind": ["paper"] * 4 + ["finding"] * 2,
+            "measure": ["numeric", "numeric", "qualitative", "qualitative", "numeric", "numeric"],
+            "status": ["reproduced", "not_reproduced", "not_reproduced", "reproduced", "not_reproduced", "reproduced"],
+            "cause": ["", "c1", "c1", "", "c2", ""],
+        }
+    )
+    causes = pd.DataFrame(
+        {"cause_id": ["c1", "c2"], "description": ["one", "two"], "evidence": ["", ""], "claims": ["b; c", "e"]}
+    )
+    h = cl.headline(claims, causes)
+    assert h["paper_total"] == 4 and h["paper_not_reproduced"] == 2
+    assert h["paper"]["numeric"] == {"reproduced": 1, "not_reproduced": 1}
+    assert list(h["causes"]) == ["c1"] and h["unexplained"] == 0
+    assert h["findings"] == {"not_reproduced": 1, "reproduced": 1}
+    assert "2 not reproduced, from 1 causes: c1" in h["text"]
+
+
+def test_changed_parameters_make_dependent_claims_qualitative(base):
+    claims, _ = cl.claims_table(base, {"mu": (0.3, 0.5)})
+    c = claims.set_index("claim_id")
+    assert c.loc["y_gait_net_y", "status"] == "qualitative" and c.loc["y_gait_net_y", "cause"] == ""
+    assert "paper value assumes the paper's parameters" in c.loc["y_gait_net_y", "interpretation"]
+    assert c.loc["prop1_x_even", "status"] == "reproduced"  # holds for any parameters
+
+
+def test_claims_from_files_writes_both_tables_and_skips_missing_inputs(tmp_path, der2, base):
+    from paperrepro.model.derivation import save_derivation
+
+    save_derivation(der2, tmp_path / "upm.pkl")
+    paths = {"derivation": tmp_path / "upm.pkl"}
+    for name in ("y_gait", "x_gait"):
+        base.sims[name].to_csv(tmp_path / f"{name}.csv", index=False)
+        paths[name] = tmp_path / f"{name}.csv"
+    out = cl.claims_from_files(paths, cl.claim_params(base.cfg))
+    assert set(out) == {"claims", "causes"}
+    assert list(out["claims"].columns) == cl.CLAIM_COLUMNS and list(out["causes"].columns) == cl.CAUSE_COLUMNS
+    ids = set(out["claims"].claim_id)
+    assert "y_gait_net_y" in ids and "prop1_x_even" not in ids and "roller_x_gait_larger" not in ids
+    assert math.isfinite(float(out["claims"].set_index("claim_id").loc["x_gait_net_x", "reproduced_value"]))

@@ -499,20 +499,25 @@ def locked_duration(ev):
 # --- x-gait (Secs. 4.5.3-4.5.4) ----------------------------------------------------------------------
 
 
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """Index ranges ``[i, j)`` of the runs of True in ``mask``."""
+    edges = np.diff(np.concatenate([[0], mask.astype(int), [0]]))
+    return list(zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]))
+
+
 @check("x_gait_structure")
 def x_gait_structure(ev):
-    from paperrepro.setup import x_gait_from
-
-    g = x_gait_from(ev.cfg)
-    locked = locked_sections(g)
-    held = [g.at(0.5 * (a + b))[0] for a, b in locked]
-    nonzero = [abs(v) for v in held if abs(v) > 1e-9]
-    ok = len(g.active_intervals()) == 8 and len(locked) == 8 and np.ptp(nonzero) <= 1e-9
+    x = ev.sims["x_gait"]
+    moving = np.abs(x.dphi.to_numpy()) > 1e-6
+    active, locked = _runs(moving), [r for r in _runs(~moving) if r[0] > 0]
+    held = [float(x.phi.iloc[(i + j) // 2]) for i, j in locked]
+    nonzero = [abs(v) for v in held if abs(v) > 1e-6]
+    ok = len(active) == 8 and len(locked) == 8 and bool(nonzero) and np.ptp(nonzero) <= 1e-6
     return _exact(
         "8 active, 8 locked, equal |phi|",
-        f"{len(g.active_intervals())} active, {len(locked)} locked, held phi {', '.join(f'{v:.3g}' for v in held)}",
+        f"{len(active)} active, {len(locked)} locked, held phi {', '.join(f'{v:.3g}' for v in held)}",
         ok,
-        "Eq. 30 from the configuration; locked values at the sections' midpoints.",
+        "sections of the simulated x-gait (|dphi| > 1e-6 active); held phi at each locked section's midpoint.",
     )
 
 
