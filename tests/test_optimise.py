@@ -71,3 +71,22 @@ def test_comparison_table_improvement_is_relative_to_the_paper(model2, paper_cfg
     for _, r in comp.iterrows():
         expected = abs(r.y) <= TOL_Y and abs(r.theta) <= TOL_THETA and r.end_speed <= TOL_REST
         assert r.meets_constraints == expected
+
+
+def test_optimise_from_files_passes_the_iteration_budget(tmp_path, der2, paper_cfg, monkeypatch):
+    """Config optimise_maxiter reaches SLSQP through optimise_from_files (default 40)."""
+    from paperrepro.model.derivation import save_derivation
+    from paperrepro.studies import optimise
+
+    seen = []
+
+    def fake(model, cfg, objective, maxiter=None):
+        seen.append(maxiter)
+        raise RuntimeError("stop after the call")
+
+    save_derivation(der2, tmp_path / "upm.pkl")
+    monkeypatch.setattr(optimise, "optimise_x_gait", fake)
+    for kw in ({"maxiter": 3}, {}):
+        with pytest.raises(RuntimeError, match="stop after the call"):
+            optimise.optimise_from_files(tmp_path / "upm.pkl", paper_cfg, "time", **kw)
+    assert seen == [3, 40]

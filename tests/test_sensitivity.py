@@ -45,3 +45,20 @@ def test_baseline_experiments_stand_in_for_the_run_setting(der2, model2, paper_c
     )
     assert list(reused.quantity) == list(sens.quantity)
     np.testing.assert_allclose(reused.result.to_numpy(), sens.result.to_numpy(), rtol=1e-9, atol=1e-9)
+
+
+def test_grid_subset_takes_even_points_with_both_ends():
+    from paperrepro.studies.sensitivity import LOCKED_GRID, S_GRID, grid_subset
+
+    assert grid_subset(S_GRID, 8) == S_GRID
+    assert grid_subset(S_GRID, 2) == (S_GRID[0], S_GRID[-1])
+    sub = grid_subset(LOCKED_GRID, 4)
+    assert len(sub) == 4 and sub[0] == LOCKED_GRID[0] and sub[-1] == LOCKED_GRID[-1]
+    with pytest.raises(ValueError, match="sensitivity_n must be between 2 and 8"):
+        grid_subset(S_GRID, 1)
+
+
+def test_sensitivity_n_limits_the_grids(der2, paper_cfg):
+    sens = sensitivity_study(der2, paper_cfg, roller=False, n=2)
+    assert sorted(set(sens[sens.factor == "s"].value.astype(float))) == [2.0, 20.0]
+    assert sorted(set(sens[sens.factor == "locked_duration"].value.astype(float))) == [5.0, 30.0]

@@ -317,7 +317,9 @@ def fig4_example(ev):
         "phi_allowable < pi/2 exists",
         "no sign change in (0, pi/2]" if math.isnan(derived) else f"phi_allowable = {derived:.4f} rad",
         not math.isnan(derived),
-        f"derived Gamma_p at d/L = -1/3, nu/mu = 1/2; the printed Gamma_p gives {printed:.4f} rad.",
+        f"derived Gamma_p at d/L = -1/3, nu/mu = 1/2; the printed Gamma_p gives {printed:.4f} rad. The derived "
+        f"Gamma_p has that boundary at d/L = +1/3 ({_fig4_boundary(ev, -ex['dL'], ex['ratio'], 0):.4f} rad): "
+        "with the opposite sign convention for d the example would hold.",
         (_SWAP,),
     )
 
@@ -639,9 +641,10 @@ def roller_x_gait_at_rest(ev):
 def _follows(paper: str, printed: float, derived: float, unit: str) -> Outcome:
     tol = printed_tolerance(paper)
     p_ok, d_ok = abs(printed - float(paper)) <= tol, abs(derived - float(paper)) <= tol
-    which = {(True, False): "the printed", (False, True): "the derived", (True, True): "both"}.get(
-        (p_ok, d_ok), "neither"
-    )
+    which = {(True, False): "the printed", (False, True): "the derived", (True, True): "both"}.get((p_ok, d_ok))
+    if which is None:
+        near = "printed" if abs(printed - float(paper)) < abs(derived - float(paper)) else "derived"
+        which = f"neither at the printed precision (the {near} one is closer)"
     return Outcome(
         float(paper),
         float(printed),
@@ -666,7 +669,8 @@ def printed_fig4_example(ev):
         f"printed: {printed:.4f} rad; derived: " + ("none" if math.isnan(derived) else f"{derived:.4f} rad"),
         not math.isnan(printed),
         "the example's boundary exists with the printed Gamma_p (acos(sqrt(2/3)) = 0.6155 rad) and not with the "
-        "derived one: the example follows the printed (misprinted) Gamma_p.",
+        "derived one: the example follows the printed (misprinted) Gamma_p, or the derived one with d -> -d "
+        f"({_fig4_boundary(ev, -ex['dL'], ex['ratio'], 0):.4f} rad).",
     )
 
 
