@@ -125,7 +125,8 @@ def _tables(sym) -> dict:
         "symmetry": sym,
         "sensitivity": pd.DataFrame(sens, columns=["factor", "value", "quantity", "result"]),
         "erratum": pd.DataFrame(
-            [{"location": "Eq. 26", "term": "Gamma_d", "agrees": False, "note": "agrees after mu and nu swapped"}]
+            [{"location": loc, "term": "t", "agrees": True, "note": ""} for loc in cl._ERRATUM_LOCATIONS.values()]
+            + [{"location": "Eq. 26", "term": "Gamma_d", "agrees": False, "note": "agrees after mu and nu swapped"}]
         ),
         "three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, True]}),
         "roller_summary": pd.DataFrame(
@@ -211,7 +212,16 @@ def _long_rest(base, long_rest):
     return _ev(base, cfg, y_gait=y, x_gait=x, x_gait_cycles=x)
 
 
+def _erratum_inverted(base):
+    err = base.tables["erratum"]
+    return _ev(base, tables={"erratum": err.assign(agrees=~err.agrees.astype(bool), note="no single candidate")})
+
+
 PERTURB = {
+    "input_interfaces_smooth": lambda b: _ev(b, b.cfg | {"sigmoid": "quintic"}),
+    "gait_cyclic": lambda b: _ev(b, y_gait=b.sims["y_gait"].assign(phi=lambda d: d.phi + 1e-3 * d.t)),
+    **{cid: _erratum_inverted for cid in cl._ERRATUM_LOCATIONS},
+    "printed_terms_eq26": lambda b: _ev(b, tables={"erratum": b.tables["erratum"].assign(agrees=True)}),
     "prop1_x_even": _symmetry_broken,
     "prop1_y_odd": _symmetry_broken,
     "prop1_theta_odd": _symmetry_broken,
@@ -254,6 +264,7 @@ LONG_REST = (
 ).split()
 DRIFT = "drift_time_constants drift_average_x drift_average_y drift_average_theta".split()
 PATCHED = {
+    "terms_shape_only": ("_coefficient_symbols", lambda der: {"theta", "phi1"}),
     "pads_y_gait": ("pad_solutions", lambda der, terms: [{sp.Symbol("d1"): sp.Symbol("d2")}]),
     "x_conditions_unsatisfiable": ("pad_solutions", lambda der, terms: [{sp.Symbol("d1"): 0}]),
     "printed_y_gait_net_y": ("y_equation_net", lambda g, gd, gp: 0.372),
@@ -404,3 +415,10 @@ def test_claims_from_files_writes_both_tables_and_skips_missing_inputs(tmp_path,
     ids = set(out["claims"].claim_id)
     assert "y_gait_net_y" in ids and "prop1_x_even" not in ids and "roller_x_gait_larger" not in ids
     assert math.isfinite(float(out["claims"].set_index("claim_id").loc["x_gait_net_x", "reproduced_value"]))
+
+
+def test_erratum_and_reading_causes(base):
+    assert cl._printed_garbled(base) is None  # only swap-explained rows
+    assert "no single correction" in cl._printed_garbled(_erratum_inverted(base))["description"]
+    assert "C^2" in cl._eq17_reading(base)["description"]
+    assert cl._eq17_reading(_ev(base, base.cfg | {"sigmoid": "quintic"})) is None

@@ -78,8 +78,10 @@ CLAIM_COLUMNS = [
     "cause",
 ]
 CAUSE_COLUMNS = ["cause_id", "description", "evidence", "claims"]
-_SWAP, _LOCK, _SLOPE, _LABELS, _ROLLER = (
+_SWAP, _GARBLED, _EQ17, _LOCK, _SLOPE, _LABELS, _ROLLER = (
     "printed_mu_nu_swap",
+    "printed_terms_garbled",
+    "eq17_reading",
     "locking_too_short",
     "slope_unmatched",
     "drift_labels_swapped",
@@ -169,6 +171,112 @@ def _zero(rule: str, value: float, interp: str, causes=(), paper=0.0) -> Outcome
 def _exact(paper: str, ours: str, holds: bool, interp: str, causes=()) -> Outcome:
     """A symbolic, sign or count statement: holds or not, no tolerance."""
     return Outcome(paper, ours, bool(holds), "exact", interp, tuple(causes))
+
+
+# --- inputs (Sec. 3.1, Definition 3) and the structure of Eq. 16 (Sec. 4.2) -----------------------
+
+
+def interface_jumps(gait) -> float:
+    """Largest jump of ``phi``, ``phi'``, ``phi''`` across an active/locked interface, made dimensionless.
+
+    Jumps are scaled by ``B - A`` and by ``(b - a)`` per time derivative; 0 for a C^2 step (Sec. 3.1).
+    """
+    worst = 0.0
+    for st in gait.steps:
+        h, size = st.b - st.a, abs(st.B - st.A) or 1.0
+        for t in st.breaks:
+            eps = 1e-12 * h
+            left, right = np.array(gait.at(t - eps)), np.array(gait.at(t + eps))
+            scale = np.array([1.0, h, h * h]) / size
+            worst = max(worst, float(np.max(np.abs(right - left) * scale)))
+    return worst
+
+
+@check("input_interfaces_smooth")
+def input_interfaces_smooth(ev):
+    from paperrepro.setup import y_gait_from
+
+    return _zero(
+        "symmetry",
+        interface_jumps(y_gait_from(ev.cfg)),
+        f"{_reading(ev)}; largest jump of phi/(B-A), phi' (b-a)/(B-A), phi'' (b-a)^2/(B-A) at the interfaces.",
+        (_EQ17,),
+    )
+
+
+@check("gait_cyclic")
+def gait_cyclic(ev):
+    y, x, P = ev.sims["y_gait"], ev.sims["x_gait"], ev.cfg["x_period"]
+    ends = [float(y.phi.iloc[-1] - y.phi.iloc[0])]
+    ends += [float(x.phi.iloc[int(np.argmin(np.abs(x.t - k * P)))] - x.phi.iloc[0]) for k in range(1, 5)]
+    worst = max(abs(v) for v in ends)
+    return _zero("symmetry", worst, "phi at the end of the y-gait and of each x-gait subsegment minus phi(0) (rad).")
+
+
+def _coefficient_symbols(der) -> set:
+    from paperrepro.model.tables import coefficient_table
+
+    return {str(v) for r in coefficient_table(der, "general") for v in r["expr"].free_symbols}
+
+
+@check("terms_shape_only")
+def terms_shape_only(ev):
+    found = sorted(_coefficient_symbols(ev.der) & set(FIBER))
+    return _exact(
+        "functions of phi only",
+        "fiber symbols in the terms: " + (", ".join(found) or "none"),
+        not found,
+        "free symbols of every drift, push and cross coefficient (general pads).",
+    )
+
+
+_ERRATUM_LOCATIONS = {
+    "printed_terms_sec4_1": "Sec. 4.1",
+    "printed_terms_eq22": "Sec. 4.2 (Eq. 22)",
+    "printed_terms_sec4_4_1": "Sec. 4.4.1",
+    "printed_terms_eq26": "Eq. 26",
+    "printed_terms_a_d": "Sec. 4.5.2 (A_D)",
+}
+
+
+def _printed_terms(ev, claim_id: str) -> Outcome:
+    err = ev.tables["erratum"]
+    rows = err[err.location == _ERRATUM_LOCATIONS[claim_id]]
+    bad = rows[~rows.agrees.astype(str).eq("True")]
+    swap = bad.note.fillna("").str.contains("mu and nu swapped")
+    return _exact(
+        f"{len(rows)} expressions as printed",
+        f"{len(rows) - len(bad)} of {len(rows)} agree with the derivation",
+        bad.empty,
+        f"derive/erratum.csv; differing: {', '.join(bad.term) or 'none'} ({int(swap.sum())} explained by mu <-> nu "
+        "swapped, alone or with one more correction).",
+        (_SWAP,) if swap.all() else (_GARBLED,),
+    )
+
+
+@check("printed_terms_sec4_1")
+def printed_terms_sec4_1(ev):
+    return _printed_terms(ev, "printed_terms_sec4_1")
+
+
+@check("printed_terms_eq22")
+def printed_terms_eq22(ev):
+    return _printed_terms(ev, "printed_terms_eq22")
+
+
+@check("printed_terms_sec4_4_1")
+def printed_terms_sec4_4_1(ev):
+    return _printed_terms(ev, "printed_terms_sec4_4_1")
+
+
+@check("printed_terms_eq26")
+def printed_terms_eq26(ev):
+    return _printed_terms(ev, "printed_terms_eq26")
+
+
+@check("printed_terms_a_d")
+def printed_terms_a_d(ev):
+    return _printed_terms(ev, "printed_terms_a_d")
 
 
 # --- Proposition 1, Table 1, pads ----------------------------------------------------------------
@@ -903,7 +1011,48 @@ def _roller_keeps_energy(ev: Evidence) -> dict | None:
     )
 
 
-CAUSE_DETECTORS = (_printed_swap, _locking_too_short, _slope_unmatched, _labels_swapped, _roller_keeps_energy)
+def _printed_garbled(ev: Evidence) -> dict | None:
+    """Printed expressions that no candidate correction (swaps, signs, pads) maps onto the derivation."""
+    err = ev.tables.get("erratum")
+    if err is None:
+        return None
+    rows = err[~err.agrees.astype(str).eq("True") & err.note.fillna("").str.contains("no single candidate")]
+    if rows.empty:
+        return None
+    return _cause(
+        _GARBLED,
+        f"{len(rows)} printed expressions differ from the derivation in ways no single correction or pair of them "
+        "(mu <-> nu, s^2 <-> c^2, sign, pads, phi -> -phi) explains: misprints beyond the mu <-> nu swap",
+        "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
+    )
+
+
+def _eq17_reading(ev: Evidence) -> dict | None:
+    """The reading of the garbled Eq. 17 in force is not C^2 at the interfaces, where a quintic reading is."""
+    from paperrepro.setup import y_gait_from
+
+    jump = interface_jumps(y_gait_from(ev.cfg))
+    if jump <= rule_tolerance("symmetry") or interface_jumps(
+        y_gait_from(ev.cfg | {"sigmoid": "quintic"})
+    ) > rule_tolerance("symmetry"):
+        return None
+    return _cause(
+        _EQ17,
+        f"Eq. 17 is garbled in print; the '{ev.cfg['sigmoid']}' reading jumps by {jump:.1e} (scaled) at the "
+        "active/locked interfaces, where the quintic reading is C^2",
+        "config sigmoid/slope; claims.csv input_interfaces_smooth (computed from the gait)",
+    )
+
+
+CAUSE_DETECTORS = (
+    _printed_swap,
+    _printed_garbled,
+    _eq17_reading,
+    _locking_too_short,
+    _slope_unmatched,
+    _labels_swapped,
+    _roller_keeps_energy,
+)
 
 
 # --- headline, files ------------------------------------------------------------------------------------------
