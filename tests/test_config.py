@@ -42,7 +42,10 @@ def test_schema_documents_every_key():
         ({"slope": 0}, r"config key 'slope' = 0.0 is out of range: must be a number > 0"),
         ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
         ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > active_end = 5.0"),
-        ({"x_period": 10}, r"config key 'x_period' = 10.0 is out of range: must be >= kappa \+ active_end - active_start"),
+        (
+            {"x_period": 10},
+            r"config key 'x_period' = 10.0 is out of range: must be >= kappa \+ active_end - active_start",
+        ),
         ({"fig3_a": 6}, "the sigmoid needs a < b"),
         ({"sigmoid": "tanh"}, "config key 'sigmoid' = 'tanh' is not allowed: must be one of logistic"),
         ({"cycles": 1.5}, "config key 'cycles': 1.5 is not an integer"),

@@ -14,6 +14,11 @@ Vocabulary
     ``numeric``: the paper prints a number (``0.372``, ``= 0``), compared at its printed precision;
     ``qualitative``: a definite statement without a printed number (an equality of symbols, a sign,
     "larger", "no solution", "verified"), checked by a computation that can fail.
+``depends``
+    config keys whose paper values the claim's expected outcome assumes: a run that changes one of
+    them shows the claim for comparison (status ``qualitative``) instead of judging it.  Statements
+    that hold for any parameters (symmetries, the sign of Gamma_d, the structure of the inputs)
+    depend on none and are judged in every run.
 ``rule``
     the tolerance rule applied by code, stated once in :data:`TOLERANCE_RULES`.
 """
@@ -118,7 +123,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         _Q,
         "symmetry",
         "derivatives up to second order vanish at the active/locked interfaces",
-        STEP,
+        (),
         (),
     ),
     _c(
@@ -128,7 +133,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         _Q,
         "symmetry",
         "each subsegment and the entire input are cyclic",
-        XGAIT,
+        (),
         ("y_gait", "x_gait"),
     ),
     _c(
@@ -217,7 +222,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         (),
         ("y_gait",),
     ),
-    _c("gamma_d_positive", "Sec. 4.4.2", _P, _Q, "exact", "Gamma_d > 0 for any input", ("mass", "mu", "nu"), _DER),
+    _c("gamma_d_positive", "Sec. 4.4.2", _P, _Q, "exact", "Gamma_d > 0 for any input", (), _DER),
     _c(
         "locked_exponential_decay",
         "Sec. 4.4.2, 4.4.4",
@@ -225,7 +230,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         _Q,
         "rate",
         "in locked sections y velocity decays exponentially with time constant 1/Gamma_d",
-        YGAIT,
+        (),
         _DER + ("y_gait",),
     ),
     _c(
@@ -307,7 +312,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         _Q,
         "symmetry",
         "over several cycles the robot moves along y without motion along x and theta",
-        YGAIT + ("cycles",),
+        (),
         ("y_gait_cycles",),
     ),
     _c(
@@ -340,7 +345,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         _Q,
         "exact",
         "Eq. 30 has 8 active and 8 locked sections and equal |phi| at its nonzero values",
-        XGAIT,
+        (),
         ("x_gait",),
     ),
     _c(

@@ -400,9 +400,9 @@ def locked_exponential_decay(ev):
     y, gd = ev.sims["y_gait"], ev.gammas["derived"][0]
     worst, parts = 0.0, []
     for a, b in locked_sections(y_gait_from(ev.cfg)):
-        sel = y[(y.t > a + 0.5) & (y.t <= b)]
+        sel = y[(y.t > a + min(0.5, 0.1 * (b - a))) & (y.t <= b)]
         rate, want = exponential_rate(sel.t, sel.dy), float(gd(sel.phi.iloc[0]))
-        worst = max(worst, abs(rate / want - 1))
+        worst = max(worst, abs(rate / want - 1) if math.isfinite(rate) else math.inf)
         parts.append(
             f"[{a:g}, {b:g}] s: fitted {rate:.5g}, Gamma_d {want:.5g}, printed {ev.gammas['printed'][0](sel.phi.iloc[0]):.4g}"
         )
@@ -1066,6 +1066,7 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame) -> dict:
     ids = sorted(c for c in failed.cause.fillna("") if c)
     distinct = list(dict.fromkeys(ids))
     unexplained = int((failed.cause.fillna("") == "").sum())
+    not_judged = int((paper.status == "qualitative").sum())
     desc = dict(zip(causes.cause_id, causes.description)) if len(causes) else {}
     text = (
         f"{int((paper.status == 'reproduced').sum())} of {len(paper)} paper claims reproduced "
@@ -1073,6 +1074,7 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame) -> dict:
         f"{by['qualitative'].get('reproduced', 0)} of {sum(by['qualitative'].values())} qualitative); "
         f"{len(failed)} not reproduced, from {len(distinct)} causes: {', '.join(distinct) or 'none'}"
         + (f" ({unexplained} without a cause)" if unexplained else "")
+        + (f"; {not_judged} shown for comparison only (parameters changed)" if not_judged else "")
         + f". Findings apart: {int((found.status == 'reproduced').sum())} of {len(found)} hold."
     )
     return {
@@ -1081,6 +1083,7 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame) -> dict:
         "paper_not_reproduced": len(failed),
         "causes": {c: desc.get(c, "") for c in distinct},
         "unexplained": unexplained,
+        "not_judged": not_judged,
         "findings": found.status.value_counts().to_dict(),
         "text": text,
     }
