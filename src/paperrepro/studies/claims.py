@@ -985,11 +985,13 @@ def _slope_unmatched(ev: Evidence) -> dict | None:
     y_txt = ", ".join(f"{s:.2f}" for s in sy) or "none on the grid"
     x_txt = ", ".join(f"{s:.2f}" for s in sx) or "none on the grid"
     xy = ", ".join(f"{at('x_gait_net_x', s):.3f}" for s in sy)
-    yx = ", ".join(f"{at('y_gait_net_y', s):.3f}" for s in sx)
+    far = [s for s in grid if at("x_gait_net_x", s) <= float(PAPER["x_gait_net_x"]) + tol] + sx
+    y_far = [at("y_gait_net_y", s) for s in far]
+    yx = f"{min(y_far):.3f}-{max(y_far):.3f}" if y_far else "n/a"
     return _cause(
         _SLOPE,
         f"no single slope s of Eq. 17 matches both printed distances: y Delta = 0.372 needs s ~ {y_txt} 1/s "
-        f"(x Delta there {xy}); x Delta = -0.452 needs s ~ {x_txt} (y Delta there {yx})",
+        f"(x Delta there {xy}); x Delta reaches -0.452 from s ~ {x_txt} on, where y Delta is {yx}",
         "analyse/sensitivity.csv rows factor=s, quantity=y_gait_net_y and x_gait_net_x",
     )
 
