@@ -92,10 +92,8 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
         end position against the baseline; ``convergence`` and ``curves`` from
         :func:`convergence_study`.
     """
-    from paperrepro.dynamics.simulation import STIFF, simulate_specialised
     from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
-    dt = cfg["dt"]
     gaits_ = {"y_gait": y_gait_from(cfg), "x_gait": x_gait_from(cfg)}
     roller = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     robots = {"y_gait": y_gait_robot(cfg, **roller), "x_gait": x_gait_robot(cfg, **roller)}
@@ -103,72 +101,68 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
         "y_gait": y_gait_from(cfg | {"slope": cfg["slope"] * 1.01}),
         "x_gait": x_gait_from(cfg | {"slope": cfg["slope"] * 1.01}),
     }
-    pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
-    exact = exact_roller(der)
-
-    def penalty(gait, robot, integrator=STIFF, name="roller"):
-        return simulate_specialised(der, gait, robot, dt=dt, integrator=integrator, name=name)
-
     baseline = baseline or {}
-
-    def reuse(name, run):
-        return baseline[name] if name in baseline else run()
-
     rows = []
     for g in gaits_:
-        variants = {
-            f"penalty nu={cfg['roller_nu']:g}": lambda g=g: reuse(
-                f"roller_{g}", lambda: penalty(gaits_[g], robots[g].replace(**pen), name=f"roller_{g}")
-            ),
-            f"penalty nu={cfg['roller_nu']:g}, tolerances /10": lambda g=g: penalty(
-                gaits_[g], robots[g].replace(**pen), STIFF.tightened(), name=f"roller_{g}"
-            ),
-            f"penalty nu={cfg['roller_nu']:g}, s +1%": lambda g=g: penalty(
-                perturbed[g], robots[g].replace(**pen), name=f"roller_{g}"
-            ),
-            "exact": lambda g=g: reuse(
-                f"roller_exact_{g}",
-                lambda: simulate_exact(exact, gaits_[g], robots[g].replace(mu=0.0), dt=dt, name=f"roller_exact_{g}"),
-            ),
-            "exact, tolerances /10": lambda g=g: simulate_exact(
-                exact,
-                gaits_[g],
-                robots[g].replace(mu=0.0),
-                dt=dt,
-                integrator=EXACT.tightened(),
-                name=f"roller_exact_{g}",
-            ),
-            "exact, s +1%": lambda g=g: simulate_exact(
-                exact, perturbed[g], robots[g].replace(mu=0.0), dt=dt, name=f"roller_exact_{g}"
-            ),
-        }
-        base = {}
-        for label, fn in variants.items():
-            df = fn()
-            end = df.iloc[-1]
-            speed = float(np.hypot(end.dx, end.dy) + abs(end.dtheta))
-            kind = "exact" if label.startswith("exact") else "penalty"
-            if label in ("exact", f"penalty nu={cfg['roller_nu']:g}"):
-                base[kind] = end
-            ref = base[kind]
-            rows.append(
-                {
-                    "gait": g,
-                    "model": label,
-                    "x_end": float(end.x),
-                    "y_end": float(end.y),
-                    "theta_end": float(end.theta),
-                    "end_speed": speed,
-                    "at_rest": bool(speed < 1e-6),
-                    "shift_from_baseline": float(np.hypot(end.x - ref.x, end.y - ref.y)),
-                }
-            )
-    summary = pd.DataFrame(rows)
+        variants = _variants(der, cfg, g, gaits_[g], perturbed[g], robots[g], baseline)
+        rows += _end_rows(g, variants, f"penalty nu={cfg['roller_nu']:g}")
     known = {}
     for g in gaits_:
         if f"roller_exact_{g}" in baseline:
             known[(g, "exact")] = baseline[f"roller_exact_{g}"]
         if f"roller_{g}" in baseline and cfg["roller_mu"] == 0.0:
             known[(g, float(cfg["roller_nu"]))] = baseline[f"roller_{g}"]
-    conv, curves = convergence_study(der, gaits_, robots, nus=nus, dt=dt, known=known)
-    return summary, conv, curves
+    conv, curves = convergence_study(der, gaits_, robots, nus=nus, dt=cfg["dt"], known=known)
+    return pd.DataFrame(rows), conv, curves
+
+
+def _variants(der, cfg: dict, g: str, gait, perturbed, robot, baseline: dict) -> dict:
+    """Model variants of one gait: label -> callable returning its simulation (the baselines reused)."""
+    from paperrepro.dynamics.simulation import STIFF, simulate_specialised
+
+    dt, exact = cfg["dt"], exact_roller(der)
+    pen, free = robot.replace(mu=cfg["roller_mu"], nu=cfg["roller_nu"]), robot.replace(mu=0.0)
+    label = f"penalty nu={cfg['roller_nu']:g}"
+
+    def penalty(gt, integrator=STIFF):
+        return simulate_specialised(der, gt, pen, dt=dt, integrator=integrator, name=f"roller_{g}")
+
+    def wheels(gt, **kw):
+        return simulate_exact(exact, gt, free, dt=dt, name=f"roller_exact_{g}", **kw)
+
+    def reuse(name, run):
+        return baseline[name] if name in baseline else run()
+
+    return {
+        label: lambda: reuse(f"roller_{g}", lambda: penalty(gait)),
+        f"{label}, tolerances /10": lambda: penalty(gait, STIFF.tightened()),
+        f"{label}, s +1%": lambda: penalty(perturbed),
+        "exact": lambda: reuse(f"roller_exact_{g}", lambda: wheels(gait)),
+        "exact, tolerances /10": lambda: wheels(gait, integrator=EXACT.tightened()),
+        "exact, s +1%": lambda: wheels(perturbed),
+    }
+
+
+def _end_rows(g: str, variants: dict, penalty_label: str) -> list[dict]:
+    """End position, speed, rest and shift from the baseline of each variant of gait ``g``."""
+    base, rows = {}, []
+    for label, fn in variants.items():
+        end = fn().iloc[-1]
+        speed = float(np.hypot(end.dx, end.dy) + abs(end.dtheta))
+        kind = "exact" if label.startswith("exact") else "penalty"
+        if label in ("exact", penalty_label):
+            base[kind] = end
+        ref = base[kind]
+        rows.append(
+            {
+                "gait": g,
+                "model": label,
+                "x_end": float(end.x),
+                "y_end": float(end.y),
+                "theta_end": float(end.theta),
+                "end_speed": speed,
+                "at_rest": bool(speed < 1e-6),
+                "shift_from_baseline": float(np.hypot(end.x - ref.x, end.y - ref.y)),
+            }
+        )
+    return rows

@@ -151,77 +151,87 @@ def sensitivity_study(
         ``factor, value, quantity, result, paper_value, baseline`` (``baseline``
         marks the row with the run's own setting).
     """
-    from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import x_gait_robot
-
     if n is not None:
         s_grid, locked_grid = grid_subset(s_grid, n), grid_subset(locked_grid, n)
-    rows = []
+    gait_q = _GaitQuantities(der, cfg, baseline or {})
+    rows = _reading_rows(der, cfg, gait_q, roller, baseline or {})
+    if cfg["sigmoid"] != "quintic":
+        for s in s_grid:
+            same = bool(np.isclose(s, cfg["slope"]))
+            rows += _rows("s", s, gait_q(cfg | {"slope": cfg["slope"] if same else s}), same)
     base_locked = cfg["kappa"] - (cfg["active_end"] - cfg["active_start"])
+    for locked in locked_grid:
+        same = bool(np.isclose(locked, base_locked))
+        kappa = (cfg["active_end"] - cfg["active_start"]) + locked
+        rows += _rows(
+            "locked_duration", locked, gait_q(cfg if same else cfg | {"kappa": kappa, "x_period": 2 * kappa}), same
+        )
+    return pd.DataFrame(rows + _drift_rows(der, cfg), columns=COLUMNS)
 
-    def add(factor, value, quantities, baseline):
-        for q, v in quantities.items():
-            paper = _paper_number(q)
-            rows.append(
-                {
-                    "factor": factor,
-                    "value": value,
-                    "quantity": q,
-                    "result": float(v),
-                    "paper_value": paper,
-                    "baseline": bool(baseline),
-                }
-            )
 
-    baseline = baseline or {}
-    memo = {}
+COLUMNS = ["factor", "value", "quantity", "result", "paper_value", "baseline"]
 
-    def gait_q(c):
+
+def _rows(factor, value, quantities: dict, baseline: bool) -> list[dict]:
+    """One row per quantity at one factor value."""
+    return [
+        {
+            "factor": factor,
+            "value": value,
+            "quantity": q,
+            "result": float(v),
+            "paper_value": _paper_number(q),
+            "baseline": bool(baseline),
+        }
+        for q, v in quantities.items()
+    ]
+
+
+class _GaitQuantities:
+    """Gait quantities per configuration, integrated once each; the run's own read from its experiments."""
+
+    def __init__(self, der, cfg: dict, baseline: dict):
+        self.der, self.cfg, self.baseline, self.memo = der, cfg, baseline, {}
+
+    def __call__(self, c: dict) -> dict:
         key = repr(sorted(c.items()))
-        if key not in memo:
-            same = c == cfg and {"y_gait", "x_gait"} <= set(baseline)
-            memo[key] = _baseline_gait_quantities(baseline) if same else _gait_quantities(der, c)
-        return memo[key]
+        if key not in self.memo:
+            same = c == self.cfg and {"y_gait", "x_gait"} <= set(self.baseline)
+            self.memo[key] = _baseline_gait_quantities(self.baseline) if same else _gait_quantities(self.der, c)
+        return self.memo[key]
 
+
+def _reading_rows(der, cfg: dict, gait_q, roller: bool, baseline: dict) -> list[dict]:
+    """The ``sigmoid`` factor: each reading of Eq. 17, with the roller racer when asked."""
+    names = {"roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"}
+    rows = []
     for kind in SIGMOIDS:
         c = cfg | {"sigmoid": kind}
         q = dict(gait_q(c))
         if roller:
-            names = {"roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"}
-            q |= (
-                _baseline_roller_quantities(baseline)
-                if c == cfg and names <= set(baseline)
-                else _roller_quantities(der, c)
-            )
-        add("sigmoid", kind, q, kind == cfg["sigmoid"])
-    if cfg["sigmoid"] != "quintic":
-        for s in s_grid:
-            add(
-                "s",
-                s,
-                gait_q(cfg | {"slope": cfg["slope"] if np.isclose(s, cfg["slope"]) else s}),
-                np.isclose(s, cfg["slope"]),
-            )
-    for locked in locked_grid:
-        if np.isclose(locked, base_locked):
-            c = cfg
-        else:
-            kappa = (cfg["active_end"] - cfg["active_start"]) + locked
-            c = cfg | {"kappa": kappa, "x_period": 2 * kappa}
-        add("locked_duration", locked, gait_q(c), np.isclose(locked, base_locked))
+            same = c == cfg and names <= set(baseline)
+            q |= _baseline_roller_quantities(baseline) if same else _roller_quantities(der, c)
+        rows += _rows("sigmoid", kind, q, kind == cfg["sigmoid"])
+    return rows
+
+
+def _drift_rows(der, cfg: dict) -> list[dict]:
+    """The drift averages (robot only: no factor moves them)."""
+    from paperrepro.model.numeric import compile_model
+    from paperrepro.setup import x_gait_robot
+
     avg = drift_averages(compile_model(der, x_gait_robot(cfg)), x_gait_robot(cfg))
-    for k, v in avg.items():
-        rows.append(
-            {
-                "factor": "none (robot only)",
-                "value": "any",
-                "quantity": f"drift_average_{k}",
-                "result": abs(v),
-                "paper_value": float(PAPER["drift_averages"][k]),
-                "baseline": True,
-            }
-        )
-    return pd.DataFrame(rows, columns=["factor", "value", "quantity", "result", "paper_value", "baseline"])
+    return [
+        {
+            "factor": "none (robot only)",
+            "value": "any",
+            "quantity": f"drift_average_{k}",
+            "result": abs(v),
+            "paper_value": float(PAPER["drift_averages"][k]),
+            "baseline": True,
+        }
+        for k, v in avg.items()
+    ]
 
 
 def residual_decay_rate(sens: pd.DataFrame, quantity: str = "x_gait_net_y") -> float:
