@@ -64,3 +64,18 @@ def test_printed_drift_diagonal_x_y(paper_cfg):
     avg = printed_drift_averages(paper_cfg)
     want = -(paper_cfg["mu"] + paper_cfg["nu"]) / (2 * paper_cfg["mass"])
     assert avg["x"] == pytest.approx(want, abs=1e-12) and avg["y"] == pytest.approx(want, abs=1e-12)
+
+
+def test_net_motion_and_locked_sections():
+    import pandas as pd
+
+    from paperrepro.dynamics.gaits import y_gait
+    from paperrepro.studies.quantities import locked_rest_ratios, locked_sections
+
+    t = np.linspace(0, 10, 1001)
+    df = pd.DataFrame({"t": t, "x": 0 * t, "y": -0.5 * t / 10, "theta": 0.2 * t / 10})
+    assert net_motion(df) == pytest.approx({"x": 0.0, "y": -0.5, "theta": 0.2}, abs=1e-12)
+    assert net_motion(df, 0, 5)["y"] == pytest.approx(-0.25, abs=1e-12)
+    assert locked_sections(y_gait()) == [(5.0, 15.0), (20.0, 30.0)]
+    df = df.assign(dx=np.exp(-t), dy=0 * t, dtheta=0 * t)
+    assert_allclose(locked_rest_ratios(df, [(0.0, 5.0)]).ratio.iloc[0], np.exp(-5), rtol=1e-9)
