@@ -949,7 +949,8 @@ def _printed_swap(ev: Evidence) -> dict | None:
     return _cause(
         _SWAP,
         "the paper's Eq. 26 is printed with mu and nu swapped (Gamma_p also with s^2 and c^2 swapped), and its "
-        "numbers follow the misprint: min Gamma_d = mu/M = 0.5 at phi = 0 gives its 2.0 s",
+        f"numbers follow the misprint: the printed Gamma_d gives its {PAPER['y_gait_tau_max']} s "
+        f"({_tau_max(ev, 'printed'):.3f} s; derived {_tau_max(ev, 'derived'):.3f} s) and Fig. 4's phi_allowable",
         "derive/erratum.csv rows location='Eq. 26', term=" + ", ".join(rows.term) + "; claims.csv printed_* rows",
     )
 
