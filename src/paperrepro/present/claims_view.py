@@ -1,0 +1,249 @@
+"""The claims as a reader meets them: verdict per group, divergences with causes, rows by paper section.
+
+Input is ``analyse/claims.csv`` (columns of DESIGN.md section 4: ``kind`` is
+``paper`` or ``finding``, ``measure`` is ``numeric`` or ``qualitative``,
+``cause`` an id of ``analyse/causes.csv``), ``causes.csv`` (``cause_id,
+description, evidence, claims``) and ``derive/erratum.csv``.  Every sentence
+built here takes its numbers from those tables.
+"""
+
+from __future__ import annotations
+
+import html
+import re
+
+import pandas as pd
+from markupsafe import Markup
+
+from .tables import fmt
+
+__all__ = [
+    "STATUS_LABEL",
+    "paper_section",
+    "claims_by_id",
+    "claim_groups",
+    "verdict_groups",
+    "divergences",
+    "figure_verdict",
+    "correction_of",
+]
+
+STATUS_LABEL = {"reproduced": "reproduced", "not_reproduced": "not reproduced", "qualitative": "qualitative"}
+
+_SECTION_TITLES = [
+    ("3", "Sec. 3: allowable inputs"),
+    ("4.1", "Sec. 4.1–4.2: equations of motion"),
+    ("4.3", "Sec. 4.3: Proposition 1 and Table 1"),
+    ("4.4", "Sec. 4.4: locomotion along y"),
+    ("4.5", "Sec. 4.5: locomotion along x"),
+    ("4.6", "Sec. 4.6: the roller racer"),
+    ("5", "Sec. 5: more links"),
+    ("9", "Other"),
+]
+_EQ_SECTION = [(17, "3"), (22, "4.1"), (23, "4.3"), (25, "4.4"), (28, "4.5")]
+_FIG_SECTION = {
+    2: "3",
+    3: "4.3",
+    4: "4.4",
+    5: "4.4",
+    6: "4.4",
+    7: "4.4",
+    8: "4.5",
+    9: "4.5",
+    10: "4.5",
+    11: "4.5",
+    12: "4.6",
+}
+
+
+def paper_section(section: str) -> str:
+    """Report group (``"4.4"``, ...) of a claim from its ``section`` text (``"Sec. 4.4.3"``, ``"Eq. 25"``, ...)."""
+    m = re.search(r"Sec\. (\d)(?:\.(\d))?", section)
+    if m:
+        top = m.group(1) + (f".{m.group(2)}" if m.group(2) else "")
+        return {"4.2": "4.1", "3.1": "3", "3.2": "3"}.get(top, top if top in dict(_SECTION_TITLES) else m.group(1))
+    if re.search(r"Prop\. 1|Table 1|Lemma", section):
+        return "4.3"
+    m = re.search(r"Fig\. (\d+)", section)
+    if m and int(m.group(1)) in _FIG_SECTION:
+        return _FIG_SECTION[int(m.group(1))]
+    m = re.search(r"Eq\. (\d+)", section)
+    if m:
+        return [s for eq, s in _EQ_SECTION if int(m.group(1)) >= eq][-1] if int(m.group(1)) >= 17 else "3"
+    return "9"
+
+
+def _claim(row) -> dict:
+    return {
+        "id": row.claim_id,
+        "section": row.section,
+        "description": row.description,
+        "paper": fmt(row.paper_value),
+        "ours": fmt(row.reproduced_value),
+        "status": row.status,
+        "label": STATUS_LABEL.get(row.status, row.status),
+        "tolerance": fmt(row.tolerance),
+        "interpretation": row.interpretation,
+        "abs_error": fmt(row.abs_error),
+        "rel_error": fmt(row.rel_error),
+        "kind": row.kind,
+        "measure": row.measure,
+        "cause": row.cause,
+    }
+
+
+def claims_by_id(claims: pd.DataFrame) -> dict:
+    return {r.claim_id: _claim(r) for r in claims.itertuples(index=False)}
+
+
+def claim_groups(claims: pd.DataFrame) -> list[dict]:
+    """Claims grouped by paper section (paper's order), each group with its counts."""
+    titles = dict(_SECTION_TITLES)
+    keyed = [(paper_section(str(r.section)), _claim(r)) for r in claims.itertuples(index=False)]
+    groups = []
+    for key, title in _SECTION_TITLES:
+        rows = [c for k, c in keyed if k == key]
+        if rows:
+            n_ok = sum(c["status"] == "reproduced" for c in rows)
+            groups.append({"key": key, "title": titles[key], "claims": rows, "n": len(rows), "n_ok": n_ok})
+    return groups
+
+
+def _badge(n_ok: int, n: int) -> str:
+    if n == 0:
+        return "none"
+    return "reproduced" if n_ok == n else ("not_reproduced" if n_ok == 0 else "partly")
+
+
+def correction_of(note: str) -> str:
+    """The correction an erratum note names ("mu and nu swapped"), or a short reason it has none."""
+    m = re.search(r"agrees with the derivation after (.+)$", str(note))
+    if m:
+        return m.group(1).strip()
+    if "no single candidate" in str(note):
+        return "no simple correction explains it"
+    return "differs"
+
+
+def _claim_card(title: str, rows: pd.DataFrame, what: str) -> dict:
+    n, n_ok = len(rows), int((rows.status == "reproduced").sum())
+    bad = [
+        {"href": f"#claim-{r.claim_id}", "text": r.description, "status": r.status}
+        for r in rows.itertuples(index=False)
+        if r.status != "reproduced"
+    ]
+    return {
+        "title": title,
+        "n": n,
+        "n_ok": n_ok,
+        "badge": _badge(n_ok, n),
+        "what": what,
+        "failures": bad,
+        "unit": "claims",
+    }
+
+
+def verdict_groups(claims: pd.DataFrame, err: pd.DataFrame) -> list[dict]:
+    """The four verdicts at the top: the paper's numbers, its printed formulas, its qualitative claims, our findings."""
+    paper = claims[claims.kind == "paper"]
+    cards = [
+        _claim_card("The paper's numbers", paper[paper.measure == "numeric"], "numbers printed in the paper"),
+        None,
+        _claim_card("Its qualitative claims", paper[paper.measure != "numeric"], "statements checked by computation"),
+        _claim_card("Our findings beyond the paper", claims[claims.kind != "paper"], "checks of our own"),
+    ]
+    agrees = err.agrees.astype(str) == "True"
+    wrong = err[~agrees]
+    fixes = wrong.note.map(correction_of).value_counts()
+    cards[1] = {
+        "title": "Its printed formulas",
+        "n": len(err),
+        "n_ok": int(agrees.sum()),
+        "what": "printed expressions",
+        "badge": _badge(int(agrees.sum()), len(err)),
+        "unit": "expressions",
+        "failures": [
+            {"href": "#erratum", "text": f"{k}: {v} expression{'s' if v > 1 else ''}", "status": "not_reproduced"}
+            for k, v in fixes.items()
+        ],
+    }
+    return cards
+
+
+def _split_ids(text: str) -> list[str]:
+    return [t for t in re.split(r"[;,\s]+", str(text)) if t]
+
+
+def _link_evidence(text: str) -> Markup:
+    """Escape ``text`` and link the report sections it names (erratum, figures, sensitivity, ...)."""
+    out = html.escape(str(text))
+    out = re.sub(
+        r"\b(?:fig|Fig\. ?)(\d{1,2})\b", lambda m: f'<a href="#fig{int(m.group(1)):02d}">{m.group(0)}</a>', out
+    )
+    for word, anchor in (
+        ("erratum", "erratum"),
+        ("sensitivity", "sensitivity"),
+        ("roller_convergence", "roller"),
+        ("optimisation", "optimisation"),
+        ("symmetry", "prop1"),
+    ):
+        out = re.sub(rf"\b({word}(?:\.csv)?)\b", rf'<a href="#{anchor}">\1</a>', out, count=1)
+    return Markup(out)
+
+
+def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataFrame) -> list[dict]:
+    """One entry per cause of a divergence: what it is, the claims it explains (links), its evidence.
+
+    With ``causes.csv``: its rows (those explaining at least one claim not reproduced come first).
+    Without it: failing claims grouped by their ``cause`` column, or one entry per failing claim.
+    The printed formulas that disagree are summarised per correction, linked to the erratum.
+    """
+    failing = claims[claims.status == "not_reproduced"]
+    by_id = claims_by_id(claims)
+    out = []
+    if causes is not None and len(causes):
+        for r in causes.fillna("").itertuples(index=False):
+            ids = [i for i in _split_ids(r.claims) if i in by_id] or list(failing.claim_id[failing.cause == r.cause_id])
+            out.append(
+                {
+                    "title": r.description,
+                    "cause": r.cause_id,
+                    "evidence": _link_evidence(r.evidence),
+                    "claims": [by_id[i] for i in ids],
+                }
+            )
+        explained = {c["id"] for d in out for c in d["claims"]}
+        rest = failing[~failing.claim_id.isin(explained)]
+    else:
+        for cause, g in failing[failing.cause != ""].groupby("cause", sort=False):
+            out.append({"title": cause, "cause": cause, "evidence": "", "claims": [by_id[i] for i in g.claim_id]})
+        rest = failing[failing.cause == ""]
+    for r in rest.itertuples(index=False):
+        first = re.split(r"(?<=\.)\s", r.interpretation, maxsplit=1)[0]
+        out.append(
+            {"title": r.description, "cause": "", "evidence": _link_evidence(first), "claims": [by_id[r.claim_id]]}
+        )
+    out.sort(key=lambda d: not any(c["status"] == "not_reproduced" for c in d["claims"]))
+    wrong = err[err.agrees.astype(str) != "True"].reset_index()
+    for fix, g in wrong.groupby(wrong.note.map(correction_of), sort=False):
+        links = [
+            {"href": f"#err-{int(i)}", "text": f"{r.location} {r.term}"} for i, r in zip(g["index"], g.itertuples())
+        ]
+        out.append(
+            {"title": f"Printed formulas: {fix}", "cause": "erratum", "evidence": "", "claims": [], "formulas": links}
+        )
+    return out
+
+
+def figure_verdict(claim_ids: list[str], by_id: dict) -> dict:
+    """``reproduced`` only if every claim the figure supports is; else partly / not; ``none`` without claims."""
+    statuses = [by_id[c]["status"] for c in claim_ids if c in by_id]
+    n, n_ok = len(statuses), sum(s == "reproduced" for s in statuses)
+    badge = _badge(n_ok, n)
+    text = {
+        "reproduced": "reproduced",
+        "not_reproduced": "not reproduced",
+        "none": "no claim checked",
+        "partly": f"partly reproduced ({n_ok} of {n} claims)",
+    }[badge]
+    return {"badge": badge, "text": text}

@@ -1,0 +1,64 @@
+"""Writing the report's HTML: templates, embedded images, files readable by all."""
+
+from __future__ import annotations
+
+import base64
+import io
+import os
+from importlib import resources
+from pathlib import Path
+
+import jinja2
+
+__all__ = ["write_text", "render", "image", "figure_image"]
+
+
+def write_text(text: str, out: str | Path, mode: int = 0o644) -> None:
+    """Write ``text`` atomically to ``out`` with permissions ``mode`` (readable by all, to share or serve)."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.chmod(tmp, mode)
+        os.replace(tmp, out)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _template_source(name: str) -> str:
+    return resources.files("paperrepro.present").joinpath("templates", name).read_text(encoding="utf-8")
+
+
+def render(template: str, **context) -> str:
+    """Render a template of ``paperrepro/present/templates`` (autoescaped; ``Markup`` passes through)."""
+    env = jinja2.Environment(
+        loader=jinja2.FunctionLoader(_template_source),
+        autoescape=True,
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
+    return env.get_template(template).render(**context)
+
+
+def image(data: bytes) -> dict:
+    """A PNG as a ``data:`` URI with its pixel size (``wide`` when much wider than tall)."""
+    w, h = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    return {
+        "src": "data:image/png;base64," + base64.b64encode(data).decode("ascii"),
+        "width": w,
+        "height": h,
+        "wide": w > 1.7 * h,
+    }
+
+
+def figure_image(fig, dpi: int = 110) -> dict:
+    """:func:`image` of a matplotlib Figure (closed afterwards)."""
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
+    plt.close(fig)
+    return image(buf.getvalue())

@@ -1,0 +1,100 @@
+"""Where a report comes from: command line, wall time, cores, commit, versions, time per job."""
+
+from __future__ import annotations
+
+import datetime as _dt
+import os
+import platform
+import subprocess
+from importlib import metadata
+from pathlib import Path
+
+import pandas as pd
+
+__all__ = ["PACKAGES", "git_state", "job_times", "provenance"]
+
+PACKAGES = ("paperrepro", "numpy", "scipy", "sympy", "matplotlib", "pandas", "mujoco", "jinja2", "snakemake")
+"""Packages whose versions the report lists."""
+
+
+def git_state(root: Path) -> tuple[str, bool | None]:
+    """``(commit, dirty)`` of the checkout at ``root``; ``("unknown", None)`` outside git."""
+    try:
+        run = dict(cwd=root, capture_output=True, text=True, timeout=10)
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], **run).stdout.strip()
+        if not commit:
+            return "unknown (not a git checkout)", None
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], **run).stdout.strip()
+        return commit, bool(dirty)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown (git not available)", None
+
+
+def job_times(bench_files: list) -> pd.DataFrame:
+    """One row per Snakemake ``benchmark:`` file: job, wall time (s), max RSS (MB), end time (file mtime).
+
+    Unreadable or empty files are skipped (a job that never ran has none).
+    """
+    rows = []
+    for f in sorted({Path(f) for f in bench_files}):
+        try:
+            b = pd.read_csv(f, sep="\t")
+            rss = float(b["max_rss"].iloc[0]) if "max_rss" in b else float("nan")
+            rows.append(
+                {"job": f.stem, "wall time (s)": float(b["s"].iloc[0]), "max RSS (MB)": rss, "end": f.stat().st_mtime}
+            )
+        except (OSError, ValueError, KeyError, IndexError, pd.errors.EmptyDataError):
+            continue
+    df = pd.DataFrame(rows, columns=["job", "wall time (s)", "max RSS (MB)", "end"])
+    return df.sort_values("wall time (s)", ascending=False, ignore_index=True)
+
+
+def provenance(
+    bench_files: list, root: Path | None = None, command: str | None = None, cores: int | None = None
+) -> dict:
+    """Everything the report's provenance section shows.
+
+    Parameters
+    ----------
+    bench_files : list
+        Benchmark files (``logs/<run>/bench/*.tsv``) of the run's jobs.
+    root : Path, optional
+        Project root (for the git commit); default the working directory.
+    command : str, optional
+        The Snakemake command line of the run (passed by the report rule).
+    cores : int, optional
+        Cores the run was given.
+
+    Returns
+    -------
+    dict
+        ``versions, python, platform, commit, dirty, date, command, cores, times`` (DataFrame),
+        ``job_seconds`` (sum over jobs) and ``wall_seconds`` (first job's start to the last job's
+        end, from the benchmark files; None without them).
+    """
+    root = Path(root or Path.cwd())
+    versions = {}
+    for pkg in PACKAGES:
+        try:
+            versions[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            versions[pkg] = "not installed"
+    commit, dirty = git_state(root)
+    times = job_times(bench_files)
+    wall = None
+    if len(times):
+        wall = float(times["end"].max() - (times["end"] - times["wall time (s)"]).min())
+    return {
+        "versions": versions,
+        "python": platform.python_version(),
+        "platform": platform.platform(),
+        "commit": commit,
+        "dirty": dirty,
+        "date": _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
+        "command": command or "not recorded (pass params.command to the report rule)",
+        "cores": cores if cores is not None else os.cpu_count(),
+        "cores_known": cores is not None,
+        "times": times.drop(columns="end"),
+        "job_seconds": float(times["wall time (s)"].sum()) if len(times) else 0.0,
+        "wall_seconds": wall,
+    }
