@@ -16,8 +16,8 @@ import json
 import numpy as np
 import pandas as pd
 
-from ..kinematics import pose
-from ..numeric import Robot
+from ..model.kinematics import pose
+from ..model.robot import Robot
 
 __all__ = ["robot_frames", "animation_html", "ANIMATION_SCRIPT", "ANIMATION_CSS"]
 

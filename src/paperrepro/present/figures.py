@@ -16,7 +16,6 @@ import pandas as pd
 
 from paperrepro.model.kinematics import pose
 from paperrepro.model.robot import Robot
-from paperrepro.studies.quantities import drift_along, drift_averages, gamma_p_functions, push_along, push_sign_boundary
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -142,8 +141,10 @@ def _draw_robot(ax, p, color="C0", alpha=1.0, label=None):
             solid_capstyle="round",
             label=label if k == 0 else None,
         )
-    ax.plot(p.joints[:, 0], p.joints[:, 1], "o", color="k", ms=4, alpha=alpha)
     ax.plot(p.pads[:, 0], p.pads[:, 1], "s", color="C3", ms=5, alpha=alpha)
+    ax.plot(
+        p.joints[:, 0], p.joints[:, 1], "o", color="k", mec="w", mew=0.6, ms=4.5, alpha=alpha
+    )  # over a pad at the joint
     ax.plot(*p.com, "+", color="k", ms=7, alpha=alpha)
 
 
@@ -172,50 +173,123 @@ def plot_snapshots(df: pd.DataFrame, times, robot: Robot, title: str) -> Figure:
     return fig
 
 
-def plot_frames_and_trace(
-    df: pd.DataFrame, cycles: pd.DataFrame | None, robot: Robot, frame_times, title: str, ncol: int = 4
-) -> Figure:
-    """Figs. 7, 10 and 11: a grid of frames (robot and CoM path so far), then the CoM over many cycles.
+def _poses(df: pd.DataFrame, robot: Robot, times) -> list:
+    rows = [df.iloc[int(np.argmin(np.abs(df.t.to_numpy() - t)))] for t in times]
+    return [pose(r.x, r.y, r.theta, _shape(r, robot), robot) for r in rows]
 
-    Figs. 7 and 11 replace the paper's Webots renderings; Fig. 10 passes ``cycles=None`` (no trace panel).
-    """
-    n = len(frame_times)
-    nrow = int(np.ceil(n / ncol))
-    extra = 0 if cycles is None else 1
-    fig = plt.figure(figsize=(10, 2.3 * nrow + 3.2 * extra))
-    gs = fig.add_gridspec(nrow + extra, ncol, height_ratios=[1] * nrow + [1.4] * extra)
-    poses = [
-        pose(r.x, r.y, r.theta, [r.phi], robot)
-        for r in (df.iloc[int(np.argmin(np.abs(df.t - t)))] for t in frame_times)
-    ]
+
+def _frame_limits(poses: list, margin: float = 0.3) -> tuple[np.ndarray, np.ndarray]:
     pts = np.concatenate([np.concatenate([p.ends.reshape(-1, 2), p.pads]) for p in poses])
-    lo, hi = pts.min(0) - 0.2, pts.max(0) + 0.2
+    return pts.min(0) - margin, pts.max(0) + margin
+
+
+def _frame_grid(fig, gs, df: pd.DataFrame, robot: Robot, frame_times, ncol: int, nrow: int) -> list:
+    """One panel per time on common axes: the robot and the centre-of-mass path so far; axes labelled at the edges."""
+    poses = _poses(df, robot, frame_times)
+    lo, hi = _frame_limits(poses)
+    axes = []
     for k, (t, p) in enumerate(zip(frame_times, poses)):
         ax = fig.add_subplot(gs[k // ncol, k % ncol])
         upto = df[df.t <= t + 1e-9]
-        ax.plot(upto.x, upto.y, "-", color="0.5", lw=1)
+        ax.plot(upto.x, upto.y, "-", color="0.45", lw=1)
         _draw_robot(ax, p)
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])
         ax.set_aspect("equal")
-        ax.set_title(f"t = {t:g} s", fontsize=8)
+        ax.set_title(f"t = {t:g} s", fontsize=8, pad=2)
         ax.tick_params(labelsize=7)
-    if cycles is None:
-        fig.suptitle(title)
-        fig.tight_layout()
-        return fig
-    ax = fig.add_subplot(gs[nrow, :])
-    ax.plot(cycles.x, cycles.y, "-", lw=1.5)
-    period = df.t.iloc[-1]
-    ends = cycles[np.isclose(np.mod(cycles.t + 1e-9, period), 0, atol=1e-6)]
-    ax.plot(ends.x, ends.y, "o", ms=5, label="end of each cycle")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
+        if k % ncol == 0:
+            ax.set_ylabel("y (m)", fontsize=8)
+        if k // ncol == nrow - 1 or k + ncol >= len(frame_times):
+            ax.set_xlabel("x (m)", fontsize=8)
+        axes.append(ax)
+    return axes
+
+
+def _net_shift_panel(ax, df: pd.DataFrame) -> None:
+    """The centre of mass over the whole gait at its own scale, an arrow from start to end, the net motion."""
+    x0, y0, x1, y1 = df.x.iloc[0], df.y.iloc[0], df.x.iloc[-1], df.y.iloc[-1]
+    dth = df.theta.iloc[-1] - df.theta.iloc[0]
+    ax.plot(df.x, df.y, "-", color="0.45", lw=1)
+    ax.annotate("", (x1, y1), (x0, y0), arrowprops=dict(arrowstyle="-|>", color="C3", lw=2, shrinkA=0, shrinkB=0))
+    ax.plot([x0], [y0], "ks", ms=5)
+    ax.plot([x1], [y1], "o", color="C3", ms=5)
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_title(f"centre of mass over {int(round(cycles.t.iloc[-1] / period))} consecutive cycles")
-    ax.legend(loc="best", fontsize=8)
-    fig.suptitle(title)
-    fig.tight_layout()
+    ax.set_title(
+        f"net x\u0394 = {x1 - x0:+.3f} m\ny\u0394 = {y1 - y0:+.4f} m, \u03b8\u0394 = {dth:+.4f} rad",
+        fontsize=7.5,
+        color="C3",
+        pad=2,
+    )
+    ax.set_xlabel("x (m)", fontsize=8)
+    ax.tick_params(labelsize=7)
+
+
+def plot_frames(df: pd.DataFrame, robot: Robot, frame_times, title: str, ncol: int = 6) -> Figure:
+    """Fig. 10: the robot at given times on common axes with the CoM path so far, then the net shift.
+
+    The last panel shows the centre of mass over the whole gait at its own scale with an arrow from
+    its start (square) to its end (dot): the net motion, small beside the robot's length.
+    """
+    n = len(frame_times) + 1
+    nrow = int(np.ceil(n / ncol))
+    fig = plt.figure(figsize=(11, 2.3 * nrow + 0.7))
+    gs = fig.add_gridspec(nrow, ncol, hspace=0.6, wspace=0.3)
+    _frame_grid(fig, gs, df, robot, frame_times, ncol, nrow)
+    _net_shift_panel(fig.add_subplot(gs[(n - 1) // ncol, (n - 1) % ncol]), df[df.t <= frame_times[-1] + 1e-9])
+    fig.suptitle(
+        title + "\n(links blue, pads red squares, joint black dot, + centre of mass; grey: its path so far)",
+        fontsize=10,
+    )
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.07, top=1 - 0.8 / (2.3 * nrow + 0.7))
+    return fig
+
+
+def plot_cycles(ax_path, ax_time, cycles: pd.DataFrame, period: float) -> None:
+    """Several consecutive cycles: the CoM path coloured per cycle (ends numbered) and x, y, theta over time."""
+    n = max(1, int(round(cycles.t.iloc[-1] / period)))
+    cmap = plt.get_cmap("viridis")
+    for k in range(n):
+        c = cycles[(cycles.t >= k * period - 1e-9) & (cycles.t <= (k + 1) * period + 1e-9)]
+        col = cmap(k / max(1, n - 1))
+        ax_path.plot(c.x, c.y, "-", color=col, lw=1.4, label=f"cycle {k + 1}")
+        ax_path.plot(c.x.iloc[-1], c.y.iloc[-1], "o", color=col, ms=6, mec="k", mew=0.5)
+        ax_path.annotate(
+            str(k + 1), (c.x.iloc[-1], c.y.iloc[-1]), textcoords="offset points", xytext=(5, 4), fontsize=8
+        )
+    ax_path.plot(cycles.x.iloc[0], cycles.y.iloc[0], "s", color="k", ms=5, label="start")
+    ax_path.set_xlabel("x (m)")
+    ax_path.set_ylabel("y (m)")
+    ax_path.set_aspect("equal", adjustable="datalim")
+    ax_path.set_title(f"centre of mass over {n} cycles (dots: end of each cycle)", fontsize=9)
+    ax_path.legend(fontsize=7, loc="best")
+    for col, style, lab in (("x", "-", "x (m)"), ("y", "--", "y (m)"), ("theta", ":", r"$\theta$ (rad)")):
+        ax_time.plot(cycles.t, cycles[col], style, lw=1.5, label=lab)
+    for k in range(1, n):
+        ax_time.axvline(k * period, color="0.6", lw=0.8)
+    ax_time.set_xlabel("t (s)")
+    ax_time.set_title("x, y, θ over the cycles (grey lines: cycle ends)", fontsize=9)
+    ax_time.legend(fontsize=7, loc="best")
+
+
+def plot_frames_and_trace(
+    df: pd.DataFrame, cycles: pd.DataFrame | None, robot: Robot, frame_times, title: str, ncol: int = 4
+) -> Figure:
+    """Figs. 7 and 11: frames over one cycle (common axes), then several cycles: path per cycle and x, y, theta vs t.
+
+    Figs. 7 and 11 replace the paper's Webots renderings.  With ``cycles=None`` this is :func:`plot_frames`.
+    """
+    if cycles is None:
+        return plot_frames(df, robot, frame_times, title, ncol=ncol)
+    n = len(frame_times)
+    nrow = int(np.ceil(n / ncol))
+    fig = plt.figure(figsize=(10, 2.2 * nrow + 3.4))
+    gs = fig.add_gridspec(nrow + 1, 2 * ncol, height_ratios=[1] * nrow + [1.5], hspace=0.5, wspace=0.5)
+    sub = gs[:nrow, :].subgridspec(nrow, ncol, hspace=0.45, wspace=0.25)
+    _frame_grid(fig, sub, df, robot, frame_times, ncol, nrow)
+    plot_cycles(fig.add_subplot(gs[nrow, :ncol]), fig.add_subplot(gs[nrow, ncol:]), cycles, float(df.t.iloc[-1]))
+    fig.suptitle(title, fontsize=10)
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.06, top=0.94)
     return fig
 
 
@@ -309,51 +383,62 @@ def plot_states(df: pd.DataFrame, title: str) -> Figure:
     return fig
 
 
-def plot_roller_comparison(panels: dict, n_snap: int = 8) -> Figure:
-    """Fig. 12: viscous robot (dashed) vs roller racer, exact (solid) and penalty (thin solid).
+_ROLLER_STYLE = {
+    "exact": dict(ls="-", color="C3", lw=2.0, zorder=2),
+    "penalty": dict(ls="-", color="C2", lw=1.0, zorder=3),
+    "viscous": dict(ls="--", color="C0", lw=2.2, zorder=4),
+}
 
-    ``panels`` maps ``"a"``/``"b"`` to dicts with DataFrames ``viscous``, ``exact``, ``penalty``
-    and a ``title``.  Body-frame snapshots (first axis, arrows) are drawn along the exact path.
+
+def _roller_paths(ax, d: dict, keys=("exact", "penalty", "viscous"), along: str | None = None) -> None:
+    """Paths in the plane (``along=None``) or one coordinate against time (``along="y"``), ends dotted."""
+    labels = {
+        "exact": "roller racer, exact (no slip)",
+        "viscous": "viscous robot",
+        "penalty": d.get("penalty_label", "roller racer, penalty"),
+    }
+    for key in keys:
+        df = d[key]
+        u, v = (df.t, df[along]) if along else (df.x, df.y)
+        ax.plot(u, v, label=labels[key], **_ROLLER_STYLE[key])
+        ax.plot(u.iloc[-1], v.iloc[-1], "o", color=_ROLLER_STYLE[key]["color"], ms=7, mec="k", mew=0.6, zorder=5)
+    if along:
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel(f"{along} (m)")
+        return
+    ax.plot(0, 0, "ks", ms=6, zorder=6, label="start")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal", adjustable="datalim")
+
+
+def plot_roller_comparison(panels: dict) -> Figure:
+    """Fig. 12: viscous robot (dashed) vs roller racer, exact (solid) and penalty (thin solid), ends dotted.
+
+    ``panels`` maps ``"a"``/``"b"`` to dicts with DataFrames ``viscous``, ``exact``, ``penalty`` and a
+    ``title``.  (a) The y-gait moves every model along y only, so y is drawn against t (the three paths
+    would lie on one line in the plane); (b) the x-gait's paths in the plane, and where the viscous
+    robot's path is too small to see beside the roller racer's, a third panel at its own scale (no inset
+    over the other paths).  The viscous robot is drawn on top.
     """
-    fig, axes = plt.subplots(1, 2, figsize=(11, 5))
-    for ax, key in zip(axes, ("a", "b")):
-        d = panels[key]
-        ax.plot(d["viscous"].x, d["viscous"].y, "--", color="C0", lw=2, label="viscous robot")
-        ax.plot(d["exact"].x, d["exact"].y, "-", color="C3", lw=2, label="roller racer, exact (no slip)")
-        ax.plot(
-            d["penalty"].x, d["penalty"].y, "-", color="C2", lw=1, label=d.get("penalty_label", "roller racer, penalty")
-        )
-        ex = d["exact"]
-        idx = np.linspace(0, len(ex) - 1, n_snap).astype(int)
-        span = max(np.ptp(ex.x), np.ptp(ex.y), np.ptp(d["penalty"].x), np.ptp(d["penalty"].y), 1.0)
-        u = 0.06 * span
-        ax.quiver(
-            ex.x.iloc[idx],
-            ex.y.iloc[idx],
-            u * np.cos(ex.theta.iloc[idx]),
-            u * np.sin(ex.theta.iloc[idx]),
-            angles="xy",
-            scale_units="xy",
-            scale=1,
-            color="C3",
-            width=0.004,
-            label="body frame (exact)",
-        )
-        ax.plot(0, 0, "ko", ms=4)
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.set_title(d["title"])
-        ax.legend(loc="upper left", fontsize=7)
-        vis = d["viscous"]
-        if max(np.ptp(vis.x), np.ptp(vis.y)) < 0.05 * span:  # viscous path too small to see: inset at its scale
-            ins = ax.inset_axes([0.62, 0.06, 0.34, 0.3])
-            ins.plot(vis.x, vis.y, "--", color="C0", lw=1.5)
-            ins.plot(0, 0, "ko", ms=3)
-            ins.set_title("viscous robot (zoom)", fontsize=7)
-            ins.tick_params(labelsize=6)
-    fig.suptitle("Viscous two-link robot vs roller racer (Sec. 4.6)")
-    fig.tight_layout()
+    b = panels["b"]
+    span = max(np.ptp(b[k][c]) for k in ("exact", "penalty") for c in ("x", "y"))
+    zoom = max(np.ptp(b["viscous"].x), np.ptp(b["viscous"].y)) < 0.05 * max(span, 1.0)
+    ratios = [1, 1.2, 1][: 3 if zoom else 2]
+    fig, axes = plt.subplots(1, len(ratios), figsize=(12, 4.6), gridspec_kw={"width_ratios": ratios})
+    _roller_paths(axes[0], panels["a"], along="y")
+    axes[0].set_title(panels["a"]["title"] + ": y against time", fontsize=10)
+    _roller_paths(axes[1], b)
+    axes[1].set_title(b["title"] + ": paths in the plane", fontsize=10)
+    if zoom:
+        _roller_paths(axes[2], b, keys=("viscous",))
+        axes[2].set_title("(b) the viscous robot at its own scale", fontsize=10)
+    handles, labels = axes[1].get_legend_handles_labels()
+    handles.append(axes[1].plot([], [], "o", color="w", mec="k", ms=7)[0])
+    labels.append("end of a path")
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.suptitle("Viscous two-link robot vs roller racer (Sec. 4.6)", fontsize=11)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.97))
     return fig
 
 
@@ -424,28 +509,34 @@ def plot_sensitivity(sens: pd.DataFrame) -> Figure:
     return fig
 
 
-def plot_sweep(df: pd.DataFrame, gait: str, boundary=None) -> Figure:
-    """Heatmaps of a sweep's net motion over (d/L, nu/mu); ``boundary`` = (dL, ratio, phi_allowable, B)."""
+def plot_sweep(df: pd.DataFrame, gait: str, boundary=None, paper_point: tuple | None = None) -> Figure:
+    """Heatmaps of a sweep's net motion over (d/L, nu/mu); ``boundary`` = (dL, ratio, phi_allowable, B).
+
+    ``paper_point`` = (d/L, nu/mu) of the paper's robot, starred.  Sized to be read at the report's width.
+    """
     qs = ["y"] if gait == "y_gait" else ["x", "y", "theta"]
-    fig, axes = plt.subplots(1, len(qs), figsize=(5.2 * len(qs) + 1, 4.3), squeeze=False)
-    dL = np.unique(df.dL)
-    ratio = np.unique(df.ratio)
+    fig, axes = plt.subplots(1, len(qs), figsize=(6.4 if len(qs) == 1 else 12, 4.4), squeeze=False)
+    dL, ratio = np.unique(df.dL), np.unique(df.ratio)
+    names = {"x": r"net $x\Delta$ (m)", "y": r"net $y\Delta$ (m)", "theta": r"net $\theta\Delta$ (rad)"}
     for ax, q in zip(axes[0], qs):
         Z = df.pivot(index="ratio", columns="dL", values=q).loc[ratio, dL].to_numpy()
         lim = np.nanmax(np.abs(Z)) or 1.0
         pc = ax.pcolormesh(dL, ratio, Z, cmap="RdBu_r", vmin=-lim, vmax=lim, shading="nearest")
-        cb = fig.colorbar(pc, ax=ax)
-        cb.set_label({"x": r"net $x\Delta$ (m)", "y": r"net $y\Delta$ (m)", "theta": r"net $\theta\Delta$ (rad)"}[q])
+        fig.colorbar(pc, ax=ax, fraction=0.06, pad=0.02).set_label(names[q])
         if boundary is not None:
             bdL, bratio, allow, B = boundary
             ax.contour(bdL, bratio, allow, levels=[abs(B)], colors="k", linewidths=1.2)
-            ax.plot([], [], "k-", label=r"derived $\Gamma_p$: sign change at $\phi_1 = B$ (Fig. 4)")
-            ax.legend(loc="lower left", fontsize=7)
+            ax.plot([], [], "k-", label=r"derived $\Gamma_p$ changes sign at $\phi_1 = B$")
+        if paper_point is not None:
+            ax.plot(*paper_point, "*", color="gold", mec="k", ms=14, label="the paper's robot")
+        if boundary is not None or paper_point is not None:
+            ax.legend(loc="lower left", fontsize=7, framealpha=0.9)
         ax.set_yscale("log")
-        ax.set_xlabel("d / L")
-        ax.set_ylabel(r"$\nu / \mu$")
+        ax.set_xlabel("pad position d / L")
+        ax.set_ylabel(r"friction ratio $\nu / \mu$")
+        ax.set_title(names[q].replace("net ", ""), fontsize=10)
     title = {"y_gait": "y-gait (Eq. 27), pads d1 = -d2", "x_gait": "x-gait (Eq. 30), pads d1 = d2"}
-    fig.suptitle(f"{title[gait]}: net motion over {len(df)} grid points")
+    fig.suptitle(f"{title[gait]}: net motion over {len(df)} grid points", fontsize=11)
     fig.tight_layout()
     return fig
 
@@ -457,13 +548,6 @@ def plot_sweep(df: pd.DataFrame, gait: str, boundary=None) -> Figure:
 
 def _read(path) -> pd.DataFrame:
     return pd.read_csv(path)
-
-
-def _model(path):
-    from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model
-
-    return compile_model(load_derivation(str(path)))
 
 
 def figure_02(inputs: dict, cfg: dict) -> Figure:
@@ -482,28 +566,17 @@ def figure_03(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_04(inputs: dict, cfg: dict) -> Figure:
-    from paperrepro.model.derivation import load_derivation
+    """Fig. 4 from :func:`paperrepro.studies.figure_data.fig04_data` (input ``derivation``)."""
+    from paperrepro.studies.figure_data import fig04_data
 
-    der = load_derivation(str(inputs["derivation"]))
-    derived_fn, printed_fn = gamma_p_functions(der)
-    dL = np.linspace(-2, 2, 161)
-    ratio = np.logspace(-1, 1, 121)
-    grids = [push_sign_boundary(f, dL, ratio) for f in (derived_fn, printed_fn)]
-    ex = {"dL": -1 / 3, "ratio": 0.5}
-    for key, f in (("derived", derived_fn), ("printed", printed_fn)):
-        ex[key] = float(push_sign_boundary(f, np.array([ex["dL"]]), np.array([ex["ratio"]]))[0, 0])
-    return plot_push_regions(dL, ratio, grids[0], grids[1], ex)
+    return plot_push_regions(**fig04_data(inputs, cfg))
 
 
 def figure_05(inputs: dict, cfg: dict) -> Figure:
-    from paperrepro.setup import y_gait_robot
+    """Fig. 5 from :func:`paperrepro.studies.figure_data.fig05_data` (inputs ``y_gait``, ``derivation``)."""
+    from paperrepro.studies.figure_data import fig05_data
 
-    df = _read(inputs["y_gait"])
-    model = _model(inputs["derivation"])
-    robot = y_gait_robot(cfg)
-    push = push_along(model, robot, df.phi.to_numpy())[:, 1, 0]
-    drift = -drift_along(model, robot, df.phi.to_numpy())[:, 1, 1]
-    return plot_y_gait_terms(df, push, drift)
+    return plot_y_gait_terms(**fig05_data(inputs, cfg))
 
 
 def figure_06(inputs: dict, cfg: dict) -> Figure:
@@ -529,13 +602,10 @@ def figure_07(inputs: dict, cfg: dict) -> Figure:
 
 
 def figure_08(inputs: dict, cfg: dict) -> Figure:
-    from paperrepro.setup import x_gait_robot
+    """Fig. 8 from :func:`paperrepro.studies.figure_data.fig08_data` (input ``derivation``)."""
+    from paperrepro.studies.figure_data import fig08_data
 
-    model = _model(inputs["derivation"])
-    robot = x_gait_robot(cfg)
-    phis = np.linspace(-np.pi, np.pi, 721)
-    diag = np.array([np.diag(m) for m in drift_along(model, robot, phis)])
-    return plot_drift_terms(phis, diag, drift_averages(model, robot))
+    return plot_drift_terms(**fig08_data(inputs, cfg))
 
 
 def figure_09(inputs: dict, cfg: dict) -> Figure:
@@ -566,6 +636,7 @@ def figure_11(inputs: dict, cfg: dict) -> Figure:
         x_gait_robot(cfg),
         br[::2],
         "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)",
+        ncol=5,
     )
 
 
@@ -590,20 +661,23 @@ def figure_12(inputs: dict, cfg: dict) -> Figure:
     return plot_roller_comparison(panels)
 
 
-def _sweep_figure(gait: str):
-    def make(inputs: dict, cfg: dict) -> Figure:
-        from paperrepro.model.derivation import load_derivation
+def _paper_point(cfg: dict) -> tuple | None:
+    try:
+        return (cfg["pad"] / cfg["half_length"], cfg["nu"] / cfg["mu"])
+    except (KeyError, ZeroDivisionError, TypeError):
+        return None
 
-        df = _read(inputs["sweep"])
-        boundary = None
-        if gait == "y_gait":
-            derived_fn, _ = gamma_p_functions(load_derivation(str(inputs["derivation"])))
-            bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
-            bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)
-            boundary = (bdL, bratio, push_sign_boundary(derived_fn, bdL, bratio), cfg["phi_to"] - cfg["phi_from"])
-        return plot_sweep(df, gait, boundary)
 
-    return make
+def figure_sweep_y_gait(inputs: dict, cfg: dict) -> Figure:
+    """y-gait sweep with the Gamma_p boundary (:func:`paperrepro.studies.figure_data.sweep_boundary_data`)."""
+    from paperrepro.studies.figure_data import sweep_boundary_data
+
+    return plot_sweep(gait="y_gait", paper_point=_paper_point(cfg), **sweep_boundary_data(inputs, cfg))
+
+
+def figure_sweep_x_gait(inputs: dict, cfg: dict) -> Figure:
+    """x-gait sweep (input ``sweep``)."""
+    return plot_sweep(_read(inputs["sweep"]), "x_gait", paper_point=_paper_point(cfg))
 
 
 def figure_sensitivity(inputs: dict, cfg: dict) -> Figure:
@@ -646,8 +720,8 @@ FIGURES = {
     ),
     "roller_convergence": (figure_roller_convergence, ("convergence", "curves")),
     "sensitivity": (figure_sensitivity, ("sensitivity",)),
-    "sweep_y_gait": (_sweep_figure("y_gait"), ("sweep", "derivation")),
-    "sweep_x_gait": (_sweep_figure("x_gait"), ("sweep", "derivation")),
+    "sweep_y_gait": (figure_sweep_y_gait, ("sweep", "derivation")),
+    "sweep_x_gait": (figure_sweep_x_gait, ("sweep",)),
     "three_link": (figure_three_link, ("three_link_y_gait",)),
     "optimised_x_gait": (figure_optimised, ("x_gait", "time", "energy")),
 }
@@ -672,6 +746,8 @@ _FIG_PARAMS = {
     "10": ROBOT_KEYS + STEP_KEYS + ("x_period",),
     "11": ROBOT_KEYS + STEP_KEYS + ("x_period",),
     "12": ("roller_mu", "roller_nu"),
+    "sweep_y_gait": ("phi_from", "phi_to", "pad", "half_length", "mu", "nu"),
+    "sweep_x_gait": ("pad", "half_length", "mu", "nu"),
     "three_link": ROBOT_KEYS + ("active_end", "kappa"),
 }
 """Config keys each figure uses beyond its input files (so a change reruns exactly those figures)."""

@@ -20,7 +20,7 @@ ANIMATED = {
 
 def gait_robots(cfg: dict) -> dict:
     """The y-gait and x-gait robots of a run (the setup layer's, from the configuration)."""
-    from ..experiments import x_gait_robot, y_gait_robot
+    from ..setup import x_gait_robot, y_gait_robot
 
     return {"y": y_gait_robot(cfg), "x": x_gait_robot(cfg)}
 

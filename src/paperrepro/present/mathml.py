@@ -226,10 +226,19 @@ def _pair_factors(ra: list, rb: list) -> tuple[list, list]:
 
 
 def _product(k, factors: list) -> sp.Expr:
+    if k != -1 and k.could_extract_minus_sign() and k.is_Mul:  # -[2]: keep the -1 first, so it prints as a sign
+        return sp.Mul(*k.args, *factors, evaluate=False)
     head = [k] if k != 1 else []
     if not head and len(factors) == 1:
         return factors[0]
     return sp.Mul(*head, *factors, evaluate=False)
+
+
+def _mark_coefficient(k: sp.Expr) -> sp.Expr:
+    """A differing numeric coefficient marked, its sign kept outside (``-[2]``), or a marked sign alone."""
+    if k == -1:
+        return Marked(sp.Integer(-1))
+    return -Marked(-k) if k < 0 else Marked(k)
 
 
 def _diff_mul_once(a: sp.Expr, b: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
@@ -238,7 +247,7 @@ def _diff_mul_once(a: sp.Expr, b: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     same, ra, rb = _common(list(fa), list(fb))
     ra, rb = _pair_factors(ra, rb)
     if ka != kb:
-        ka, kb = (Marked(ka) if ka != 1 else ka), (Marked(kb) if kb != 1 else kb)
+        ka, kb = (_mark_coefficient(ka) if ka != 1 else ka), (_mark_coefficient(kb) if kb != 1 else kb)
     return _product(ka, same + ra), _product(kb, same + rb)
 
 
@@ -291,6 +300,14 @@ def mark_differences(a: sp.Expr, b: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 # ----------------------------------------------------------------------------------------
 
 
+def _negate(term: sp.Expr) -> sp.Expr:
+    """``-term`` without reordering an unevaluated product that starts with -1."""
+    if term.is_Mul and term.args and term.args[0] == -1:
+        rest = term.args[1:]
+        return rest[0] if len(rest) == 1 else sp.Mul(*rest, evaluate=False)
+    return -term
+
+
 class _PaperPrinter(MathMLPresentationPrinter):
     """sympy's presentation printer with the paper's trig and velocity notation and :class:`Marked`."""
 
@@ -338,10 +355,22 @@ class _PaperPrinter(MathMLPresentationPrinter):
             return msub
         return super()._print_Symbol(sym, style)
 
+    def _print_Add(self, expr, order=None):
+        """As sympy's, with a term led by a factor -1 (kept unevaluated) printed as a subtraction."""
+        row = self._el("mrow")
+        for k, term in enumerate(self._as_ordered_terms(expr, order=order)):
+            negative = term.could_extract_minus_sign() or (term.is_Mul and term.args and term.args[0] == -1)
+            if k:
+                row.appendChild(self._el("mo", "\u2212" if negative else "+"))
+            elif negative:
+                row.appendChild(self._el("mo", "\u2212"))
+            row.appendChild(self._print(_negate(term) if negative else term))
+        return row
+
     def _print_Marked(self, e):
         inner = e.args[0]
         if inner == -1:
-            body = self._el("mo", "\u2212")
+            body = self._row(self._l_paren(), self._el("mo", "\u2212"), self._el("mn", "1"), self._r_paren())
         elif inner.is_Add:
             body = self._row(self._l_paren(), self._print(inner), self._r_paren())
         else:
@@ -354,8 +383,8 @@ class _PaperPrinter(MathMLPresentationPrinter):
 
 def to_mathml(expr: sp.Expr, display: bool = False) -> str:
     """A ``<math>`` element for ``expr`` (presentation MathML, paper notation)."""
-    body = _PaperPrinter().doprint(expr)
-    mode = ' display="block"' if display else ""
+    body = _PaperPrinter({"order": "old"}).doprint(expr)
+    mode = ' display="block"' if display else ' displaystyle="true"'
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{body}</math>'
 
 
