@@ -98,14 +98,13 @@ def claims_by_id(claims: pd.DataFrame) -> dict:
 
 def claim_groups(claims: pd.DataFrame) -> list[dict]:
     """Claims grouped by paper section (paper's order), each group with its counts."""
-    titles = dict(_SECTION_TITLES)
     keyed = [(paper_section(str(r.section)), _claim(r)) for r in claims.itertuples(index=False)]
     groups = []
     for key, title in _SECTION_TITLES:
         rows = [c for k, c in keyed if k == key]
         if rows:
             n_ok = sum(c["status"] == "reproduced" for c in rows)
-            groups.append({"key": key, "title": titles[key], "claims": rows, "n": len(rows), "n_ok": n_ok})
+            groups.append({"key": key, "title": title, "claims": rows, "n": len(rows), "n_ok": n_ok})
     return groups
 
 
