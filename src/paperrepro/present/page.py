@@ -50,7 +50,7 @@ def image(data: bytes) -> dict:
         "src": "data:image/png;base64," + base64.b64encode(data).decode("ascii"),
         "width": w,
         "height": h,
-        "wide": w > 1.7 * h,
+        "wide": w > 2.2 * h or w > 1250,
     }
 
 
