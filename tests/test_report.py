@@ -1,31 +1,146 @@
-"""The HTML report: self-contained, every figure and table present, renders cleanly in Chromium."""
+"""The HTML report: a reader's document, self-contained, every verdict from the result files, fits 1,280 px."""
 
 import re
-import shutil
+import stat
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
+import yaml  # noqa: E402
 
 from paperrepro.config import check_config, paper_defaults  # noqa: E402
-from paperrepro.present import report
-from paperrepro.studies.claims import CLAIM_COLUMNS
+from paperrepro.present import browser_check, report  # noqa: E402
+from paperrepro.present.captions import FIGURES  # noqa: E402
+from paperrepro.present.claims_view import figure_verdict, paper_section  # noqa: E402
+from paperrepro.present.compare import write_comparison  # noqa: E402
+
+COLUMNS = [
+    "claim_id",
+    "section",
+    "description",
+    "paper_value",
+    "reproduced_value",
+    "abs_error",
+    "rel_error",
+    "tolerance",
+    "status",
+    "interpretation",
+    "kind",
+    "measure",
+    "cause",
+]
+
+
+def _claims(y_value=0.3803, y_status="not_reproduced"):
+    rows = [
+        [
+            "prop1_x_even",
+            "Prop. 1, Fig. 3",
+            "x(r_bar) = x(r)",
+            "0.0",
+            "0.0",
+            0,
+            None,
+            "1e-09",
+            "reproduced",
+            "integrator error",
+            "paper",
+            "numeric",
+            "",
+        ],
+        [
+            "y_gait_net_y",
+            "Sec. 4.4.3",
+            "net y of the y-gait",
+            "0.372",
+            str(y_value),
+            0.008,
+            0.02,
+            "0.0005",
+            y_status,
+            "half a unit of the last digit. More text.",
+            "paper",
+            "numeric",
+            "slope" if y_status != "reproduced" else "",
+        ],
+        [
+            "pads_y_gait",
+            "Eq. 25",
+            "d1 = -d2 nulls the x push",
+            "d1 = -d2",
+            "d1 = -d2",
+            None,
+            None,
+            "exact",
+            "reproduced",
+            "solved",
+            "paper",
+            "qualitative",
+            "",
+        ],
+        [
+            "roller_x_gait_at_rest",
+            "Sec. 4.6, Fig. 12b",
+            "roller racer at rest at the end",
+            "0.0",
+            "15.09",
+            15,
+            None,
+            "1e-06",
+            "not_reproduced",
+            "keeps its energy",
+            "finding",
+            "numeric",
+            "rolling",
+        ],
+    ]
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def _sim(duration, n=61, drift=(0.0, -0.01, 0.0)):
+    t = np.linspace(0, duration, n)
+    return pd.DataFrame(
+        {
+            "t": t,
+            "x": drift[0] * t,
+            "y": drift[1] * t,
+            "theta": drift[2] * t,
+            "phi": 0.5 * np.sin(2 * np.pi * t / duration),
+        }
+    )
+
+
+def _png(path, w=3, h=2):
+    fig, ax = plt.subplots(figsize=(w, h))
+    ax.plot([0, 1], [0, 1])
+    fig.savefig(path)
+    plt.close(fig)
 
 
 @pytest.fixture
 def inputs(tmp_path):
-    claims = pd.DataFrame(
+    d = tmp_path / "in"
+    d.mkdir()
+    paths = {
+        "claims": d / "claims.csv",
+        "causes": d / "causes.csv",
+        "symmetry": d / "symmetry.csv",
+        "erratum": d / "erratum.csv",
+        "terms": d / "terms.csv",
+    }
+    _claims().to_csv(paths["claims"], index=False)
+    pd.DataFrame(
         [
-            ["c1", "Sec. 1", "a claim", 1.0, 1.0, 0.0, 0.0, 0.1, "reproduced", "i1"],
-            ["c2", "Sec. 2", "another", 1.0, 2.0, 1.0, 1.0, 0.1, "not_reproduced", "i2"],
-            ["c3", "Sec. 3", "third", "larger", "yes", None, None, "exact", "qualitative", "i3"],
+            ["slope", "No single slope s matches both printed distances", "sensitivity.csv factor s", "y_gait_net_y"],
+            ["rolling", "The roller racer is never at rest", "roller_convergence.csv", "roller_x_gait_at_rest"],
         ],
-        columns=CLAIM_COLUMNS,
-    )
-    sym = pd.DataFrame(
+        columns=["cause_id", "description", "evidence", "claims"],
+    ).to_csv(paths["causes"], index=False)
+    pd.DataFrame(
         [
             {
                 "kind": "symbolic",
@@ -42,98 +157,175 @@ def inputs(tmp_path):
                 "quantity": "",
                 "residual": None,
             },
-            {
-                "kind": "numeric",
-                "pads": "d1=d2",
-                "choice": None,
-                "equation": None,
-                "term": None,
-                "coefficient_parity": None,
-                "variable_sign": None,
-                "product": None,
-                "lhs_sign": None,
-                "consistent": None,
-                "choice_valid": None,
-                "quantity": "max|x(r) - x(r_bar)|",
-                "residual": 0.0,
-            },
+            {"kind": "numeric", "pads": "d1=d2", "quantity": "max|x(r) - x(r_bar)|", "residual": 0.0},
         ]
-    )
-    err = pd.DataFrame(
-        [["Sec. 4.2", "x:drift_x", "a", "b", False, "mu and nu swapped"]],
-        columns=["location", "term", "printed", "derived", "agrees", "note"],
-    )
-    terms = pd.DataFrame(
-        [[2, "general", "x", "drift_x", "-mu/M"]], columns=["n_links", "pads", "equation", "term", "expression"]
-    )
-    paths = {}
-    for name, df in (("claims", claims), ("symmetry", sym), ("erratum", err), ("terms", terms)):
-        paths[name] = tmp_path / f"{name}.csv"
-        df.to_csv(paths[name], index=False)
-    for n in report.FIGURE_CAPTIONS:
-        fig, ax = plt.subplots(figsize=(2, 1.5))
-        ax.plot([0, 1], [0, 1])
-        paths[f"fig{n}"] = tmp_path / f"fig{n}.png"
-        fig.savefig(paths[f"fig{n}"])
-        plt.close(fig)
-    bench = tmp_path / "rule.tsv"
-    bench.write_text("s\th:m:s\tmax_rss\n1.5\t0:00:01\t100\n")
-    return paths, [bench]
-
-
-def test_report_is_complete_and_offline(inputs, tmp_path):
-    paths, bench = inputs
-    out = tmp_path / "index.html"
-    cfg = check_config({"mu": 0.3, "run": "soft"})
-    report.write_report(paths, cfg, paper_defaults(), bench, out)
-    text = out.read_text()
-    assert text.count("<img src='data:image/png;base64,") == len(report.FIGURE_CAPTIONS)
-    for n in report.FIGURE_CAPTIONS:
-        assert f"id='fig{n}'" in text
-    assert "1 of 3 claims reproduced, 1 not reproduced, 1 qualitative." in text
-    assert '<tr class="not_reproduced">' in text
-    assert "mu and nu swapped" in text and "Table 1" in text
-    # no network: no http(s) URLs in src/href, no external scripts or stylesheets
-    assert not re.search(r"""(src|href)\s*=\s*['"]?(https?:)?//""", text)
-    assert "<script" not in text and "<link" not in text
-    # override run: its differences from the paper are shown
-    assert "differs from the paper's parameters" in text and "<code>mu</code> = 0.3 (paper 0.5)" in text
-    assert "rule" in text and "1.5" in text  # wall time from the benchmark file
-
-
-def _chromium():
-    return shutil.which("chromium") or shutil.which("chromium-browser")
-
-
-@pytest.mark.skipif(_chromium() is None, reason="Debian package chromium not installed (.ci/run installs it)")
-def test_report_renders_in_headless_chromium(inputs, tmp_path):
-    sync_api = pytest.importorskip("playwright.sync_api")
-    paths, bench = inputs
-    out = tmp_path / "index.html"
-    report.write_report(paths, check_config({}), paper_defaults(), bench, out)
-    errors, requests = [], []
-    with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(
-            executable_path=_chromium(),
-            args=[
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-background-networking",
-                "--disable-component-update",
-                "--no-first-run",
-                "--disable-sync",
+    ).to_csv(paths["symmetry"], index=False)
+    pd.DataFrame(
+        [
+            ["Sec. 4.2 (Eq. 22)", "x:drift_y", "0", "0", True, ""],
+            [
+                "Sec. 4.2 (Eq. 22)",
+                "x:drift_x",
+                "(-mu*sin(phi1)**2 - nu*cos(phi1)**2)/M",
+                "(-mu*cos(2*phi1) - mu + nu*cos(2*phi1) - nu)/(2*M)",
+                False,
+                "agrees with the derivation after mu and nu swapped",
             ],
-        )
-        page = browser.new_page()
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("request", lambda r: requests.append(r.url))
-        page.goto(out.as_uri())
-        page.wait_for_load_state("load")
-        sizes = page.eval_on_selector_all("img", "imgs => imgs.map(i => [i.naturalWidth, i.naturalHeight])")
-        summary = page.inner_text("#summary")
-        browser.close()
-    assert errors == []
-    assert len(sizes) == len(report.FIGURE_CAPTIONS) and all(w > 0 and h > 0 for w, h in sizes)
-    assert all(u.startswith(("file:", "data:")) for u in requests), requests
-    assert "claims reproduced" in summary
+        ],
+        columns=["location", "term", "printed", "derived", "agrees", "note"],
+    ).to_csv(paths["erratum"], index=False)
+    pd.DataFrame(
+        [[2, "general", "x", "drift_x", "-mu/M"]], columns=["n_links", "pads", "equation", "term", "expression"]
+    ).to_csv(paths["terms"], index=False)
+    for info in FIGURES:
+        paths[info.key] = d / f"{info.key}.png"
+        _png(paths[info.key])
+    for name, dur in (("y_gait", 30.0), ("x_gait", 120.0)):
+        paths[name] = d / f"{name}.csv"
+        _sim(dur).to_csv(paths[name], index=False)
+    bench = []
+    for job, secs in (("derive_equations", 2.5), ("plot_fig05", 1.25)):
+        bench.append(d / f"{job}.tsv")
+        bench[-1].write_text(f"s\th:m:s\tmax_rss\n{secs}\t0:00:01\t100\n")
+    return paths, bench
+
+
+def _build(inputs, tmp_path, cfg=None, **extra):
+    paths, bench = inputs
+    out = tmp_path / "report" / "index.html"
+    extra.setdefault("paper_run", tmp_path / "no-paper-run")
+    report.write_report(
+        paths,
+        cfg or check_config({}),
+        paper_defaults(),
+        bench,
+        out,
+        root=tmp_path,
+        command="snakemake --cores 2",
+        cores=2,
+        **extra,
+    )
+    return out, out.read_text()
+
+
+def test_report_is_complete_offline_and_readable_by_all(inputs, tmp_path):
+    out, text = _build(inputs, tmp_path)
+    assert stat.S_IMODE(out.stat().st_mode) == 0o644
+    for info in FIGURES:
+        assert f'id="{info.key}"' in text
+    assert text.count('src="data:image/png;base64,') == len(FIGURES)
+    assert not re.search(r"""(src|href)\s*=\s*['"]?(https?:)?//""", text)
+    assert not re.search(r"<script[^>]*\bsrc=", text) and "<link" not in text
+    assert 'id="claim-y_gait_net_y"' in text and 'href="#claim-y_gait_net_y"' in text
+    # provenance: command, cores, total job time of the benchmark files, every job listed
+    assert "snakemake --cores 2" in text and "3.8 s of job time over 2 jobs" in text
+    assert "derive_equations" in text and "plot_fig05" in text
+
+
+def test_verdicts_and_divergences_come_from_the_results(inputs, tmp_path):
+    _, text = _build(inputs, tmp_path)
+    top = text[text.index('id="summary"') : text.index('id="claims"')]
+    # paper numbers: prop1 ok, y_gait_net_y not; qualitative: pads ok; findings: 0 of 1; formulas 1 of 2 agree
+    assert re.search(r'The paper&#39;s numbers.*?<span class="big">1</span> of 2', top, re.S)
+    assert re.search(r'Its qualitative claims.*?<span class="big">1</span> of 1', top, re.S)
+    assert re.search(r'Our findings beyond the paper.*?<span class="big">0</span> of 1', top, re.S)
+    assert re.search(r'Its printed formulas.*?<span class="big">1</span> of 2', top, re.S)
+    assert "No single slope s matches both printed distances" in top and "μ and ν swapped" in top
+    assert 'href="#err-1"' in top
+
+
+def test_reproduced_only_where_the_claims_are(inputs, tmp_path):
+    paths, bench = inputs
+    _, text = _build(inputs, tmp_path)
+    fig03 = text[text.index('id="fig03"') : text.index("</figure>", text.index('id="fig03"'))]
+    fig05 = text[text.index('id="fig05"') : text.index("</figure>", text.index('id="fig05"'))]
+    assert 'badge reproduced">reproduced' in fig03
+    assert "not reproduced" in fig05 and 'badge reproduced">reproduced<' not in fig05
+    # the same figure flips when its claim is reproduced
+    _claims(0.372, "reproduced").to_csv(paths["claims"], index=False)
+    _, text = _build(inputs, tmp_path)
+    fig05 = text[text.index('id="fig05"') : text.index("</figure>", text.index('id="fig05"'))]
+    assert 'badge reproduced">reproduced<' in fig05
+
+
+def test_figure_verdict_and_sections():
+    by_id = {"a": {"status": "reproduced"}, "b": {"status": "not_reproduced"}}
+    assert figure_verdict(["a"], by_id)["badge"] == "reproduced"
+    assert figure_verdict(["a", "b"], by_id)["text"] == "partly reproduced (1 of 2 claims)"
+    assert figure_verdict(["b"], by_id)["badge"] == "not_reproduced"
+    assert figure_verdict([], by_id)["badge"] == "none"
+    assert [paper_section(s) for s in ("Prop. 1, Fig. 3", "Eq. 25", "Sec. 4.5.2", "Sec. 4.6, Fig. 12a", "Eq. 29")] == [
+        "4.3",
+        "4.4",
+        "4.5",
+        "4.6",
+        "4.5",
+    ]
+
+
+def test_erratum_typeset_as_mathml_with_the_difference_marked(inputs, tmp_path):
+    _, text = _build(inputs, tmp_path)
+    err = text[text.index('id="erratum"') : text.index('id="inputs"')]
+    assert err.count("<math") >= 4 and 'class="diff"' in err
+    assert "cos" in err and "(2" not in err.split('id="err-1"')[1].split("</tr>")[0]  # no cos(2 phi) in the row
+
+
+def _paper_run(root, mu):
+    run = root / "results" / "paper"
+    (run / "analyse").mkdir(parents=True)
+    (run / "simulate").mkdir()
+    _claims(0.372, "reproduced").to_csv(run / "analyse" / "claims.csv", index=False)
+    (run / "analyse" / "run_config.yaml").write_text(yaml.safe_dump({**check_config({}), "mu": mu}))
+    for name, dur in (("y_gait", 30.0), ("x_gait", 120.0)):
+        _sim(dur, drift=(0.0, -0.012, 0.0)).to_csv(run / "simulate" / f"{name}.csv", index=False)
+    return run
+
+
+def test_override_run_is_compared_with_the_paper_run(inputs, tmp_path):
+    paper = _paper_run(tmp_path, mu=0.5)
+    _, text = _build(inputs, tmp_path, cfg=check_config({"run": "soft", "mu": 0.3}), paper_run=paper)
+    cmp = text[text.index('id="comparison"') : text.index('id="erratum"')]
+    assert "<code>mu</code> = 0.3 (paper run: 0.5)" in cmp
+    assert "trajectories of this run (soft) overlaid on paper run" in cmp
+    assert 'class="num dv"' in cmp  # y_gait_net_y changed value and verdict
+    _, text = _build(inputs, tmp_path, cfg=check_config({"run": "soft", "mu": 0.3}))
+    assert "No paper run to compare with" in text
+
+
+def test_write_comparison_page(tmp_path):
+    a = _paper_run(tmp_path / "a", mu=0.5)
+    b = _paper_run(tmp_path / "b", mu=0.3)
+    out = write_comparison(a, b, tmp_path / "cmp.html")
+    text = out.read_text()
+    assert "<code>mu</code> = 0.3" in text and "data:image/png;base64," in text
+    assert stat.S_IMODE(out.stat().st_mode) == 0o644
+    with pytest.raises(FileNotFoundError, match="claims.csv not found"):
+        write_comparison(a, tmp_path / "nothing", tmp_path / "x.html")
+
+
+@pytest.mark.skipif(
+    browser_check.chromium() is None, reason="Debian package chromium not installed (.ci/run installs it)"
+)
+def test_report_reads_well_in_headless_chromium(inputs, tmp_path):
+    pytest.importorskip("playwright.sync_api")
+    out, _ = _build(inputs, tmp_path)
+    seen = browser_check.check_report(out, figure="#fig12")
+    assert seen.problems() == []
+    assert seen.client_width == browser_check.WIDTH
+    assert len(seen.images) == len(FIGURES) and set(seen.animations) == {"anim-y", "anim-x"}
+    assert [p.name for p in seen.screenshots] == ["screenshot_top.png", "screenshot_figure.png"]
+    assert all(p.exists() and p.parent == out.parent for p in seen.screenshots)
+
+
+def test_browser_check_reports_problems():
+    seen = browser_check.BrowserCheck(
+        scroll_width=1400,
+        client_width=1280,
+        images=[[0, 0, "x"]],
+        animations={"anim-y": False},
+        requests=["https://example.org/a.js"],
+        errors=["boom"],
+    )
+    problems = "\n".join(seen.problems())
+    for text in ("scrolls sideways", "not decoded", "no MathML", "did not change frame", "left the file", "boom"):
+        assert text in problems

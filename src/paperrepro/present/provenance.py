@@ -89,6 +89,7 @@ def provenance(
         "python": platform.python_version(),
         "platform": platform.platform(),
         "commit": commit,
+        "commit_short": commit[:12] if dirty is not None else commit,
         "dirty": dirty,
         "date": _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
         "command": command or "not recorded (pass params.command to the report rule)",
