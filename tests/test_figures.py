@@ -57,14 +57,66 @@ def test_snapshots_draw_every_pose():
     assert_allclose(ax.get_lines()[0].get_xdata(), df.x)
 
 
-@pytest.mark.parametrize("cycles", [True, False])
-def test_frames_grid(cycles):
+def test_frames_and_cycles():
     df = _sim()
-    cyc = pd.concat([df, df.assign(t=df.t + 30, y=df.y + df.y.iloc[-1])]) if cycles else None
+    cyc = pd.concat([df, df.assign(t=df.t + 30, y=df.y + df.y.iloc[-1])], ignore_index=True)
     fig = figures.plot_frames_and_trace(df, cyc, Robot.two_link(), [0, 5, 10, 15, 20], "grid")
-    assert len(fig.axes) == 5 + (1 if cycles else 0)
-    if cycles:
-        assert_allclose(fig.axes[-1].get_lines()[0].get_ydata(), cyc.y)
+    frames, path, over_time = fig.axes[:5], fig.axes[5], fig.axes[6]
+    assert len(fig.axes) == 7
+    # common axes for every frame, labelled at the edges
+    assert len({ax.get_xlim() for ax in frames}) == 1 and frames[0].get_ylabel() == "y (m)"
+    # one coloured path per cycle (2 here), each ending where its cycle ends
+    cycle_lines = [ln for ln in path.get_lines() if ln.get_label().startswith("cycle")]
+    assert [ln.get_label() for ln in cycle_lines] == ["cycle 1", "cycle 2"]
+    assert_allclose(cycle_lines[1].get_ydata()[-1], cyc.y.iloc[-1])
+    assert_allclose(over_time.get_lines()[1].get_ydata(), cyc.y)
+
+
+def test_frames_mark_the_net_shift():
+    df = _sim()
+    fig = figures.plot_frames_and_trace(df, None, Robot.two_link(), [0, 10, 20, 30], "grid")
+    shift = fig.axes[-1]
+    assert len(fig.axes) == 5 and all(ax.get_xlabel() == "x (m)" for ax in fig.axes[-2:])
+    dx = df.x.iloc[-1] - df.x.iloc[0]
+    assert f"x\u0394 = {dx:+.3f} m" in shift.get_title()
+    arrow = [c for c in shift.get_children() if type(c).__name__ == "Annotation"][0]
+    assert_allclose(arrow.xy, (df.x.iloc[-1], df.y.iloc[-1]))
+
+
+def _roller_panels(scale_b=100.0):
+    vis = _sim()
+    t = vis.t
+    exact = vis.assign(x=scale_b * np.sin(t / 10), y=-scale_b * t / 30)
+    return {
+        k: {"viscous": vis, "exact": exact, "penalty": exact.assign(x=exact.x * 1.1), "title": f"({k})"}
+        for k in ("a", "b")
+    }
+
+
+def test_roller_figure_keeps_the_viscous_robot_visible():
+    fig = figures.plot_roller_comparison(_roller_panels())
+    a, b, zoom = fig.axes
+    assert a.get_xlabel() == "t (s)" and a.get_ylabel() == "y (m)"
+    vis = [ln for ln in a.get_lines() if ln.get_label() == "viscous robot"][0]
+    assert vis.get_zorder() > max(ln.get_zorder() for ln in a.get_lines() if ln.get_label().startswith("roller"))
+    assert_allclose(zoom.get_lines()[0].get_xdata(), _sim().x)  # its own panel, no inset over the others
+    assert b.child_axes == [] and fig.legends  # one legend, below the panels
+    small = figures.plot_roller_comparison(_roller_panels(scale_b=0.01))
+    assert len(small.axes) == 2  # comparable scales: no zoom panel
+
+
+def test_sweep_marks_the_paper_robot():
+    grid = pd.DataFrame(
+        [(d, r, d * r, -d, r) for d in (-1.0, 0.0, 1.0) for r in (0.5, 1.0, 2.0)],
+        columns=["dL", "ratio", "x", "y", "theta"],
+    )
+    fig = figures.plot_sweep(grid, "x_gait", paper_point=(1.0, 2.0))
+    panels = [ax for ax in fig.axes if ax.get_xlabel() == "pad position d / L"]
+    assert len(panels) == 3
+    for ax in panels:
+        star = [ln for ln in ax.get_lines() if ln.get_label() == "the paper's robot"][0]
+        assert_allclose(np.ravel(star.get_data()), [1.0, 2.0])
+    assert fig.get_size_inches()[0] <= 12  # legible when shown at the report's width
 
 
 def test_drift_plot_averages_drawn():

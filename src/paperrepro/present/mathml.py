@@ -383,7 +383,7 @@ class _PaperPrinter(MathMLPresentationPrinter):
 
 def to_mathml(expr: sp.Expr, display: bool = False) -> str:
     """A ``<math>`` element for ``expr`` (presentation MathML, paper notation)."""
-    body = _PaperPrinter({"order": "old"}).doprint(expr)
+    body = _PaperPrinter({"order": "old"}).doprint(expr).replace("&InvisibleTimes;", "&#8290;")  # valid XML too
     mode = ' display="block"' if display else ' displaystyle="true"'
     return f'<math xmlns="http://www.w3.org/1998/Math/MathML"{mode}>{body}</math>'
 

@@ -120,4 +120,7 @@ def sweep_boundary_data(inputs: dict, values: dict) -> dict:
     derived_fn, _ = gamma_p_functions(_derivation(inputs))
     bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
     bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)
-    return {"df": df, "boundary": (bdL, bratio, push_sign_boundary(derived_fn, bdL, bratio), values["phi_to"] - values["phi_from"])}
+    return {
+        "df": df,
+        "boundary": (bdL, bratio, push_sign_boundary(derived_fn, bdL, bratio), values["phi_to"] - values["phi_from"]),
+    }
