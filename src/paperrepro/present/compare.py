@@ -39,9 +39,18 @@ def run_config(run_dir: Path) -> dict:
 
 
 def parameter_diffs(a: dict, b: dict) -> list[dict]:
-    """Keys whose values differ between two configurations (``run`` excluded), in ``a``'s order."""
-    keys = [k for k in dict.fromkeys([*a, *b]) if k != "run"]
-    return [{"key": k, "a": a.get(k, "—"), "b": b.get(k, "—")} for k in keys if a.get(k) != b.get(k)]
+    """Keys of both configurations whose values differ (``run`` excluded), in ``a``'s order.
+
+    A key that only one of them has (a renamed or added option) is not a difference in the
+    parameters of the runs; :func:`unmatched_keys` lists those.
+    """
+    keys = [k for k in a if k in b and k != "run"]
+    return [{"key": k, "a": a[k], "b": b[k]} for k in keys if a[k] != b[k]]
+
+
+def unmatched_keys(a: dict, b: dict) -> list[str]:
+    """Keys that only one of two configurations has."""
+    return sorted(set(a) ^ set(b))
 
 
 def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
@@ -133,11 +142,13 @@ def _context(label_a: str, cfg_a: dict, claims_a: pd.DataFrame, sims_a: dict, la
     overlay = None
     if any(g in sims_a and g in sims_b for g in OVERLAID):
         overlay = figure_image(plot_run_overlay({label_b: sims_b, label_a: sims_a}))
+    cfg_b = run_config(run_b)
     return {
         "available": True,
         "a": label_b,
         "b": label_a,
-        "diffs": parameter_diffs(run_config(run_b), cfg_a),
+        "diffs": parameter_diffs(cfg_b, cfg_a),
+        "unmatched": unmatched_keys(cfg_b, cfg_a),
         "rows": rows,
         "n_changed": sum(r["changed"] for r in rows),
         "overlay": overlay,
