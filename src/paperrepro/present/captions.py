@@ -76,7 +76,7 @@ FIGURES = [
         "Numerical simulation for the two inputs, φ₁(t) = f_{0.5,5.5,0.2,5}(t) and its "
         "reverse φ̄₁(t) = −f_{0.5,5.5,0.2,5}(t)",
         "φ₁, x, y, θ for the input (solid) and its reverse (dashed).",
-        "The x curves coincide; y and θ are mirror images (Prop. 1).",
+        "Whether the x curves coincide and y, θ are mirror images (Prop. 1).",
         ("prop1_x_even", "prop1_y_odd", "prop1_theta_odd"),
         "prop1",
     ),
@@ -86,7 +86,7 @@ FIGURES = [
         "Same signed regions for the push term Γ_p",
         "Largest input angle before Γ_p changes sign, over pad position d/L and friction ratio ν/μ, with "
         "the derived Γ_p (left) and the printed one of Eq. 26 (right); star: the paper's worked example.",
-        "The two maps differ: the printed Γ_p swaps μ and ν (see the erratum).",
+        "Where the two maps differ (the erratum shows how the printed Γ_p differs from the derived one).",
         (),
         "y",
     ),
@@ -95,7 +95,7 @@ FIGURES = [
         "Fig. 5",
         "The evolution of y, ϕ₁, the push term, and the drift term for the two-link system",
         "y, φ₁, Γ_p and Γ_d along the y-gait (Eq. 27), from the derived terms.",
-        "The push term keeps one sign while φ₁ moves; the drift term stays positive.",
+        "Whether the push term keeps one sign while φ₁ moves and the drift term stays positive.",
         ("y_gait_net_y", "y_gait_push_sign", "y_gait_time_constant"),
         "y",
     ),
@@ -104,7 +104,7 @@ FIGURES = [
         "Fig. 6",
         "Net motion along the y of the two-link system, t_i ⇔ (t = i sec)",
         "The robot at the ends of the y-gait's sections and its centre-of-mass path.",
-        "The robot folds, drifts, unfolds and ends straight, displaced along y only.",
+        "Whether the robot ends straight and displaced along y only.",
         _Y + ("y_gait_first_half_larger",),
         "y",
     ),
@@ -114,7 +114,7 @@ FIGURES = [
         "Simulation using WEBOTS depicting motion along y",
         "In place of the Webots rendering: frames over one y-gait cycle from our simulation, then x, y, θ "
         "over several consecutive cycles.",
-        "Each cycle adds the same step along y; x and θ stay flat.",
+        "Whether each cycle adds the same step along y while x and θ stay flat.",
         _Y,
         "y",
     ),
@@ -123,7 +123,7 @@ FIGURES = [
         "Fig. 8",
         "The drift terms of the two-link system",
         "The diagonal drift terms for pads d₁ = d₂ over |φ₁| ≤ π with their averages (dashed).",
-        "Which average belongs to which degree of freedom: the labels printed in Sec. 4.5.2 are swapped.",
+        "Which average belongs to which degree of freedom, against the labels printed in Sec. 4.5.2.",
         ("drift_time_constants", "drift_average_x", "drift_average_y", "drift_average_theta"),
         "x",
     ),
@@ -132,7 +132,7 @@ FIGURES = [
         "Fig. 9",
         "The evolution of the degrees of freedom for the two-link system",
         "φ₁, x, y, θ along the x-gait (Eq. 30).",
-        "x ends displaced; y and θ return close to zero after the mirrored half.",
+        "Whether y and θ return to zero at the end while x ends displaced.",
         _X,
         "x",
     ),
@@ -142,7 +142,7 @@ FIGURES = [
         "Net motion along the x direction of the two-link system",
         "The robot at the end of each section of the x-gait, on common axes, with the centre-of-mass path "
         "so far; the net shift along x is marked in the last panel.",
-        "Intermediate motion in y and θ is undone at the end; what is left is a shift along x.",
+        "How much of the intermediate motion in y and θ is undone at the end (last panel: the net shift).",
         _X + ("x_gait_theta_restored_60",),
         "x",
     ),
@@ -151,7 +151,7 @@ FIGURES = [
         "Fig. 11",
         "Simulation using WEBOTS depicting motion along x",
         "In place of the Webots rendering: frames over one x-gait cycle, then x, y, θ over several consecutive cycles.",
-        "x advances by the same step every cycle; the small y and θ residuals accumulate.",
+        "Whether x advances by the same step every cycle, and whether the y, θ residuals accumulate.",
         _X,
         "x",
     ),
@@ -162,7 +162,8 @@ FIGURES = [
         "versus the motion of the roller racer (solid lines). (a) Motion along the y axis. (b) Motion along "
         "the x axis.",
         "Viscous robot (dashed) vs roller racer: exact no-slip model (solid) and the paper's penalty model "
-        "(thin), each marked at its end.",
+        "(thin); (a) y against time (all three move along y only), (b) paths in the plane and the viscous "
+        "robot's at its own scale; dots mark the ends.",
         "(a) whether the roller racer moves at all under the y-gait; (b) how far it travels under the x-gait, "
         "whether the penalty path follows the exact one, and whether either is at rest at the end.",
         (
@@ -216,7 +217,7 @@ FIGURES = [
         "Three links",
         "",
         "Experiment three_link_y_gait: both inputs, the motion and the robot along its path.",
-        "Motion along y only, as for two links.",
+        "Whether the motion is along y only, as for two links.",
         (),
         "three-link",
     ),
