@@ -329,3 +329,21 @@ def test_browser_check_reports_problems():
     problems = "\n".join(seen.problems())
     for text in ("scrolls sideways", "not decoded", "no MathML", "did not change frame", "left the file", "boom"):
         assert text in problems
+
+
+def test_older_claims_and_benchmarks(inputs, tmp_path):
+    paths, bench = inputs
+    old = _claims().drop(columns=["kind", "measure", "cause"])
+    old.to_csv(paths["claims"], index=False)
+    del paths["causes"]
+    paths["benchmarks"] = tmp_path / "benchmarks.csv"
+    pd.DataFrame({"case": ["y-gait", "sweep"], "speedup": [3.0, 40.0], "notes": ["fair", "naive python"]}).to_csv(
+        paths["benchmarks"], index=False
+    )
+    _, text = _build(inputs, tmp_path)
+    top = text[text.index('id="divergences"') : text.index('id="claims"')]
+    # without causes.csv every failing claim is its own entry, with the first sentence of its interpretation
+    assert "net y of the y-gait" in top and "half a unit of the last digit." in top and "More text" not in top
+    # without kind/measure: every claim is the paper's, numeric where its value is a number
+    assert re.search(r"The paper&#39;s numbers.*?<span class=\"big\">1</span> of 3", text, re.S)
+    assert 'id="fig_speedups"' in text

@@ -756,3 +756,20 @@ _FIG_PARAMS = {
 def figure_params(number: str, cfg: dict) -> dict:
     """The configuration values figure ``number`` depends on (for the rule's ``params:``)."""
     return {k: cfg[k] for k in _FIG_PARAMS.get(number, ())}
+
+
+def plot_speedups(bench: pd.DataFrame) -> Figure:
+    """Benchmarks: speedup of our engine over each baseline (log scale), fair and naive baselines coloured apart.
+
+    ``bench`` has columns ``case``, ``speedup`` and ``notes`` (``benchmarks/benchmarks.csv``).
+    """
+    b = bench.dropna(subset=["speedup"])
+    naive = ["naive" in str(n) for n in b.notes]
+    fig, ax = plt.subplots(figsize=(8, 0.4 * len(b) + 1.2))
+    labels = [f"{c} ({'naive' if k else 'fair'})" for c, k in zip(b.case, naive)]
+    ax.barh(labels, b.speedup, color=["C3" if k else "C0" for k in naive])
+    ax.set_xscale("log")
+    ax.set_xlabel("speedup (baseline time / our time)")
+    ax.invert_yaxis()
+    fig.tight_layout()
+    return fig

@@ -23,7 +23,7 @@ from . import tables
 from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
 from .captions import FIGURES, SECTIONS
 from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, verdict_groups
-from .page import image, render, write_text
+from .page import figure_image, image, render, write_text
 from .provenance import provenance
 
 __all__ = ["CSS", "build_report", "write_report"]
@@ -153,9 +153,15 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "comparison": comparison_context(cfg, claims, paths, paper_run) if cfg["run"] != "paper" else None,
         "prov": provenance(bench_files, root, extra.get("command"), extra.get("cores")),
         "prov_table": None,
+        "speedups": None,
         "css": Markup(CSS + ANIMATION_CSS),
         "script": Markup(ANIMATION_SCRIPT),
     }
+    bench = _read(paths, "benchmarks")
+    if bench is not None and {"case", "speedup", "notes"} <= set(bench.columns) and bench.speedup.notna().any():
+        from .figures import plot_speedups
+
+        context["speedups"] = figure_image(plot_speedups(bench))
     context["prov_table"] = Markup(
         tables.table_html(context["prov"]["times"], title="Time per job", collapse_after=0, numbers="{:.2f}")
     )
