@@ -33,6 +33,8 @@ class FigureInfo:
         figure are added when the report is built).
     section : str
         Report section id it belongs to.
+    wide : bool
+        Shown across the page's width with its caption below (many small panels).
     """
 
     key: str
@@ -42,6 +44,7 @@ class FigureInfo:
     look_for: str
     claims: tuple = field(default_factory=tuple)
     section: str = ""
+    wide: bool = False
 
 
 SECTIONS = {
@@ -117,6 +120,7 @@ FIGURES = [
         "Whether each cycle adds the same step along y while x and θ stay flat.",
         _Y,
         "y",
+        wide=True,
     ),
     FigureInfo(
         "fig08",
@@ -145,6 +149,7 @@ FIGURES = [
         "How much of the intermediate motion in y and θ is undone at the end (last panel: the net shift).",
         _X + ("x_gait_theta_restored_60",),
         "x",
+        wide=True,
     ),
     FigureInfo(
         "fig11",
@@ -154,6 +159,7 @@ FIGURES = [
         "Whether x advances by the same step every cycle, and whether the y, θ residuals accumulate.",
         _X,
         "x",
+        wide=True,
     ),
     FigureInfo(
         "fig12",
@@ -174,6 +180,7 @@ FIGURES = [
             "roller_x_gait_at_rest",
         ),
         "roller",
+        wide=True,
     ),
     FigureInfo(
         "fig_convergence",
@@ -202,6 +209,7 @@ FIGURES = [
         "Where xΔ is large and yΔ, θΔ stay small; where the paper's robot sits.",
         (),
         "sweeps",
+        wide=True,
     ),
     FigureInfo(
         "fig_sensitivity",

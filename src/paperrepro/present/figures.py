@@ -215,12 +215,8 @@ def _net_shift_panel(ax, df: pd.DataFrame) -> None:
     ax.plot([x0], [y0], "ks", ms=5)
     ax.plot([x1], [y1], "o", color="C3", ms=5)
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_title(
-        f"net x\u0394 = {x1 - x0:+.3f} m\ny\u0394 = {y1 - y0:+.4f} m, \u03b8\u0394 = {dth:+.4f} rad",
-        fontsize=7.5,
-        color="C3",
-        pad=2,
-    )
+    net = f"net x\u0394 = {x1 - x0:+.3f} m\ny\u0394 = {y1 - y0:+.4f} m\n\u03b8\u0394 = {dth:+.4f} rad"
+    ax.set_title(net, fontsize=7, color="C3", pad=2)
     ax.set_xlabel("x (m)", fontsize=8)
     ax.tick_params(labelsize=7)
 
@@ -364,7 +360,7 @@ def plot_drift_terms(phis: np.ndarray, diag: np.ndarray, averages: dict) -> Figu
     ax.set_xlabel(r"$\phi_1$ (rad)")
     ax.set_ylabel("drift term (1/s)")
     ax.set_title(r"Drift terms of the two-link system, pads $d_1 = d_2 = d$ (Sec. 4.5.2)")
-    ax.legend(loc="best", fontsize=8, ncol=2)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), fontsize=8, ncol=3, frameon=False)
     fig.tight_layout()
     return fig
 

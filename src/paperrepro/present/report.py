@@ -44,7 +44,7 @@ def _figures(paths: dict, claims: pd.DataFrame) -> dict:
         out.setdefault(info.section, []).append(
             {
                 "info": info,
-                "image": _image(paths[info.key]),
+                "image": _image(paths[info.key]) | ({"wide": True} if info.wide else {}),
                 "verdict": figure_verdict(supported, by_id),
                 "claims": [by_id[c] for c in supported],
             }

@@ -117,6 +117,15 @@ def normalise_claims(claims: pd.DataFrame) -> pd.DataFrame:
     return c
 
 
+_VAR = {"theta": "θ"}
+
+
+def _sign(v) -> str:
+    """A ratio of Table 1 as the paper prints it: +1, -1 or 0."""
+    v = int(round(float(v)))
+    return "0" if v == 0 else f"{v:+d}"
+
+
 def table1_html(sym: pd.DataFrame, pads: str = "general") -> str:
     """Table 1 as in the paper: for the valid choice, each equation's terms with their ratios."""
     s = sym[(sym.kind == "symbolic") & (sym.pads == pads)]
@@ -125,9 +134,9 @@ def table1_html(sym: pd.DataFrame, pads: str = "general") -> str:
     parts = []
     for choice in s[s.choice_valid.astype(str) == "True"].choice.unique():
         for eq, g in s[s.choice == choice].groupby("equation", sort=False):
-            row = {"equation": f"ξ̂_{eq} = {int(g.lhs_sign.iloc[0]):+d}"}
+            row = {"equation (ratio of its left-hand side)": f"{_VAR.get(eq, eq)}:  ξ̂ = {_sign(g.lhs_sign.iloc[0])}"}
             for r in g.itertuples(index=False):
-                row[r.term] = f"{r.coefficient_parity} · {r.variable_sign} = {r.product}"
+                row[r.term] = f"{_sign(r.coefficient_parity)} · {_sign(r.variable_sign)} = {_sign(r.product)}"
             parts.append(row)
     if not parts:
         return "<p>No valid sign choice.</p>"
@@ -136,7 +145,7 @@ def table1_html(sym: pd.DataFrame, pads: str = "general") -> str:
 
 def prop1_residuals_html(sym: pd.DataFrame) -> str:
     num = sym[sym.kind == "numeric"]
-    cols = [c for c in ("n_links", "pads", "quantity", "residual") if c in num]
+    cols = [c for c in ("n_links", "pads", "quantity", "residual") if c in num and num[c].notna().any()]
     return table_html(num[cols], title="Numeric residuals of Prop. 1", collapse_after=-1)
 
 
