@@ -546,98 +546,98 @@ def _read(path) -> pd.DataFrame:
     return pd.read_csv(path)
 
 
-def figure_02(inputs: dict, cfg: dict) -> Figure:
+def figure_02(inputs: dict, values: dict) -> Figure:
     from paperrepro.setup import y_gait_from
 
-    g = y_gait_from(cfg)
+    g = y_gait_from(values)
     t = np.linspace(0, g.duration, 3001)
     phi, dphi, ddphi = g(t)
     return plot_input(
-        t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{cfg['sigmoid']}', s = {cfg['slope']:g} 1/s)"
+        t, phi, dphi, ddphi, f"Allowable input (Eqs. 17-18, reading '{values['sigmoid']}', s = {values['slope']:g} 1/s)"
     )
 
 
-def figure_03(inputs: dict, cfg: dict) -> Figure:
+def figure_03(inputs: dict, values: dict) -> Figure:
     return plot_forward_reverse(_read(inputs["fig3_forward"]), _read(inputs["fig3_reverse"]))
 
 
-def figure_04(inputs: dict, cfg: dict) -> Figure:
+def figure_04(inputs: dict, values: dict) -> Figure:
     """Fig. 4 from :func:`paperrepro.studies.figure_data.fig04_data` (input ``derivation``)."""
     from paperrepro.studies.figure_data import fig04_data
 
-    return plot_push_regions(**fig04_data(inputs, cfg))
+    return plot_push_regions(**fig04_data(inputs, values))
 
 
-def figure_05(inputs: dict, cfg: dict) -> Figure:
+def figure_05(inputs: dict, values: dict) -> Figure:
     """Fig. 5 from :func:`paperrepro.studies.figure_data.fig05_data` (inputs ``y_gait``, ``derivation``)."""
     from paperrepro.studies.figure_data import fig05_data
 
-    return plot_y_gait_terms(**fig05_data(inputs, cfg))
+    return plot_y_gait_terms(**fig05_data(inputs, values))
 
 
-def figure_06(inputs: dict, cfg: dict) -> Figure:
+def figure_06(inputs: dict, values: dict) -> Figure:
     from paperrepro.setup import y_gait_robot
 
-    k, b = cfg["kappa"], cfg["active_end"]
+    k, b = values["kappa"], values["active_end"]
     times = [0.0, b, k, k + b, 2 * k]
-    return plot_snapshots(_read(inputs["y_gait"]), times, y_gait_robot(cfg), "Net motion along y (Fig. 6)")
+    return plot_snapshots(_read(inputs["y_gait"]), times, y_gait_robot(values), "Net motion along y (Fig. 6)")
 
 
-def figure_07(inputs: dict, cfg: dict) -> Figure:
+def figure_07(inputs: dict, values: dict) -> Figure:
     from paperrepro.setup import y_gait_robot
 
-    k, b = cfg["kappa"], cfg["active_end"]
+    k, b = values["kappa"], values["active_end"]
     times = [0.0, b / 2, b, (b + k) / 2, k, k + b / 2, k + b, 2 * k]
     return plot_frames_and_trace(
         _read(inputs["y_gait"]),
         _read(inputs["y_gait_cycles"]),
-        y_gait_robot(cfg),
+        y_gait_robot(values),
         times,
         "y-gait: shape changes over one cycle and the centre of mass over several (Fig. 7)",
     )
 
 
-def figure_08(inputs: dict, cfg: dict) -> Figure:
+def figure_08(inputs: dict, values: dict) -> Figure:
     """Fig. 8 from :func:`paperrepro.studies.figure_data.fig08_data` (input ``derivation``)."""
     from paperrepro.studies.figure_data import fig08_data
 
-    return plot_drift_terms(**fig08_data(inputs, cfg))
+    return plot_drift_terms(**fig08_data(inputs, values))
 
 
-def figure_09(inputs: dict, cfg: dict) -> Figure:
+def figure_09(inputs: dict, values: dict) -> Figure:
     return plot_states(_read(inputs["x_gait"]), "x-gait (Eq. 30): degrees of freedom (Fig. 9)")
 
 
-def figure_10(inputs: dict, cfg: dict) -> Figure:
+def figure_10(inputs: dict, values: dict) -> Figure:
     from paperrepro.setup import x_gait_from, x_gait_robot
 
-    times = [float(t) for t in x_gait_from(cfg).breaks]
+    times = [float(t) for t in x_gait_from(values).breaks]
     return plot_frames_and_trace(
         _read(inputs["x_gait"]),
         None,
-        x_gait_robot(cfg),
+        x_gait_robot(values),
         times,
         "Net motion along x: the robot at the end of each section, CoM path so far (Fig. 10)",
         ncol=6,
     )
 
 
-def figure_11(inputs: dict, cfg: dict) -> Figure:
+def figure_11(inputs: dict, values: dict) -> Figure:
     from paperrepro.setup import x_gait_from, x_gait_robot
 
-    br = [float(t) for t in x_gait_from(cfg).breaks]
+    br = [float(t) for t in x_gait_from(values).breaks]
     return plot_frames_and_trace(
         _read(inputs["x_gait"]),
         _read(inputs["x_gait_cycles"]),
-        x_gait_robot(cfg),
+        x_gait_robot(values),
         br[::2],
         "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)",
         ncol=5,
     )
 
 
-def figure_12(inputs: dict, cfg: dict) -> Figure:
-    lab = f"roller racer, penalty (mu = {cfg['roller_mu']:g}, nu = {cfg['roller_nu']:g})"
+def figure_12(inputs: dict, values: dict) -> Figure:
+    lab = f"roller racer, penalty (mu = {values['roller_mu']:g}, nu = {values['roller_nu']:g})"
     panels = {
         "a": {
             "viscous": _read(inputs["y_gait"]),
@@ -657,42 +657,44 @@ def figure_12(inputs: dict, cfg: dict) -> Figure:
     return plot_roller_comparison(panels)
 
 
-def _paper_point(cfg: dict) -> tuple | None:
+def _paper_point(values: dict) -> tuple | None:
     try:
-        return (cfg["pad"] / cfg["half_length"], cfg["nu"] / cfg["mu"])
+        return (values["pad"] / values["half_length"], values["nu"] / values["mu"])
     except (KeyError, ZeroDivisionError, TypeError):
         return None
 
 
-def figure_sweep_y_gait(inputs: dict, cfg: dict) -> Figure:
+def figure_sweep_y_gait(inputs: dict, values: dict) -> Figure:
     """y-gait sweep with the Gamma_p boundary (:func:`paperrepro.studies.figure_data.sweep_boundary_data`)."""
     from paperrepro.studies.figure_data import sweep_boundary_data
 
-    return plot_sweep(gait="y_gait", paper_point=_paper_point(cfg), **sweep_boundary_data(inputs, cfg))
+    return plot_sweep(gait="y_gait", paper_point=_paper_point(values), **sweep_boundary_data(inputs, values))
 
 
-def figure_sweep_x_gait(inputs: dict, cfg: dict) -> Figure:
+def figure_sweep_x_gait(inputs: dict, values: dict) -> Figure:
     """x-gait sweep (input ``sweep``)."""
-    return plot_sweep(_read(inputs["sweep"]), "x_gait", paper_point=_paper_point(cfg))
+    return plot_sweep(_read(inputs["sweep"]), "x_gait", paper_point=_paper_point(values))
 
 
-def figure_sensitivity(inputs: dict, cfg: dict) -> Figure:
+def figure_sensitivity(inputs: dict, values: dict) -> Figure:
     return plot_sensitivity(_read(inputs["sensitivity"]))
 
 
-def figure_roller_convergence(inputs: dict, cfg: dict) -> Figure:
+def figure_roller_convergence(inputs: dict, values: dict) -> Figure:
     return plot_convergence(_read(inputs["curves"]), _read(inputs["convergence"]))
 
 
-def figure_three_link(inputs: dict, cfg: dict) -> Figure:
+def figure_three_link(inputs: dict, values: dict) -> Figure:
     from paperrepro.studies.three_link import three_link_robot
 
     df = _read(inputs["three_link_y_gait"])
-    k = cfg["kappa"]
-    return plot_three_link(df, three_link_robot(cfg), [0.0, cfg["active_end"], k, k + cfg["active_end"], 2 * k])
+    k = values["kappa"]
+    return plot_three_link(
+        df, three_link_robot(values), [0.0, values["active_end"], k, k + values["active_end"], 2 * k]
+    )
 
 
-def figure_optimised(inputs: dict, cfg: dict) -> Figure:
+def figure_optimised(inputs: dict, values: dict) -> Figure:
     return plot_optimised(
         _read(inputs["x_gait"]),
         {"optimum per unit time": _read(inputs["time"]), "optimum per unit energy": _read(inputs["energy"])},
@@ -724,11 +726,16 @@ FIGURES = {
 """Figure number -> (function, named inputs it reads)."""
 
 
-def make_figure(number: str, inputs: dict, cfg: dict) -> Figure:
-    """Build paper figure ``number`` ("02" ... "12") from named rule inputs."""
+def make_figure(number: str, inputs: dict, values: dict) -> Figure:
+    """Build figure ``number`` ("02" ... "12", "sweep_y_gait", ...) from named rule inputs and config values.
+
+    Every ``figure_*`` function has the signature ``(inputs: dict, values: dict) -> Figure``: ``inputs``
+    the named files of :data:`FIGURES`, ``values`` the configuration (at least the keys of
+    :func:`figure_params`).
+    """
     if number not in FIGURES:
         raise KeyError(f"unknown figure {number!r}; known: {', '.join(FIGURES)}")
-    return FIGURES[number][0](inputs, cfg)
+    return FIGURES[number][0](inputs, values)
 
 
 ROBOT_KEYS = ("mass", "inertia", "half_length", "mu", "nu", "pad")
