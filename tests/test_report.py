@@ -283,7 +283,8 @@ def _paper_run(root, mu):
 
 def test_override_run_is_compared_with_the_paper_run(inputs, tmp_path):
     paper = _paper_run(tmp_path, mu=0.5)
-    _, text = _build(inputs, tmp_path, cfg=check_config({"run": "soft", "mu": 0.3}), paper_run=paper)
+    _, text = _build(inputs, tmp_path, cfg=check_config({"run": "soft", "mu": 0.3, "nu": 2}), paper_run=paper)
+    assert "<code>nu</code> = 2 (paper 1)" in text  # values as typed, not 2.0
     cmp = text[text.index('id="comparison"') : text.index('id="erratum"')]
     assert "<code>mu</code> = 0.3 (paper run: 0.5)" in cmp
     assert "trajectories of this run (soft) overlaid on paper run" in cmp

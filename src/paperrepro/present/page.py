@@ -40,7 +40,13 @@ def render(template: str, **context) -> str:
         trim_blocks=True,
         lstrip_blocks=True,
     )
+    env.filters["num"] = _number
     return env.get_template(template).render(**context)
+
+
+def _number(v) -> str:
+    """A configuration value as typed: 2.0 -> 2, 0.08333333333 -> 0.0833333 (6 significant digits)."""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
 
 
 def image(data: bytes) -> dict:
