@@ -336,7 +336,7 @@ def test_older_claims_and_benchmarks(inputs, tmp_path):
     paths, bench = inputs
     old = _claims().drop(columns=["kind", "measure", "cause"])
     old.to_csv(paths["claims"], index=False)
-    del paths["causes"]
+    del paths["causes"], paths["y_gait"], paths["x_gait"]
     paths["benchmarks"] = tmp_path / "benchmarks.csv"
     pd.DataFrame({"case": ["y-gait", "sweep"], "speedup": [3.0, 40.0], "notes": ["fair", "naive python"]}).to_csv(
         paths["benchmarks"], index=False
@@ -348,3 +348,4 @@ def test_older_claims_and_benchmarks(inputs, tmp_path):
     # without kind/measure: every claim is the paper's, numeric where its value is a number
     assert re.search(r"The paper&#39;s numbers.*?<span class=\"big\">1</span> of 3", text, re.S)
     assert 'id="fig_speedups"' in text
+    assert 'class="anim"' not in text  # no simulations passed: no animation, no error
