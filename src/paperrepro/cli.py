@@ -1,15 +1,31 @@
-"""Command line: ``paperrepro view [RUN]``, ``paperrepro runs``, ``paperrepro compare A B``."""
+"""Command line of paperrepro: open a run's report, list the runs, compare two runs, check a configuration.
+
+paperrepro view [RUN]        print the report's path and open it in the browser
+paperrepro runs              the runs under results/ with their parameters and claim counts
+paperrepro compare RUN RUN   the claims of two runs side by side
+paperrepro check [KEY=VALUE ...] [--configfile FILE]
+                             validate a configuration as the workflow does, without Snakemake
+"""
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import webbrowser
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import pandas as pd
+if TYPE_CHECKING:
+    import pandas as pd
 
-__all__ = ["main"]
+__all__ = ["main", "run_table", "compare_runs", "rebuild_command"]
+
+STATUSES = ("reproduced", "not_reproduced", "qualitative")
+
+
+class CliError(Exception):
+    """A user-facing error: printed as one line ``paperrepro: ...``, exit status 2."""
 
 
 def _root(path: str | None) -> Path:
@@ -18,18 +34,47 @@ def _root(path: str | None) -> Path:
 
 def _check_run_name(run: str) -> str:
     if not run or "/" in run or "\\" in run or ".." in run:
-        raise SystemExit(f"paperrepro: invalid run name {run!r}: no path separators or '..'")
+        raise CliError(f"invalid run name {run!r}: no path separators or '..'")
     return run
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version("paperrepro")
+    except metadata.PackageNotFoundError:  # pragma: no cover - running from a source tree without install
+        return "unknown (not installed)"
+
+
+def rebuild_command(root: Path, run: str, target: str = "report") -> str:
+    """The command that builds ``target`` of ``run`` with the run's own recorded parameters."""
+    from paperrepro.config import ConfigError, differences, recorded_config
+
+    cmd = f"snakemake --cores 2 {target}"
+    try:
+        cfg = recorded_config(root / "results" / run)
+    except ConfigError:
+        cfg = None
+    if cfg is not None:
+        diff = differences(cfg)
+        overrides = " ".join(f"{k}={v}" for k, (v, _) in diff.items() if k != "run")
+        if run != "paper" or overrides:
+            cmd += f" --config run={run}" + (f" {overrides}" if overrides else "")
+    elif run != "paper":
+        cmd += f" --config run={run} KEY=VALUE ...  (the parameters of run '{run}' are not recorded)"
+    return cmd
 
 
 def cmd_view(args) -> int:
     """Print the report's path and open it in the default browser."""
     run = _check_run_name(args.run)
-    path = _root(args.root) / "report" / run / "index.html"
+    root = _root(args.root)
+    path = root / "report" / run / "index.html"
     if not path.exists():
-        build = "snakemake --cores 2 report" + ("" if run == "paper" else f" --config run={run}")
         print(
-            f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n  {build}",
+            f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n"
+            f"  {rebuild_command(root, run)}",
             file=sys.stderr,
         )
         return 1
@@ -39,33 +84,53 @@ def cmd_view(args) -> int:
     return 0
 
 
-def run_table(root: Path) -> pd.DataFrame:
-    """Runs under ``results/`` with their parameters (differences from the paper's) and claim counts."""
-    from paperrepro.config import paper_defaults
+def _run_row(d: Path, defaults: dict) -> dict:
+    """One row of :func:`run_table`; a damaged file marks the run damaged instead of stopping."""
+    import pandas as pd
 
-    rows = []
-    defaults = paper_defaults()
-    for d in sorted((root / "results").glob("*/")):
-        if d.name == "symbolic" or not d.is_dir():
-            continue
-        claims = d / "analyse" / "claims.csv"
-        row = {"run": d.name, "reproduced": "", "not_reproduced": "", "qualitative": "", "parameters": ""}
-        if claims.exists():
+    from paperrepro.config import ConfigError, recorded_config
+
+    row = {"run": d.name, **{k: "" for k in STATUSES}, "parameters": "", "state": "complete"}
+    problems = []
+    claims = d / "analyse" / "claims.csv"
+    if claims.exists():
+        try:
             c = pd.read_csv(claims)
-            for k in ("reproduced", "not_reproduced", "qualitative"):
-                row[k] = int((c.status == k).sum())
-        used = d / "analyse" / "run_config.yaml"
-        if used.exists():
-            import yaml
+            for k in STATUSES:
+                row[k] = int((c["status"] == k).sum())
+        except (KeyError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
+            problems.append("analyse/claims.csv unreadable")
+    else:
+        row["state"] = "incomplete"
+    try:
+        cfg = recorded_config(d)
+    except ConfigError:
+        cfg, _ = None, problems.append("analyse/run_config.yaml unreadable")
+    if cfg is not None:
+        diff = {k: cfg[k] for k in defaults if k in cfg and cfg[k] != defaults[k]}
+        row["parameters"] = ", ".join(f"{k}={v}" for k, v in diff.items()) or "paper's"
+    if problems:
+        row["state"] = "damaged: " + "; ".join(problems)
+    return row
 
-            cfg = yaml.safe_load(used.read_text())
-            diff = {k: cfg[k] for k in defaults if k in cfg and cfg[k] != defaults[k]}
-            row["parameters"] = ", ".join(f"{k}={v}" for k, v in diff.items()) or "paper's"
-        rows.append(row)
-    return pd.DataFrame(rows, columns=["run", "reproduced", "not_reproduced", "qualitative", "parameters"])
+
+def run_table(root: Path) -> pd.DataFrame:
+    """Runs under ``results/`` with their parameters (differences from the paper's), claim counts and state."""
+    import pandas as pd
+
+    from paperrepro.config import RESERVED_RUNS, paper_defaults
+
+    defaults = paper_defaults()
+    rows = [
+        _run_row(d, defaults)
+        for d in sorted((root / "results").glob("*/"))
+        if d.is_dir() and d.name not in RESERVED_RUNS and not d.name.startswith(".")
+    ]
+    return pd.DataFrame(rows, columns=["run", *STATUSES, "parameters", "state"])
 
 
 def cmd_runs(args) -> int:
+    """List the runs."""
     table = run_table(_root(args.root))
     if table.empty:
         print("paperrepro: no runs under results/ yet; make one with: snakemake --cores 2", file=sys.stderr)
@@ -75,40 +140,114 @@ def cmd_runs(args) -> int:
 
 
 def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
-    """Claims of two runs side by side (value and status of each)."""
+    """Claims of two runs side by side (value and status of each); a run compared with itself gives one set."""
+    import pandas as pd
+
     frames = []
-    for run in (a, b):
+    for run in dict.fromkeys((a, b)):
         path = root / "results" / _check_run_name(run) / "analyse" / "claims.csv"
         if not path.exists():
-            raise SystemExit(f"paperrepro: run '{run}' has no claims yet ({path}); build it with snakemake first")
-        c = pd.read_csv(path)[["claim_id", "paper_value", "reproduced_value", "status"]]
-        frames.append(c.rename(columns={"reproduced_value": f"{run}", "status": f"{run} status"}))
-    out = frames[0].merge(frames[1].drop(columns="paper_value"), on="claim_id", how="outer")
-    return out
+            raise CliError(f"run '{run}' has no claims yet ({path}); build it with: {rebuild_command(root, run)}")
+        try:
+            c = pd.read_csv(path)[["claim_id", "paper_value", "reproduced_value", "status"]]
+        except (KeyError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+            raise CliError(
+                f"{path} is damaged ({exc.__class__.__name__}); rebuild it with: {rebuild_command(root, run)}"
+            ) from None
+        frames.append(c.rename(columns={"reproduced_value": run, "status": f"{run} status"}))
+    out = frames[0]
+    for other in frames[1:]:
+        out = out.merge(other.drop(columns="paper_value"), on="claim_id", how="outer")
+    return out.rename(columns={"claim_id": "claim", "paper_value": "paper"})
 
 
 def cmd_compare(args) -> int:
+    """Print the side-by-side claims."""
+    import pandas as pd
+
     with pd.option_context("display.width", 200, "display.max_colwidth", 40):
         print(compare_runs(_root(args.root), args.a, args.b).to_string(index=False))
     return 0
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="paperrepro", description=__doc__)
-    parser.add_argument("--root", default=None, help="project folder (default: current directory)")
-    sub = parser.add_subparsers(dest="cmd", required=True)
-    v = sub.add_parser("view", help="print the report's path and open it in the browser")
-    v.add_argument("run", nargs="?", default="paper")
+def _parse_overrides(items: list[str]) -> dict:
+    import yaml
+
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise CliError(f"override {item!r} is not KEY=VALUE")
+        out[key] = yaml.safe_load(value) if value else value
+    return out
+
+
+def cmd_check(args) -> int:
+    """Validate config/config.yaml (or --configfile) plus KEY=VALUE overrides; print the run name."""
+    import yaml
+
+    from paperrepro.config import ConfigError, check_config, check_run_folder
+
+    root = _root(args.root)
+    cfg = {}
+    for name in [root / "config" / "config.yaml", *(args.configfile or [])]:
+        path = Path(name)
+        if not path.is_file():
+            raise CliError(f"config file {path} does not exist")
+        data = yaml.safe_load(path.read_text()) or {}
+        if not isinstance(data, dict):
+            raise CliError(f"config file {path} is not a mapping of config keys")
+        cfg.update(data)
+    cfg.update(_parse_overrides(args.overrides))
+    try:
+        checked = check_config(cfg)
+        check_run_folder(checked, root)
+    except ConfigError as err:
+        raise CliError(f"invalid configuration: {err}") from None
+    print(f"configuration valid; run name: {checked['run']}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser (every argument with its help)."""
+    parser = argparse.ArgumentParser(
+        prog="paperrepro", description=__doc__.split("\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.epilog = "\n".join(__doc__.split("\n")[2:])
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
+    parser.add_argument(
+        "--root", default=None, help="project folder holding results/ and report/ (default: current directory)"
+    )
+    sub = parser.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
+    v = sub.add_parser("view", help="print a run's report path and open it in the browser")
+    v.add_argument("run", nargs="?", default="paper", help="run name, a folder under report/ (default: paper)")
     v.add_argument("--no-browser", action="store_true", help="only print the path")
     v.set_defaults(func=cmd_view)
-    r = sub.add_parser("runs", help="list the runs under results/ with their parameters and claim counts")
+    r = sub.add_parser("runs", help="list the runs under results/ with their parameters, claim counts and state")
     r.set_defaults(func=cmd_runs)
     c = sub.add_parser("compare", help="claims of two runs side by side")
-    c.add_argument("a")
-    c.add_argument("b")
+    c.add_argument("a", metavar="RUN_A", help="first run name (a folder under results/)")
+    c.add_argument("b", metavar="RUN_B", help="second run name (may be the same as RUN_A)")
     c.set_defaults(func=cmd_compare)
-    args = parser.parse_args(argv)
-    return args.func(args)
+    k = sub.add_parser("check", help="validate a configuration as the workflow does, without running anything")
+    k.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")
+    k.add_argument("--configfile", action="append", metavar="FILE", help="YAML file merged over config/config.yaml")
+    k.set_defaults(func=cmd_check)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Entry point of the ``paperrepro`` console script."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except CliError as err:
+        print(f"paperrepro: {err}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # `paperrepro compare a b | head`: the reader left, nothing more to say
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's final flush does not raise again
+        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -1,25 +1,63 @@
 """Configuration: validation against the schema, cross-key rules, run names.
 
 Every user-facing input (``config/config.yaml``, ``--configfile``, ``--config
-key=value``) passes :func:`check_config` before any rule runs.  Errors are a
-single :class:`ConfigError` line naming the key, the value and the allowed
-range.
+key=value``) passes :func:`check_config` before any rule runs: the run name's
+length and characters first, then renamed and unknown keys, then the JSON
+schema (jsonschema, Draft 2020-12) and finally the rules that relate keys
+(``a < b``, ``kappa > b``, pad within the links, ...). Every error is one
+:class:`ConfigError` line naming the key, the value and the allowed range.
+:func:`check_run_folder` then refuses a run folder that cannot be (re)used.
+
+The schema ships as package data (``paperrepro/data/config.schema.yaml``);
+``workflow/schemas/config.schema.yaml`` is a link to it.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 import re
+from importlib import resources
 from pathlib import Path
 
 import yaml
 
-__all__ = ["ConfigError", "SCHEMA_PATH", "load_schema", "paper_defaults", "check_config", "run_name"]
+__all__ = [
+    "ConfigError",
+    "RENAMED",
+    "RESERVED_RUNS",
+    "load_schema",
+    "paper_defaults",
+    "range_text",
+    "check_config",
+    "check_run_folder",
+    "check_run_paths",
+    "check_recorded_run",
+    "run_name",
+    "config_digest",
+    "differences",
+    "recorded_config",
+]
 
-ROOT = Path(__file__).resolve().parents[2]
-SCHEMA_PATH = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 PAPER_RUN = "paper"
+RESERVED_RUNS = ("symbolic", "logs")  # results/symbolic is the shared cache; logs/ holds every run's logs
+RUN_MAX = 80
 _RUN_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._=+-]*$")
+RENAMED = {
+    "M": "mass",
+    "J": "inertia",
+    "L": "half_length",
+    "d": "pad",
+    "s": "slope",
+    "a": "active_start",
+    "b": "active_end",
+    "A": "phi_from",
+    "B": "phi_to",
+}
+NAME_MAX = 60  # an automatic run name longer than this gets a hash
+_LN99 = 2 * math.log(99.0)  # logistic: s (b - a) / 2 >= ln 99 leaves a jump <= 1 % of B - A at a and b
+_MIN_STEP = 0.01  # rad: smallest |B - A| (see the schema's x-reason of phi_to)
 
 
 class ConfigError(ValueError):
@@ -27,8 +65,10 @@ class ConfigError(ValueError):
 
 
 def load_schema(path: str | Path | None = None) -> dict:
-    """Read the JSON schema (YAML file) of the configuration."""
-    with open(path or SCHEMA_PATH) as fh:
+    """Read the JSON schema (a YAML file); the packaged one when ``path`` is omitted."""
+    if path is None:
+        return yaml.safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
+    with open(path) as fh:
         return yaml.safe_load(fh)
 
 
@@ -38,127 +78,234 @@ def paper_defaults(schema: dict | None = None) -> dict:
     return {k: v["default"] for k, v in schema["properties"].items() if "default" in v}
 
 
-def _range_text(spec: dict) -> str:
-    parts = []
+def _num(v) -> str:
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+def range_text(spec: dict) -> str:
+    """The allowed values of one schema entry in words, e.g. ``a number >= 0.001 and <= 1000``."""
     if "enum" in spec:
         return "one of " + ", ".join(map(str, spec["enum"]))
-    if "exclusiveMinimum" in spec:
-        parts.append(f"> {spec['exclusiveMinimum']}")
-    if "minimum" in spec:
-        parts.append(f">= {spec['minimum']}")
-    if "exclusiveMaximum" in spec:
-        parts.append(f"< {spec['exclusiveMaximum']}")
-    if "maximum" in spec:
-        parts.append(f"<= {spec['maximum']}")
+    parts = []
+    for word, op in (("exclusiveMinimum", ">"), ("minimum", ">="), ("exclusiveMaximum", "<"), ("maximum", "<=")):
+        if word in spec:
+            parts.append(f"{op} {_num(spec[word])}")
     kind = {"number": "a number", "integer": "an integer", "string": "a string"}[spec["type"]]
+    if spec["type"] == "string" and "maxLength" in spec:
+        parts.append(f"of at most {spec['maxLength']} characters")
     return kind + (" " + " and ".join(parts) if parts else "")
 
 
-def _coerce(key: str, value, spec: dict):
-    kind = spec["type"]
-    if kind in ("number", "integer"):
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            if isinstance(value, str):
-                try:
-                    value = float(value) if kind == "number" else int(value)
-                except ValueError:
-                    raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}") from None
-            else:
-                raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}")
-        if kind == "integer" and float(value) != int(value):
-            raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}")
-        value = int(value) if kind == "integer" else float(value)
-        if not math.isfinite(value):
-            raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}")
-        bad = (
-            ("exclusiveMinimum" in spec and not value > spec["exclusiveMinimum"])
-            or ("minimum" in spec and not value >= spec["minimum"])
-            or ("exclusiveMaximum" in spec and not value < spec["exclusiveMaximum"])
-            or ("maximum" in spec and not value <= spec["maximum"])
+def _check_run_text(run) -> str:
+    """The run name's type, length and characters: checked before anything else."""
+    if isinstance(run, (int, float)) and not isinstance(run, bool):
+        run = str(run)
+    if not isinstance(run, str):
+        raise ConfigError(f"config key 'run': {run!r} is not a string")
+    if len(run) > RUN_MAX:
+        raise ConfigError(f"config key 'run' is {len(run)} characters long: must be at most {RUN_MAX}")
+    if not _RUN_RE.match(run) or ".." in run:
+        raise ConfigError(
+            f"config key 'run' = {run!r} is not allowed: must be a non-empty name of letters, digits, "
+            "'.', '_', '=', '+', '-' starting with a letter or digit, without path separators or '..'"
         )
-        if bad:
-            raise ConfigError(f"config key '{key}' = {value!r} is out of range: must be {_range_text(spec)}")
-        return value
-    if kind == "string":
-        if isinstance(value, (int, float)) and not isinstance(value, bool) and key == "run":
-            value = str(value)
-        if not isinstance(value, str):
-            raise ConfigError(f"config key '{key}': {value!r} is not {_range_text(spec)}")
-        if "enum" in spec and value not in spec["enum"]:
-            raise ConfigError(f"config key '{key}' = {value!r} is not allowed: must be {_range_text(spec)}")
-        return value
-    raise ConfigError(f"config key '{key}': unsupported schema type {kind}")  # pragma: no cover
+    if run in RESERVED_RUNS:
+        raise ConfigError(f"config key 'run' = {run!r} is reserved (results/{run} is not a run); choose another name")
+    return run
+
+
+def _coerce(value, spec: dict):
+    """Numbers given as strings (``--configfile`` quotes) become numbers; the schema judges the rest."""
+    kind = spec.get("type")
+    if kind in ("number", "integer") and isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            return value
+    if kind in ("number", "integer") and isinstance(value, (int, float)) and not isinstance(value, bool):
+        if not math.isfinite(value):
+            return value
+        if kind == "integer":
+            return int(value) if float(value).is_integer() else value
+        return float(value)
+    return value
+
+
+def _schema_error(cfg: dict, schema: dict) -> str | None:
+    """The first schema violation (in the schema's key order) as one line, or None."""
+    from jsonschema import Draft202012Validator
+
+    props = schema["properties"]
+    for key, value in cfg.items():  # NaN passes every comparison of jsonschema: refuse it here
+        if isinstance(value, float) and not math.isfinite(value):
+            return f"config key '{key}': {value!r} is not {range_text(props[key])} (must be finite)"
+    errors = list(Draft202012Validator(schema).iter_errors(cfg))
+    if not errors:
+        return None
+    order = {k: i for i, k in enumerate(props)}
+    errors.sort(key=lambda e: order.get(e.path[0], -1) if e.path else -1)
+    err = errors[0]
+    if not err.path:  # pragma: no cover - unknown keys are refused before
+        return f"invalid configuration: {err.message}"
+    key = err.path[0]
+    spec, value = props[key], cfg[key]
+    if err.validator in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
+        return f"config key '{key}' = {value!r} is out of range: must be {range_text(spec)}"
+    if err.validator == "enum":
+        return f"config key '{key}' = {value!r} is not allowed: must be {range_text(spec)}"
+    return f"config key '{key}': {value!r} is not {range_text(spec)}"
+
+
+def _need(cond: bool, msg: str) -> None:
+    if not cond:
+        raise ConfigError(msg)
+
+
+def _gait_checks(c: dict) -> None:
+    """Rules between the gait keys (Eqs. 17, 18, 27, 30 and the Fig. 3 input)."""
+    a, b, dt = c["active_start"], c["active_end"], c["dt"]
+    _need(
+        a < b,
+        f"config keys 'active_start' = {a} and 'active_end' = {b}: the sigmoid needs active_start < active_end (a < b in Eq. 17)",
+    )
+    _need(
+        b - a >= 4 * dt,
+        f"config key 'active_end' = {b}: active_end - active_start must be >= 4 dt = {4 * dt:g} s (a few output samples)",
+    )
+    _need(
+        c["kappa"] > b, f"config key 'kappa' = {c['kappa']} is out of range: Eq. 18 needs kappa > active_end (b) = {b}"
+    )
+    need_period = c["kappa"] + b - a
+    _need(
+        c["x_period"] >= need_period,
+        f"config key 'x_period' = {c['x_period']} is out of range: must be >= kappa + active_end - active_start "
+        f"= {need_period:g} so the x-gait's segments do not overlap",
+    )
+    step = abs(c["phi_to"] - c["phi_from"])
+    _need(
+        step >= _MIN_STEP,
+        f"config key 'phi_to' = {c['phi_to']}: must differ from phi_from = {c['phi_from']} by >= {_MIN_STEP} rad "
+        "(a gait with B = A does not move the robot)",
+    )
+    fa, fb = c["fig3_a"], c["fig3_b"]
+    _need(fa < fb, f"config keys 'fig3_a' = {fa} and 'fig3_b' = {fb}: the sigmoid needs a < b")
+    _need(fb - fa >= 4 * dt, f"config key 'fig3_b' = {fb}: fig3_b - fig3_a must be >= 4 dt = {4 * dt:g} s")
+    _need(
+        c["fig3_duration"] >= fb,
+        f"config key 'fig3_duration' = {c['fig3_duration']} is out of range: must be >= fig3_b = {fb}",
+    )
+    _need(
+        abs(c["fig3_B"]) >= _MIN_STEP,
+        f"config key 'fig3_B' = {c['fig3_B']} is out of range: must be |fig3_B| >= {_MIN_STEP} rad (A = 0)",
+    )
+    if c["sigmoid"] != "quintic":
+        s = c["slope"]
+        for key, width in (("active_end - active_start", b - a), ("fig3_b - fig3_a", fb - fa)):
+            _need(
+                s * width >= _LN99,
+                f"config key 'slope' = {s} is out of range: must be >= 2 ln 99 / ({key}) = {_LN99 / width:.4g} "
+                "so the logistic step reaches B within its section (jump <= 1 % of B - A)",
+            )
+        _need(
+            s * dt <= 1,
+            f"config key 'slope' = {s} is out of range: must be <= 1/dt = {1 / dt:g} so a step spans several output samples",
+        )
+
+
+def _sampling_checks(c: dict) -> None:
+    for key, dur in (("kappa", 2 * c["kappa"]), ("x_period", 4 * c["x_period"]), ("fig3_duration", c["fig3_duration"])):
+        steps = dur / c["dt"]
+        _need(
+            abs(steps - round(steps)) < 1e-6,
+            f"config key 'dt' = {c['dt']}: the duration {dur:g} s set by '{key}' must be a multiple of dt",
+        )
+        _need(steps <= 2_000_000, f"config key '{key}': {dur:g} s at dt = {c['dt']} gives too many samples (> 2e6)")
+
+
+def _robot_checks(c: dict) -> None:
+    """Rules between the robot keys (relative where the physics is relative)."""
+    L = c["half_length"]
+    _need(
+        abs(c["pad"]) <= 4 * L,
+        f"config key 'pad' = {c['pad']} is out of range: must be |pad| <= 4 half_length = {4 * L:g} "
+        "(within two link lengths of the link's centre)",
+    )
+    ratio = c["inertia"] / (c["mass"] * L**2)
+    _need(
+        1e-3 <= ratio <= 10,
+        f"config key 'inertia' = {c['inertia']} is out of range: must be 0.001 <= inertia / (mass half_length^2) <= 10 "
+        f"(here {ratio:.3g}; the paper's is 1/12)",
+    )
+    _need(c["mu"] > 0 or c["nu"] > 0, "config keys 'mu' and 'nu' are both 0: the viscous robot needs mu > 0 or nu > 0")
+    _need(
+        c["roller_nu"] >= 10 * c["roller_mu"],
+        f"config key 'roller_mu' = {c['roller_mu']} is out of range: must be <= roller_nu / 10 = {c['roller_nu'] / 10:g} "
+        "(a wheel rolls along its link)",
+    )
+
+
+def _sweep_checks(c: dict) -> None:
+    for lo, hi in (("sweep_dL_min", "sweep_dL_max"), ("sweep_ratio_min", "sweep_ratio_max")):
+        _need(c[lo] < c[hi], f"config keys '{lo}' = {c[lo]} and '{hi}' = {c[hi]}: need min < max")
+    points = c["sweep_n_dL"] * c["sweep_n_ratio"]
+    _need(
+        c["sweep_chunks"] <= points,
+        f"config key 'sweep_chunks' = {c['sweep_chunks']} is out of range: must be <= sweep_n_dL sweep_n_ratio = {points}",
+    )
 
 
 def _cross_checks(cfg: dict) -> None:
-    def need(cond: bool, msg: str):
-        if not cond:
-            raise ConfigError(msg)
-
-    need(
-        cfg["active_start"] < cfg["active_end"],
-        f"config keys 'active_start' = {cfg['active_start']} and 'active_end' = {cfg['active_end']}: the sigmoid needs active_start < active_end (a < b in Eq. 17)",
-    )
-    need(
-        cfg["kappa"] > cfg["active_end"],
-        f"config key 'kappa' = {cfg['kappa']} is out of range: Eq. 18 needs kappa > active_end = {cfg['active_end']}",
-    )
-    need(
-        cfg["x_period"] >= cfg["kappa"] + cfg["active_end"] - cfg["active_start"],
-        f"config key 'x_period' = {cfg['x_period']} is out of range: must be >= kappa + active_end - active_start "
-        f"= {cfg['kappa'] + cfg['active_end'] - cfg['active_start']} so the x-gait's segments do not overlap",
-    )
-    need(
-        cfg["fig3_a"] < cfg["fig3_b"],
-        f"config keys 'fig3_a' = {cfg['fig3_a']} and 'fig3_b' = {cfg['fig3_b']}: the sigmoid needs a < b",
-    )
-    need(
-        cfg["fig3_duration"] >= cfg["fig3_b"],
-        f"config key 'fig3_duration' = {cfg['fig3_duration']} is out of range: must be >= fig3_b = {cfg['fig3_b']}",
-    )
-    need(
-        cfg["mu"] > 0 or cfg["nu"] > 0,
-        "config keys 'mu' and 'nu' are both 0: the viscous robot needs mu > 0 or nu > 0",
-    )
-    need(
-        cfg["sweep_dL_min"] < cfg["sweep_dL_max"],
-        f"config keys 'sweep_dL_min' = {cfg['sweep_dL_min']} and 'sweep_dL_max' = {cfg['sweep_dL_max']}: need min < max",
-    )
-    need(
-        cfg["sweep_ratio_min"] < cfg["sweep_ratio_max"],
-        f"config keys 'sweep_ratio_min' = {cfg['sweep_ratio_min']} and 'sweep_ratio_max' = "
-        f"{cfg['sweep_ratio_max']}: need min < max",
-    )
-    need(
-        abs(cfg["phi_from"]) <= math.pi,
-        f"config key 'phi_from' = {cfg['phi_from']} is out of range: must be a number with |phi_from| <= pi",
-    )
-    for key, dur in (
-        ("kappa", 2 * cfg["kappa"]),
-        ("x_period", 4 * cfg["x_period"]),
-        ("fig3_duration", cfg["fig3_duration"]),
-    ):
-        steps = dur / cfg["dt"]
-        need(
-            abs(steps - round(steps)) < 1e-6,
-            f"config key 'dt' = {cfg['dt']}: the duration {dur} s set by '{key}' must be a multiple of dt",
-        )
-        need(steps <= 2_000_000, f"config key '{key}': {dur} s at dt = {cfg['dt']} gives too many samples (> 2e6)")
+    _gait_checks(cfg)
+    _sampling_checks(cfg)
+    _robot_checks(cfg)
+    _sweep_checks(cfg)
 
 
 def _format_value(v) -> str:
+    """Shortest text that reads back as exactly ``v`` (``repr`` of a float, ``2`` for 2.0)."""
     if isinstance(v, float):
-        return f"{v:g}"
+        text = repr(v)
+        return text[:-2] if text.endswith(".0") else text
     return str(v)
 
 
+def config_digest(cfg: dict, length: int = 10) -> str:
+    """Short sha256 of the canonical configuration (every key but ``run``, sorted, floats exact)."""
+    canon = json.dumps({k: cfg[k] for k in sorted(cfg) if k != "run"}, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(canon.encode()).hexdigest()[:length]
+
+
 def run_name(cfg: dict, defaults: dict) -> str:
-    """Name made from the keys that differ from the paper's, e.g. ``mu-0.3_nu-2``."""
-    diffs = [k for k in defaults if k in cfg and cfg[k] != defaults[k]]
-    if not diffs:
+    """Name made from the keys that differ from the paper's, e.g. ``mu-0.3_nu-2``.
+
+    Values are written exactly (``mu-0.3000001``, never ``mu-0.3``). When the name
+    would be longer than :data:`NAME_MAX` or would not read back exactly, it is its
+    readable start plus ``_h`` and a short hash of the full configuration, so two
+    configurations never share an automatic name.
+    """
+    parts = [f"{k}-{_format_value(cfg[k])}" for k in defaults if k in cfg and cfg[k] != defaults[k]]
+    if not parts:
         return PAPER_RUN
-    name = "_".join(f"{k}-{_format_value(cfg[k])}" for k in diffs)
-    return name[:80]
+    name = "_".join(parts)
+    if len(name) <= NAME_MAX and _RUN_RE.match(name) and ".." not in name:
+        return name
+    tail = "_h" + config_digest(cfg)
+    keep = []
+    for part in parts:
+        if len("_".join(keep + [part])) + len(tail) > NAME_MAX:
+            break
+        keep.append(part)
+    readable = re.sub(r"[^A-Za-z0-9._=+-]", "", "_".join(keep)).replace("..", ".")
+    return (readable or "cfg") + tail
+
+
+def _old_key_error(config: dict) -> None:
+    for key in config:
+        if key in RENAMED:
+            raise ConfigError(
+                f"config key '{key}' was renamed to '{RENAMED[key]}' (DESIGN.md section 3): "
+                f"use {RENAMED[key]}={config[key]}"
+            )
 
 
 def check_config(config: dict, schema: dict | None = None) -> dict:
@@ -169,7 +316,7 @@ def check_config(config: dict, schema: dict | None = None) -> dict:
     config : dict
         The merged Snakemake configuration (``config.yaml`` plus overrides).
     schema : dict, optional
-        The schema; read from ``workflow/schemas`` when omitted.
+        The schema; the packaged one when omitted.
 
     Returns
     -------
@@ -180,38 +327,107 @@ def check_config(config: dict, schema: dict | None = None) -> dict:
     Raises
     ------
     ConfigError
-        Unknown key, wrong type, value out of range, inconsistent keys, or an
-        invalid or misused run name.
+        One line: renamed or unknown key, wrong type, value out of range,
+        inconsistent keys, or an invalid or misused run name.
     """
+    run = config.get("run")
+    if run is not None:
+        run = _check_run_text(run)
     schema = schema or load_schema()
     props = schema["properties"]
-    unknown = sorted(set(config) - set(props))
+    _old_key_error(config)
+    unknown = [k for k in config if k not in props]
     if unknown:
         raise ConfigError(f"unknown config key '{unknown[0]}': allowed keys are " + ", ".join(sorted(props)))
     defaults = paper_defaults(schema)
     cfg = dict(defaults)
-    for key, value in config.items():
-        if key == "run" and value is None:
-            continue
-        cfg[key] = _coerce(key, value, props[key])
+    cfg.update({k: _coerce(v, props[k]) for k, v in config.items() if k != "run"})
+    message = _schema_error(cfg, schema)
+    if message:
+        raise ConfigError(message)
     _cross_checks(cfg)
     auto = run_name(cfg, defaults)
-    run = cfg.get("run")
-    if run is None:
-        run = auto
-    else:
-        if run == "" or "/" in run or "\\" in run or ".." in run or not _RUN_RE.match(run):
-            raise ConfigError(
-                f"config key 'run' = {run!r} is not allowed: must be a non-empty name of letters, digits, "
-                "'.', '_', '=', '+', '-' without path separators or '..'"
-            )
-        if run == PAPER_RUN and auto != PAPER_RUN:
-            raise ConfigError(
-                f"config key 'run' = 'paper' is reserved for the paper's parameters, but these differ: {auto}; "
-                "choose another run name or omit run="
-            )
-    cfg["run"] = run
+    if run == PAPER_RUN and auto != PAPER_RUN:
+        raise ConfigError(
+            f"config key 'run' = 'paper' is reserved for the paper's parameters, but these differ: {auto}; "
+            "choose another run name or omit run="
+        )
+    cfg["run"] = auto if run is None else run
     return cfg
+
+
+def recorded_config(folder: str | Path) -> dict | None:
+    """The configuration a run folder was built with (``analyse/run_config.yaml``), None if not recorded.
+
+    Raises
+    ------
+    ConfigError
+        If the record exists but is not a YAML mapping.
+    """
+    path = Path(folder) / "analyse" / "run_config.yaml"
+    if not path.exists():
+        return None
+    try:
+        data = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise ConfigError(f"run folder {folder} is damaged: {path} cannot be read ({exc.__class__.__name__})") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"run folder {folder} is damaged: {path} is not a mapping of config keys")
+    return data
+
+
+def _diff_text(old: dict, new: dict, defaults: dict) -> str:
+    keys = [k for k in new if k != "run" and old.get(k, defaults.get(k)) != new[k]]
+    keys += [k for k in old if k not in new and k != "run"]
+    shown = [f"{k}: recorded {old.get(k, defaults.get(k))!r}, requested {new.get(k)!r}" for k in keys[:6]]
+    return "; ".join(shown) + (f"; and {len(keys) - 6} more" if len(keys) > 6 else "")
+
+
+def check_run_paths(cfg: dict, root: str | Path = ".") -> None:
+    """Refuse a run whose ``results/<run>``, ``report/<run>`` or ``logs/<run>`` exists as a non-folder.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the path.
+    """
+    run, root = cfg["run"], Path(root)
+    for top in ("results", "report", "logs"):
+        path = root / top / run
+        if path.exists() and not path.is_dir():
+            raise ConfigError(
+                f"config key 'run' = {run!r}: {top}/{run} exists and is not a folder; remove it or choose another run name"
+            )
+
+
+def check_recorded_run(cfg: dict, root: str | Path = ".", defaults: dict | None = None) -> None:
+    """Refuse a run folder whose recorded configuration differs from ``cfg``: that run is never overwritten.
+
+    The record is ``results/<run>/analyse/run_config.yaml``; keys it lacks (added to
+    the schema after it was built) count as their defaults.
+
+    Raises
+    ------
+    ConfigError
+        One line naming the run and the differences (recorded and requested values),
+        or saying the record is damaged.
+    """
+    run = cfg["run"]
+    old = recorded_config(Path(root) / "results" / run)
+    if old is None:
+        return
+    diff = _diff_text(old, cfg, defaults or paper_defaults())
+    if diff:
+        raise ConfigError(
+            f"run '{run}' was built with other parameters (results/{run}/analyse/run_config.yaml): {diff}. "
+            f"Choose another run= name (or omit run=), or delete results/{run} to rebuild it"
+        )
+
+
+def check_run_folder(cfg: dict, root: str | Path = ".", defaults: dict | None = None) -> None:
+    """Both :func:`check_run_paths` and :func:`check_recorded_run`."""
+    check_run_paths(cfg, root)
+    check_recorded_run(cfg, root, defaults)
 
 
 def differences(cfg: dict, defaults: dict | None = None) -> dict:

@@ -1,14 +1,22 @@
-"""Deterministic, atomic output files.
+"""Deterministic, atomic output files, and checked reading of them.
 
 Every file is written to a temporary name in the same folder and renamed into
 place, so an interrupted run never leaves a truncated CSV or PNG behind.
 Floats are written with a fixed format (12 significant digits) and no
 timestamps go into data files, so the same command gives byte-identical
 outputs.
+
+:func:`write_csv` also records a small sidecar ``.<name>.meta.json`` beside the
+CSV (row count, columns, sha256 of the bytes); :func:`read_csv` verifies it and
+the caller's expectations (columns, row count, finite values) and stops with a
+:class:`DamagedFile` error: one line naming the file and the command that
+rebuilds it.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import os
 import tempfile
 from contextlib import contextmanager
@@ -16,7 +24,20 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["atomic_path", "write_csv", "read_csv", "save_figure", "logged", "write_yaml", "copy_file", "FLOAT_FORMAT"]
+__all__ = [
+    "atomic_path",
+    "write_csv",
+    "read_csv",
+    "read_simulation",
+    "rebuild_command",
+    "DamagedFile",
+    "SIMULATION_COLUMNS",
+    "save_figure",
+    "logged",
+    "write_yaml",
+    "copy_file",
+    "FLOAT_FORMAT",
+]
 
 FLOAT_FORMAT = "%.12g"
 
@@ -36,15 +57,131 @@ def atomic_path(path: str | Path):
             os.unlink(tmp)
 
 
+SIMULATION_COLUMNS = ("t", "x", "y", "theta", "phi")
+
+
+class DamagedFile(RuntimeError):
+    """An intermediate file is missing, truncated or not what its reader needs (one-line message)."""
+
+    one_line = True
+
+
+def _meta_path(path: Path) -> Path:
+    return path.with_name(f".{path.name}.meta.json")
+
+
+def rebuild_command(path: str | Path) -> str:
+    """The command that rebuilds ``path``: its run's own recorded parameters when it is under ``results/<run>/``."""
+    path = Path(path)
+    parts = path.parts
+    cmd = f"snakemake --cores 2 --forcerun {path}"
+    if "results" in parts[:-2]:
+        i = parts.index("results")
+        run = parts[i + 1]
+        recorded = Path(*parts[: i + 2]) / "analyse" / "run_config.yaml"
+        if run != "symbolic" and recorded.exists() and recorded != path:
+            cmd += f" --configfile {recorded}"
+        elif run not in ("paper", "symbolic"):
+            cmd += f" --config run={run}"
+    return cmd
+
+
+def _damaged(path: Path, what: str) -> DamagedFile:
+    return DamagedFile(f"{path}: {what}; rebuild it with: {rebuild_command(path)}")
+
+
 def write_csv(df: pd.DataFrame, path: str | Path) -> None:
-    """Write ``df`` atomically with :data:`FLOAT_FORMAT` and no index."""
+    """Write ``df`` atomically with :data:`FLOAT_FORMAT` and no index, and its sidecar (rows, columns, sha256)."""
+    path = Path(path)
     with atomic_path(path) as tmp:
         df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+        meta = {
+            "rows": len(df),
+            "columns": [str(c) for c in df.columns],
+            "sha256": hashlib.sha256(Path(tmp).read_bytes()).hexdigest(),
+        }
+        with atomic_path(_meta_path(path)) as mtmp:
+            Path(mtmp).write_text(json.dumps(meta, separators=(",", ":")) + "\n")
 
 
-def read_csv(path: str | Path) -> pd.DataFrame:
-    """Read a CSV written by :func:`write_csv`."""
-    return pd.read_csv(path)
+def _verify_sidecar(path: Path) -> dict | None:
+    meta_path = _meta_path(path)
+    if not meta_path.exists():
+        return None
+    try:
+        meta = json.loads(meta_path.read_text())
+    except (OSError, ValueError):
+        return None
+    if hashlib.sha256(path.read_bytes()).hexdigest() != meta.get("sha256"):
+        raise _damaged(path, f"damaged (its bytes differ from those written, {meta.get('rows')} rows)")
+    return meta
+
+
+def _parse(path: Path) -> pd.DataFrame:
+    if not path.exists():
+        raise _damaged(path, "missing")
+    _verify_sidecar(path)
+    try:
+        return pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise _damaged(path, f"not a readable CSV ({exc.__class__.__name__})") from None
+
+
+def read_csv(path: str | Path, columns=None, rows: int | None = None, finite=None, min_rows: int = 0) -> pd.DataFrame:
+    """Read a CSV written by :func:`write_csv` and check it.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    columns : sequence of str, optional
+        Columns that must be present.
+    rows : int, optional
+        The exact row count expected (e.g. ``duration / dt + 1`` samples).
+    finite : sequence of str or True, optional
+        Columns whose values must all be finite (True: every numeric column).
+    min_rows : int
+        Fewest rows accepted.
+
+    Raises
+    ------
+    DamagedFile
+        Missing, damaged (sidecar sha256), unreadable, or not as expected: one line
+        naming the file and the command that rebuilds it.
+    """
+    import numpy as np
+
+    path = Path(path)
+    df = _parse(path)
+    missing = [c for c in (columns or ()) if c not in df.columns]
+    if missing:
+        raise _damaged(path, f"missing columns {', '.join(missing)} (has {', '.join(map(str, df.columns))})")
+    if rows is not None and len(df) != rows:
+        raise _damaged(path, f"{len(df)} rows, expected {rows}")
+    if len(df) < min_rows:
+        raise _damaged(path, f"{len(df)} rows, expected at least {min_rows}")
+    if finite is True:
+        finite = list(df.select_dtypes("number").columns)
+    for col in finite or ():
+        values = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+        if not np.all(np.isfinite(values)):
+            bad = int(np.sum(~np.isfinite(values)))
+            raise _damaged(path, f"column {col} has {bad} non-finite or non-numeric values")
+    return df
+
+
+def read_simulation(path: str | Path, duration: float | None = None, dt: float | None = None) -> pd.DataFrame:
+    """Read a simulation CSV (columns ``t, x, y, theta, phi``, finite) sampled every ``dt`` over ``duration``.
+
+    The row count is ``round(duration / dt) + 1`` when both are given; ``t`` must start
+    at 0 and increase.
+    """
+    rows = None if duration is None or dt is None else int(round(duration / dt)) + 1
+    df = read_csv(path, columns=SIMULATION_COLUMNS, rows=rows, finite=SIMULATION_COLUMNS, min_rows=2)
+    t = df["t"].to_numpy()
+    if t[0] != 0 or not (t[1:] > t[:-1]).all():
+        raise _damaged(Path(path), "column t does not start at 0 and increase")
+    return df
 
 
 def save_figure(fig, path: str | Path, dpi: int = 110) -> None:
@@ -72,7 +209,11 @@ def logged(path: str | Path):
         root.setLevel(logging.INFO)
         try:
             yield fh
-        except BaseException:
+        except BaseException as exc:
+            if getattr(exc, "one_line", False):  # a user-facing error: its message says it all
+                for out in (fh, sys.__stderr__):
+                    print(f"paperrepro: {exc}", file=out, flush=True)
+                raise SystemExit(1) from None
             import traceback
 
             traceback.print_exc(file=fh)

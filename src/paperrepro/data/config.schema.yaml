@@ -1,0 +1,383 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  paperrepro configuration. Flat keys, overridable with `--config key=value`.
+  Defaults are the paper's values (Eq. 21, Eqs. 27 and 30, Sec. 4.6). The bounds
+  below are checked by jsonschema (Draft 2020-12); the relative rules in each
+  key's `x-rule` (pad within the links, slope against dt and the active section,
+  ...) are checked by paperrepro.config.check_config. Each `x-reason` says why the
+  bound is there (config/README.md shows them all). Package data: this file is
+  src/paperrepro/data/config.schema.yaml; workflow/schemas/config.schema.yaml is a
+  symbolic link to it.
+type: object
+additionalProperties: false
+properties:
+  run:
+    type: string
+    description: >
+      Output folder name under results/, report/ and logs/. Omit it: the paper's
+      parameters give `paper`, any override gives a name made from the overrides.
+    pattern: "^[A-Za-z0-9][A-Za-z0-9._=+-]*$"
+    maxLength: 80
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: >
+      a folder name on every file system: no path separators or `..`, at most 80
+      characters; `paper` is the paper's values only; `symbolic` and `logs` are
+      reserved; an existing run folder built with other values is refused.
+  mass:
+    type: number
+    minimum: 0.001
+    maximum: 1000
+    default: 1.0
+    description: "Mass of each link, M (kg), Eq. 21."
+    x-symbol: M
+    x-unit: kg
+    x-reason: >
+      six decades around the paper's 1 kg; with mu, nu in their ranges the
+      damping time M/nu stays between 1e-6 s and 1e6 s, which LSODA and the
+      batched sweep integrator resolve (M = 1e-300 divided by zero, M = 1e308
+      overflowed the integrator).
+  inertia:
+    type: number
+    minimum: 1.0e-09
+    maximum: 1.0e+9
+    default: 0.08333333333333333
+    description: "Inertia of each link about its centre, J (kg m^2), Eq. 21 (1/12)."
+    x-symbol: J
+    x-unit: kg m^2
+    x-rule: "0.001 <= inertia / (mass half_length^2) <= 10"
+    x-reason: >
+      relative to the link: the paper's J/(M L^2) is 1/12 (a uniform rod of
+      length 2L has 1/3); outside [0.001, 10] the mass matrix of Eq. 13 is
+      condition number > 1e4 away from the paper's and the body frame rotation
+      decouples from the translation numerically.
+  half_length:
+    type: number
+    minimum: 0.001
+    maximum: 1000
+    default: 1.0
+    description: "Half-length of each link, L (m); a link is 2L long. Eq. 21."
+    x-symbol: L
+    x-unit: m
+    x-reason: "six decades around the paper's 1 m (1 mm to 1 km links)."
+  mu:
+    type: number
+    minimum: 0.001
+    maximum: 1000
+    default: 0.5
+    description: "Viscous coefficient along a link, mu (N s/m), Eq. 21."
+    x-symbol: "μ"
+    x-unit: N s/m
+    x-reason: >
+      must be > 0: the sweeps use nu = ratio * mu, so mu = 0 makes every sweep
+      point frictionless (singular damping); six decades keep M/mu within
+      [1e-6 s, 1e6 s]. The frictionless limit along the link is the roller
+      racer (roller_mu).
+  nu:
+    type: number
+    minimum: 0
+    maximum: 1000
+    default: 1.0
+    description: "Viscous coefficient across a link, nu (N s/m), Eq. 21."
+    x-symbol: "ν"
+    x-unit: N s/m
+    x-reason: "0 (no friction across the link) to 1000; above that use the roller racer model (roller_nu)."
+  pad:
+    type: number
+    minimum: -4000
+    maximum: 4000
+    default: 1.0
+    description: >
+      Pad distance from each link centre, d (m), Eq. 21. y-gait pads
+      d1 = -d, d2 = +d (Eq. 25); x-gait pads d1 = d2 = d (Eq. 29).
+    x-symbol: "d (d₁, d₂)"
+    x-unit: m
+    x-rule: "|pad| <= 4 half_length"
+    x-reason: >
+      relative to the link: within two link lengths (4 L) of the link's centre;
+      the pad's lever arm enters the damping matrix as (d/L)^2, and d = 10 with
+      L = 0.001 (a pad 5 km-link-lengths away) is no longer a robot.
+  slope:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10000
+    default: 5.0
+    description: "Slope of the logistic step of Eq. 17, s (1/s); unused by the quintic reading."
+    x-symbol: s
+    x-unit: 1/s
+    x-rule: >
+      logistic readings: slope (active_end - active_start) >= 2 ln 99 and
+      slope (fig3_b - fig3_a) >= 2 ln 99; slope dt <= 1
+    x-reason: >
+      the transition must fit in the active section (at most a 1 % jump of
+      B - A at a and b; s = 1e-6 never reaches B and left no locked rest to
+      measure) and span at least a few output samples (its 10-90 % rise,
+      2 ln 9 / s, covers >= 4 samples of dt).
+  sigmoid:
+    type: string
+    enum: [logistic, logistic_normalised, quintic]
+    default: logistic
+    description: "Reading of the garbled Eq. 17 (see config/README.md)."
+    x-symbol: Eq. 17
+    x-unit: "—"
+    x-reason: "the three readings implemented (see Interpretations below)."
+  active_start:
+    type: number
+    minimum: 0
+    maximum: 10000
+    default: 0.0
+    description: "Start of the first active section, a (s), Eqs. 27 and 30."
+    x-symbol: a
+    x-unit: s
+    x-rule: "active_start < active_end"
+    x-reason: "the gait starts at t = 0; the section must have positive length."
+  active_end:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10000
+    default: 5.0
+    description: "End of the first active section, b (s), must be > a."
+    x-symbol: b
+    x-unit: s
+    x-rule: "active_end - active_start >= 4 dt"
+    x-reason: "the active section must hold a few output samples."
+  phi_from:
+    type: number
+    minimum: -3.141592653589793
+    maximum: 3.141592653589793
+    default: 0.0
+    description: "Shape before the active section, A (rad), between -pi and pi."
+    x-symbol: A
+    x-unit: rad
+    x-rule: "|phi_to - phi_from| >= 0.01"
+    x-reason: "phi is half the inter-link angle (Eq. 1); |phi| <= pi covers every shape once."
+  phi_to:
+    type: number
+    minimum: -3.141592653589793
+    maximum: 3.141592653589793
+    default: 1.0
+    description: "Shape after the active section, B (rad), between -pi and pi."
+    x-symbol: B
+    x-unit: rad
+    x-rule: "|phi_to - phi_from| >= 0.01"
+    x-reason: >
+      as phi_from; the step must move: net motions scale with (B - A)^2, so
+      B = A gives no motion at all and every relative claim divides by zero
+      (B = 0 with A = 0 crashed the optimiser); 0.01 rad gives motions of about
+      1e-5 L, still far above the integrator's tolerance.
+  kappa:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10000
+    default: 15.0
+    description: "Shift of the second step of Eq. 18, kappa (s), must be > b. The y-gait lasts 2 kappa."
+    x-symbol: "κ"
+    x-unit: s
+    x-rule: "kappa > active_end; 2 kappa a multiple of dt"
+    x-reason: "Eq. 18 needs the second step to start after the first has ended."
+  x_period:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10000
+    default: 30.0
+    description: "Shift between the four segments of the x-gait, Eq. 30 (s); must be >= kappa + b - a. The x-gait lasts 4 x_period."
+    x-symbol: "— (30 in Eq. 30)"
+    x-unit: s
+    x-rule: "x_period >= kappa + active_end - active_start; 4 x_period a multiple of dt"
+    x-reason: "the four segments of Eq. 30 must not overlap."
+  fig3_a:
+    type: number
+    minimum: 0
+    maximum: 1000
+    default: 0.5
+    description: "Fig. 3 input f_{a,b,A,B,s}: start a (s)."
+    x-symbol: a (Fig. 3)
+    x-unit: s
+    x-rule: "fig3_a < fig3_b; fig3_b - fig3_a >= 4 dt"
+    x-reason: "as active_start."
+  fig3_b:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1000
+    default: 5.5
+    description: "Fig. 3 input: end b (s), must be > fig3_a."
+    x-symbol: b (Fig. 3)
+    x-unit: s
+    x-rule: "fig3_b <= fig3_duration"
+    x-reason: "as active_end; the step must end inside the simulated time."
+  fig3_B:
+    type: number
+    minimum: -3.141592653589793
+    maximum: 3.141592653589793
+    default: 0.2
+    description: "Fig. 3 input: final shape B (rad); A = 0."
+    x-symbol: B (Fig. 3)
+    x-unit: rad
+    x-rule: "|fig3_B| >= 0.01"
+    x-reason: "as phi_to (A = 0): Prop. 1 compares x, y, theta of the forward and reverse runs relative to their size."
+  fig3_duration:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1000
+    default: 15.0
+    description: "Fig. 3 simulated time (s), must be >= fig3_b."
+    x-symbol: "—"
+    x-unit: s
+    x-rule: "a multiple of dt"
+    x-reason: "at most 1000 s (1e5 samples at the default dt)."
+  roller_mu:
+    type: number
+    minimum: 0
+    maximum: 1000
+    default: 0.0
+    description: "Roller racer penalty model: coefficient along the link (N s/m), Sec. 4.6 (0)."
+    x-symbol: "μ (roller)"
+    x-unit: N s/m
+    x-rule: "roller_nu >= 10 roller_mu"
+    x-reason: "a wheel rolls along the link: its friction along must be well below the penalty across."
+  roller_nu:
+    type: number
+    minimum: 1
+    maximum: 1.0e+8
+    default: 10000.0
+    description: "Roller racer penalty model: coefficient across the link (N s/m), Sec. 4.6 (10000)."
+    x-symbol: "ν (roller)"
+    x-unit: N s/m
+    x-reason: >
+      the penalty approximating the no-slip constraint; up to 1e8 the stiff
+      integrator (LSODA with Jacobian) still resolves the time M/roller_nu.
+  dt:
+    type: number
+    minimum: 0.0001
+    maximum: 1
+    default: 0.01
+    description: "Output sampling interval of every simulation CSV (s)."
+    x-symbol: "—"
+    x-unit: s
+    x-rule: "every duration (2 kappa, 4 x_period, fig3_duration) a multiple of dt, at most 2e6 samples"
+    x-reason: "0.1 ms to 1 s; the CSVs stay below 2e6 rows."
+  rtol:
+    type: number
+    minimum: 1.0e-13
+    maximum: 0.001
+    default: 1.0e-10
+    description: "Relative tolerance of the viscous-robot integrator (LSODA)."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: >
+      float64 resolves about 2.2e-16; LSODA needs rtol >= ~100 eps (rtol = 1e-300
+      failed); above 1e-3 the claims' tolerances are not met.
+  atol:
+    type: number
+    minimum: 1.0e-15
+    maximum: 0.001
+    default: 1.0e-12
+    description: "Absolute tolerance of the viscous-robot integrator (LSODA)."
+    x-symbol: "—"
+    x-unit: m, rad
+    x-reason: "positions and angles are O(1): 1e-15 is a few eps of them."
+  cycles:
+    type: integer
+    minimum: 1
+    maximum: 20
+    default: 4
+    description: "Consecutive gait cycles drawn in the centre-of-mass traces of Figs. 7 and 11."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "enough to show the drift; 20 x-gaits are 2400 s of simulation."
+  sweep_dL_min:
+    type: number
+    minimum: -4
+    maximum: 4
+    default: -2.0
+    description: "Sweeps: smallest pad position d/L."
+    x-symbol: d/L
+    x-unit: "—"
+    x-rule: "sweep_dL_min < sweep_dL_max"
+    x-reason: "as pad: within two link lengths of the centre."
+  sweep_dL_max:
+    type: number
+    minimum: -4
+    maximum: 4
+    default: 2.0
+    description: "Sweeps: largest pad position d/L (must be > sweep_dL_min)."
+    x-symbol: d/L
+    x-unit: "—"
+    x-reason: "as pad: within two link lengths of the centre."
+  sweep_n_dL:
+    type: integer
+    minimum: 2
+    maximum: 512
+    default: 32
+    description: "Sweeps: number of d/L values."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "a grid needs both ends; 512 x 512 points take hours on two cores."
+  sweep_ratio_min:
+    type: number
+    minimum: 0.001
+    maximum: 1000
+    default: 0.1
+    description: "Sweeps: smallest friction ratio nu/mu (log grid)."
+    x-symbol: "ν/μ"
+    x-unit: "—"
+    x-rule: "sweep_ratio_min < sweep_ratio_max"
+    x-reason: "a log grid needs ratio > 0; six decades around isotropic friction."
+  sweep_ratio_max:
+    type: number
+    minimum: 0.001
+    maximum: 1000
+    default: 10.0
+    description: "Sweeps: largest friction ratio nu/mu (must be > sweep_ratio_min)."
+    x-symbol: "ν/μ"
+    x-unit: "—"
+    x-reason: "as sweep_ratio_min."
+  sweep_n_ratio:
+    type: integer
+    minimum: 2
+    maximum: 512
+    default: 32
+    description: "Sweeps: number of nu/mu values."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "as sweep_n_dL."
+  sweep_chunks:
+    type: integer
+    minimum: 1
+    maximum: 1024
+    default: 2
+    description: "Sweeps: number of chunk jobs per gait (spread over cores or cluster nodes)."
+    x-symbol: "—"
+    x-unit: "—"
+    x-rule: "sweep_chunks <= sweep_n_dL sweep_n_ratio"
+    x-reason: "every chunk needs at least one grid point; 2 fills this 2-core machine, raise it on a cluster."
+  sweep_rtol:
+    type: number
+    minimum: 1.0e-12
+    maximum: 0.001
+    default: 1.0e-8
+    description: "Sweeps: relative tolerance of the batched Dormand-Prince 5(4) integrator (atol = rtol/100)."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: >
+      an explicit 5(4) pair in float64 stalls below ~1e-12 (atol = rtol/100
+      reaches 1e-14; sweep_rtol = 1e-300 failed).
+  sensitivity_n:
+    type: integer
+    minimum: 2
+    maximum: 8
+    default: 8
+    description: "Points per sensitivity grid, taken evenly from the default grids including both ends."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "a grid needs both ends; the default grids have 8 points."
+  optimise_maxiter:
+    type: integer
+    minimum: 1
+    maximum: 200
+    default: 40
+    description: "SLSQP iteration budget of the gait optimisation."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "at least one step; 200 iterations of SLSQP with finite-difference gradients take about an hour."
+required: []
