@@ -1,5 +1,5 @@
 # The paper's parameters. Every key is explained in config/README.md and
-# checked against workflow/schemas/config.schema.yaml before any rule runs.
+# checked against the schema (src/paperrepro/data/config.schema.yaml) before any rule runs.
 # `run` is not set here: the paper's values give results/paper/, and any
 # override gives a run named after it (or pass run=NAME).
 
@@ -46,3 +46,7 @@ sweep_ratio_max: 10.0
 sweep_n_ratio: 32
 sweep_chunks: 2
 sweep_rtol: 1.0e-8
+
+# Studies
+sensitivity_n: 8  # points per sensitivity grid (2..8), taken evenly from the default grids incl. both ends
+optimise_maxiter: 40  # SLSQP iteration budget of the gait optimisation (1..200)

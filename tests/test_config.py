@@ -1,13 +1,24 @@
-"""Configuration validation: every bad input gives one message naming key and range."""
+"""Configuration validation: every bad input gives one message naming key and range; run names never collide."""
 
+import math
 import re
 
 import pytest
 import yaml
 
-from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
+from paperrepro.config import (
+    RENAMED,
+    ConfigError,
+    check_config,
+    check_recorded_run,
+    check_run_folder,
+    check_run_paths,
+    load_schema,
+    paper_defaults,
+    readme_table,
+)
 
-from .conftest import ROOT
+from .conftest import ROOT, TINY
 
 
 def test_config_yaml_holds_the_paper_defaults():
@@ -17,31 +28,52 @@ def test_config_yaml_holds_the_paper_defaults():
     assert check_config(cfg)["run"] == "paper"
 
 
-def test_schema_documents_every_key():
+def test_workflow_schema_is_the_packaged_schema():
+    assert load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml") == load_schema()
+    assert load_schema(ROOT / "src" / "paperrepro" / "data" / "config.schema.yaml") == load_schema()
+
+
+def test_schema_documents_every_key_and_readme_shows_it():
     schema = load_schema()
     assert schema["additionalProperties"] is False
     readme = (ROOT / "config" / "README.md").read_text()
+    assert readme_table(schema) in readme, "config/README.md is out of date: paste paperrepro.config.readme_table()"
     for key, spec in schema["properties"].items():
-        assert spec.get("description"), key
-        assert f"`{key}`" in readme, f"config/README.md does not explain {key}"
+        assert spec.get("description") and spec.get("x-reason") and spec.get("x-symbol"), key
         if key != "run":
             assert "default" in spec and "type" in spec, key
+        if spec.get("type") in ("number", "integer"):  # every number is bounded on both sides
+            assert {"minimum", "exclusiveMinimum"} & set(spec) and {"maximum", "exclusiveMaximum"} & set(spec), key
+
+
+def test_new_study_keys():
+    cfg = check_config({})
+    assert cfg["sensitivity_n"] == 8 and cfg["optimise_maxiter"] == 40
+    with pytest.raises(
+        ConfigError, match=r"config key 'sensitivity_n' = 9 is out of range: must be an integer >= 2 and <= 8"
+    ):
+        check_config({"sensitivity_n": 9})
+    with pytest.raises(
+        ConfigError, match=r"config key 'optimise_maxiter' = 0 is out of range: must be an integer >= 1"
+    ):
+        check_config({"optimise_maxiter": 0})
 
 
 @pytest.mark.parametrize(
     "over, pattern",
     [
         ({"foo": 1}, "unknown config key 'foo'"),
-        ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0"),
-        ({"mass": -1}, r"config key 'mass' = -1.0 is out of range: must be a number > 0"),
-        ({"inertia": 0}, r"config key 'inertia' = 0.0 is out of range: must be a number > 0"),
+        ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0.001 and <= 1000"),
+        ({"mu": float("nan")}, "config key 'mu': nan is not a number .* finite"),
+        ({"nu": math.inf}, "config key 'nu': inf is not a number"),
+        ({"mass": -1}, r"config key 'mass' = -1.0 is out of range: must be a number >= 0.001 and <= 1000"),
+        ({"inertia": 0}, r"config key 'inertia' = 0.0 is out of range: must be a number >= 1e-09"),
         ({"half_length": 0.0}, r"config key 'half_length' = 0.0 is out of range"),
-        ({"mu": -0.1}, r"config key 'mu' = -0.1 is out of range: must be a number >= 0"),
+        ({"mu": 0}, r"config key 'mu' = 0.0 is out of range: must be a number >= 0.001"),
         ({"nu": -2}, r"config key 'nu' = -2.0 is out of range"),
-        ({"mu": 0, "nu": 0}, "'mu' and 'nu' are both 0"),
         ({"slope": 0}, r"config key 'slope' = 0.0 is out of range: must be a number > 0"),
         ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
-        ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > active_end = 5.0"),
+        ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > active_end \(b\) = 5.0"),
         (
             {"x_period": 10},
             r"config key 'x_period' = 10.0 is out of range: must be >= kappa \+ active_end - active_start",
@@ -57,16 +89,60 @@ def test_schema_documents_every_key():
         ({"run": ".."}, "config key 'run' = '..' is not allowed"),
         ({"run": "x..y"}, "config key 'run' = 'x..y' is not allowed"),
         ({"run": "paper", "mu": 0.3}, "'paper' is reserved for the paper's parameters"),
+        # issue 16: accepted before, crashed partway
+        ({"phi_to": 0}, r"config key 'phi_to' = 0.0: must differ from phi_from = 0.0 by >= 0.01 rad"),
+        ({"slope": 1e-6}, r"config key 'slope' = 1e-06 is out of range: must be >= 2 ln 99"),
+        ({"mass": 1e-300}, r"config key 'mass' = 1e-300 is out of range: must be a number >= 0.001 and <= 1000"),
+        ({"mass": 1e308}, r"config key 'mass' = 1e\+308 is out of range"),
+        ({"rtol": 1e-300}, r"config key 'rtol' = 1e-300 is out of range: must be a number >= 1e-13"),
+        ({"sweep_rtol": 1e-300}, r"config key 'sweep_rtol' = 1e-300 is out of range: must be a number >= 1e-12"),
+        (
+            {"pad": 10, "half_length": 0.001, "inertia": 1e-7},
+            r"config key 'pad' = 10.0 is out of range: must be \|pad\| <= 4 half_length = 0.004",
+        ),
+        ({"run": "x" * 300}, "config key 'run' is 300 characters long: must be at most 80"),
+        ({"run": "y" * 100}, "config key 'run' is 100 characters long: must be at most 80"),
+        ({"run": "symbolic"}, "config key 'run' = 'symbolic' is reserved"),
+        ({"run": "logs"}, "config key 'run' = 'logs' is reserved"),
+        # relative bounds
+        ({"slope": 200}, r"config key 'slope' = 200.0 is out of range: must be <= 1/dt = 100"),
+        (
+            {"inertia": 20},
+            r"config key 'inertia' = 20.0 is out of range: must be 0.001 <= inertia / \(mass half_length\^2\) <= 10",
+        ),
+        ({"mass": 1e-3, "inertia": 1e-5, "mu": 500, "sweep_ratio_max": 0.2}, "relaxation time .* must be >= 1e-05 s"),
+        ({"roller_nu": 1e8}, r"relaxation time .* must be >= 3e-07 s \(the roller penalty model"),
+        ({"mu": 100}, r"the stiffest sweep point's relaxation time .* must be >= 0.0003 s"),
+        ({"roller_mu": 2000, "roller_nu": 10000}, "config key 'roller_mu' = 2000.0 is out of range"),
+        ({"fig3_B": 0.001}, r"config key 'fig3_B' = 0.001 is out of range: must be \|fig3_B\| >= 0.01"),
+        (
+            {"sweep_chunks": 5, "sweep_n_dL": 2, "sweep_n_ratio": 2},
+            "config key 'sweep_chunks' = 5 is out of range: must be <= sweep_n_dL sweep_n_ratio = 4",
+        ),
+        ({"active_end": 0.03, "kappa": 1, "x_period": 2}, r"active_end - active_start must be >= 4 dt"),
     ],
 )
 def test_bad_inputs(over, pattern):
-    with pytest.raises(ConfigError, match=pattern):
+    with pytest.raises(ConfigError, match=pattern) as info:
         check_config(paper_defaults() | over)
+    assert "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("old", sorted(RENAMED))
+def test_one_letter_keys_name_their_new_key(old):
+    with pytest.raises(ConfigError, match=rf"^config key '{old}' was renamed to '{RENAMED[old]}'"):
+        check_config({old: 1})
+
+
+def test_run_name_is_checked_before_anything_else():
+    with pytest.raises(ConfigError, match="characters long"):
+        check_config({"run": "z" * 81, "M": 2, "foo": 1, "mass": -1})
 
 
 def test_string_numbers_are_coerced():
     # Snakemake passes --config values it cannot parse as numbers as strings
     assert check_config({"mu": "0.25"})["mu"] == 0.25
+    assert check_config({"cycles": "3"})["cycles"] == 3
 
 
 def test_run_names():
@@ -77,3 +153,57 @@ def test_run_names():
     assert check_config({"run": 42})["run"] == "42"
     name = check_config({"sigmoid": "quintic", "slope": 7.5})["run"]
     assert name == "slope-7.5_sigmoid-quintic" and re.fullmatch(r"[\w.=+-]+", name)
+
+
+def test_run_names_are_exact():
+    # issue 16: mu=0.3000001 wrote into mu-0.3's folder
+    assert check_config({"mu": 0.3000001})["run"] == "mu-0.3000001"
+    assert check_config({"mu": 0.3000001})["run"] != check_config({"mu": 0.3})["run"]
+
+
+def test_long_run_names_differ_in_late_keys():
+    # issue 16: two configs differing only in a late key got the same 80-character name
+    a = check_config(TINY | {"sweep_rtol": 1e-9})["run"]
+    b = check_config(TINY | {"sweep_rtol": 2e-9})["run"]
+    assert a != b and len(a) <= 60 and len(b) <= 60
+    assert re.fullmatch(r"slope-12_active_end-1_.*_h[0-9a-f]{10}", a), a
+    assert check_config(TINY | {"sweep_rtol": 1e-9})["run"] == a  # deterministic
+
+
+def _record(root, cfg):
+    folder = root / "results" / cfg["run"] / "analyse"
+    folder.mkdir(parents=True)
+    (folder / "run_config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
+
+
+def test_recorded_run_with_other_values_is_refused(tmp_path):
+    _record(tmp_path, check_config({"mu": 0.3, "run": "soft"}))
+    check_run_folder(check_config({"mu": 0.3, "run": "soft"}), tmp_path)  # same values: a rerun
+    with pytest.raises(
+        ConfigError, match=r"run 'soft' was built with other parameters .*mu: recorded 0.3, requested 0.4"
+    ):
+        check_run_folder(check_config({"mu": 0.4, "run": "soft"}), tmp_path)
+
+
+def test_recorded_run_missing_new_keys_counts_them_as_defaults(tmp_path):
+    cfg = check_config({"run": "old"})
+    _record(tmp_path, {k: v for k, v in cfg.items() if k != "sensitivity_n"})
+    check_recorded_run(cfg, tmp_path)
+    with pytest.raises(ConfigError, match="sensitivity_n: recorded 8, requested 3"):
+        check_recorded_run(check_config({"run": "old", "sensitivity_n": 3}), tmp_path)
+
+
+def test_damaged_record_is_refused(tmp_path):
+    folder = tmp_path / "results" / "bad" / "analyse"
+    folder.mkdir(parents=True)
+    (folder / "run_config.yaml").write_text("- not\n- a mapping\n")
+    with pytest.raises(ConfigError, match="run folder .* is damaged"):
+        check_recorded_run(check_config({"run": "bad"}), tmp_path)
+
+
+@pytest.mark.parametrize("top", ["results", "report", "logs"])
+def test_run_path_that_is_a_file_is_refused(tmp_path, top):
+    (tmp_path / top).mkdir()
+    (tmp_path / top / "ro").write_text("")
+    with pytest.raises(ConfigError, match=f"{top}/ro exists and is not a folder"):
+        check_run_paths(check_config({"run": "ro"}), tmp_path)

@@ -1,39 +1,82 @@
-"""Per-run lock: a live owner blocks, a dead (killed) owner is taken over."""
+"""Per-run lock held by the kernel: a live owner blocks, a killed owner frees it at once, no pid race."""
 
+import os
+import signal
 import subprocess
 import sys
+import textwrap
 
 import pytest
 
 from paperrepro.runlock import RunLocked, acquire, release
 
+HOLDER = textwrap.dedent(
+    """
+    import sys, time
+    from paperrepro.runlock import acquire
+    lock = acquire(sys.argv[1], "a")
+    print("locked", flush=True)
+    time.sleep(60)
+    """
+)
 
-def test_live_owner_blocks_and_release_frees(tmp_path):
-    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(30)"])
+
+def _holder(folder):
+    proc = subprocess.Popen(
+        [sys.executable, "-c", HOLDER, str(folder)], stdout=subprocess.PIPE, text=True, env=os.environ.copy()
+    )
+    assert proc.stdout.readline().strip() == "locked"
+    return proc
+
+
+def test_live_owner_blocks_and_other_runs_do_not(tmp_path):
+    holder = _holder(tmp_path)
     try:
-        acquire(tmp_path, "a", pid=sleeper.pid)
-        with pytest.raises(RunLocked, match=rf"run 'a' is already being built by process {sleeper.pid}"):
+        with pytest.raises(RunLocked, match=rf"run 'a' is already being built by process {holder.pid}"):
             acquire(tmp_path, "a")
         other = acquire(tmp_path, "b")  # another run is never blocked
         release(other)
-        assert not other.exists()
+        assert not other.path.exists()
     finally:
-        sleeper.kill()
-        sleeper.wait()
+        holder.kill()
+        holder.wait()
 
 
-def test_dead_owner_is_taken_over(tmp_path):
-    dead = subprocess.Popen([sys.executable, "-c", "pass"])
-    dead.wait()
-    acquire(tmp_path, "a", pid=dead.pid)
-    path = acquire(tmp_path, "a")
-    assert path.read_text() == str(__import__("os").getpid())
-    release(path)
-    assert not path.exists()
+def test_killed_owner_frees_the_lock(tmp_path):
+    holder = _holder(tmp_path)
+    holder.send_signal(signal.SIGKILL)
+    holder.wait()
+    lock = acquire(tmp_path, "a")  # no stale lock, no --unlock
+    assert lock.path.read_text() == str(os.getpid())
+    release(lock)
+    assert not lock.path.exists()
+    release(lock)  # twice is harmless
 
 
-def test_release_leaves_foreign_lock(tmp_path):
-    path = tmp_path / "a.pid"
-    path.write_text("1")
-    release(path)
-    assert path.exists()
+def test_second_acquire_in_one_process_is_refused(tmp_path):
+    lock = acquire(tmp_path, "a")
+    try:
+        with pytest.raises(RunLocked):  # flock on a second open file description conflicts too
+            acquire(tmp_path, "a")
+    finally:
+        release(lock)
+
+
+def test_empty_or_foreign_lock_file_is_not_a_lock(tmp_path):
+    # the old pid-file race: a file without a live flock (empty, or a dead pid) never blocks
+    (tmp_path / "a.lock").write_text("")
+    release(acquire(tmp_path, "a"))
+    (tmp_path / "a.lock").write_text("1")
+    release(acquire(tmp_path, "a"))
+
+
+def test_release_then_acquire_by_name_gets_a_fresh_file(tmp_path):
+    first = acquire(tmp_path, "a")
+    old_fd = os.open(first.path, os.O_RDWR)  # a racing start that opened the file before the release
+    release(first)
+    second = acquire(tmp_path, "a")
+    try:
+        assert os.fstat(old_fd).st_ino != os.stat(second.path).st_ino  # the racer's file is not the lock any more
+    finally:
+        os.close(old_fd)
+        release(second)

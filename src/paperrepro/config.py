@@ -37,6 +37,7 @@ __all__ = [
     "run_name",
     "config_digest",
     "differences",
+    "readme_table",
     "recorded_config",
 ]
 
@@ -236,11 +237,46 @@ def _robot_checks(c: dict) -> None:
         f"config key 'inertia' = {c['inertia']} is out of range: must be 0.001 <= inertia / (mass half_length^2) <= 10 "
         f"(here {ratio:.3g}; the paper's is 1/12)",
     )
+    _relaxation_checks(c)
     _need(c["mu"] > 0 or c["nu"] > 0, "config keys 'mu' and 'nu' are both 0: the viscous robot needs mu > 0 or nu > 0")
     _need(
         c["roller_nu"] >= 10 * c["roller_mu"],
         f"config key 'roller_mu' = {c['roller_mu']} is out of range: must be <= roller_nu / 10 = {c['roller_nu'] / 10:g} "
         "(a wheel rolls along its link)",
+    )
+
+
+ROLLER_STUDY_NU = 1e5  # largest penalty of the roller convergence study (studies/roller_study.py)
+TAU_VISCOUS = 1e-5  # s: shortest relaxation time LSODA resolved over a whole x-gait (1e-6 s: "Excess work done")
+TAU_ROLLER = 3e-7  # s: the same for the stiff roller penalty model (1e-7 s: "Repeated convergence failures")
+TAU_SWEEP = 3e-4  # s: the sweeps' explicit integrator takes steps ~ this time (the paper's grid: 0.012 s)
+
+
+def _relaxation_checks(c: dict) -> None:
+    """Relaxation times ``sqrt(M J) / (L nu)`` of the damped links: the model's stiffness, relative to what it resolves."""
+    inertial = math.sqrt(c["mass"] * c["inertia"]) / c["half_length"]
+    tau = inertial / max(c["mu"], c["nu"])
+    _need(
+        tau >= TAU_VISCOUS,
+        f"config keys 'mass', 'inertia', 'mu', 'nu': relaxation time sqrt(mass inertia) / (half_length max(mu, nu)) "
+        f"= {tau:.3g} s is out of range: must be >= {TAU_VISCOUS:g} s (stiffer than the integrator resolves)",
+    )
+    penalty = max(c["roller_nu"], ROLLER_STUDY_NU)
+    tau = inertial / penalty
+    _need(
+        tau >= TAU_ROLLER,
+        f"config keys 'mass', 'inertia', 'roller_nu': relaxation time sqrt(mass inertia) / (half_length "
+        f"{penalty:g}) = {tau:.3g} s is out of range: must be >= {TAU_ROLLER:g} s (the roller penalty model "
+        f"up to nu = max(roller_nu, {ROLLER_STUDY_NU:g}) is stiffer than the integrator resolves)",
+    )
+    reach = max(abs(c["sweep_dL_min"]), abs(c["sweep_dL_max"]))
+    tau = inertial / (c["mu"] * c["sweep_ratio_max"] * (1 + reach**2))
+    _need(
+        tau >= TAU_SWEEP,
+        f"config keys 'mass', 'inertia', 'mu', 'sweep_ratio_max', 'sweep_dL_*': the stiffest sweep point's "
+        f"relaxation time sqrt(mass inertia) / (half_length mu sweep_ratio_max (1 + (d/L)^2)) = {tau:.3g} s "
+        f"is out of range: must be >= {TAU_SWEEP:g} s (the explicit sweep integrator would take hours; "
+        "lower mu or sweep_ratio_max)",
     )
 
 
@@ -428,6 +464,22 @@ def check_run_folder(cfg: dict, root: str | Path = ".", defaults: dict | None = 
     """Both :func:`check_run_paths` and :func:`check_recorded_run`."""
     check_run_paths(cfg, root)
     check_recorded_run(cfg, root, defaults)
+
+
+def readme_table(schema: dict | None = None) -> str:
+    """The key table of ``config/README.md``: meaning, symbol, unit, default, range, rule and reason of every key."""
+    schema = schema or load_schema()
+    lines = [
+        "| key | paper symbol | meaning | unit | default | allowed | why |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for key, spec in schema["properties"].items():
+        allowed = range_text(spec) + (f"; {' '.join(spec['x-rule'].split())}" if "x-rule" in spec else "")
+        default = _format_value(spec["default"]) if "default" in spec else "(from overrides)"
+        cells = [f"`{key}`", spec.get("x-symbol", ""), " ".join(spec["description"].split()), spec.get("x-unit", "")]
+        cells += [default, allowed, " ".join(spec.get("x-reason", "").split())]
+        lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def differences(cfg: dict, defaults: dict | None = None) -> dict:

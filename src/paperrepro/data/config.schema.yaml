@@ -32,11 +32,18 @@ properties:
     description: "Mass of each link, M (kg), Eq. 21."
     x-symbol: M
     x-unit: kg
+    x-rule: >
+      sqrt(mass inertia) / (half_length max(mu, nu)) >= 1e-5 s;
+      sqrt(mass inertia) / (half_length max(roller_nu, 1e5)) >= 3e-7 s;
+      sqrt(mass inertia) / (half_length mu sweep_ratio_max (1 + max|d/L|^2)) >= 3e-4 s
     x-reason: >
-      six decades around the paper's 1 kg; with mu, nu in their ranges the
-      damping time M/nu stays between 1e-6 s and 1e6 s, which LSODA and the
-      batched sweep integrator resolve (M = 1e-300 divided by zero, M = 1e308
-      overflowed the integrator).
+      six decades around the paper's 1 kg (M = 1e-300 divided by zero in the
+      sweeps, M = 1e308 overflowed the integrator). The relaxation time
+      sqrt(M J)/(L nu) of a damped link is the model's stiffness: measured on
+      the tiny gaits, LSODA failed at 1e-6 s ("Excess work done") and the stiff
+      roller penalty model at 1e-7 s ("Repeated convergence failures"); the
+      sweeps' explicit integrator takes steps of about that time (the paper's
+      stiffest sweep point: 0.012 s), so below 3e-4 s a sweep takes hours.
   inertia:
     type: number
     minimum: 1.0e-09
@@ -68,6 +75,7 @@ properties:
     description: "Viscous coefficient along a link, mu (N s/m), Eq. 21."
     x-symbol: "μ"
     x-unit: N s/m
+    x-rule: "see mass (relaxation times)"
     x-reason: >
       must be > 0: the sweeps use nu = ratio * mu, so mu = 0 makes every sweep
       point frictionless (singular damping); six decades keep M/mu within
@@ -81,6 +89,7 @@ properties:
     description: "Viscous coefficient across a link, nu (N s/m), Eq. 21."
     x-symbol: "ν"
     x-unit: N s/m
+    x-rule: "see mass (relaxation times)"
     x-reason: "0 (no friction across the link) to 1000; above that use the roller racer model (roller_nu)."
   pad:
     type: number
@@ -233,7 +242,7 @@ properties:
     description: "Roller racer penalty model: coefficient along the link (N s/m), Sec. 4.6 (0)."
     x-symbol: "μ (roller)"
     x-unit: N s/m
-    x-rule: "roller_nu >= 10 roller_mu"
+    x-rule: "roller_mu <= roller_nu / 10"
     x-reason: "a wheel rolls along the link: its friction along must be well below the penalty across."
   roller_nu:
     type: number
@@ -243,9 +252,10 @@ properties:
     description: "Roller racer penalty model: coefficient across the link (N s/m), Sec. 4.6 (10000)."
     x-symbol: "ν (roller)"
     x-unit: N s/m
+    x-rule: "roller_nu >= 10 roller_mu; see mass (relaxation times)"
     x-reason: >
-      the penalty approximating the no-slip constraint; up to 1e8 the stiff
-      integrator (LSODA with Jacobian) still resolves the time M/roller_nu.
+      the penalty approximating the no-slip constraint (>= 1: a penalty);
+      how large it may be depends on the links (the relaxation-time rule of mass).
   dt:
     type: number
     minimum: 0.0001

@@ -1,0 +1,120 @@
+"""Atomic, deterministic writing and checked reading: a damaged intermediate stops with one line."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from paperrepro.io import DamagedFile, logged, read_csv, read_simulation, rebuild_command, write_csv
+
+
+def _simulation(n=301, dt=0.01):
+    t = np.round(np.arange(n) * dt, 10)
+    return pd.DataFrame({"t": t, "x": np.sin(t), "y": np.cos(t), "theta": t / 3, "phi": t**2})
+
+
+# one table of each kind of intermediate, with the columns its reader needs
+KINDS = {
+    "simulate/y_gait.csv": (_simulation(), ("t", "x", "y", "theta", "phi")),
+    "sweep/y_gait_chunk0.csv": (
+        pd.DataFrame(
+            {"point": range(40), "dL": np.linspace(-2, 2, 40), "ratio": 1.0, "x": 0.1, "y": 0.2, "theta": 0.0}
+        ),
+        ("point", "dL", "ratio", "x", "y", "theta"),
+    ),
+    "analyse/claims.csv": (
+        pd.DataFrame({"claim_id": [f"c{i}" for i in range(30)], "status": "reproduced", "reproduced_value": 0.5}),
+        ("claim_id", "status", "reproduced_value"),
+    ),
+    "analyse/symmetry.csv": (
+        pd.DataFrame(
+            {"choice": [f"({i})" for i in range(20)], "valid": [i == 3 for i in range(20)], "residual": 1e-12}
+        ),
+        ("choice", "valid", "residual"),
+    ),
+}
+
+
+def _truncate(path):
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2])
+
+
+@pytest.mark.parametrize("name", sorted(KINDS))
+def test_truncated_intermediate_is_caught(tmp_path, name):
+    df, columns = KINDS[name]
+    path = tmp_path / "results" / "k1" / name
+    write_csv(df, path)
+    pd.testing.assert_frame_equal(read_csv(path, columns=columns, rows=len(df)), df, check_dtype=False)
+    _truncate(path)
+    with pytest.raises(
+        DamagedFile, match=rf"{path}: damaged .*; rebuild it with: snakemake --cores 2 --forcerun {path}"
+    ) as info:
+        read_csv(path, columns=columns, rows=len(df))
+    assert "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("name", sorted(KINDS))
+def test_truncated_file_without_sidecar_is_caught_by_its_row_count(tmp_path, name):
+    df, columns = KINDS[name]
+    path = tmp_path / name.replace("/", "_")
+    df.to_csv(path, index=False)  # written by something else: no sidecar
+    _truncate(path)
+    with pytest.raises(DamagedFile, match=rf"(rows, expected {len(df)}|non-finite|missing columns|not a readable CSV)"):
+        read_csv(path, columns=columns, rows=len(df), finite=[c for c in columns if df[c].dtype.kind == "f"])
+
+
+def test_simulation_rows_columns_and_finite_values(tmp_path):
+    path = tmp_path / "sim.csv"
+    write_csv(_simulation(), path)
+    assert len(read_simulation(path, duration=3.0, dt=0.01)) == 301
+    with pytest.raises(DamagedFile, match="301 rows, expected 401"):
+        read_simulation(path, duration=4.0, dt=0.01)
+    bad = _simulation()
+    bad.loc[10, "y"] = np.nan
+    write_csv(bad, path)
+    with pytest.raises(DamagedFile, match="column y has 1 non-finite"):
+        read_simulation(path)
+    write_csv(_simulation().drop(columns="theta"), path)
+    with pytest.raises(DamagedFile, match="missing columns theta"):
+        read_simulation(path)
+
+
+def test_missing_and_unreadable_files(tmp_path):
+    with pytest.raises(DamagedFile, match="missing; rebuild it with"):
+        read_csv(tmp_path / "nope.csv")
+    path = tmp_path / "empty.csv"
+    path.write_text("")
+    with pytest.raises(DamagedFile, match="not a readable CSV"):
+        read_csv(path)
+
+
+def test_rebuild_command_uses_the_runs_recorded_config(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "results" / "soft" / "analyse").mkdir(parents=True)
+    (tmp_path / "results" / "soft" / "analyse" / "run_config.yaml").write_text("run: soft\nmu: 0.3\n")
+    assert rebuild_command("results/soft/simulate/y_gait.csv") == (
+        "snakemake --cores 2 --forcerun results/soft/simulate/y_gait.csv "
+        "--configfile results/soft/analyse/run_config.yaml"
+    )
+    assert rebuild_command("results/other/simulate/y_gait.csv").endswith("--config run=other")
+    assert rebuild_command("results/paper/simulate/y_gait.csv") == (
+        "snakemake --cores 2 --forcerun results/paper/simulate/y_gait.csv"
+    )
+
+
+def test_writes_are_byte_identical(tmp_path):
+    a, b = tmp_path / "a" / "x.csv", tmp_path / "b" / "x.csv"
+    write_csv(_simulation(), a)
+    write_csv(_simulation(), b)
+    assert a.read_bytes() == b.read_bytes()
+    assert (a.parent / ".x.csv.meta.json").read_bytes() == (b.parent / ".x.csv.meta.json").read_bytes()
+    assert sorted(p.name for p in a.parent.iterdir()) == [".x.csv.meta.json", "x.csv"]  # no temporary left
+
+
+def test_logged_prints_a_damaged_file_as_one_line(tmp_path, capfd):
+    log = tmp_path / "rule.log"
+    with pytest.raises(SystemExit), logged(log):
+        read_csv(tmp_path / "nope.csv")
+    text = log.read_text()
+    assert text.startswith("paperrepro: ") and text.count("\n") == 1 and "Traceback" not in text
+    assert "Traceback" not in capfd.readouterr().err
