@@ -158,7 +158,7 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
     out = frames[0]
     for other in frames[1:]:
         out = out.merge(other.drop(columns="paper_value"), on="claim_id", how="outer")
-    return out.rename(columns={"claim_id": "claim", "paper_value": "paper"})
+    return out.rename(columns={"claim_id": "claim", "paper_value": "paper value"})
 
 
 def cmd_compare(args) -> int:
@@ -183,14 +183,15 @@ def _parse_overrides(items: list[str]) -> dict:
 
 
 def cmd_check(args) -> int:
-    """Validate config/config.yaml (or --configfile) plus KEY=VALUE overrides; print the run name."""
+    """Validate config/config.yaml, ``--configfile`` files and KEY=VALUE overrides as the workflow does."""
     import yaml
 
     from paperrepro.config import ConfigError, check_config, check_run_folder
 
     root = _root(args.root)
     cfg = {}
-    for name in [root / "config" / "config.yaml", *(args.configfile or [])]:
+    base = root / "config" / "config.yaml"  # outside a project: the packaged defaults
+    for name in [base] * base.is_file() + list(args.configfile or []):
         path = Path(name)
         if not path.is_file():
             raise CliError(f"config file {path} does not exist")

@@ -1,0 +1,161 @@
+"""The ``paperrepro`` command line: help, version, runs (damaged ones too), compare, view, check, the wheel."""
+
+import os
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from paperrepro.cli import build_parser, compare_runs, main, rebuild_command, run_table
+from paperrepro.config import check_config
+from paperrepro.io import write_csv
+
+from .conftest import ROOT
+
+
+def _run(root: Path, name: str, cfg: dict | None = None, statuses=("reproduced", "reproduced", "qualitative")):
+    folder = root / "results" / name / "analyse"
+    folder.mkdir(parents=True)
+    claims = pd.DataFrame(
+        {
+            "claim_id": [f"c{i}" for i in range(len(statuses))],
+            "paper_value": [0.1 * i for i in range(len(statuses))],
+            "reproduced_value": [0.1 * i + 0.01 for i in range(len(statuses))],
+            "status": list(statuses),
+        }
+    )
+    write_csv(claims, folder / "claims.csv")
+    (folder / "run_config.yaml").write_text(yaml.safe_dump(check_config((cfg or {}) | {"run": name}), sort_keys=False))
+    return folder
+
+
+def _actions(parser):
+    for action in parser._actions:
+        yield action
+        for sub in getattr(action, "choices", None) or {}:
+            if hasattr(action.choices[sub], "_actions"):
+                yield from _actions(action.choices[sub])
+
+
+def test_every_argument_has_help_without_markup():
+    for action in _actions(build_parser()):
+        if action.dest not in ("help", "cmd"):
+            assert action.help, action.dest
+            assert "``" not in action.help, action.dest
+    assert "``" not in build_parser().format_help()
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0 and capsys.readouterr().out.startswith("paperrepro ")
+
+
+def test_runs_lists_a_damaged_run_and_goes_on(tmp_path, capsys):
+    _run(tmp_path, "good", {"mu": 0.3})
+    bad = _run(tmp_path, "bad")
+    (bad / "claims.csv").write_text("\x00\x01garbage without a status column\n")
+    (bad / "run_config.yaml").write_text(": : not yaml [\n")
+    (tmp_path / "results" / "symbolic").mkdir()
+    (tmp_path / "results" / "README.md").write_text("")
+    table = run_table(tmp_path).set_index("run")
+    assert sorted(table.index) == ["bad", "good"]
+    assert table.loc["good", "reproduced"] == 2 and table.loc["good", "parameters"] == "mu=0.3"
+    assert table.loc["good", "state"] == "complete"
+    assert table.loc["bad", "state"].startswith("damaged: analyse/claims.csv unreadable; analyse/run_config.yaml")
+    assert main(["--root", str(tmp_path), "runs"]) == 0
+    assert "damaged" in capsys.readouterr().out
+
+
+def test_compare_a_run_with_itself_has_sensible_columns(tmp_path):
+    _run(tmp_path, "paper")
+    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "qualitative"))
+    same = compare_runs(tmp_path, "paper", "paper")
+    assert list(same.columns) == ["claim", "paper value", "paper", "paper status"]
+    both = compare_runs(tmp_path, "paper", "soft")
+    assert list(both.columns) == ["claim", "paper value", "paper", "paper status", "soft", "soft status"]
+    assert not any(c.endswith(("_x", "_y")) for c in list(same.columns) + list(both.columns))
+
+
+def test_compare_into_a_closed_pipe_has_no_traceback(tmp_path):
+    for i in range(3):
+        _run(tmp_path, f"r{i}", {"mu": 0.3 + i / 10}, statuses=("reproduced",) * 2000)
+    cmd = f"{sys.executable} -m paperrepro.cli --root {tmp_path} compare r0 r1 | head -n 2"
+    proc = subprocess.run(cmd, shell=True, capture_output=True, text=True, env=os.environ.copy())
+    assert len(proc.stdout.splitlines()) == 2
+    assert "Traceback" not in proc.stderr and "BrokenPipe" not in proc.stderr, proc.stderr
+
+
+def test_view_suggests_the_runs_own_parameters(tmp_path, capsys):
+    _run(tmp_path, "soft", {"mu": 0.3, "nu": 2.0})
+    assert main(["--root", str(tmp_path), "view", "soft", "--no-browser"]) == 1
+    err = capsys.readouterr().err
+    assert "snakemake --cores 2 report --config run=soft mu=0.3 nu=2.0" in err
+    assert rebuild_command(tmp_path, "paper") == "snakemake --cores 2 report"
+
+
+def test_check_command(tmp_path, capsys):
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text((ROOT / "config" / "config.yaml").read_text())
+    assert main(["--root", str(tmp_path), "check", "mu=0.3000001"]) == 0
+    assert "run name: mu-0.3000001" in capsys.readouterr().out
+    assert main(["--root", str(tmp_path), "check", "M=2"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "paperrepro: invalid configuration: config key 'M' was renamed to 'mass' (DESIGN.md section 3): use mass=2"
+    )
+    assert main(["--root", str(tmp_path), "check", "--configfile", str(tmp_path / "nope.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "nope.yaml does not exist" in err
+
+
+def test_bad_run_name_is_one_line(tmp_path, capsys):
+    assert main(["--root", str(tmp_path), "view", "../x", "--no-browser"]) == 2
+    assert capsys.readouterr().err.strip() == "paperrepro: invalid run name '../x': no path separators or '..'"
+
+
+@pytest.mark.e2e
+def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
+    wheels = tmp_path / "wheels"
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(ROOT)],
+        check=True,
+        capture_output=True,
+    )
+    (wheel,) = wheels.glob("paperrepro-*.whl")
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    py = venv / "bin" / "python"
+    # the dependencies of this environment, without its (editable) paperrepro: a plain path in a .pth file
+    # adds the folder but does not run the .pth files inside it
+    purelib = subprocess.run(
+        [py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], capture_output=True, text=True
+    ).stdout.strip()
+    Path(purelib, "deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    subprocess.run([py, "-m", "pip", "install", "-q", "--no-deps", "--force-reinstall", str(wheel)], check=True)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    work = tmp_path / "elsewhere"
+    (work / "results").mkdir(parents=True)
+    exe = venv / "bin" / "paperrepro"
+    for args, code in (
+        (["--help"], 0),
+        (["--version"], 0),
+        (["runs"], 1),
+        (["check", "mu=0.3"], 0),
+        (["check", "M=2"], 2),
+    ):
+        proc = subprocess.run([exe, *args], cwd=work, env=env, capture_output=True, text=True)
+        assert proc.returncode == code, (args, proc.stdout, proc.stderr)
+        assert "Traceback" not in proc.stderr, proc.stderr
+    where = subprocess.run(
+        [py, "-c", "import paperrepro.config as c; print(c.__file__); print(c.check_config({'mu': 0.3})['run'])"],
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    assert str(venv) in where[0] and where[1] == "mu-0.3"
