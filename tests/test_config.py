@@ -71,9 +71,10 @@ def test_new_study_keys():
         ({"half_length": 0.0}, r"config key 'half_length' = 0.0 is out of range"),
         ({"mu": 0}, r"config key 'mu' = 0.0 is out of range: must be a number >= 0.001"),
         ({"nu": -2}, r"config key 'nu' = -2.0 is out of range"),
+        ({"nu": 0}, r"config key 'nu' = 0.0 is out of range: must be a number >= 0.001"),
         ({"slope": 0}, r"config key 'slope' = 0.0 is out of range: must be a number > 0"),
         ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
-        ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > active_end \(b\) = 5.0"),
+        ({"kappa": 4}, r"config key 'kappa' = 4.0 is out of range: Eq. 18 needs kappa > b \(active_end = 5.0\)"),
         (
             {"x_period": 10},
             r"config key 'x_period' = 10.0 is out of range: must be >= kappa \+ active_end - active_start",

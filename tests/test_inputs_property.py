@@ -138,7 +138,7 @@ def sim_model(model2):
 @example(over={"phi_to": 0.01})
 @example(over={"rtol": 1e-13, "atol": 1e-15})
 @example(over={"mass": 1000.0, "inertia": 10000.0})
-@example(over={"pad": -4.0, "nu": 0.0})
+@example(over={"pad": -4.0, "nu": 0.001})
 def test_accepted_inputs_build_and_simulate(sim_model, over):
     from paperrepro.dynamics.simulation import simulate
     from paperrepro.setup import fig3_from, x_gait_from, y_gait_from, y_gait_robot

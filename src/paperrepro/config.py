@@ -174,7 +174,7 @@ def _gait_checks(c: dict) -> None:
         f"config key 'active_end' = {b}: active_end - active_start must be >= 4 dt = {4 * dt:g} s (a few output samples)",
     )
     _need(
-        c["kappa"] > b, f"config key 'kappa' = {c['kappa']} is out of range: Eq. 18 needs kappa > active_end (b) = {b}"
+        c["kappa"] > b, f"config key 'kappa' = {c['kappa']} is out of range: Eq. 18 needs kappa > b (active_end = {b})"
     )
     need_period = c["kappa"] + b - a
     _need(

@@ -83,14 +83,17 @@ properties:
       racer (roller_mu).
   nu:
     type: number
-    minimum: 0
+    minimum: 0.001
     maximum: 1000
     default: 1.0
     description: "Viscous coefficient across a link, nu (N s/m), Eq. 21."
     x-symbol: "ν"
     x-unit: N s/m
     x-rule: "see mass (relaxation times)"
-    x-reason: "0 (no friction across the link) to 1000; above that use the roller racer model (roller_nu)."
+    x-reason: >
+      must be > 0: with nu = 0 the x-gait's net x is exactly 0 (measured), which
+      the x-gait claims and the optimiser's constraint x / x_start divide by;
+      1000 as mu. The frictionless limits are the roller racer's keys.
   pad:
     type: number
     minimum: -4000
