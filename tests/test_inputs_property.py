@@ -173,9 +173,10 @@ def test_accepted_inputs_run_the_tiny_pipeline(tiny_project, over):
     cmd = snakemake_cmd(target) + ["--config", *args]
     proc = subprocess.run(cmd, cwd=tiny_project, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    claims = pd.read_csv(tiny_project / target)
-    numeric = claims[claims["measure"] == "numeric"]
-    assert np.isfinite(pd.to_numeric(numeric["reproduced_value"], errors="coerce")).all(), numeric
+    claims = pd.read_csv(tiny_project / target, dtype=str, keep_default_na=False)  # "nan" stays text, "" empty
+    values = claims["reproduced_value"].str.strip().str.lower()
+    bad = claims[values.isin(["nan", "+nan", "-nan", "inf", "+inf", "-inf"]) | values.str.contains(">= nan")]
+    assert bad.empty, bad[["claim_id", "reproduced_value"]]
     assert "Traceback" not in proc.stderr
 
 

@@ -14,6 +14,8 @@ The schema ships as package data (``paperrepro/data/config.schema.yaml``);
 
 from __future__ import annotations
 
+import copy
+import functools
 import hashlib
 import json
 import math
@@ -65,10 +67,15 @@ class ConfigError(ValueError):
     """Invalid configuration value; the message names key, value and allowed range."""
 
 
+@functools.lru_cache(maxsize=1)
+def _packaged_schema() -> dict:
+    return yaml.safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
+
+
 def load_schema(path: str | Path | None = None) -> dict:
     """Read the JSON schema (a YAML file); the packaged one when ``path`` is omitted."""
     if path is None:
-        return yaml.safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
+        return copy.deepcopy(_packaged_schema())
     with open(path) as fh:
         return yaml.safe_load(fh)
 
