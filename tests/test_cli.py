@@ -119,9 +119,15 @@ def test_bad_run_name_is_one_line(tmp_path, capsys):
 
 @pytest.mark.e2e
 def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
+    import shutil
+
+    src = tmp_path / "src"  # a clean copy: no build/ or egg-info left from an earlier build may supply files
+    shutil.copytree(ROOT / "src", src / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
+    for name in ("pyproject.toml", "README.md", "LICENSE"):
+        shutil.copy(ROOT / name, src / name)
     wheels = tmp_path / "wheels"
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(ROOT)],
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(src)],
         check=True,
         capture_output=True,
     )
