@@ -1,0 +1,341 @@
+"""Compiled fixed-step kernels for batched net motion (sweeps), with numba.
+
+Method
+------
+* **Fixed steps aligned with the gait.** Every section between two of the
+  gait's breakpoints is cut into equal steps of the 12-stage, order-8
+  Dormand-Prince method (DOP853's tableau, used as a fixed-step method).  No
+  step straddles a breakpoint, where the clamped logistic of Eq. 17 jumps by
+  ~3.7e-6.
+* **Shared input, precomputed coefficients.** In an active section all
+  parameter sets see the same ``phi(t)``, so Eq. 16's coefficients at every
+  stage time are tabulated once per batch as ``C(phi(t)) @ B`` (the exact
+  factorisation of :class:`paperrepro.batch.BatchModel`, in a basis ``B`` of
+  the batch's monomials ``m(mu, nu, d) = B w``); a stage then costs one
+  ``12 x r`` contraction with the point's weights ``w`` (``r <= 9``, 4 for a
+  sweep at fixed ``mu``).
+* **Locked sections** (``phi`` constant): the coefficients are constant, so
+  each point takes its own step count there, ``h rho <= 4`` with ``rho`` a
+  bound (Frobenius norm) on the drift's spectral radius (inside the order-8
+  method's stability and accuracy region) and at most :data:`LOCKED_STEP` s.
+  For the y-gait's linear scalar reduction (Eq. 25) the locked section is
+  solved in closed form (``xi_y`` decays exponentially).  The x-gait's body
+  dynamics keep the transport term ``omega (xi_y, -xi_x)`` in locked
+  sections, which is not linear, so they are integrated.
+* **Active sections** take ``max(len/(ACTIVE_STEP * tau), len rho_max / 4)``
+  steps shared by the batch (``tau`` the step's transition time,
+  :attr:`paperrepro.gaits.Step.time_scale`).
+
+Accuracy: ~1e-9 in the net motion against DOP853 at ``rtol = 1e-11`` over the
+paper's sweep grid (``tests/test_kernels.py`` checks 1e-7 against the
+project's LSODA reference).
+
+Numba is optional: :data:`HAVE_NUMBA` says whether the kernels are compiled
+(``cache=True``: compiled once per machine and reused by every job's
+process); without it :func:`paperrepro.batch.batch_net_motion` falls back to
+its adaptive numpy integrator.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+try:  # numba is optional: without it the batched sweep uses the adaptive numpy integrator
+    from numba import njit
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - exercised on machines without numba
+    HAVE_NUMBA = False
+
+    def njit(*args, **kwargs):
+        """Identity decorator when numba is absent (the kernels then run as slow Python)."""
+        if args and callable(args[0]):
+            return args[0]
+        return lambda f: f
+
+
+__all__ = ["HAVE_NUMBA", "ACTIVE_STEP", "LOCKED_STEP", "STABLE_HRHO", "tableau", "sections", "weights",
+           "x_net_motion", "y_net_motion", "warm_up"]
+
+ACTIVE_STEP = 0.4  # active-section step in units of the step's transition time tau (1/s for the logistic)
+LOCKED_STEP = 1.0  # s: largest step in a locked section
+STABLE_HRHO = 4.0  # h * rho bound: inside DOP853's real stability interval (~6.3), damping like exp(h lambda)
+
+
+def tableau():
+    """The 12-stage order-8 Dormand-Prince tableau ``(A, b, c)`` (Hairer, Norsett and Wanner's DOP853)."""
+    from scipy.integrate._ivp import dop853_coefficients as dop
+
+    n = dop.N_STAGES
+    return np.ascontiguousarray(dop.A[:n, :n]), np.ascontiguousarray(dop.B), np.ascontiguousarray(dop.C[:n])
+
+
+def sections(gait) -> list[tuple]:
+    """The gait's sections ``(t0, t1, segment, locked)`` between consecutive breakpoints."""
+    out = []
+    for t0, t1 in zip(gait.breaks[:-1], gait.breaks[1:]):
+        seg = gait.segment(t0, t1)
+        out.append((float(t0), float(t1), seg, not seg.steps))
+    return out
+
+
+def weights(mono: np.ndarray, rtol: float = 1e-13) -> tuple[np.ndarray, np.ndarray]:
+    """A basis of the batch's monomials: ``mono = basis @ w`` with ``basis`` (K, r), ``w`` (r, n).
+
+    The sweep's points differ in ``nu`` and ``d`` only, so the nine monomials
+    of :meth:`paperrepro.batch.BatchModel.monomials` span ``r = 4`` dimensions;
+    a stage then contracts 4 weights instead of 9.  From the SVD, exact to
+    rounding.
+    """
+    u, s, vt = np.linalg.svd(mono, full_matrices=False)
+    r = max(1, int(np.sum(s > rtol * s[0]))) if s.size and s[0] > 0 else 1
+    return np.ascontiguousarray(u[:, :r]), np.ascontiguousarray(s[:r, None] * vt[:r])
+
+
+@njit(cache=True)
+def _x_rates(y, D, F, out):
+    """Body-frame fiber equations: ``g_dot = R(theta) xi``, ``xi_dot = D xi + F + omega (xi_y, -xi_x, 0)``."""
+    c = math.cos(y[2])
+    s = math.sin(y[2])
+    u, v, w = y[3], y[4], y[5]
+    out[0] = c * u - s * v
+    out[1] = s * u + c * v
+    out[2] = w
+    out[3] = D[0] * u + D[1] * v + D[2] * w + F[0] + w * v
+    out[4] = D[3] * u + D[4] * v + D[5] * w + F[1] - w * u
+    out[5] = D[6] * u + D[7] * v + D[8] * w + F[2]
+
+
+@njit(cache=True)
+def _contract(tab, w, p, out):
+    """``out[row] = sum_q tab[row, q] w[q, p]``: one point's coefficients from a table row block."""
+    for row in range(tab.shape[0]):
+        acc = 0.0
+        for q in range(tab.shape[1]):
+            acc += tab[row, q] * w[q, p]
+        out[row] = acc
+
+
+@njit(cache=True)
+def _x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A, b, c, out):
+    """Net motion of every point (fixed-step DOP853 tableau; see the module docstring for the layout).
+
+    ``tab`` (n_active_sections, n_active, n_stages, 12, r), ``lock_tab`` (n_locked, 12, r),
+    ``lock_steps`` (n_locked, n_points), ``w`` (r, n_points), ``out`` (3, n_points).
+    """
+    ns = A.shape[0]
+    y = np.empty(6)
+    yi = np.empty(6)
+    k = np.empty((ns, 6))
+    coef = np.empty(12)
+    for p in range(w.shape[1]):
+        y[:] = 0.0
+        for sec in range(locked.shape[0]):
+            j = index[sec]
+            if locked[sec]:
+                _contract(lock_tab[j], w, p, coef)
+                n = lock_steps[j, p]
+            else:
+                n = n_active
+            h = lengths[sec] / n
+            for step in range(n):
+                for i in range(ns):
+                    for m in range(6):
+                        acc = y[m]
+                        for q in range(i):
+                            acc += h * A[i, q] * k[q, m]
+                        yi[m] = acc
+                    if not locked[sec]:
+                        _contract(tab[j, step, i], w, p, coef)
+                    _x_rates(yi, coef[:9], coef[9:], k[i])
+                for m in range(6):
+                    acc = 0.0
+                    for q in range(ns):
+                        acc += b[q] * k[q, m]
+                    y[m] += h * acc
+        out[0, p] = y[0]
+        out[1, p] = y[1]
+        out[2, p] = y[2]
+
+
+@njit(cache=True)
+def _y_kernel(locked, index, lengths, n_active, tab, lock_tab, w, A, b, out):
+    """y-gait reduction ``y' = xi``, ``xi' = gamma xi + f`` (Eq. 25): closed form when locked, DOP853 steps else.
+
+    ``tab`` (n_active_sections, n_active, n_stages, 2, r) rows ``(gamma, f)``; ``lock_tab`` (n_locked, r).
+    """
+    ns = A.shape[0]
+    k = np.empty((ns, 2))
+    for p in range(w.shape[1]):
+        y = 0.0
+        xi = 0.0
+        for sec in range(locked.shape[0]):
+            j = index[sec]
+            T = lengths[sec]
+            if locked[sec]:
+                a = 0.0
+                for q in range(w.shape[0]):
+                    a += lock_tab[j, q] * w[q, p]
+                if abs(a * T) > 1e-12:
+                    growth = math.expm1(a * T)
+                    y += xi * growth / a
+                    xi *= 1.0 + growth
+                else:
+                    y += xi * T
+                continue
+            h = T / n_active
+            for step in range(n_active):
+                for i in range(ns):
+                    yi, xii = y, xi
+                    for q in range(i):
+                        yi += h * A[i, q] * k[q, 0]
+                        xii += h * A[i, q] * k[q, 1]
+                    g = 0.0
+                    f = 0.0
+                    for q in range(w.shape[0]):
+                        g += tab[j, step, i, 0, q] * w[q, p]
+                        f += tab[j, step, i, 1, q] * w[q, p]
+                    k[i, 0] = xii
+                    k[i, 1] = g * xii + f
+                for q in range(ns):
+                    y += h * b[q] * k[q, 0]
+                    xi += h * b[q] * k[q, 1]
+        out[p] = y
+
+
+def _layout(secs):
+    """Section arrays for the kernels: locked flags, lengths (s), index of each locked section's table."""
+    locked = np.array([s[3] for s in secs], dtype=np.bool_)
+    index = np.zeros(len(secs), dtype=np.int64)
+    index[locked] = np.arange(locked.sum())
+    lengths = np.array([s[1] - s[0] for s in secs])
+    return locked, index, lengths
+
+
+def _active_steps(secs, rho) -> np.ndarray:
+    """Steps per active section for each point: accuracy (``ACTIVE_STEP tau``) or stability (``h rho <= 4``).
+
+    Rounded up to a ladder (1, 1.5, 2, 3, 4, ... times the accuracy count) so that few tables are needed.
+    """
+    active = [(t1 - t0, min(st.time_scale for st in seg.steps)) for t0, t1, seg, is_locked in secs if not is_locked]
+    if not active:
+        return np.ones(np.shape(rho), dtype=np.int64)
+    base = max(math.ceil(length / (ACTIVE_STEP * tau)) for length, tau in active)
+    need = max(length for length, _ in active) * np.asarray(rho) / STABLE_HRHO
+    ladder = base * np.array([1, 1.5, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64])
+    k = np.searchsorted(ladder, need)  # the first rung >= need
+    steps = np.where(k < len(ladder), ladder[np.minimum(k, len(ladder) - 1)], np.ceil(need))
+    return np.ceil(steps).astype(np.int64)
+
+
+_INSIDE = 1e-9  # s: stage times at a section's ends are evaluated this far inside it
+
+
+def _stage_inputs(secs, n_active: int, c: np.ndarray):
+    """``phi, dphi, ddphi`` at every stage time of the distinct active sections, and each section's table index.
+
+    Sections that are the same step shifted in time (the x-gait repeats each
+    of its four transitions twice) share one table.  Returns arrays of shape
+    (n_distinct, n_active, n_stages) and the index (per section, -1 if locked).
+    """
+    keys, inputs, index = {}, [], []
+    for t0, t1, seg, is_locked in secs:
+        if is_locked:
+            index.append(-1)
+            continue
+        shift = seg.steps[0].shift
+        key = (round(t0 - shift, 9), round(t1 - shift, 9), round(seg.offset, 12),
+               tuple(dataclasses.replace(st, shift=round(st.shift - shift, 9)) for st in seg.steps))
+        if key not in keys:
+            keys[key] = len(inputs)
+            h = (t1 - t0) / n_active
+            t = t0 + (np.arange(n_active)[:, None] + c[None, :]) * h
+            # the one-sided limits inside the section at its ends: the clamped logistic jumps at a breakpoint
+            inputs.append(seg(np.clip(t, t0 + _INSIDE, t1 - _INSIDE)))
+        index.append(keys[key])
+    stacked = np.array(inputs).reshape(len(inputs), 3, n_active, len(c))
+    return stacked.transpose(1, 0, 2, 3), np.array(index, dtype=np.int64)
+
+
+def x_net_motion(bm, gait, mono: np.ndarray) -> np.ndarray:
+    """Net ``(x, y, theta)`` (m, m, rad) at the end of ``gait`` from rest, for every column of ``mono``.
+
+    Parameters
+    ----------
+    bm : paperrepro.batch.BatchModel
+        Factored Eq. 16 coefficients (its links).
+    gait : paperrepro.gaits.Gait
+    mono : ndarray, shape (9, n)
+        :meth:`BatchModel.monomials` of the batch.
+
+    Returns
+    -------
+    ndarray, shape (3, n)
+    """
+    A, b, c = tableau()
+    basis, w = weights(mono)
+    secs = sections(gait)
+    locked, index, lengths = _layout(secs)
+    lock_phi = np.array([seg.offset for _, _, seg, is_locked in secs if is_locked])
+    rho = bm.drift_norm(np.concatenate([lock_phi, np.linspace(*_phi_range(secs), 9)]), mono)  # (n_phi, n)
+    lock_len = lengths[locked][:, None]
+    lock_steps = np.maximum(np.ceil(lock_len / LOCKED_STEP), np.ceil(lock_len * rho[: len(lock_phi)] / STABLE_HRHO))
+    lock_steps = np.ascontiguousarray(lock_steps.astype(np.int64))
+    zero = np.zeros_like(lock_phi)
+    lock_tab = bm.kernel_rows(lock_phi, zero, zero, basis)
+    levels = _active_steps(secs, rho[len(lock_phi):].max(axis=0, initial=0.0))
+    out = np.empty((3, w.shape[1]))
+    for n_active in np.unique(levels):
+        sel = np.flatnonzero(levels == n_active)
+        (phi, dphi, ddphi), act = _stage_inputs(secs, int(n_active), c)
+        tab = bm.kernel_rows(phi, dphi, ddphi, basis) if phi.size else np.zeros((1, 1, 1, 12, 1))
+        sub = np.empty((3, len(sel)))
+        _x_kernel(locked, np.where(locked, index, act), lengths, int(n_active), tab, lock_tab,
+                  np.ascontiguousarray(lock_steps[:, sel]), np.ascontiguousarray(w[:, sel]), A, b, c, sub)
+        out[:, sel] = sub
+    return out
+
+
+def y_net_motion(bm, gait, mono: np.ndarray) -> np.ndarray:
+    """Net ``y`` (m) of the symmetric-pad reduction (Eq. 25) for every column of ``mono`` (``y`` monomials)."""
+    A, b, c = tableau()
+    basis, w = weights(mono)
+    secs = sections(gait)
+    locked, index, lengths = _layout(secs)
+    lock_phi = np.array([seg.offset for _, _, seg, is_locked in secs if is_locked])
+    grid = np.linspace(*_phi_range(secs), 9)
+    rho = np.abs(bm.y_rows(grid, 0 * grid, 0 * grid, basis)[..., 0, :] @ w).max(axis=0, initial=0.0)
+    lock_tab = np.ascontiguousarray(bm.y_rows(lock_phi, 0 * lock_phi, 0 * lock_phi, basis)[..., 0, :])
+    levels = _active_steps(secs, rho)
+    out = np.empty(w.shape[1])
+    for n_active in np.unique(levels):
+        sel = np.flatnonzero(levels == n_active)
+        (phi, dphi, ddphi), act = _stage_inputs(secs, int(n_active), c)
+        tab = bm.y_rows(phi, dphi, ddphi, basis) if phi.size else np.zeros((1, 1, 1, 2, 1))
+        sub = np.empty(len(sel))
+        _y_kernel(locked, np.where(locked, index, act), lengths, int(n_active), tab, lock_tab,
+                  np.ascontiguousarray(w[:, sel]), A, b, sub)
+        out[sel] = sub
+    return out
+
+
+def _phi_range(secs) -> tuple[float, float]:
+    """Smallest and largest ``phi`` (rad) over the sections (locked values and each active step's ends)."""
+    vals = []
+    for t0, t1, seg, _ in secs:
+        vals.append(seg.offset)
+        vals.extend(seg.offset + st.sign * v for st in seg.steps for v in (st.A, st.B))
+    return min(vals), max(vals)
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) both kernels on a one-step problem."""
+    A, b, c = tableau()
+    w = np.ones((1, 1))
+    flags, idx, lens = np.array([False]), np.zeros(1, np.int64), np.ones(1)
+    _x_kernel(flags, idx, lens, 1, np.zeros((1, 1, len(c), 12, 1)), np.zeros((0, 12, 1)), np.zeros((0, 1), np.int64),
+              w, A, b, c, np.empty((3, 1)))
+    _y_kernel(flags, idx, lens, 1, np.zeros((1, 1, len(c), 2, 1)), np.zeros((0, 1)), w, A, b, np.empty(1))
