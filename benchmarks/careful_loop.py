@@ -62,8 +62,16 @@ def _body_accelerations(M: float, J: float, L: float):
     q = [x, y, th]
     eqs = [sp.diff(T, qi.diff(t)).diff(t) - sp.diff(T, qi) + sp.diff(R, qi.diff(t)) for qi in q]
     u, v, w, phi, dphi, ddphi, ax, ay, at = sp.symbols("u v w phi dphi ddphi ax ay at")
-    rep = {ph.diff(t, 2): ddphi, ph.diff(t): dphi, x.diff(t, 2): ax, y.diff(t, 2): ay, th.diff(t, 2): at,
-           x.diff(t): u, y.diff(t): v, th.diff(t): w}
+    rep = {
+        ph.diff(t, 2): ddphi,
+        ph.diff(t): dphi,
+        x.diff(t, 2): ax,
+        y.diff(t, 2): ay,
+        th.diff(t, 2): at,
+        x.diff(t): u,
+        y.diff(t): v,
+        th.diff(t): w,
+    }
     eqs = [e.subs(rep).subs({th: 0, ph: phi}) for e in eqs]  # theta = 0: body frame (rotation invariance)
     A, b = sp.linear_eq_to_matrix(eqs, [ax, ay, at])
     acc = [sp.simplify(e) for e in A.LUsolve(b)]
@@ -76,17 +84,23 @@ def careful_source(M: float = 1.0, J: float = 1 / 12, L: float = 1.0) -> str:
     acc = [acc[0] + w * v, acc[1] - w * u, acc[2]]
     subs, (e0, e1, e2) = sp.cse(acc, symbols=sp.numbered_symbols("c"))
     printer = PythonCodePrinter({"fully_qualified_modules": True})
-    lines = [f"def rhs({_ARGS}):",
-             "    x, y, th, u, v, w = s.tolist()",
-             "    g = 0.5 + 0.5 * math.tanh(0.5 * slope * (t - tc))",
-             "    phi = p0 + amp * g",
-             "    dphi = amp * slope * g * (1.0 - g)",
-             "    ddphi = dphi * slope * (1.0 - 2.0 * g)",
-             "    ct = math.cos(th)",
-             "    st = math.sin(th)"]
+    lines = [
+        f"def rhs({_ARGS}):",
+        "    x, y, th, u, v, w = s.tolist()",
+        "    g = 0.5 + 0.5 * math.tanh(0.5 * slope * (t - tc))",
+        "    phi = p0 + amp * g",
+        "    dphi = amp * slope * g * (1.0 - g)",
+        "    ddphi = dphi * slope * (1.0 - 2.0 * g)",
+        "    ct = math.cos(th)",
+        "    st = math.sin(th)",
+    ]
     lines += [f"    {name} = {printer.doprint(expr)}" for name, expr in subs]
-    lines += [f"    a0 = {printer.doprint(e0)}", f"    a1 = {printer.doprint(e1)}", f"    a2 = {printer.doprint(e2)}",
-              "    return (ct * u - st * v, st * u + ct * v, w, a0, a1, a2)"]
+    lines += [
+        f"    a0 = {printer.doprint(e0)}",
+        f"    a1 = {printer.doprint(e1)}",
+        f"    a2 = {printer.doprint(e2)}",
+        "    return (ct * u - st * v, st * u + ct * v, w, a0, a1, a2)",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -117,8 +131,17 @@ def gait_sections(gait) -> list[tuple]:
         (st,) = seg.steps
         if st.kind != "logistic":
             raise ValueError(f"the careful loop implements the logistic reading only, got {st.kind!r}")
-        out.append((float(t0), float(t1), seg.offset + st.sign * st.A, st.sign * (st.B - st.A),
-                    st.shift + 0.5 * (st.a + st.b), st.s, 0.5 / st.s))
+        out.append(
+            (
+                float(t0),
+                float(t1),
+                seg.offset + st.sign * st.A,
+                st.sign * (st.B - st.A),
+                st.shift + 0.5 * (st.a + st.b),
+                st.s,
+                0.5 / st.s,
+            )
+        )
     return out
 
 
@@ -126,8 +149,16 @@ def careful_net_motion(rhs, sections, mu, nu, d1, d2, method="LSODA", rtol=1e-8,
     """Net ``(x, y, theta)`` at the end of the gait from rest, one parameter set (the careful loop's body)."""
     s = np.zeros(6)
     for t0, t1, p0, amp, tc, slope, hmax in sections:
-        sol = solve_ivp(rhs, (t0, t1), s, method=method, rtol=rtol, atol=atol, max_step=hmax,
-                        args=(p0, amp, tc, slope, mu, nu, d1, d2))
+        sol = solve_ivp(
+            rhs,
+            (t0, t1),
+            s,
+            method=method,
+            rtol=rtol,
+            atol=atol,
+            max_step=hmax,
+            args=(p0, amp, tc, slope, mu, nu, d1, d2),
+        )
         if sol.status != 0:
             raise RuntimeError(f"careful loop failed in section [{t0}, {t1}]: {sol.message}")
         s = sol.y[:, -1]

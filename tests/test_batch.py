@@ -29,27 +29,42 @@ def test_symmetric_pads_decouple_symbolically(bm):
 POINTS = [(-2.0, 0.1), (-2.0, 10.0), (2.0, 0.1), (2.0, 10.0), (0.5, 1.0)]
 
 
+@pytest.mark.parametrize("method", ["kernel", "adaptive"])
 @pytest.mark.parametrize("kind", ["logistic", "quintic"])
-def test_y_gait_batch_matches_reference(model2, bm, kind):
+def test_y_gait_batch_matches_reference(model2, bm, kind, method):
     g = gaits.y_gait(kind=kind)
     d = np.array([p[0] for p in POINTS])
     nu = 0.5 * np.array([p[1] for p in POINTS])
     robots = {"M": (1.0, 1.0), "J": (1 / 12, 1 / 12), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (nu, nu), "d": (-d, d)}
-    out = batch_net_motion(bm, g, robots, rtol=1e-9, atol=1e-11, symmetric_pads=True)
+    out = batch_net_motion(bm, g, robots, rtol=1e-9, atol=1e-11, symmetric_pads=True, method=method)
     for i in range(len(POINTS)):
         ref = simulate(model2, g, Robot.two_link(nu=nu[i], d1=-d[i], d2=d[i])).iloc[-1]
         np.testing.assert_allclose(out[:, i], [ref.x, ref.y, ref.theta], atol=1e-6)
 
 
-def test_x_gait_batch_matches_reference(model2, bm):
+@pytest.mark.parametrize("method", ["kernel", "adaptive"])
+def test_x_gait_batch_matches_reference(model2, bm, method):
     g = gaits.x_gait()
     d = np.array([p[0] for p in POINTS])
     nu = 0.5 * np.array([p[1] for p in POINTS])
     robots = {"M": (1.0, 1.0), "J": (1 / 12, 1 / 12), "L": (1.0, 1.0), "mu": (0.5, 0.5), "nu": (nu, nu), "d": (d, d)}
-    out = batch_net_motion(bm, g, robots, rtol=1e-8, atol=1e-10)
+    out = batch_net_motion(bm, g, robots, rtol=1e-8, atol=1e-10, method=method)
     for i in range(len(POINTS)):
         ref = simulate(model2, g, Robot.two_link(nu=nu[i], d1=d[i], d2=d[i])).iloc[-1]
         np.testing.assert_allclose(out[:, i], [ref.x, ref.y, ref.theta], atol=1e-6)
+
+
+def test_unknown_method_refused(bm):
+    robots = {
+        "M": (1.0, 1.0),
+        "J": (1 / 12, 1 / 12),
+        "L": (1.0, 1.0),
+        "mu": (0.5, 0.5),
+        "nu": (1.0, 1.0),
+        "d": (np.array([0.3]), np.array([0.3])),
+    }
+    with pytest.raises(ValueError, match="method must be auto, kernel or adaptive"):
+        batch_net_motion(bm, gaits.x_gait(), robots, method="rk4")
 
 
 def test_symmetric_reduction_refuses_asymmetric_pads(bm):

@@ -47,7 +47,7 @@ from paperrepro.model.derivation import UPMDerivation
 from paperrepro.model.robot import Robot
 from paperrepro.model.tables import coefficient_table
 
-__all__ = ["BatchModel", "batch_net_motion", "dp54"]
+__all__ = ["BatchModel", "batch_net_motion", "dp54", "param_arrays"]
 
 # Dormand-Prince 5(4) tableau
 _C = np.array([0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1, 1])
@@ -141,7 +141,9 @@ def _factor(exprs, phi, free, numbers):
     monomials : list of tuple of int
         Exponents of ``free`` per monomial.
     coef : callable
-        ``coef(phi)`` -> flat list (row-major, ``len(exprs) x len(monomials)``).
+        ``coef(phi)`` -> flat list (row-major, ``len(exprs) x len(monomials)``), scalar code on floats.
+    flat : list of sympy.Expr
+        The same coefficients as expressions (for vectorised code).
     """
     rows, index = [], {}
     for e in exprs:
@@ -155,7 +157,7 @@ def _factor(exprs, phi, free, numbers):
         rows.append(terms)
     monomials = sorted(index, key=index.get)
     flat = [row.get(m, sp.Integer(0)) for row in rows for m in monomials]
-    return monomials, sp.lambdify([phi], flat, modules="math", cse=True)
+    return monomials, sp.lambdify([phi], flat, modules="math", cse=True), flat
 
 
 class BatchModel:
@@ -190,13 +192,14 @@ class BatchModel:
         free = [p for p in params if str(p) in _FREE]
         numbers = {p: sp.Float(fixed[str(p)], 17) for p in params if str(p) not in _FREE}
         self.free = [str(p) for p in free]
+        self._free_index = [[str(p) for p in params].index(k) for k in self.free]
         phi = der.phi[0]
         exprs = list(der.drift) + list(der.push)
         cross = [
             der.cross.get((2, "dphi1", "omega"), sp.Integer(0)),
             der.cross.get((2, "dphi1", "dphi1"), sp.Integer(0)),
         ]
-        self._monomials, self._coef = _factor(exprs + cross, phi, free, numbers)
+        self._monomials, self._coef, self._flat = _factor(exprs + cross, phi, free, numbers)
         self._n_coef = len(exprs) + len(cross)
         # y-gait reduction: verify symbolically that symmetric pads decouple x and theta
         rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "d1=-d2")}
@@ -213,7 +216,11 @@ class BatchModel:
             ("theta", "cross_dphi1_dphi1"),
         ]
         self.symmetric_pads_decouple = all(rows[k] == 0 for k in needed_zero)
-        self._y_monomials, self._y_coef = _factor([der.drift[1, 1], der.push[1, 0], der.push[1, 1]], phi, free, numbers)
+        self._y_monomials, self._y_coef, self._y_flat = _factor(
+            [der.drift[1, 1], der.push[1, 0], der.push[1, 1]], phi, free, numbers
+        )
+        self._phi = phi
+        self._vectorised = {}  # numpy versions of the factored coefficients, compiled on first use
 
     def check_links(self, robots: dict) -> None:
         """Raise ValueError unless the batch's ``M, J, L`` are the links this model was built for."""
@@ -224,10 +231,13 @@ class BatchModel:
 
     def monomials(self, P: list, which: str = "full") -> np.ndarray:
         """The monomials ``m(mu, nu, d)`` over the batch, shape (n_monomials, n_batch)."""
-        names = [str(p) for p in self.der.param_symbols()]
-        vals = [np.asarray(P[names.index(k)], dtype=float) for k in self.free]
-        mons = self._monomials if which == "full" else self._y_monomials
-        return np.array([np.prod([v**e for v, e in zip(vals, mon)], axis=0) * np.ones_like(vals[0]) for mon in mons])
+        vals = [np.asarray(P[i], dtype=float) for i in self._free_index]
+        out = np.ones((len(self._monomials if which == "full" else self._y_monomials),) + vals[0].shape)
+        for row, mon in zip(out, self._monomials if which == "full" else self._y_monomials):
+            for v, e in zip(vals, mon):
+                if e:
+                    row *= v**e
+        return out
 
     def coefficients(self, phi: float, mono: np.ndarray):
         """``(A_D (3x3), A_P (3x2), cross_omega, cross_dphi2)`` over the batch, from :meth:`monomials`."""
@@ -238,8 +248,59 @@ class BatchModel:
         """``(gamma_yy, Gamma_p, Gamma_pp)`` of the symmetric-pad reduction over the batch."""
         return np.asarray(self._y_coef(phi)).reshape(3, -1) @ mono
 
+    def _table(self, which: str, phi: np.ndarray, basis: np.ndarray | None = None) -> np.ndarray:
+        """Factored coefficients at many ``phi``: shape ``phi.shape + (n_coef, n_monomials)``.
 
-def _param_arrays(robots: dict) -> list:
+        With ``basis`` (n_monomials, r) the monomial axis is contracted with it: ``... + (n_coef, r)``.
+        """
+        flat = self._flat if which == "full" else self._y_flat
+        if which not in self._vectorised:
+            nonzero = [i for i, e in enumerate(flat) if e != 0]  # about half the factored entries vanish
+            self._vectorised[which] = (
+                nonzero,
+                sp.lambdify([self._phi], [flat[i] for i in nonzero], modules="numpy", cse=True),
+            )
+        nonzero, fn = self._vectorised[which]
+        phi = np.asarray(phi, dtype=float)
+        n_mono = len(self._monomials if which == "full" else self._y_monomials)
+        rows = np.zeros((len(flat),) + phi.shape)
+        for i, v in zip(nonzero, fn(phi)):
+            rows[i] = v  # constants broadcast
+        rows = rows.reshape((-1, n_mono, phi.size)).transpose(0, 2, 1)  # (n_coef, n_phi, n_mono)
+        if basis is not None:
+            rows = rows @ basis  # n_coef matrix products (n_phi x n_mono) @ (n_mono x r)
+        return np.moveaxis(rows, 0, 1).reshape(phi.shape + rows.shape[:1] + rows.shape[2:])
+
+    def kernel_rows(self, phi, dphi, ddphi, basis: np.ndarray | None = None) -> np.ndarray:
+        """Rows ``(D (3x3 row-major), F (3))`` of ``xi_dot = D xi + F``, shape ``phi.shape + (12, r)``.
+
+        ``D`` is the drift ``A_D`` with the cross term ``cross_omega dphi`` on
+        the ``theta`` diagonal, ``F = A_P (dphi, ddphi) + cross_dphi2 dphi^2``
+        (Eq. 16).  Per monomial (``r = 9``), or per column of ``basis`` (9, r)
+        when given; contract with the weights of :meth:`monomials` for a
+        point's coefficients.
+        """
+        C = self._table("full", phi, basis)
+        dphi, ddphi = np.asarray(dphi, dtype=float)[..., None], np.asarray(ddphi, dtype=float)[..., None]
+        rows = np.empty(C.shape[:-2] + (12, C.shape[-1]))
+        rows[..., :9, :] = C[..., :9, :]
+        rows[..., 8, :] += C[..., 15, :] * dphi
+        rows[..., 9, :] = C[..., 9, :] * dphi + C[..., 10, :] * ddphi
+        rows[..., 10, :] = C[..., 11, :] * dphi + C[..., 12, :] * ddphi
+        rows[..., 11, :] = C[..., 13, :] * dphi + C[..., 14, :] * ddphi + C[..., 16, :] * dphi**2
+        return rows
+
+    def y_rows(self, phi, dphi, ddphi, basis: np.ndarray | None = None) -> np.ndarray:
+        """Rows ``(gamma_yy, Gamma_p dphi + Gamma_pp ddphi)`` of the y reduction, shape ``phi.shape + (2, r)``."""
+        C = self._table("y", phi, basis)
+        dphi, ddphi = np.asarray(dphi, dtype=float)[..., None], np.asarray(ddphi, dtype=float)[..., None]
+        rows = np.empty(C.shape[:-2] + (2, C.shape[-1]))
+        rows[..., 0, :] = C[..., 0, :]
+        rows[..., 1, :] = C[..., 1, :] * dphi + C[..., 2, :] * ddphi
+        return rows
+
+
+def param_arrays(robots: dict) -> list:
     """Flat parameter list (order of ``param_symbols``) of arrays, from per-link arrays."""
     out = []
     for key in ("M", "J", "L", "mu", "nu", "d"):
@@ -248,7 +309,13 @@ def _param_arrays(robots: dict) -> list:
 
 
 def batch_net_motion(
-    bm: BatchModel, gait: Gait, robots: dict, rtol: float = 1e-10, atol: float = 1e-12, symmetric_pads: bool = False
+    bm: BatchModel,
+    gait: Gait,
+    robots: dict,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    symmetric_pads: bool = False,
+    method: str = "auto",
 ) -> np.ndarray:
     """Net ``(x, y, theta)`` at the end of ``gait`` for every parameter set, from rest at the origin.
 
@@ -260,51 +327,69 @@ def batch_net_motion(
     robots : dict
         ``{"M": (M1, M2), "J": ..., "L": ..., "mu": ..., "nu": ..., "d": (d1, d2)}``, each entry an
         array over the batch (or a scalar).
+    rtol, atol : float
+        Tolerances of the ``adaptive`` method (the ``kernel`` method's fixed steps are ~1e-8 accurate).
     symmetric_pads : bool
         Use the exact y-gait reduction (requires ``d1 = -d2`` for every member; checked).
+    method : {"auto", "kernel", "adaptive"}
+        ``kernel``: numba-compiled fixed-step order-8 kernels aligned with the gait's breakpoints
+        (:mod:`paperrepro.dynamics.kernels`); ``adaptive``: the numpy Dormand-Prince 5(4) batch
+        integrator (:func:`dp54`); ``auto``: the kernels when numba is installed.
 
     Returns
     -------
     ndarray, shape (3, n_batch)
     """
+    from paperrepro.dynamics import kernels
+
+    if method not in ("auto", "kernel", "adaptive"):
+        raise ValueError(f"method must be auto, kernel or adaptive, got {method!r}")
     bm.check_links(robots)
-    P = _param_arrays(robots)
+    P = param_arrays(robots)
     n = np.broadcast(*P).shape[0] if np.broadcast(*P).shape else 1
     P = [np.broadcast_to(p, (n,)).astype(float) for p in P]
-    breaks = gait.breaks
-    active = gait.active_intervals()
-
-    def is_locked(t0, t1):
-        mid = 0.5 * (t0 + t1)
-        return not any(a <= mid <= b for a, b in active)
-
+    use_kernel = method == "kernel" or (method == "auto" and kernels.HAVE_NUMBA)
     if symmetric_pads:
-        d1, d2 = P[-2], P[-1]
-        if not (bm.symmetric_pads_decouple and np.allclose(d1, -d2)):
+        if not (bm.symmetric_pads_decouple and np.allclose(P[-2], -P[-1])):
             raise ValueError("symmetric_pads needs d1 = -d2 and the derived decoupling")
-        Y = np.zeros((2, n))  # (y, xi_y)
         ymono = bm.monomials(P, "y")
-
-        def f(t, Y, g):
-            phi, dphi, ddphi = g.at(t)
-            a, b, c = bm.y_coefficients(phi, ymono)
-            return np.array([Y[1], a * Y[1] + b * dphi + c * ddphi])
-
-        for t0, t1 in zip(breaks[:-1], breaks[1:]):
-            if is_locked(t0, t1):
-                phi = gait.at(t0)[0]
-                a = bm.y_coefficients(phi, ymono)[0]
-                T = t1 - t0
-                growth = np.expm1(a * T)
-                ratio = np.where(np.abs(a * T) > 1e-12, growth / np.where(a == 0, 1, a), T)
-                Y = np.array([Y[0] + Y[1] * ratio, Y[1] * (1 + growth)])
-            else:
-                seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
-                Y, _ = dp54(lambda t, Y, g=seg: f(t, Y, g), t0, t1, Y, rtol, atol, hmax=seg.max_step())
-        return np.vstack([np.zeros(n), Y[0], np.zeros(n)])
-
-    Y = np.zeros((6, n))  # (x, y, theta, xi_x, xi_y, omega)
+        y = kernels.y_net_motion(bm, gait, ymono) if use_kernel else _adaptive_y(bm, gait, ymono, rtol, atol)
+        return np.vstack([np.zeros(n), y, np.zeros(n)])
     mono = bm.monomials(P)
+    return kernels.x_net_motion(bm, gait, mono) if use_kernel else _adaptive_full(bm, gait, mono, rtol, atol)
+
+
+def _is_locked(gait: Gait, t0: float, t1: float) -> bool:
+    mid = 0.5 * (t0 + t1)
+    return not any(a <= mid <= b for a, b in gait.active_intervals())
+
+
+def _adaptive_y(bm: BatchModel, gait: Gait, ymono: np.ndarray, rtol: float, atol: float) -> np.ndarray:
+    """Net ``y`` of the symmetric-pad reduction with :func:`dp54` (closed form in locked sections)."""
+    Y = np.zeros((2, ymono.shape[1]))  # (y, xi_y)
+
+    def f(t, Y, g):
+        phi, dphi, ddphi = g.at(t)
+        a, b, c = bm.y_coefficients(phi, ymono)
+        return np.array([Y[1], a * Y[1] + b * dphi + c * ddphi])
+
+    breaks = gait.breaks
+    for t0, t1 in zip(breaks[:-1], breaks[1:]):
+        if _is_locked(gait, t0, t1):
+            a = bm.y_coefficients(gait.at(t0)[0], ymono)[0]
+            T = t1 - t0
+            growth = np.expm1(a * T)
+            ratio = np.where(np.abs(a * T) > 1e-12, growth / np.where(a == 0, 1, a), T)
+            Y = np.array([Y[0] + Y[1] * ratio, Y[1] * (1 + growth)])
+        else:
+            seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
+            Y, _ = dp54(lambda t, Y, g=seg: f(t, Y, g), t0, t1, Y, rtol, atol, hmax=seg.max_step())
+    return Y[0]
+
+
+def _adaptive_full(bm: BatchModel, gait: Gait, mono: np.ndarray, rtol: float, atol: float) -> np.ndarray:
+    """Net ``(x, y, theta)`` of the full body-frame fiber equations with :func:`dp54`."""
+    Y = np.zeros((6, mono.shape[1]))  # (x, y, theta, xi_x, xi_y, omega)
 
     def rates(Y, AD, AP, cw, cpp, dphi, ddphi):
         xi = Y[3:6]
@@ -322,9 +407,10 @@ def batch_net_motion(
             ]
         )
 
+    breaks = gait.breaks
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
         seg = gait.segment(t0, t1)  # only the steps active here are evaluated (exact)
-        if is_locked(t0, t1):
+        if _is_locked(gait, t0, t1):
             coef = bm.coefficients(gait.at(t0)[0], mono)
 
             def f(t, Y, coef=coef):

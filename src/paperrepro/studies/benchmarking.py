@@ -1,37 +1,49 @@
-"""Benchmarks: our engine against a naive and a fair per-point baseline, measured in one run.
+"""Benchmarks: our engine against a careful and a naive per-point baseline, measured in one run.
 
 Baselines
 ---------
+careful (the fair one)
+    The best per-point code a user would write without paperrepro
+    (``benchmarks/careful_loop.py``, loaded from the project root): one
+    hand-fused scalar right-hand side in body-frame coordinates on Python floats
+    with ``math.sin/cos``, no arrays or lists built per call, generated once from
+    sympy independently of our derivation; ``solve_ivp`` LSODA, ``rtol = 1e-8``,
+    ``atol = 1e-10``, section by section between the gait's breakpoints; one
+    parameter set at a time.
 naive
     What a first attempt looks like: the Lagrangian of the full system in
     inertial coordinates ``(x, y, theta, phi)``, Euler-Lagrange equations, the
     three fiber accelerations from ``sympy.solve``, ``lambdify`` without common
     subexpression elimination, ``solve_ivp`` RK45 with ``rtol = 1e-8``, one
     parameter set at a time.
-fair
-    The best per-point code a careful user would write: our cse'd generated
-    right-hand side on Python floats with the parameters as arguments (so one
-    compile serves a whole sweep), ``solve_ivp`` LSODA (``rtol = 1e-10``,
-    ``atol = 1e-12``), one parameter set at a time.
 
-Ours: one simulation is :func:`paperrepro.dynamics.simulation.simulate` with the model
-specialised to the robot (as every pipeline job does), ODEPACK's LSODA
-through ``odeint``, only the active gait step evaluated; sweeps are the
-batched integrator of :mod:`paperrepro.dynamics.batch`.
+Ours: sweeps and single net motions are :func:`paperrepro.dynamics.batch.batch_net_motion`
+with the numba kernels of :mod:`paperrepro.dynamics.kernels` (compiled before the timing,
+like the baselines' generated code; the start-up is measured in its own row); one
+trajectory is :func:`paperrepro.dynamics.simulation.simulate` (LSODA, every 0.01 s).
 
-Loops over 1024 points are timed on a subset and scaled linearly (stated in
-``notes``). Accuracy is the largest deviation of the net motion from our
-reference integrator.
+Loops over a sweep are timed on 16 points spread over the grid (its 4 corners and 12
+random) and scaled linearly (stated in ``notes``).  ``accuracy`` is the largest deviation
+of our net motion from the tight reference (the careful right-hand side with DOP853,
+``rtol = 1e-11``) on those points; ``baseline_accuracy`` the same for the baseline.
+
+The scaling benchmark (:func:`run_scaling`) runs the sweep at 256 ... 65,536 points (and a
+3-D grid d/L x nu/mu x slope) in one chunk in this process and in ``sweep_chunks`` chunks
+through the cluster-generic profile (``profiles/cluster-local``): wall time, cost per point
+and peak memory; :func:`plot_scaling` draws it.
 """
 
 from __future__ import annotations
 
+import importlib.util
+import math
 import resource
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+import tracemalloc
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +53,22 @@ from scipy.integrate import solve_ivp
 from paperrepro.model.naive import naive_model
 from paperrepro.model.robot import Robot
 
-BENCH_COLUMNS = ["case", "ours_s", "baseline_s", "speedup", "n", "accuracy", "notes"]
+__all__ = ["run_benchmarks", "run_scaling", "plot_scaling", "BENCH_COLUMNS", "SCALING_COLUMNS", "SCALING_SIZES"]
+
+BENCH_COLUMNS = ["case", "ours_s", "baseline_s", "speedup", "n", "accuracy", "notes", "baseline_accuracy"]
+SCALING_COLUMNS = [
+    "gait",
+    "grid",
+    "chunks",
+    "n_points",
+    "points_per_chunk",
+    "wall_s",
+    "per_point_s",
+    "peak_mib",
+    "notes",
+]
+SCALING_SIZES = (256, 1024, 4096, 16384, 65536)
+TARGETS = {"x_gait sweep": 60.0, "y_gait sweep": 200.0, "x_gait single": 10.0}  # speedups vs the careful loop
 
 
 def _naive_sim(f, gait, robot: Robot):
@@ -55,20 +82,6 @@ def _naive_sim(f, gait, robot: Robot):
 
     sol = solve_ivp(rhs, (0, gait.duration), np.zeros(6), method="RK45", rtol=1e-8, atol=1e-10)
     return sol.y[:3, -1]
-
-
-def _fair_sim(model, gait, robot: Robot):
-    params = robot.values()
-
-    def rhs(t, s):
-        p, dp, ddp = gait.at(t)
-        return model._rhs(s.tolist(), [p], [dp], [ddp], params)
-
-    out = np.zeros(8)
-    for t0, t1 in zip(gait.breaks[:-1], gait.breaks[1:]):
-        sol = solve_ivp(rhs, (t0, t1), out, method="LSODA", rtol=1e-10, atol=1e-12)
-        out = sol.y[:, -1]
-    return out[:3]
 
 
 def _timed(fn, *args, repeat: int = 1):
@@ -101,26 +114,74 @@ def _workflow_times(root: Path) -> tuple[float, float, float]:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def run_benchmarks(
-    der, cfg: dict, root: str | Path, naive_points: int = 2, fair_points: int = 16, workflow: bool = True
-) -> pd.DataFrame:
-    """Measure every case of the benchmark table (see module docstring).
+def _careful_module(root: Path):
+    """``benchmarks/careful_loop.py`` of the project (a script beside the package, not part of it)."""
+    path = Path(root) / "benchmarks" / "careful_loop.py"
+    spec = importlib.util.spec_from_file_location("paperrepro_careful_loop", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
-    Returns
-    -------
-    pandas.DataFrame
-        Columns :data:`BENCH_COLUMNS`, one row per case and baseline.
-    """
+
+def _row(case, ours, base, n, acc, notes, base_acc=float("nan")) -> dict:
+    return {
+        "case": case,
+        "ours_s": ours,
+        "baseline_s": base,
+        "speedup": base / ours if ours > 0 else float("nan"),
+        "n": n,
+        "accuracy": acc,
+        "notes": notes,
+        "baseline_accuracy": base_acc,
+    }
+
+
+def _robots(cfg: dict, gait_name: str, mu, nu, d) -> dict:
+    """Batch parameter dict of :func:`batch_net_motion` for identical links and the gait's pads."""
+    link = lambda v: (np.atleast_1d(np.asarray(v, float)),) * 2  # noqa: E731  identical links
+    pads = (-np.atleast_1d(d), np.atleast_1d(d)) if gait_name == "y_gait" else (np.atleast_1d(d),) * 2
+    return {
+        "M": link(cfg["mass"]),
+        "J": link(cfg["inertia"]),
+        "L": link(cfg["half_length"]),
+        "mu": link(mu),
+        "nu": link(nu),
+        "d": pads,
+    }
+
+
+def _kernel_startup() -> tuple[float, float]:
+    """Seconds for a new process to import numba and get the x-gait kernel: empty cache (compile), warm cache."""
+    import os
+
+    code = (
+        "import time; t = time.perf_counter(); from paperrepro.dynamics import kernels; kernels.warm_up(); "
+        "print(time.perf_counter() - t)"
+    )
+    with tempfile.TemporaryDirectory(prefix="paperrepro-numba-") as tmp:
+        env = os.environ | {"NUMBA_CACHE_DIR": tmp}
+        times = [
+            float(
+                subprocess.run(
+                    [sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True
+                ).stdout.split()[-1]
+            )
+            for _ in range(2)
+        ]
+    return times[0], times[1]
+
+
+def _single_rows(der, cfg: dict, careful, naive, naive_derive: float) -> list[dict]:
+    """One simulation per gait: ours vs naive (trajectory) and ours (net motion kernel) vs the careful loop."""
+    from paperrepro.dynamics.batch import batch_net_motion
     from paperrepro.dynamics.simulation import simulate
     from paperrepro.model.numeric import compile_model
     from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from paperrepro.studies.sweeps import batch_model, sweep_chunk, sweep_grid
+    from paperrepro.studies.sweeps import batch_model
 
     rows = []
-    model = compile_model(der)
-    t0 = time.perf_counter()
-    naive = naive_model()
-    naive_derive = time.perf_counter() - t0
+    rhs = careful.careful_rhs(cfg["mass"], cfg["inertia"], cfg["half_length"])
+    bm = batch_model(der, cfg)
     for name, gait, robot in (
         ("y_gait", y_gait_from(cfg), y_gait_robot(cfg)),
         ("x_gait", x_gait_from(cfg), x_gait_robot(cfg)),
@@ -129,128 +190,378 @@ def run_benchmarks(
         engine = compile_model(der, robot)  # the pipeline's engine: specialised to the experiment's robot
         compile_s = time.perf_counter() - t0
         ours_s, df = _timed(simulate, engine, gait, robot, repeat=3)
-        ref = df[["x", "y", "theta"]].iloc[-1].to_numpy()
+        sections = careful.gait_sections(gait)
+        pads = (robot.mu[0], robot.nu[0], robot.d[0], robot.d[1])
+        ref = careful.reference_net_motion(rhs, sections, *pads)
+        traj = df[["x", "y", "theta"]].iloc[-1].to_numpy()
         nv_s, nv = _timed(_naive_sim, naive, gait, robot)
-        fr_s, fr = _timed(_fair_sim, model, gait, robot, repeat=2)
         rows.append(
-            {
-                "case": f"one {name} simulation",
-                "ours_s": ours_s,
-                "baseline_s": nv_s,
-                "speedup": nv_s / ours_s,
-                "n": 1,
-                "accuracy": float(np.max(np.abs(nv - ref))),
-                "notes": f"vs naive (sympy.solve, lambdify no cse, RK45 rtol 1e-8; its derivation {naive_derive:.1f} s not counted)",
-            }
+            _row(
+                f"one {name} simulation",
+                ours_s,
+                nv_s,
+                1,
+                float(np.max(np.abs(traj - ref))),
+                "ours: trajectory every 0.01 s (LSODA 1e-10, specialised RHS, compile "
+                f"{compile_s:.2f} s not counted) vs naive (sympy.solve, lambdify no cse, RK45 rtol 1e-8; "
+                f"its derivation {naive_derive:.1f} s not counted)",
+                float(np.max(np.abs(nv - ref))),
+            )
         )
+        one = _robots(cfg, name, robot.mu[0], robot.nu[0], robot.d[1])
+        args = (bm, gait, one, 1e-10, 1e-12, name == "y_gait", "kernel")
+        batch_net_motion(*args)
+        k_s, k = _timed(batch_net_motion, *args, repeat=5)
+        c_s, c = _timed(careful.careful_net_motion, rhs, sections, *pads, repeat=5)
         rows.append(
-            {
-                "case": f"one {name} simulation",
-                "ours_s": ours_s,
-                "baseline_s": fr_s,
-                "speedup": fr_s / ours_s,
-                "n": 1,
-                "accuracy": float(np.max(np.abs(fr - ref))),
-                "notes": "vs fair (cse'd generated RHS on floats with the parameters as arguments, solve_ivp "
-                f"LSODA rtol 1e-10); ours specialises the RHS to the robot (compile {compile_s:.2f} s, "
-                "not counted, like the fair RHS's)",
-            }
+            _row(
+                f"one {name} net motion",
+                k_s,
+                c_s,
+                1,
+                float(np.max(np.abs(k[:, 0] - ref))),
+                "ours: fixed-step kernel, one point (start-up row below) vs careful loop (fused body-frame "
+                "RHS, LSODA 1e-8)",
+                float(np.max(np.abs(c - ref))),
+            )
         )
+    return rows
+
+
+def _sample(n: int, n_ratio: int, k: int, seed: int = 0) -> list[int]:
+    """``k`` grid points: the 4 corners of the (d/L, nu/mu) grid and ``k - 4`` random ones."""
+    corners = [0, n_ratio - 1, n - n_ratio, n - 1]
+    rest = [i for i in np.random.default_rng(seed).permutation(n) if i not in corners]
+    return corners + [int(i) for i in rest[: max(k - 4, 0)]]
+
+
+def _sweep_rows(der, cfg: dict, careful, naive, naive_points: int, careful_points: int) -> list[dict]:
+    """The sweep over the configured grid, one chunk: ours (kernel, adaptive) vs careful and naive loops."""
+    from paperrepro.setup import x_gait_from, y_gait_from
+    from paperrepro.studies.sweeps import batch_model, sweep_chunk, sweep_grid
+
+    rows = []
     grid_cfg = cfg | {"sweep_chunks": 1}
     grid = sweep_grid(grid_cfg)
     n = len(grid)
-    rng = np.random.default_rng(0)
+    rhs = careful.careful_rhs(cfg["mass"], cfg["inertia"], cfg["half_length"])
+    sample = _sample(n, int(cfg["sweep_n_ratio"]), careful_points)
+    batch_model(der, grid_cfg)  # compiled outside the timing, like the loops' generated code
     for name in ("y_gait", "x_gait"):
-        gait = y_gait_from(cfg) if name == "y_gait" else x_gait_from(cfg)
-        batch_model(der, grid_cfg)  # compile outside the timing (sweep_chunk reuses it), like the per-point model
-        ours_s, res = _timed(sweep_chunk, der, grid_cfg, name, 0)
-        corners = [0, int(cfg["sweep_n_ratio"]) - 1, n - int(cfg["sweep_n_ratio"]), n - 1]
-        sample = list(dict.fromkeys(corners + list(rng.choice(n, size=max(fair_points - 4, 0), replace=False))))
-        errs = []
-
-        def robot_of(i, name=name):
-            g = grid.iloc[i]
-            d1 = -g.d if name == "y_gait" else g.d
-            return Robot.two_link(
-                M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"], mu=g.mu, nu=g.nu, d1=d1, d2=g.d
-            )
-
+        sections = careful.gait_sections((y_gait_from if name == "y_gait" else x_gait_from)(cfg))
+        sweep_chunk(der, grid_cfg, name, 0, method="kernel")  # warm
+        ours_s, res = _timed(sweep_chunk, der, grid_cfg, name, 0, "kernel", repeat=3)
+        ad_s, ad = _timed(sweep_chunk, der, grid_cfg, name, 0, "adaptive")
+        pts = [(g.mu, g.nu, -g.d if name == "y_gait" else g.d, g.d) for g in grid.iloc[sample].itertuples()]
+        refs = np.array([careful.reference_net_motion(rhs, sections, *p) for p in pts])
         t0 = time.perf_counter()
-        for i in sample:
-            fr = _fair_sim(model, gait, robot_of(i))
-            errs.append(np.max(np.abs(fr - res[["x", "y", "theta"]].iloc[i].to_numpy())))
-        fair_s = (time.perf_counter() - t0) / len(sample) * n
+        loop = np.array([careful.careful_net_motion(rhs, sections, *p) for p in pts])
+        careful_s = (time.perf_counter() - t0) / len(pts) * n
         t0 = time.perf_counter()
         for i in sample[:naive_points]:
-            _naive_sim(naive, gait, robot_of(i))
+            g = grid.iloc[i]
+            _naive_sim(
+                naive,
+                (y_gait_from if name == "y_gait" else x_gait_from)(cfg),
+                Robot.two_link(
+                    M=cfg["mass"],
+                    J=cfg["inertia"],
+                    L=cfg["half_length"],
+                    mu=g.mu,
+                    nu=g.nu,
+                    d1=-g.d if name == "y_gait" else g.d,
+                    d2=g.d,
+                ),
+            )
         naive_s = (time.perf_counter() - t0) / naive_points * n
+        err = lambda df, refs=refs: float(np.max(np.abs(df[["x", "y", "theta"]].to_numpy()[sample] - refs)))  # noqa: E731
+        loop_err = float(np.max(np.abs(loop - refs)))
+        case = f"{n}-point {name} sweep"
         rows.append(
-            {
-                "case": f"{n}-point {name} sweep",
-                "ours_s": ours_s,
-                "baseline_s": naive_s,
-                "speedup": naive_s / ours_s,
-                "n": n,
-                "accuracy": float("nan"),
-                "notes": f"vs naive loop, timed on {naive_points} points (incl. corners) and scaled to {n}",
-            }
+            _row(
+                case,
+                ours_s,
+                careful_s,
+                n,
+                err(res),
+                f"vs careful loop, timed on {len(pts)} points "
+                f"(4 corners + random) and scaled to {n}; ours: numba kernel, one chunk",
+                loop_err,
+            )
         )
         rows.append(
-            {
-                "case": f"{n}-point {name} sweep",
-                "ours_s": ours_s,
-                "baseline_s": fair_s,
-                "speedup": fair_s / ours_s,
-                "n": n,
-                "accuracy": float(max(errs)),
-                "notes": f"vs fair loop, timed on {len(sample)} points (4 corners + random) and scaled; "
-                "accuracy = max |net motion - fair loop| on those points",
-            }
+            _row(
+                case,
+                ours_s,
+                naive_s,
+                n,
+                err(res),
+                f"vs naive loop, timed on {naive_points} points (incl. corners) and scaled to {n}",
+            )
         )
+        rows.append(
+            _row(
+                f"{case} (adaptive numpy, no numba)",
+                ad_s,
+                careful_s,
+                n,
+                err(ad),
+                "ours without numba: batched Dormand-Prince 5(4), sweep_rtol, vs careful loop",
+                loop_err,
+            )
+        )
+    return rows
+
+
+def run_benchmarks(
+    der, cfg: dict, root: str | Path, naive_points: int = 2, careful_points: int = 16, workflow: bool = True
+) -> pd.DataFrame:
+    """Measure every case of the benchmark table (see module docstring).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`BENCH_COLUMNS`, one row per case and baseline.
+    """
+    from paperrepro.dynamics import kernels
+
+    careful = _careful_module(Path(root))
+    cold, warm = _kernel_startup()
+    kernels.warm_up()
+    t0 = time.perf_counter()
+    naive = naive_model()
+    naive_derive = time.perf_counter() - t0
+    rows = _single_rows(der, cfg, careful, naive, naive_derive)
+    rows += _sweep_rows(der, cfg, careful, naive, naive_points, careful_points)
+    nan = float("nan")
+    rows.append(
+        _row(
+            "numba kernel start-up (new process)",
+            warm,
+            cold,
+            1,
+            nan,
+            "ours_s: import numba and load the cached x-gait kernel (every sweep job pays it); baseline_s: "
+            "the same with an empty cache (compile once per machine)",
+        )
+    )
     if workflow:
-        cold, noop, peak = _workflow_times(Path(root))
+        cold_wf, noop, peak = _workflow_times(Path(root))
         rows.append(
-            {
-                "case": "cold full reproduce",
-                "ours_s": cold,
-                "baseline_s": float("nan"),
-                "speedup": float("nan"),
-                "n": 1,
-                "accuracy": float("nan"),
-                "notes": "fresh copy, after install, every figure and the report; target <= 60 s",
-            }
+            _row(
+                "cold full reproduce",
+                cold_wf,
+                nan,
+                1,
+                nan,
+                "fresh copy, after install, every figure and the report; target <= 40 s",
+            )
         )
+        rows.append(_row("no-op rerun", noop, nan, 1, nan, "target <= 2 s"))
         rows.append(
-            {
-                "case": "no-op rerun",
-                "ours_s": noop,
-                "baseline_s": float("nan"),
-                "speedup": float("nan"),
-                "n": 1,
-                "accuracy": float("nan"),
-                "notes": "target <= 5 s",
-            }
-        )
-        rows.append(
-            {
-                "case": "peak memory (MiB)",
-                "ours_s": peak,
-                "baseline_s": float("nan"),
-                "speedup": float("nan"),
-                "n": 1,
-                "accuracy": float("nan"),
-                "notes": "max RSS of any workflow job (the value is MiB, not s); target <= 2048",
-            }
+            _row(
+                "peak memory (MiB)",
+                peak,
+                nan,
+                1,
+                nan,
+                "max RSS of any workflow job (the value is MiB, not s); target <= 2048",
+            )
         )
     rows.append(
-        {
-            "case": "peak memory of the benchmark process (MiB)",
-            "ours_s": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-            "baseline_s": float("nan"),
-            "speedup": float("nan"),
-            "n": 1,
-            "accuracy": float("nan"),
-            "notes": "value is MiB",
-        }
+        _row(
+            "peak memory of the benchmark process (MiB)",
+            resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            nan,
+            1,
+            nan,
+            "value is MiB",
+        )
     )
     return pd.DataFrame(rows, columns=BENCH_COLUMNS)
+
+
+def target_notes(table: pd.DataFrame) -> list[str]:
+    """Closing notes: each speed target of issue 15 against the careful loop, met or not, with the numbers."""
+    out = []
+    for key, want in TARGETS.items():
+        gait, kind = key.split()
+        pat = f"-point {gait} sweep" if kind == "sweep" else f"one {gait} net motion"
+        rows = table[table.case.str.endswith(pat) & table.notes.str.contains("careful")]
+        if rows.empty:
+            continue
+        r = rows.iloc[0]
+        ok = r.speedup >= want and r.accuracy <= 1e-6
+        out.append(
+            f"{'met' if ok else 'NOT met'}: {r.case} {r.speedup:.0f}x the careful loop (target {want:.0f}x; "
+            f"ours {r.ours_s:.4f} s vs {r.baseline_s:.3f} s), accuracy {r.accuracy:.1e} (target 1e-6)"
+        )
+    return out
+
+
+def _in_process_rows(der, cfg: dict, sizes, slope_grid: dict) -> list[dict]:
+    """One chunk in this process: wall time and peak traced memory (numpy and Python allocations) per sweep.
+
+    The x-gait is timed with tracing on (its kernel allocates a few arrays per call, so tracing costs
+    nothing measurable); the y-gait (numpy, many small arrays) is timed untraced and traced separately.
+    """
+    from paperrepro.studies.sweeps import sweep_chunk
+
+    configs = [("2-D", cfg | {"sweep_n_dL": math.isqrt(n), "sweep_n_ratio": math.isqrt(n)}) for n in sizes]
+    configs.append(("3-D", cfg | slope_grid))
+    for gait in ("y_gait", "x_gait"):  # warm: batch model, vectorised coefficients, kernel
+        sweep_chunk(der, cfg | {"sweep_n_dL": 2, "sweep_n_ratio": 2, "sweep_chunks": 1}, gait, 0, method="kernel")
+    rows = []
+    for grid, c in configs:
+        c = c | {"sweep_chunks": 1}
+        n = int(c["sweep_n_dL"]) * int(c["sweep_n_ratio"]) * int(c.get("sweep_n_slope", 1))
+        for gait in ("y_gait", "x_gait"):
+            if gait == "y_gait":
+                t0 = time.perf_counter()
+                sweep_chunk(der, c, gait, 0, method="kernel")
+                wall = time.perf_counter() - t0
+            tracemalloc.start()
+            t0 = time.perf_counter()
+            sweep_chunk(der, c, gait, 0, method="kernel")
+            if gait == "x_gait":
+                wall = time.perf_counter() - t0
+            peak = tracemalloc.get_traced_memory()[1] / 2**20
+            tracemalloc.stop()
+            rows.append(
+                {
+                    "gait": gait,
+                    "grid": grid,
+                    "chunks": 1,
+                    "n_points": n,
+                    "points_per_chunk": n,
+                    "wall_s": wall,
+                    "per_point_s": wall / n,
+                    "peak_mib": peak,
+                    "notes": "in process, warm kernel; peak = traced allocations",
+                }
+            )
+    return rows
+
+
+def _snakemake(cwd: Path, args: list) -> None:
+    """Run snakemake in ``cwd`` (targets and options in ``args``); raise with its stderr's tail on failure."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "snakemake"] + args + ["--quiet", "progress"], cwd=cwd, capture_output=True, text=True
+    )
+    if proc.returncode != 0:
+        raise RuntimeError(f"snakemake {' '.join(args)} failed:\n{proc.stderr[-3000:]}")
+
+
+def _chunked_rows(root: Path, cfg: dict, sizes) -> list[dict]:
+    """``sweep_chunks`` chunk jobs through the cluster-generic profile (each job a new process), per size.
+
+    Wall time of the whole invocation (both gaits, including job start-up); per-chunk time and peak RSS from
+    Snakemake's ``benchmark:`` files of the chunk jobs.
+    """
+    tmp = Path(tempfile.mkdtemp(prefix="paperrepro-scaling-"))
+    rows = []
+    try:
+        for name in ("Snakefile", "workflow", "config", "profiles"):
+            (shutil.copytree if (root / name).is_dir() else shutil.copy)(root / name, tmp / name)
+        _snakemake(tmp, ["results/symbolic/upm_n2.pkl", "--cores", "2"])
+        runs = {n: (f"scaling{n}", math.isqrt(n), max(int(cfg["sweep_chunks"]), n // 16384)) for n in sizes}
+        for run, side, chunks in runs.values():  # one invocation per size; its jobs overlap within it
+            over = {"run": run, "sweep_n_dL": side, "sweep_n_ratio": side, "sweep_chunks": chunks}
+            targets = [f"results/{run}/sweep/{g}.csv" for g in ("y_gait", "x_gait")]
+            t1 = time.perf_counter()
+            _snakemake(
+                tmp,
+                targets + ["--profile", "profiles/cluster-local", "--config"] + [f"{k}={v}" for k, v in over.items()],
+            )
+            wall = time.perf_counter() - t1
+            for gait in ("y_gait", "x_gait"):
+                bench = [
+                    pd.read_csv(tmp / f"logs/{run}/bench/sweep_chunk_{gait}_{k}.tsv", sep="\t") for k in range(chunks)
+                ]
+                n = side * side
+                rows.append(
+                    {
+                        "gait": gait,
+                        "grid": "2-D",
+                        "chunks": chunks,
+                        "n_points": n,
+                        "points_per_chunk": -(-n // chunks),
+                        "wall_s": wall,
+                        "per_point_s": sum(float(b.s.iloc[0]) for b in bench) / n,
+                        "peak_mib": max(float(b.max_rss.iloc[0]) for b in bench),
+                        "notes": "cluster-local profile, every job a new process; wall_s = the invocation "
+                        "(both gaits, job start-up and scheduler latency included); per_point_s = "
+                        "summed chunk-job time / n; peak = max RSS of a chunk job",
+                    }
+                )
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return rows
+
+
+def run_scaling(der, cfg: dict, root: str | Path, sizes=SCALING_SIZES, chunked: bool = True) -> pd.DataFrame:
+    """The scaling benchmark: the sweep at each size of ``sizes`` (square d/L x nu/mu grids) and a 3-D grid.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`SCALING_COLUMNS`: one chunk in process (and the 3-D grid d/L x nu/mu x slope,
+        32 x 32 x 4 with ``s`` in [3, 7] 1/s), and, with ``chunked``, ``sweep_chunks`` chunk jobs
+        (at least one per 16,384 points) through ``profiles/cluster-local``.
+    """
+    from paperrepro.dynamics import kernels
+
+    kernels.warm_up()
+    slope_grid = {
+        "sweep_n_dL": 32,
+        "sweep_n_ratio": 32,
+        "sweep_n_slope": 4,
+        "sweep_slope_min": 3.0,
+        "sweep_slope_max": 7.0,
+    }
+    rows = _in_process_rows(der, cfg, sizes, slope_grid)
+    if chunked:
+        rows += _chunked_rows(Path(root), cfg, sizes)
+    return pd.DataFrame(rows, columns=SCALING_COLUMNS)
+
+
+def plot_scaling(table: pd.DataFrame):
+    """Figure of the scaling benchmark: cost per point and peak memory against the sweep size.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        :func:`run_scaling`'s table (``scaling.csv``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Left: seconds per point (log-log; flat = linear cost); right: peak memory (MiB) against
+        points per chunk.  One line per gait and chunking; the 3-D grid as separate markers.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
+    ax_t, ax_m = fig.subplots(1, 2)
+    two = table[table.grid == "2-D"]
+    for (gait, many), part in two.groupby(["gait", two.chunks > 1]):
+        part = part.sort_values("n_points")
+        label = f"{gait}, {'chunk jobs (cluster-local)' if many else 'one chunk'}"
+        style = "--" if many else "-"
+        ax_t.plot(part.n_points, part.per_point_s, style, marker="o", label=label)
+        ax_m.plot(part.points_per_chunk, part.peak_mib, style, marker="o", label=label)
+    for gait, part in table[table.grid == "3-D"].groupby("gait"):
+        ax_t.plot(part.n_points, part.per_point_s, "s", label=f"{gait}, 3-D grid (d/L x nu/mu x s)")
+        ax_m.plot(part.points_per_chunk, part.peak_mib, "s", label=f"{gait}, 3-D grid")
+    ax_t.set(
+        xscale="log",
+        yscale="log",
+        xlabel="grid points N",
+        ylabel="seconds per point",
+        title="cost per point (flat = linear in N)",
+    )
+    ax_m.set(
+        xscale="log", yscale="log", xlabel="points per chunk", ylabel="peak memory (MiB)", title="memory per chunk"
+    )
+    ax_t.legend(fontsize=7)
+    return fig

@@ -1,4 +1,4 @@
-"""Compiled fixed-step kernels for batched net motion (sweeps), with numba.
+"""Fixed-step kernels for batched net motion (sweeps): numba for the x-gait, numpy for the y-gait reduction.
 
 Method
 ------
@@ -6,63 +6,89 @@ Method
   gait's breakpoints is cut into equal steps of the 12-stage, order-8
   Dormand-Prince method (DOP853's tableau, used as a fixed-step method).  No
   step straddles a breakpoint, where the clamped logistic of Eq. 17 jumps by
-  ~3.7e-6.
+  ~3.7e-6; stage times at a section's ends see the one-sided limit inside it.
 * **Shared input, precomputed coefficients.** In an active section all
   parameter sets see the same ``phi(t)``, so Eq. 16's coefficients at every
   stage time are tabulated once per batch as ``C(phi(t)) @ B`` (the exact
-  factorisation of :class:`paperrepro.batch.BatchModel`, in a basis ``B`` of
-  the batch's monomials ``m(mu, nu, d) = B w``); a stage then costs one
-  ``12 x r`` contraction with the point's weights ``w`` (``r <= 9``, 4 for a
-  sweep at fixed ``mu``).
-* **Locked sections** (``phi`` constant): the coefficients are constant, so
-  each point takes its own step count there, ``h rho <= 4`` with ``rho`` a
-  bound (Frobenius norm) on the drift's spectral radius (inside the order-8
-  method's stability and accuracy region) and at most :data:`LOCKED_STEP` s.
-  For the y-gait's linear scalar reduction (Eq. 25) the locked section is
-  solved in closed form (``xi_y`` decays exponentially).  The x-gait's body
-  dynamics keep the transport term ``omega (xi_y, -xi_x)`` in locked
-  sections, which is not linear, so they are integrated.
-* **Active sections** take ``max(len/(ACTIVE_STEP * tau), len rho_max / 4)``
-  steps shared by the batch (``tau`` the step's transition time,
-  :attr:`paperrepro.gaits.Step.time_scale`).
+  factorisation of :class:`paperrepro.dynamics.batch.BatchModel`, in a basis
+  ``B`` of the batch's monomials ``m(mu, nu, d) = B w``, :func:`weights`); a
+  stage then costs one ``12 x r`` contraction with the point's weights ``w``
+  (``r <= 9``; 4 for a sweep at fixed ``mu``).  Active sections that repeat
+  (the x-gait has each of its four transitions twice) share one table.
+* **Per-point step counts.** ``rho`` = Frobenius norm of ``A_D`` (a bound on
+  the drift's spectral radius, 1/s).  Locked sections (``phi`` constant,
+  constant coefficients) take ``max(T / LOCKED_STEP, T rho / STABLE_HRHO)``
+  steps for each point; active sections ``max(MIN_ACTIVE_STEPS, T / (ACTIVE_STEP
+  tau), T rho_max / STABLE_HRHO)`` (``tau``: the step's transition time,
+  :attr:`paperrepro.dynamics.gaits.Step.time_scale``), rounded up to a ladder
+  so that points of similar stiffness share a table.  ``h rho <= 3`` stays
+  well inside the order-8 method's real stability interval (~6.3).
+* **Exact structure.** The y-gait's reduction (Eq. 25) is a linear scalar
+  ODE: its locked sections are solved in closed form (``xi_y`` decays
+  exponentially).  The x-gait's body dynamics keep the transport term
+  ``omega (xi_y, -xi_x)`` in locked sections, which is not linear, so those
+  are integrated too (with constant coefficients).
 
-Accuracy: ~1e-9 in the net motion against DOP853 at ``rtol = 1e-11`` over the
-paper's sweep grid (``tests/test_kernels.py`` checks 1e-7 against the
-project's LSODA reference).
+Accuracy (net motion, the paper's 32 x 32 grid, against DOP853 at ``rtol =
+1e-11`` on an independent right-hand side): x-gait 4e-8, y-gait 1.3e-8;
+``tests/test_kernels.py`` checks 1e-7 against the project's LSODA reference.
 
-Numba is optional: :data:`HAVE_NUMBA` says whether the kernels are compiled
-(``cache=True``: compiled once per machine and reused by every job's
-process); without it :func:`paperrepro.batch.batch_net_motion` falls back to
-its adaptive numpy integrator.
+Numba is optional: :data:`HAVE_NUMBA` says whether the x-gait kernel can be
+compiled (``cache=True``: compiled once per machine, about 5-10 s, then loaded
+from the cache by every job's process, about 1-3 s with numba's import); without
+it :func:`paperrepro.dynamics.batch.batch_net_motion` falls back to its adaptive
+numpy integrator.  The y-gait reduction is plain numpy (a linear scalar ODE needs
+only a few array operations per stage) and never imports numba.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import math
 
 import numpy as np
 
-try:  # numba is optional: without it the batched sweep uses the adaptive numpy integrator
-    from numba import njit
-
-    HAVE_NUMBA = True
-except ImportError:  # pragma: no cover - exercised on machines without numba
-    HAVE_NUMBA = False
-
-    def njit(*args, **kwargs):
-        """Identity decorator when numba is absent (the kernels then run as slow Python)."""
-        if args and callable(args[0]):
-            return args[0]
-        return lambda f: f
+HAVE_NUMBA = importlib.util.find_spec("numba") is not None  # optional: without it sweeps use the adaptive integrator
+_COMPILED: dict = {}
 
 
-__all__ = ["HAVE_NUMBA", "ACTIVE_STEP", "LOCKED_STEP", "STABLE_HRHO", "tableau", "sections", "weights",
-           "x_net_motion", "y_net_motion", "warm_up"]
+def _kernel():
+    """The numba-compiled x-gait kernel (``cache=True``), compiled or loaded from the cache on first use.
 
-ACTIVE_STEP = 0.4  # active-section step in units of the step's transition time tau (1/s for the logistic)
+    numba is imported here, not with the module, so code that needs only the y-gait
+    reduction (plain numpy) never pays numba's start-up (~1 s).
+    """
+    if "x" not in _COMPILED:
+        from numba import njit
+
+        g = globals()
+        for name in ("_x_rates", "_contract"):  # callees first: the kernel resolves them as compiled globals
+            g[name] = njit(cache=True)(g[name])
+        _COMPILED["x"] = njit(cache=True)(_x_kernel)
+    return _COMPILED["x"]
+
+
+__all__ = [
+    "HAVE_NUMBA",
+    "ACTIVE_STEP",
+    "Y_ACTIVE_STEP",
+    "LOCKED_STEP",
+    "STABLE_HRHO",
+    "tableau",
+    "sections",
+    "weights",
+    "x_net_motion",
+    "y_net_motion",
+    "warm_up",
+]
+
+ACTIVE_STEP = 0.8  # active-section step of the x-gait kernel, in units of the transition time tau (1/s: logistic)
+MIN_ACTIVE_STEPS = 32  # per active section: the quintic reading's tau is (b - a)/5, too coarse a step alone
+Y_MIN_ACTIVE_STEPS = 20
+Y_ACTIVE_STEP = 1.0  # the same for the linear y-gait reduction (its error is ~1000x smaller at equal steps)
 LOCKED_STEP = 1.0  # s: largest step in a locked section
-STABLE_HRHO = 4.0  # h * rho bound: inside DOP853's real stability interval (~6.3), damping like exp(h lambda)
+STABLE_HRHO = 3.0  # h * rho bound: well inside DOP853's real stability interval (~6.3), damping like exp(h lambda)
 
 
 def tableau():
@@ -95,7 +121,6 @@ def weights(mono: np.ndarray, rtol: float = 1e-13) -> tuple[np.ndarray, np.ndarr
     return np.ascontiguousarray(u[:, :r]), np.ascontiguousarray(s[:r, None] * vt[:r])
 
 
-@njit(cache=True)
 def _x_rates(y, D, F, out):
     """Body-frame fiber equations: ``g_dot = R(theta) xi``, ``xi_dot = D xi + F + omega (xi_y, -xi_x, 0)``."""
     c = math.cos(y[2])
@@ -109,7 +134,6 @@ def _x_rates(y, D, F, out):
     out[5] = D[6] * u + D[7] * v + D[8] * w + F[2]
 
 
-@njit(cache=True)
 def _contract(tab, w, p, out):
     """``out[row] = sum_q tab[row, q] w[q, p]``: one point's coefficients from a table row block."""
     for row in range(tab.shape[0]):
@@ -119,7 +143,6 @@ def _contract(tab, w, p, out):
         out[row] = acc
 
 
-@njit(cache=True)
 def _x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A, b, c, out):
     """Net motion of every point (fixed-step DOP853 tableau; see the module docstring for the layout).
 
@@ -161,49 +184,37 @@ def _x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A,
         out[2, p] = y[2]
 
 
-@njit(cache=True)
-def _y_kernel(locked, index, lengths, n_active, tab, lock_tab, w, A, b, out):
-    """y-gait reduction ``y' = xi``, ``xi' = gamma xi + f`` (Eq. 25): closed form when locked, DOP853 steps else.
+def _y_steps(locked, index, lengths, n_active, tab, lock_tab, w, A, b):
+    """y-gait reduction ``y' = xi``, ``xi' = gamma xi + f`` (Eq. 25), vectorised over the batch with numpy.
 
-    ``tab`` (n_active_sections, n_active, n_stages, 2, r) rows ``(gamma, f)``; ``lock_tab`` (n_locked, r).
+    Closed form in locked sections; fixed DOP853-tableau steps in active ones.  ``tab``
+    (n_active_sections, n_active, n_stages, 2, r) rows ``(gamma, f)``; ``lock_tab`` (n_locked, r).
+    Plain numpy (a linear scalar ODE: a few array operations per stage), so no compile or numba start-up.
     """
+    n = w.shape[1]
     ns = A.shape[0]
-    k = np.empty((ns, 2))
-    for p in range(w.shape[1]):
-        y = 0.0
-        xi = 0.0
-        for sec in range(locked.shape[0]):
-            j = index[sec]
-            T = lengths[sec]
-            if locked[sec]:
-                a = 0.0
-                for q in range(w.shape[0]):
-                    a += lock_tab[j, q] * w[q, p]
-                if abs(a * T) > 1e-12:
-                    growth = math.expm1(a * T)
-                    y += xi * growth / a
-                    xi *= 1.0 + growth
-                else:
-                    y += xi * T
-                continue
-            h = T / n_active
-            for step in range(n_active):
-                for i in range(ns):
-                    yi, xii = y, xi
-                    for q in range(i):
-                        yi += h * A[i, q] * k[q, 0]
-                        xii += h * A[i, q] * k[q, 1]
-                    g = 0.0
-                    f = 0.0
-                    for q in range(w.shape[0]):
-                        g += tab[j, step, i, 0, q] * w[q, p]
-                        f += tab[j, step, i, 1, q] * w[q, p]
-                    k[i, 0] = xii
-                    k[i, 1] = g * xii + f
-                for q in range(ns):
-                    y += h * b[q] * k[q, 0]
-                    xi += h * b[q] * k[q, 1]
-        out[p] = y
+    y, xi = np.zeros(n), np.zeros(n)
+    X = np.empty((ns, n))  # stage values of xi (the stage derivatives of y)
+    D = np.empty((ns, n))  # stage derivatives of xi
+    for sec in range(len(locked)):
+        T, j = lengths[sec], index[sec]
+        if locked[sec]:
+            a = lock_tab[j] @ w
+            aT = a * T
+            growth = np.expm1(aT)
+            small = np.abs(aT) <= 1e-12
+            y += xi * np.where(small, T, growth / np.where(small, 1.0, a))
+            xi *= 1.0 + growth
+            continue
+        h = T / n_active
+        for step in range(n_active):
+            G = tab[j, step] @ w  # (n_stages, 2, n)
+            for i in range(ns):
+                X[i] = xi + h * (A[i, :i] @ D[:i]) if i else xi
+                D[i] = G[i, 0] * X[i] + G[i, 1]
+            y += h * (b @ X)
+            xi += h * (b @ D)
+    return y
 
 
 def _layout(secs):
@@ -215,15 +226,15 @@ def _layout(secs):
     return locked, index, lengths
 
 
-def _active_steps(secs, rho) -> np.ndarray:
-    """Steps per active section for each point: accuracy (``ACTIVE_STEP tau``) or stability (``h rho <= 4``).
+def _active_steps(secs, rho, active_step: float = ACTIVE_STEP, min_steps: int = MIN_ACTIVE_STEPS) -> np.ndarray:
+    """Steps per active section for each point: accuracy (``active_step tau``, ``min_steps``) or stability.
 
     Rounded up to a ladder (1, 1.5, 2, 3, 4, ... times the accuracy count) so that few tables are needed.
     """
     active = [(t1 - t0, min(st.time_scale for st in seg.steps)) for t0, t1, seg, is_locked in secs if not is_locked]
     if not active:
         return np.ones(np.shape(rho), dtype=np.int64)
-    base = max(math.ceil(length / (ACTIVE_STEP * tau)) for length, tau in active)
+    base = max(max(math.ceil(length / (active_step * tau)), min_steps) for length, tau in active)
     need = max(length for length, _ in active) * np.asarray(rho) / STABLE_HRHO
     ladder = base * np.array([1, 1.5, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64])
     k = np.searchsorted(ladder, need)  # the first rung >= need
@@ -247,8 +258,12 @@ def _stage_inputs(secs, n_active: int, c: np.ndarray):
             index.append(-1)
             continue
         shift = seg.steps[0].shift
-        key = (round(t0 - shift, 9), round(t1 - shift, 9), round(seg.offset, 12),
-               tuple(dataclasses.replace(st, shift=round(st.shift - shift, 9)) for st in seg.steps))
+        key = (
+            round(t0 - shift, 9),
+            round(t1 - shift, 9),
+            round(seg.offset, 12),
+            tuple(dataclasses.replace(st, shift=round(st.shift - shift, 9)) for st in seg.steps),
+        )
         if key not in keys:
             keys[key] = len(inputs)
             h = (t1 - t0) / n_active
@@ -280,21 +295,34 @@ def x_net_motion(bm, gait, mono: np.ndarray) -> np.ndarray:
     secs = sections(gait)
     locked, index, lengths = _layout(secs)
     lock_phi = np.array([seg.offset for _, _, seg, is_locked in secs if is_locked])
-    rho = bm.drift_norm(np.concatenate([lock_phi, np.linspace(*_phi_range(secs), 9)]), mono)  # (n_phi, n)
+    phis = np.concatenate([lock_phi, np.linspace(*_phi_range(secs), 9)])
+    static = bm.kernel_rows(phis, 0 * phis, 0 * phis, basis)  # (n_phi, 12, r): locked coefficients
+    rho = np.array([np.sqrt(((rows[:9] @ w) ** 2).sum(axis=0)) for rows in static])  # |A_D|_F: (n_phi, n)
     lock_len = lengths[locked][:, None]
     lock_steps = np.maximum(np.ceil(lock_len / LOCKED_STEP), np.ceil(lock_len * rho[: len(lock_phi)] / STABLE_HRHO))
     lock_steps = np.ascontiguousarray(lock_steps.astype(np.int64))
-    zero = np.zeros_like(lock_phi)
-    lock_tab = bm.kernel_rows(lock_phi, zero, zero, basis)
-    levels = _active_steps(secs, rho[len(lock_phi):].max(axis=0, initial=0.0))
+    lock_tab = np.ascontiguousarray(static[: len(lock_phi)])
+    levels = _active_steps(secs, rho[len(lock_phi) :].max(axis=0, initial=0.0))
     out = np.empty((3, w.shape[1]))
     for n_active in np.unique(levels):
         sel = np.flatnonzero(levels == n_active)
         (phi, dphi, ddphi), act = _stage_inputs(secs, int(n_active), c)
         tab = bm.kernel_rows(phi, dphi, ddphi, basis) if phi.size else np.zeros((1, 1, 1, 12, 1))
         sub = np.empty((3, len(sel)))
-        _x_kernel(locked, np.where(locked, index, act), lengths, int(n_active), tab, lock_tab,
-                  np.ascontiguousarray(lock_steps[:, sel]), np.ascontiguousarray(w[:, sel]), A, b, c, sub)
+        _kernel()(
+            locked,
+            np.where(locked, index, act),
+            lengths,
+            int(n_active),
+            tab,
+            lock_tab,
+            np.ascontiguousarray(lock_steps[:, sel]),
+            np.ascontiguousarray(w[:, sel]),
+            A,
+            b,
+            c,
+            sub,
+        )
         out[:, sel] = sub
     return out
 
@@ -309,33 +337,50 @@ def y_net_motion(bm, gait, mono: np.ndarray) -> np.ndarray:
     grid = np.linspace(*_phi_range(secs), 9)
     rho = np.abs(bm.y_rows(grid, 0 * grid, 0 * grid, basis)[..., 0, :] @ w).max(axis=0, initial=0.0)
     lock_tab = np.ascontiguousarray(bm.y_rows(lock_phi, 0 * lock_phi, 0 * lock_phi, basis)[..., 0, :])
-    levels = _active_steps(secs, rho)
+    levels = _active_steps(secs, rho, Y_ACTIVE_STEP, Y_MIN_ACTIVE_STEPS)
     out = np.empty(w.shape[1])
     for n_active in np.unique(levels):
         sel = np.flatnonzero(levels == n_active)
         (phi, dphi, ddphi), act = _stage_inputs(secs, int(n_active), c)
         tab = bm.y_rows(phi, dphi, ddphi, basis) if phi.size else np.zeros((1, 1, 1, 2, 1))
-        sub = np.empty(len(sel))
-        _y_kernel(locked, np.where(locked, index, act), lengths, int(n_active), tab, lock_tab,
-                  np.ascontiguousarray(w[:, sel]), A, b, sub)
-        out[sel] = sub
+        out[sel] = _y_steps(
+            locked,
+            np.where(locked, index, act),
+            lengths,
+            int(n_active),
+            tab,
+            lock_tab,
+            np.ascontiguousarray(w[:, sel]),
+            A,
+            b,
+        )
     return out
 
 
 def _phi_range(secs) -> tuple[float, float]:
     """Smallest and largest ``phi`` (rad) over the sections (locked values and each active step's ends)."""
     vals = []
-    for t0, t1, seg, _ in secs:
+    for *_, seg, _locked in secs:
         vals.append(seg.offset)
         vals.extend(seg.offset + st.sign * v for st in seg.steps for v in (st.A, st.B))
     return min(vals), max(vals)
 
 
 def warm_up() -> None:
-    """Compile (or load from numba's cache) both kernels on a one-step problem."""
+    """Compile (or load from numba's cache) the x-gait kernel on a one-step problem."""
     A, b, c = tableau()
-    w = np.ones((1, 1))
     flags, idx, lens = np.array([False]), np.zeros(1, np.int64), np.ones(1)
-    _x_kernel(flags, idx, lens, 1, np.zeros((1, 1, len(c), 12, 1)), np.zeros((0, 12, 1)), np.zeros((0, 1), np.int64),
-              w, A, b, c, np.empty((3, 1)))
-    _y_kernel(flags, idx, lens, 1, np.zeros((1, 1, len(c), 2, 1)), np.zeros((0, 1)), w, A, b, np.empty(1))
+    _kernel()(
+        flags,
+        idx,
+        lens,
+        1,
+        np.zeros((1, 1, len(c), 12, 1)),
+        np.zeros((0, 12, 1)),
+        np.zeros((0, 1), np.int64),
+        np.ones((1, 1)),
+        A,
+        b,
+        c,
+        np.empty((3, 1)),
+    )
