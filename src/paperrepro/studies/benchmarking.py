@@ -561,7 +561,11 @@ def plot_scaling(table: pd.DataFrame):
         title="cost per point (flat = linear in N)",
     )
     ax_m.set(
-        xscale="log", yscale="log", xlabel="points per chunk", ylabel="peak memory (MiB)", title="memory per chunk"
+        xscale="log",
+        yscale="log",
+        xlabel="points per chunk",
+        ylabel="peak MiB: traced (one chunk), job RSS (jobs)",
+        title="memory per chunk",
     )
     ax_t.legend(fontsize=7)
     return fig

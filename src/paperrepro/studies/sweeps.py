@@ -8,7 +8,7 @@ axis, the logistic slope ``s`` of Eq. 17 linear in ``[sweep_slope_min, sweep_slo
 split into ``sweep_chunks`` chunks sorted by a stiffness proxy ``nu (1 + (d/L)^2)``,
 so each chunk's members need similar step counts; each chunk is a Snakemake job (cores
 or cluster nodes).  A chunk is integrated by :func:`paperrepro.dynamics.batch.batch_net_motion`
-(numba kernels when available, about 0.7 ms per x-gait point and 20 us per y-gait point
+(numba kernels when available, about 0.9 ms per x-gait point and 40 us per y-gait point
 on one core here); :func:`estimate_sweep_seconds` predicts a sweep's time from the
 measured per-point cost.
 """
@@ -125,8 +125,10 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int, method: str = "auto"
 
 # Seconds per point on one core of the development machine (2 shared cores), numba kernels, paper gaits;
 # `python benchmarks/run_benchmarks.py` measures them again (scaling.csv), and that table is preferred.
-PER_POINT_SECONDS = {"x_gait": 7e-4, "y_gait": 2e-5}
-JOB_STARTUP_SECONDS = 4.0  # one chunk job: process, imports, derivation load, batch model, kernel cache
+PER_POINT_SECONDS = {"x_gait": 9e-4, "y_gait": 4e-5}
+# one chunk job: process, snakemake job start, imports, derivation load, batch model, numba's start-up
+# (5-10 s on a quiet 2-core machine, up to ~30 s when 8 processes share it)
+JOB_STARTUP_SECONDS = 10.0
 
 
 def estimate_sweep_seconds(
