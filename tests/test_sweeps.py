@@ -30,7 +30,7 @@ def test_3d_chunk_equals_2d_sweeps_at_each_slope(der2, paper_cfg, gait):
     """A slope of the 3-D grid is the 2-D sweep with the run's s set to it (same points, same numbers)."""
     cube = sweep_chunk(der2, paper_cfg | SMALL | SLOPES, gait, 0)
     for s in (4.0, 8.0):
-        flat = sweep_chunk(der2, paper_cfg | SMALL | {"s": s}, gait, 0)
+        flat = sweep_chunk(der2, paper_cfg | SMALL | {"slope": s}, gait, 0)
         part = cube[cube.slope == s]
         np.testing.assert_allclose(
             part[["x", "y", "theta"]].to_numpy(), flat[["x", "y", "theta"]].to_numpy(), atol=1e-12

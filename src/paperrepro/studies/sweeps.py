@@ -4,7 +4,7 @@ The grid: ``d/L`` linear in ``[sweep_dL_min, sweep_dL_max]`` (``sweep_n_dL`` val
 ``nu/mu`` logarithmic in ``[sweep_ratio_min, sweep_ratio_max]`` (``sweep_n_ratio``),
 with ``mu``, ``M``, ``J``, ``L`` and the gaits at the run's values; optionally a third
 axis, the logistic slope ``s`` of Eq. 17 linear in ``[sweep_slope_min, sweep_slope_max]``
-(``sweep_n_slope`` values, :data:`SLOPE_KEYS`; absent or 1: the run's ``s``). Points are
+(``sweep_n_slope`` values, :data:`SLOPE_KEYS`; absent or 1: the run's ``slope``). Points are
 split into ``sweep_chunks`` chunks sorted by a stiffness proxy ``nu (1 + (d/L)^2)``,
 so each chunk's members need similar step counts; each chunk is a Snakemake job (cores
 or cluster nodes).  A chunk is integrated by :func:`paperrepro.dynamics.batch.batch_net_motion`
