@@ -46,6 +46,9 @@ sweep_ratio_max: 10.0
 sweep_n_ratio: 32
 sweep_chunks: 2
 sweep_rtol: 1.0e-8
+sweep_n_slope: 1     # >1: a third axis, the logistic slope s in [sweep_slope_min, sweep_slope_max]
+sweep_slope_min: 3.0
+sweep_slope_max: 7.0
 
 # Studies
 sensitivity_n: 8  # points per sensitivity grid (2..8), taken evenly from the default grids incl. both ends

@@ -290,6 +290,9 @@ def _relaxation_checks(c: dict) -> None:
 def _sweep_checks(c: dict) -> None:
     for lo, hi in (("sweep_dL_min", "sweep_dL_max"), ("sweep_ratio_min", "sweep_ratio_max")):
         _need(c[lo] < c[hi], f"config keys '{lo}' = {c[lo]} and '{hi}' = {c[hi]}: need min < max")
+    if c.get("sweep_n_slope", 1) > 1:
+        lo, hi = "sweep_slope_min", "sweep_slope_max"
+        _need(c[lo] < c[hi], f"config keys '{lo}' = {c[lo]} and '{hi}' = {c[hi]}: need min < max")
     points = c["sweep_n_dL"] * c["sweep_n_ratio"]
     _need(
         c["sweep_chunks"] <= points,

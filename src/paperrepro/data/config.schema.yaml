@@ -375,6 +375,35 @@ properties:
     x-reason: >
       an explicit 5(4) pair in float64 stalls below ~1e-12 (atol = rtol/100
       reaches 1e-14; sweep_rtol = 1e-300 failed).
+  sweep_n_slope:
+    type: integer
+    minimum: 1
+    maximum: 64
+    default: 1
+    description: "Sweeps: number of logistic slopes s (a third grid axis); 1 keeps the run's own slope."
+    x-symbol: "s"
+    x-unit: "—"
+    x-reason: "1 gives the paper's two-dimensional grid; 64 slopes of a 32 x 32 grid already cost minutes (see the estimate printed before a large sweep)."
+  sweep_slope_min:
+    type: number
+    minimum: 0.5
+    maximum: 200
+    default: 3.0
+    description: "Sweeps: smallest logistic slope s of the third axis (1/s); used only when sweep_n_slope > 1."
+    x-symbol: "s"
+    x-unit: "1/s"
+    x-rule: "< sweep_slope_max when sweep_n_slope > 1"
+    x-reason: "the same physical range as slope: a step that spans its active section at both ends."
+  sweep_slope_max:
+    type: number
+    minimum: 0.5
+    maximum: 200
+    default: 7.0
+    description: "Sweeps: largest logistic slope s of the third axis (1/s); used only when sweep_n_slope > 1."
+    x-symbol: "s"
+    x-unit: "1/s"
+    x-rule: "> sweep_slope_min when sweep_n_slope > 1"
+    x-reason: "as sweep_slope_min."
   sensitivity_n:
     type: integer
     minimum: 2
