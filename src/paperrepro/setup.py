@@ -1,25 +1,90 @@
-"""The one setup layer: validated configuration -> :class:`Robot`, :class:`Gait`, integrator.
+"""The one setup layer: validated configuration -> :class:`Robot`, :class:`Gait`, :class:`Integrator`.
 
-Every experiment, study, benchmark and sweep builds its robot and its input here, so a
-config key reaches the integrator through exactly one adapter.
+Every experiment, study, benchmark and sweep builds its robot, its input and its integrator
+here, so a config key reaches the integrator through exactly one adapter:
+
+``mu`` (config) -> :func:`robot_from` -> ``Robot.mu`` (one value per link) -> ``Robot.values()``
+(the order of :data:`PARAMETERS`) -> the compiled model.
+
+The robot's parameter order is the order of :class:`~paperrepro.model.robot.Robot`'s fields
+(:data:`PARAMETERS`); the config key of each is :data:`CONFIG_KEYS`.
 """
 
 from __future__ import annotations
 
+from dataclasses import fields
+
+from paperrepro.catalogue.experiments import ROBOT_KEYS, SAMPLING_KEYS, STEP_KEYS
 from paperrepro.dynamics import gaits
+from paperrepro.dynamics.simulation import Integrator
 from paperrepro.model.robot import Robot
 
-ROBOT_KEYS = ("mass", "inertia", "half_length", "mu", "nu", "pad")
+__all__ = [
+    "PARAMETERS",
+    "CONFIG_KEYS",
+    "ROBOT_KEYS",
+    "STEP_KEYS",
+    "SAMPLING_KEYS",
+    "robot_from",
+    "y_gait_robot",
+    "x_gait_robot",
+    "three_link_robot",
+    "integrator_from",
+    "y_gait_from",
+    "x_gait_from",
+    "fig3_from",
+]
+
+PARAMETERS = tuple(f.name for f in fields(Robot))
+"""The robot's parameters in their one order: ``M, J, L, mu, nu, d`` (Sec. 2)."""
+
+CONFIG_KEYS = dict(zip(PARAMETERS, ROBOT_KEYS))
+"""Robot parameter -> its config key: M mass, J inertia, L half_length, mu, nu, d pad (DESIGN.md section 3)."""
+
+THREE_LINK_PADS = (-1.0, 0.0, 1.0)
+"""Pads of the three-link y-gait robot, in units of ``pad``."""
 
 
-STEP_KEYS = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")
+def robot_from(p: dict, pads: tuple, **override) -> Robot:
+    """``len(pads)`` identical Eq. 21 links from configuration values.
+
+    Parameters
+    ----------
+    p : dict
+        Config values; ``mass`` (kg), ``inertia`` (kg m^2), ``half_length`` (m), and ``mu``, ``nu``
+        (N s/m) unless given in ``override``.
+    pads : tuple of float
+        Signed pad position d_i of each link from its centre (m).
+    **override
+        Robot fields (``mu=0.0``, ``nu=1e4``, ...) that replace the config's value on every link.
+    """
+    n = len(pads)
+    per_link = {name: p.get(key) for name, key in CONFIG_KEYS.items() if name != "d"} | override
+    return Robot(**{name: (per_link[name],) * n for name in PARAMETERS if name != "d"}, d=tuple(pads))
 
 
-SAMPLING_KEYS = ("dt", "rtol", "atol")
+def y_gait_robot(p: dict, **override) -> Robot:
+    """Eq. 21 links with the y-gait pads ``d1 = -d, d2 = d`` (Eq. 25)."""
+    return robot_from(p, (-p["pad"], p["pad"]), **override)
+
+
+def x_gait_robot(p: dict, **override) -> Robot:
+    """Eq. 21 links with the x-gait pads ``d1 = d2 = d`` (Eq. 29)."""
+    return robot_from(p, (p["pad"], p["pad"]), **override)
+
+
+def three_link_robot(p: dict, pads: tuple | None = None) -> Robot:
+    """Three identical Eq. 21 links; pads ``pads`` in units of ``pad`` (default ``(-1, 0, 1)``)."""
+    return robot_from(p, tuple(float(p["pad"] * v) for v in (THREE_LINK_PADS if pads is None else pads)))
+
+
+def integrator_from(p: dict) -> Integrator:
+    """The reference integrator (LSODA) at the config's ``rtol`` and ``atol``."""
+    return Integrator(rtol=p["rtol"], atol=p["atol"])
 
 
 def y_gait_from(p: dict) -> gaits.Gait:
-    """Eq. (27) from configuration values."""
+    """Eq. (27) from configuration values (period ``2 kappa``)."""
     return gaits.y_gait(
         p["active_start"],
         p["active_end"],
@@ -33,7 +98,7 @@ def y_gait_from(p: dict) -> gaits.Gait:
 
 
 def x_gait_from(p: dict) -> gaits.Gait:
-    """Eq. (30) from configuration values."""
+    """Eq. (30) from configuration values (``4 x_period`` long)."""
     return gaits.x_gait(
         p["active_start"],
         p["active_end"],
@@ -48,23 +113,5 @@ def x_gait_from(p: dict) -> gaits.Gait:
 
 
 def fig3_from(p: dict) -> gaits.Gait:
-    """The Fig. 3 input from configuration values."""
+    """The Fig. 3 input ``f_{a,b,0,B,s}`` from configuration values."""
     return gaits.fig3_input(p["fig3_a"], p["fig3_b"], 0.0, p["fig3_B"], p["slope"], p["fig3_duration"], p["sigmoid"])
-
-
-def y_gait_robot(p: dict, **kw) -> Robot:
-    """Eq. 21 links with the y-gait pads ``d1 = -d, d2 = d`` (Eq. 25)."""
-    vals = dict(
-        M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p.get("mu"), nu=p.get("nu"), d1=-p["pad"], d2=p["pad"]
-    )
-    vals.update(kw)
-    return Robot.two_link(**vals)
-
-
-def x_gait_robot(p: dict, **kw) -> Robot:
-    """Eq. 21 links with the x-gait pads ``d1 = d2 = d`` (Eq. 29)."""
-    vals = dict(
-        M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p.get("mu"), nu=p.get("nu"), d1=p["pad"], d2=p["pad"]
-    )
-    vals.update(kw)
-    return Robot.two_link(**vals)

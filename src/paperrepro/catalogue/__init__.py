@@ -1,5 +1,39 @@
 """The catalogue: experiments, figures, claims and sweep keys, standard library only.
 
 Together with :mod:`paperrepro.config` and :mod:`paperrepro.runlock` it is all the workflow
-imports at parse time.
+imports at parse time: each rule's inputs and params are read from these tables.
 """
+
+from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS, CLAIM_TABLES, CLAIMS
+from paperrepro.catalogue.experiments import (
+    EXPERIMENTS,
+    ROBOT_KEYS,
+    SAMPLING_KEYS,
+    STEP_KEYS,
+    Experiment,
+    experiment_params,
+    n_links,
+)
+from paperrepro.catalogue.figures import DERIVATION, FIGURES, REPORT_TABLES, SYMBOLIC, Figure, figure_params
+from paperrepro.catalogue.sweeps import SWEEP_GAITS, SWEEP_KEYS
+
+__all__ = [
+    "CLAIM_EXPERIMENTS",
+    "CLAIM_TABLES",
+    "CLAIMS",
+    "EXPERIMENTS",
+    "ROBOT_KEYS",
+    "SAMPLING_KEYS",
+    "STEP_KEYS",
+    "Experiment",
+    "experiment_params",
+    "n_links",
+    "DERIVATION",
+    "FIGURES",
+    "REPORT_TABLES",
+    "SYMBOLIC",
+    "Figure",
+    "figure_params",
+    "SWEEP_GAITS",
+    "SWEEP_KEYS",
+]

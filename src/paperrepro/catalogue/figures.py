@@ -1,0 +1,177 @@
+"""Every figure of the report: its input files, the config keys it reads, its caption, its function.
+
+Standard library only (the workflow imports it at parse time).  One Snakemake rule,
+``plot_figure`` (``workflow/rules/figures.smk``), makes ``results/<run>/figures/<name>.png``
+for every ``name`` here: its inputs, params, caption and report category all come from this
+table.  Adding a figure: a figure function (``inputs, values -> Figure``), one entry here, one
+caption in ``workflow/report/``.
+
+Inputs are ``(stage, filename)``: ``results/<run>/<stage>/<filename>`` for a run's stage
+(:data:`STAGES`), or ``results/symbolic/<filename>`` for the shared symbolic cache
+(stage :data:`SYMBOLIC`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from paperrepro.catalogue.experiments import ROBOT_KEYS, STEP_KEYS
+
+__all__ = [
+    "STAGES",
+    "SYMBOLIC",
+    "DERIVATION",
+    "Figure",
+    "FIGURES",
+    "REPORT_TABLES",
+    "CaptionFile",
+    "figure_params",
+]
+
+STAGES = ("derive", "simulate", "analyse", "sweep", "figures", "benchmarks")
+"""A run's output folders, ``results/<run>/<stage>/``."""
+
+SYMBOLIC = "symbolic"
+"""Stage name of the shared, parameter-free cache ``results/symbolic/``."""
+
+DERIVATION = (SYMBOLIC, "upm_n2.pkl")
+"""The two-link derivation of Eq. (16)."""
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One figure, ``results/<run>/figures/<name>.png``.
+
+    Attributes
+    ----------
+    function : str
+        Dotted name of ``f(inputs: dict, values: dict) -> matplotlib.figure.Figure``; ``inputs`` maps
+        the names of :attr:`inputs` to paths, ``values`` maps :attr:`keys` to config values.
+    inputs : dict
+        Input name -> ``(stage, filename)``.
+    keys : tuple of str
+        Config keys the function reads beyond its input files (a change reruns just this figure).
+    caption : str
+        Caption file in ``workflow/report/``.
+    category : str
+        Category of ``snakemake --report``.
+    report_key : str
+        Name of the PNG among the inputs of the report rule.
+    """
+
+    function: str
+    inputs: dict = field(default_factory=dict)
+    keys: tuple = ()
+    caption: str = ""
+    category: str = "Figures"
+    report_key: str = ""
+
+
+def _sim(*names: str) -> dict:
+    return {name: ("simulate", f"{name}.csv") for name in names}
+
+
+_FIG = "paperrepro.present.figures."
+_SHAPE = ROBOT_KEYS + ("active_end", "kappa")
+_ROLLERS = _sim("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
+
+
+def _paper(number: str, inputs: dict, keys: tuple = ()) -> Figure:
+    """Paper figure ``number`` ("02" ... "12"): ``figure_NN``, caption ``figNN.rst``."""
+    return Figure(_FIG + f"figure_{number}", inputs, keys, f"fig{number}.rst", "Figures", f"fig{number}")
+
+
+FIGURES = {
+    "fig02": _paper("02", {}, STEP_KEYS),
+    "fig03": _paper("03", _sim("fig3_forward", "fig3_reverse")),
+    "fig04": _paper("04", {"derivation": DERIVATION}),
+    "fig05": _paper("05", _sim("y_gait") | {"derivation": DERIVATION}, ROBOT_KEYS),
+    "fig06": _paper("06", _sim("y_gait"), _SHAPE),
+    "fig07": _paper("07", _sim("y_gait", "y_gait_cycles"), _SHAPE),
+    "fig08": _paper("08", {"derivation": DERIVATION}, ROBOT_KEYS),
+    "fig09": _paper("09", _sim("x_gait")),
+    "fig10": _paper("10", _sim("x_gait"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
+    "fig11": _paper("11", _sim("x_gait", "x_gait_cycles"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
+    "fig12": _paper("12", _ROLLERS, ("roller_mu", "roller_nu")),
+    "roller_convergence": Figure(
+        _FIG + "figure_roller_convergence",
+        {"convergence": ("analyse", "roller_convergence.csv"), "curves": ("analyse", "roller_convergence_curves.csv")},
+        (),
+        "roller_convergence.rst",
+        "Figures",
+        "fig_convergence",
+    ),
+    "sensitivity": Figure(
+        _FIG + "figure_sensitivity",
+        {"sensitivity": ("analyse", "sensitivity.csv")},
+        (),
+        "sensitivity.rst",
+        "Figures",
+        "fig_sensitivity",
+    ),
+    "sweep_y_gait": Figure(
+        _FIG + "figure_sweep_y_gait",
+        {"sweep": ("sweep", "y_gait.csv"), "derivation": DERIVATION},
+        ("phi_from", "phi_to", "pad", "half_length", "mu", "nu"),
+        "sweep.rst",
+        "Sweeps",
+        "fig_sweep_y_gait",
+    ),
+    "sweep_x_gait": Figure(
+        _FIG + "figure_sweep_x_gait",
+        {"sweep": ("sweep", "x_gait.csv")},
+        ("pad", "half_length", "mu", "nu"),
+        "sweep.rst",
+        "Sweeps",
+        "fig_sweep_x_gait",
+    ),
+    "three_link": Figure(
+        _FIG + "figure_three_link", _sim("three_link_y_gait"), _SHAPE, "three_link.rst", "Three links", "fig_three_link"
+    ),
+    "optimised_x_gait": Figure(
+        _FIG + "figure_optimised",
+        _sim("x_gait")
+        | {"time": ("simulate", "optimised_x_gait.csv"), "energy": ("simulate", "optimised_x_gait_energy.csv")},
+        (),
+        "optimisation.rst",
+        "Gait optimisation",
+        "fig_optimised",
+    ),
+}
+"""Figure name (its PNG's stem) -> :class:`Figure`."""
+
+REPORT_TABLES = {
+    "claims": ("analyse", "claims.csv"),
+    "causes": ("analyse", "causes.csv"),
+    "symmetry": ("analyse", "symmetry.csv"),
+    "erratum": ("derive", "erratum.csv"),
+    "terms": ("derive", "reduced_terms.csv"),
+    "roller_summary": ("analyse", "roller_summary.csv"),
+    "convergence": ("analyse", "roller_convergence.csv"),
+    "sensitivity": ("analyse", "sensitivity.csv"),
+    "three_link_summary": ("analyse", "three_link_summary.csv"),
+    "three_link_pads": ("analyse", "three_link_pads.csv"),
+    "three_link_symmetry": ("analyse", "three_link_symmetry.csv"),
+    "optimisation": ("analyse", "optimisation.csv"),
+}
+"""Tables the HTML report reads besides the figures and the simulations, name -> ``(stage, filename)``."""
+
+
+class CaptionFile(str):
+    """A caption's path (``workflow/report/<file>``) that the report template can read.
+
+    ``snakemake --report`` renders one caption file per rule; the figure rule's
+    (``workflow/report/figure.rst``) includes the figure's own through ``params.caption.text()``.
+    As a parameter it compares (and reruns) by its path, so editing a caption does not re-plot.
+    """
+
+    def text(self) -> str:
+        return Path(self).read_text(encoding="utf-8")
+
+
+def figure_params(name: str, cfg: dict) -> dict:
+    """The config values figure ``name`` reads (its rule's ``params.values``)."""
+    if name not in FIGURES:
+        raise KeyError(f"unknown figure {name!r}; known: {', '.join(FIGURES)}")
+    return {k: cfg[k] for k in FIGURES[name].keys}

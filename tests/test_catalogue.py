@@ -1,0 +1,116 @@
+"""The catalogue: standard library only, every key in the schema, every figure input made by a rule."""
+
+import ast
+import importlib
+import subprocess
+import sys
+
+import pytest
+
+from paperrepro.catalogue import (
+    CLAIM_EXPERIMENTS,
+    CLAIM_TABLES,
+    CLAIMS,
+    EXPERIMENTS,
+    FIGURES,
+    REPORT_TABLES,
+    SWEEP_KEYS,
+    SYMBOLIC,
+    experiment_params,
+    figure_params,
+    n_links,
+)
+from paperrepro.catalogue.figures import STAGES
+from paperrepro.config import load_schema
+
+from .conftest import ROOT
+
+CATALOGUE = ROOT / "src" / "paperrepro" / "catalogue"
+SCHEMA_KEYS = set(load_schema()["properties"])
+
+
+def test_catalogue_imports_only_the_standard_library():
+    allowed = set(sys.stdlib_module_names) | {"paperrepro"}
+    for path in CATALOGUE.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else []
+            if isinstance(node, ast.ImportFrom) and node.level == 0:
+                names = [node.module]
+            for name in names:
+                assert name.split(".")[0] in allowed, f"{path.name} imports {name}"
+                if name.startswith("paperrepro"):
+                    assert name.startswith("paperrepro.catalogue"), f"{path.name} imports {name}"
+
+
+def test_catalogue_import_loads_no_heavy_module():
+    code = "import sys, paperrepro.catalogue; print(sorted({m.split('.')[0] for m in sys.modules}))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    for heavy in ("numpy", "pandas", "sympy", "scipy", "matplotlib", "yaml"):
+        assert f"'{heavy}'" not in out
+
+
+@pytest.mark.parametrize("group", ["experiments", "figures", "claims", "sweeps"])
+def test_every_config_key_exists_in_the_schema(group):
+    keys = {
+        "experiments": {k for e in EXPERIMENTS.values() for k in e.keys},
+        "figures": {k for f in FIGURES.values() for k in f.keys},
+        "claims": {k for c in CLAIMS for k in c.depends},
+        "sweeps": set(SWEEP_KEYS),
+    }[group]
+    assert keys and keys <= SCHEMA_KEYS, sorted(keys - SCHEMA_KEYS)
+
+
+def test_params_pick_exactly_the_listed_keys(paper_cfg):
+    assert set(experiment_params("roller_y_gait", paper_cfg)) == set(EXPERIMENTS["roller_y_gait"].keys)
+    assert "mu" not in experiment_params("roller_y_gait", paper_cfg)  # the roller brings its own friction
+    assert figure_params("fig09", paper_cfg) == {}
+    assert figure_params("fig12", paper_cfg) == {"roller_mu": paper_cfg["roller_mu"], "roller_nu": 10000.0}
+    with pytest.raises(KeyError, match="unknown experiment 'nope'"):
+        experiment_params("nope", paper_cfg)
+    with pytest.raises(KeyError, match="unknown figure 'fig99'"):
+        figure_params("fig99", paper_cfg)
+
+
+def test_experiment_links_and_claim_inputs():
+    assert n_links("three_link_y_gait") == 3 and n_links("y_gait") == 2
+    assert set(CLAIM_EXPERIMENTS) <= set(EXPERIMENTS)
+    readable = {"derivation", *CLAIM_EXPERIMENTS, *CLAIM_TABLES}
+    for claim in CLAIMS:
+        assert set(claim.reads) <= readable, (claim.claim_id, set(claim.reads) - readable)
+    for path in CLAIM_TABLES.values():
+        stage, _, filename = path.partition("/")
+        assert stage in STAGES and "/" not in filename
+    assert {e.kind for e in EXPERIMENTS.values()} == {"viscous", "roller", "roller_exact", "three_link"}
+
+
+def test_figure_entries_are_complete():
+    keys = [f.report_key for f in FIGURES.values()]
+    assert len(set(keys)) == len(keys), "two figures share a report key"
+    for name, fig in FIGURES.items():
+        assert (ROOT / "workflow" / "report" / fig.caption).is_file(), f"{name}: no caption {fig.caption}"
+        for stage, filename in [*fig.inputs.values(), *REPORT_TABLES.values()]:
+            assert stage in STAGES or stage == SYMBOLIC, f"{name}: unknown stage {stage!r}"
+            assert "/" not in filename
+
+
+@pytest.mark.parametrize("name", list(FIGURES))
+def test_figure_function_exists(name):
+    module, _, attr = FIGURES[name].function.rpartition(".")
+    assert callable(getattr(importlib.import_module(module), attr))
+
+
+def test_every_figure_input_is_made_by_a_rule(tmp_path):
+    """A dry run for every figure and report table succeeds only if some rule makes each input."""
+    for name in ("Snakefile", "workflow", "config", "profiles"):
+        src = ROOT / name
+        dst = tmp_path / name
+        if src.is_dir():
+            subprocess.run(["cp", "-r", str(src), str(dst)], check=True)
+        else:
+            dst.write_bytes(src.read_bytes())
+    targets = [f"results/paper/figures/{name}.png" for name in FIGURES]
+    targets += [f"results/paper/{stage}/{file}" for stage, file in REPORT_TABLES.values()]
+    cmd = [sys.executable, "-m", "snakemake", *targets, "-n", "--cores", "1"]
+    proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "plot_figure" in proc.stdout + proc.stderr
