@@ -113,7 +113,7 @@ def run_benchmarks(
     """
     from paperrepro.dynamics.simulation import simulate
     from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+    from paperrepro.setup import robot_from, x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
     from paperrepro.studies.sweeps import batch_model, sweep_chunk, sweep_grid
 
     rows = []
@@ -171,9 +171,7 @@ def run_benchmarks(
         def robot_of(i, name=name):
             g = grid.iloc[i]
             d1 = -g.d if name == "y_gait" else g.d
-            return Robot.two_link(
-                M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"], mu=g.mu, nu=g.nu, d1=d1, d2=g.d
-            )
+            return robot_from(cfg, (d1, g.d), mu=g.mu, nu=g.nu)
 
         t0 = time.perf_counter()
         for i in sample:

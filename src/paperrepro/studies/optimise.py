@@ -52,6 +52,7 @@ from scipy.optimize import minimize
 from paperrepro.dynamics import gaits
 from paperrepro.model.numeric import CompiledModel
 from paperrepro.model.robot import Robot
+from paperrepro.setup import integrator_from, robot_from
 
 __all__ = [
     "BOUNDS",
@@ -132,9 +133,7 @@ def design_gait(x: Design, kind: str = "logistic") -> gaits.Gait:
 
 def design_robot(x: Design, cfg: dict) -> Robot:
     """Eq. 21 links with the design's pads."""
-    return Robot.two_link(
-        M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"], mu=cfg["mu"], nu=cfg["nu"], d1=x.d1, d2=x.d2
-    )
+    return robot_from(cfg, (x.d1, x.d2))
 
 
 def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, atol: float = 1e-10) -> dict:
@@ -294,7 +293,7 @@ def design_from_row(row) -> Design:
 
 def resimulate(model: CompiledModel, x: Design, cfg: dict):
     """Independent re-simulation of a design with the reference integrator (dense, every ``dt``)."""
-    from paperrepro.dynamics.simulation import Integrator, simulate
+    from paperrepro.dynamics.simulation import simulate
 
     return simulate(
         model,
@@ -302,7 +301,7 @@ def resimulate(model: CompiledModel, x: Design, cfg: dict):
         design_robot(x, cfg),
         name="optimised_x_gait",
         dt=cfg["dt"],
-        integrator=Integrator(rtol=cfg["rtol"], atol=cfg["atol"]),
+        integrator=integrator_from(cfg),
     )
 
 

@@ -71,11 +71,11 @@ def _roller_from(g: str, penalty: dict, exact: dict) -> dict:
 
 def _gait_quantities(der, cfg: dict) -> dict:
     """Net motion of the y- and x-gait from rest (final state only: same integration as the experiments)."""
-    from paperrepro.dynamics.simulation import Integrator, final_state
+    from paperrepro.dynamics.simulation import final_state
     from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+    from paperrepro.setup import integrator_from, x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
-    integ = Integrator(rtol=cfg["rtol"], atol=cfg["atol"])
+    integ = integrator_from(cfg)
     net = {}
     for name, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg)), ("x", x_gait_from(cfg), x_gait_robot(cfg))):
         end = final_state(compile_model(der, robot), gait, robot, name=f"sensitivity_{name}_gait", integrator=integ)

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.model.numeric import compiled
-from paperrepro.model.robot import Robot
+from paperrepro.setup import y_gait_robot
 
 if TYPE_CHECKING:  # the batch model (sympy) is imported where a sweep is integrated
     from paperrepro.dynamics.batch import BatchModel
@@ -57,7 +57,7 @@ def batch_model(der, cfg: dict) -> BatchModel:
     """The run's :class:`BatchModel` (its links ``M, J, L``), compiled once per process (chunks and benchmarks)."""
     from paperrepro.dynamics.batch import BatchModel
 
-    return compiled(BatchModel, der, links=Robot.two_link(M=cfg["mass"], J=cfg["inertia"], L=cfg["half_length"]))
+    return compiled(BatchModel, der, links=y_gait_robot(cfg))
 
 
 def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int) -> pd.DataFrame:

@@ -37,9 +37,9 @@ from paperrepro.dynamics import gaits
 from paperrepro.dynamics.simulation import Integrator, simulate
 from paperrepro.model.derivation import UPMDerivation
 from paperrepro.model.numeric import CompiledModel
-from paperrepro.model.robot import Robot
 from paperrepro.model.tables import identical_substitution
 from paperrepro.model.trig import Trig
+from paperrepro.setup import integrator_from, three_link_robot
 from paperrepro.studies.symmetry import choice_label, reversal_label, reversals
 
 __all__ = [
@@ -128,13 +128,6 @@ def _coefficient(expr: sp.Expr, var: sp.Expr, allvars) -> sp.Expr:
         return sp.diff(expr, base, 2).subs(zero) / 2
     others = {v: 0 for v in allvars if v != var}
     return sp.diff(expr.subs(others), var).subs(zero)
-
-
-def three_link_robot(p: dict, pads=None) -> Robot:
-    """Three identical Eq. 21 links; pads ``(-d, 0, d)`` (the y-gait pads) unless given."""
-    d = p["pad"]
-    pads = (-d, 0.0, d) if pads is None else tuple(d * v for v in pads)
-    return Robot.identical(3, M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p["mu"], nu=p["nu"], d=pads)
 
 
 def three_link_y_gait(p: dict) -> list[gaits.Gait]:
@@ -338,8 +331,6 @@ def study_from_files(derivation_path, symmetry_path, sim_path, p: dict) -> dict[
 
     der = load_derivation(str(derivation_path))
     model = compile_model(der)
-    check = symmetry_check(
-        pd.read_csv(symmetry_path), prop1_numeric(model, p, Integrator(rtol=p["rtol"], atol=p["atol"]))
-    )
+    check = symmetry_check(pd.read_csv(symmetry_path), prop1_numeric(model, p, integrator_from(p)))
     pads = pad_table(der)
     return {"symmetry": check, "pads": pads, "summary": summary(pd.read_csv(sim_path), check, pads)}
