@@ -3,17 +3,14 @@
 # Reproduce everything:  snakemake --cores 2
 
 
-from snakemake.utils import validate
-
-
 configfile: "config/config.yaml"
 
 
-# common.smk checks every key (clear message, non-zero exit) before any rule runs
+# common.smk checks every key (one-line message, non-zero exit) before any rule runs
 include: "workflow/rules/common.smk"
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+validate(config, SCHEMA_FILE)
 
 
 include: "workflow/rules/derive.smk"

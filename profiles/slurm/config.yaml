@@ -1,5 +1,7 @@
-# SLURM cluster (pip install snakemake-executor-plugin-slurm; it must suit snakemake <8.17).
+# SLURM cluster: pip install snakemake-executor-plugin-slurm (2.x, for snakemake 9).
 # snakemake --profile profiles/slurm
+# Only the workflow's own defaults (profiles/default) are read without --profile; this file
+# replaces them, so the run lock and incomplete-output settings are repeated here.
 executor: slurm
 jobs: 100
 latency-wait: 30

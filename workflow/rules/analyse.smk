@@ -1,9 +1,9 @@
-# Proposition 1 / Table 1 and the claims table.
+# Proposition 1 / Table 1, the claims table, and the studies beyond the paper.
 
 
 rule check_symmetry:
     input:
-        table=f"{SYMBOLIC}/symmetry_table_n2.csv",
+        table=result(SYMBOLIC, "symmetry_table_n2.csv"),
         fig3_forward=result("simulate", "fig3_forward.csv"),
         fig3_reverse=result("simulate", "fig3_reverse.csv"),
     output:
@@ -15,7 +15,7 @@ rule check_symmetry:
     log:
         f"{LOGS}/check_symmetry.log",
     benchmark:
-        f"{LOGS}/bench/check_symmetry.tsv"
+        bench("check_symmetry")
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -25,18 +25,19 @@ rule check_symmetry:
 rule compute_claims:
     input:
         **{name: result("simulate", f"{name}.csv") for name in CLAIM_EXPERIMENTS},
-        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        derivation=DERIVATION_N2,
         symmetry=result("analyse", "symmetry.csv"),
     output:
-        report(
+        claims=report(
             result("analyse", "claims.csv"),
             caption="../report/claims.rst",
             category="Tables",
         ),
+        causes=result("analyse", "causes.csv"),
     log:
         f"{LOGS}/compute_claims.log",
     benchmark:
-        f"{LOGS}/bench/compute_claims.tsv"
+        bench("compute_claims")
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -47,11 +48,8 @@ rule compute_claims:
 
 rule study_roller:
     input:
-        derivation=f"{SYMBOLIC}/upm_n2.pkl",
-        roller_y_gait=result("simulate", "roller_y_gait.csv"),
-        roller_x_gait=result("simulate", "roller_x_gait.csv"),
-        roller_exact_y_gait=result("simulate", "roller_exact_y_gait.csv"),
-        roller_exact_x_gait=result("simulate", "roller_exact_x_gait.csv"),
+        **{name: result("simulate", f"{name}.csv") for name in ROLLER_EXPERIMENTS},
+        derivation=DERIVATION_N2,
     output:
         summary=report(
             result("analyse", "roller_summary.csv"),
@@ -63,7 +61,7 @@ rule study_roller:
     log:
         f"{LOGS}/study_roller.log",
     benchmark:
-        f"{LOGS}/bench/study_roller.tsv"
+        bench("study_roller")
     priority: 10
     conda:
         "../envs/paperrepro.yaml"
@@ -83,20 +81,18 @@ rule record_config:
     conda:
         "../envs/paperrepro.yaml"
     params:
-        cfg={k: v for k, v in config.items()},
+        cfg=dict(config),
     script:
         "../scripts/record_config.py"
 
 
 rule study_sensitivity:
     input:
-        derivation=f"{SYMBOLIC}/upm_n2.pkl",
-        y_gait=result("simulate", "y_gait.csv"),
-        x_gait=result("simulate", "x_gait.csv"),
-        roller_y_gait=result("simulate", "roller_y_gait.csv"),
-        roller_x_gait=result("simulate", "roller_x_gait.csv"),
-        roller_exact_y_gait=result("simulate", "roller_exact_y_gait.csv"),
-        roller_exact_x_gait=result("simulate", "roller_exact_x_gait.csv"),
+        **{
+            name: result("simulate", f"{name}.csv")
+            for name in ("y_gait", "x_gait", *ROLLER_EXPERIMENTS)
+        },
+        derivation=DERIVATION_N2,
     output:
         report(
             result("analyse", "sensitivity.csv"),
@@ -106,7 +102,7 @@ rule study_sensitivity:
     log:
         f"{LOGS}/study_sensitivity.log",
     benchmark:
-        f"{LOGS}/bench/study_sensitivity.tsv"
+        bench("study_sensitivity")
     priority: 10
     conda:
         "../envs/paperrepro.yaml"
@@ -119,8 +115,8 @@ rule study_sensitivity:
 
 rule study_three_link:
     input:
-        derivation=f"{SYMBOLIC}/upm_n3.pkl",
-        symmetry=f"{SYMBOLIC}/symmetry_table_n3.csv",
+        derivation=result(SYMBOLIC, "upm_n3.pkl"),
+        symmetry=result(SYMBOLIC, "symmetry_table_n3.csv"),
         sim=result("simulate", "three_link_y_gait.csv"),
     output:
         symmetry=report(
@@ -133,7 +129,7 @@ rule study_three_link:
     log:
         f"{LOGS}/study_three_link.log",
     benchmark:
-        f"{LOGS}/bench/study_three_link.tsv"
+        bench("study_three_link")
     priority: 10
     conda:
         "../envs/paperrepro.yaml"
@@ -146,18 +142,19 @@ rule study_three_link:
 
 rule optimise_gait:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        DERIVATION_N2,
     output:
         result=result("analyse", "optimised_x_gait_{objective}.csv"),
         history=result("analyse", "optimised_x_gait_{objective}_history.csv"),
     log:
         f"{LOGS}/optimise_gait_{{objective}}.log",
     benchmark:
-        f"{LOGS}/bench/optimise_gait_{{objective}}.tsv"
+        bench("optimise_gait_{objective}")
     priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
+        objective="{objective}",
         values=lambda wildcards: experiment_params("x_gait", config),
     script:
         "../scripts/optimise_gait.py"
@@ -165,7 +162,7 @@ rule optimise_gait:
 
 rule check_optimised_gaits:
     input:
-        derivation=f"{SYMBOLIC}/upm_n2.pkl",
+        derivation=DERIVATION_N2,
         x_gait=result("simulate", "x_gait.csv"),
         result_time=result("analyse", "optimised_x_gait_time.csv"),
         result_energy=result("analyse", "optimised_x_gait_energy.csv"),
@@ -180,7 +177,7 @@ rule check_optimised_gaits:
     log:
         f"{LOGS}/check_optimised_gaits.log",
     benchmark:
-        f"{LOGS}/bench/check_optimised_gaits.tsv"
+        bench("check_optimised_gaits")
     conda:
         "../envs/paperrepro.yaml"
     params:

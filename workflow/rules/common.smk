@@ -1,15 +1,37 @@
+# Parse time: the config check, the run lock, and path helpers. Only the catalogue, config and
+# runlock modules of paperrepro are imported here (standard library, jsonschema, yaml): every
+# rule's inputs and params are read from the catalogue's tables.
+import hashlib
 import sys
 from pathlib import Path
 
-from paperrepro.studies.claims import CLAIM_EXPERIMENTS, claim_params
-from paperrepro import precompile
-from paperrepro.config import ConfigError, check_config, load_schema, paper_defaults
-from paperrepro.studies.experiments import EXPERIMENTS, experiment_params, n_links
-from paperrepro.present.figures import FIGURES, figure_params
-from paperrepro.runlock import RunLocked, acquire, release
-from paperrepro.studies.sweeps import SWEEP_KEYS
+from snakemake.utils import validate
 
-_SCHEMA = load_schema(Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
+from paperrepro import precompile
+from paperrepro.catalogue import (
+    CLAIM_EXPERIMENTS,
+    EXPERIMENTS,
+    FIGURES,
+    REPORT_TABLES,
+    SWEEP_GAITS,
+    SWEEP_KEYS,
+    SYMBOLIC,
+    experiment_params,
+    figure_params,
+    n_links,
+)
+from paperrepro.catalogue.figures import CaptionFile
+from paperrepro.config import (
+    ConfigError,
+    check_config,
+    differences,
+    load_schema,
+    paper_defaults,
+)
+from paperrepro.runlock import RunLocked, acquire, release
+
+SCHEMA_FILE = "workflow/schemas/config.schema.yaml"
+_SCHEMA = load_schema(Path(workflow.basedir) / SCHEMA_FILE)
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
     _checked = check_config(config, _SCHEMA)
@@ -43,50 +65,77 @@ onerror:
 
 RESULTS = f"results/{RUN}"
 LOGS = f"logs/{RUN}"
-SYMBOLIC = "results/symbolic"
+SYMBOLIC_DIR = f"results/{SYMBOLIC}"
+DERIVATION_N2 = f"{SYMBOLIC_DIR}/upm_n2.pkl"
 
 
 wildcard_constraints:
     experiment="|".join(EXPERIMENTS),
+    figure="|".join(FIGURES),
     n_links=r"[2-9]",
-    gait="y_gait|x_gait",
+    gait="|".join(SWEEP_GAITS),
     chunk=r"[0-9]{1,4}",
     objective="time|energy",
 
 
 def result(stage, name):
-    """Path of a run's output file: results/<run>/<stage>/<name>."""
-    return f"{RESULTS}/{stage}/{name}"
+    """Path of an output file: results/<run>/<stage>/<name>, or results/symbolic/<name>."""
+    return (
+        f"{SYMBOLIC_DIR}/{name}" if stage == SYMBOLIC else f"{RESULTS}/{stage}/{name}"
+    )
+
+
+def bench(job):
+    """Benchmark file of a run's job: logs/<run>/bench/<job>.tsv."""
+    return f"{LOGS}/bench/{job}.tsv"
+
+
+ROLLER_EXPERIMENTS = [
+    name for name, exp in EXPERIMENTS.items() if exp.kind in ("roller", "roller_exact")
+]
 
 
 def simulations(names=EXPERIMENTS):
     return [result("simulate", f"{name}.csv") for name in names]
 
 
-FIGURE_NUMBERS = sorted(n for n in FIGURES if n.isdigit())
+def figure_files(names=FIGURES):
+    return [result("figures", f"{name}.png") for name in names]
 
 
-def figure_files():
-    return [result("figures", f"fig{n}.png") for n in FIGURE_NUMBERS]
+def figure_inputs(wildcards):
+    """Named input files of figure {figure} (catalogue entry), for unpack()."""
+    return {
+        key: result(*where) for key, where in FIGURES[wildcards.figure].inputs.items()
+    }
+
+
+def claim_params(cfg):
+    """The configuration (and how it differs from the paper's) that the claims depend on."""
+    diff = differences(cfg, PAPER_DEFAULTS)
+    return {
+        "cfg": {k: v for k, v in cfg.items() if k != "run"},
+        "differing": {k: list(v) for k, v in diff.items()},
+    }
+
+
+STUDY_JOBS = [
+    "check_symmetry",
+    "compute_claims",
+    "study_roller",
+    "study_sensitivity",
+    "study_three_link",
+    "optimise_gait_time",
+    "optimise_gait_energy",
+    "check_optimised_gaits",
+]
 
 
 def bench_files():
-    """Benchmark files of every job the report's inputs come from."""
-    jobs = [
-        "check_symmetry",
-        "compute_claims",
-        "study_roller",
-        "study_sensitivity",
-        "study_three_link",
-        "optimise_gait_time",
-        "optimise_gait_energy",
-        "check_optimised_gaits",
-        "plot_three_link",
-        "plot_optimised_gait",
-    ]
-    jobs += [f"simulate_experiment_{e}" for e in EXPERIMENTS]
-    jobs += [f"plot_fig{n}" for n in FIGURE_NUMBERS]
-    return [f"{LOGS}/bench/{j}.tsv" for j in jobs]
+    """Benchmark files of every job of the run the report comes from."""
+    jobs = STUDY_JOBS + [f"simulate_experiment_{e}" for e in EXPERIMENTS]
+    jobs += [f"plot_figure_{name}" for name in FIGURES]
+    return [bench(job) for job in jobs]
 
 
 def benchmark_table():
@@ -97,8 +146,6 @@ def benchmark_table():
     them through params, and the digest makes the next run rebuild the report once
     `snakemake benchmarks` has written a new table.
     """
-    import hashlib
-
     path = Path(result("benchmarks", "benchmarks.csv"))
     if not path.exists():
         return {}
@@ -106,24 +153,12 @@ def benchmark_table():
 
 
 def report_inputs(wildcards):
-    inputs = {
-        "claims": result("analyse", "claims.csv"),
-        "symmetry": result("analyse", "symmetry.csv"),
-        "erratum": result("derive", "erratum.csv"),
-        "terms": result("derive", "reduced_terms.csv"),
-        "bench": bench_files(),
+    """Every file the HTML report shows: tables, figures (by report key), simulations, job benchmarks."""
+    inputs = {key: result(*where) for key, where in REPORT_TABLES.items()}
+    inputs |= {
+        fig.report_key: result("figures", f"{name}.png")
+        for name, fig in FIGURES.items()
     }
-    inputs.update({f"fig{n}": result("figures", f"fig{n}.png") for n in FIGURE_NUMBERS})
-    inputs["roller_summary"] = result("analyse", "roller_summary.csv")
-    inputs["convergence"] = result("analyse", "roller_convergence.csv")
-    inputs["fig_convergence"] = result("figures", "roller_convergence.png")
-    inputs["sensitivity"] = result("analyse", "sensitivity.csv")
-    inputs["fig_sweep_y_gait"] = result("figures", "sweep_y_gait.png")
-    inputs["fig_sweep_x_gait"] = result("figures", "sweep_x_gait.png")
-    inputs["fig_sensitivity"] = result("figures", "sensitivity.png")
-    for key in ("three_link_summary", "three_link_pads", "three_link_symmetry"):
-        inputs[key] = result("analyse", f"{key}.csv")
-    inputs["fig_three_link"] = result("figures", "three_link.png")
-    inputs["optimisation"] = result("analyse", "optimisation.csv")
-    inputs["fig_optimised"] = result("figures", "optimised_x_gait.png")
+    inputs |= {name: result("simulate", f"{name}.csv") for name in EXPERIMENTS}
+    inputs["bench"] = bench_files()
     return inputs

@@ -4,11 +4,11 @@
 
 rule derive_equations:
     output:
-        f"{SYMBOLIC}/upm_n{{n_links}}.pkl",
+        result(SYMBOLIC, "upm_n{n_links}.pkl"),
     log:
         "logs/symbolic/derive_equations_n{n_links}.log",
     benchmark:
-        "logs/symbolic/derive_equations_n{n_links}.bench.tsv"
+        "logs/symbolic/bench/derive_equations_n{n_links}.tsv"
     priority: 20
     conda:
         "../envs/paperrepro.yaml"
@@ -20,58 +20,31 @@ rule derive_equations:
         "../scripts/derive_equations.py"
 
 
-rule tabulate_terms:
+rule tabulate_derivation:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
-        f"{SYMBOLIC}/upm_n3.pkl",
+        n2=result(SYMBOLIC, "upm_n2.pkl"),
+        n3=result(SYMBOLIC, "upm_n3.pkl"),
     output:
-        f"{SYMBOLIC}/reduced_terms.csv",
+        terms=result(SYMBOLIC, "reduced_terms.csv"),
+        erratum=result(SYMBOLIC, "erratum.csv"),
+        symmetry_n2=result(SYMBOLIC, "symmetry_table_n2.csv"),
+        symmetry_n3=result(SYMBOLIC, "symmetry_table_n3.csv"),
     log:
-        "logs/symbolic/tabulate_terms.log",
+        "logs/symbolic/tabulate_derivation.log",
     benchmark:
-        "logs/symbolic/tabulate_terms.bench.tsv"
+        "logs/symbolic/bench/tabulate_derivation.tsv"
+    priority: 15
     conda:
         "../envs/paperrepro.yaml"
     script:
-        "../scripts/tabulate_terms.py"
+        "../scripts/tabulate_derivation.py"
 
 
-rule compare_erratum:
-    input:
-        f"{SYMBOLIC}/upm_n2.pkl",
-    output:
-        f"{SYMBOLIC}/erratum.csv",
-    log:
-        "logs/symbolic/compare_erratum.log",
-    benchmark:
-        "logs/symbolic/compare_erratum.bench.tsv"
-    priority: 10
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/compare_erratum.py"
-
-
-rule tabulate_symmetry:
-    input:
-        f"{SYMBOLIC}/upm_n{{n_links}}.pkl",
-    output:
-        f"{SYMBOLIC}/symmetry_table_n{{n_links}}.csv",
-    log:
-        "logs/symbolic/tabulate_symmetry_n{n_links}.log",
-    benchmark:
-        "logs/symbolic/tabulate_symmetry_n{n_links}.bench.tsv"
-    priority: 10
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/tabulate_symmetry.py"
-
-
+# A copy needs no Python: a script job would spend ~1 s of CPU importing pandas for it.
 rule publish_derive_tables:
     input:
-        terms=f"{SYMBOLIC}/reduced_terms.csv",
-        erratum=f"{SYMBOLIC}/erratum.csv",
+        terms=result(SYMBOLIC, "reduced_terms.csv"),
+        erratum=result(SYMBOLIC, "erratum.csv"),
     output:
         terms=result("derive", "reduced_terms.csv"),
         erratum=result("derive", "erratum.csv"),
@@ -79,5 +52,6 @@ rule publish_derive_tables:
         f"{LOGS}/publish_derive_tables.log",
     conda:
         "../envs/paperrepro.yaml"
-    script:
-        "../scripts/publish_derive_tables.py"
+    shell:
+        "(cp {input.terms} {output.terms}.tmp && mv {output.terms}.tmp {output.terms}"
+        " && cp {input.erratum} {output.erratum}.tmp && mv {output.erratum}.tmp {output.erratum}) 2> {log}"

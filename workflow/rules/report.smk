@@ -11,7 +11,7 @@ rule build_report:
     conda:
         "../envs/paperrepro.yaml"
     params:
-        cfg={k: v for k, v in config.items()},
+        cfg=dict(config),
         defaults=PAPER_DEFAULTS,
         benchmarks=benchmark_table(),
     script:

@@ -1,19 +1,21 @@
-# Every simulation of the paper: one job per experiment.
+# Every simulation: one job per experiment (paperrepro.catalogue.experiments.EXPERIMENTS), and
+# the (d/L, nu/mu) sweeps in chunks.
 
 
 rule simulate_experiment:
     input:
-        lambda wildcards: f"{SYMBOLIC}/upm_n{n_links(wildcards.experiment)}.pkl",
+        lambda wildcards: result(SYMBOLIC, f"upm_n{n_links(wildcards.experiment)}.pkl"),
     output:
         result("simulate", "{experiment}.csv"),
     log:
         f"{LOGS}/simulate_experiment_{{experiment}}.log",
     benchmark:
-        f"{LOGS}/bench/simulate_experiment_{{experiment}}.tsv"
+        bench("simulate_experiment_{experiment}")
     priority: 5
     conda:
         "../envs/paperrepro.yaml"
     params:
+        experiment="{experiment}",
         values=lambda wildcards: experiment_params(wildcards.experiment, config),
     script:
         "../scripts/simulate_experiment.py"
@@ -21,17 +23,19 @@ rule simulate_experiment:
 
 rule sweep_chunk:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        DERIVATION_N2,
     output:
         result("sweep", "{gait}_chunk{chunk}.csv"),
     log:
         f"{LOGS}/sweep_chunk_{{gait}}_{{chunk}}.log",
     benchmark:
-        f"{LOGS}/bench/sweep_chunk_{{gait}}_{{chunk}}.tsv"
+        bench("sweep_chunk_{gait}_{chunk}")
     priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
+        gait="{gait}",
+        chunk=lambda wildcards: int(wildcards.chunk),
         values=lambda wildcards: experiment_params(wildcards.gait, config)
         | {k: config[k] for k in SWEEP_KEYS},
     script:
@@ -52,6 +56,8 @@ rule merge_sweep:
         ),
     log:
         f"{LOGS}/merge_sweep_{{gait}}.log",
+    benchmark:
+        bench("merge_sweep_{gait}")
     conda:
         "../envs/paperrepro.yaml"
     script:

@@ -8,18 +8,12 @@ rule reproduce:
         simulations(),
         result("analyse", "symmetry.csv"),
         result("analyse", "claims.csv"),
-        figure_files(),
         result("analyse", "roller_summary.csv"),
         result("analyse", "run_config.yaml"),
-        result("sweep", "y_gait.csv"),
-        result("sweep", "x_gait.csv"),
-        result("figures", "sweep_y_gait.png"),
-        result("figures", "sweep_x_gait.png"),
-        result("figures", "roller_convergence.png"),
         result("analyse", "three_link_summary.csv"),
-        result("figures", "three_link.png"),
         result("analyse", "optimisation.csv"),
-        result("figures", "optimised_x_gait.png"),
+        [result("sweep", f"{gait}.csv") for gait in SWEEP_GAITS],
+        figure_files(),
         f"report/{RUN}/index.html",
 
 
@@ -30,10 +24,8 @@ rule report:
 
 rule sweeps:
     input:
-        result("sweep", "y_gait.csv"),
-        result("sweep", "x_gait.csv"),
-        result("figures", "sweep_y_gait.png"),
-        result("figures", "sweep_x_gait.png"),
+        [result("sweep", f"{gait}.csv") for gait in SWEEP_GAITS],
+        figure_files(f"sweep_{gait}" for gait in SWEEP_GAITS),
 
 
 rule benchmarks:
@@ -43,7 +35,7 @@ rule benchmarks:
 
 rule run_benchmarks:
     input:
-        f"{SYMBOLIC}/upm_n2.pkl",
+        DERIVATION_N2,
     output:
         result("benchmarks", "benchmarks.csv"),
     log:
@@ -51,6 +43,6 @@ rule run_benchmarks:
     conda:
         "../envs/paperrepro.yaml"
     params:
-        cfg={k: v for k, v in config.items()},
+        cfg=dict(config),
     script:
         "../scripts/run_benchmarks.py"

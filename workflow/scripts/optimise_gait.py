@@ -4,6 +4,6 @@ from paperrepro.io import logged, write_csv
 from paperrepro.studies.optimise import optimise_from_files
 
 with logged(snakemake.log[0]):
-    tables = optimise_from_files(snakemake.input[0], dict(snakemake.params.values), snakemake.wildcards.objective)
+    tables = optimise_from_files(snakemake.input[0], dict(snakemake.params.values), snakemake.params.objective)
     for key, df in tables.items():
         write_csv(df, snakemake.output[key])

@@ -1,8 +1,10 @@
-"""Rules plot_figNN: one paper figure as PNG (paperrepro.present.figures.figure_NN)."""
+"""Rule plot_figure: one figure as PNG, drawn by the function its catalogue entry names."""
+
+from importlib import import_module
 
 from paperrepro.io import logged, save_figure
-from paperrepro.present.figures import make_figure
 
 with logged(snakemake.log[0]):
-    fig = make_figure(snakemake.params.number, dict(snakemake.input.items()), dict(snakemake.params.values))
-    save_figure(fig, snakemake.output[0])
+    module, _, name = snakemake.params.function.rpartition(".")
+    make = getattr(import_module(module), name)
+    save_figure(make(dict(snakemake.input.items()), dict(snakemake.params.values)), snakemake.output[0])

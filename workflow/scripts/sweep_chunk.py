@@ -5,10 +5,6 @@ from paperrepro.model.derivation import load_derivation
 from paperrepro.studies.sweeps import sweep_chunk
 
 with logged(snakemake.log[0]):
-    df = sweep_chunk(
-        load_derivation(snakemake.input[0]),
-        dict(snakemake.params.values),
-        snakemake.wildcards.gait,
-        int(snakemake.wildcards.chunk),
-    )
+    der = load_derivation(snakemake.input[0])
+    df = sweep_chunk(der, dict(snakemake.params.values), snakemake.params.gait, snakemake.params.chunk)
     write_csv(df, snakemake.output[0])
