@@ -89,26 +89,32 @@ def test_noop_rerun_does_nothing(project):
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 
+def planned_figures(text: str) -> set:
+    """Figures a dry run would plot (the {figure} wildcard of rule plot_figure)."""
+    return set(re.findall(r"wildcards: figure=(\w+)", text))
+
+
 @pytest.mark.parametrize(
     "change, expected, absent",
     [
         (
             {"slope": 9.0},
-            {"simulate_experiment", "plot_fig05", "compute_claims", "build_report", "study_roller"},
-            {"derive_equations", "tabulate_terms", "compare_erratum", "plot_fig04", "plot_fig08"},
+            {"simulate_experiment", "compute_claims", "build_report", "study_roller", "fig05"},
+            {"derive_equations", "tabulate_terms", "compare_erratum", "fig04", "fig08"},
         ),
         (
             {"roller_nu": 5000.0},
-            {"simulate_experiment", "study_roller", "plot_fig12", "compute_claims", "build_report"},
-            {"derive_equations", "plot_fig05", "plot_fig03", "check_symmetry", "plot_fig09"},
+            {"simulate_experiment", "study_roller", "compute_claims", "build_report", "fig12"},
+            {"derive_equations", "check_symmetry", "fig05", "fig03", "fig09"},
         ),
     ],
 )
 def test_parameter_change_reruns_exactly_its_rules(project, change, expected, absent):
     proc = sm(project, "-n", config=TINY | {"run": "tiny"} | change, quiet=False)
     jobs = job_stats(proc.stdout)
-    assert expected <= set(jobs), jobs
-    assert not (absent & set(jobs)), sorted(jobs)
+    planned = set(jobs) | planned_figures(proc.stdout)
+    assert expected <= planned, sorted(planned)
+    assert not (absent & planned), sorted(planned)
     if "roller_nu" in change:
         assert jobs["simulate_experiment"] == 2  # roller_y_gait and roller_x_gait only
 

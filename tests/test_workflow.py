@@ -1,7 +1,10 @@
 """End-to-end: snakemake on a tiny config in a temporary directory (marker e2e)."""
 
+import os
+import re
 import subprocess
 import sys
+import zipfile
 
 import pandas as pd
 import pytest
@@ -86,27 +89,53 @@ def test_bad_config_fails_before_any_rule(project):
     assert not (project / "results" / "bad").exists()
 
 
-def test_one_letter_overrides_name_the_run(project):
-    """DESIGN.md's override keys M, J, L, d, s parse on the command line (snakemake#3015 guard)."""
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "snakemake",
-            "-n",
-            "--cores",
-            "1",
-            "--config",
-            "mass=2",
-            "pad=0.5",
-            "slope=4",
-            "inertia=0.1",
-            "half_length=1.5",
-        ],
-        cwd=project,
-        capture_output=True,
-        text=True,
-    )
+def dry_run(project, *args):
+    cmd = [sys.executable, "-m", "snakemake", "-n", "--cores", "1", *args]
+    return subprocess.run(cmd, cwd=project, capture_output=True, text=True)
+
+
+def test_readable_overrides_name_the_run(project):
+    """DESIGN.md section 3's keys parse on the current Snakemake and name the run."""
+    proc = dry_run(project, "--config", "mass=2", "pad=0.5", "slope=4", "inertia=0.1", "half_length=1.5")
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert "results/M-2_J-0.1_L-1.5_d-0.5_s-4/" in proc.stdout
-    assert not (project / "results" / "M-2_J-0.1_L-1.5_d-0.5_s-4").exists()
+    assert "results/mass-2_inertia-0.1_half_length-1.5_pad-0.5_slope-4/" in proc.stdout
+    assert not (project / "results" / "mass-2_inertia-0.1_half_length-1.5_pad-0.5_slope-4").exists()
+
+
+def test_one_letter_key_on_the_command_line_is_refused_by_snakemake(project):
+    """Snakemake >= 8.17 refuses one-letter --config keys before reading the workflow (snakemake#3015)."""
+    proc = dry_run(project, "--config", "M=2")
+    assert proc.returncode != 0
+    assert "Config entry must start with a valid identifier" in proc.stderr
+    assert len(proc.stderr.splitlines()) < 20, proc.stderr
+    assert not (project / "results" / "M-2").exists()
+
+
+def test_one_letter_key_in_a_configfile_names_the_new_key(project, tmp_path):
+    old = tmp_path / "old.yaml"
+    old.write_text("M: 2\n")
+    proc = dry_run(project, "--configfile", str(old))
+    assert proc.returncode != 0
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro: invalid configuration:")]
+    assert len(lines) == 1 and "config key 'M' was renamed to 'mass'" in lines[0], proc.stderr[-1500:]
+    assert "Traceback" not in proc.stderr
+
+
+def test_report_zip_offline(project):
+    """snakemake --report on a finished run: every figure in the zip, no docutils warnings."""
+    from paperrepro.catalogue import FIGURES
+
+    from .conftest import TINY
+
+    zip_path = project / "report.zip"
+    cmd = [sys.executable, "-m", "snakemake", "--report", str(zip_path), "--config"]
+    cmd += [f"{k}={v}" for k, v in (TINY | {"run": "tiny"}).items()]
+    env = {k: v for k, v in os.environ.items() if not k.lower().endswith("_proxy")}
+    env |= {"http_proxy": "http://127.0.0.1:9", "https_proxy": "http://127.0.0.1:9"}  # offline
+    proc = subprocess.run(cmd, cwd=project, capture_output=True, text=True, env=env, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    names = zipfile.ZipFile(zip_path).namelist()
+    for name in FIGURES:
+        assert any(n.endswith(f"results/tiny/figures/{name}.png") for n in names), name
+    warnings = [ln for ln in proc.stderr.splitlines() if re.search(r"\((WARNING|ERROR|SEVERE)/\d\)", ln)]
+    assert not warnings, "\n".join(warnings)
