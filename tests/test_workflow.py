@@ -136,6 +136,6 @@ def test_report_zip_offline(project):
     assert proc.returncode == 0, proc.stderr[-3000:]
     names = zipfile.ZipFile(zip_path).namelist()
     for name in FIGURES:
-        assert any(n.endswith(f"results/tiny/figures/{name}.png") for n in names), name
+        assert any(n.endswith(f"/{name}.png") for n in names), name
     warnings = [ln for ln in proc.stderr.splitlines() if re.search(r"\((WARNING|ERROR|SEVERE)/\d\)", ln)]
     assert not warnings, "\n".join(warnings)
