@@ -105,9 +105,10 @@ def test_readable_overrides_name_the_run(project):
 def test_one_letter_key_on_the_command_line_is_refused_by_snakemake(project):
     """Snakemake >= 8.17 refuses one-letter --config keys before reading the workflow (snakemake#3015)."""
     proc = dry_run(project, "--config", "M=2")
+    out = proc.stdout + proc.stderr  # snakemake 9.27 prints its refusal on stdout
     assert proc.returncode != 0
-    assert "Config entry must start with a valid identifier" in proc.stderr
-    assert len(proc.stderr.splitlines()) < 20, proc.stderr
+    assert "Config entry must start with a valid identifier" in out
+    assert len(out.splitlines()) < 20, out
     assert not (project / "results" / "M-2").exists()
 
 
