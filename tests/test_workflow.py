@@ -24,6 +24,20 @@ def tiny_run(tiny_project):
     return tiny_project / "results" / "tiny"
 
 
+@pytest.fixture(scope="module")
+def fresh(tmp_path_factory):
+    """A copy of the workflow with no outputs (for dry runs)."""
+    import shutil
+
+    from .conftest import ROOT
+
+    root = tmp_path_factory.mktemp("fresh")
+    for name in ("Snakefile", "workflow", "config", "profiles"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
+    return root
+
+
 def run(project, *args, config=None, check=True):
     return run_snakemake(project, *args, config=config, check=check)
 
@@ -94,28 +108,28 @@ def dry_run(project, *args):
     return subprocess.run(cmd, cwd=project, capture_output=True, text=True)
 
 
-def test_readable_overrides_name_the_run(project):
+def test_readable_overrides_name_the_run(fresh):
     """DESIGN.md section 3's keys parse on the current Snakemake and name the run."""
-    proc = dry_run(project, "--config", "mass=2", "pad=0.5", "slope=4", "inertia=0.1", "half_length=1.5")
+    proc = dry_run(fresh, "--config", "mass=2", "pad=0.5", "slope=4", "inertia=0.1", "half_length=1.5")
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "results/mass-2_inertia-0.1_half_length-1.5_pad-0.5_slope-4/" in proc.stdout
-    assert not (project / "results" / "mass-2_inertia-0.1_half_length-1.5_pad-0.5_slope-4").exists()
+    assert not (fresh / "results" / "mass-2_inertia-0.1_half_length-1.5_pad-0.5_slope-4").exists()
 
 
-def test_one_letter_key_on_the_command_line_is_refused_by_snakemake(project):
+def test_one_letter_key_on_the_command_line_is_refused_by_snakemake(fresh):
     """Snakemake >= 8.17 refuses one-letter --config keys before reading the workflow (snakemake#3015)."""
-    proc = dry_run(project, "--config", "M=2")
+    proc = dry_run(fresh, "--config", "M=2")
     out = proc.stdout + proc.stderr  # snakemake 9.27 prints its refusal on stdout
     assert proc.returncode != 0
     assert "Config entry must start with a valid identifier" in out
     assert len(out.splitlines()) < 20, out
-    assert not (project / "results" / "M-2").exists()
+    assert not (fresh / "results" / "M-2").exists()
 
 
-def test_one_letter_key_in_a_configfile_names_the_new_key(project, tmp_path):
+def test_one_letter_key_in_a_configfile_names_the_new_key(fresh, tmp_path):
     old = tmp_path / "old.yaml"
     old.write_text("M: 2\n")
-    proc = dry_run(project, "--configfile", str(old))
+    proc = dry_run(fresh, "--configfile", str(old))
     assert proc.returncode != 0
     lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro: invalid configuration:")]
     assert len(lines) == 1 and "config key 'M' was renamed to 'mass'" in lines[0], proc.stderr[-1500:]
