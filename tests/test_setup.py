@@ -16,6 +16,7 @@ CFG = {"mass": 1.3, "inertia": 0.11, "half_length": 0.9, "mu": 0.4, "nu": 1.7, "
 
 def test_parameter_order_is_the_robots_fields():
     assert setup.PARAMETERS == tuple(f.name for f in fields(Robot)) == ("M", "J", "L", "mu", "nu", "d")
+    assert tuple(setup.CONFIG_KEYS) == setup.PARAMETERS
     assert setup.CONFIG_KEYS == {
         "M": "mass",
         "J": "inertia",

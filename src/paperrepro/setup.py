@@ -6,18 +6,16 @@ here, so a config key reaches the integrator through exactly one adapter:
 ``mu`` (config) -> :func:`robot_from` -> ``Robot.mu`` (one value per link) -> ``Robot.values()``
 (the order of :data:`PARAMETERS`) -> the compiled model.
 
-The robot's parameter order is the order of :class:`~paperrepro.model.robot.Robot`'s fields
-(:data:`PARAMETERS`); the config key of each is :data:`CONFIG_KEYS`.
+The robot's parameter order is :data:`paperrepro.model.robot.PARAMETERS` (defined once there,
+re-exported here); the config key of each is :data:`CONFIG_KEYS`.
 """
 
 from __future__ import annotations
 
-from dataclasses import fields
-
 from paperrepro.catalogue.experiments import ROBOT_KEYS, SAMPLING_KEYS, STEP_KEYS
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.simulation import Integrator
-from paperrepro.model.robot import Robot
+from paperrepro.model.robot import PARAMETERS, Robot
 
 __all__ = [
     "PARAMETERS",
@@ -34,9 +32,6 @@ __all__ = [
     "x_gait_from",
     "fig3_from",
 ]
-
-PARAMETERS = tuple(f.name for f in fields(Robot))
-"""The robot's parameters in their one order: ``M, J, L, mu, nu, d`` (Sec. 2)."""
 
 CONFIG_KEYS = dict(zip(PARAMETERS, ROBOT_KEYS))
 """Robot parameter -> its config key: M mass, J inertia, L half_length, mu, nu, d pad (DESIGN.md section 3)."""

@@ -25,8 +25,8 @@ rule check_symmetry:
 rule compute_claims:
     input:
         **{name: result("simulate", f"{name}.csv") for name in CLAIM_EXPERIMENTS},
+        **{name: result(*path.split("/")) for name, path in CLAIM_TABLES.items()},
         derivation=DERIVATION_N2,
-        symmetry=result("analyse", "symmetry.csv"),
     output:
         claims=report(
             result("analyse", "claims.csv"),

@@ -10,6 +10,7 @@ from snakemake.utils import validate
 from paperrepro import precompile
 from paperrepro.catalogue import (
     CLAIM_EXPERIMENTS,
+    CLAIM_TABLES,
     EXPERIMENTS,
     FIGURES,
     REPORT_TABLES,
