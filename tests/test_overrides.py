@@ -128,7 +128,7 @@ def test_parameter_change_reruns_exactly_its_rules(project, change, expected, ab
         ({"nu": -1}, "config key 'nu' = -1.0 is out of range: must be a number >= 0"),
         ({"mu": 0, "nu": 0}, "'mu' and 'nu' are both 0"),
         ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
-        ({"kappa": 0.5}, "Eq. 18 needs kappa > active_end"),
+        ({"kappa": 0.5}, "Eq. 18 needs kappa > b"),
         ({"slope": 0}, "config key 'slope' = 0.0 is out of range: must be a number > 0"),
         ({"run": "../evil"}, "config key 'run' = '../evil' is not allowed"),
         ({"run": "paper", "mu": 0.3}, "'paper' is reserved for the paper's parameters"),
