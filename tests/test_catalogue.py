@@ -2,6 +2,7 @@
 
 import ast
 import importlib
+import shutil
 import subprocess
 import sys
 
@@ -103,11 +104,7 @@ def test_every_figure_input_is_made_by_a_rule(tmp_path):
     """A dry run for every figure and report table succeeds only if some rule makes each input."""
     for name in ("Snakefile", "workflow", "config", "profiles"):
         src = ROOT / name
-        dst = tmp_path / name
-        if src.is_dir():
-            subprocess.run(["cp", "-r", str(src), str(dst)], check=True)
-        else:
-            dst.write_bytes(src.read_bytes())
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / name)
     targets = [f"results/paper/figures/{name}.png" for name in FIGURES]
     targets += [f"results/paper/{stage}/{file}" for stage, file in REPORT_TABLES.values()]
     cmd = [sys.executable, "-m", "snakemake", *targets, "-n", "--cores", "1"]

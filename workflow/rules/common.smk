@@ -3,6 +3,7 @@
 # rule's inputs and params are read from the catalogue's tables.
 import hashlib
 import sys
+from importlib import resources
 from pathlib import Path
 
 from snakemake.utils import validate
@@ -31,8 +32,9 @@ from paperrepro.config import (
 )
 from paperrepro.runlock import RunLocked, acquire, release
 
-SCHEMA_FILE = "workflow/schemas/config.schema.yaml"
-_SCHEMA = load_schema(Path(workflow.basedir) / SCHEMA_FILE)
+# The schema is package data (workflow/schemas/config.schema.yaml links to it).
+SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
+_SCHEMA = load_schema()
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
     _checked = check_config(config, _SCHEMA)
