@@ -98,7 +98,7 @@ def planned_figures(text: str) -> set:
     "change, expected, absent",
     [
         (
-            {"slope": 9.0},
+            {"slope": 14.0},
             {"simulate_experiment", "compute_claims", "build_report", "study_roller", "fig05"},
             {"derive_equations", "tabulate_terms", "compare_erratum", "fig04", "fig08"},
         ),
@@ -124,9 +124,9 @@ def test_parameter_change_reruns_exactly_its_rules(project, change, expected, ab
     [
         ({"foo": 1}, "unknown config key 'foo'"),
         ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0"),
-        ({"mass": -1}, "config key 'mass' = -1.0 is out of range: must be a number > 0"),
+        ({"mass": -1}, "config key 'mass' = -1.0 is out of range: must be a number >= 0.001"),
         ({"nu": -1}, "config key 'nu' = -1.0 is out of range: must be a number >= 0"),
-        ({"mu": 0, "nu": 0}, "'mu' and 'nu' are both 0"),
+        ({"mu": 0, "nu": 0}, "config key 'mu' = 0.0 is out of range: must be a number >= 0.001"),
         ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
         ({"kappa": 0.5}, "Eq. 18 needs kappa > b"),
         ({"slope": 0}, "config key 'slope' = 0.0 is out of range: must be a number > 0"),
