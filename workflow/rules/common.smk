@@ -2,7 +2,10 @@
 # runlock modules of paperrepro are imported here (standard library, jsonschema, yaml): every
 # rule's inputs and params are read from the catalogue's tables.
 import hashlib
+import json
+import shlex
 import sys
+import time
 from importlib import resources
 from pathlib import Path
 
@@ -26,48 +29,86 @@ from paperrepro.catalogue.figures import CaptionFile
 from paperrepro.config import (
     ConfigError,
     check_config,
+    check_recorded_run,
+    check_run_paths,
     differences,
     load_schema,
     paper_defaults,
 )
-from paperrepro.runlock import RunLocked, acquire, release
+from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
 
 # The schema is package data (workflow/schemas/config.schema.yaml links to it).
 SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
 _SCHEMA = load_schema()
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
+    # the run name first, then keys, types, ranges, cross-key rules; then the run's folders
     _checked = check_config(config, _SCHEMA)
+    check_run_paths(_checked)
 except ConfigError as err:
     sys.stderr.write(f"paperrepro: invalid configuration: {err}\n")
     sys.exit(1)
+try:
+    check_recorded_run(_checked, ".", PAPER_DEFAULTS)
+except (
+    ConfigError
+) as err:  # a dry run may show what would change; a real run is refused in onstart
+    sys.stderr.write(f"paperrepro: warning: {err}; a real run is refused\n")
 config.clear()
 config.update(_checked)
 
 RUN = config["run"]
 
-# One lock per run (replaces snakemake's directory lock, see profiles/default): only the
-# top-level process of a real run takes it; job processes and dry runs do not.
-_RUN_LOCK = None
-if workflow.is_main_process and not workflow.dryrun:
+# One kernel-held lock per run (replaces snakemake's directory lock, see profiles/default).
+# Taken in onstart, which only a real run with jobs to do reaches: dry runs, --lint, --list
+# and "nothing to be done" take no lock and leave no file.
+_RUN_LOCK = []
+
+
+onstart:
     try:
-        _RUN_LOCK = acquire(".snakemake/paperrepro-locks", RUN)
-    except RunLocked as err:
+        _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
+        check_recorded_run(
+            config, ".", PAPER_DEFAULTS
+        )  # never overwrite a run built with other values
+    except (RunLocked, ConfigError) as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
+    from paperrepro.studies.sweeps import (
+        sweep_estimate_message,
+    )  # real runs only (loads pandas)
+
+    _estimate = sweep_estimate_message(config, cores=workflow.cores)
+    if (
+        _estimate
+    ):  # a sweep much larger than the default: say what it will cost before it starts
+        sys.stderr.write(_estimate + "\n")
+    # how this run was started, for the report's provenance; a file, not a param, so that
+    # another command line (e.g. the `report` target) does not rebuild the report
+    Path(LOGS).mkdir(parents=True, exist_ok=True)
+    Path(INVOCATION).write_text(
+        json.dumps(
+            {
+                "command": shlex.join(["snakemake", *sys.argv[1:]]),
+                "cores": workflow.cores,
+                "started": time.time(),
+            }
+        )
+    )
     precompile()  # bytecode once for all jobs (see paperrepro.precompile)
 
 
 onsuccess:
-    release(_RUN_LOCK)
+    release(_RUN_LOCK[0] if _RUN_LOCK else None)
 
 
 onerror:
-    release(_RUN_LOCK)
+    release(_RUN_LOCK[0] if _RUN_LOCK else None)
 
 
 RESULTS = f"results/{RUN}"
 LOGS = f"logs/{RUN}"
+INVOCATION = f"{LOGS}/invocation.json"
 SYMBOLIC_DIR = f"results/{SYMBOLIC}"
 DERIVATION_N2 = f"{SYMBOLIC_DIR}/upm_n2.pkl"
 
@@ -135,24 +176,53 @@ STUDY_JOBS = [
 
 
 def bench_files():
-    """Benchmark files of every job of the run the report comes from."""
+    """Benchmark files of every job of the run the report comes from (the timing table)."""
     jobs = STUDY_JOBS + [f"simulate_experiment_{e}" for e in EXPERIMENTS]
     jobs += [f"plot_figure_{name}" for name in FIGURES]
-    return [bench(job) for job in jobs]
+    jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
+    jobs += [
+        f"sweep_chunk_{gait}_{k}"
+        for gait in SWEEP_GAITS
+        for k in range(config["sweep_chunks"])
+    ]
+    files = [bench(job) for job in jobs]
+    files += [f"logs/symbolic/bench/derive_equations_n{n}.tsv" for n in (2, 3)]
+    return files + ["logs/symbolic/bench/tabulate_derivation.tsv"]
 
 
-def benchmark_table():
-    """The run's benchmarks.csv and a digest of it, if it exists.
+def benchmark_files():
+    """The run's benchmark tables (benchmarks.csv, scaling.csv) that exist, with digests.
 
     Benchmarks take minutes and are their own target, so the report does not take
-    them as an input (that would rerun them whenever their inputs change); it reads
-    them through params, and the digest makes the next run rebuild the report once
-    `snakemake benchmarks` has written a new table.
+    them as inputs (that would rerun them whenever their inputs change); it reads
+    them through params, and the digests make the next run rebuild the report once
+    `snakemake benchmarks` has written new tables.
     """
-    path = Path(result("benchmarks", "benchmarks.csv"))
-    if not path.exists():
+    found = {}
+    for key in ("benchmarks", "scaling"):
+        path = Path(result("benchmarks", f"{key}.csv"))
+        if path.exists():
+            found[key] = {"path": str(path), "sha256": _digest(path)}
+    return found
+
+
+def _digest(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def paper_run():
+    """The paper run an override run's report compares with, and a digest of what it reads.
+
+    Read through params, not inputs: building an override run's report must not build
+    the paper run; the digest rebuilds the report once the paper run changes.
+    """
+    folder = Path("results/paper")
+    if RUN == "paper" or not (folder / "analyse" / "claims.csv").exists():
         return {}
-    return {"path": str(path), "sha256": hashlib.sha256(path.read_bytes()).hexdigest()}
+    files = ["analyse/claims.csv", "analyse/run_config.yaml"]
+    files += ["simulate/y_gait.csv", "simulate/x_gait.csv"]
+    digests = {f: _digest(folder / f) for f in files if (folder / f).exists()}
+    return {"path": str(folder), "sha256": digests}
 
 
 def report_inputs(wildcards):

@@ -13,6 +13,8 @@ rule build_report:
     params:
         cfg=dict(config),
         defaults=PAPER_DEFAULTS,
-        benchmarks=benchmark_table(),
+        benchmarks=benchmark_files(),
+        paper_run=paper_run(),
+        invocation=INVOCATION,
     script:
         "../scripts/build_report.py"
