@@ -79,10 +79,9 @@ onstart:
     )  # real runs only (loads pandas)
 
     _estimate = sweep_estimate_message(config, cores=workflow.cores)
-    if (
-        _estimate
-    ):  # a sweep much larger than the default: say what it will cost before it starts
-        sys.stderr.write(_estimate + "\n")
+    # a sweep much larger than the default: say what it will cost before it starts
+    if _estimate:
+        print(_estimate, file=sys.stderr)
     # how this run was started, for the report's provenance; a file, not a param, so that
     # another command line (e.g. the `report` target) does not rebuild the report
     Path(LOGS).mkdir(parents=True, exist_ok=True)
