@@ -31,13 +31,15 @@ rule sweeps:
 rule benchmarks:
     input:
         result("benchmarks", "benchmarks.csv"),
+        result("benchmarks", "scaling.csv"),
 
 
 rule run_benchmarks:
     input:
         DERIVATION_N2,
     output:
-        result("benchmarks", "benchmarks.csv"),
+        benchmarks=result("benchmarks", "benchmarks.csv"),
+        scaling=result("benchmarks", "scaling.csv"),
     log:
         f"{LOGS}/run_benchmarks.log",
     conda:

@@ -154,6 +154,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "prov": provenance(bench_files, root, extra.get("command"), extra.get("cores")),
         "prov_table": None,
         "speedups": None,
+        "scaling": None,
         "css": Markup(CSS + ANIMATION_CSS),
         "script": Markup(ANIMATION_SCRIPT),
     }
@@ -162,6 +163,11 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         from .figures import plot_speedups
 
         context["speedups"] = figure_image(plot_speedups(bench))
+    scaling = _read(paths, "scaling")
+    if scaling is not None:
+        from paperrepro.studies.benchmarking import plot_scaling
+
+        context["scaling"] = figure_image(plot_scaling(scaling))
     context["prov_table"] = Markup(
         tables.table_html(context["prov"]["times"], title="Time per job", collapse_after=0, numbers="{:.2f}")
     )
