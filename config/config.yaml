@@ -36,6 +36,7 @@ dt: 0.01          # output sampling (s)
 rtol: 1.0e-10     # LSODA relative tolerance
 atol: 1.0e-12     # LSODA absolute tolerance
 cycles: 4         # gait cycles in the traces of Figs. 7 and 11
+mujoco_step: 0.005  # RK4 step of the MuJoCo runs (s)
 
 # Sweeps over pad position d/L and friction ratio nu/mu (snakemake --cores 2 sweeps)
 sweep_dL_min: -2.0

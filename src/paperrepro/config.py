@@ -228,6 +228,12 @@ def _sampling_checks(c: dict) -> None:
             f"config key 'dt' = {c['dt']}: the duration {dur:g} s set by '{key}' must be a multiple of dt",
         )
         _need(steps <= 2_000_000, f"config key '{key}': {dur:g} s at dt = {c['dt']} gives too many samples (> 2e6)")
+    per = c["dt"] / (2 * c["mujoco_step"])
+    _need(
+        per >= 1 - 1e-9 and abs(per - round(per)) < 1e-6,
+        f"config key 'mujoco_step' = {c['mujoco_step']}: dt = {c['dt']} must be a multiple of 2 mujoco_step "
+        "(the engine check's coarse MuJoCo run samples every dt)",
+    )
 
 
 def _robot_checks(c: dict) -> None:

@@ -21,6 +21,28 @@ rule simulate_experiment:
         "../scripts/simulate_experiment.py"
 
 
+# mujoco_<gait>.csv also matches {experiment}.csv: the MuJoCo rule writes it (with the cycles).
+ruleorder: simulate_mujoco > simulate_experiment
+
+
+rule simulate_mujoco:
+    output:
+        cycle=result("simulate", "mujoco_{gait}.csv"),
+        cycles=result("simulate", "mujoco_{gait}_cycles.csv"),
+    log:
+        f"{LOGS}/simulate_mujoco_{{gait}}.log",
+    benchmark:
+        bench("simulate_experiment_mujoco_{gait}")
+    priority: 5
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        experiment="mujoco_{gait}",
+        values=lambda wildcards: experiment_params(f"mujoco_{wildcards.gait}", config),
+    script:
+        "../scripts/simulate_mujoco.py"
+
+
 rule sweep_chunk:
     input:
         DERIVATION_N2,

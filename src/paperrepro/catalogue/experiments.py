@@ -18,6 +18,8 @@ experiment               input                                      robot
 ``y_gait_cycles``        ``cycles`` repeats of Eq. 27 (Fig. 7)       as ``y_gait``
 ``x_gait_cycles``        ``cycles`` repeats of Eq. 30 (Fig. 11)      as ``x_gait``
 ``three_link_y_gait``    ``phi1 = phi2`` = Eq. 27 scaled to 2B/3     3 links, pads (-d, 0, d)
+``mujoco_y_gait``        ``cycles`` repeats of Eq. 27 in MuJoCo      as ``y_gait`` (Fig. 7)
+``mujoco_x_gait``        ``cycles`` repeats of Eq. 30 in MuJoCo      as ``x_gait`` (Fig. 11)
 =======================  =========================================  ==========================
 """
 
@@ -52,9 +54,10 @@ SAMPLING_KEYS = ("dt", "rtol", "atol")
 FIG3_KEYS = ("sigmoid", "slope", "fig3_a", "fig3_b", "fig3_B", "fig3_duration")
 """The Fig. 3 input f_{a,b,0,B,s} and its duration."""
 
-KINDS = ("viscous", "roller", "roller_exact", "three_link")
+KINDS = ("viscous", "roller", "roller_exact", "three_link", "mujoco")
 """``viscous``: Eq. 16 with the run's mu, nu; ``roller``: Eq. 16 with the penalty friction of
-Sec. 4.6; ``roller_exact``: the nonholonomic roller racer; ``three_link``: Eq. 16 for three links."""
+Sec. 4.6; ``roller_exact``: the nonholonomic roller racer; ``three_link``: Eq. 16 for three links; ``mujoco``: the robot in the MuJoCo engine (RK4, step ``mujoco_step``),
+one run of ``cycles`` repeats giving ``mujoco_<gait>.csv`` (its first cycle) and ``mujoco_<gait>_cycles.csv``."""
 
 
 @dataclass(frozen=True)
@@ -93,6 +96,8 @@ EXPERIMENTS = {
     "y_gait_cycles": Experiment(_Y + ("cycles",)),
     "x_gait_cycles": Experiment(_X + ("cycles",)),
     "three_link_y_gait": Experiment(_Y, "three_link", 3),
+    "mujoco_y_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),
+    "mujoco_x_gait": Experiment(_X + ("cycles", "mujoco_step"), "mujoco"),
 }
 """Experiment name -> :class:`Experiment` (names fixed by DESIGN.md section 4)."""
 

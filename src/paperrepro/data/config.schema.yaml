@@ -298,6 +298,18 @@ properties:
     x-symbol: "—"
     x-unit: "—"
     x-reason: "enough to show the drift; 20 x-gaits are 2400 s of simulation."
+  mujoco_step:
+    type: number
+    minimum: 0.0005
+    maximum: 0.005
+    default: 0.005
+    description: "RK4 step of the MuJoCo runs (Figs. 7 and 11, the engine check; the check's coarse run uses 2 mujoco_step)."
+    x-symbol: h
+    x-unit: s
+    x-rule: "dt a multiple of 2 mujoco_step (both engine-check runs sample every dt)"
+    x-reason: >
+      at 5e-3 s MuJoCo ends the x-gait 2e-7 m from our rtol-1e-12 solution (1e-2 s: 3e-6 m, above the
+      1e-6 agreement tolerance); below 5e-4 s a run costs minutes and the difference is at our own error.
   sweep_dL_min:
     type: number
     minimum: -4

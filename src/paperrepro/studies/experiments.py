@@ -3,7 +3,8 @@
 The table of experiments (names, config keys, links, kind) is
 :data:`paperrepro.catalogue.experiments.EXPERIMENTS`; their robots, inputs and
 integrators come from :mod:`paperrepro.setup`.  This module puts the two together
-(:func:`build_experiment`) and integrates one experiment (:func:`run_experiment`).
+(:func:`build_experiment`) and integrates one experiment (:func:`run_experiment`, or
+:func:`run_mujoco_experiment` for the MuJoCo runs of Figs. 7 and 11).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import pandas as pd
 
 from paperrepro.catalogue.experiments import EXPERIMENTS, experiment_params, n_links
 from paperrepro.dynamics import gaits
+from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
 from paperrepro.dynamics.roller import exact_roller, simulate_exact
 from paperrepro.dynamics.simulation import STIFF, Integrator, simulate_specialised
 from paperrepro.model.derivation import load_derivation
@@ -29,7 +31,15 @@ from paperrepro.setup import (
 )
 from paperrepro.studies.three_link import three_link_y_gait
 
-__all__ = ["EXPERIMENTS", "experiment_params", "n_links", "build_experiment", "run_experiment"]
+__all__ = [
+    "EXPERIMENTS",
+    "experiment_params",
+    "n_links",
+    "build_experiment",
+    "run_experiment",
+    "run_mujoco_experiment",
+    "first_cycle",
+]
 
 
 def _viscous(name: str, p: dict) -> tuple[Robot, gaits.Gait]:
@@ -44,7 +54,7 @@ def _viscous(name: str, p: dict) -> tuple[Robot, gaits.Gait]:
     return robot, gaits.repeat(gait, p["cycles"]) if name.endswith("_cycles") else gait
 
 
-def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait | list, Integrator | None]:
+def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait | list, Integrator | EngineSettings | None]:
     """Robot, input and integrator of experiment ``name``.
 
     Parameters
@@ -59,13 +69,17 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait | list, Inte
     tuple
         ``(robot, gait, integrator)``; the gait is a list (one per joint) for three links, the
         integrator ``None`` for the exact roller racer (it has its own, see
-        :func:`paperrepro.dynamics.roller.simulate_exact`).
+        :func:`paperrepro.dynamics.roller.simulate_exact`) and the MuJoCo settings (RK4, step
+        ``mujoco_step``) for kind ``mujoco``, whose gait is ``cycles`` repeats of Eq. 27 or 30.
     """
     kind = EXPERIMENTS[name].kind if name in EXPERIMENTS else None
     if kind == "viscous":
         return *_viscous(name, p), integrator_from(p)
     if kind == "three_link":
         return three_link_robot(p), three_link_y_gait(p), integrator_from(p)
+    if kind == "mujoco":
+        robot, gait = _viscous(name.removeprefix("mujoco_") + "_cycles", p)
+        return robot, gait, EngineSettings(h=p["mujoco_step"])
     gait = y_gait_from(p) if name.endswith("y_gait") else x_gait_from(p)
     make_robot = y_gait_robot if name.endswith("y_gait") else x_gait_robot
     if kind == "roller_exact":
@@ -97,3 +111,36 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
     last = df.iloc[-1]
     logging.info("%s: final x = %.6f, y = %.6f, theta = %.6f", name, last.x, last.y, last.theta)
     return df
+
+
+def first_cycle(df: pd.DataFrame, period: float) -> pd.DataFrame:
+    """The samples ``0 <= t <= period`` (s) of a multi-cycle run, as a table of its own.
+
+    RK4 with a fixed step is deterministic and the repeated input equals the single one on
+    ``[0, period]``, so this is exactly the run of one cycle (checked in ``tests/test_experiments.py``).
+    """
+    return df[df.t <= period + 1e-9].reset_index(drop=True)
+
+
+def run_mujoco_experiment(name: str, p: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """One MuJoCo run of ``cycles`` repeats of the gait: ``(one cycle, all cycles)``.
+
+    Returns
+    -------
+    tuple of pandas.DataFrame
+        Tables of :func:`paperrepro.dynamics.mujoco_engine.simulate_mujoco` (``t, x, y, theta, phi, ...``,
+        link poses) every ``dt`` s: the first cycle (``mujoco_<gait>.csv``) and the whole run
+        (``mujoco_<gait>_cycles.csv``).
+    """
+    if EXPERIMENTS.get(name) is None or EXPERIMENTS[name].kind != "mujoco":
+        raise KeyError(
+            f"{name!r} is not a MuJoCo experiment; known: {', '.join(k for k, e in EXPERIMENTS.items() if e.kind == 'mujoco')}"
+        )
+    robot, gait, settings = build_experiment(name, p)
+    logging.info("MuJoCo %s: %d cycles, %.1f s, RK4 h = %g s", name, p["cycles"], gait.duration, settings.h)
+    df = simulate_mujoco(robot, gait, dt=p["dt"], name=name, settings=settings)
+    last = df.iloc[-1]
+    logging.info(
+        "%s: %.2f s CPU; final x = %.6f, y = %.6f, theta = %.6f", name, df.attrs["cpu_s"], last.x, last.y, last.theta
+    )
+    return first_cycle(df, gait.duration / p["cycles"]), df
