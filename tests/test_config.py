@@ -121,6 +121,8 @@ def test_new_study_keys():
             "config key 'sweep_chunks' = 5 is out of range: must be <= sweep_n_dL sweep_n_ratio = 4",
         ),
         ({"active_end": 0.03, "kappa": 1, "x_period": 2}, r"active_end - active_start must be >= 4 dt"),
+        ({"mujoco_step": 0.004}, r"config key 'mujoco_step' = 0.004: dt = 0.01 must be a multiple of 2 mujoco_step"),
+        ({"mujoco_step": 0.02}, r"config key 'mujoco_step' = 0.02 is out of range: must be a number >= 0.0005"),
     ],
 )
 def test_bad_inputs(over, pattern):
