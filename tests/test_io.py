@@ -118,3 +118,15 @@ def test_logged_prints_a_damaged_file_as_one_line(tmp_path, capfd):
     text = log.read_text()
     assert text.startswith("paperrepro: ") and text.count("\n") == 1 and "Traceback" not in text
     assert "Traceback" not in capfd.readouterr().err
+
+
+def test_files_are_written_with_the_umask_permissions(tmp_path):
+    """mkstemp creates 0600; outputs are shared files (0644 under the usual umask 022)."""
+    import os
+
+    old = os.umask(0o022)
+    try:
+        write_csv(pd.DataFrame({"t": [0.0]}), tmp_path / "a.csv")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "a.csv").stat().st_mode & 0o777 == 0o644
