@@ -113,7 +113,26 @@ def sym(der2, sims):
     return symmetry_with_residuals(symmetry_table(der2), prop1_residuals(y, y.assign(y=-y.y, theta=-y.theta)))
 
 
-def _tables(sym) -> dict:
+def _engine_table(sims, offsets=None) -> pd.DataFrame:
+    """A constructed engine check: 'MuJoCo' = our run + an offset on x, y, theta shrinking 16x per halved step."""
+    from paperrepro.studies.engine_check import engine_check
+
+    offsets = offsets or {}
+    runs = {}
+    for gait, df in sims.items():
+        coarse, fine = offsets.get(gait, (16e-9, 1e-9))
+        runs[gait] = {
+            h: df.assign(x=df.x + e, y=df.y + e, theta=df.theta + e) for h, e in ((1e-2, coarse), (5e-3, fine))
+        }
+    return engine_check(sims, runs)
+
+
+def _engine_perturbed(base, **offsets):
+    sims = {g: base.sims[g] for g in ("y_gait", "x_gait")}
+    return _ev(base, tables={"engine_check": _engine_table(sims, offsets)})
+
+
+def _tables(sym, sims=None) -> dict:
     sens = [
         ("locked_duration", v, q, r)
         for v, r in ((5.0, 4e-2), (10.0, 6.6e-3), (30.0, 3.7e-6))
@@ -129,6 +148,7 @@ def _tables(sym) -> dict:
             + [{"location": "Eq. 26", "term": "Gamma_d", "agrees": False, "note": "agrees after mu and nu swapped"}]
         ),
         "three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, True]}),
+        **({"engine_check": _engine_table(sims)} if sims else {}),
         "roller_summary": pd.DataFrame(
             {
                 "gait": ["x_gait"] * 2,
@@ -157,7 +177,7 @@ def _roller(y, x) -> dict:
 def base(der2, model2, paper_cfg, sims, sym):
     s = dict(sims) | {"y_gait_cycles": sims["y_gait"], "x_gait_cycles": sims["x_gait"]}
     s |= _roller(sims["y_gait"], sims["x_gait"])
-    return cl.Evidence(der2, paper_cfg, s, _tables(sym), model=model2)
+    return cl.Evidence(der2, paper_cfg, s, _tables(sym, sims), model=model2)
 
 
 def _ev(base, cfg=None, **sims):
@@ -255,6 +275,11 @@ PERTURB = {
         b, tables={"three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, False]})}
     ),
     "roller_exact_y_gait_no_motion": lambda b: _ev(b, roller_exact_y_gait=b.sims["y_gait"]),
+    # the engine claims: MuJoCo's fine run moved 1e-5 (10x the tolerance), or its difference growing with the step
+    "engine_agrees_y_gait": lambda b: _engine_perturbed(b, y_gait=(16e-9, 1e-5)),
+    "engine_agrees_x_gait": lambda b: _engine_perturbed(b, x_gait=(16e-9, 1e-5)),
+    "webots_identical_motion": lambda b: _engine_perturbed(b, x_gait=(16e-9, 1e-5)),
+    "engine_converges": lambda b: _engine_perturbed(b, y_gait=(1e-9, 1e-8)),
     "roller_penalty_is_roller_racer_x": lambda b: _ev(b, roller_x_gait=b.sims["x_gait"]),
     "roller_x_gait_at_rest": lambda b: _ev(b, roller_exact_x_gait=b.sims["x_gait"].assign(dx=1.0)),
 }

@@ -95,3 +95,19 @@ def test_cases_come_from_the_config(paper_cfg):
     assert cases["y_gait"][0].d == (-d, d)  # Eq. 25
     assert cases["x_gait"][0].d == (d, d)  # Eq. 29
     assert cases["x_gait"][1].duration == 4 * paper_cfg["x_period"]
+
+
+def test_check_engine_reads_the_fine_run_and_runs_the_coarse_one_at_twice_the_step(der2, paper_cfg):
+    """The pipeline's check on a 4 s y-gait: coarse at 2 mujoco_step run here, fine taken as given (not rerun)."""
+    from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
+    from paperrepro.studies.engine_check import check_engine
+
+    cfg = paper_cfg | {"active_end": 1.0, "kappa": 2.0, "slope": 12.0, "mujoco_step": 2.5e-3}
+    robot, gait = cases_from(cfg)["y_gait"]
+    fine = simulate_mujoco(robot, gait, dt=cfg["dt"], settings=EngineSettings(h=2.5e-3))
+    tab = check_engine(der2, cfg, {"y_gait": fine}).set_index("quantity")
+    assert set(tab.gait) == {"y_gait"} and (tab.h_coarse == 5e-3).all() and (tab.h_fine == 2.5e-3).all()
+    assert_allclose(tab.loc["y", "mujoco_fine"], fine.y.iloc[-1], rtol=0, atol=0)  # the given table, as is
+    assert abs(tab.loc["y", "diff_fine"]) < abs(tab.loc["y", "diff_coarse"]) < 1e-6  # RK4 at 5e-3 s: ~1e-8 m
+    shifted = check_engine(der2, cfg, {"y_gait": fine.assign(y=fine.y + 1e-3)}).set_index("quantity")
+    assert_allclose(shifted.loc["y", "diff_fine"], tab.loc["y", "diff_fine"] + 1e-3, rtol=1e-9)

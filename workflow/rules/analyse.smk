@@ -22,6 +22,30 @@ rule check_symmetry:
         "../scripts/check_symmetry.py"
 
 
+rule check_engine:
+    input:
+        derivation=DERIVATION_N2,
+        mujoco_y_gait=result("simulate", "mujoco_y_gait.csv"),
+        mujoco_x_gait=result("simulate", "mujoco_x_gait.csv"),
+    output:
+        report(
+            result("analyse", "engine_check.csv"),
+            caption="../report/engine_check.rst",
+            category="Tables",
+        ),
+    log:
+        f"{LOGS}/check_engine.log",
+    benchmark:
+        bench("check_engine")
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=lambda wildcards: experiment_params("mujoco_y_gait", config)
+        | experiment_params("mujoco_x_gait", config),
+    script:
+        "../scripts/check_engine.py"
+
+
 rule compute_claims:
     input:
         **{name: result("simulate", f"{name}.csv") for name in CLAIM_EXPERIMENTS},

@@ -76,6 +76,11 @@ TOLERANCE_RULES = {
     "no_motion": (0.01, "no net motion: below 1 % of the viscous robot's net distance under the same gait"),
     "model_gap": (1e-2, "two models of one system agree: end positions within 1e-2 m"),
     "integrator": (1e-6, "integrator level of the roller models: a distance (m) or speed (m/s) below 1e-6"),
+    "engine": (
+        1e-6,
+        "two engines, one model: final x, y (m) and theta (rad) of MuJoCo at its fine step within 1e-6 of our "
+        "integration (2.5e-6 of the gaits' ~0.4 m net motion; MuJoCo's own RK4 error is ~2e-7 at 5e-3 s)",
+    ),
 }
 
 
@@ -442,6 +447,47 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         ("three_link_summary",),
     ),
     _c(
+        "webots_identical_motion",
+        "Sec. 4.4.4, Fig. 7; Sec. 4.5.4, Fig. 11",
+        _P,
+        _Q,
+        "engine",
+        "an independent physics engine (the paper: WEBOTS, viscous interaction) running the gaits yields identical "
+        "motion (here: MuJoCo against our integration of Eq. 16)",
+        (),
+        ("engine_check",),
+    ),
+    _c(
+        "engine_agrees_y_gait",
+        "Sec. 4.4.4, Fig. 7 (issue 17)",
+        _F,
+        _N,
+        "engine",
+        "MuJoCo and our integration of Eq. 16 end the y-gait in the same state (max |difference| of x, y, theta)",
+        (),
+        ("engine_check",),
+    ),
+    _c(
+        "engine_agrees_x_gait",
+        "Sec. 4.5.4, Fig. 11 (issue 17)",
+        _F,
+        _N,
+        "engine",
+        "MuJoCo and our integration of Eq. 16 end the x-gait in the same state (max |difference| of x, y, theta)",
+        (),
+        ("engine_check",),
+    ),
+    _c(
+        "engine_converges",
+        "Figs. 7 and 11 (issue 17)",
+        _F,
+        _Q,
+        "exact",
+        "the MuJoCo-derivation difference shrinks as MuJoCo's step halves (smallest observed order; RK4: 4)",
+        (),
+        ("engine_check",),
+    ),
+    _c(
         "roller_exact_y_gait_no_motion",
         "Sec. 4.6, Fig. 12a",
         _F,
@@ -544,6 +590,7 @@ CLAIM_TABLES = {
     "roller_summary": "analyse/roller_summary.csv",
     "three_link_summary": "analyse/three_link_summary.csv",
     "erratum": "derive/erratum.csv",
+    "engine_check": "analyse/engine_check.csv",
 }
 """Other tables it reads (path in the run folder); none of them depends on ``claims.csv``."""
 

@@ -724,6 +724,55 @@ def three_link_verified(ev):
     return _exact("verified", f"{int(holds.sum())} of {len(t)} checks hold", bool(holds.all()), f"failing: {bad}.")
 
 
+def _engine(ev) -> dict:
+    """The engine claims of :func:`paperrepro.studies.engine_check.engine_claims`, by id."""
+    from paperrepro.studies.engine_check import engine_claims
+
+    rows = engine_claims(ev.tables["engine_check"], tolerance=rule_tolerance("engine"))
+    return {r["claim_id"]: r for r in rows}
+
+
+def _engine_agrees(ev, gait: str) -> Outcome:
+    r = _engine(ev)[f"engine_agrees_{gait}"]
+    return Outcome(0.0, r["value"], r["status"] == "reproduced", r["tolerance"], r["description"] + " (m, rad).")
+
+
+@check("engine_agrees_y_gait")
+def engine_agrees_y_gait(ev):
+    return _engine_agrees(ev, "y_gait")
+
+
+@check("engine_agrees_x_gait")
+def engine_agrees_x_gait(ev):
+    return _engine_agrees(ev, "x_gait")
+
+
+@check("engine_converges")
+def engine_converges(ev):
+    r = _engine(ev)["engine_converges"]
+    return _exact(
+        "shrinks with the step",
+        f"smallest observed order {r['value']:.2f}",
+        r["status"] == "reproduced",
+        r["description"] + ".",
+    )
+
+
+@check("webots_identical_motion")
+def webots_identical_motion(ev):
+    by = _engine(ev)
+    agree = [by[f"engine_agrees_{g}"] for g in ("y_gait", "x_gait")]
+    worst = max(r["value"] for r in agree)
+    return Outcome(
+        "identical motion",
+        worst,
+        all(r["status"] == "reproduced" for r in agree),
+        rule_tolerance("engine"),
+        "max |MuJoCo - ours| of the final x, y, theta over both gaits (m, rad); MuJoCo in place of WEBOTS "
+        "(not on the package index), with the paper's viscous pad forces.",
+    )
+
+
 @check("roller_exact_y_gait_no_motion")
 def roller_exact_y_gait_no_motion(ev):
     return _zero("integrator", _distance(ev.sims["roller_exact_y_gait"]), "exact no-slip model, net distance (m).")

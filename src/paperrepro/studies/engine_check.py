@@ -40,6 +40,7 @@ __all__ = [
     "mujoco_runs",
     "engine_check",
     "engine_claims",
+    "check_engine",
 ]
 
 QUANTITIES = ("x", "y", "theta", "work", "dissipated")
@@ -242,3 +243,30 @@ def engine_claims(table: pd.DataFrame, tolerance: float = TOLERANCE, gaits=("y_g
             )
         )
     return claims
+
+
+def check_engine(der, cfg: dict, fine: dict) -> pd.DataFrame:
+    """The pipeline's engine check: our reference runs vs MuJoCo at ``2 mujoco_step`` and ``mujoco_step``.
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        The two-link derivation (Eq. 16).
+    cfg : dict
+        Validated configuration (robot, input, ``dt``, ``mujoco_step``).
+    fine : dict
+        ``gait name -> MuJoCo table of one cycle at step mujoco_step`` (the simulated ``mujoco_<gait>.csv``,
+        not rerun here).
+
+    Returns
+    -------
+    pandas.DataFrame
+        :func:`engine_check` of our runs (LSODA, :data:`REFERENCE_RTOL`) against a fresh one-cycle MuJoCo run at
+        ``2 mujoco_step`` (coarse) and the given tables (fine).
+    """
+    cases = {name: case for name, case in cases_from(cfg).items() if name in fine}
+    h = float(cfg["mujoco_step"])
+    ours = our_runs(der, cases, dt=cfg["dt"])
+    coarse = mujoco_runs(cases, steps=(2 * h,), dt=cfg["dt"])
+    runs = {name: {2 * h: coarse[name][2 * h], h: fine[name]} for name in cases}
+    return engine_check(ours, runs)
