@@ -78,28 +78,20 @@ def integrator_from(p: dict) -> Integrator:
     return Integrator(rtol=p["rtol"], atol=p["atol"])
 
 
+def _step_args(p: dict) -> tuple:
+    """``a, b, A, B, s`` of Eq. (17) from configuration values."""
+    return p["active_start"], p["active_end"], p["phi_from"], p["phi_to"], p["slope"]
+
+
 def y_gait_from(p: dict) -> gaits.Gait:
     """Eq. (27) from configuration values (period ``2 kappa``)."""
-    return gaits.y_gait(
-        p["active_start"],
-        p["active_end"],
-        p["phi_from"],
-        p["phi_to"],
-        p["slope"],
-        p["kappa"],
-        2 * p["kappa"],
-        p["sigmoid"],
-    )
+    return gaits.y_gait(*_step_args(p), p["kappa"], 2 * p["kappa"], p["sigmoid"])
 
 
 def x_gait_from(p: dict) -> gaits.Gait:
     """Eq. (30) from configuration values (``4 x_period`` long)."""
     return gaits.x_gait(
-        p["active_start"],
-        p["active_end"],
-        p["phi_from"],
-        p["phi_to"],
-        p["slope"],
+        *_step_args(p),
         p["kappa"],
         p["x_period"],
         4 * p["x_period"],

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
+from paperrepro.catalogue.sweeps import SWEEP_KEYS
 from paperrepro.model.numeric import compiled
 from paperrepro.setup import y_gait_robot
 
@@ -36,16 +37,6 @@ __all__ = [
     "SLOPE_KEYS",
 ]
 
-SWEEP_KEYS = (
-    "sweep_dL_min",
-    "sweep_dL_max",
-    "sweep_n_dL",
-    "sweep_ratio_min",
-    "sweep_ratio_max",
-    "sweep_n_ratio",
-    "sweep_chunks",
-    "sweep_rtol",
-)
 SLOPE_KEYS = ("sweep_slope_min", "sweep_slope_max", "sweep_n_slope")  # optional third axis (3-D grid)
 
 
