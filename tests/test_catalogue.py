@@ -81,7 +81,19 @@ def test_experiment_links_and_claim_inputs():
     for path in CLAIM_TABLES.values():
         stage, _, filename = path.partition("/")
         assert stage in STAGES and "/" not in filename
-    assert {e.kind for e in EXPERIMENTS.values()} == {"viscous", "roller", "roller_exact", "three_link"}
+    assert {e.kind for e in EXPERIMENTS.values()} == {"viscous", "roller", "roller_exact", "three_link", "mujoco"}
+    mujoco = {name for name, e in EXPERIMENTS.items() if e.kind == "mujoco"}
+    assert mujoco == {"mujoco_y_gait", "mujoco_x_gait"}  # DESIGN.md; their rule writes mujoco_<gait>_cycles.csv too
+    assert all({"cycles", "mujoco_step"} <= set(EXPERIMENTS[m].keys) for m in mujoco)
+
+
+def test_figures_7_and_11_come_from_the_mujoco_runs():
+    for fig, gait in (("fig07", "y_gait"), ("fig11", "x_gait")):
+        assert set(FIGURES[fig].inputs.values()) == {
+            ("simulate", f"mujoco_{gait}.csv"),
+            ("simulate", f"mujoco_{gait}_cycles.csv"),
+        }
+    assert REPORT_TABLES["engine_check"] == ("analyse", "engine_check.csv")
 
 
 def test_figure_entries_are_complete():

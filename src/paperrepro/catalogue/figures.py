@@ -88,11 +88,11 @@ FIGURES = {
     "fig04": _paper("04", {"derivation": DERIVATION}),
     "fig05": _paper("05", _sim("y_gait") | {"derivation": DERIVATION}, ROBOT_KEYS),
     "fig06": _paper("06", _sim("y_gait"), _SHAPE),
-    "fig07": _paper("07", _sim("y_gait", "y_gait_cycles"), _SHAPE),
+    "fig07": _paper("07", _sim("mujoco_y_gait", "mujoco_y_gait_cycles"), _SHAPE),
     "fig08": _paper("08", {"derivation": DERIVATION}, ROBOT_KEYS),
     "fig09": _paper("09", _sim("x_gait")),
     "fig10": _paper("10", _sim("x_gait"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
-    "fig11": _paper("11", _sim("x_gait", "x_gait_cycles"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
+    "fig11": _paper("11", _sim("mujoco_x_gait", "mujoco_x_gait_cycles"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
     "fig12": _paper("12", _ROLLERS, ("roller_mu", "roller_nu")),
     "roller_convergence": Figure(
         _FIG + "figure_roller_convergence",
@@ -154,6 +154,7 @@ REPORT_TABLES = {
     "three_link_pads": ("analyse", "three_link_pads.csv"),
     "three_link_symmetry": ("analyse", "three_link_symmetry.csv"),
     "optimisation": ("analyse", "optimisation.csv"),
+    "engine_check": ("analyse", "engine_check.csv"),
 }
 """Tables the HTML report reads besides the figures and the simulations, name -> ``(stage, filename)``."""
 

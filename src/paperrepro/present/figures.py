@@ -584,16 +584,16 @@ def figure_06(inputs: dict, values: dict) -> Figure:
 
 
 def figure_07(inputs: dict, values: dict) -> Figure:
+    """Fig. 7 from the MuJoCo y-gait run: frames over one cycle and the CoM over ``cycles`` (issue 17)."""
+    from paperrepro.present.engine_frames import frame_times_y, plot_engine_frames
     from paperrepro.setup import y_gait_robot
 
-    k, b = values["kappa"], values["active_end"]
-    times = [0.0, b / 2, b, (b + k) / 2, k, k + b / 2, k + b, 2 * k]
-    return plot_frames_and_trace(
-        _read(inputs["y_gait"]),
-        _read(inputs["y_gait_cycles"]),
+    return plot_engine_frames(
+        _read(inputs["mujoco_y_gait"]),
+        _read(inputs["mujoco_y_gait_cycles"]),
         y_gait_robot(values),
-        times,
-        "y-gait: shape changes over one cycle and the centre of mass over several (Fig. 7)",
+        frame_times_y(values["active_end"], values["kappa"]),
+        "y-gait (Eq. 27) in MuJoCo: shape changes over one cycle and the centre of mass over several (Fig. 7)",
     )
 
 
@@ -623,16 +623,16 @@ def figure_10(inputs: dict, values: dict) -> Figure:
 
 
 def figure_11(inputs: dict, values: dict) -> Figure:
+    """Fig. 11 from the MuJoCo x-gait run: frames over one cycle and the CoM over ``cycles`` (issue 17)."""
+    from paperrepro.present.engine_frames import frame_times_x, plot_engine_frames
     from paperrepro.setup import x_gait_from, x_gait_robot
 
-    br = [float(t) for t in x_gait_from(values).breaks]
-    return plot_frames_and_trace(
-        _read(inputs["x_gait"]),
-        _read(inputs["x_gait_cycles"]),
+    return plot_engine_frames(
+        _read(inputs["mujoco_x_gait"]),
+        _read(inputs["mujoco_x_gait_cycles"]),
         x_gait_robot(values),
-        br[::2],
-        "x-gait: shape changes over one cycle and the centre of mass over several (Fig. 11)",
-        ncol=5,
+        frame_times_x(x_gait_from(values).breaks),
+        "x-gait (Eq. 30) in MuJoCo: shape changes over one cycle and the centre of mass over several (Fig. 11)",
     )
 
 
@@ -707,11 +707,11 @@ FIGURES = {
     "04": (figure_04, ("derivation",)),
     "05": (figure_05, ("y_gait", "derivation")),
     "06": (figure_06, ("y_gait",)),
-    "07": (figure_07, ("y_gait", "y_gait_cycles")),
+    "07": (figure_07, ("mujoco_y_gait", "mujoco_y_gait_cycles")),
     "08": (figure_08, ("derivation",)),
     "09": (figure_09, ("x_gait",)),
     "10": (figure_10, ("x_gait",)),
-    "11": (figure_11, ("x_gait", "x_gait_cycles")),
+    "11": (figure_11, ("mujoco_x_gait", "mujoco_x_gait_cycles")),
     "12": (
         figure_12,
         ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"),
