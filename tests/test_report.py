@@ -349,3 +349,30 @@ def test_older_claims_and_benchmarks(inputs, tmp_path):
     assert re.search(r"The paper&#39;s numbers.*?<span class=\"big\">1</span> of 3", text, re.S)
     assert 'id="fig_speedups"' in text
     assert 'class="anim"' not in text  # no simulations passed: no animation, no error
+
+
+def _engine_table(fine_error):
+    """An engine check of two constant 'runs': MuJoCo = ours + 16 e (coarse) and + e (fine), order 4."""
+    from paperrepro.studies.engine_check import QUANTITIES, engine_check
+
+    t = np.linspace(0.0, 30.0, 4)
+    ours = pd.DataFrame({"t": t, **{q: np.full_like(t, 0.25) for q in QUANTITIES}})
+    runs = {h: ours + np.r_[0.0, [k * fine_error] * len(QUANTITIES)] for h, k in ((1e-2, 16.0), (5e-3, 1.0))}
+    return engine_check({"y_gait": ours}, {"y_gait": {h: df.assign(t=t) for h, df in runs.items()}})
+
+
+def test_independent_engine_section_is_generated_from_its_table(inputs, tmp_path):
+    paths, _ = inputs
+    _, text = _build(inputs, tmp_path)
+    assert 'id="engine"' not in text  # no table, no section
+    paths["engine_check"] = tmp_path / "engine_check.csv"
+    _engine_table(2e-8).to_csv(paths["engine_check"], index=False)
+    _, text = _build(inputs, tmp_path)
+    section = text[text.index('<section id="engine"') : text.index("</section>", text.index('<section id="engine"'))]
+    assert "<h2>Independent engine</h2>" in section and "<table" in section and 'href="#engine"' in text
+    sentence = re.search(r'<p id="engine-sentence">(.*?)</p>', section).group(1)
+    assert "y-gait (t = 30 s) within 2.0e-08" in sentence and "h = 0.005 s" in sentence
+    assert "order 4.00 to 4.00" in sentence and "shrink," in sentence
+    _engine_table(3e-5).to_csv(paths["engine_check"], index=False)  # another table, another sentence
+    _, text = _build(inputs, tmp_path)
+    assert "within 3.0e-05" in text and "within 2.0e-08" not in text

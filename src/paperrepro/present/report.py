@@ -26,7 +26,7 @@ from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict
 from .page import figure_image, image, render, write_text
 from .provenance import provenance
 
-__all__ = ["CSS", "build_report", "write_report"]
+__all__ = ["CSS", "build_report", "engine_sentence", "write_report"]
 
 
 def _image(path) -> dict:
@@ -84,6 +84,39 @@ def _beyond_tables(paths: dict) -> dict:
     return t
 
 
+def engine_sentence(check: pd.DataFrame) -> str:
+    """One sentence from ``analyse/engine_check.csv``: how far MuJoCo ends from our integration, and the order.
+
+    The agreement is the largest ``|diff_fine|`` of the final ``x, y, theta`` per gait; the order is the range of
+    the observed orders of those rows (RK4's is 4).
+    """
+    pose = check[check.quantity.isin(("x", "y", "theta"))]
+    if pose.empty:
+        return ""
+    h_c, h_f = float(pose.h_coarse.iloc[0]), float(pose.h_fine.iloc[0])
+    ends = ", ".join(
+        f"the {g.replace('_', '-')} (t = {rows.t.iloc[0]:g} s) within {rows.diff_fine.abs().max():.1e}"
+        for g, rows in pose.groupby("gait", sort=False)
+    )
+    orders = pose.order.dropna()
+    how = f"observed order {orders.min():.2f} to {orders.max():.2f} (RK4: 4)" if len(orders) else "no measurable order"
+    shrink = "shrink" if (pose.diff_fine.abs() <= pose.diff_coarse.abs()).all() else "do not all shrink"
+    return (
+        f"MuJoCo (RK4, h = {h_f:g} s) ends {ends} m or rad of our integration of the derived Eq. 16; from "
+        f"h = {h_c:g} s to {h_f:g} s the differences {shrink}, at {how}."
+    )
+
+
+def _engine_context(paths: dict) -> dict | None:
+    check = _read(paths, "engine_check")
+    if check is None:
+        return None
+    return {
+        "sentence": engine_sentence(check),
+        "table": Markup(tables.table_html(check, title="Engine check: our solution vs MuJoCo", collapse_after=0)),
+    }
+
+
 def _config_context(cfg: dict, defaults: dict) -> dict:
     diffs = {k: (cfg.get(k), v) for k, v in defaults.items() if k in cfg and cfg.get(k) != v}
     rows = pd.DataFrame(
@@ -108,7 +141,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         (``analyse/causes.csv``), figure PNGs keyed as in :data:`~paperrepro.present.captions.FIGURES`
         (``fig02`` ... ``fig12``, ``fig_convergence``, ``fig_sweep_y_gait``, ...), optional tables
         (``roller_summary``, ``convergence``, ``sensitivity``, ``three_link_*``, ``optimisation``,
-        ``benchmarks``) and the simulations ``y_gait``, ``x_gait`` (and ``*_cycles``) for the animations.
+        ``engine_check``, ``benchmarks``) and the simulations ``y_gait``, ``x_gait`` (and ``*_cycles``) for the animations.
     cfg, defaults : dict
         The run's validated configuration and the paper's values.
     bench_files : list
@@ -148,6 +181,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "choices": Markup(tables.choices_html(pd.read_csv(paths["symmetry"]))),
         "terms": Markup(tables.terms_html(pd.read_csv(paths["terms"]))),
         "beyond": _beyond_tables(paths),
+        "engine": _engine_context(paths),
         "config": _config_context(cfg, defaults),
         "sigmoid": cfg.get("sigmoid", ""),
         "comparison": comparison_context(cfg, claims, paths, paper_run) if cfg["run"] != "paper" else None,
