@@ -94,10 +94,11 @@ def engine_sentence(check: pd.DataFrame) -> str:
     if pose.empty:
         return ""
     h_c, h_f = float(pose.h_coarse.iloc[0]), float(pose.h_fine.iloc[0])
-    ends = ", ".join(
+    each = [
         f"the {g.replace('_', '-')} (t = {rows.t.iloc[0]:g} s) within {rows.diff_fine.abs().max():.1e}"
         for g, rows in pose.groupby("gait", sort=False)
-    )
+    ]
+    ends = ", ".join(each[:-1]) + (" and " if len(each) > 1 else "") + each[-1]
     orders = pose.order.dropna()
     how = f"observed order {orders.min():.2f} to {orders.max():.2f} (RK4: 4)" if len(orders) else "no measurable order"
     shrink = "shrink" if (pose.diff_fine.abs() <= pose.diff_coarse.abs()).all() else "do not all shrink"
