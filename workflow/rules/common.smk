@@ -171,6 +171,7 @@ STUDY_JOBS = [
     "optimise_gait_time",
     "optimise_gait_energy",
     "check_optimised_gaits",
+    "check_engine",
 ]
 
 
