@@ -2,7 +2,6 @@
 
 import numpy as np
 import pandas as pd
-import pytest
 from numpy.testing import assert_allclose
 
 from paperrepro.model.robot import Robot
@@ -140,6 +139,11 @@ def test_push_regions_panels():
     assert fig.axes[0].get_xlabel() == "d / L"
 
 
-def test_make_figure_unknown():
-    with pytest.raises(KeyError, match="unknown figure '99'"):
-        figures.make_figure("99", {}, {})
+def test_engine_difference_shows_the_gap_between_the_engines():
+    t = np.linspace(0.0, 1.0, 11)
+    ours = pd.DataFrame({"t": t, "x": t, "y": 0 * t, "theta": 0 * t})
+    engine = ours.assign(x=t + 1e-6)
+    fig = figures.plot_engine_difference({"y": (ours, engine), "x": (ours, ours)})
+    x_line = fig.axes[0].get_lines()[0].get_ydata()
+    assert_allclose(x_line, 1e-6, rtol=1e-6)  # rtol: the difference of two floats near 1
+    assert fig.axes[1].get_lines()[0].get_ydata().max() <= 1e-16  # identical runs sit at the plot's floor

@@ -66,6 +66,7 @@ class Figure:
     caption: str = ""
     category: str = "Figures"
     report_key: str = ""
+    section: str = "sweeps"
 
 
 def _sim(*names: str) -> dict:
@@ -137,6 +138,15 @@ FIGURES = {
         "optimisation.rst",
         "Gait optimisation",
         "fig_optimised",
+    ),
+    "engine_difference": Figure(
+        _FIG + "figure_engine_difference",
+        _sim("y_gait", "x_gait", "mujoco_y_gait", "mujoco_x_gait"),
+        (),
+        "engine_difference.rst",
+        "Independent engine",
+        "fig_engine_difference",
+        "engine",
     ),
 }
 """Figure name (its PNG's stem) -> :class:`Figure`."""

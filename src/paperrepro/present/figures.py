@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
@@ -29,33 +31,13 @@ __all__ = [
     "plot_frames_and_trace",
     "plot_drift_terms",
     "plot_states",
-    "FIGURES",
+    "plot_engine_difference",
 ]
 
 STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9}
+matplotlib.use("Agg")
+plt.rcParams.update(STYLE)
 
-
-class _Pyplot:
-    """``matplotlib.pyplot`` (Agg backend, :data:`STYLE`), imported on first use.
-
-    The workflow imports this module at parse time for :data:`FIGURES` and
-    :func:`figure_params` only; loading matplotlib there would cost every
-    run (and every no-op rerun) half a second.
-    """
-
-    def __getattr__(self, name):
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as pyplot
-
-        if not getattr(pyplot, "_paperrepro_styled", False):
-            pyplot.rcParams.update(STYLE)
-            pyplot._paperrepro_styled = True
-        return getattr(pyplot, name)
-
-
-plt = _Pyplot()
 
 UNITS = {"x": "x (m)", "y": "y (m)", "theta": r"$\theta$ (rad)", "phi": r"$\phi_1$ (rad)"}
 
@@ -701,64 +683,36 @@ def figure_optimised(inputs: dict, values: dict) -> Figure:
     )
 
 
-FIGURES = {
-    "02": (figure_02, ()),
-    "03": (figure_03, ("fig3_forward", "fig3_reverse")),
-    "04": (figure_04, ("derivation",)),
-    "05": (figure_05, ("y_gait", "derivation")),
-    "06": (figure_06, ("y_gait",)),
-    "07": (figure_07, ("mujoco_y_gait", "mujoco_y_gait_cycles")),
-    "08": (figure_08, ("derivation",)),
-    "09": (figure_09, ("x_gait",)),
-    "10": (figure_10, ("x_gait",)),
-    "11": (figure_11, ("mujoco_x_gait", "mujoco_x_gait_cycles")),
-    "12": (
-        figure_12,
-        ("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait"),
-    ),
-    "roller_convergence": (figure_roller_convergence, ("convergence", "curves")),
-    "sensitivity": (figure_sensitivity, ("sensitivity",)),
-    "sweep_y_gait": (figure_sweep_y_gait, ("sweep", "derivation")),
-    "sweep_x_gait": (figure_sweep_x_gait, ("sweep",)),
-    "three_link": (figure_three_link, ("three_link_y_gait",)),
-    "optimised_x_gait": (figure_optimised, ("x_gait", "time", "energy")),
-}
-"""Figure number -> (function, named inputs it reads)."""
+def plot_engine_difference(pairs: dict) -> Figure:
+    """MuJoCo minus our integration of Eq. (16) over each gait: ``|x|, |y|, |theta|`` differences, log scale.
 
-
-def make_figure(number: str, inputs: dict, values: dict) -> Figure:
-    """Build figure ``number`` ("02" ... "12", "sweep_y_gait", ...) from named rule inputs and config values.
-
-    Every ``figure_*`` function has the signature ``(inputs: dict, values: dict) -> Figure``: ``inputs``
-    the named files of :data:`FIGURES`, ``values`` the configuration (at least the keys of
-    :func:`figure_params`).
+    Parameters
+    ----------
+    pairs : dict
+        Gait label -> ``(ours, mujoco)`` simulation tables (columns ``t, x, y, theta``).
     """
-    if number not in FIGURES:
-        raise KeyError(f"unknown figure {number!r}; known: {', '.join(FIGURES)}")
-    return FIGURES[number][0](inputs, values)
+    fig, axes = plt.subplots(1, len(pairs), figsize=(11, 3.6), sharey=True, squeeze=False)
+    for ax, (label, (ours, engine)) in zip(axes[0], pairs.items()):
+        t = engine.t.to_numpy()
+        for q, unit in (("x", "m"), ("y", "m"), ("theta", "rad")):
+            diff = np.abs(engine[q].to_numpy() - np.interp(t, ours.t, ours[q]))
+            ax.semilogy(t, np.maximum(diff, 1e-16), label=f"|{q} (MuJoCo) - {q} (ours)| ({unit})")
+        ax.set(title=label, xlabel="t (s)")
+    axes[0, 0].set_ylabel("difference")
+    axes[0, 0].legend(fontsize=7, loc="lower right")
+    fig.suptitle("Independent engine: MuJoCo (RK4) against our integration of the derived equations")
+    fig.tight_layout()
+    return fig
 
 
-ROBOT_KEYS = ("mass", "inertia", "half_length", "mu", "nu", "pad")
-STEP_KEYS = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")
-_FIG_PARAMS = {
-    "02": STEP_KEYS,
-    "05": ROBOT_KEYS,
-    "06": ROBOT_KEYS + ("active_end", "kappa"),
-    "07": ROBOT_KEYS + ("active_end", "kappa"),
-    "08": ROBOT_KEYS,
-    "10": ROBOT_KEYS + STEP_KEYS + ("x_period",),
-    "11": ROBOT_KEYS + STEP_KEYS + ("x_period",),
-    "12": ("roller_mu", "roller_nu"),
-    "sweep_y_gait": ("phi_from", "phi_to", "pad", "half_length", "mu", "nu"),
-    "sweep_x_gait": ("pad", "half_length", "mu", "nu"),
-    "three_link": ROBOT_KEYS + ("active_end", "kappa"),
-}
-"""Config keys each figure uses beyond its input files (so a change reruns exactly those figures)."""
-
-
-def figure_params(number: str, cfg: dict) -> dict:
-    """The configuration values figure ``number`` depends on (for the rule's ``params:``)."""
-    return {k: cfg[k] for k in _FIG_PARAMS.get(number, ())}
+def figure_engine_difference(inputs: dict, values: dict) -> Figure:
+    """The MuJoCo runs against ours over time (the engine check of ``analyse/engine_check.csv`` at every sample)."""
+    return plot_engine_difference(
+        {
+            "y-gait (Eq. 27)": (_read(inputs["y_gait"]), _read(inputs["mujoco_y_gait"])),
+            "x-gait (Eq. 30)": (_read(inputs["x_gait"]), _read(inputs["mujoco_x_gait"])),
+        }
+    )
 
 
 def plot_speedups(bench: pd.DataFrame) -> Figure:

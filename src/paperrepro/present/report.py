@@ -21,7 +21,7 @@ from markupsafe import Markup
 
 from . import tables
 from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
-from .captions import FIGURES, SECTIONS
+from .captions import FIGURES, SECTIONS, FigureInfo
 from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, verdict_groups
 from .page import figure_image, image, render, write_text
 from .provenance import provenance
@@ -37,7 +37,7 @@ def _figures(paths: dict, claims: pd.DataFrame) -> dict:
     """Section id -> figures present in ``paths``, each with its caption and the verdict of its claims."""
     by_id = claims_by_id(claims)
     out: dict = {}
-    for info in FIGURES:
+    for info in FIGURES + _catalogued_only(paths):
         if info.key not in paths:
             continue
         supported = _supported_claims(info, claims)
@@ -49,6 +49,25 @@ def _figures(paths: dict, claims: pd.DataFrame) -> dict:
                 "claims": [by_id[c] for c in supported],
             }
         )
+    return out
+
+
+def _catalogued_only(paths: dict, root: Path | None = None) -> list[FigureInfo]:
+    """Figures of the catalogue with no entry in :mod:`~paperrepro.present.captions`: shown with their caption file.
+
+    So adding a figure takes a plot function, a catalogue entry and a caption; an entry in
+    ``captions`` (the paper's caption, what to look for, its claims) is optional.
+    """
+    from paperrepro.catalogue.figures import FIGURES as CATALOGUE
+
+    known = {info.key for info in FIGURES}
+    out = []
+    for name, fig in CATALOGUE.items():
+        if fig.report_key in known or fig.report_key not in paths:
+            continue
+        caption = Path(root or Path.cwd()) / "workflow" / "report" / fig.caption
+        text = caption.read_text(encoding="utf-8").replace("\\", "") if caption.exists() else ""
+        out.append(FigureInfo(fig.report_key, name.replace("_", " "), "", " ".join(text.split()), "", (), fig.section))
     return out
 
 
