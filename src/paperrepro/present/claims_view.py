@@ -244,12 +244,18 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
         )
     out.sort(key=lambda d: not any(c["status"] == "not_reproduced" for c in d["claims"]))
     wrong = err[err.agrees.astype(str) != "True"].reset_index()
-    for fix, g in wrong.groupby(wrong.note.map(correction_of), sort=False):
+    for k, (fix, g) in enumerate(wrong.groupby(wrong.note.map(correction_of), sort=False)):
         links = [
             {"href": f"#err-{int(i)}", "text": f"{r.location} {r.term}"} for i, r in zip(g["index"], g.itertuples())
         ]
         out.append(
-            {"title": f"Printed formulas: {fix}", "cause": "erratum", "evidence": "", "claims": [], "formulas": links}
+            {
+                "title": f"Printed formulas: {fix}",
+                "cause": f"erratum-{k + 1}",
+                "evidence": "",
+                "claims": [],
+                "formulas": links,
+            }
         )
     return out
 
