@@ -65,6 +65,14 @@ RUN = config["run"]
 _RUN_LOCK = []
 
 
+def _cores():
+    """The run's --cores, or None under a cluster executor (it sets no total, and asking raises)."""
+    try:
+        return workflow.cores
+    except Exception:
+        return None
+
+
 onstart:
     try:
         _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
@@ -78,7 +86,7 @@ onstart:
         sweep_estimate_message,
     )  # real runs only (loads pandas)
 
-    _estimate = sweep_estimate_message(config, cores=workflow.cores)
+    _estimate = sweep_estimate_message(config, cores=_cores() or 1)
     # a sweep much larger than the default: say what it will cost before it starts
     if _estimate:
         print(_estimate, file=sys.stderr)
@@ -89,7 +97,7 @@ onstart:
         json.dumps(
             {
                 "command": shlex.join(["snakemake", *sys.argv[1:]]),
-                "cores": workflow.cores,
+                "cores": _cores(),
                 "started": time.time(),
             }
         )
