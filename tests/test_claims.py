@@ -447,3 +447,15 @@ def test_erratum_and_reading_causes(base):
     assert "no single correction" in cl._printed_garbled(_erratum_inverted(base))["description"]
     assert "C^2" in cl._eq17_reading(base)["description"]
     assert cl._eq17_reading(_ev(base, base.cfg | {"sigmoid": "quintic"})) is None
+
+
+def test_a_truncated_simulation_stops_the_claims_with_the_rebuild_command(tmp_path):
+    """Issue 16: a damaged intermediate is refused when read, never judged (no nan in claims.csv)."""
+    from paperrepro.io import DamagedFile, write_csv
+
+    t = np.linspace(0.0, 1.0, 101)
+    path = tmp_path / "results" / "r" / "simulate" / "y_gait.csv"
+    write_csv(pd.DataFrame({"t": t, "x": t, "y": t, "theta": t, "phi": t}), path)
+    path.write_text("".join(path.read_text().splitlines(keepends=True)[:50]))
+    with pytest.raises(DamagedFile, match="y_gait.csv.*snakemake"):
+        cl.claims_from_files({"y_gait": str(path)}, {"cfg": {}})

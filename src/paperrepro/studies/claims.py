@@ -30,6 +30,7 @@ from paperrepro.catalogue.claims import (
     printed_tolerance,
     rule_tolerance,
 )
+from paperrepro.io import SIMULATION_COLUMNS, read_csv
 from paperrepro.model.derivation import FIBER
 from paperrepro.studies.quantities import (
     drift_along,
@@ -1172,8 +1173,13 @@ def claims_from_files(paths: dict, values: dict) -> dict:
     from paperrepro.catalogue.claims import CLAIM_TABLES
     from paperrepro.model.derivation import load_derivation
 
-    sims = {n: pd.read_csv(paths[n]) for n in CLAIM_EXPERIMENTS if n in paths}
-    tables = {n: pd.read_csv(paths[n]) for n in CLAIM_TABLES if n in paths}
+    # checked reads: a truncated or edited intermediate stops here with the command that rebuilds it
+    sims = {
+        n: read_csv(paths[n], columns=SIMULATION_COLUMNS, finite=SIMULATION_COLUMNS)
+        for n in CLAIM_EXPERIMENTS
+        if n in paths
+    }
+    tables = {n: read_csv(paths[n]) for n in CLAIM_TABLES if n in paths}
     ev = Evidence(load_derivation(str(paths["derivation"])), dict(values["cfg"]), sims, tables)
     differing = {k: tuple(v) for k, v in dict(values.get("differing", {})).items()}
     claims, causes = claims_table(ev, differing)

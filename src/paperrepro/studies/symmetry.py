@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
+from paperrepro.io import SIMULATION_COLUMNS, read_csv
 from paperrepro.model.derivation import FIBER
 
 if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
@@ -206,5 +207,8 @@ def symmetry_with_residuals(sym: pd.DataFrame, residuals: dict[str, float]) -> p
 
 def symmetry_report(table, fig3_forward, fig3_reverse) -> pd.DataFrame:
     """``symmetry.csv``: the shared symbolic Table 1 plus this run's Prop. 1 residuals (Fig. 3 pair)."""
-    sym = pd.read_csv(table)
-    return symmetry_with_residuals(sym, prop1_residuals(pd.read_csv(fig3_forward), pd.read_csv(fig3_reverse)))
+    sym = read_csv(table)
+    forward, reverse = (
+        read_csv(f, columns=SIMULATION_COLUMNS, finite=SIMULATION_COLUMNS) for f in (fig3_forward, fig3_reverse)
+    )
+    return symmetry_with_residuals(sym, prop1_residuals(forward, reverse))
