@@ -61,6 +61,7 @@ RENAMED = {
 NAME_MAX = 60  # an automatic run name longer than this gets a hash
 _LN99 = 2 * math.log(99.0)  # logistic: s (b - a) / 2 >= ln 99 leaves a jump <= 1 % of B - A at a and b
 _MIN_STEP = 0.01  # rad: smallest |B - A| (see the schema's x-reason of phi_to)
+_MAX_STEP = 1.5  # rad: below pi/2, where the roller racer's wheels meet
 
 
 class ConfigError(ValueError):
@@ -194,6 +195,19 @@ def _gait_checks(c: dict) -> None:
         step >= _MIN_STEP,
         f"config key 'phi_to' = {c['phi_to']}: must differ from phi_from = {c['phi_from']} by >= {_MIN_STEP} rad "
         "(a gait with B = A does not move the robot)",
+    )
+    # The exact roller racer of Sec. 4.6 (part of every run) is singular where the y-gait moves the
+    # shape through the straight configuration phi = 0 (measured: phi_from = -1, phi_to = 1 never
+    # finishes), and its two wheels meet at |phi| = pi/2 for the y-gait's pads.
+    _need(
+        c["phi_from"] * c["phi_to"] >= 0,
+        f"config keys 'phi_from' = {c['phi_from']} and 'phi_to' = {c['phi_to']}: must not have opposite signs "
+        "(the y-gait would move through phi = 0, where the exact roller racer of Sec. 4.6 is singular)",
+    )
+    _need(
+        step <= _MAX_STEP,
+        f"config key 'phi_to' = {c['phi_to']} is out of range: |phi_to - phi_from| must be <= {_MAX_STEP} rad "
+        "(the x-gait swings phi over +-(phi_to - phi_from); at pi/2 the roller racer's wheels meet)",
     )
     fa, fb = c["fig3_a"], c["fig3_b"]
     _need(fa < fb, f"config keys 'fig3_a' = {fa} and 'fig3_b' = {fb}: the sigmoid needs a < b")

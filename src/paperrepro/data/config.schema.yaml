@@ -155,23 +155,27 @@ properties:
     x-reason: "the active section must hold a few output samples."
   phi_from:
     type: number
-    minimum: -3.141592653589793
-    maximum: 3.141592653589793
+    minimum: -1.5
+    maximum: 1.5
     default: 0.0
-    description: "Shape before the active section, A (rad), between -pi and pi."
+    description: "Shape before the active section, A (rad), between -1.5 and 1.5."
     x-symbol: A
     x-unit: rad
-    x-rule: "|phi_to - phi_from| >= 0.01"
-    x-reason: "phi is half the inter-link angle (Eq. 1); |phi| <= pi covers every shape once."
+    x-rule: "0.01 <= |phi_to - phi_from| <= 1.5; phi_from phi_to >= 0"
+    x-reason: >
+      phi is half the inter-link angle (Eq. 1). The exact roller racer of Sec. 4.6, part of
+      every run, is singular where its wheels meet (|phi| = pi/2 for the y-gait's pads) and where
+      the y-gait moves through phi = 0 (phi_from = -1, phi_to = 1 never finishes), so |phi| <= 1.5
+      and phi_from, phi_to on one side of 0; the paper itself keeps |phi_1| <= pi/2 (Sec. 4.4.3).
   phi_to:
     type: number
-    minimum: -3.141592653589793
-    maximum: 3.141592653589793
+    minimum: -1.5
+    maximum: 1.5
     default: 1.0
-    description: "Shape after the active section, B (rad), between -pi and pi."
+    description: "Shape after the active section, B (rad), between -1.5 and 1.5."
     x-symbol: B
     x-unit: rad
-    x-rule: "|phi_to - phi_from| >= 0.01"
+    x-rule: "0.01 <= |phi_to - phi_from| <= 1.5; phi_from phi_to >= 0"
     x-reason: >
       as phi_from; the step must move: net motions scale with (B - A)^2, so
       B = A gives no motion at all and every relative claim divides by zero
