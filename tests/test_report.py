@@ -17,22 +17,9 @@ from paperrepro.present import browser_check, report  # noqa: E402
 from paperrepro.present.captions import FIGURES  # noqa: E402
 from paperrepro.present.claims_view import figure_verdict, paper_section  # noqa: E402
 from paperrepro.present.compare import write_comparison  # noqa: E402
+from paperrepro.studies.claims import CLAIM_COLUMNS  # noqa: E402
 
-COLUMNS = [
-    "claim_id",
-    "section",
-    "description",
-    "paper_value",
-    "reproduced_value",
-    "abs_error",
-    "rel_error",
-    "tolerance",
-    "status",
-    "interpretation",
-    "kind",
-    "measure",
-    "cause",
-]
+COLUMNS = CLAIM_COLUMNS  # the claims.csv contract (DESIGN.md section 4), defined once
 
 
 def _claims(y_value=0.3803, y_status="not_reproduced"):
