@@ -175,8 +175,12 @@ def test_pipeline_simulation_is_the_configured_one(tiny_project, name):
     """The tiny run's simulation file holds the simulation of its own config (parameters passed through).
 
     Same code in-process, so the only difference is the CSV's 12 significant digits (at most 5e-12
-    relative); and the file keeps the energy balance (work = dissipated + change of kinetic energy,
-    2e-7 as above; the stiff roller penalty model at rtol 1e-8: measured 8.4e-5 on the paper run, so 1e-3).
+    relative). The file keeps the energy balance (work = dissipated + change of kinetic energy) on
+    every smooth piece of the input: 2e-7 of the total work as above; the stiff roller penalty
+    model at rtol 1e-8: measured 8.4e-5 on the paper run, so 1e-3. At the ends of an active
+    section the logistic reading of Eq. (17) jumps (by 1/(1 + exp(s (b - a) / 2)) of the step:
+    2.5e-3 at the tiny run's s (b - a) = 12), an impulse whose work the smooth equations cannot
+    hold; so sample intervals that touch a breakpoint of the gait are left out of the balance.
     """
     import pandas as pd
 
@@ -188,8 +192,16 @@ def test_pipeline_simulation_is_the_configured_one(tiny_project, name):
     run = tiny_project / "results" / "tiny"
     df = pd.read_csv(run / "simulate" / f"{name}.csv")
     cfg = check_config(TINY | {"run": "tiny"})
-    ref = run_experiment(name, experiment_params(name, cfg), str(tiny_project / "results" / "symbolic" / "upm_n2.pkl"))
+    p = experiment_params(name, cfg)
+    ref = run_experiment(name, p, str(tiny_project / "results" / "symbolic" / "upm_n2.pkl"))
     cols = ["t", "x", "y", "theta", "phi", "dissipated", "work"]
     assert_allclose(df[cols].to_numpy(), ref[cols].to_numpy(), rtol=1e-11, atol=1e-13)
-    balance = df.dissipated + df.kinetic - df.kinetic.iloc[0]
-    assert np.max(np.abs(df.work - balance)) <= (1e-3 if name.startswith("roller") else 2e-7) * df.work.iloc[-1]
+
+    _, gait, _ = build_experiment(name, p)
+    breaks = np.concatenate([[0.0], gait.breaks])
+    t = df.t.to_numpy()
+    smooth = ~np.any((breaks[:, None] >= t[None, :-1] - 1e-9) & (breaks[:, None] <= t[None, 1:] + 1e-9), axis=0)
+    assert smooth.sum() > 0.9 * len(smooth)  # the breakpoints are few: most of the run is checked
+    residual = np.diff(df.work - (df.dissipated + df.kinetic))
+    tol = (1e-3 if name.startswith("roller") else 2e-7) * df.work.iloc[-1]
+    assert np.sum(np.abs(residual[smooth])) <= tol
