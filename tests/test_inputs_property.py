@@ -4,7 +4,8 @@ Values are drawn across and at the edges of every key's schema range (the bound
 itself, the next float beyond it, far outside, and log-uniform inside), a few keys
 at a time on top of the tiny config. Many examples go through :func:`check_config`
 alone; fewer also build the robot and gait (the one setup layer) and simulate the
-y-gait in-process; two (marker e2e) run the tiny pipeline to its claims.
+y-gait in-process; one (marker e2e) runs the tiny pipeline to its claims (each is a whole
+pipeline run of ~1 minute on 2 cores; the in-process tiers carry the breadth).
 """
 
 import math
@@ -164,7 +165,7 @@ def test_accepted_inputs_build_and_simulate(sim_model, over):
 
 
 @pytest.mark.e2e
-@settings(max_examples=2, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
+@settings(max_examples=1, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
 @given(over=overrides(max_keys=2).filter(lambda o: _accepted(TINY | o)))
 def test_accepted_inputs_run_the_tiny_pipeline(tiny_project, over):
     cfg = check_config(TINY | over)

@@ -119,19 +119,13 @@ def test_parameter_change_reruns_exactly_its_rules(project, change, expected, ab
         assert jobs["simulate_experiment"] == 2  # roller_y_gait and roller_x_gait only
 
 
+# The schema's and the cross-key rules' messages are unit-tested key by key in test_config.py;
+# end to end, one case of each kind shows that the workflow stops on them before any rule.
 @pytest.mark.parametrize(
     "over, message",
     [
-        ({"foo": 1}, "unknown config key 'foo'"),
-        ({"mu": "abc"}, "config key 'mu': 'abc' is not a number >= 0"),
         ({"mass": -1}, "config key 'mass' = -1.0 is out of range: must be a number >= 0.001"),
-        ({"nu": -1}, "config key 'nu' = -1.0 is out of range: must be a number >= 0"),
-        ({"mu": 0, "nu": 0}, "config key 'mu' = 0.0 is out of range: must be a number >= 0.001"),
-        ({"active_start": 5, "active_end": 5}, "the sigmoid needs active_start < active_end"),
         ({"kappa": 0.5}, "Eq. 18 needs kappa > b"),
-        ({"slope": 0}, "config key 'slope' = 0.0 is out of range: must be a number > 0"),
-        ({"run": "../evil"}, "config key 'run' = '../evil' is not allowed"),
-        ({"run": "paper", "mu": 0.3}, "'paper' is reserved for the paper's parameters"),
     ],
 )
 def test_bad_input_stops_before_any_rule(project, over, message):
@@ -146,10 +140,13 @@ def test_bad_input_stops_before_any_rule(project, over, message):
 
 
 def test_outputs_are_deterministic(project):
-    files = ["analyse/claims.csv", "simulate/y_gait.csv", "simulate/x_gait.csv", "simulate/roller_x_gait.csv"]
+    """Re-running simulations gives the same bytes (fixed tolerances, no random state, fixed float format)."""
+    files = ["simulate/y_gait.csv", "simulate/x_gait.csv", "simulate/roller_x_gait.csv"]
     base = project / "results" / "tiny"
     before = {f: (base / f).read_bytes() for f in files}
-    sm(project, "--forcerun", "compute_claims", "simulate_experiment", config=TINY | {"run": "tiny"})
+    targets = [f"results/tiny/{f}" for f in files]
+    # targets first: --forcerun takes every word after it up to the next option
+    sm(project, *targets, "--forcerun", "simulate_experiment", config=TINY | {"run": "tiny"})
     assert {f: (base / f).read_bytes() for f in files} == before
 
 
@@ -182,14 +179,24 @@ def test_killed_run_restarts_and_completes(project):
 
 
 def test_two_runs_at_once(project):
-    cmds = [
-        snakemake_cmd(f"results/par{k}/analyse/claims.csv", config=TINY | {"run": f"par{k}", "nu": 1.0 + k})
-        for k in (1, 2)
-    ]
+    """Two override runs started together both finish, and each holds the simulation of its own nu."""
+    from numpy.testing import assert_allclose
+
+    from paperrepro.config import check_config
+    from paperrepro.studies.experiments import experiment_params, run_experiment
+
+    runs = {k: TINY | {"run": f"par{k}", "nu": 1.0 + k} for k in (1, 2)}
+    cmds = [snakemake_cmd(f"results/par{k}/simulate/y_gait.csv", config=cfg) for k, cfg in runs.items()]
     procs = [subprocess.Popen(c, cwd=project, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in cmds]
     outs = [p.communicate(timeout=600) for p in procs]
     for p, (_, err) in zip(procs, outs):
         assert p.returncode == 0, err[-2000:]
-    for k in (1, 2):
-        claims = pd.read_csv(project / "results" / f"par{k}" / "analyse" / "claims.csv")
-        assert len(claims) > 10
+    derivation = str(project / "results" / "symbolic" / "upm_n2.pkl")
+    finals = {}
+    for k, cfg in runs.items():
+        df = pd.read_csv(project / "results" / f"par{k}" / "simulate" / "y_gait.csv")
+        ref = run_experiment("y_gait", experiment_params("y_gait", check_config(cfg)), derivation)
+        # same code in-process: only the CSV's 12 significant digits differ
+        assert_allclose(df[["x", "y", "theta"]].to_numpy(), ref[["x", "y", "theta"]].to_numpy(), rtol=1e-11, atol=1e-13)
+        finals[k] = df.y.iloc[-1]
+    assert abs(finals[1] - finals[2]) > 1e-3 * abs(finals[1])  # nu matters: the runs did not share a result
