@@ -40,6 +40,24 @@ rule tabulate_derivation:
         "../scripts/tabulate_derivation.py"
 
 
+# MathML of every erratum row for the report: seconds of sympy per row, parameter-free, so once
+# beside the derivation instead of in every run's build_report.
+rule typeset_erratum:
+    input:
+        result(SYMBOLIC, "erratum.csv"),
+    output:
+        result(SYMBOLIC, "erratum_typeset.csv"),
+    log:
+        "logs/symbolic/typeset_erratum.log",
+    benchmark:
+        "logs/symbolic/bench/typeset_erratum.tsv"
+    priority: 15
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/typeset_erratum.py"
+
+
 # A copy needs no Python: a script job would spend ~1 s of CPU importing pandas for it.
 rule publish_derive_tables:
     input:

@@ -33,7 +33,9 @@ rule simulate_mujoco:
         f"{LOGS}/simulate_mujoco_{{gait}}.log",
     benchmark:
         bench("simulate_experiment_mujoco_{gait}")
-    priority: 5
+    # the longest jobs of a run (x-gait ~15 s of CPU), needing no derivation: started first
+    # (after the derivations, which unblock everything else) so they do not end the run alone
+    priority: 18
     conda:
         "../envs/paperrepro.yaml"
     params:

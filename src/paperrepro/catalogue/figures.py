@@ -156,6 +156,7 @@ REPORT_TABLES = {
     "causes": ("analyse", "causes.csv"),
     "symmetry": ("analyse", "symmetry.csv"),
     "erratum": ("derive", "erratum.csv"),
+    "erratum_typeset": (SYMBOLIC, "erratum_typeset.csv"),
     "terms": ("derive", "reduced_terms.csv"),
     "roller_summary": ("analyse", "roller_summary.csv"),
     "convergence": ("analyse", "roller_convergence.csv"),

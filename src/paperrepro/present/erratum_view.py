@@ -11,7 +11,10 @@ from markupsafe import Markup
 from .claims_view import correction_of
 from .mathml import erratum_formula, paper_form, parse, to_mathml
 
-__all__ = ["term_label", "erratum_context"]
+__all__ = ["term_label", "typeset_erratum", "erratum_context", "TYPESET_COLUMNS"]
+
+TYPESET_COLUMNS = ["location", "term", "printed", "derived", "printed_mathml", "derived_mathml", "differs"]
+"""Columns of ``erratum_typeset.csv``: the source expressions and their MathML."""
 
 _VAR = {"x": "x", "y": "y", "theta": "θ", "dphi1": "φ₁", "phi1": "φ₁"}
 
@@ -34,14 +37,33 @@ def term_label(term: str) -> Markup:
     return Markup(named.get(term, term))
 
 
-def _row(i: int, r) -> dict:
-    agrees = str(r.agrees) == "True"
-    if agrees:
+def _typeset(r) -> tuple[str, str, bool]:
+    """MathML of one erratum row: printed as printed, derived in the form closest to it, differences marked."""
+    if str(r.agrees) == "True":
         p = sp.factor_terms(parse(r.printed))
-        printed, derived, differs = to_mathml(p), to_mathml(paper_form(parse(r.derived), like=p)), False
-    else:
-        f = erratum_formula(r.printed, r.derived)
-        printed, derived, differs = f.printed, f.derived, f.differs
+        return to_mathml(p), to_mathml(paper_form(parse(r.derived), like=p)), False
+    f = erratum_formula(r.printed, r.derived)
+    return f.printed, f.derived, f.differs
+
+
+def typeset_erratum(err: pd.DataFrame) -> pd.DataFrame:
+    """Every row of ``erratum.csv`` typeset (columns :data:`TYPESET_COLUMNS`).
+
+    Seconds of sympy per row (equivalent forms are searched for the one closest to the printed
+    expression), and a function of the two expressions only: the pipeline does it once, beside the
+    derivation in ``results/symbolic/``, and every run's report reads it.
+    """
+    rows = []
+    for r in err.itertuples(index=False):
+        printed, derived, differs = _typeset(r)
+        rows.append([r.location, r.term, r.printed, r.derived, printed, derived, differs])
+    return pd.DataFrame(rows, columns=TYPESET_COLUMNS)
+
+
+def _row(i: int, r, typeset: dict) -> dict:
+    agrees = str(r.agrees) == "True"
+    key = (r.location, r.term, r.printed, r.derived)
+    printed, derived, differs = typeset[key] if key in typeset else _typeset(r)
     note = "" if pd.isna(r.note) else str(r.note)
     return {
         "i": i,
@@ -49,15 +71,29 @@ def _row(i: int, r) -> dict:
         "printed": Markup(printed),
         "derived": Markup(derived),
         "agrees": agrees,
-        "marked": differs,
+        "marked": bool(differs),
         "note": note,
         "fix": "" if agrees else correction_of(note),
     }
 
 
-def erratum_context(err: pd.DataFrame) -> dict:
-    """Erratum rows grouped by location (paper order), typeset; counts of agreeing expressions."""
-    rows = [(r.location, _row(i, r)) for i, r in enumerate(err.itertuples(index=False))]
+def erratum_context(err: pd.DataFrame, typeset: pd.DataFrame | None = None) -> dict:
+    """Erratum rows grouped by location (paper order), typeset; counts of agreeing expressions.
+
+    Parameters
+    ----------
+    err : pandas.DataFrame
+        ``erratum.csv``.
+    typeset : pandas.DataFrame, optional
+        :func:`typeset_erratum` of it (``erratum_typeset.csv``); a row it does not hold (same
+        location, term, printed and derived text) is typeset here.
+    """
+    known = {}
+    if typeset is not None:
+        for t in typeset.itertuples(index=False):
+            key = (t.location, t.term, t.printed, t.derived)
+            known[key] = (t.printed_mathml, t.derived_mathml, str(t.differs) == "True")
+    rows = [(r.location, _row(i, r, known)) for i, r in enumerate(err.itertuples(index=False))]
     groups = []
     for loc in dict.fromkeys(err.location):
         items = [x for lo, x in rows if lo == loc]

@@ -185,7 +185,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     claims = tables.normalise_claims(pd.read_csv(paths["claims"]))
     causes = _read(paths, "causes")
     err = pd.read_csv(paths["erratum"])
-    erratum = erratum_context(err)
+    erratum = erratum_context(err, _read(paths, "erratum_typeset"))
     paper_run = Path(extra.get("paper_run") or root / "results" / "paper")
     context = {
         "run": cfg["run"],
