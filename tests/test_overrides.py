@@ -102,6 +102,16 @@ def planned_figures(text: str) -> set:
             {"simulate_experiment", "compute_claims", "build_report", "study_roller", "fig05"},
             {"derive_equations", "tabulate_terms", "compare_erratum", "fig04", "fig08"},
         ),
+        (  # the budgets of the studies reach their rules (once dead keys: nothing read them)
+            {"sensitivity_n": 3},
+            {"study_sensitivity", "compute_claims", "build_report", "sensitivity"},
+            {"simulate_experiment", "optimise_gait", "study_roller", "fig05"},
+        ),
+        (
+            {"optimise_maxiter": 5},
+            {"optimise_gait", "check_optimised_gaits", "build_report", "optimised_x_gait"},
+            {"simulate_experiment", "study_sensitivity", "study_roller", "fig05"},
+        ),
         (
             {"roller_nu": 5000.0},
             {"simulate_experiment", "study_roller", "compute_claims", "build_report", "fig12"},

@@ -133,6 +133,7 @@ rule study_sensitivity:
     params:
         values=lambda wildcards: experiment_params("x_gait", config)
         | experiment_params("roller_x_gait", config),
+        n=config["sensitivity_n"],
     script:
         "../scripts/study_sensitivity.py"
 
@@ -180,6 +181,7 @@ rule optimise_gait:
     params:
         objective="{objective}",
         values=lambda wildcards: experiment_params("x_gait", config),
+        maxiter=config["optimise_maxiter"],
     script:
         "../scripts/optimise_gait.py"
 

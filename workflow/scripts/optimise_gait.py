@@ -4,6 +4,8 @@ from paperrepro.io import logged, write_csv
 from paperrepro.studies.optimise import optimise_from_files
 
 with logged(snakemake.log[0]):
-    tables = optimise_from_files(snakemake.input[0], dict(snakemake.params.values), snakemake.params.objective)
+    tables = optimise_from_files(
+        snakemake.input[0], dict(snakemake.params.values), snakemake.params.objective, snakemake.params.maxiter
+    )
     for key, df in tables.items():
         write_csv(df, snakemake.output[key])

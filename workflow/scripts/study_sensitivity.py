@@ -7,6 +7,9 @@ from paperrepro.studies.sensitivity import sensitivity_study
 with logged(snakemake.log[0]):
     baseline = {name: read_csv(path) for name, path in snakemake.input.items() if name != "derivation"}
     table = sensitivity_study(
-        load_derivation(snakemake.input.derivation), dict(snakemake.params.values), baseline=baseline
+        load_derivation(snakemake.input.derivation),
+        dict(snakemake.params.values),
+        baseline=baseline,
+        n=snakemake.params.n,
     )
     write_csv(table, snakemake.output[0])
