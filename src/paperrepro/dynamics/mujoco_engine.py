@@ -67,15 +67,31 @@ __all__ = [
 FORMULATIONS = ("rk4", "implicit")
 
 
-try:  # the per-stage arithmetic runs ~0.5 million times per x-gait: compiled when numba is there
-    from numba import njit
-except ImportError:  # pragma: no cover - same code, interpreted
+def _compile_kernels() -> None:
+    """Compile :func:`_pad_kernel`, :func:`_inputs_kernel` and :func:`_torque_kernel` with numba, once.
 
-    def njit(*args, **kw):
-        return args[0] if args and callable(args[0]) else (lambda f: f)
+    The per-stage arithmetic runs ~0.5 million times per x-gait, so it is compiled when numba is there
+    (``cache=True``: loaded from ``__pycache__`` after the first run); without numba the same code runs
+    interpreted.  Called by the first :class:`MujocoRobot` rather than at import: importing numba costs
+    ~0.3 s CPU, which jobs that import this module only for :func:`build_mjcf`, :func:`link_parameters`
+    or :class:`EngineSettings` (the viscous simulations, the engine-frame figures) never pay.
+    """
+    global _pad_kernel, _inputs_kernel, _torque_kernel, _compiled
+    if _compiled:
+        return
+    _compiled = True
+    try:
+        from numba import njit
+    except ImportError:  # pragma: no cover - same code, interpreted
+        return
+    _pad_kernel, _inputs_kernel, _torque_kernel = (
+        njit(cache=True)(f) for f in (_pad_kernel, _inputs_kernel, _torque_kernel)
+    )
 
 
-@njit(cache=True)
+_compiled = False
+
+
 def _pad_kernel(site_xpos, site_xmat, cvel, subtree_com, xipos, sites, bodies, roots, mu, nu, xfrc, out):
     """Pad forces of Eqs. 3-5 into ``xfrc`` (force and moment about each body's centre of mass).
 
@@ -122,7 +138,6 @@ def step_table(pieces):
     return offsets, np.array(rows, dtype=float).reshape(-1, 9)
 
 
-@njit(cache=True)
 def _inputs_kernel(t, offsets, table, scale, out):
     """``out = scale * (phi, phi_dot, phi_ddot)`` (3, k) at ``t``: the sum of the table's steps, as ``Step.at``."""
     for j in range(out.shape[1]):
@@ -163,7 +178,6 @@ def _inputs_kernel(t, offsets, table, scale, out):
         out[2, j] *= scale
 
 
-@njit(cache=True)
 def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc, torque):
     """Computed torque: solve ``gain @ tau = demand - a0[hinge]`` (Gaussian elimination, k <= a few).
 
@@ -322,6 +336,8 @@ class MujocoRobot:
 
     def __init__(self, robot, inputs=None, settings: EngineSettings = EngineSettings()):
         import mujoco
+
+        _compile_kernels()
 
         self.mujoco = mujoco
         self.params = link_parameters(robot)
