@@ -16,9 +16,7 @@ import pandas as pd
 from paperrepro.catalogue.experiments import EXPERIMENTS, experiment_params, n_links
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
-from paperrepro.dynamics.roller import exact_roller, simulate_exact
 from paperrepro.dynamics.simulation import STIFF, Integrator, simulate_specialised
-from paperrepro.model.derivation import load_derivation
 from paperrepro.model.robot import Robot
 from paperrepro.setup import (
     fig3_from,
@@ -29,7 +27,10 @@ from paperrepro.setup import (
     y_gait_from,
     y_gait_robot,
 )
-from paperrepro.studies.three_link import three_link_y_gait
+
+# sympy (the derivation, the exact roller racer, the three-link study) and scipy.integrate (the exact
+# roller racer) are imported in the functions that use them: the MuJoCo runs need neither (~0.9 s CPU
+# of imports per simulate_mujoco job).
 
 __all__ = [
     "EXPERIMENTS",
@@ -76,6 +77,8 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait | list, Inte
     if kind == "viscous":
         return *_viscous(name, p), integrator_from(p)
     if kind == "three_link":
+        from paperrepro.studies.three_link import three_link_y_gait
+
         return three_link_robot(p), three_link_y_gait(p), integrator_from(p)
     if kind == "mujoco":
         robot, gait = _viscous(name.removeprefix("mujoco_") + "_cycles", p)
@@ -98,11 +101,15 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
         The simulation table of :func:`paperrepro.dynamics.simulation.simulate` (``t, x, y, theta,
         phi, ...`` every ``dt`` s).
     """
+    from paperrepro.model.derivation import load_derivation
+
     robot, gait, integrator = build_experiment(name, p)
     der = load_derivation(derivation_path)
     if der.n_links != n_links(name):
         raise ValueError(f"{name} needs the {n_links(name)}-link derivation, got {derivation_path}")
     if EXPERIMENTS[name].kind == "roller_exact":
+        from paperrepro.dynamics.roller import exact_roller, simulate_exact
+
         logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
         return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])
     duration = gait[0].duration if isinstance(gait, list) else gait.duration
