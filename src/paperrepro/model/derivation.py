@@ -51,11 +51,9 @@ from pathlib import Path
 
 import sympy as sp
 
+from paperrepro.model.robot import FIBER as FIBER  # fiber equations in the order of Eq. (16), re-exported
 from paperrepro.model.robot import PARAMETERS
 from paperrepro.model.trig import Trig, TrigVec, simplify_ratio
-
-# Fiber equations in the order of Eq. (16)
-FIBER = ("x", "y", "theta")
 
 
 @dataclass

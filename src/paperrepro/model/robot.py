@@ -14,6 +14,11 @@ import numpy as np
 #: (:meth:`Robot.values`, :meth:`paperrepro.model.derivation.UPMDerivation.param_symbols`).
 PARAMETERS = ("M", "J", "L", "mu", "nu", "d")
 
+#: Fiber coordinates, in the order of the fiber equations of Eq. (16) (also
+#: :data:`paperrepro.model.derivation.FIBER`).  Kept here, free of sympy, for the studies that only
+#: read simulation tables.
+FIBER = ("x", "y", "theta")
+
 
 @dataclass(frozen=True)
 class Robot:

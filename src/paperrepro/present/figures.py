@@ -667,7 +667,7 @@ def figure_roller_convergence(inputs: dict, values: dict) -> Figure:
 
 
 def figure_three_link(inputs: dict, values: dict) -> Figure:
-    from paperrepro.studies.three_link import three_link_robot
+    from paperrepro.setup import three_link_robot
 
     df = _read(inputs["three_link_y_gait"])
     k = values["kappa"]

@@ -10,8 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
-from paperrepro.model.derivation import FIBER
-from paperrepro.model.robot import Robot
+from paperrepro.model.robot import FIBER, Robot
 
 if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
     from paperrepro.model.derivation import UPMDerivation

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.io import SIMULATION_COLUMNS, read_csv
-from paperrepro.model.derivation import FIBER
+from paperrepro.model.robot import FIBER
 
 if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
     import sympy as sp
