@@ -21,8 +21,10 @@ import os
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import pandas as pd
+if TYPE_CHECKING:  # pandas is imported where tables are read: record_config writes YAML only (~0.4 s CPU)
+    import pandas as pd
 
 __all__ = [
     "atomic_path",
@@ -127,6 +129,8 @@ def _verify_sidecar(path: Path) -> dict | None:
 def _parse(path: Path) -> pd.DataFrame:
     if not path.exists():
         raise _damaged(path, "missing")
+    import pandas as pd
+
     _verify_sidecar(path)
     try:
         return pd.read_csv(path)
@@ -157,6 +161,7 @@ def read_csv(path: str | Path, columns=None, rows: int | None = None, finite=Non
         naming the file and the command that rebuilds it.
     """
     import numpy as np
+    import pandas as pd
 
     path = Path(path)
     df = _parse(path)
