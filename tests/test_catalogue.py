@@ -118,7 +118,10 @@ def test_every_figure_input_is_made_by_a_rule(tmp_path):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / name)
     targets = [f"results/paper/figures/{name}.png" for name in FIGURES]
-    targets += [f"results/paper/{stage}/{file}" for stage, file in REPORT_TABLES.values()]
+    targets += [  # the shared symbolic stage lives in results/symbolic/, every other under the run
+        f"results/{SYMBOLIC}/{file}" if stage == SYMBOLIC else f"results/paper/{stage}/{file}"
+        for stage, file in REPORT_TABLES.values()
+    ]
     cmd = [sys.executable, "-m", "snakemake", *targets, "-n", "--cores", "1"]
     proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
