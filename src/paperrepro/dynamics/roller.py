@@ -33,7 +33,7 @@ from paperrepro.dynamics.simulation import Integrator, failure, non_finite_failu
 from paperrepro.model.derivation import UPMDerivation
 from paperrepro.model.numeric import compiled
 from paperrepro.model.robot import Robot
-from paperrepro.model.trig import canon
+from paperrepro.model.roller_constraint import roller_constraint
 
 EXACT = Integrator("DOP853", 1e-11, 1e-13)
 
@@ -48,44 +48,16 @@ class ExactRoller:
     """
 
     def __init__(self, der: UPMDerivation):
-        if der.m != 1:
-            raise ValueError("the exact roller racer is implemented for two links (one shape variable)")
+        rc = roller_constraint(der)  # raises for more than two links
         phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
         vperp = der.pad_velocity["perp"]
-        C = sp.Matrix([[canon(sp.diff(v, q)) for q in der.xi] for v in vperp])
-        c = sp.Matrix([canon(sp.diff(v, dphi)) for v in vperp])
-        N = C[0, :].T.cross(C[1, :].T).applyfunc(canon)
-        G = C * C.T
-        # explicit 2x2 inverse (a symbolic .inv() with its simplification is needlessly slow)
-        det = G[0, 0] * G[1, 1] - G[0, 1] * G[1, 0]
-        G_inv = sp.Matrix([[G[1, 1], -G[0, 1]], [-G[1, 0], G[0, 0]]]) / det
-        xi_p = -C.T * G_inv * c
-        s, ds = sp.symbols("s ds", real=True)
-        xi_sub = N * s + xi_p * dphi
-        # time derivative of xi along the motion: d/dt = ds d/ds + dphi d/dphi + ddphi d/d(dphi)
-        xi_dot = N * ds + sp.diff(N, phi) * dphi * s + sp.diff(xi_p, phi) * dphi**2 + xi_p * ddphi
-        Mtot = der.mass_matrix[0, 0]
-        m_tt = der.mass_matrix[2, 2]
-        m_tp = der.mass_matrix[2, 3]
-        om = xi_sub[2]
-        E = sp.Matrix(
-            [
-                Mtot * (xi_dot[0] - om * xi_sub[1]),
-                Mtot * (xi_dot[1] + om * xi_sub[0]),
-                m_tt * xi_dot[2] + sp.diff(m_tt, phi) * dphi * om + m_tp * ddphi + sp.diff(m_tp, phi) * dphi**2,
-            ]
-        )
-        # E is linear in ds through xi_dot = N ds + ...: the coefficient is N^T diag(M, M, m_tt) N
-        lin = Mtot * (N[0] ** 2 + N[1] ** 2) + m_tt * N[2] ** 2
-        rest = (N.T * E.subs(ds, 0))[0]
-        ds_expr = -rest / lin
         params = der.param_symbols()
-        args = [s, phi, dphi, ddphi, params]
-        self._ds = sp.lambdify(args, ds_expr, modules="math", cse=True)
-        self._xi = sp.lambdify([s, phi, dphi, params], list(xi_sub), modules="math", cse=True)
+        args = [rc.s, phi, dphi, ddphi, params]
+        self._ds = sp.lambdify(args, rc.ds_expr, modules="math", cse=True)
+        self._xi = sp.lambdify([rc.s, phi, dphi, params], list(rc.xi), modules="math", cse=True)
         self._vperp = sp.lambdify([list(der.xi), phi, dphi, params], vperp, modules="numpy", cse=True)
         self._kin = sp.lambdify([list(der.xi), phi, dphi, params], der.kinetic, modules="numpy", cse=True)
-        self.N, self.xi_p, self.C, self.c = N, xi_p, C, c
+        self.N, self.xi_p, self.C, self.c = rc.N, rc.xi_p, rc.C, rc.c
 
     def rates(self, s, phi, dphi, ddphi, params):
         """``(xi_x, xi_y, omega, s_dot)`` for the constrained state."""

@@ -100,6 +100,9 @@ class UPMDerivation:
     pad_velocity : dict[str, list[sympy.Expr]]
         ``"par"``/``"perp"``: pad velocities ``v_i`` (Eqs. 3-4) in body
         velocities.
+    roller : RollerConstraint or None
+        Two links: the exact roller racer's constraints in null-space form
+        (:mod:`paperrepro.model.roller_constraint`), built once here; ``None`` otherwise.
     """
 
     n_links: int
@@ -120,6 +123,7 @@ class UPMDerivation:
     torque: list
     pad_velocity: dict
     body_positions: list = field(default_factory=list)
+    roller: object = None
 
     @property
     def m(self) -> int:
@@ -204,7 +208,7 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     drift, push, cross = _coefficients(ctx, Mred, Dred)
     accel = _accelerations(ctx, drift, push, cross)
     torque = _torques(ctx, Mred, accel[2], energies["kinetic"], energies["rayleigh"])
-    return UPMDerivation(
+    der = UPMDerivation(
         n_links=ctx.n,
         params=ctx.P,
         phi=ctx.phi,
@@ -224,6 +228,11 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
         pad_velocity={"par": energies["v_par"], "perp": energies["v_perp"]},
         body_positions=energies["rho"],
     )
+    if der.m == 1:  # parameter-free and seconds of sympy: once here, not in every roller-racer job
+        from paperrepro.model.roller_constraint import constrain
+
+        der.roller = constrain(der)
+    return der
 
 
 @dataclass
