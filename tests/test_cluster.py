@@ -6,11 +6,12 @@ import sys
 
 import pytest
 
-from .conftest import TINY, run_snakemake
+from .conftest import TINY
 
 pytestmark = pytest.mark.e2e
 
-SWEEP = {"sweep_n_dL": 3, "sweep_n_ratio": 3, "sweep_chunks": 3}
+# the tiny run's 3 x 2 grid in 3 chunks (the tiny run made it in 2 on one machine)
+SWEEP = {"sweep_chunks": 3}
 
 
 def test_cluster_generic_sweep_equals_local(tiny_project):
@@ -30,7 +31,6 @@ def test_cluster_generic_sweep_equals_local(tiny_project):
     assert proc.returncode == 0, proc.stderr[-3000:]
     submitted = (tiny_project / ".snakemake" / "cluster-local-submitted.txt").read_text().splitlines()
     assert len(submitted) >= 4  # 3 chunk jobs + the merge, each through the submit command
-    run_snakemake(tiny_project, target.format(run="single"), config=cfg | {"run": "single"})
     a = (tiny_project / target.format(run="cluster")).read_bytes()
-    b = (tiny_project / target.format(run="single")).read_bytes()
-    assert a == b and len(a.splitlines()) == 1 + 9
+    b = (tiny_project / target.format(run="tiny")).read_bytes()
+    assert a == b and len(a.splitlines()) == 1 + 3 * 2  # other chunks, other executor: the same bytes

@@ -4,8 +4,8 @@ Values are drawn across and at the edges of every key's schema range (the bound
 itself, the next float beyond it, far outside, and log-uniform inside), a few keys
 at a time on top of the tiny config. Many examples go through :func:`check_config`
 alone; fewer also build the robot and gait (the one setup layer) and simulate the
-y-gait in-process; one (marker e2e) runs the tiny pipeline to its claims (each is a whole
-pipeline run of ~1 minute on 2 cores; the in-process tiers carry the breadth).
+y-gait in-process; one (marker e2e) runs the tiny pipeline to its report beside the tiny run
+(a whole pipeline run of ~1 minute on 2 cores; the in-process tiers carry the breadth).
 """
 
 import math
@@ -15,6 +15,7 @@ import subprocess
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
 
@@ -164,21 +165,55 @@ def test_accepted_inputs_build_and_simulate(sim_model, over):
     assert np.isfinite(df[["x", "y", "theta", "phi"]].to_numpy()).all()
 
 
+def _tree(folder):
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def _changes_the_run(over):
+    """Accepted, and some key really changed (an override equal to the tiny value names no new run)."""
+    if not _accepted(TINY | over):
+        return False
+    cfg, tiny = check_config(TINY | over), check_config(TINY)
+    return any(cfg[k] != tiny[k] for k in over if k in tiny)
+
+
+# one whole pipeline per example, so one example and no shrinking (a failure prints its example)
 @pytest.mark.e2e
-@settings(max_examples=1, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
-@given(over=overrides(max_keys=2).filter(lambda o: _accepted(TINY | o)))
-def test_accepted_inputs_run_the_tiny_pipeline(tiny_project, over):
+@settings(
+    max_examples=1,
+    deadline=None,
+    derandomize=True,
+    phases=[Phase.generate],
+    suppress_health_check=list(HealthCheck),
+)
+@given(over=overrides(max_keys=2).filter(_changes_the_run))
+def test_accepted_override_runs_to_its_report_beside_the_tiny_run(tiny_project, over):
+    """An accepted --config override (drawn) runs to its own report, with finite claims, and the
+    tiny run it was made beside is left byte for byte as it was (results and report).
+
+    One whole pipeline run (~1 minute on 2 cores) serves both stories: whatever the schema accepts
+    runs, and an override run does not clobber the run it varies (DESIGN.md section 3).
+    """
     cfg = check_config(TINY | over)
-    target = f"results/{cfg['run']}/analyse/claims.csv"
+    run = cfg["run"]
+    before = _tree(tiny_project / "results" / "tiny") | _tree(tiny_project / "report" / "tiny")
     args = [f"{k}={v!r}" if isinstance(v, float) else f"{k}={v}" for k, v in (TINY | over).items()]
-    cmd = snakemake_cmd(target) + ["--config", *args]
-    proc = subprocess.run(cmd, cwd=tiny_project, capture_output=True, text=True)
+    proc = subprocess.run(snakemake_cmd() + ["--config", *args], cwd=tiny_project, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    claims = pd.read_csv(tiny_project / target, dtype=str, keep_default_na=False)  # "nan" stays text, "" empty
-    values = claims["reproduced_value"].str.strip().str.lower()
+    assert "Traceback" not in proc.stderr
+    assert _tree(tiny_project / "results" / "tiny") | _tree(tiny_project / "report" / "tiny") == before
+    recorded = yaml.safe_load((tiny_project / "results" / run / "analyse" / "run_config.yaml").read_text())
+    assert recorded == cfg  # the run holds its own parameters
+    claims = pd.read_csv(tiny_project / "results" / run / "analyse" / "claims.csv", dtype=str, keep_default_na=False)
+    values = claims["reproduced_value"].str.strip().str.lower()  # "nan" stays text, "" empty
     bad = claims[values.isin(["nan", "+nan", "-nan", "inf", "+inf", "-inf"]) | values.str.contains(">= nan")]
     assert bad.empty, bad[["claim_id", "reproduced_value"]]
-    assert "Traceback" not in proc.stderr
+    net_x = claims.set_index("claim_id").loc["x_gait_net_x"]
+    assert net_x.status == "qualitative" and "paper value assumes the paper's parameters" in net_x.interpretation
+    html = (tiny_project / "report" / run / "index.html").read_text()
+    paper = check_config({})
+    for key in [k for k in cfg if k != "run" and cfg[k] != paper[k]]:  # listed against the paper's value
+        assert f"<code>{key}</code> = " in html, key
 
 
 def _accepted(cfg):

@@ -1,13 +1,11 @@
 """Parameter-override reruns and validated input, end to end (snakemake as a subprocess, marker e2e)."""
 
-import hashlib
 import os
 import re
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -28,14 +26,6 @@ def sm(project, *args, config=None, check=True, quiet=True):
     return proc
 
 
-def tree_hashes(folder: Path) -> dict:
-    return {
-        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
-        for p in sorted(folder.rglob("*"))
-        if p.is_file()
-    }
-
-
 def job_stats(text: str) -> dict:
     """Rule -> job count from snakemake's 'Job stats' table of a dry run."""
     m = re.search(r"Job stats:\n(.*?)\n\n", text + "\n\n", re.S)
@@ -53,22 +43,10 @@ def project(tiny_project):
     return tiny_project
 
 
-def test_override_run_is_isolated(project):
-    before = tree_hashes(project / "results" / "tiny") | {
-        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()
-    }
-    sm(project, config=TINY | {"run": "soft", "mu": 0.3, "nu": 2, "pad": 0.5})
-    after = tree_hashes(project / "results" / "tiny") | {
-        "report/" + k: v for k, v in tree_hashes(project / "report" / "tiny").items()
-    }
-    assert before == after
-    html = (project / "report" / "soft" / "index.html").read_text()
-    assert "<code>mu</code> = 0.3 (paper 0.5)" in html and "<code>nu</code> = 2 (paper 1)" in html
-    cfg = yaml.safe_load((project / "results" / "soft" / "analyse" / "run_config.yaml").read_text())
-    assert cfg["mu"] == 0.3 and cfg["run"] == "soft"
-    claims = pd.read_csv(project / "results" / "soft" / "analyse" / "claims.csv").set_index("claim_id")
-    assert claims.loc["x_gait_net_x", "status"] == "qualitative"
-    assert "paper value assumes the paper's parameters" in claims.loc["x_gait_net_x", "interpretation"]
+# An override run beside the tiny run, to its report, leaving the tiny run untouched:
+# tests/test_inputs_property.py::test_accepted_override_runs_to_its_report_beside_the_tiny_run
+# (its overrides drawn from the accepted inputs; the report's override list is unit-tested in
+# tests/test_report.py).
 
 
 def test_configfile_override(project, tmp_path):
