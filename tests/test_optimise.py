@@ -10,6 +10,7 @@ from paperrepro.studies.optimise import (
     TOL_Y,
     Design,
     comparison_table,
+    design_robot,
     evaluate,
     optimise_x_gait,
     paper_design,
@@ -40,8 +41,13 @@ def test_unknown_objective_is_an_error(model2, paper_cfg):
 
 
 @pytest.fixture(scope="module")
-def time_optimum(model2, paper_cfg):
-    return optimise_x_gait(model2, paper_cfg, "time")
+def time_optimum(der2, paper_cfg):
+    """The optimum per unit time, on the model the pipeline optimises with (specialised to the
+    links, pads free: 3x faster than the generic model); checked below on the generic one."""
+    from paperrepro.model.numeric import compile_model
+
+    model = compile_model(der2, design_robot(paper_design(paper_cfg), paper_cfg), free=("d1", "d2"))
+    return optimise_x_gait(model, paper_cfg, "time")
 
 
 def test_time_optimum_resimulated_meets_constraints_and_beats_paper(model2, paper_cfg, time_optimum):
