@@ -7,3 +7,5 @@ jobs: 4
 latency-wait: 5
 rerun-incomplete: true
 nolock: true
+# jobs are local processes: poll each second, not every 10 s (snakemake's default for a real queue)
+seconds-between-status-checks: 1
