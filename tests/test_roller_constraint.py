@@ -2,6 +2,7 @@
 
 import dataclasses
 import pickle
+import types
 
 import numpy as np
 import pytest
@@ -56,7 +57,7 @@ def test_it_survives_the_pickle(der2):
     assert sp.simplify(back.ds_expr - der2.roller.ds_expr) == 0 and back.N == der2.roller.N
 
 
-def test_only_two_links(der3):
-    assert der3.roller is None
+def test_only_two_links():
+    """More than one shape variable is refused before any algebra (no three-link derivation needed)."""
     with pytest.raises(ValueError, match="implemented for two links"):
-        constrain(der3)
+        constrain(types.SimpleNamespace(m=2))
