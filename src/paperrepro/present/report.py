@@ -261,7 +261,8 @@ table.claims td.verdict{width:9.5em}table.claims td.desc{width:auto}
 table.claims details summary{cursor:pointer;color:#57606a;font-size:.92em}
 table.claims details p{margin:.3em 0}
 details.collapsed>summary{cursor:pointer;font-weight:600;padding:.3em 0}
-.erratum td{vertical-align:middle}.erratum td.f{width:38%;overflow-x:auto}
+.erratum{table-layout:fixed;width:100%}.erratum th:first-child{width:8%}.erratum th:last-child{width:15%}
+.erratum td{vertical-align:middle}.erratum td.f{overflow-x:auto}
 math{font-size:1.08em}.diff{background:#ffe08a;border-radius:2px}
 figure{margin:1.2em 0;border-top:1px solid #eee;padding-top:.8em}
 .fig{display:grid;grid-template-columns:minmax(0,2fr) minmax(0,1fr);gap:1.1em;align-items:start}
