@@ -61,6 +61,22 @@ def test_every_config_key_exists_in_the_schema(group):
     assert keys and keys <= SCHEMA_KEYS, sorted(keys - SCHEMA_KEYS)
 
 
+def test_every_schema_key_reaches_a_rule():
+    """Every key a user can set is read by some rule's params, not only validated and recorded.
+
+    Through the catalogue (experiment, figure and sweep keys) or a ``config["key"]`` in the rules;
+    the claims' and the recorded config's copy of the whole config does not count. Found
+    ``sensitivity_n``, ``optimise_maxiter`` and the sweep's slope axis validated but read by no rule.
+    """
+    import re
+
+    used = {k for e in EXPERIMENTS.values() for k in e.keys} | {k for f in FIGURES.values() for k in f.keys}
+    used |= set(SWEEP_KEYS)
+    rules = "\n".join(p.read_text() for p in [ROOT / "Snakefile", *sorted((ROOT / "workflow" / "rules").glob("*.smk"))])
+    used |= set(re.findall(r'config(?:\["|\.get\(")(\w+)"', rules))
+    assert SCHEMA_KEYS - used == set()
+
+
 def test_params_pick_exactly_the_listed_keys(paper_cfg):
     assert set(experiment_params("roller_y_gait", paper_cfg)) == set(EXPERIMENTS["roller_y_gait"].keys)
     assert "mu" not in experiment_params("roller_y_gait", paper_cfg)  # the roller brings its own friction

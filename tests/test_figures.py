@@ -118,6 +118,19 @@ def test_sweep_marks_the_paper_robot():
     assert fig.get_size_inches()[0] <= 12  # legible when shown at the report's width
 
 
+def test_three_dimensional_sweep_is_drawn_at_the_run_slope():
+    """A sweep with a slope axis (sweep_n_slope > 1) is drawn at the swept slope closest to the run's."""
+    grid = pd.DataFrame(
+        [(d, r, s, s * d, -s * d, r) for s in (3.0, 5.0, 7.0) for d in (-1.0, 0.0, 1.0) for r in (0.5, 1.0, 2.0)],
+        columns=["dL", "ratio", "slope", "x", "y", "theta"],
+    )
+    fig = figures.plot_sweep(grid, "x_gait", slope=5.2)
+    panels = [ax for ax in fig.axes if ax.get_xlabel() == "pad position d / L"]
+    assert len(panels) == 3 and all("s = 5 1/s (of 3 swept)" in ax.get_title() for ax in panels)
+    mesh = panels[0].collections[0].get_array()  # net x = s d at s = 5: -5, 0, 5 across d/L
+    assert_allclose(np.unique(np.asarray(mesh)), [-5.0, 0.0, 5.0])
+
+
 def test_drift_plot_averages_drawn():
     phis = np.linspace(-np.pi, np.pi, 50)
     diag = np.stack([np.cos(phis), np.sin(phis), phis], axis=1)

@@ -114,7 +114,7 @@ FIGURES = {
     "sweep_y_gait": Figure(
         _FIG + "figure_sweep_y_gait",
         {"sweep": ("sweep", "y_gait.csv"), "derivation": DERIVATION},
-        ("phi_from", "phi_to", "pad", "half_length", "mu", "nu"),
+        ("phi_from", "phi_to", "pad", "half_length", "mu", "nu", "slope"),
         "sweep.rst",
         "Sweeps",
         "fig_sweep_y_gait",
@@ -122,7 +122,7 @@ FIGURES = {
     "sweep_x_gait": Figure(
         _FIG + "figure_sweep_x_gait",
         {"sweep": ("sweep", "x_gait.csv")},
-        ("pad", "half_length", "mu", "nu"),
+        ("pad", "half_length", "mu", "nu", "slope"),
         "sweep.rst",
         "Sweeps",
         "fig_sweep_x_gait",

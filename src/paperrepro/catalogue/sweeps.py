@@ -13,8 +13,12 @@ SWEEP_KEYS = (
     "sweep_n_ratio",
     "sweep_chunks",
     "sweep_rtol",
+    "sweep_n_slope",
+    "sweep_slope_min",
+    "sweep_slope_max",
 )
-"""Grid (pad position d/L, friction ratio nu/mu), its number of chunk jobs and the batch tolerance."""
+"""Grid (pad position d/L, friction ratio nu/mu, and with ``sweep_n_slope`` > 1 the logistic slope s),
+its number of chunk jobs and the batch tolerance."""
 
 SWEEP_GAITS = ("y_gait", "x_gait")
 """Gaits swept: each reads the keys of its experiment plus :data:`SWEEP_KEYS`."""

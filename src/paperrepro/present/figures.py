@@ -487,11 +487,21 @@ def plot_sensitivity(sens: pd.DataFrame) -> Figure:
     return fig
 
 
-def plot_sweep(df: pd.DataFrame, gait: str, boundary=None, paper_point: tuple | None = None) -> Figure:
+def plot_sweep(
+    df: pd.DataFrame, gait: str, boundary=None, paper_point: tuple | None = None, slope: float | None = None
+) -> Figure:
     """Heatmaps of a sweep's net motion over (d/L, nu/mu); ``boundary`` = (dL, ratio, phi_allowable, B).
 
     ``paper_point`` = (d/L, nu/mu) of the paper's robot, starred.  Sized to be read at the report's width.
+    A 3-D sweep (a ``slope`` column, config ``sweep_n_slope`` > 1) is drawn at the swept slope
+    closest to ``slope`` (1/s; the run's own), named in the title.
     """
+    at = ""
+    if "slope" in df and df.slope.nunique() > 1:
+        levels = np.unique(df.slope)
+        pick = levels[np.argmin(np.abs(levels - slope))] if slope is not None else levels[len(levels) // 2]
+        df = df[np.isclose(df.slope, pick)]
+        at = f", at s = {pick:g} 1/s (of {len(levels)} swept)"
     qs = ["y"] if gait == "y_gait" else ["x", "y", "theta"]
     fig, axes = plt.subplots(1, len(qs), figsize=(6.4 if len(qs) == 1 else 12, 4.4), squeeze=False)
     dL, ratio = np.unique(df.dL), np.unique(df.ratio)
@@ -512,7 +522,7 @@ def plot_sweep(df: pd.DataFrame, gait: str, boundary=None, paper_point: tuple | 
         ax.set_yscale("log")
         ax.set_xlabel("pad position d / L")
         ax.set_ylabel(r"friction ratio $\nu / \mu$")
-        ax.set_title(names[q].replace("net ", ""), fontsize=10)
+        ax.set_title(names[q].replace("net ", "") + at, fontsize=10)
     title = {"y_gait": "y-gait (Eq. 27), pads d1 = -d2", "x_gait": "x-gait (Eq. 30), pads d1 = d2"}
     fig.suptitle(f"{title[gait]}: net motion over {len(df)} grid points", fontsize=11)
     fig.tight_layout()
@@ -650,12 +660,17 @@ def figure_sweep_y_gait(inputs: dict, values: dict) -> Figure:
     """y-gait sweep with the Gamma_p boundary (:func:`paperrepro.studies.figure_data.sweep_boundary_data`)."""
     from paperrepro.studies.figure_data import sweep_boundary_data
 
-    return plot_sweep(gait="y_gait", paper_point=_paper_point(values), **sweep_boundary_data(inputs, values))
+    return plot_sweep(
+        gait="y_gait",
+        paper_point=_paper_point(values),
+        slope=values.get("slope"),
+        **sweep_boundary_data(inputs, values),
+    )
 
 
 def figure_sweep_x_gait(inputs: dict, values: dict) -> Figure:
     """x-gait sweep (input ``sweep``)."""
-    return plot_sweep(_read(inputs["sweep"]), "x_gait", paper_point=_paper_point(values))
+    return plot_sweep(_read(inputs["sweep"]), "x_gait", paper_point=_paper_point(values), slope=values.get("slope"))
 
 
 def figure_sensitivity(inputs: dict, values: dict) -> Figure:
