@@ -70,15 +70,20 @@ def run_snakemake(project, *args, config=None, check=True):
     return proc
 
 
+def copy_workflow(dest: Path) -> Path:
+    """Copy the workflow (Snakefile, rules, config, profiles; no outputs) into ``dest``."""
+    import shutil
+
+    for name in ("Snakefile", "workflow", "config", "profiles"):
+        src = ROOT / name
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
+    return dest
+
+
 @pytest.fixture(scope="session")
 def tiny_project(tmp_path_factory):
     """A copy of the workflow (not its outputs) in a temporary folder, with one tiny run 'tiny' made."""
-    import shutil
-
-    root = tmp_path_factory.mktemp("proj")
-    for name in ("Snakefile", "workflow", "config", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
+    root = copy_workflow(tmp_path_factory.mktemp("proj"))
     run_snakemake(root, "reproduce", config=TINY | {"run": "tiny"})
     return root
 

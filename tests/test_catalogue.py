@@ -2,7 +2,6 @@
 
 import ast
 import importlib
-import shutil
 import subprocess
 import sys
 
@@ -24,7 +23,7 @@ from paperrepro.catalogue import (
 from paperrepro.catalogue.figures import STAGES
 from paperrepro.config import load_schema
 
-from .conftest import ROOT
+from .conftest import ROOT, copy_workflow
 
 CATALOGUE = ROOT / "src" / "paperrepro" / "catalogue"
 SCHEMA_KEYS = set(load_schema()["properties"])
@@ -130,9 +129,7 @@ def test_figure_function_exists(name):
 
 def test_every_figure_input_is_made_by_a_rule(tmp_path):
     """A dry run for every figure and report table succeeds only if some rule makes each input."""
-    for name in ("Snakefile", "workflow", "config", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / name)
+    copy_workflow(tmp_path)
     targets = [f"results/paper/figures/{name}.png" for name in FIGURES]
     targets += [  # the shared symbolic stage lives in results/symbolic/, every other under the run
         f"results/{SYMBOLIC}/{file}" if stage == SYMBOLIC else f"results/paper/{stage}/{file}"

@@ -9,7 +9,7 @@ import zipfile
 import pandas as pd
 import pytest
 
-from .conftest import run_snakemake
+from .conftest import copy_workflow, run_snakemake
 
 pytestmark = pytest.mark.e2e
 
@@ -27,15 +27,7 @@ def tiny_run(tiny_project):
 @pytest.fixture(scope="module")
 def fresh(tmp_path_factory):
     """A copy of the workflow with no outputs (for dry runs)."""
-    import shutil
-
-    from .conftest import ROOT
-
-    root = tmp_path_factory.mktemp("fresh")
-    for name in ("Snakefile", "workflow", "config", "profiles"):
-        src = ROOT / name
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, root / name)
-    return root
+    return copy_workflow(tmp_path_factory.mktemp("fresh"))
 
 
 def run(project, *args, config=None, check=True):
