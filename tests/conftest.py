@@ -101,3 +101,14 @@ def model3(der3):
     from paperrepro.model.numeric import compile_model
 
     return compile_model(der3)
+
+
+@pytest.fixture(scope="session")
+def generated2(der2, tmp_path_factory):
+    """The two-link model as the pipeline generates it (rule generate_model), loaded without sympy."""
+    from paperrepro.model.codegen import model_source
+    from paperrepro.model.numeric import load_model
+
+    path = tmp_path_factory.mktemp("generated") / "upm_n2_model.py"
+    path.write_text(model_source(der2))
+    return load_model(path)

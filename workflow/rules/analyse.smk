@@ -24,7 +24,7 @@ rule check_symmetry:
 
 rule check_engine:
     input:
-        derivation=DERIVATION_N2,
+        model=MODEL_N2,
         mujoco_y_gait=result("simulate", "mujoco_y_gait.csv"),
         mujoco_x_gait=result("simulate", "mujoco_x_gait.csv"),
     output:
@@ -73,7 +73,7 @@ rule compute_claims:
 rule study_roller:
     input:
         **{name: result("simulate", f"{name}.csv") for name in ROLLER_EXPERIMENTS},
-        derivation=DERIVATION_N2,
+        model=MODEL_N2,
     output:
         summary=report(
             result("analyse", "roller_summary.csv"),
@@ -116,7 +116,7 @@ rule study_sensitivity:
             name: result("simulate", f"{name}.csv")
             for name in ("y_gait", "x_gait", *ROLLER_EXPERIMENTS)
         },
-        derivation=DERIVATION_N2,
+        model=MODEL_N2,
     output:
         report(
             result("analyse", "sensitivity.csv"),
@@ -167,7 +167,7 @@ rule study_three_link:
 
 rule optimise_gait:
     input:
-        DERIVATION_N2,
+        MODEL_N2,
     output:
         result=result("analyse", "optimised_x_gait_{objective}.csv"),
         history=result("analyse", "optimised_x_gait_{objective}_history.csv"),
@@ -188,7 +188,7 @@ rule optimise_gait:
 
 rule check_optimised_gaits:
     input:
-        derivation=DERIVATION_N2,
+        model=MODEL_N2,
         x_gait=result("simulate", "x_gait.csv"),
         result_time=result("analyse", "optimised_x_gait_time.csv"),
         result_energy=result("analyse", "optimised_x_gait_energy.csv"),

@@ -118,6 +118,8 @@ LOGS = f"logs/{RUN}"
 INVOCATION = f"{LOGS}/invocation.json"
 SYMBOLIC_DIR = f"results/{SYMBOLIC}"
 DERIVATION_N2 = f"{SYMBOLIC_DIR}/upm_n2.pkl"
+# the numeric model generated from it (plain Python, no sympy): what simulations load
+MODEL_N2 = f"{SYMBOLIC_DIR}/upm_n2_model.py"
 
 
 wildcard_constraints:

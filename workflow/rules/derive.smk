@@ -73,3 +73,21 @@ rule publish_derive_tables:
     shell:
         "(cp {input.terms} {output.terms}.tmp && mv {output.terms}.tmp {output.terms}"
         " && cp {input.erratum} {output.erratum}.tmp && mv {output.erratum}.tmp {output.erratum}) 2> {log}"
+
+
+# The numeric model as plain Python (paperrepro.model.codegen): simulations load it without
+# sympy, the pickle or lambdify (~1.5 s of every simulation job before).
+rule generate_model:
+    input:
+        result(SYMBOLIC, "upm_n{n_links}.pkl"),
+    output:
+        result(SYMBOLIC, "upm_n{n_links}_model.py"),
+    log:
+        "logs/symbolic/generate_model_n{n_links}.log",
+    benchmark:
+        "logs/symbolic/bench/generate_model_n{n_links}.tsv"
+    priority: 20
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/generate_model.py"

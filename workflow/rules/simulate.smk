@@ -4,7 +4,9 @@
 
 rule simulate_experiment:
     input:
-        lambda wildcards: result(SYMBOLIC, f"upm_n{n_links(wildcards.experiment)}.pkl"),
+        lambda wildcards: result(
+            SYMBOLIC, f"upm_n{n_links(wildcards.experiment)}_model.py"
+        ),
     output:
         result("simulate", "{experiment}.csv"),
     log:

@@ -23,17 +23,18 @@ Exact model
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
-import sympy as sp
-from scipy.integrate import solve_ivp
 
 from paperrepro.dynamics.gaits import Gait
 from paperrepro.dynamics.simulation import Integrator, failure, non_finite_failure, time_grid
-from paperrepro.model.derivation import UPMDerivation
-from paperrepro.model.numeric import compiled
+from paperrepro.model.numeric import GeneratedDerivation, compiled
 from paperrepro.model.robot import Robot
-from paperrepro.model.roller_constraint import roller_constraint
+
+if TYPE_CHECKING:  # sympy is imported where the symbolic model is compiled
+    from paperrepro.model.derivation import UPMDerivation
 
 EXACT = Integrator("DOP853", 1e-11, 1e-13)
 
@@ -48,6 +49,10 @@ class ExactRoller:
     """
 
     def __init__(self, der: UPMDerivation):
+        import sympy as sp
+
+        from paperrepro.model.roller_constraint import roller_constraint
+
         rc = roller_constraint(der)  # raises for more than two links
         phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
         vperp = der.pad_velocity["perp"]
@@ -73,8 +78,34 @@ class ExactRoller:
         return np.asarray(self._kin(xi, phi, dphi, params), dtype=float)
 
 
-def exact_roller(der: UPMDerivation) -> ExactRoller:
-    """Compile (once per process and derivation) the exact roller model."""
+class GeneratedRoller(ExactRoller):
+    """:class:`ExactRoller` on the generated model's roller kernels (no sympy).
+
+    Parameters
+    ----------
+    gen : GeneratedDerivation
+        A two-link generated model (:func:`paperrepro.model.numeric.load_model`).
+    """
+
+    def __init__(self, gen: GeneratedDerivation):
+        if not gen.has("roller_ds"):
+            raise ValueError("the exact roller racer is implemented for two links (one shape variable)")
+        consts, k = gen.model.constants, gen.kernels
+        ds, xi, vperp, kin = (k[f"roller_{n}"] for n in ("ds", "xi", "vperp", "kinetic"))
+        self._ds = lambda s, phi, dphi, ddphi, params: ds(s, phi, dphi, ddphi, consts(params)["roller_ds"])
+        self._xi = lambda s, phi, dphi, params: xi(s, phi, dphi, consts(params)["roller_xi"])
+        self._vperp = lambda v, phi, dphi, params: vperp(v, phi, dphi, consts(params)["roller_vperp"])
+        self._kin = lambda v, phi, dphi, params: kin(v, phi, dphi, consts(params)["roller_kinetic"])
+        self.N = self.xi_p = self.C = self.c = None  # symbolic: on the derivation's RollerConstraint
+
+
+def exact_roller(der) -> ExactRoller:
+    """Compile (once per process and derivation) the exact roller model.
+
+    A :class:`~paperrepro.model.numeric.GeneratedDerivation` gives a :class:`GeneratedRoller`.
+    """
+    if isinstance(der, GeneratedDerivation):
+        return compiled(GeneratedRoller, der)
     return compiled(ExactRoller, der)
 
 
@@ -109,6 +140,8 @@ def simulate_exact(
         xi, ds = model.rates(y[3], p, dp, ddp, params)
         c, s = np.cos(y[2]), np.sin(y[2])
         return [c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2], ds]
+
+    from scipy.integrate import solve_ivp
 
     y = np.zeros(4)
     out = np.empty((len(t_out), 4))

@@ -16,6 +16,12 @@ numbers are substituted before common subexpression elimination, so the
 generated right-hand side only carries the free parameters and the products
 of fixed numbers are folded once at compile time instead of at every call.
 A specialised model refuses parameter vectors that disagree with its fixed values.
+
+:class:`GeneratedModel` has the same interface without sympy: it runs the module that
+:func:`paperrepro.model.codegen.model_source` wrote beside the derivation
+(``results/symbolic/upm_n2_model.py``), loaded by :func:`load_model`.  Its constants
+(the parameter-only subexpressions) are computed once per parameter vector, so one model
+serves every robot of a job.
 """
 
 from __future__ import annotations
@@ -166,7 +172,7 @@ def compiled(cls, der: UPMDerivation, **kw):
     return hit[1]
 
 
-def compile_model(der: UPMDerivation, robot: Robot | None = None, free=()) -> CompiledModel:
+def compile_model(der, robot: Robot | None = None, free=()):
     """Compile (once per process, derivation object and specialisation) the numeric model.
 
     Parameters
@@ -177,9 +183,138 @@ def compile_model(der: UPMDerivation, robot: Robot | None = None, free=()) -> Co
     free : sequence of str
         ... except these (names of :meth:`UPMDerivation.param_symbols`, e.g. ``("d1", "d2")``),
         which stay arguments of the generated code.
+
+    Returns
+    -------
+    CompiledModel or GeneratedModel
+        For a :class:`GeneratedDerivation` (from :func:`load_model`) its one
+        :class:`GeneratedModel`, which takes any parameters (``robot`` and ``free`` do not apply).
     """
+    if isinstance(der, GeneratedDerivation):
+        return der.model
     if robot is None:
         return compiled(CompiledModel, der)
     names = [str(p) for p in der.param_symbols()]
     fixed = {k: v for k, v in zip(names, robot.values()) if k not in set(free)}
     return compiled(CompiledModel, der, fixed=fixed)
+
+
+class GeneratedDerivation:
+    """A generated numeric model module (:func:`paperrepro.model.codegen.model_source`), loaded.
+
+    Stands in for the pickled :class:`~paperrepro.model.derivation.UPMDerivation` wherever
+    only numbers are needed: :func:`compile_model` and
+    :func:`paperrepro.dynamics.roller.exact_roller` accept it.
+
+    Attributes
+    ----------
+    n_links, m : int
+        Number of links and of shape variables.
+    names : tuple of str
+        Parameter names in the order of :data:`paperrepro.model.robot.PARAMETERS` (per link).
+    kernels : dict
+        The generated functions by name, and ``prelude``.
+    """
+
+    def __init__(self, namespace: dict, path: str = "<generated>"):
+        self.path = path
+        self.n_links = int(namespace["N_LINKS"])
+        self.m = self.n_links - 1
+        self.names = tuple(namespace["PARAMETERS"])
+        self.kernels = {name: namespace[name] for name in namespace["KERNELS"]}
+        self.prelude = namespace["prelude"]
+        self.model = GeneratedModel(self)
+
+    def has(self, kernel: str) -> bool:
+        """True if the module defines ``kernel`` (the roller kernels exist for two links only)."""
+        return kernel in self.kernels
+
+
+def load_model(path) -> GeneratedDerivation:
+    """Load a generated model module (no sympy): compiled and run in a namespace of its own.
+
+    Raises
+    ------
+    ValueError
+        If the file is not a generated model (no ``KERNELS``/``prelude``).
+    """
+    from pathlib import Path
+
+    key = str(Path(path).resolve())
+    hit = _LOADED.get(key)
+    if hit is None:
+        source = Path(path).read_text()
+        namespace: dict = {}
+        exec(compile(source, key, "exec"), namespace)  # noqa: S102 - our own generated module
+        if "KERNELS" not in namespace or "prelude" not in namespace:
+            raise ValueError(f"{path} is not a generated model (rule generate_model writes one)")
+        hit = _LOADED[key] = GeneratedDerivation(namespace, key)
+    return hit
+
+
+_LOADED: dict[str, GeneratedDerivation] = {}
+
+
+class GeneratedModel:
+    """:class:`CompiledModel`'s interface on a :class:`GeneratedDerivation`, for any parameters.
+
+    The constants of a parameter vector are computed on its first call and reused while
+    the same values come in (one simulation, one robot).
+    """
+
+    fixed: dict = {}
+
+    def __init__(self, gen: GeneratedDerivation):
+        self.gen = gen
+        self.n_links, self.m = gen.n_links, gen.m
+        self._key = None
+        self._k: dict = {}
+        k = gen.kernels
+        self._f_rhs, self._f_jac, self._f_kin = k["rhs"], k["jac"], k["kinetic"]
+
+    def constants(self, params) -> dict:
+        """Parameter-only constants of every kernel for ``params`` (one prelude call per new vector)."""
+        key = tuple(params)
+        if key != self._key:
+            if len(key) != len(self.gen.names):
+                raise ValueError(f"need {len(self.gen.names)} parameters ({', '.join(self.gen.names)}), got {len(key)}")
+            self._k, self._key = self.gen.prelude([float(v) for v in key]), key
+        return self._k
+
+    def check_params(self, params, name: str = "model") -> None:
+        """Raise ValueError unless ``params`` has one value per parameter (any values are accepted)."""
+        if len(params) != len(self.gen.names):
+            raise ValueError(f"{name}: need {len(self.gen.names)} parameters, got {len(params)}")
+
+    def _rhs(self, state, phi, dphi, ddphi, params) -> list:
+        return self._f_rhs(state, phi, dphi, ddphi, self.constants(params)["rhs"])
+
+    def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
+        """State derivative (8,) at one instant."""
+        return np.array(self._rhs(_floats(state), phi, dphi, ddphi, params))
+
+    def jac(self, state, phi, dphi, ddphi, params) -> np.ndarray:
+        """Jacobian d(rhs)/d(state), shape (8, 8)."""
+        return np.array(self._f_jac(_floats(state), phi, dphi, ddphi, self.constants(params)["jac"]))
+
+    def kinetic_vectorised(self, state_rows, phi, dphi, params):
+        """Kinetic energy ``T`` (J) over many samples."""
+        return self._f_kin(state_rows, phi, dphi, self.constants(params)["kinetic"])
+
+    def drift(self, phi, params) -> np.ndarray:
+        """Drift matrix A~_D(phi) (1/s), shape (3, 3)."""
+        return np.asarray(self.gen.kernels["drift"](phi, self.constants(params)["drift"]), dtype=float)
+
+    def push(self, phi, params) -> np.ndarray:
+        """Push matrix A~_P(phi), shape (3, 2m): columns dphi then ddphi."""
+        return np.asarray(self.gen.kernels["push"](phi, self.constants(params)["push"]), dtype=float)
+
+
+def load_numeric(path):
+    """The model behind ``path`` for numeric work: a generated module (``*_model.py``, no sympy)
+    through :func:`load_model`, or a pickled derivation (compiled with sympy on use)."""
+    if str(path).endswith(".py"):
+        return load_model(path)
+    from paperrepro.model.derivation import load_derivation
+
+    return load_derivation(str(path))

@@ -101,10 +101,10 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
         The simulation table of :func:`paperrepro.dynamics.simulation.simulate` (``t, x, y, theta,
         phi, ...`` every ``dt`` s).
     """
-    from paperrepro.model.derivation import load_derivation
+    from paperrepro.model.numeric import load_numeric
 
     robot, gait, integrator = build_experiment(name, p)
-    der = load_derivation(derivation_path)
+    der = load_numeric(derivation_path)
     if der.n_links != n_links(name):
         raise ValueError(f"{name} needs the {n_links(name)}-link derivation, got {derivation_path}")
     if EXPERIMENTS[name].kind == "roller_exact":

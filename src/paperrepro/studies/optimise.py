@@ -43,7 +43,7 @@ reported.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -184,6 +184,19 @@ def _bounds(cfg: dict) -> dict:
     return b
 
 
+def _on_edge(x: Design, slack: float = 1e-6) -> Design:
+    """``x`` with ``active`` raised onto the edge condition ``s * active / 2 >= EDGE`` if it misses by < ``slack``.
+
+    SLSQP meets its constraints only to ~1e-7 (relative); without this, round-off in the
+    right-hand side decided whether an optimum on the edge counted as feasible.  A design
+    further off stays as it is (and is reported infeasible).
+    """
+    edge = x.s * x.active / 2
+    if EDGE * (1 - slack) <= edge < EDGE:
+        return replace(x, active=2 * EDGE / x.s)
+    return x
+
+
 def optimise_x_gait(
     model: CompiledModel, cfg: dict, objective: str = "time", maxiter: int = 40, start: Design | None = None
 ) -> dict:
@@ -246,7 +259,7 @@ def optimise_x_gait(
         constraints=cons,
         options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4},
     )
-    best = design(res.x).snapped(cfg["dt"])
+    best = _on_edge(design(res.x)).snapped(cfg["dt"])
     out = evaluate(model, best, cfg)
     feasible = meets_constraints(best, out)
     if objective == "energy":
@@ -362,11 +375,11 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int
 
     ``maxiter`` is the SLSQP iteration budget (config ``optimise_maxiter``, default 40).
     """
-    from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model
+    from paperrepro.model.numeric import compile_model, load_numeric
 
-    der = load_derivation(str(derivation_path))
-    # specialised to the run's links; the pads d1, d2 are design variables and stay free
+    der = load_numeric(derivation_path)
+    # a generated model takes any parameters; a pickled derivation is specialised to the run's links,
+    # with the pads d1, d2 (design variables) left free
     model = compile_model(der, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
     res = optimise_x_gait(model, cfg, objective, maxiter=maxiter)
     return {"result": result_table(res, objective), "history": res["history"]}
@@ -374,16 +387,15 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int
 
 def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
     """Rule check_optimised_gaits: re-simulate each optimum independently and compare with the paper's gait."""
-    from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model
+    from paperrepro.model.numeric import compile_model, load_numeric
 
-    der = load_derivation(str(paths["derivation"]))
+    der = load_numeric(paths["model"])
     optimised, sims = {}, {}
     for objective in OBJECTIVES:
         table = pd.read_csv(paths[f"result_{objective}"])
         row = table.iloc[-1]
         design = design_from_row(row)
-        # a model specialised to the optimum's own robot: nothing shared with the optimiser's
+        # the optimum's own robot (a pickled derivation: a model specialised to it, nothing shared)
         sims[objective] = resimulate(compile_model(der, design_robot(design, cfg)), design, cfg)
         optimised[objective] = (row, sims[objective])
     comp = comparison_table(pd.read_csv(paths["x_gait"]), optimised, cfg)

@@ -1,0 +1,296 @@
+"""Plain-Python source of the numeric model, generated once from the symbolic derivation.
+
+Why
+---
+Every numeric job used to import sympy, unpickle the derivation and ``lambdify`` the
+right-hand side for its robot: about 1.5 s of a 2 s simulation job, paid by ~25 jobs of
+a run.  Here the derivation is turned into one Python module (``results/symbolic/
+upm_n2_model.py``) that needs only :mod:`math` and :mod:`numpy`;
+:func:`paperrepro.model.numeric.load_model` reads it in milliseconds.
+
+Two stages (partial evaluation by hand)
+---------------------------------------
+The equations of Eq. (16) are rational in the state and shape but carry long
+polynomials in the link and pad parameters ``M_i, J_i, L_i, mu_i, nu_i, d_i``.
+:class:`Hoister` pulls every subexpression that depends on the parameters only out
+of the expressions, and groups the terms of a sum that share the same state factor
+(``k1 x + k2 x -> (k1 + k2) x``).  The generated ``prelude(params)`` computes those
+constants once per robot; each kernel (``rhs``, ``jac``, ...) then only does the
+state-dependent arithmetic, at about the cost of code specialised to numbers
+(7 us per right-hand side against 5.5 us specialised and 33 us general on this
+machine).  The expressions are unchanged, only regrouped: the values agree with the
+lambdified derivation to round-off (tested in ``tests/test_codegen.py``).
+
+Kernels
+-------
+``rhs(state, phi, dphi, ddphi, k)``
+    the 8 state derivatives of :class:`paperrepro.model.numeric.CompiledModel`;
+``jac(...)``
+    their 64 derivatives by the state (row-major), differentiated from the hoisted
+    right-hand side;
+``kinetic(state, phi, dphi, k)``
+    kinetic energy ``T`` (Eq. 6), numpy, over many samples;
+``drift(phi, k)``, ``push(phi, k)``
+    ``A~_D`` (3 x 3) and ``A~_P`` (3 x 2m) of Eq. (16), numpy, nested lists;
+``roller_ds``, ``roller_xi``, ``roller_vperp``, ``roller_kinetic`` (two links)
+    the exact roller racer of :mod:`paperrepro.model.roller_constraint`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+__all__ = ["Hoister", "Kernel", "model_kernels", "model_source", "write_model"]
+
+
+class Hoister:
+    """Replace parameter-only subexpressions by constants ``_k0, _k1, ...`` (shared by all calls).
+
+    Parameters
+    ----------
+    params : sequence of sympy.Symbol
+        The symbols that are constant during a simulation.
+    prefix : str
+        Name prefix of the constants.
+
+    Notes
+    -----
+    A maximal parameter-only subtree becomes one constant; in a product the
+    parameter-only factors are merged into one constant; in a sum the terms are
+    grouped by their non-constant factor and the constants of a group added.
+    Numbers stay in place.  ``defs`` lists ``(constant, expression)`` in creation order.
+    """
+
+    def __init__(self, params, prefix: str = "_k"):
+        self.params = set(params)
+        self.prefix = prefix
+        self.defs: list[tuple[sp.Symbol, sp.Expr]] = []
+        self._by_expr: dict = {}
+        self._expr_of: dict = {}
+        self._memo: dict = {}
+
+    def __call__(self, exprs) -> list:
+        """The hoisted expressions, in the order given."""
+        out = []
+        for e in exprs:
+            new, const = self._visit(sp.sympify(e))
+            out.append(self._wrap(new) if const else new)
+        return out
+
+    def _const(self, e):
+        if e.is_Number:
+            return e
+        k = self._by_expr.get(e)
+        if k is None:
+            k = sp.Symbol(f"{self.prefix}{len(self.defs)}", real=True)
+            self._by_expr[e] = k
+            self._expr_of[k] = e
+            self.defs.append((k, e))
+        return k
+
+    def _wrap(self, e):
+        return e if (e.is_Atom and not e.is_Symbol) else self._const(e)
+
+    def _split(self, term):
+        """``(constant, rest)`` of a hoisted product (constants are this hoister's symbols or numbers)."""
+        if term in self._expr_of:
+            return self._expr_of[term], sp.S.One
+        if not isinstance(term, sp.Mul):
+            return sp.S.One, term
+        c, rest = sp.S.One, sp.S.One
+        for f in term.args:
+            if f.is_Number:
+                c = c * f
+            elif f in self._expr_of:
+                c = c * self._expr_of[f]
+            else:
+                rest = rest * f
+        return c, rest
+
+    def _visit(self, e):
+        """``(new expression, is parameter-only)``."""
+        hit = self._memo.get(e)
+        if hit is not None:
+            return hit
+        if e.is_Atom:
+            res = (e, e.free_symbols <= self.params)
+        else:
+            parts = [self._visit(a) for a in e.args]
+            if all(const for _, const in parts):
+                res = (e, True)
+            elif isinstance(e, sp.Mul):
+                c = sp.Mul(*[a for a, const in parts if const])
+                rest = sp.Mul(*[a for a, const in parts if not const])
+                res = (rest if c == 1 else self._wrap(c) * rest, False)
+            elif isinstance(e, sp.Add):
+                groups: dict = {}
+                for a, const in parts:
+                    c, rest = (a, sp.S.One) if const else self._split(a)
+                    groups[rest] = groups.get(rest, sp.S.Zero) + c
+                res = (sp.Add(*[self._wrap(c) * rest for rest, c in groups.items()]), False)
+            else:
+                res = (e.func(*[self._wrap(a) if const else a for a, const in parts]), False)
+        self._memo[e] = res
+        return res
+
+
+@dataclass
+class Kernel:
+    """One generated function: ``name(*args, k)`` returning ``exprs`` (flat) in ``shape``.
+
+    ``args`` are ``(argument name, symbols)`` pairs: a list of symbols is unpacked from a
+    sequence argument, a single symbol is the argument itself.  ``numpy`` kernels
+    evaluate on arrays (``numpy.sin``); the others on Python floats (``math.sin``).
+    """
+
+    name: str
+    args: list
+    exprs: list
+    shape: tuple = ()
+    numpy: bool = False
+
+
+def _system(der):
+    """State symbols and the inertial-frame first-order system of Eq. (16) (as CompiledModel)."""
+    from paperrepro.model.numeric import CompiledModel
+
+    _, rhs, state, body = CompiledModel(der)._source
+    kinetic = der.kinetic.xreplace(body)
+    return state, rhs, kinetic
+
+
+def model_kernels(der) -> list[Kernel]:
+    """The kernels of a derivation (roller-racer kernels for two links only)."""
+    state, rhs, kinetic = _system(der)
+    shape_args = [("phi", list(der.phi)), ("dphi", list(der.dphi)), ("ddphi", list(der.ddphi))]
+    kernels = [
+        Kernel("rhs", [("state", state)] + shape_args, rhs, (8,)),
+        Kernel("kinetic", [("state", state)] + shape_args[:2], [kinetic], (), numpy=True),
+        Kernel("drift", [("phi", list(der.phi))], list(der.drift), (3, 3), numpy=True),
+        Kernel("push", [("phi", list(der.phi))], list(der.push), (3, 2 * der.m), numpy=True),
+    ]
+    if der.m == 1:
+        from paperrepro.model.roller_constraint import roller_constraint
+
+        rc = roller_constraint(der)
+        phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
+        scalar = [("phi", phi), ("dphi", dphi)]
+        kernels += [
+            Kernel("roller_ds", [("s", rc.s)] + scalar + [("ddphi", ddphi)], [rc.ds_expr], ()),
+            Kernel("roller_xi", [("s", rc.s)] + scalar, list(rc.xi), (3,)),
+            Kernel("roller_vperp", [("xi", list(der.xi))] + scalar, list(der.pad_velocity["perp"]), (2,), numpy=True),
+            Kernel("roller_kinetic", [("xi", list(der.xi))] + scalar, [der.kinetic], (), numpy=True),
+        ]
+    return kernels
+
+
+def _nest(items: list, shape: tuple) -> str:
+    if len(shape) <= 1:
+        return "[" + ", ".join(items) + "]" if shape else items[0]
+    n = len(items) // shape[0]
+    return "[" + ", ".join(_nest(items[i * n : (i + 1) * n], shape[1:]) for i in range(shape[0])) + "]"
+
+
+def _unpack(name: str, syms) -> list[str]:
+    if isinstance(syms, sp.Symbol):
+        return [] if str(syms) == name else [f"    {syms} = {name}"]
+    return [f"    [{', '.join(map(str, syms))},] = {name}"]
+
+
+def _function(kernel: Kernel, exprs: list, consts: list, printer) -> str:
+    """Source of one kernel: unpack the arguments and the constants, cse, return."""
+    temps, outs = sp.cse(exprs, symbols=sp.numbered_symbols("_t"), order="none")
+    head = ", ".join([a for a, _ in kernel.args] + ["k"])
+    lines = [f"def {kernel.name}({head}):"]
+    for arg, syms in kernel.args:
+        lines += _unpack(arg, syms)
+    if consts:
+        lines.append(f"    ({', '.join(map(str, consts))},) = k")
+    lines += [f"    {t} = {printer.doprint(e)}" for t, e in temps]
+    lines.append("    return " + _nest([printer.doprint(e) for e in outs], kernel.shape))
+    return "\n".join(lines)
+
+
+def _used(exprs, consts: set) -> list:
+    found = set().union(*(sp.sympify(e).free_symbols for e in exprs)) & consts
+    return sorted(found, key=lambda s: (len(str(s)), str(s)))
+
+
+def _prelude(param_syms, stages: list, uses: dict) -> str:
+    """``prelude(params)``: every stage's constants, then a dict kernel -> tuple of its constants."""
+    printer = PythonCodePrinter({"standard": "python3"})
+    lines = ["def prelude(params):", f"    [{', '.join(map(str, param_syms))},] = params"]
+    for i, defs in enumerate(stages):
+        temps, outs = sp.cse([e for _, e in defs], symbols=sp.numbered_symbols(f"_p{i}_"), order="none")
+        lines += [f"    {t} = {printer.doprint(e)}" for t, e in temps]
+        lines += [f"    {k} = {printer.doprint(e)}" for (k, _), e in zip(defs, outs)]
+    items = ", ".join(f"{name!r}: ({''.join(f'{k}, ' for k in ks)})" for name, ks in uses.items())
+    lines.append(f"    return {{{items}}}")
+    return "\n".join(lines)
+
+
+def model_source(der, origin: str = "the symbolic derivation") -> str:
+    """Python source of the numeric model of ``der`` (see the module docstring).
+
+    Parameters
+    ----------
+    der : UPMDerivation
+    origin : str
+        Where the derivation came from, for the generated module's docstring.
+
+    Returns
+    -------
+    str
+        A module defining ``N_LINKS``, ``PARAMETERS``, ``STATE``, ``KERNELS``, ``prelude`` and the kernels.
+    """
+    params = der.param_symbols()
+    hoist = Hoister(params, "_k")
+    kernels = model_kernels(der)
+    hoisted = {kn.name: hoist(kn.exprs) for kn in kernels}
+    consts = {k for k, _ in hoist.defs}
+    # the Jacobian of the hoisted right-hand side (its constants are constants), hoisted again
+    state = kernels[0].args[0][1]
+    jac_hoist = Hoister(sorted(consts, key=str), "_j")
+    jac = jac_hoist(list(sp.Matrix(hoisted["rhs"]).jacobian(sp.Matrix(state))))
+    all_consts = consts | {k for k, _ in jac_hoist.defs}
+    bodies, uses = [], {}
+    for kn in kernels + [Kernel("jac", kernels[0].args, jac, (8, 8))]:
+        exprs = jac if kn.name == "jac" else hoisted[kn.name]
+        uses[kn.name] = [str(k) for k in _used(exprs, all_consts)]
+        printer = NumPyPrinter() if kn.numpy else PythonCodePrinter({"standard": "python3"})
+        bodies.append(_function(kn, exprs, uses[kn.name], printer))
+    names = tuple(str(p) for p in params)
+    header = [
+        f'"""Numeric model of the {der.n_links}-link robot, generated by paperrepro.model.codegen from {origin}.',
+        "",
+        "Do not edit: the pipeline writes this file from the derivation (rule generate_model).",
+        '"""',
+        "",
+        "import math",
+        "",
+        "import numpy",
+        "",
+        f"N_LINKS = {der.n_links}",
+        f"PARAMETERS = {names!r}",
+        f"STATE = {tuple(str(s) for s in state)!r}",
+        f"KERNELS = {tuple(uses)!r}",
+    ]
+    prelude = _prelude(params, [hoist.defs, jac_hoist.defs], uses)
+    return "\n".join(header) + "\n\n\n" + "\n\n\n".join([prelude] + bodies) + "\n"
+
+
+def write_model(derivation_path, path) -> None:
+    """Write :func:`model_source` of the pickled derivation at ``derivation_path`` to ``path``."""
+    from pathlib import Path
+
+    from paperrepro.model.derivation import load_derivation
+
+    source = model_source(load_derivation(derivation_path), origin=Path(derivation_path).name)
+    path = Path(path)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(source)
+    tmp.replace(path)
