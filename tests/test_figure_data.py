@@ -1,4 +1,4 @@
-"""Figure data: the physics of Figs. 4, 5 and 8 from the derivation, by invariants."""
+"""Figure data: the physics of Figs. 4, 5 and 8 from the derivation and its generated model, by invariants."""
 
 import numpy as np
 import pandas as pd
@@ -17,8 +17,8 @@ def derivation(der2, tmp_path_factory):
     return path
 
 
-def test_fig08_drift_terms_even_in_phi(derivation, paper_cfg):
-    d = figure_data.fig08_data({"derivation": derivation}, paper_cfg, n=201)
+def test_fig08_drift_terms_even_in_phi(generated2, paper_cfg):
+    d = figure_data.fig08_data({"model": generated2.path}, paper_cfg, n=201)
     assert d["diag"].shape == (201, 3)
     # Prop. 1: the diagonal drift coefficients are even in phi (x even, y and theta odd variables)
     assert_allclose(d["diag"], d["diag"][::-1], atol=1e-12)  # exact symmetry, float round-off only
@@ -27,13 +27,13 @@ def test_fig08_drift_terms_even_in_phi(derivation, paper_cfg):
     assert_allclose(means, [abs(d["averages"][k]) for k in ("x", "y", "theta")], rtol=1e-3)  # 200 vs 4096 points
 
 
-def test_fig05_push_one_signed_and_drift_positive(derivation, paper_cfg):
+def test_fig05_push_one_signed_and_drift_positive(derivation, generated2, paper_cfg):
     t = np.linspace(0, 30, 301)
     phi = np.clip(t / 5, 0, 1)
     sim = pd.DataFrame({"t": t, "x": 0 * t, "y": 0 * t, "theta": 0 * t, "phi": phi})
     path = derivation.parent / "y_gait.csv"
     sim.to_csv(path, index=False)
-    d = figure_data.fig05_data({"derivation": derivation, "y_gait": path}, paper_cfg)
+    d = figure_data.fig05_data({"model": generated2.path, "y_gait": path}, paper_cfg)
     assert np.all(d["drift"] > 0)  # Sec. 4.4.2: Gamma_d > 0 for any input
     assert np.all(np.sign(d["push"]) == np.sign(d["push"][0]))  # one-signed for |phi| <= 1 (Sec. 4.4.3)
 

@@ -38,6 +38,9 @@ SYMBOLIC = "symbolic"
 DERIVATION = (SYMBOLIC, "upm_n2.pkl")
 """The two-link derivation of Eq. (16)."""
 
+MODEL = (SYMBOLIC, "upm_n2_model.py")
+"""The numeric model generated from it (plain Python, loaded without sympy): for figures of numbers only."""
+
 
 @dataclass(frozen=True)
 class Figure:
@@ -87,10 +90,10 @@ FIGURES = {
     "fig02": _paper("02", {}, STEP_KEYS),
     "fig03": _paper("03", _sim("fig3_forward", "fig3_reverse")),
     "fig04": _paper("04", {"derivation": DERIVATION}),
-    "fig05": _paper("05", _sim("y_gait") | {"derivation": DERIVATION}, ROBOT_KEYS),
+    "fig05": _paper("05", _sim("y_gait") | {"model": MODEL}, ROBOT_KEYS),
     "fig06": _paper("06", _sim("y_gait"), _SHAPE),
     "fig07": _paper("07", _sim("mujoco_y_gait", "mujoco_y_gait_cycles"), _SHAPE),
-    "fig08": _paper("08", {"derivation": DERIVATION}, ROBOT_KEYS),
+    "fig08": _paper("08", {"model": MODEL}, ROBOT_KEYS),
     "fig09": _paper("09", _sim("x_gait")),
     "fig10": _paper("10", _sim("x_gait"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
     "fig11": _paper("11", _sim("mujoco_x_gait", "mujoco_x_gait_cycles"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),

@@ -289,6 +289,11 @@ class GeneratedModel:
     def _rhs(self, state, phi, dphi, ddphi, params) -> list:
         return self._f_rhs(state, phi, dphi, ddphi, self.constants(params)["rhs"])
 
+    def bound_rhs(self, params):
+        """``f(state, phi, dphi, ddphi)`` (list of 8 floats) with the constants of ``params`` bound once."""
+        f, k = self._f_rhs, self.constants(params)["rhs"]
+        return lambda state, phi, dphi, ddphi: f(state, phi, dphi, ddphi, k)
+
     def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """State derivative (8,) at one instant."""
         return np.array(self._rhs(_floats(state), phi, dphi, ddphi, params))

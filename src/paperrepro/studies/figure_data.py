@@ -33,9 +33,10 @@ def _derivation(inputs: dict):
 
 
 def _model(inputs: dict):
-    from paperrepro.model.numeric import compile_model
+    """The generated numeric model (``model``: ``results/symbolic/upm_n2_model.py``; no sympy)."""
+    from paperrepro.model.numeric import compile_model, load_numeric
 
-    return compile_model(_derivation(inputs))
+    return compile_model(load_numeric(inputs["model"]))
 
 
 def fig04_data(inputs: dict, values: dict, n_dL: int = 161, n_ratio: int = 121) -> dict:
@@ -75,7 +76,7 @@ def fig05_data(inputs: dict, values: dict) -> dict:
     Parameters
     ----------
     inputs : dict
-        ``y_gait`` (simulation CSV) and ``derivation``.
+        ``y_gait`` (simulation CSV) and ``model`` (the generated model).
     values : dict
         The robot keys of the configuration (the y-gait robot, pads d1 = -d, d2 = d).
 
