@@ -179,7 +179,7 @@ def test_two_runs_at_once(project):
     outs = [p.communicate(timeout=600) for p in procs]
     for p, (_, err) in zip(procs, outs):
         assert p.returncode == 0, err[-2000:]
-    derivation = str(project / "results" / "symbolic" / "upm_n2.pkl")
+    derivation = str(project / "results" / "symbolic" / "upm_n2_model.py")
     finals = {}
     for k, cfg in runs.items():
         df = pd.read_csv(project / "results" / f"par{k}" / "simulate" / "y_gait.csv")
