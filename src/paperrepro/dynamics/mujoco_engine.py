@@ -208,6 +208,202 @@ def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc
     return power
 
 
+# -- native control callback ----------------------------------------------------------------------------
+# MuJoCo calls its control callback at every RK4 stage (4 per step: 384,000 times in the paper's 4-cycle
+# x-gait at h = 5 ms).  Through Python each call costs ~25 us of glue (pybind11 wraps m and d, five
+# attribute look-ups, two numba dispatches of 11-12 arguments) around ~3 us of arithmetic.  The same
+# arithmetic (the kernels above, unchanged, so the results are bit-identical) is compiled into a C
+# function (numba ``cfunc``) that MuJoCo calls directly.  A C callback receives only ``(m, d)``; it
+# finds the robot's buffers through a table of addresses (:meth:`MujocoRobot.native_table`) whose
+# address sits in one process-wide C variable (``_CONTEXT``; MuJoCo's callback is process-wide too).
+
+_N_INTS = 35
+"""Length of the int64 address table of :meth:`MujocoRobot.native_table` (layout: ``_I_*`` below)."""
+(_I_REALS, _I_TIME, _I_QPOS, _I_QVEL, _I_QFRC, _I_QACC, _I_CTRL, _I_SXPOS, _I_SXMAT, _I_CVEL, _I_COM) = range(11)
+(_I_XIPOS, _I_XFRC, _I_SITES, _I_BODIES, _I_ROOTS, _I_HQ, _I_HV, _I_MU, _I_NU, _I_PADS, _I_UNIT) = range(11, 22)
+(_I_MINV, _I_DES, _I_TORQUE, _I_OFFSETS, _I_TABLE, _I_N, _I_NQ, _I_NV, _I_NBODY, _I_NSITE) = range(22, 32)
+(_I_ROWS, _I_ACTIVE, _I_FIRST) = range(32, 35)
+_N_REALS = 5
+"""Float table of :meth:`MujocoRobot.native_table`: window ``lo, hi`` (s), ``kp`` (1/s^2), ``kd`` (1/s), ``n_L``."""
+
+_CONTEXT_SYMBOL = "paperrepro_mujoco_context"
+_CONTEXT = None  # ctypes.c_int64 holding the address of the running robot's table (set by _march)
+_native = None  # None: not built yet; False: unavailable (no numba or no libmujoco found); else the cfunc
+
+
+def _ptr_f64(typingctx, addr):
+    """numba intrinsic: an integer address as a ``float64*``."""
+    from llvmlite import ir
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], ir.DoubleType().as_pointer())
+
+    return types.CPointer(types.float64)(types.int64), codegen
+
+
+def _ptr_i64(typingctx, addr):
+    """numba intrinsic: an integer address as an ``int64*``."""
+    from llvmlite import ir
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], ir.IntType(64).as_pointer())
+
+    return types.CPointer(types.int64)(types.int64), codegen
+
+
+def _address_of(typingctx, ptr):
+    """numba intrinsic: a ``void*`` as an integer address."""
+    from llvmlite import ir
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.ptrtoint(args[0], ir.IntType(64))
+
+    return types.int64(types.voidptr), codegen
+
+
+def _context_table(typingctx):
+    """numba intrinsic: the value of the C variable ``_CONTEXT_SYMBOL`` (resolved when the code is loaded)."""
+    from llvmlite import ir
+    from numba import types
+    from numba.core import cgutils
+
+    def codegen(context, builder, signature, args):
+        gv = cgutils.add_global_variable(builder.module, ir.IntType(64), _CONTEXT_SYMBOL)
+        gv.linkage = "external"
+        return builder.load(gv)
+
+    return types.int64(), codegen
+
+
+def _native_control(mp, dp):
+    """MuJoCo control callback in C: :meth:`MujocoRobot.control` (RK4 path, step table) without Python.
+
+    Same operations in the same order as the Python method: zero the hinge torques, pad forces
+    (Eqs. 3-5), then ``mj_fwdAcceleration`` and ``mj_solveM`` for ``a_0`` and ``G``, the demanded
+    ``n_L (phi, phi_dot, phi_ddot)`` at ``d->time`` clamped to the piece's window (Eq. 1), the computed
+    torque, and the energy rates into ``ctrl``.
+    """
+    ints = carray(_ptr_i64(_context_table()), (_N_INTS,))
+    reals = carray(_ptr_f64(ints[_I_REALS]), (_N_REALS,))
+    n, nq, nv, first = ints[_I_N], ints[_I_NQ], ints[_I_NV], ints[_I_FIRST]
+    nbody, nsite = ints[_I_NBODY], ints[_I_NSITE]
+    k = n - 1
+    qpos, qvel = carray(_ptr_f64(ints[_I_QPOS]), (nq,)), carray(_ptr_f64(ints[_I_QVEL]), (nv,))
+    qfrc, ctrl = carray(_ptr_f64(ints[_I_QFRC]), (nv,)), carray(_ptr_f64(ints[_I_CTRL]), (2,))
+    for j in range(k):
+        qfrc[first + j] = 0.0
+    power = _pad_kernel(
+        carray(_ptr_f64(ints[_I_SXPOS]), (nsite, 3)),
+        carray(_ptr_f64(ints[_I_SXMAT]), (nsite, 9)),
+        carray(_ptr_f64(ints[_I_CVEL]), (nbody, 6)),
+        carray(_ptr_f64(ints[_I_COM]), (nbody, 3)),
+        carray(_ptr_f64(ints[_I_XIPOS]), (nbody, 3)),
+        carray(_ptr_i64(ints[_I_SITES]), (n,)),
+        carray(_ptr_i64(ints[_I_BODIES]), (n,)),
+        carray(_ptr_i64(ints[_I_ROOTS]), (n,)),
+        carray(_ptr_f64(ints[_I_MU]), (n,)),
+        carray(_ptr_f64(ints[_I_NU]), (n,)),
+        carray(_ptr_f64(ints[_I_XFRC]), (nbody, 6)),
+        carray(_ptr_f64(ints[_I_PADS]), (n, 4)),
+    )
+    work = 0.0
+    if ints[_I_ACTIVE]:
+        _mj_fwd_acceleration(mp, dp)
+        minv = carray(_ptr_f64(ints[_I_MINV]), (k, nv))
+        _mj_solve_m(mp, dp, _ptr_f64(ints[_I_MINV]), _ptr_f64(ints[_I_UNIT]), k)
+        t = carray(_ptr_f64(_address_of(dp) + ints[_I_TIME]), (1,))[0]
+        t = min(max(t, reals[0]), reals[1])
+        desired = carray(_ptr_f64(ints[_I_DES]), (3, k))
+        offsets = carray(_ptr_f64(ints[_I_OFFSETS]), (k,))
+        _inputs_kernel(t, offsets, carray(_ptr_f64(ints[_I_TABLE]), (ints[_I_ROWS], 9)), reals[4], desired)
+        work = _torque_kernel(
+            carray(_ptr_f64(ints[_I_QACC]), (nv,)),
+            minv[:, first : first + k],
+            qpos,
+            qvel,
+            carray(_ptr_i64(ints[_I_HQ]), (k,)),
+            carray(_ptr_i64(ints[_I_HV]), (k,)),
+            desired,
+            reals[2],
+            reals[3],
+            qfrc,
+            carray(_ptr_f64(ints[_I_TORQUE]), (k,)),
+        )
+    ctrl[0] = work
+    ctrl[1] = power
+
+
+def _build_native():
+    """Compile (or load from ``__pycache__``) :func:`_native_control`; ``None`` where it cannot be built.
+
+    Needs numba and MuJoCo's shared library (its ``mj_fwdAcceleration`` and ``mj_solveM`` are linked by
+    name).  Loading the cached callback costs about what loading the cached kernels does (~0.4 s CPU, the
+    same once per process).
+    """
+    global _native, _CONTEXT, carray, _mj_fwd_acceleration, _mj_solve_m
+    global _ptr_f64, _ptr_i64, _address_of, _context_table
+    if _native is not None:
+        return _native or None
+    _native = False
+    _compile_kernels()
+    try:
+        import ctypes
+        import glob
+        import os
+
+        import llvmlite.binding as llvm
+        import mujoco
+        from numba import carray, cfunc, types
+        from numba.extending import intrinsic
+    except ImportError:  # pragma: no cover - the Python callback
+        return None
+    libs = sorted(glob.glob(os.path.join(os.path.dirname(mujoco.__file__), "libmujoco.so*")))
+    if not libs:  # pragma: no cover - other platforms: the Python callback
+        return None
+    llvm.load_library_permanently(libs[0])
+    _CONTEXT = ctypes.c_int64(0)
+    llvm.add_symbol(_CONTEXT_SYMBOL, ctypes.addressof(_CONTEXT))
+    vp, f64p = types.voidptr, types.CPointer(types.float64)
+    _mj_fwd_acceleration = types.ExternalFunction("mj_fwdAcceleration", types.void(vp, vp))
+    _mj_solve_m = types.ExternalFunction("mj_solveM", types.void(vp, vp, f64p, f64p, types.intc))
+    _ptr_f64, _ptr_i64, _address_of, _context_table = (
+        intrinsic(f) for f in (_ptr_f64, _ptr_i64, _address_of, _context_table)
+    )
+    _native = cfunc(types.void(vp, vp), cache=True)(_native_control)
+    return _native
+
+
+def _time_offset(data) -> int:
+    """Byte offset of ``time`` in MuJoCo's ``mjData`` struct, found in memory (it precedes the ``qpos`` pointer).
+
+    Raises
+    ------
+    RuntimeError
+        If the layout is not the expected one (then the Python callback is used).
+    """
+    import ctypes
+
+    base, want = data._address, int(data.qpos.ctypes.data)
+    saved, data.time = data.time, 1234.5678125
+    try:
+        for chunk in range(0, 1 << 20, 1024):
+            ptrs = np.frombuffer(ctypes.string_at(base + chunk, 1024), dtype=np.int64)
+            hits = np.flatnonzero(ptrs == want)
+            if hits.size:
+                qpos_at = chunk + 8 * int(hits[0])
+                before = np.frombuffer(ctypes.string_at(base + qpos_at - 64, 64), dtype=np.float64)
+                found = np.flatnonzero(before == 1234.5678125)
+                if found.size == 1:
+                    return qpos_at - 64 + 8 * int(found[0])
+                break
+    finally:
+        data.time = saved
+    raise RuntimeError("mjData layout not recognised: time not found before qpos")
+
+
 class EngineError(RuntimeError):
     """The MuJoCo run failed (non-finite state); the message names the run and the time reached."""
 
@@ -409,6 +605,57 @@ class MujocoRobot:
         """Inputs to follow from now on (one piece of each, see ``_Segments``) and the time window they hold in."""
         self.active, self.window = pieces, window
         self._table = None if pieces is None else step_table(pieces)
+        if getattr(self, "_ints", None) is not None:
+            self._point_table()
+
+    def native_callback(self):
+        """The C control callback (a ctypes function pointer) for this robot, or ``None`` to use :meth:`control`.
+
+        Native for the RK4 formulation with step-table inputs (project ``Gait`` objects) when numba and
+        MuJoCo's shared library are there.  Builds the address table the callback reads (``_I_*``
+        layout): MuJoCo's buffers (fixed for the ``MjData``'s lifetime), the robot's index and parameter
+        arrays, the scratch buffers of :meth:`control` and the active piece's step table.  Install it
+        with :meth:`use_native` before ``mj_step``.
+        """
+        if not self._rk4 or (self.inputs is not None and self._table is None) or _build_native() is None:
+            return None
+        if getattr(self, "_ints", None) is None:
+            try:
+                offset = _time_offset(self.data)
+            except RuntimeError:  # pragma: no cover - another mjData layout: the Python callback
+                return None
+            self._native_arrays = [np.ascontiguousarray(a, dtype=np.int64) for a in self._index_arrays()]
+            m, d = self.model, self.data
+            buffers = (d.qpos, d.qvel, d.qfrc_applied, d.qacc_smooth, d.ctrl, *self._views, d.xfrc_applied)
+            ints = np.zeros(_N_INTS, dtype=np.int64)
+            ints[_I_QPOS : _I_XFRC + 1] = [b.ctypes.data for b in buffers]
+            ints[_I_SITES : _I_HV + 1] = [a.ctypes.data for a in self._native_arrays]
+            scratch = (self._mu, self._nu, self._pads, self._unit, self._minv, self._desired_buf, self.torque)
+            ints[_I_MU : _I_TORQUE + 1] = [a.ctypes.data for a in scratch]
+            ints[_I_TIME], ints[_I_N], ints[_I_NQ], ints[_I_NV] = offset, self.n, m.nq, m.nv
+            ints[_I_NBODY], ints[_I_NSITE], ints[_I_FIRST] = m.nbody, m.nsite, self._hinges.start
+            self._reals = np.zeros(_N_REALS)
+            ints[_I_REALS] = self._reals.ctypes.data
+            self._ints = ints
+            self._point_table()
+        return _native.ctypes
+
+    def _index_arrays(self):
+        """Index arrays of the pad kernel and the torque kernel, in the table's order (``_I_SITES .. _I_HV``)."""
+        return self.sites, self.bodies, self.roots, self.hinge_q, self.hinge_v
+
+    def _point_table(self) -> None:
+        """Point the native table at the active piece (step table, time window) and the gains."""
+        ints, reals = self._ints, self._reals
+        ints[_I_ACTIVE] = self.active is not None
+        if self.active is not None:
+            offsets, table = self._table
+            ints[_I_OFFSETS], ints[_I_TABLE], ints[_I_ROWS] = offsets.ctypes.data, table.ctypes.data, table.shape[0]
+        reals[:] = (self.window[0], self.window[1], self.settings.kp, self.settings.kd, float(self.n))
+
+    def use_native(self) -> None:
+        """Make this robot the one the C callback (:meth:`native_callback`) reads."""
+        _CONTEXT.value = int(self._ints.ctypes.data)
 
     def desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
@@ -634,7 +881,10 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
     messages = []
     previous = mj.get_mju_user_warning()
     mj.set_mju_user_warning(messages.append)
-    mj.set_mjcb_control(eng.control)
+    native = eng.native_callback()
+    if native is not None:
+        eng.use_native()
+    mj.set_mjcb_control(eng.control if native is None else native)
     try:
         for k in range(1, n_out + 1):
             active, lo, hi = pieces.at((k - 1) * dt, k * dt)
