@@ -841,10 +841,24 @@ class _Segments:
         k = int(np.searchsorted(self.breaks, t0 + 1e-9, side="right")) - 1
         if k < 0 or k + 1 >= self.breaks.size or self.breaks[k + 1] < t1 - 1e-9:
             return whole
+        return self._piece(k)
+
+    def _piece(self, k: int):
         if k not in self.cache:
             lo, hi = float(self.breaks[k]), float(self.breaks[k + 1])
             self.cache[k] = ([g.segment(lo, hi) for g in self.inputs], lo + _EDGE, hi - _EDGE)
         return self.cache[k]
+
+    def schedule(self, n_out: int, dt: float) -> list:
+        """``[at((k - 1) dt, k dt) for k = 1 .. n_out]`` (the same objects), the search done for all ``k`` at once."""
+        t0, t1 = np.arange(n_out) * dt, np.arange(1, n_out + 1) * dt
+        if self.breaks is None:
+            return [self.at(0.0, 0.0)] * n_out
+        k = np.searchsorted(self.breaks, t0 + 1e-9, side="right") - 1
+        inside = (k >= 0) & (k + 1 < self.breaks.size)
+        inside[inside] = self.breaks[k[inside] + 1] >= t1[inside] - 1e-9
+        whole = (self.inputs, -math.inf, math.inf)
+        return [self._piece(int(j)) if ok else whole for j, ok in zip(k, inside)]
 
 
 def _follow_jump(eng: MujocoRobot, t: float, tol: float = 1e-12) -> None:
@@ -856,27 +870,113 @@ def _follow_jump(eng: MujocoRobot, t: float, tol: float = 1e-12) -> None:
         eng.jump_shape(want[0].copy(), want[1].copy())
 
 
-def _sample(eng: MujocoRobot, t: float) -> dict:
-    eng.mujoco.mj_fwdPosition(eng.model, eng.data)
-    row = {"t": t, **eng.state()}
-    row.update(kinetic=eng.kinetic(), work=float(eng.data.act[0]), dissipated=float(eng.data.act[1]))
-    if eng.inputs is not None:
-        want = eng.desired(max(t - 1e-12, 0.0))[0] / eng.n  # left limit: a jump is followed on the next step
-        row["tracking"] = float(np.max(np.abs(eng.data.qpos[eng.hinge_q] / eng.n - want)))
-    for i, (cx, cy, ang) in enumerate(eng.link_poses(), start=1):
-        row.update({f"link{i}_x": cx, f"link{i}_y": cy, f"link{i}_angle": ang})
-    return row
+class _Recorder:
+    """MuJoCo's raw state at every sample, turned into the table's columns once at the end (:meth:`columns`).
+
+    A sample costs three MuJoCo calls (``mj_fwdPosition``, ``mj_jacSubtreeCom``, ``mj_mulM``) and five
+    copies into preallocated arrays; the paper's coordinates, rates, energies, tracking error and link
+    poses are then computed for all samples at once, with the same operations per sample as
+    :meth:`MujocoRobot.state`, :meth:`MujocoRobot.kinetic` and :meth:`MujocoRobot.link_poses` (same
+    results to the bit).  It replaced ~100 us of per-sample Python (dicts, small arrays).
+    """
+
+    def __init__(self, eng: MujocoRobot, n_rows: int):
+        m, d = eng.model, eng.data
+        self.eng, self.n_rows = eng, n_rows
+        self.qpos, self.qvel = np.empty((n_rows, m.nq)), np.empty((n_rows, m.nv))
+        self.act, self.mq = np.empty((n_rows, m.na)), np.empty((n_rows, m.nv))
+        self.com, self.xpos = np.empty((n_rows, m.nbody, 3)), np.empty((n_rows, m.nbody, 3))
+        self.jac = np.zeros((n_rows, 3, m.nv))
+        self.piece = np.zeros(n_rows, dtype=np.int64)  # index into self.pieces of the inputs active in the row
+        self.pieces = []
+        self._views = (d.qpos, d.qvel, d.act, d.subtree_com, d.xpos)
+        self._root = int(eng.bodies[0])
+
+    def record(self, i: int) -> None:
+        """Row ``i``: the current state, after MuJoCo's position stage."""
+        eng = self.eng
+        mj, m, d = eng.mujoco, eng.model, eng.data
+        mj.mj_fwdPosition(m, d)
+        mj.mj_jacSubtreeCom(m, d, self.jac[i], self._root)
+        qpos, qvel, act, com, xpos = self._views
+        mj.mj_mulM(m, d, self.mq[i], qvel)
+        self.qpos[i], self.qvel[i], self.act[i], self.com[i], self.xpos[i] = qpos, qvel, act, com, xpos
+        if not self.pieces or self.pieces[-1][0] is not eng.active:
+            self.pieces.append((eng.active, eng.window, eng._table))
+        self.piece[i] = len(self.pieces) - 1
+
+    def first_bad_row(self, upto: int) -> int | None:
+        """First of rows ``< upto`` with a non-finite ``qpos`` or ``qvel``, or ``None``."""
+        bad = ~(np.isfinite(self.qpos[:upto]).all(axis=1) & np.isfinite(self.qvel[:upto]).all(axis=1))
+        return int(np.argmax(bad)) if bad.any() else None
+
+    def _rates(self) -> np.ndarray:
+        """``(x_dot, y_dot, theta_dot, phi_dot_j)`` per row: :meth:`MujocoRobot._velocity_map` @ ``qvel``."""
+        eng, nv = self.eng, self.qvel.shape[1]
+        rows = np.zeros((self.n_rows, nv, nv))
+        rows[:, 0:2] = self.jac[:, 0:2]
+        rows[:, 2, 2] = 1.0
+        rows[:, 2, eng.hinge_v] = eng.theta_weights
+        rows[:, 3 + np.arange(eng.n - 1), eng.hinge_v] = 1.0 / eng.n
+        return np.matmul(rows, self.qvel[:, :, None])[:, :, 0]
+
+    def _tracking(self, beta: np.ndarray, times: np.ndarray) -> np.ndarray:
+        """``max_j |phi_j - phi_j,input|`` (rad) per row, with the row's piece of the inputs.
+
+        The input is taken at the left limit ``t - 1e-12``: a jump at a breakpoint is followed on the
+        next step.
+        """
+        eng = self.eng
+        want = np.empty_like(beta)
+        last = eng.active, eng.window, eng._table
+        for p, (active, window, table) in enumerate(self.pieces):
+            eng.active, eng.window, eng._table = active, window, table
+            for i in np.flatnonzero(self.piece == p):
+                want[i] = eng.desired(max(times[i] - 1e-12, 0.0))[0] / eng.n
+        eng.active, eng.window, eng._table = last
+        return np.max(np.abs(beta / eng.n - want), axis=1)
+
+    def columns(self, times: np.ndarray) -> dict:
+        """The table's columns (:func:`simulate_mujoco`), in its order."""
+        eng = self.eng
+        n, names = eng.n, ["phi"] + [f"phi{j}" for j in range(2, eng.n)]
+        beta = self.qpos[:, eng.hinge_q]
+        theta = self.qpos[:, 2] + _weighted_sum(beta, eng.theta_weights)
+        cols = {"t": times, "x": self.com[:, self._root, 0], "y": self.com[:, self._root, 1], "theta": theta}
+        cols.update({key: beta[:, j] / n for j, key in enumerate(names)})
+        rates = self._rates()
+        cols.update(dx=rates[:, 0], dy=rates[:, 1], dtheta=rates[:, 2])
+        cols.update({"d" + key: rates[:, 3 + j] for j, key in enumerate(names)})
+        cols.update(kinetic=0.5 * _weighted_sum(self.mq, self.qvel), work=self.act[:, 0], dissipated=self.act[:, 1])
+        if eng.inputs is not None:
+            cols["tracking"] = self._tracking(beta, times)
+        zeros = np.zeros((self.n_rows, 1))
+        alpha = self.qpos[:, 2:3] + np.concatenate([zeros, np.cumsum(beta, axis=1)], axis=1)
+        for i, b in enumerate(eng.bodies):
+            cols.update({f"link{i + 1}_x": self.xpos[:, b, 0], f"link{i + 1}_y": self.xpos[:, b, 1]})
+            cols[f"link{i + 1}_angle"] = alpha[:, i]
+        return cols
 
 
-def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float) -> list:
+def _weighted_sum(a: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """``sum_j a[:, j] w[..., j]`` accumulated left to right, as numpy's small dot products do."""
+    w = np.broadcast_to(w, a.shape)
+    out = a[:, 0] * w[:, 0]
+    for j in range(1, a.shape[1]):
+        out = out + a[:, j] * w[:, j]
+    return out
+
+
+def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float) -> dict:
     """Step ``per`` RK4 steps per sample, ``n_out`` samples; MuJoCo's callbacks set only for the run.
 
     The control callback is process-wide in MuJoCo, so it is installed here and always removed; MuJoCo's
     warnings (its default handler writes MUJOCO_LOG.TXT into the working directory) are collected and
-    end the run with an :class:`EngineError`.
+    end the run with an :class:`EngineError`.  Returns the table's columns (:meth:`_Recorder.columns`).
     """
     mj, settings = eng.mujoco, eng.settings
-    rows = [_sample(eng, 0.0)]
+    rec = _Recorder(eng, n_out + 1)
+    rec.record(0)
     pieces = _Segments(inputs)
     messages = []
     previous = mj.get_mju_user_warning()
@@ -885,25 +985,34 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
     if native is not None:
         eng.use_native()
     mj.set_mjcb_control(eng.control if native is None else native)
+
+    def fail(k):
+        raise EngineError(
+            f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
+            f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
+            + (f": {messages[0].strip()}" if messages else "")
+        )
+
     try:
-        for k in range(1, n_out + 1):
-            active, lo, hi = pieces.at((k - 1) * dt, k * dt)
+        model, data, step, record = eng.model, eng.data, mj.mj_step, rec.record
+        for k, (active, lo, hi) in enumerate(pieces.schedule(n_out, dt), start=1):
             if active is not eng.active:
+                bad = rec.first_bad_row(k)
+                if bad is not None or eng.warnings():
+                    fail(k - 1 if bad is None else bad)
                 eng.set_active(active, (lo, hi))
                 _follow_jump(eng, (k - 1) * dt)
-            mj.mj_step(eng.model, eng.data, nstep=per)
-            finite = np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel))
-            if messages or eng.warnings() or not finite:
-                raise EngineError(
-                    f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
-                    f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
-                    + (f": {messages[0].strip()}" if messages else "")
-                )
-            rows.append(_sample(eng, k * dt))
+            step(model, data, nstep=per)
+            if messages:
+                fail(k)
+            record(k)
+        bad = rec.first_bad_row(n_out + 1)
+        if bad is not None or eng.warnings():
+            fail(n_out if bad is None else bad)
     finally:
         mj.set_mjcb_control(None)
         mj.set_mju_user_warning(previous)
-    return rows
+    return rec.columns(np.arange(n_out + 1) * dt)
 
 
 def simulate_mujoco(
@@ -963,8 +1072,7 @@ def simulate_mujoco(
     start, cpu = time.perf_counter(), time.process_time()
     phi0 = [g.at(0.0) for g in inputs]
     eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] for p in phi0])
-    rows = _march(eng, inputs, dt, per, n_out, name, t_end)
-    df = pd.DataFrame(rows)
+    df = pd.DataFrame(_march(eng, inputs, dt, per, n_out, name, t_end))
     df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
     df.attrs.update(
         runtime_s=time.perf_counter() - start,
