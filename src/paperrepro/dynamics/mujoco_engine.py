@@ -888,6 +888,7 @@ class _Recorder:
         self.com, self.xpos = np.empty((n_rows, m.nbody, 3)), np.empty((n_rows, m.nbody, 3))
         self.jac = np.zeros((n_rows, 3, m.nv))
         self.piece = np.zeros(n_rows, dtype=np.int64)  # index into self.pieces of the inputs active in the row
+        self.filled = 0  # rows recorded so far
         self.pieces = []
         self._views = (d.qpos, d.qvel, d.act, d.subtree_com, d.xpos)
         self._root = int(eng.bodies[0])
@@ -901,6 +902,7 @@ class _Recorder:
         qpos, qvel, act, com, xpos = self._views
         mj.mj_mulM(m, d, self.mq[i], qvel)
         self.qpos[i], self.qvel[i], self.act[i], self.com[i], self.xpos[i] = qpos, qvel, act, com, xpos
+        self.filled = i + 1
         if not self.pieces or self.pieces[-1][0] is not eng.active:
             self.pieces.append((eng.active, eng.window, eng._table))
         self.piece[i] = len(self.pieces) - 1
@@ -967,17 +969,19 @@ def _weighted_sum(a: np.ndarray, w: np.ndarray) -> np.ndarray:
     return out
 
 
-def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float) -> dict:
+def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float, keep) -> dict:
     """Step ``per`` RK4 steps per sample, ``n_out`` samples; MuJoCo's callbacks set only for the run.
 
     The control callback is process-wide in MuJoCo, so it is installed here and always removed; MuJoCo's
     warnings (its default handler writes MUJOCO_LOG.TXT into the working directory) are collected and
-    end the run with an :class:`EngineError`.  Returns the table's columns (:meth:`_Recorder.columns`).
+    end the run with an :class:`EngineError`.  Only the samples ``keep`` (indices, ascending, from 0)
+    are recorded; between them the steps of one piece of the inputs go to MuJoCo in one call.  Returns
+    the table's columns (:meth:`_Recorder.columns`).
     """
     mj, settings = eng.mujoco, eng.settings
-    rec = _Recorder(eng, n_out + 1)
+    rec, row_of = _Recorder(eng, len(keep)), np.full(n_out + 1, -1)
+    row_of[keep] = np.arange(len(keep))
     rec.record(0)
-    pieces = _Segments(inputs)
     messages = []
     previous = mj.get_mju_user_warning()
     mj.set_mju_user_warning(messages.append)
@@ -986,33 +990,43 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
         eng.use_native()
     mj.set_mjcb_control(eng.control if native is None else native)
 
-    def fail(k):
-        raise EngineError(
-            f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
-            f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
-            + (f": {messages[0].strip()}" if messages else "")
-        )
+    def check(k):
+        """Raise if MuJoCo warned, or a recorded row is not finite, by sample ``k``."""
+        bad = rec.first_bad_row(rec.filled)
+        if messages or eng.warnings() or bad is not None:
+            t = k * dt if bad is None else keep[bad] * dt
+            raise EngineError(
+                f"MuJoCo run '{name}' became non-finite before t = {t:.4f} s "
+                f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
+                + (f": {messages[0].strip()}" if messages else "")
+            )
 
     try:
-        model, data, step, record = eng.model, eng.data, mj.mj_step, rec.record
-        for k, (active, lo, hi) in enumerate(pieces.schedule(n_out, dt), start=1):
+        model, data, step, pending = eng.model, eng.data, mj.mj_step, 0
+        for k, (active, lo, hi) in enumerate(_Segments(inputs).schedule(n_out, dt), start=1):
             if active is not eng.active:
-                bad = rec.first_bad_row(k)
-                if bad is not None or eng.warnings():
-                    fail(k - 1 if bad is None else bad)
+                if pending:
+                    step(model, data, nstep=pending * per)
+                    pending = 0
+                check(k - 1)
                 eng.set_active(active, (lo, hi))
                 _follow_jump(eng, (k - 1) * dt)
-            step(model, data, nstep=per)
-            if messages:
-                fail(k)
-            record(k)
-        bad = rec.first_bad_row(n_out + 1)
-        if bad is not None or eng.warnings():
-            fail(n_out if bad is None else bad)
+            pending += 1
+            if row_of[k] >= 0:
+                step(model, data, nstep=pending * per)
+                pending = 0
+                if messages:
+                    check(k)
+                rec.record(int(row_of[k]))
+        check(n_out)
     finally:
         mj.set_mjcb_control(None)
         mj.set_mju_user_warning(previous)
-    return rec.columns(np.arange(n_out + 1) * dt)
+    return rec.columns(np.asarray(keep) * dt)
+
+
+_SAMPLES = {"all": lambda n_out: np.arange(n_out + 1), "ends": lambda n_out: np.array([0, n_out])}
+"""Sample sets of :func:`simulate_mujoco`: indices ``k`` of the recorded ``t = k dt``."""
 
 
 def simulate_mujoco(
@@ -1023,6 +1037,7 @@ def simulate_mujoco(
     h: float = 1e-3,
     name: str = "mujoco",
     settings: EngineSettings | None = None,
+    samples: str = "all",
 ) -> pd.DataFrame:
     """Run the shape input on the MuJoCo model from rest at the origin (Sec. 3.2).
 
@@ -1042,6 +1057,9 @@ def simulate_mujoco(
         Run name for error messages.
     settings : EngineSettings, optional
         Step, tracking gains and formulation.
+    samples : str
+        ``"all"``: every ``dt``; ``"ends"``: only ``t = 0`` and ``t = t_end`` (same run, same values: for
+        a caller that needs the final state only, e.g. :func:`paperrepro.studies.engine_check.check_engine`).
 
     Returns
     -------
@@ -1057,6 +1075,8 @@ def simulate_mujoco(
     EngineError
         If the state becomes non-finite; the message names ``name`` and the time reached.
     """
+    if samples not in _SAMPLES:
+        raise ValueError(f"samples must be one of {tuple(_SAMPLES)}, got {samples!r}")
     settings = settings or EngineSettings(h=h)
     inputs = list(inputs) if isinstance(inputs, (list, tuple)) else [inputs]
     t_end = float(inputs[0].duration if t_end is None else t_end)
@@ -1072,8 +1092,9 @@ def simulate_mujoco(
     start, cpu = time.perf_counter(), time.process_time()
     phi0 = [g.at(0.0) for g in inputs]
     eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] for p in phi0])
-    df = pd.DataFrame(_march(eng, inputs, dt, per, n_out, name, t_end))
-    df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
+    keep = _SAMPLES[samples](n_out)
+    df = pd.DataFrame(_march(eng, inputs, dt, per, n_out, name, t_end, keep))
+    df["t"] = np.round(keep * dt, 10)
     df.attrs.update(
         runtime_s=time.perf_counter() - start,
         cpu_s=time.process_time() - cpu,

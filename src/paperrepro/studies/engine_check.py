@@ -112,7 +112,12 @@ def our_runs(der, cases: dict, dt: float = 0.01, rtol: float = REFERENCE_RTOL) -
 
 
 def mujoco_runs(
-    cases: dict, steps=STEPS, dt: float = 0.01, t_end: dict | None = None, settings: EngineSettings | None = None
+    cases: dict,
+    steps=STEPS,
+    dt: float = 0.01,
+    t_end: dict | None = None,
+    settings: EngineSettings | None = None,
+    samples: str = "all",
 ) -> dict:
     """MuJoCo runs of every case at each step.
 
@@ -128,6 +133,8 @@ def mujoco_runs(
         ``gait name -> end time`` (s) for runs shorter than the gait.
     settings : EngineSettings, optional
         Gains and formulation (its ``h`` is replaced by each step); default :class:`EngineSettings`.
+    samples : str
+        ``"all"`` rows every ``dt``, or ``"ends"``: ``t = 0`` and the end only (:func:`simulate_mujoco`).
 
     Returns
     -------
@@ -142,7 +149,7 @@ def mujoco_runs(
         for h in steps:
             st = EngineSettings(h=h, kp=settings.kp, kd=settings.kd, formulation=settings.formulation)
             out[name][h] = simulate_mujoco(
-                robot, inputs, t_end=t_end.get(name), dt=dt, name=f"mujoco_{name}", settings=st
+                robot, inputs, t_end=t_end.get(name), dt=dt, name=f"mujoco_{name}", settings=st, samples=samples
             )
     return out
 
@@ -262,11 +269,11 @@ def check_engine(der, cfg: dict, fine: dict) -> pd.DataFrame:
     -------
     pandas.DataFrame
         :func:`engine_check` of our runs (LSODA, :data:`REFERENCE_RTOL`) against a fresh one-cycle MuJoCo run at
-        ``2 mujoco_step`` (coarse) and the given tables (fine).
+        ``2 mujoco_step`` (coarse; its end state only is recorded) and the given tables (fine).
     """
     cases = {name: case for name, case in cases_from(cfg).items() if name in fine}
     h = float(cfg["mujoco_step"])
     ours = our_runs(der, cases, dt=cfg["dt"])
-    coarse = mujoco_runs(cases, steps=(2 * h,), dt=cfg["dt"])
+    coarse = mujoco_runs(cases, steps=(2 * h,), dt=cfg["dt"], samples="ends")  # only the end is compared
     runs = {name: {2 * h: coarse[name][2 * h], h: fine[name]} for name in cases}
     return engine_check(ours, runs)
