@@ -187,3 +187,58 @@ def test_generic_inputs_run_like_gaits():
     a = simulate_mujoco(Robot.two_link(), gait, h=5e-3)
     b = simulate_mujoco(Robot.two_link(), Wrapped(gait), h=5e-3)
     assert_allclose(b[["x", "y", "theta"]], a[["x", "y", "theta"]], atol=1e-9)  # C^2 input: piecewise = whole
+
+
+def test_native_callback_gives_the_python_callback_s_run_to_the_bit(monkeypatch):
+    """The C control callback runs the same kernels in the same order as MujocoRobot.control: identical tables.
+
+    The tiny x-gait's logistic steps jump at their breakpoints, so the piece switches and the shape jumps
+    (``jump_shape``, which calls MuJoCo's forward pass with the callback installed) are exercised too.
+    """
+    from paperrepro.dynamics import mujoco_engine
+
+    robot = Robot.two_link(d1=1.0, d2=1.0, mu=0.3, nu=1.7)
+    native = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
+    eng = MujocoRobot(robot, [tiny_x_gait()], EngineSettings(h=5e-3))
+    assert eng.native_callback() is not None  # numba and libmujoco are there: the native path ran above
+    monkeypatch.setattr(mujoco_engine.MujocoRobot, "native_callback", lambda self: None)
+    python = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
+    assert_allclose(native.to_numpy(), python.to_numpy(), rtol=0, atol=0)
+
+
+@pytest.mark.parametrize("n", [2, 3])
+def test_recorded_columns_equal_the_state_methods(n):
+    """The table computed for all samples at once equals state(), kinetic(), link_poses() row by row.
+
+    Same operations per sample, so equal to the bit (tolerance 0), also for the n_L = 3 dot products.
+    """
+    from paperrepro.dynamics import mujoco_engine
+
+    rng = np.random.default_rng(10 + n)
+    eng = MujocoRobot(random_robot(rng, n), [gaits.y_gait(duration=4.0, **TINY)] * (n - 1))
+    rec = mujoco_engine._Recorder(eng, 5)
+    want = []
+    for i in range(5):
+        g, phi, dg, dphi = random_state(rng, n)
+        eng.set_state(*g, phi, *dg, dphi)
+        rec.record(i)
+        st = eng.state()
+        poses = eng.link_poses()
+        row = {**st, "kinetic": eng.kinetic(), "work": 0.0, "dissipated": 0.0}
+        row["tracking"] = float(np.max(np.abs(eng.data.qpos[eng.hinge_q] / n - eng.desired(0.5 - 1e-12)[0] / n)))
+        row.update({f"link{j + 1}_{c}": poses[j, k] for j in range(n) for k, c in enumerate(("x", "y", "angle"))})
+        want.append(row)
+    cols = rec.columns(np.full(5, 0.5))
+    for key in want[0]:
+        assert_allclose(cols[key], [row[key] for row in want], rtol=0, atol=0, err_msg=key)
+
+
+def test_end_samples_are_the_full_run_s_ends():
+    """samples='ends' records t = 0 and t_end of the same run (the steps between batched per input piece)."""
+    robot = Robot.two_link(d1=1.0, d2=1.0)
+    full = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
+    ends = simulate_mujoco(robot, tiny_x_gait(), h=5e-3, samples="ends")
+    assert list(ends.columns) == list(full.columns)
+    assert_allclose(ends.to_numpy(), full.iloc[[0, -1]].to_numpy(), rtol=0, atol=0)
+    with pytest.raises(ValueError, match="samples must be one of"):
+        simulate_mujoco(robot, tiny_x_gait(), h=5e-3, samples="some")

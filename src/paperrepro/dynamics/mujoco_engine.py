@@ -23,6 +23,11 @@ Model
   MuJoCo's control callback, so they are re-evaluated at every Runge-Kutta stage (4th order).  The input
   work ``int tau . beta_dot dt`` and the dissipated energy ``int 2P dt`` (Eq. 5) are integrated by the
   same RK4 as two activation states (integrator actuators that apply no force).
+* Cost: the callback is a C function compiled by numba (:func:`_native_control`: the kernels of
+  :meth:`MujocoRobot.control` in the same order, so the same numbers to the bit) that MuJoCo calls
+  without Python; each sample copies MuJoCo's raw state into arrays and the table's columns are
+  computed for all samples at the end (:class:`_Recorder`).  The paper's 4-cycle x-gait (96,000 steps,
+  48,001 samples) takes ~3 s CPU instead of ~14 s.
 
 Inputs are evaluated piece by piece between their breakpoints (``Gait.segment``), as one-sided limits
 inside each piece.  The logistic reading of Eq. (17) jumps by ``3.7e-6 (B - A)`` at ``a`` and ``b``
@@ -68,7 +73,7 @@ FORMULATIONS = ("rk4", "implicit")
 
 
 def _compile_kernels() -> None:
-    """Compile :func:`_pad_kernel`, :func:`_inputs_kernel` and :func:`_torque_kernel` with numba, once.
+    """Compile :func:`_pad_kernel`, :func:`_inputs_kernel`, :func:`_inputs_series`, :func:`_torque_kernel` with numba, once.
 
     The per-stage arithmetic runs ~0.5 million times per x-gait, so it is compiled when numba is there
     (``cache=True``: loaded from ``__pycache__`` after the first run); without numba the same code runs
@@ -76,7 +81,7 @@ def _compile_kernels() -> None:
     ~0.3 s CPU, which jobs that import this module only for :func:`build_mjcf`, :func:`link_parameters`
     or :class:`EngineSettings` (the viscous simulations, the engine-frame figures) never pay.
     """
-    global _pad_kernel, _inputs_kernel, _torque_kernel, _compiled
+    global _pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel, _compiled
     if _compiled:
         return
     _compiled = True
@@ -84,8 +89,8 @@ def _compile_kernels() -> None:
         from numba import njit
     except ImportError:  # pragma: no cover - same code, interpreted
         return
-    _pad_kernel, _inputs_kernel, _torque_kernel = (
-        njit(cache=True)(f) for f in (_pad_kernel, _inputs_kernel, _torque_kernel)
+    _pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel = (
+        njit(cache=True)(f) for f in (_pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel)
     )
 
 
@@ -176,6 +181,16 @@ def _inputs_kernel(t, offsets, table, scale, out):
         out[0, j] *= scale
         out[1, j] *= scale
         out[2, j] *= scale
+
+
+def _inputs_series(times, lo, hi, offsets, table, scale, out):
+    """``out[i] = scale * (phi, phi_dot, phi_ddot)`` (3, k) at ``times[i]`` clamped to ``[lo, hi]``.
+
+    :func:`_inputs_kernel` at every time, as :meth:`MujocoRobot.desired` does for one.
+    """
+    for i in range(times.size):
+        t = min(max(times[i], lo), hi)
+        _inputs_kernel(t, offsets, table, scale, out[i])
 
 
 def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc, torque):
@@ -932,8 +947,14 @@ class _Recorder:
         want = np.empty_like(beta)
         last = eng.active, eng.window, eng._table
         for p, (active, window, table) in enumerate(self.pieces):
+            rows = np.flatnonzero(self.piece == p)
+            if table is not None:
+                out = np.empty((rows.size, 3, beta.shape[1]))
+                _inputs_series(np.maximum(times[rows] - 1e-12, 0.0), *window, *table, float(eng.n), out)
+                want[rows] = out[:, 0] / eng.n
+                continue
             eng.active, eng.window, eng._table = active, window, table
-            for i in np.flatnonzero(self.piece == p):
+            for i in rows:
                 want[i] = eng.desired(max(times[i] - 1e-12, 0.0))[0] / eng.n
         eng.active, eng.window, eng._table = last
         return np.max(np.abs(beta / eng.n - want), axis=1)
