@@ -25,9 +25,9 @@ Model
   same RK4 as two activation states (integrator actuators that apply no force).
 * Cost: the callback is a C function compiled by numba (:func:`_native_control`: the kernels of
   :meth:`MujocoRobot.control` in the same order, so the same numbers to the bit) that MuJoCo calls
-  without Python; each sample copies MuJoCo's raw state into arrays and the table's columns are
-  computed for all samples at the end (:class:`_Recorder`).  The paper's 4-cycle x-gait (96,000 steps,
-  48,001 samples) takes ~3 s CPU instead of ~14 s.
+  without Python; the samples of each piece of the inputs are stepped and copied (MuJoCo's raw state)
+  in C too, and the table's columns are computed for all samples at the end (:class:`_Recorder`).
+  The paper's 4-cycle x-gait (96,000 steps, 48,001 samples) takes ~2 s CPU instead of ~14 s.
 
 Inputs are evaluated piece by piece between their breakpoints (``Gait.segment``), as one-sided limits
 inside each piece.  The logistic reading of Eq. (17) jumps by ``3.7e-6 (B - A)`` at ``a`` and ``b``
@@ -279,6 +279,16 @@ def _address_of(typingctx, ptr):
     return types.int64(types.voidptr), codegen
 
 
+def _as_voidptr(typingctx, addr):
+    """numba intrinsic: an integer address as a ``void*``."""
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(types.voidptr))
+
+    return types.voidptr(types.int64), codegen
+
+
 def _context_table(typingctx):
     """numba intrinsic: the value of the C variable ``_CONTEXT_SYMBOL`` (resolved when the code is loaded)."""
     from llvmlite import ir
@@ -351,6 +361,26 @@ def _native_control(mp, dp):
     ctrl[1] = power
 
 
+def _sample_kernel(m_addr, d_addr, per, first, last, state, out_state, jac, mq, qvel, root):
+    """Rows ``first .. last - 1`` of a :class:`_Recorder`, ``per`` steps before each, all in C.
+
+    Per row: ``per`` times ``mj_step``, then ``mj_fwdPosition``, ``mj_jacSubtreeCom`` into ``jac[i]``,
+    ``mj_mulM(qvel)`` into ``mq[i]`` and a copy of each of MuJoCo's arrays ``state[j]`` into
+    ``out_state[j][i]`` -- :meth:`_Recorder.record` without a Python call per row.
+    """
+    mp, dp = _as_voidptr(m_addr), _as_voidptr(d_addr)
+    for i in range(first, last):
+        for _ in range(per):
+            _mj_step(mp, dp)
+        _mj_fwd_position(mp, dp)
+        _mj_jac_subtree_com(mp, dp, _ptr_f64(jac[i].ctypes.data), root)
+        _mj_mul_m(mp, dp, _ptr_f64(mq[i].ctypes.data), _ptr_f64(qvel.ctypes.data))
+        for j in range(len(state)):
+            src, dst = state[j], out_state[j][i]
+            for c in range(src.size):
+                dst[c] = src[c]
+
+
 def _build_native():
     """Compile (or load from ``__pycache__``) :func:`_native_control`; ``None`` where it cannot be built.
 
@@ -358,8 +388,9 @@ def _build_native():
     name).  Loading the cached callback costs about what loading the cached kernels does (~0.4 s CPU, the
     same once per process).
     """
-    global _native, _CONTEXT, carray, _mj_fwd_acceleration, _mj_solve_m
-    global _ptr_f64, _ptr_i64, _address_of, _context_table
+    global _native, _CONTEXT, carray, _mj_fwd_acceleration, _mj_solve_m, _mj_step, _mj_fwd_position
+    global _mj_jac_subtree_com, _mj_mul_m, _ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table
+    global _sample_kernel
     if _native is not None:
         return _native or None
     _native = False
@@ -371,7 +402,7 @@ def _build_native():
 
         import llvmlite.binding as llvm
         import mujoco
-        from numba import carray, cfunc, types
+        from numba import carray, cfunc, njit, types
         from numba.extending import intrinsic
     except ImportError:  # pragma: no cover - the Python callback
         return None
@@ -384,10 +415,15 @@ def _build_native():
     vp, f64p = types.voidptr, types.CPointer(types.float64)
     _mj_fwd_acceleration = types.ExternalFunction("mj_fwdAcceleration", types.void(vp, vp))
     _mj_solve_m = types.ExternalFunction("mj_solveM", types.void(vp, vp, f64p, f64p, types.intc))
-    _ptr_f64, _ptr_i64, _address_of, _context_table = (
-        intrinsic(f) for f in (_ptr_f64, _ptr_i64, _address_of, _context_table)
+    _mj_step = types.ExternalFunction("mj_step", types.void(vp, vp))
+    _mj_fwd_position = types.ExternalFunction("mj_fwdPosition", types.void(vp, vp))
+    _mj_jac_subtree_com = types.ExternalFunction("mj_jacSubtreeCom", types.void(vp, vp, f64p, types.intc))
+    _mj_mul_m = types.ExternalFunction("mj_mulM", types.void(vp, vp, f64p, f64p))
+    _ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table = (
+        intrinsic(f) for f in (_ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table)
     )
     _native = cfunc(types.void(vp, vp), cache=True)(_native_control)
+    _sample_kernel = njit(cache=True)(_sample_kernel)
     return _native
 
 
@@ -892,7 +928,8 @@ class _Recorder:
     copies into preallocated arrays; the paper's coordinates, rates, energies, tracking error and link
     poses are then computed for all samples at once, with the same operations per sample as
     :meth:`MujocoRobot.state`, :meth:`MujocoRobot.kinetic` and :meth:`MujocoRobot.link_poses` (same
-    results to the bit).  It replaced ~100 us of per-sample Python (dicts, small arrays).
+    results to the bit).  It replaced ~100 us of per-sample Python (dicts, small arrays).  With the C
+    callback the rows of a whole piece of the inputs are stepped and recorded in C (:meth:`record_run`).
     """
 
     def __init__(self, eng: MujocoRobot, n_rows: int):
@@ -921,6 +958,20 @@ class _Recorder:
         if not self.pieces or self.pieces[-1][0] is not eng.active:
             self.pieces.append((eng.active, eng.window, eng._table))
         self.piece[i] = len(self.pieces) - 1
+
+    def record_run(self, first: int, last: int, per: int) -> None:
+        """Rows ``first .. last`` (one piece of the inputs), ``per`` steps before each, in C (:func:`_sample_kernel`)."""
+        eng = self.eng
+        if not self.pieces or self.pieces[-1][0] is not eng.active:
+            self.pieces.append((eng.active, eng.window, eng._table))
+        self.piece[first : last + 1] = len(self.pieces) - 1
+        qpos, qvel, act, com, xpos = self._views
+        state = (qpos, qvel, act, com.reshape(-1), xpos.reshape(-1))
+        out = (self.qpos, self.qvel, self.act, self.com.reshape(self.n_rows, -1), self.xpos.reshape(self.n_rows, -1))
+        _sample_kernel(
+            eng.model._address, eng.data._address, per, first, last + 1, state, out, self.jac, self.mq, qvel, self._root
+        )
+        self.filled = last + 1
 
     def first_bad_row(self, upto: int) -> int | None:
         """First of rows ``< upto`` with a non-finite ``qpos`` or ``qvel``, or ``None``."""
@@ -990,6 +1041,15 @@ def _weighted_sum(a: np.ndarray, w: np.ndarray) -> np.ndarray:
     return out
 
 
+def _runs(schedule: list):
+    """``(first, last, piece)`` for each run of samples ``k = first .. last`` (from 1) that share one piece."""
+    first = 1
+    for k in range(1, len(schedule) + 1):
+        if k == len(schedule) or schedule[k][0] is not schedule[first - 1][0]:
+            yield first, k, schedule[first - 1]
+            first = k + 1
+
+
 def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float, keep) -> dict:
     """Step ``per`` RK4 steps per sample, ``n_out`` samples; MuJoCo's callbacks set only for the run.
 
@@ -1023,22 +1083,29 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
             )
 
     try:
-        model, data, step, pending = eng.model, eng.data, mj.mj_step, 0
-        for k, (active, lo, hi) in enumerate(_Segments(inputs).schedule(n_out, dt), start=1):
+        model, data, step = eng.model, eng.data, mj.mj_step
+        in_c = native is not None and len(keep) == n_out + 1  # every sample: the rows of a piece in C
+        for first, last, (active, lo, hi) in _runs(_Segments(inputs).schedule(n_out, dt)):
             if active is not eng.active:
-                if pending:
+                check(first - 1)
+                eng.set_active(active, (lo, hi))
+                _follow_jump(eng, (first - 1) * dt)
+            if in_c:
+                rec.record_run(first, last, per)
+                if messages:
+                    check(last)
+                continue
+            pending = 0
+            for k in range(first, last + 1):
+                pending += 1
+                if row_of[k] >= 0:
                     step(model, data, nstep=pending * per)
                     pending = 0
-                check(k - 1)
-                eng.set_active(active, (lo, hi))
-                _follow_jump(eng, (k - 1) * dt)
-            pending += 1
-            if row_of[k] >= 0:
+                    if messages:
+                        check(k)
+                    rec.record(int(row_of[k]))
+            if pending:
                 step(model, data, nstep=pending * per)
-                pending = 0
-                if messages:
-                    check(k)
-                rec.record(int(row_of[k]))
         check(n_out)
     finally:
         mj.set_mjcb_control(None)
