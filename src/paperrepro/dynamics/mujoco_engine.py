@@ -940,7 +940,7 @@ class _Recorder:
         self.com, self.xpos = np.empty((n_rows, m.nbody, 3)), np.empty((n_rows, m.nbody, 3))
         self.jac = np.zeros((n_rows, 3, m.nv))
         self.piece = np.zeros(n_rows, dtype=np.int64)  # index into self.pieces of the inputs active in the row
-        self.filled = 0  # rows recorded so far
+        self.filled, self.checked = 0, 0  # rows recorded so far, rows found finite
         self.pieces = []
         self._views = (d.qpos, d.qvel, d.act, d.subtree_com, d.xpos)
         self._root = int(eng.bodies[0])
@@ -974,9 +974,13 @@ class _Recorder:
         self.filled = last + 1
 
     def first_bad_row(self, upto: int) -> int | None:
-        """First of rows ``< upto`` with a non-finite ``qpos`` or ``qvel``, or ``None``."""
-        bad = ~(np.isfinite(self.qpos[:upto]).all(axis=1) & np.isfinite(self.qvel[:upto]).all(axis=1))
-        return int(np.argmax(bad)) if bad.any() else None
+        """First of rows ``< upto`` with a non-finite ``qpos`` or ``qvel``, or ``None`` (rows found good are not read again)."""
+        lo = self.checked
+        bad = ~(np.isfinite(self.qpos[lo:upto]).all(axis=1) & np.isfinite(self.qvel[lo:upto]).all(axis=1))
+        if bad.any():
+            return lo + int(np.argmax(bad))
+        self.checked = max(lo, upto)
+        return None
 
     def _rates(self) -> np.ndarray:
         """``(x_dot, y_dot, theta_dot, phi_dot_j)`` per row: :meth:`MujocoRobot._velocity_map` @ ``qvel``."""
