@@ -430,6 +430,11 @@ def _build_native():
 def _time_offset(data) -> int:
     """Byte offset of ``time`` in MuJoCo's ``mjData`` struct, found in memory (it precedes the ``qpos`` pointer).
 
+    The struct is read from its start in 1 kB chunks up to the first 8 bytes equal to the ``qpos``
+    address (the ``buffer`` or ``qpos`` pointer; hundreds of pointer fields follow, so no read leaves
+    the struct); ``time`` is the one double in the 64 bytes before it equal to a value just set
+    through the binding, checked again with a second value.
+
     Raises
     ------
     RuntimeError
@@ -438,17 +443,22 @@ def _time_offset(data) -> int:
     import ctypes
 
     base, want = data._address, int(data.qpos.ctypes.data)
+
+    def read(offset, size, dtype):
+        return np.frombuffer(ctypes.string_at(base + offset, size), dtype=dtype)
+
     saved, data.time = data.time, 1234.5678125
     try:
         for chunk in range(0, 1 << 20, 1024):
-            ptrs = np.frombuffer(ctypes.string_at(base + chunk, 1024), dtype=np.int64)
-            hits = np.flatnonzero(ptrs == want)
+            hits = np.flatnonzero(read(chunk, 1024, np.int64) == want)
             if hits.size:
-                qpos_at = chunk + 8 * int(hits[0])
-                before = np.frombuffer(ctypes.string_at(base + qpos_at - 64, 64), dtype=np.float64)
-                found = np.flatnonzero(before == 1234.5678125)
-                if found.size == 1:
-                    return qpos_at - 64 + 8 * int(found[0])
+                at = chunk + 8 * int(hits[0]) - 64
+                found = np.flatnonzero(read(at, 64, np.float64) == 1234.5678125) if at >= 0 else []
+                if len(found) == 1:
+                    offset = at + 8 * int(found[0])
+                    data.time = -0.0009765625
+                    if read(offset, 8, np.float64)[0] == -0.0009765625:
+                        return offset
                 break
     finally:
         data.time = saved
