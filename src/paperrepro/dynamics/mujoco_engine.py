@@ -23,6 +23,11 @@ Model
   MuJoCo's control callback, so they are re-evaluated at every Runge-Kutta stage (4th order).  The input
   work ``int tau . beta_dot dt`` and the dissipated energy ``int 2P dt`` (Eq. 5) are integrated by the
   same RK4 as two activation states (integrator actuators that apply no force).
+* Cost: the callback is a C function compiled by numba (:func:`_native_control`: the kernels of
+  :meth:`MujocoRobot.control` in the same order, so the same numbers to the bit) that MuJoCo calls
+  without Python; the samples of each piece of the inputs are stepped and copied (MuJoCo's raw state)
+  in C too, and the table's columns are computed for all samples at the end (:class:`_Recorder`).
+  The paper's 4-cycle x-gait (96,000 steps, 48,001 samples) takes ~2 s CPU instead of ~14 s.
 
 Inputs are evaluated piece by piece between their breakpoints (``Gait.segment``), as one-sided limits
 inside each piece.  The logistic reading of Eq. (17) jumps by ``3.7e-6 (B - A)`` at ``a`` and ``b``
@@ -68,7 +73,7 @@ FORMULATIONS = ("rk4", "implicit")
 
 
 def _compile_kernels() -> None:
-    """Compile :func:`_pad_kernel`, :func:`_inputs_kernel` and :func:`_torque_kernel` with numba, once.
+    """Compile :func:`_pad_kernel`, :func:`_inputs_kernel`, :func:`_inputs_series`, :func:`_torque_kernel` with numba, once.
 
     The per-stage arithmetic runs ~0.5 million times per x-gait, so it is compiled when numba is there
     (``cache=True``: loaded from ``__pycache__`` after the first run); without numba the same code runs
@@ -76,7 +81,7 @@ def _compile_kernels() -> None:
     ~0.3 s CPU, which jobs that import this module only for :func:`build_mjcf`, :func:`link_parameters`
     or :class:`EngineSettings` (the viscous simulations, the engine-frame figures) never pay.
     """
-    global _pad_kernel, _inputs_kernel, _torque_kernel, _compiled
+    global _pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel, _compiled
     if _compiled:
         return
     _compiled = True
@@ -84,8 +89,8 @@ def _compile_kernels() -> None:
         from numba import njit
     except ImportError:  # pragma: no cover - same code, interpreted
         return
-    _pad_kernel, _inputs_kernel, _torque_kernel = (
-        njit(cache=True)(f) for f in (_pad_kernel, _inputs_kernel, _torque_kernel)
+    _pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel = (
+        njit(cache=True)(f) for f in (_pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel)
     )
 
 
@@ -178,6 +183,16 @@ def _inputs_kernel(t, offsets, table, scale, out):
         out[2, j] *= scale
 
 
+def _inputs_series(times, lo, hi, offsets, table, scale, out):
+    """``out[i] = scale * (phi, phi_dot, phi_ddot)`` (3, k) at ``times[i]`` clamped to ``[lo, hi]``.
+
+    :func:`_inputs_kernel` at every time, as :meth:`MujocoRobot.desired` does for one.
+    """
+    for i in range(times.size):
+        t = min(max(times[i], lo), hi)
+        _inputs_kernel(t, offsets, table, scale, out[i])
+
+
 def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc, torque):
     """Computed torque: solve ``gain @ tau = demand - a0[hinge]`` (Gaussian elimination, k <= a few).
 
@@ -206,6 +221,248 @@ def _torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc
         qfrc[hinge_v[j]] = torque[j]
         power += torque[j] * qvel[hinge_v[j]]
     return power
+
+
+# -- native control callback ----------------------------------------------------------------------------
+# MuJoCo calls its control callback at every RK4 stage (4 per step: 384,000 times in the paper's 4-cycle
+# x-gait at h = 5 ms).  Through Python each call costs ~25 us of glue (pybind11 wraps m and d, five
+# attribute look-ups, two numba dispatches of 11-12 arguments) around ~3 us of arithmetic.  The same
+# arithmetic (the kernels above, unchanged, so the results are bit-identical) is compiled into a C
+# function (numba ``cfunc``) that MuJoCo calls directly.  A C callback receives only ``(m, d)``; it
+# finds the robot's buffers through a table of addresses (:meth:`MujocoRobot.native_table`) whose
+# address sits in one process-wide C variable (``_CONTEXT``; MuJoCo's callback is process-wide too).
+
+_N_INTS = 35
+"""Length of the int64 address table of :meth:`MujocoRobot.native_table` (layout: ``_I_*`` below)."""
+(_I_REALS, _I_TIME, _I_QPOS, _I_QVEL, _I_QFRC, _I_QACC, _I_CTRL, _I_SXPOS, _I_SXMAT, _I_CVEL, _I_COM) = range(11)
+(_I_XIPOS, _I_XFRC, _I_SITES, _I_BODIES, _I_ROOTS, _I_HQ, _I_HV, _I_MU, _I_NU, _I_PADS, _I_UNIT) = range(11, 22)
+(_I_MINV, _I_DES, _I_TORQUE, _I_OFFSETS, _I_TABLE, _I_N, _I_NQ, _I_NV, _I_NBODY, _I_NSITE) = range(22, 32)
+(_I_ROWS, _I_ACTIVE, _I_FIRST) = range(32, 35)
+_N_REALS = 5
+"""Float table of :meth:`MujocoRobot.native_table`: window ``lo, hi`` (s), ``kp`` (1/s^2), ``kd`` (1/s), ``n_L``."""
+
+_CONTEXT_SYMBOL = "paperrepro_mujoco_context"
+_CONTEXT = None  # ctypes.c_int64 holding the address of the running robot's table (set by _march)
+_native = None  # None: not built yet; False: unavailable (no numba or no libmujoco found); else the cfunc
+
+
+def _ptr_f64(typingctx, addr):
+    """numba intrinsic: an integer address as a ``float64*``."""
+    from llvmlite import ir
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], ir.DoubleType().as_pointer())
+
+    return types.CPointer(types.float64)(types.int64), codegen
+
+
+def _ptr_i64(typingctx, addr):
+    """numba intrinsic: an integer address as an ``int64*``."""
+    from llvmlite import ir
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], ir.IntType(64).as_pointer())
+
+    return types.CPointer(types.int64)(types.int64), codegen
+
+
+def _address_of(typingctx, ptr):
+    """numba intrinsic: a ``void*`` as an integer address."""
+    from llvmlite import ir
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.ptrtoint(args[0], ir.IntType(64))
+
+    return types.int64(types.voidptr), codegen
+
+
+def _as_voidptr(typingctx, addr):
+    """numba intrinsic: an integer address as a ``void*``."""
+    from numba import types
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(types.voidptr))
+
+    return types.voidptr(types.int64), codegen
+
+
+def _context_table(typingctx):
+    """numba intrinsic: the value of the C variable ``_CONTEXT_SYMBOL`` (resolved when the code is loaded)."""
+    from llvmlite import ir
+    from numba import types
+    from numba.core import cgutils
+
+    def codegen(context, builder, signature, args):
+        gv = cgutils.add_global_variable(builder.module, ir.IntType(64), _CONTEXT_SYMBOL)
+        gv.linkage = "external"
+        return builder.load(gv)
+
+    return types.int64(), codegen
+
+
+def _native_control(mp, dp):
+    """MuJoCo control callback in C: :meth:`MujocoRobot.control` (RK4 path, step table) without Python.
+
+    Same operations in the same order as the Python method: zero the hinge torques, pad forces
+    (Eqs. 3-5), then ``mj_fwdAcceleration`` and ``mj_solveM`` for ``a_0`` and ``G``, the demanded
+    ``n_L (phi, phi_dot, phi_ddot)`` at ``d->time`` clamped to the piece's window (Eq. 1), the computed
+    torque, and the energy rates into ``ctrl``.
+    """
+    ints = carray(_ptr_i64(_context_table()), (_N_INTS,))
+    reals = carray(_ptr_f64(ints[_I_REALS]), (_N_REALS,))
+    n, nq, nv, first = ints[_I_N], ints[_I_NQ], ints[_I_NV], ints[_I_FIRST]
+    nbody, nsite = ints[_I_NBODY], ints[_I_NSITE]
+    k = n - 1
+    qpos, qvel = carray(_ptr_f64(ints[_I_QPOS]), (nq,)), carray(_ptr_f64(ints[_I_QVEL]), (nv,))
+    qfrc, ctrl = carray(_ptr_f64(ints[_I_QFRC]), (nv,)), carray(_ptr_f64(ints[_I_CTRL]), (2,))
+    for j in range(k):
+        qfrc[first + j] = 0.0
+    power = _pad_kernel(
+        carray(_ptr_f64(ints[_I_SXPOS]), (nsite, 3)),
+        carray(_ptr_f64(ints[_I_SXMAT]), (nsite, 9)),
+        carray(_ptr_f64(ints[_I_CVEL]), (nbody, 6)),
+        carray(_ptr_f64(ints[_I_COM]), (nbody, 3)),
+        carray(_ptr_f64(ints[_I_XIPOS]), (nbody, 3)),
+        carray(_ptr_i64(ints[_I_SITES]), (n,)),
+        carray(_ptr_i64(ints[_I_BODIES]), (n,)),
+        carray(_ptr_i64(ints[_I_ROOTS]), (n,)),
+        carray(_ptr_f64(ints[_I_MU]), (n,)),
+        carray(_ptr_f64(ints[_I_NU]), (n,)),
+        carray(_ptr_f64(ints[_I_XFRC]), (nbody, 6)),
+        carray(_ptr_f64(ints[_I_PADS]), (n, 4)),
+    )
+    work = 0.0
+    if ints[_I_ACTIVE]:
+        _mj_fwd_acceleration(mp, dp)
+        minv = carray(_ptr_f64(ints[_I_MINV]), (k, nv))
+        _mj_solve_m(mp, dp, _ptr_f64(ints[_I_MINV]), _ptr_f64(ints[_I_UNIT]), k)
+        t = carray(_ptr_f64(_address_of(dp) + ints[_I_TIME]), (1,))[0]
+        t = min(max(t, reals[0]), reals[1])
+        desired = carray(_ptr_f64(ints[_I_DES]), (3, k))
+        offsets = carray(_ptr_f64(ints[_I_OFFSETS]), (k,))
+        _inputs_kernel(t, offsets, carray(_ptr_f64(ints[_I_TABLE]), (ints[_I_ROWS], 9)), reals[4], desired)
+        work = _torque_kernel(
+            carray(_ptr_f64(ints[_I_QACC]), (nv,)),
+            minv[:, first : first + k],
+            qpos,
+            qvel,
+            carray(_ptr_i64(ints[_I_HQ]), (k,)),
+            carray(_ptr_i64(ints[_I_HV]), (k,)),
+            desired,
+            reals[2],
+            reals[3],
+            qfrc,
+            carray(_ptr_f64(ints[_I_TORQUE]), (k,)),
+        )
+    ctrl[0] = work
+    ctrl[1] = power
+
+
+def _sample_kernel(m_addr, d_addr, per, first, last, state, out_state, jac, mq, qvel, root):
+    """Rows ``first .. last - 1`` of a :class:`_Recorder`, ``per`` steps before each, all in C.
+
+    Per row: ``per`` times ``mj_step``, then ``mj_fwdPosition``, ``mj_jacSubtreeCom`` into ``jac[i]``,
+    ``mj_mulM(qvel)`` into ``mq[i]`` and a copy of each of MuJoCo's arrays ``state[j]`` into
+    ``out_state[j][i]`` -- :meth:`_Recorder.record` without a Python call per row.
+    """
+    mp, dp = _as_voidptr(m_addr), _as_voidptr(d_addr)
+    for i in range(first, last):
+        for _ in range(per):
+            _mj_step(mp, dp)
+        _mj_fwd_position(mp, dp)
+        _mj_jac_subtree_com(mp, dp, _ptr_f64(jac[i].ctypes.data), root)
+        _mj_mul_m(mp, dp, _ptr_f64(mq[i].ctypes.data), _ptr_f64(qvel.ctypes.data))
+        for j in range(len(state)):
+            src, dst = state[j], out_state[j][i]
+            for c in range(src.size):
+                dst[c] = src[c]
+
+
+def _build_native():
+    """Compile (or load from ``__pycache__``) :func:`_native_control`; ``None`` where it cannot be built.
+
+    Needs numba and MuJoCo's shared library (its ``mj_fwdAcceleration`` and ``mj_solveM`` are linked by
+    name).  Loading the cached callback costs about what loading the cached kernels does (~0.4 s CPU, the
+    same once per process).
+    """
+    global _native, _CONTEXT, carray, _mj_fwd_acceleration, _mj_solve_m, _mj_step, _mj_fwd_position
+    global _mj_jac_subtree_com, _mj_mul_m, _ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table
+    global _sample_kernel
+    if _native is not None:
+        return _native or None
+    _native = False
+    _compile_kernels()
+    try:
+        import ctypes
+        import glob
+        import os
+
+        import llvmlite.binding as llvm
+        import mujoco
+        from numba import carray, cfunc, njit, types
+        from numba.extending import intrinsic
+    except ImportError:  # pragma: no cover - the Python callback
+        return None
+    libs = sorted(glob.glob(os.path.join(os.path.dirname(mujoco.__file__), "libmujoco.so*")))
+    if not libs:  # pragma: no cover - other platforms: the Python callback
+        return None
+    llvm.load_library_permanently(libs[0])
+    _CONTEXT = ctypes.c_int64(0)
+    llvm.add_symbol(_CONTEXT_SYMBOL, ctypes.addressof(_CONTEXT))
+    vp, f64p = types.voidptr, types.CPointer(types.float64)
+    _mj_fwd_acceleration = types.ExternalFunction("mj_fwdAcceleration", types.void(vp, vp))
+    _mj_solve_m = types.ExternalFunction("mj_solveM", types.void(vp, vp, f64p, f64p, types.intc))
+    _mj_step = types.ExternalFunction("mj_step", types.void(vp, vp))
+    _mj_fwd_position = types.ExternalFunction("mj_fwdPosition", types.void(vp, vp))
+    _mj_jac_subtree_com = types.ExternalFunction("mj_jacSubtreeCom", types.void(vp, vp, f64p, types.intc))
+    _mj_mul_m = types.ExternalFunction("mj_mulM", types.void(vp, vp, f64p, f64p))
+    _ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table = (
+        intrinsic(f) for f in (_ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table)
+    )
+    _native = cfunc(types.void(vp, vp), cache=True)(_native_control)
+    _sample_kernel = njit(cache=True)(_sample_kernel)
+    return _native
+
+
+def _time_offset(data) -> int:
+    """Byte offset of ``time`` in MuJoCo's ``mjData`` struct, found in memory (it precedes the ``qpos`` pointer).
+
+    The struct is read from its start in 1 kB chunks up to the first 8 bytes equal to the ``qpos``
+    address (the ``buffer`` or ``qpos`` pointer; hundreds of pointer fields follow, so no read leaves
+    the struct); ``time`` is the one double in the 64 bytes before it equal to a value just set
+    through the binding, checked again with a second value.
+
+    Raises
+    ------
+    RuntimeError
+        If the layout is not the expected one (then the Python callback is used).
+    """
+    import ctypes
+
+    base, want = data._address, int(data.qpos.ctypes.data)
+
+    def read(offset, size, dtype):
+        return np.frombuffer(ctypes.string_at(base + offset, size), dtype=dtype)
+
+    saved, data.time = data.time, 1234.5678125
+    try:
+        for chunk in range(0, 1 << 20, 1024):
+            hits = np.flatnonzero(read(chunk, 1024, np.int64) == want)
+            if hits.size:
+                at = chunk + 8 * int(hits[0]) - 64
+                found = np.flatnonzero(read(at, 64, np.float64) == 1234.5678125) if at >= 0 else []
+                if len(found) == 1:
+                    offset = at + 8 * int(found[0])
+                    data.time = -0.0009765625
+                    if read(offset, 8, np.float64)[0] == -0.0009765625:
+                        return offset
+                break
+    finally:
+        data.time = saved
+    raise RuntimeError("mjData layout not recognised: time not found before qpos")
 
 
 class EngineError(RuntimeError):
@@ -409,6 +666,57 @@ class MujocoRobot:
         """Inputs to follow from now on (one piece of each, see ``_Segments``) and the time window they hold in."""
         self.active, self.window = pieces, window
         self._table = None if pieces is None else step_table(pieces)
+        if getattr(self, "_ints", None) is not None:
+            self._point_table()
+
+    def native_callback(self):
+        """The C control callback (a ctypes function pointer) for this robot, or ``None`` to use :meth:`control`.
+
+        Native for the RK4 formulation with step-table inputs (project ``Gait`` objects) when numba and
+        MuJoCo's shared library are there.  Builds the address table the callback reads (``_I_*``
+        layout): MuJoCo's buffers (fixed for the ``MjData``'s lifetime), the robot's index and parameter
+        arrays, the scratch buffers of :meth:`control` and the active piece's step table.  Install it
+        with :meth:`use_native` before ``mj_step``.
+        """
+        if not self._rk4 or (self.inputs is not None and self._table is None) or _build_native() is None:
+            return None
+        if getattr(self, "_ints", None) is None:
+            try:
+                offset = _time_offset(self.data)
+            except RuntimeError:  # pragma: no cover - another mjData layout: the Python callback
+                return None
+            self._native_arrays = [np.ascontiguousarray(a, dtype=np.int64) for a in self._index_arrays()]
+            m, d = self.model, self.data
+            buffers = (d.qpos, d.qvel, d.qfrc_applied, d.qacc_smooth, d.ctrl, *self._views, d.xfrc_applied)
+            ints = np.zeros(_N_INTS, dtype=np.int64)
+            ints[_I_QPOS : _I_XFRC + 1] = [b.ctypes.data for b in buffers]
+            ints[_I_SITES : _I_HV + 1] = [a.ctypes.data for a in self._native_arrays]
+            scratch = (self._mu, self._nu, self._pads, self._unit, self._minv, self._desired_buf, self.torque)
+            ints[_I_MU : _I_TORQUE + 1] = [a.ctypes.data for a in scratch]
+            ints[_I_TIME], ints[_I_N], ints[_I_NQ], ints[_I_NV] = offset, self.n, m.nq, m.nv
+            ints[_I_NBODY], ints[_I_NSITE], ints[_I_FIRST] = m.nbody, m.nsite, self._hinges.start
+            self._reals = np.zeros(_N_REALS)
+            ints[_I_REALS] = self._reals.ctypes.data
+            self._ints = ints
+            self._point_table()
+        return _native.ctypes
+
+    def _index_arrays(self):
+        """Index arrays of the pad kernel and the torque kernel, in the table's order (``_I_SITES .. _I_HV``)."""
+        return self.sites, self.bodies, self.roots, self.hinge_q, self.hinge_v
+
+    def _point_table(self) -> None:
+        """Point the native table at the active piece (step table, time window) and the gains."""
+        ints, reals = self._ints, self._reals
+        ints[_I_ACTIVE] = self.active is not None
+        if self.active is not None:
+            offsets, table = self._table
+            ints[_I_OFFSETS], ints[_I_TABLE], ints[_I_ROWS] = offsets.ctypes.data, table.ctypes.data, table.shape[0]
+        reals[:] = (self.window[0], self.window[1], self.settings.kp, self.settings.kd, float(self.n))
+
+    def use_native(self) -> None:
+        """Make this robot the one the C callback (:meth:`native_callback`) reads."""
+        _CONTEXT.value = int(self._ints.ctypes.data)
 
     def desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
@@ -594,10 +902,24 @@ class _Segments:
         k = int(np.searchsorted(self.breaks, t0 + 1e-9, side="right")) - 1
         if k < 0 or k + 1 >= self.breaks.size or self.breaks[k + 1] < t1 - 1e-9:
             return whole
+        return self._piece(k)
+
+    def _piece(self, k: int):
         if k not in self.cache:
             lo, hi = float(self.breaks[k]), float(self.breaks[k + 1])
             self.cache[k] = ([g.segment(lo, hi) for g in self.inputs], lo + _EDGE, hi - _EDGE)
         return self.cache[k]
+
+    def schedule(self, n_out: int, dt: float) -> list:
+        """``[at((k - 1) dt, k dt) for k = 1 .. n_out]`` (the same objects), the search done for all ``k`` at once."""
+        t0, t1 = np.arange(n_out) * dt, np.arange(1, n_out + 1) * dt
+        if self.breaks is None:
+            return [self.at(0.0, 0.0)] * n_out
+        k = np.searchsorted(self.breaks, t0 + 1e-9, side="right") - 1
+        inside = (k >= 0) & (k + 1 < self.breaks.size)
+        inside[inside] = self.breaks[k[inside] + 1] >= t1[inside] - 1e-9
+        whole = (self.inputs, -math.inf, math.inf)
+        return [self._piece(int(j)) if ok else whole for j, ok in zip(k, inside)]
 
 
 def _follow_jump(eng: MujocoRobot, t: float, tol: float = 1e-12) -> None:
@@ -609,51 +931,204 @@ def _follow_jump(eng: MujocoRobot, t: float, tol: float = 1e-12) -> None:
         eng.jump_shape(want[0].copy(), want[1].copy())
 
 
-def _sample(eng: MujocoRobot, t: float) -> dict:
-    eng.mujoco.mj_fwdPosition(eng.model, eng.data)
-    row = {"t": t, **eng.state()}
-    row.update(kinetic=eng.kinetic(), work=float(eng.data.act[0]), dissipated=float(eng.data.act[1]))
-    if eng.inputs is not None:
-        want = eng.desired(max(t - 1e-12, 0.0))[0] / eng.n  # left limit: a jump is followed on the next step
-        row["tracking"] = float(np.max(np.abs(eng.data.qpos[eng.hinge_q] / eng.n - want)))
-    for i, (cx, cy, ang) in enumerate(eng.link_poses(), start=1):
-        row.update({f"link{i}_x": cx, f"link{i}_y": cy, f"link{i}_angle": ang})
-    return row
+class _Recorder:
+    """MuJoCo's raw state at every sample, turned into the table's columns once at the end (:meth:`columns`).
+
+    A sample costs three MuJoCo calls (``mj_fwdPosition``, ``mj_jacSubtreeCom``, ``mj_mulM``) and five
+    copies into preallocated arrays; the paper's coordinates, rates, energies, tracking error and link
+    poses are then computed for all samples at once, with the same operations per sample as
+    :meth:`MujocoRobot.state`, :meth:`MujocoRobot.kinetic` and :meth:`MujocoRobot.link_poses` (same
+    results to the bit).  It replaced ~100 us of per-sample Python (dicts, small arrays).  With the C
+    callback the rows of a whole piece of the inputs are stepped and recorded in C (:meth:`record_run`).
+    """
+
+    def __init__(self, eng: MujocoRobot, n_rows: int):
+        m, d = eng.model, eng.data
+        self.eng, self.n_rows = eng, n_rows
+        self.qpos, self.qvel = np.empty((n_rows, m.nq)), np.empty((n_rows, m.nv))
+        self.act, self.mq = np.empty((n_rows, m.na)), np.empty((n_rows, m.nv))
+        self.com, self.xpos = np.empty((n_rows, m.nbody, 3)), np.empty((n_rows, m.nbody, 3))
+        self.jac = np.zeros((n_rows, 3, m.nv))
+        self.piece = np.zeros(n_rows, dtype=np.int64)  # index into self.pieces of the inputs active in the row
+        self.filled, self.checked = 0, 0  # rows recorded so far, rows found finite
+        self.pieces = []
+        self._views = (d.qpos, d.qvel, d.act, d.subtree_com, d.xpos)
+        self._root = int(eng.bodies[0])
+
+    def record(self, i: int) -> None:
+        """Row ``i``: the current state, after MuJoCo's position stage."""
+        eng = self.eng
+        mj, m, d = eng.mujoco, eng.model, eng.data
+        mj.mj_fwdPosition(m, d)
+        mj.mj_jacSubtreeCom(m, d, self.jac[i], self._root)
+        qpos, qvel, act, com, xpos = self._views
+        mj.mj_mulM(m, d, self.mq[i], qvel)
+        self.qpos[i], self.qvel[i], self.act[i], self.com[i], self.xpos[i] = qpos, qvel, act, com, xpos
+        self.filled = i + 1
+        if not self.pieces or self.pieces[-1][0] is not eng.active:
+            self.pieces.append((eng.active, eng.window, eng._table))
+        self.piece[i] = len(self.pieces) - 1
+
+    def record_run(self, first: int, last: int, per: int) -> None:
+        """Rows ``first .. last`` (one piece of the inputs), ``per`` steps before each, in C (:func:`_sample_kernel`)."""
+        eng = self.eng
+        if not self.pieces or self.pieces[-1][0] is not eng.active:
+            self.pieces.append((eng.active, eng.window, eng._table))
+        self.piece[first : last + 1] = len(self.pieces) - 1
+        qpos, qvel, act, com, xpos = self._views
+        state = (qpos, qvel, act, com.reshape(-1), xpos.reshape(-1))
+        out = (self.qpos, self.qvel, self.act, self.com.reshape(self.n_rows, -1), self.xpos.reshape(self.n_rows, -1))
+        _sample_kernel(
+            eng.model._address, eng.data._address, per, first, last + 1, state, out, self.jac, self.mq, qvel, self._root
+        )
+        self.filled = last + 1
+
+    def first_bad_row(self, upto: int) -> int | None:
+        """First of rows ``< upto`` with a non-finite ``qpos`` or ``qvel``, or ``None`` (rows found good are not read again)."""
+        lo = self.checked
+        bad = ~(np.isfinite(self.qpos[lo:upto]).all(axis=1) & np.isfinite(self.qvel[lo:upto]).all(axis=1))
+        if bad.any():
+            return lo + int(np.argmax(bad))
+        self.checked = max(lo, upto)
+        return None
+
+    def _rates(self) -> np.ndarray:
+        """``(x_dot, y_dot, theta_dot, phi_dot_j)`` per row: :meth:`MujocoRobot._velocity_map` @ ``qvel``."""
+        eng, nv = self.eng, self.qvel.shape[1]
+        rows = np.zeros((self.n_rows, nv, nv))
+        rows[:, 0:2] = self.jac[:, 0:2]
+        rows[:, 2, 2] = 1.0
+        rows[:, 2, eng.hinge_v] = eng.theta_weights
+        rows[:, 3 + np.arange(eng.n - 1), eng.hinge_v] = 1.0 / eng.n
+        return np.matmul(rows, self.qvel[:, :, None])[:, :, 0]
+
+    def _tracking(self, beta: np.ndarray, times: np.ndarray) -> np.ndarray:
+        """``max_j |phi_j - phi_j,input|`` (rad) per row, with the row's piece of the inputs.
+
+        The input is taken at the left limit ``t - 1e-12``: a jump at a breakpoint is followed on the
+        next step.
+        """
+        eng = self.eng
+        want = np.empty_like(beta)
+        last = eng.active, eng.window, eng._table
+        for p, (active, window, table) in enumerate(self.pieces):
+            rows = np.flatnonzero(self.piece == p)
+            if table is not None:
+                out = np.empty((rows.size, 3, beta.shape[1]))
+                _inputs_series(np.maximum(times[rows] - 1e-12, 0.0), *window, *table, float(eng.n), out)
+                want[rows] = out[:, 0] / eng.n
+                continue
+            eng.active, eng.window, eng._table = active, window, table
+            for i in rows:
+                want[i] = eng.desired(max(times[i] - 1e-12, 0.0))[0] / eng.n
+        eng.active, eng.window, eng._table = last
+        return np.max(np.abs(beta / eng.n - want), axis=1)
+
+    def columns(self, times: np.ndarray) -> dict:
+        """The table's columns (:func:`simulate_mujoco`), in its order."""
+        eng = self.eng
+        n, names = eng.n, ["phi"] + [f"phi{j}" for j in range(2, eng.n)]
+        beta = self.qpos[:, eng.hinge_q]
+        theta = self.qpos[:, 2] + _weighted_sum(beta, eng.theta_weights)
+        cols = {"t": times, "x": self.com[:, self._root, 0], "y": self.com[:, self._root, 1], "theta": theta}
+        cols.update({key: beta[:, j] / n for j, key in enumerate(names)})
+        rates = self._rates()
+        cols.update(dx=rates[:, 0], dy=rates[:, 1], dtheta=rates[:, 2])
+        cols.update({"d" + key: rates[:, 3 + j] for j, key in enumerate(names)})
+        cols.update(kinetic=0.5 * _weighted_sum(self.mq, self.qvel), work=self.act[:, 0], dissipated=self.act[:, 1])
+        if eng.inputs is not None:
+            cols["tracking"] = self._tracking(beta, times)
+        zeros = np.zeros((self.n_rows, 1))
+        alpha = self.qpos[:, 2:3] + np.concatenate([zeros, np.cumsum(beta, axis=1)], axis=1)
+        for i, b in enumerate(eng.bodies):
+            cols.update({f"link{i + 1}_x": self.xpos[:, b, 0], f"link{i + 1}_y": self.xpos[:, b, 1]})
+            cols[f"link{i + 1}_angle"] = alpha[:, i]
+        return cols
 
 
-def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float) -> list:
+def _weighted_sum(a: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """``sum_j a[:, j] w[..., j]`` accumulated left to right, as numpy's small dot products do."""
+    w = np.broadcast_to(w, a.shape)
+    out = a[:, 0] * w[:, 0]
+    for j in range(1, a.shape[1]):
+        out = out + a[:, j] * w[:, j]
+    return out
+
+
+def _runs(schedule: list):
+    """``(first, last, piece)`` for each run of samples ``k = first .. last`` (from 1) that share one piece."""
+    first = 1
+    for k in range(1, len(schedule) + 1):
+        if k == len(schedule) or schedule[k][0] is not schedule[first - 1][0]:
+            yield first, k, schedule[first - 1]
+            first = k + 1
+
+
+def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float, keep) -> dict:
     """Step ``per`` RK4 steps per sample, ``n_out`` samples; MuJoCo's callbacks set only for the run.
 
     The control callback is process-wide in MuJoCo, so it is installed here and always removed; MuJoCo's
     warnings (its default handler writes MUJOCO_LOG.TXT into the working directory) are collected and
-    end the run with an :class:`EngineError`.
+    end the run with an :class:`EngineError`.  Only the samples ``keep`` (indices, ascending, from 0)
+    are recorded; between them the steps of one piece of the inputs go to MuJoCo in one call.  Returns
+    the table's columns (:meth:`_Recorder.columns`).
     """
     mj, settings = eng.mujoco, eng.settings
-    rows = [_sample(eng, 0.0)]
-    pieces = _Segments(inputs)
+    rec, row_of = _Recorder(eng, len(keep)), np.full(n_out + 1, -1)
+    row_of[keep] = np.arange(len(keep))
+    rec.record(0)
     messages = []
     previous = mj.get_mju_user_warning()
     mj.set_mju_user_warning(messages.append)
-    mj.set_mjcb_control(eng.control)
+    native = eng.native_callback()
+    if native is not None:
+        eng.use_native()
+    mj.set_mjcb_control(eng.control if native is None else native)
+
+    def check(k):
+        """Raise if MuJoCo warned, or a recorded row is not finite, by sample ``k``."""
+        bad = rec.first_bad_row(rec.filled)
+        if messages or eng.warnings() or bad is not None:
+            t = k * dt if bad is None else keep[bad] * dt
+            raise EngineError(
+                f"MuJoCo run '{name}' became non-finite before t = {t:.4f} s "
+                f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
+                + (f": {messages[0].strip()}" if messages else "")
+            )
+
     try:
-        for k in range(1, n_out + 1):
-            active, lo, hi = pieces.at((k - 1) * dt, k * dt)
+        model, data, step = eng.model, eng.data, mj.mj_step
+        in_c = native is not None and len(keep) == n_out + 1  # every sample: the rows of a piece in C
+        for first, last, (active, lo, hi) in _runs(_Segments(inputs).schedule(n_out, dt)):
             if active is not eng.active:
+                check(first - 1)
                 eng.set_active(active, (lo, hi))
-                _follow_jump(eng, (k - 1) * dt)
-            mj.mj_step(eng.model, eng.data, nstep=per)
-            finite = np.all(np.isfinite(eng.data.qpos)) and np.all(np.isfinite(eng.data.qvel))
-            if messages or eng.warnings() or not finite:
-                raise EngineError(
-                    f"MuJoCo run '{name}' became non-finite before t = {k * dt:.4f} s "
-                    f"(of {t_end} s; step h = {settings.h} s, formulation {settings.formulation})"
-                    + (f": {messages[0].strip()}" if messages else "")
-                )
-            rows.append(_sample(eng, k * dt))
+                _follow_jump(eng, (first - 1) * dt)
+            if in_c:
+                rec.record_run(first, last, per)
+                if messages:
+                    check(last)
+                continue
+            pending = 0
+            for k in range(first, last + 1):
+                pending += 1
+                if row_of[k] >= 0:
+                    step(model, data, nstep=pending * per)
+                    pending = 0
+                    if messages:
+                        check(k)
+                    rec.record(int(row_of[k]))
+            if pending:
+                step(model, data, nstep=pending * per)
+        check(n_out)
     finally:
         mj.set_mjcb_control(None)
         mj.set_mju_user_warning(previous)
-    return rows
+    return rec.columns(np.asarray(keep) * dt)
+
+
+_SAMPLES = {"all": lambda n_out: np.arange(n_out + 1), "ends": lambda n_out: np.array([0, n_out])}
+"""Sample sets of :func:`simulate_mujoco`: indices ``k`` of the recorded ``t = k dt``."""
 
 
 def simulate_mujoco(
@@ -664,6 +1139,7 @@ def simulate_mujoco(
     h: float = 1e-3,
     name: str = "mujoco",
     settings: EngineSettings | None = None,
+    samples: str = "all",
 ) -> pd.DataFrame:
     """Run the shape input on the MuJoCo model from rest at the origin (Sec. 3.2).
 
@@ -683,6 +1159,9 @@ def simulate_mujoco(
         Run name for error messages.
     settings : EngineSettings, optional
         Step, tracking gains and formulation.
+    samples : str
+        ``"all"``: every ``dt``; ``"ends"``: only ``t = 0`` and ``t = t_end`` (same run, same values: for
+        a caller that needs the final state only, e.g. :func:`paperrepro.studies.engine_check.check_engine`).
 
     Returns
     -------
@@ -698,6 +1177,8 @@ def simulate_mujoco(
     EngineError
         If the state becomes non-finite; the message names ``name`` and the time reached.
     """
+    if samples not in _SAMPLES:
+        raise ValueError(f"samples must be one of {tuple(_SAMPLES)}, got {samples!r}")
     settings = settings or EngineSettings(h=h)
     inputs = list(inputs) if isinstance(inputs, (list, tuple)) else [inputs]
     t_end = float(inputs[0].duration if t_end is None else t_end)
@@ -713,9 +1194,9 @@ def simulate_mujoco(
     start, cpu = time.perf_counter(), time.process_time()
     phi0 = [g.at(0.0) for g in inputs]
     eng.set_state(0.0, 0.0, 0.0, [p[0] for p in phi0], dphi=[p[1] for p in phi0])
-    rows = _march(eng, inputs, dt, per, n_out, name, t_end)
-    df = pd.DataFrame(rows)
-    df["t"] = np.round(np.arange(n_out + 1) * dt, 10)
+    keep = _SAMPLES[samples](n_out)
+    df = pd.DataFrame(_march(eng, inputs, dt, per, n_out, name, t_end, keep))
+    df["t"] = np.round(keep * dt, 10)
     df.attrs.update(
         runtime_s=time.perf_counter() - start,
         cpu_s=time.process_time() - cpu,
