@@ -130,3 +130,49 @@ def test_files_are_written_with_the_umask_permissions(tmp_path):
     finally:
         os.umask(old)
     assert (tmp_path / "a.csv").stat().st_mode & 0o777 == 0o644
+
+
+def _frames():
+    from hypothesis import strategies as st
+    from hypothesis.extra.pandas import column, data_frames
+
+    floats = st.floats(allow_nan=True, allow_infinity=True, width=64)
+    return data_frames(
+        [
+            column("t", elements=floats, dtype=float),
+            column("x", elements=st.floats(-1e300, 1e300) | st.sampled_from([0.0, -0.0, 1e-320]), dtype=float),
+            column("n", elements=st.integers(-(2**62), 2**62), dtype=int),
+            column("ok", elements=st.booleans(), dtype=bool),
+        ]
+    )
+
+
+def test_fast_csv_writer_writes_what_pandas_writes():
+    """The list-based writer of numeric tables is pandas' ``to_csv`` byte for byte (NaN, inf, -0, ints, bools)."""
+    from hypothesis import given, settings
+
+    from paperrepro.io import FLOAT_FORMAT, _numeric_csv
+
+    @settings(max_examples=200, deadline=None)
+    @given(_frames())
+    def check(df):
+        assert _numeric_csv(df) == df.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+
+    check()
+
+
+@pytest.mark.parametrize(
+    "df",
+    [
+        pd.DataFrame({"label": ["a,b", 'say "x"'], "v": [1.0, 2.0]}),  # strings: quoting is pandas' job
+        pd.DataFrame({"a,b": [1.0]}),  # a name that needs quoting
+        pd.DataFrame({"v": pd.array([1, None], dtype="Int64")}),  # nullable
+        pd.DataFrame({"v": np.array([0.1], dtype=np.float32)}),  # float32 prints differently
+    ],
+)
+def test_other_tables_go_through_pandas(tmp_path, df):
+    from paperrepro.io import FLOAT_FORMAT, _numeric_csv, write_csv
+
+    assert _numeric_csv(df) is None
+    write_csv(df, tmp_path / "t.csv")
+    assert (tmp_path / "t.csv").read_text() == df.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\n")

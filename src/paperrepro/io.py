@@ -99,11 +99,43 @@ def _damaged(path: Path, what: str) -> DamagedFile:
     return DamagedFile(f"{path}: {what}; rebuild it with: {rebuild_command(path)}")
 
 
+def _numeric_csv(df: pd.DataFrame) -> str | None:
+    """The bytes ``df.to_csv`` writes (no index, :data:`FLOAT_FORMAT`), for plain float64/int/bool columns.
+
+    pandas formats every float through a Python call of its own (2.4 us a value: 1.3 s for a
+    48,001 x 12 simulation table); one ``%`` per value in a list is 3.5x faster.  ``None``
+    for anything else (strings, objects, nullable or float32 dtypes, names that need quoting):
+    those go through pandas.
+    """
+    import numpy as np
+
+    names = [str(c) for c in df.columns]
+    if not names or any(ch in name for name in names for ch in ',"\n\r'):
+        return None
+    cols = []
+    for c in df.columns:
+        if not isinstance(df[c].dtype, np.dtype):  # pandas extension dtypes (nullable, categorical, ...)
+            return None
+        v = df[c].to_numpy()
+        if v.dtype == "float64":
+            cols.append(["" if x != x else FLOAT_FORMAT % x for x in v.tolist()])  # NaN -> "" as pandas
+        elif v.dtype.kind in "iub" and v.dtype.itemsize <= 8:
+            cols.append([str(x) for x in v.tolist()])
+        else:
+            return None
+    return ",".join(names) + "\n" + "".join(",".join(row) + "\n" for row in zip(*cols))
+
+
 def write_csv(df: pd.DataFrame, path: str | Path) -> None:
     """Write ``df`` atomically with :data:`FLOAT_FORMAT` and no index, and its sidecar (rows, columns, sha256)."""
     path = Path(path)
     with atomic_path(path) as tmp:
-        df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+        text = _numeric_csv(df)
+        if text is None:
+            df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+        else:
+            with open(tmp, "w", encoding="utf-8", newline="") as fh:
+                fh.write(text)
         meta = {
             "rows": len(df),
             "columns": [str(c) for c in df.columns],
