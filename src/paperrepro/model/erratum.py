@@ -18,6 +18,7 @@ inertial acceleration (Sec. 4.2).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -26,6 +27,7 @@ from sympy.simplify.fu import TR8
 
 from paperrepro.model.derivation import J, L, M, UPMDerivation, d, d1, d2, mu, nu
 from paperrepro.model.tables import coefficient_table, identical_substitution
+from paperrepro.model.trig import evaluate_float
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
 
@@ -217,15 +219,20 @@ def derived_expression(der: UPMDerivation, term: str, pads: str) -> sp.Expr:
 
 
 def _numerically_zero(expr: sp.Expr, n: int = 3) -> bool:
-    """``expr`` vanishes at ``n`` random points (a non-zero value proves it is not 0)."""
+    """``expr`` vanishes at ``n`` random points (a non-zero value proves it is not 0).
+
+    Evaluated by walking the tree in double precision (:func:`~paperrepro.model.trig.evaluate_float`),
+    the same points and threshold as a ``lambdify(..., "math")`` of it, without compiling one
+    function per candidate correction (340 of them: 3 s of the erratum's 4 s).
+    """
     syms = sorted(expr.free_symbols, key=str)
     if not syms:
         return abs(complex(expr)) < 1e-12
-    f = sp.lambdify(syms, expr, "math")
     rng = np.random.default_rng(12345)
     for _ in range(n):
+        point = dict(zip(syms, (float(v) for v in rng.uniform(0.3, 1.3, len(syms)))))
         try:
-            if abs(f(*rng.uniform(0.3, 1.3, len(syms)))) > 1e-9:
+            if abs(evaluate_float(expr, point)) > 1e-9:
                 return False
         except ZeroDivisionError:
             continue
@@ -252,7 +259,9 @@ _ALT = {
 }
 
 
+@lru_cache(maxsize=256)
 def _swap_den(e: sp.Expr) -> sp.Expr:
+    """``e`` with sin and cos of phi swapped in its denominator (once per expression: ``together`` is slow)."""
     num, den = sp.fraction(sp.together(e))
     return num / den.xreplace({s: sp.Symbol("_c"), c: sp.Symbol("_s")}).xreplace(
         {sp.Symbol("_c"): c, sp.Symbol("_s"): s}

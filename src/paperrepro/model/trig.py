@@ -8,6 +8,9 @@ and :func:`ratio_parity` decides the parity under ``phi -> -phi`` (Lemma 2, Tabl
 
 from __future__ import annotations
 
+import math
+from functools import lru_cache
+
 import numpy as np
 import sympy as sp
 from sympy.simplify.fu import TR8
@@ -240,6 +243,41 @@ class TrigVec:
         return sp.Matrix([self.x.expr(phi), self.y.expr(phi)])
 
 
+_FLOAT_FUNCS = {sp.sin: math.sin, sp.cos: math.cos, sp.tan: math.tan, sp.exp: math.exp, sp.log: math.log}
+
+
+def evaluate_float(expr: sp.Expr, values: dict) -> complex | float:
+    """Value of ``expr`` at ``values`` (symbol -> float), in double precision.
+
+    A direct walk of the expression tree: what ``lambdify(syms, expr, "math")`` computes,
+    without generating and compiling code for a single evaluation (that costs ~20 ms
+    per expression, the walk a fraction of a millisecond).  Nodes other than numbers,
+    symbols, ``Add``, ``Mul``, ``Pow`` and sin/cos/tan/exp/log fall back to sympy's
+    own numeric evaluation of the node.
+
+    Raises
+    ------
+    ZeroDivisionError
+        Where the expression divides by an exact zero (as the lambdified function would).
+    """
+    if expr.is_Symbol:
+        return values[expr]
+    if expr.is_Number:
+        return float(expr) if expr.is_real else complex(expr)
+    args = [evaluate_float(a, values) for a in expr.args]
+    if expr.is_Add:
+        return sum(args)
+    if expr.is_Mul:
+        return math.prod(args)
+    if expr.is_Pow:
+        base, exp = args
+        return base ** int(exp) if expr.exp.is_Integer else base**exp
+    f = _FLOAT_FUNCS.get(type(expr))
+    if f is not None:
+        return f(args[0])
+    return complex(expr.xreplace({k: sp.Float(v) for k, v in values.items()}))
+
+
 def _definite_parity(T: Trig, Tf: Trig) -> int | None:
     """``1`` if ``Tf == T``, ``-1`` if ``Tf == -T``, else None (coefficients are canonical, so ``==`` is exact)."""
     if Tf.terms == T.terms:
@@ -259,12 +297,12 @@ def _numeric_parity(expr: sp.Expr, phi: list, flip, seed: int = 7) -> int | None
     """
     rng = np.random.default_rng(seed)
     syms = sorted(expr.free_symbols, key=str)
-    pt = {v: sp.Float(rng.uniform(0.3, 1.7)) for v in syms}
+    pt = {v: float(rng.uniform(0.3, 1.7)) for v in syms}
     flip_syms = {phi[j] for j in flip}
     flipped = {v: (-pt[v] if v in flip_syms else pt[v]) for v in syms}
     try:
-        a, b = complex(expr.xreplace(pt)), complex(expr.xreplace(flipped))
-    except (TypeError, ZeroDivisionError):
+        a, b = complex(evaluate_float(expr, pt)), complex(evaluate_float(expr, flipped))
+    except (TypeError, ZeroDivisionError, OverflowError, ValueError):
         return 0
     scale = max(abs(a), abs(b))
     if not (np.isfinite(scale) and scale > 0):
@@ -273,6 +311,31 @@ def _numeric_parity(expr: sp.Expr, phi: list, flip, seed: int = 7) -> int | None
     if not even and not odd:
         return None
     return 1 if even else -1
+
+
+@lru_cache(maxsize=1024)
+def _ratio_trigs(expr: sp.Expr, phi: tuple) -> tuple[Trig, Trig]:
+    """Numerator and denominator of ``expr`` as :class:`Trig`, once per expression.
+
+    :func:`ratio_parity` asks for every set of reversed inputs (three for three links) and
+    every pad case; parsing is most of its cost.  ``fraction`` already splits a
+    coefficient of :func:`simplify_ratio` (numerator over denominator, both polynomial);
+    ``together`` (which also cancels common factors) runs only where a fraction is left
+    inside either or the split does not parse.  Callers must not modify the returned objects.
+
+    Raises
+    ------
+    ValueError
+        If even after ``together`` the expression is no ratio of trigonometric polynomials.
+    """
+    num, den = sp.fraction(expr)
+    if not (has_nested_fraction(num) or has_nested_fraction(den)):
+        try:
+            return Trig.from_expr(num, list(phi)), Trig.from_expr(den, list(phi))
+        except ValueError:
+            pass  # e.g. a product of trigonometric factors that together() cancels
+    num, den = sp.fraction(sp.together(expr))
+    return Trig.from_expr(num, list(phi)), Trig.from_expr(den, list(phi))
 
 
 def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
@@ -286,8 +349,7 @@ def ratio_parity(expr: sp.Expr, phi: list, flip) -> int | None:
     numeric hint decides which product to form first.
     Returns ``0`` if ``f`` vanishes, ``None`` if neither.
     """
-    num, den = sp.fraction(sp.together(expr)) if has_nested_fraction(expr) else sp.fraction(expr)
-    N, D = Trig.from_expr(num, phi), Trig.from_expr(den, phi)
+    N, D = _ratio_trigs(expr, tuple(phi))
     if N.is_zero():
         return 0
     Nf, Df = N.flipped(flip), D.flipped(flip)
