@@ -19,6 +19,7 @@ from __future__ import annotations
 import itertools
 from collections import Counter
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
 from sympy.printing.mathml import MathMLPresentationPrinter
@@ -67,6 +68,7 @@ def _to_sc(expr: sp.Expr) -> sp.Expr:
     return e.xreplace({sp.sin(PHI): _S, sp.cos(PHI): _C})
 
 
+@lru_cache(maxsize=1024)
 def _reduce(poly: sp.Expr, eliminate: str) -> sp.Expr:
     """Reduce a polynomial in ``_s, _c`` modulo sin^2 + cos^2 = 1.
 
@@ -86,18 +88,32 @@ def _reduce(poly: sp.Expr, eliminate: str) -> sp.Expr:
     return sp.expand(sp.Add(*[t * (_S**2 + _C**2) ** ((top - k) // 2) for t, k in zip(terms, degree)]))
 
 
+@lru_cache(maxsize=1024)
 def _from_sc(expr: sp.Expr) -> sp.Expr:
     return sp.factor_terms(sp.factor(expr)).xreplace({_S: sp.sin(PHI), _C: sp.cos(PHI)})
 
 
+@lru_cache(maxsize=1024)
+def _trig_form(expr: sp.Expr) -> sp.Expr:
+    """``factor_terms(trigsimp(expr))``, once per expression (``trigsimp`` is half of the typesetting's CPU)."""
+    return sp.factor_terms(sp.trigsimp(expr))
+
+
 def _forms(expr: sp.Expr) -> list[sp.Expr]:
     """Equivalent forms of ``expr`` in powers of sin phi_1 and cos phi_1 (numerator and denominator reduced apart)."""
-    forms = [sp.factor_terms(sp.trigsimp(expr))]
+    return list(_cached_forms(expr))
+
+
+@lru_cache(maxsize=1024)
+def _cached_forms(expr: sp.Expr) -> tuple[sp.Expr, ...]:
+    """:func:`_forms`, once per expression: erratum rows repeat derived terms (Sec. 4.2 and 4.4.1,
+    the pad cases of Sec. 4.5.2) and pad velocities share coefficients."""
     num, den = sp.fraction(sp.together(_to_sc(expr)))
     kinds = ("homogeneous", "c", "s")
-    nums = {_from_sc(_reduce(num, k)) for k in kinds}
-    dens = {_from_sc(_reduce(den, k)) for k in kinds}
-    return forms + [sp.factor_terms(n / d) for n, d in itertools.product(nums, dens)]
+    # the three reductions often coincide (a constant denominator): each distinct one is factored once
+    nums = {_from_sc(r) for r in {_reduce(num, k) for k in kinds}}
+    dens = {_from_sc(r) for r in {_reduce(den, k) for k in kinds}}
+    return (_trig_form(expr), *(sp.factor_terms(n / d) for n, d in itertools.product(nums, dens)))
 
 
 def _closest(forms: list[sp.Expr], like: sp.Expr | None) -> sp.Expr:
@@ -122,7 +138,7 @@ def _by_velocity(expr: sp.Expr, like: sp.Expr | None) -> sp.Expr:
     terms = []
     for monom, coeff in poly.terms():
         target = ref.coeff_monomial(monom) if ref is not None else None
-        target = sp.factor_terms(sp.trigsimp(target)) if target is not None else None
+        target = _trig_form(target) if target is not None else None
         mono = sp.Mul(*[v**k for v, k in zip(vel, monom)])
         terms.append(_closest(_forms(coeff), target) * mono)
     return sp.Add(*terms)
