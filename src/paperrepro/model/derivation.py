@@ -202,8 +202,8 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     ctx = _Context.build(int(n_links), identical)
     energies = _energies(ctx)
     vel = [*ctx.xi, *ctx.dphi]  # velocity order of the reduced matrices
-    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: ctx.second(energies["kinetic_t"], vel[r], vel[c]))
-    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: ctx.second(energies["rayleigh_t"], vel[r], vel[c]))
+    Mred = ctx.hessian(energies["kinetic_t"], vel)
+    Dred = ctx.hessian(energies["rayleigh_t"], vel)
     _check_block_structure(Mred, sum(ctx.P["M"]))
     drift, push, cross = _coefficients(ctx, Mred, Dred)
     accel = _accelerations(ctx, drift, push, cross)
@@ -320,6 +320,51 @@ class _Context:
     def second(self, trig: Trig, a, b) -> sp.Expr:
         """Second derivative of a quadratic form in the velocities, as an expression in phi."""
         return self.physical(trig.map(lambda c: sp.diff(c, a, b))).expr(self.phi)
+
+    def hessian(self, trig: Trig, vel: list) -> sp.Matrix:
+        """Matrix of :meth:`second` over ``vel`` (the reduced M~ of Eq. 13, D~ of Eq. 15).
+
+        The quadratic form's coefficients are expanded polynomials, so the second
+        derivative with respect to ``v_r, v_c`` is read off term by term: the factor
+        of the monomial ``v_r v_c`` (twice that of ``v_r^2``).  One pass over the terms
+        instead of a ``diff`` per entry and coefficient (2 s of a two-link derivation);
+        a form that is not homogeneous quadratic falls back to :meth:`second`.
+        """
+        groups = {key: _monomial_groups(c, vel) for key, c in _trig_items(trig)}
+        if any(g is None for g in groups.values()):
+            return sp.Matrix(len(vel), len(vel), lambda r, c: self.second(trig, vel[r], vel[c]))
+        out = sp.zeros(len(vel), len(vel))
+        for r in range(len(vel)):
+            for c in range(r, len(vel)):
+                mono, factor = (vel[r] ** 2, 2) if r == c else (vel[r] * vel[c], 1)
+                entry = Trig(self.m)
+                for k in trig.terms:
+                    cs = [factor * sp.Add(*groups[(k, i)].get(mono, ())) for i in (0, 1)]
+                    entry._add(k, cs[0], cs[1])
+                out[r, c] = out[c, r] = self.physical(entry).expr(self.phi)
+        return out
+
+
+def _trig_items(trig: Trig):
+    """``((k, 0), cos coefficient)`` and ``((k, 1), sin coefficient)`` of every wave vector."""
+    for k, (c, s) in trig.terms.items():
+        yield (k, 0), c
+        yield (k, 1), s
+
+
+def _monomial_groups(expr: sp.Expr, vel: list) -> dict | None:
+    """Terms of an expanded polynomial grouped by their velocity monomial, or None if one is not quadratic."""
+    groups: dict = {}
+    vel_set = set(vel)
+    for term in sp.Add.make_args(expr):
+        if term == 0:
+            continue
+        rest, mono = term.as_independent(*vel, as_Add=False)
+        powers = mono.as_powers_dict()
+        if set(powers) - vel_set or sum(powers.values()) != 2 or rest.has(*vel):
+            return None
+        groups.setdefault(mono, []).append(rest)
+    return groups
 
 
 def _energies(ctx: _Context) -> dict:

@@ -73,6 +73,17 @@ def canon_coefficient(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr)
 
 
+def _collect(parts: dict, k: tuple, c, s) -> None:
+    """Add ``c cos(k.phi) + s sin(k.phi)`` to ``parts`` with ``k`` normalised as in :meth:`Trig._add`."""
+    nz = next((v for v in k if v != 0), 0)
+    if nz < 0:
+        k, s = tuple(-v for v in k), -s
+    cs, ss = parts.setdefault(k, ([], []))
+    cs.append(c)
+    if nz != 0:
+        ss.append(s)
+
+
 class Trig:
     """Trigonometric polynomial ``sum_k c_k cos(k.phi) + s_k sin(k.phi)``.
 
@@ -124,15 +135,18 @@ class Trig:
     def __mul__(self, other) -> Trig:
         if not isinstance(other, Trig):
             return self.map(lambda c: c * other)
-        out = Trig(self.m)
         half = sp.Rational(1, 2)
+        parts: dict = {}  # wave vector -> ([cos contributions], [sin contributions]), expanded once at the end
         for ka, (ca, sa) in self.terms.items():
             for kb, (cb, sb) in other.terms.items():
                 kp = tuple(x + y for x, y in zip(ka, kb))
                 km = tuple(x - y for x, y in zip(ka, kb))
                 # cos A cos B, sin A sin B, sin A cos B, cos A sin B
-                out._add(kp, half * (ca * cb - sa * sb), half * (sa * cb + ca * sb))
-                out._add(km, half * (ca * cb + sa * sb), half * (sa * cb - ca * sb))
+                _collect(parts, kp, half * (ca * cb - sa * sb), half * (sa * cb + ca * sb))
+                _collect(parts, km, half * (ca * cb + sa * sb), half * (sa * cb - ca * sb))
+        out = Trig(self.m)
+        for k, (cs, ss) in parts.items():
+            out._add(k, sp.Add(*cs), sp.Add(*ss))
         return out
 
     def map(self, f) -> Trig:
