@@ -116,3 +116,17 @@ def test_mu_acts_along_the_links(der2):
 def test_n_links_validated():
     with pytest.raises(ValueError, match="n_links must be an integer >= 2"):
         derive_upm(1)
+
+
+def test_hessian_equals_second_derivatives():
+    """The matrices read off the quadratic forms are the second derivatives (Eqs. 13, 15), exactly."""
+    from paperrepro.model.derivation import _Context, _energies
+
+    ctx = _Context.build(2, False)
+    energies = _energies(ctx)
+    vel = [*ctx.xi, *ctx.dphi]
+    for form in ("kinetic_t", "rayleigh_t"):
+        fast = ctx.hessian(energies[form], vel)
+        for r in range(len(vel)):
+            for c in range(len(vel)):
+                assert fast[r, c] == ctx.second(energies[form], vel[r], vel[c]), (form, r, c)

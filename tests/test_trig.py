@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from paperrepro.model.trig import Trig, TrigVec, canon, ratio_parity, simplify_ratio
+from paperrepro.model.trig import Trig, TrigVec, canon, derivative, evaluate_float, ratio_parity, simplify_ratio
 
 P1, P2 = sp.symbols("phi1 phi2", real=True)
 PHI = [P1, P2]
@@ -83,3 +83,31 @@ def test_canon_and_simplify_ratio():
 def test_ratio_parity(make, expected):
     """Definite numerator and denominator, and shared factors of no parity that only the exact ratio test decides."""
     assert ratio_parity(make(P1, P2), PHI, {0}) == expected
+
+
+V = sp.Symbol("v", real=True)
+DIFF_EXPRS = [
+    (sp.Symbol("M") * V**2 / 2 + 3 * V * sp.cos(2 * P1)) * sp.sin(P1 - P2) + V,
+    sp.expand((V * sp.cos(P1) + sp.Symbol("L") * V**2) ** 2 * sp.cos(P2)) - 7,
+    (V + sp.sin(P1) ** 2) / (2 + sp.cos(P2 + V)),
+    sp.cos(P1) * sp.Symbol("L"),
+]
+
+
+@pytest.mark.parametrize("expr", DIFF_EXPRS)
+@pytest.mark.parametrize("var", [V, P1])
+def test_derivative_builds_what_diff_builds(expr, var):
+    """Not only equal: the same tree (srepr), so expressions derived with it are unchanged."""
+    assert sp.srepr(derivative(expr, var)) == sp.srepr(sp.diff(expr, var))
+
+
+def test_evaluate_float_matches_lambdify():
+    """Tree walk in double precision against the compiled function (rounding only, rtol 1e-13)."""
+    expr = (sp.Symbol("L") * sp.cos(2 * P1 - P2) ** 2 - sp.Rational(3, 2)) / (1 + sp.sin(P1) ** 2) + sp.sqrt(P2)
+    syms = sorted(expr.free_symbols, key=str)
+    f = sp.lambdify(syms, expr, "math")
+    for point in np.random.default_rng(3).uniform(0.3, 1.7, size=(4, len(syms))):
+        value = evaluate_float(expr, dict(zip(syms, map(float, point))))
+        np.testing.assert_allclose(value, f(*point), rtol=1e-13)
+    with pytest.raises(ZeroDivisionError):
+        evaluate_float(1 / (P1 - P2), {P1: 0.5, P2: 0.5})

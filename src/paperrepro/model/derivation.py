@@ -53,7 +53,7 @@ import sympy as sp
 
 from paperrepro.model.robot import FIBER as FIBER  # fiber equations in the order of Eq. (16), re-exported
 from paperrepro.model.robot import PARAMETERS
-from paperrepro.model.trig import Trig, TrigVec, simplify_ratio
+from paperrepro.model.trig import Trig, TrigVec, derivative, simplify_ratio
 
 
 @dataclass
@@ -423,7 +423,7 @@ def _coefficients(ctx: _Context, Mred: sp.Matrix, Dred: sp.Matrix):
     quad = {}
     for i_s in range(len(s_names)):
         for j in range(m):
-            coef = sp.diff(row_mass[i_s], phi[j])
+            coef = derivative(row_mass[i_s], phi[j])
             if coef != 0:
                 key = tuple(sorted((s_names[i_s], str(dphi[j]))))
                 quad[key] = quad.get(key, 0) + coef
@@ -457,8 +457,11 @@ def _torques(ctx: _Context, Mred: sp.Matrix, theta_dd, kinetic, rayleigh) -> lis
     for j in range(m):
         k = 3 + j
         dd = sum(Mred[k, 2 + i] * s_dd[i] for i in range(len(s_dot)))
-        rate = sum(sp.diff(Mred[k, 2 + i], phi[jj]) * dphi[jj] * s_dot[i] for i in range(len(s_dot)) for jj in range(m))
-        torque.append(dd + rate - sp.diff(kinetic, phi[j]) + sp.diff(rayleigh, dphi[j]))
+        rate = sum(
+            derivative(Mred[k, 2 + i], phi[jj]) * dphi[jj] * s_dot[i] for i in range(len(s_dot)) for jj in range(m)
+        )
+        # derivative() builds what sp.diff does, without its per-node dispatch (0.7 s for P of three links)
+        torque.append(dd + rate - derivative(kinetic, phi[j]) + derivative(rayleigh, dphi[j]))
     return torque
 
 

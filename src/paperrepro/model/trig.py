@@ -257,6 +257,41 @@ class TrigVec:
         return sp.Matrix([self.x.expr(phi), self.y.expr(phi)])
 
 
+def derivative(expr: sp.Expr, v: sp.Symbol) -> sp.Expr:
+    """``sympy.diff(expr, v)`` for sums, products, integer powers, sin and cos: the same result.
+
+    The same rules as sympy's ``_eval_derivative`` of ``Add``, ``Pow`` and ``sin``/``cos``
+    (chain rule) and the first-order Leibniz rule of ``Mul._eval_derivative_n_times``,
+    so the expression built is identical (tested against ``diff``); only the ``Derivative``
+    object and dispatch that ``diff`` creates for every node are skipped (most of the
+    cost on the Rayleigh function of three links, ~2000 operations).  Any other node
+    goes to ``diff``.
+    """
+    if not expr.has(v):
+        return sp.Integer(0)
+    if expr == v:
+        return sp.Integer(1)
+    if expr.is_Add:
+        return expr.func(*[derivative(a, v) for a in expr.args])
+    if expr.is_Mul:  # the Leibniz rule of Mul._eval_derivative_n_times, n = 1
+        args = list(expr.args)
+        terms = []
+        for i in range(len(args)):
+            d = derivative(args[i], v)
+            terms.append(sp.Mul(*args[:i], d, *args[i + 1 :]))
+        return sp.Add(*terms)
+    if expr.is_Pow and expr.exp.is_Integer:
+        return expr * (derivative(expr.base, v) * expr.exp / expr.base)
+    if isinstance(expr, (sp.sin, sp.cos)):
+        arg = expr.args[0]
+        da = derivative(arg, v)
+        if da.is_zero:
+            return sp.Add()
+        df = sp.cos(arg) if isinstance(expr, sp.sin) else -sp.sin(arg)
+        return sp.Add(df * da)
+    return sp.diff(expr, v)
+
+
 _FLOAT_FUNCS = {sp.sin: math.sin, sp.cos: math.cos, sp.tan: math.tan, sp.exp: math.exp, sp.log: math.log}
 
 
