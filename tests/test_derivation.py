@@ -130,3 +130,18 @@ def test_hessian_equals_second_derivatives():
         for r in range(len(vel)):
             for c in range(len(vel)):
                 assert fast[r, c] == ctx.second(energies[form], vel[r], vel[c]), (form, r, c)
+
+
+def test_link_masses_restored_as_cancel_of_the_substitution():
+    """Mass fractions back to link masses: the same reduced form as ``cancel(c.subs(...))``, tree for tree."""
+    from paperrepro.model.derivation import _Context, _energies
+
+    ctx = _Context.build(2, False)
+    energies = _energies(ctx)
+    coefficients = [c for form in ("kinetic_t", "rayleigh_t") for pair in energies[form].terms.values() for c in pair]
+    checked = 0
+    for c in coefficients:
+        if c.has(*ctx.to_masses):
+            assert sp.srepr(ctx._to_masses(c)) == sp.srepr(sp.cancel(c.subs(ctx.to_masses)))
+            checked += 1
+    assert checked >= 5

@@ -307,7 +307,33 @@ class _Context:
         if self.identical:
             return trig
         keys = tuple(self.to_masses)
-        return trig.map(lambda c: sp.cancel(c.subs(self.to_masses)) if c.has(*keys) else c)
+        return trig.map(lambda c: self._to_masses(c) if c.has(*keys) else c)
+
+    def _to_masses(self, c: sp.Expr) -> sp.Expr:
+        """``cancel(c.subs(to_masses))`` for a polynomial ``c`` in ``M_total`` and the fractions ``f_i``.
+
+        With ``f_i = M_i / M`` and ``M_total = M`` (``M`` the sum of the masses) a term
+        ``r M_total^b prod f_i^a_i`` is ``r prod M_i^a_i M^(b - sum a_i)``: numerator and
+        denominator (a power of ``M``) are built directly and handed to ``cancel`` as a
+        pair, which skips its ``signsimp``/``factor_terms`` pass over the whole expression
+        (half of the cost of this step); ``cancel``'s reduced form of a rational function
+        does not depend on how it was written.  Falls back to the substitution for a
+        coefficient that is not such a polynomial.
+        """
+        m_total, *fracs = self.to_masses  # built as {M_total: M, f_1: M_1 / M, ...}
+        total = self.to_masses[m_total]
+        link_mass = {f: self.to_masses[f] * total for f in fracs}  # M_i
+        parts = []
+        for term in sp.Add.make_args(c):
+            rest, dep = term.as_independent(*self.to_masses, as_Add=False)
+            powers = dict(dep.as_powers_dict())
+            if rest.has(*self.to_masses) or any(not (e.is_Integer and e > 0) for e in powers.values()):
+                return sp.cancel(c.subs(self.to_masses))
+            num = rest * sp.Mul(*[link_mass[f] ** powers.get(f, 0) for f in fracs])
+            parts.append((num, powers.get(m_total, 0) - sum(powers.get(f, 0) for f in fracs)))
+        shift = max(0, -min(e for _, e in parts))
+        _, P, Q = sp.cancel((sp.Add(*[num * total ** (e + shift) for num, e in parts]), total**shift))
+        return P / Q
 
     def body_velocity(self, point: TrigVec) -> TrigVec:
         """Body-frame velocity of a point fixed in a link (Eq. 3-4 before projection)."""
