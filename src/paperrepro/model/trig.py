@@ -121,9 +121,17 @@ class Trig:
         return self
 
     def __add__(self, other: Trig) -> Trig:
+        # Both operands hold expanded coefficients under normalised wave vectors; the sum of
+        # two expanded sums is expanded (Add only collects like terms), so no expand here.
         out = Trig(self.m, dict(self.terms))
+        zero = sp.Integer(0)
         for k, (c, s) in other.terms.items():
-            out._add(k, c, s)
+            oc, os_ = out.terms.get(k, (zero, zero))
+            c, s = oc + c, os_ + s
+            if c == 0 and s == 0:
+                out.terms.pop(k, None)
+            else:
+                out.terms[k] = (c, s)
         return out
 
     def __neg__(self) -> Trig:
