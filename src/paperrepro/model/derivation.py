@@ -53,7 +53,7 @@ import sympy as sp
 
 from paperrepro.model.robot import FIBER as FIBER  # fiber equations in the order of Eq. (16), re-exported
 from paperrepro.model.robot import PARAMETERS
-from paperrepro.model.trig import Trig, TrigVec, simplify_ratio
+from paperrepro.model.trig import Trig, TrigVec, derivative, simplify_ratio
 
 
 @dataclass
@@ -202,8 +202,8 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     ctx = _Context.build(int(n_links), identical)
     energies = _energies(ctx)
     vel = [*ctx.xi, *ctx.dphi]  # velocity order of the reduced matrices
-    Mred = sp.Matrix(len(vel), len(vel), lambda r, c: ctx.second(energies["kinetic_t"], vel[r], vel[c]))
-    Dred = sp.Matrix(len(vel), len(vel), lambda r, c: ctx.second(energies["rayleigh_t"], vel[r], vel[c]))
+    Mred = ctx.hessian(energies["kinetic_t"], vel)
+    Dred = ctx.hessian(energies["rayleigh_t"], vel)
     _check_block_structure(Mred, sum(ctx.P["M"]))
     drift, push, cross = _coefficients(ctx, Mred, Dred)
     accel = _accelerations(ctx, drift, push, cross)
@@ -307,7 +307,33 @@ class _Context:
         if self.identical:
             return trig
         keys = tuple(self.to_masses)
-        return trig.map(lambda c: sp.cancel(c.subs(self.to_masses)) if c.has(*keys) else c)
+        return trig.map(lambda c: self._to_masses(c) if c.has(*keys) else c)
+
+    def _to_masses(self, c: sp.Expr) -> sp.Expr:
+        """``cancel(c.subs(to_masses))`` for a polynomial ``c`` in ``M_total`` and the fractions ``f_i``.
+
+        With ``f_i = M_i / M`` and ``M_total = M`` (``M`` the sum of the masses) a term
+        ``r M_total^b prod f_i^a_i`` is ``r prod M_i^a_i M^(b - sum a_i)``: numerator and
+        denominator (a power of ``M``) are built directly and handed to ``cancel`` as a
+        pair, which skips its ``signsimp``/``factor_terms`` pass over the whole expression
+        (half of the cost of this step); ``cancel``'s reduced form of a rational function
+        does not depend on how it was written.  Falls back to the substitution for a
+        coefficient that is not such a polynomial.
+        """
+        m_total, *fracs = self.to_masses  # built as {M_total: M, f_1: M_1 / M, ...}
+        total = self.to_masses[m_total]
+        link_mass = {f: self.to_masses[f] * total for f in fracs}  # M_i
+        parts = []
+        for term in sp.Add.make_args(c):
+            rest, dep = term.as_independent(*self.to_masses, as_Add=False)
+            powers = dict(dep.as_powers_dict())
+            if rest.has(*self.to_masses) or any(not (e.is_Integer and e > 0) for e in powers.values()):
+                return sp.cancel(c.subs(self.to_masses))
+            num = rest * sp.Mul(*[link_mass[f] ** powers.get(f, 0) for f in fracs])
+            parts.append((num, powers.get(m_total, 0) - sum(powers.get(f, 0) for f in fracs)))
+        shift = max(0, -min(e for _, e in parts))
+        _, P, Q = sp.cancel((sp.Add(*[num * total ** (e + shift) for num, e in parts]), total**shift))
+        return P / Q
 
     def body_velocity(self, point: TrigVec) -> TrigVec:
         """Body-frame velocity of a point fixed in a link (Eq. 3-4 before projection)."""
@@ -320,6 +346,51 @@ class _Context:
     def second(self, trig: Trig, a, b) -> sp.Expr:
         """Second derivative of a quadratic form in the velocities, as an expression in phi."""
         return self.physical(trig.map(lambda c: sp.diff(c, a, b))).expr(self.phi)
+
+    def hessian(self, trig: Trig, vel: list) -> sp.Matrix:
+        """Matrix of :meth:`second` over ``vel`` (the reduced M~ of Eq. 13, D~ of Eq. 15).
+
+        The quadratic form's coefficients are expanded polynomials, so the second
+        derivative with respect to ``v_r, v_c`` is read off term by term: the factor
+        of the monomial ``v_r v_c`` (twice that of ``v_r^2``).  One pass over the terms
+        instead of a ``diff`` per entry and coefficient (2 s of a two-link derivation);
+        a form that is not homogeneous quadratic falls back to :meth:`second`.
+        """
+        groups = {key: _monomial_groups(c, vel) for key, c in _trig_items(trig)}
+        if any(g is None for g in groups.values()):
+            return sp.Matrix(len(vel), len(vel), lambda r, c: self.second(trig, vel[r], vel[c]))
+        out = sp.zeros(len(vel), len(vel))
+        for r in range(len(vel)):
+            for c in range(r, len(vel)):
+                mono, factor = (vel[r] ** 2, 2) if r == c else (vel[r] * vel[c], 1)
+                entry = Trig(self.m)
+                for k in trig.terms:
+                    cs = [factor * sp.Add(*groups[(k, i)].get(mono, ())) for i in (0, 1)]
+                    entry._add(k, cs[0], cs[1])
+                out[r, c] = out[c, r] = self.physical(entry).expr(self.phi)
+        return out
+
+
+def _trig_items(trig: Trig):
+    """``((k, 0), cos coefficient)`` and ``((k, 1), sin coefficient)`` of every wave vector."""
+    for k, (c, s) in trig.terms.items():
+        yield (k, 0), c
+        yield (k, 1), s
+
+
+def _monomial_groups(expr: sp.Expr, vel: list) -> dict | None:
+    """Terms of an expanded polynomial grouped by their velocity monomial, or None if one is not quadratic."""
+    groups: dict = {}
+    vel_set = set(vel)
+    for term in sp.Add.make_args(expr):
+        if term == 0:
+            continue
+        rest, mono = term.as_independent(*vel, as_Add=False)
+        powers = mono.as_powers_dict()
+        if set(powers) - vel_set or sum(powers.values()) != 2 or rest.has(*vel):
+            return None
+        groups.setdefault(mono, []).append(rest)
+    return groups
 
 
 def _energies(ctx: _Context) -> dict:
@@ -378,7 +449,7 @@ def _coefficients(ctx: _Context, Mred: sp.Matrix, Dred: sp.Matrix):
     quad = {}
     for i_s in range(len(s_names)):
         for j in range(m):
-            coef = sp.diff(row_mass[i_s], phi[j])
+            coef = derivative(row_mass[i_s], phi[j])
             if coef != 0:
                 key = tuple(sorted((s_names[i_s], str(dphi[j]))))
                 quad[key] = quad.get(key, 0) + coef
@@ -412,8 +483,11 @@ def _torques(ctx: _Context, Mred: sp.Matrix, theta_dd, kinetic, rayleigh) -> lis
     for j in range(m):
         k = 3 + j
         dd = sum(Mred[k, 2 + i] * s_dd[i] for i in range(len(s_dot)))
-        rate = sum(sp.diff(Mred[k, 2 + i], phi[jj]) * dphi[jj] * s_dot[i] for i in range(len(s_dot)) for jj in range(m))
-        torque.append(dd + rate - sp.diff(kinetic, phi[j]) + sp.diff(rayleigh, dphi[j]))
+        rate = sum(
+            derivative(Mred[k, 2 + i], phi[jj]) * dphi[jj] * s_dot[i] for i in range(len(s_dot)) for jj in range(m)
+        )
+        # derivative() builds what sp.diff does, without its per-node dispatch (0.7 s for P of three links)
+        torque.append(dd + rate - derivative(kinetic, phi[j]) + derivative(rayleigh, dphi[j]))
     return torque
 
 
