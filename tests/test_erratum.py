@@ -15,6 +15,7 @@ from paperrepro.model.erratum import PRINTED, PrintedExpression, erratum_table
 
 MU_NU = "mu and nu swapped"
 DEN = "sin^2 and cos^2 swapped in the denominator"
+S2C2 = "s^2 and c^2 swapped"
 
 # (location, term, agrees, explanation category, reason from the paper's printed expression)
 EXPECTED = [
@@ -85,8 +86,9 @@ EXPECTED = [
         "Sec. 4.2 (Eq. 22)",
         "theta:drift_x",
         False,
-        "unexplained",
-        "mixed: pad part mu <-> nu, L part and the sin^2 denominator differ as well",
+        f"{MU_NU} and {S2C2}",
+        "printed (2L(mu - nu)s^2 + mu(d2 - d1)) s/(2J + 2ML^2 s^2); the derivation's L part is "
+        "L(nu - mu)(sin phi + sin 3phi)/4 = L(nu - mu) s c^2: mu<->nu and s^2<->c^2 everywhere",
     ),
     ("Sec. 4.2 (Eq. 22)", "theta:drift_y", False, f"{MU_NU} and {DEN}", "printed -mu c (d1 + d2)/(2J + 2M L^2 s^2)"),
     (
@@ -228,3 +230,16 @@ def test_pipeline_erratum_file_has_the_pinned_verdicts(tiny_project):
     df = pd.read_csv(tiny_project / "results" / "tiny" / "derive" / "erratum.csv")
     assert [(r.location, r.term, bool(r.agrees)) for r in df.itertuples()] == [e[:3] for e in EXPECTED]
     assert [category(r) for r in df.fillna({"note": ""}).itertuples()] == [e[3] for e in EXPECTED]
+
+
+def test_exact_zero_test_sees_trigonometric_identities():
+    """sin(x) + sin(3x) - 4 sin(x) cos(x)^2 is 0 (TR8 and simplify did not prove it in an erratum row)."""
+    from paperrepro.model.erratum import _zero_on_the_circle
+
+    x, t, a = erratum.phi, sp.Symbol("theta", real=True), sp.Symbol("a")
+    assert _zero_on_the_circle(a * (sp.sin(x) + sp.sin(3 * x) - 4 * sp.sin(x) * sp.cos(x) ** 2)) is True
+    assert _zero_on_the_circle(sp.sin(x + t) - sp.sin(x) * sp.cos(t) - sp.cos(x) * sp.sin(t)) is True
+    # and it can fail: off by a term that vanishes only at some angles
+    assert _zero_on_the_circle(sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1 + a * sp.sin(x) ** 3) is False
+    # an angle outside its sine or cosine: undecided, left to the fallback
+    assert _zero_on_the_circle(x * sp.sin(x)) is None

@@ -239,20 +239,51 @@ def _numerically_zero(expr: sp.Expr, n: int = 3) -> bool:
     return True
 
 
+def _zero_on_the_circle(num: sp.Expr) -> bool | None:
+    """Exact test of ``num == 0`` for a polynomial in sines and cosines of symbols (``phi``, ``theta``).
+
+    Multiple and summed angles are expanded; then with ``S_x = sin(x)``, ``C_x = cos(x)`` for
+    each angle ``x``, ``num`` vanishes for all angles iff its remainder modulo the
+    ``S_x^2 + C_x^2 - 1`` (a Groebner basis: coprime leading terms ``C_x^2``) is the zero
+    polynomial.  The remainder is linear in each ``C_x``, and ``C_x = +-sqrt(1 - S_x^2)`` for
+    every ``S_x`` in (-1, 1) forces each coefficient to vanish.  ``None`` if a sine or cosine
+    of anything but a symbol is left (then this test does not decide).
+    """
+    e = sp.expand(sp.expand_trig(num))
+    trig = e.atoms(sp.sin, sp.cos)
+    angles = sorted({f.args[0] for f in trig}, key=str)
+    if any(not a.is_Symbol for a in angles):
+        return None
+    sines = {a: sp.Dummy(f"S_{a}") for a in angles}
+    cosines = {a: sp.Dummy(f"C_{a}") for a in angles}
+    e = e.xreplace({sp.sin(a): sines[a] for a in angles} | {sp.cos(a): cosines[a] for a in angles})
+    if e.atoms(sp.sin, sp.cos) or any(e.has(a) for a in angles):
+        return None  # an angle also outside a sine or cosine
+    gens = [cosines[a] for a in angles] + [sines[a] for a in angles]
+    if not gens:
+        return sp.expand(e) == 0
+    basis = [cosines[a] ** 2 + sines[a] ** 2 - 1 for a in angles]
+    _, rest = sp.reduced(e, basis, *gens, order="lex")
+    return sp.expand(rest) == 0
+
+
 def _is_zero(expr: sp.Expr) -> bool:
     """Test of ``expr == 0``: numeric screen, then symbolic proof.
 
-    Sound in both directions it decides: a non-zero value at a random point proves
-    "not zero"; a canonical (``TR8``) numerator or ``simplify`` reaching 0 proves "zero".
-    It can miss a zero: when neither proof reaches 0 it answers False.  One case is
-    known: Sec. 4.2 ``theta:drift_x`` with mu<->nu and s^2<->c^2 swapped is identically
-    the derived term, but ``TR8`` stops at ``sin(phi) cos(2 phi)^2`` and ``simplify``
-    returns a non-zero form, so ``erratum.csv`` reports no explanation for that row.
-    Kept as is for now so that ``erratum.csv`` does not change.
+    Sound in both directions: a non-zero value at a random point proves "not zero"; the
+    numerator reduced modulo ``sin^2 + cos^2 = 1`` (:func:`_zero_on_the_circle`) decides
+    exactly for the polynomials in ``sin(phi), cos(phi)`` that all of Eq. 16's terms are.
+    Only a numerator with ``phi`` in another form falls back to ``TR8``/``simplify``,
+    which can miss a zero.  (Before this test, ``TR8``/``simplify`` missed one: Sec. 4.2
+    ``theta:drift_x`` with mu<->nu and s^2<->c^2 swapped is identically the derived term,
+    ``sin(phi) + sin(3 phi) = 4 sin(phi) cos(phi)^2``, and the row said no correction explains it.)
     """
     if not _numerically_zero(expr):
         return False
     num, _ = sp.fraction(sp.together(sp.expand(expr)))
+    exact = _zero_on_the_circle(num)
+    if exact is not None:
+        return exact
     num = sp.expand(TR8(sp.expand(sp.expand_trig(num))))
     return num == 0 or sp.simplify(num) == 0
 
