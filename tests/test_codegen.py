@@ -9,8 +9,8 @@ import sympy as sp
 from numpy.testing import assert_allclose
 
 from paperrepro.dynamics.roller import ExactRoller, exact_roller
-from paperrepro.model.codegen import Hoister, model_source
-from paperrepro.model.numeric import GeneratedModel, compile_model, load_model, load_numeric
+from paperrepro.model.codegen import Hoister, model_kernels, model_source
+from paperrepro.model.numeric import GeneratedDerivation, GeneratedModel, compile_model, load_model, load_numeric
 from paperrepro.model.robot import Robot
 
 # unequal links, pads off centre: no symmetry can hide a wrong term
@@ -107,13 +107,14 @@ def test_generated_roller_equals_symbolic(der2, generated2):
         assert_allclose(gen.kinetic(xi, ph, dph, p), sym.kinetic(xi, ph, dph, p), rtol=1e-12)
 
 
-def test_three_links_have_no_roller_kernels(der3, tmp_path):
-    path = tmp_path / "upm_n3_model.py"
-    path.write_text(model_source(der3))
-    gen = load_model(path)
-    assert gen.n_links == 3 and not gen.has("roller_ds")
+def test_three_links_have_no_roller_kernels(der3, generated2):
+    """The exact roller racer exists for one shape variable only; a model without its kernels is refused."""
+    assert not any(k.name.startswith("roller") for k in model_kernels(der3))
+    namespace = {name: generated2.kernels[name] for name in generated2.kernels if not name.startswith("roller")}
+    names = tuple(namespace)
+    namespace |= {"N_LINKS": 2, "PARAMETERS": generated2.names, "KERNELS": names, "prelude": generated2.prelude}
     with pytest.raises(ValueError, match="two links"):
-        exact_roller(gen)
+        exact_roller(GeneratedDerivation(namespace))
 
 
 def test_load_refuses_a_file_that_is_not_a_model(tmp_path):
