@@ -140,3 +140,13 @@ def test_a_simulation_from_the_generated_model_never_imports_sympy(generated2, p
 
 def test_load_numeric_dispatches_on_the_file(generated2):
     assert load_numeric(generated2.path) is generated2
+
+
+def test_a_model_without_jacobian_says_so(der2, tmp_path):
+    """Jacobians are generated for two links by default; asking a model without one is a clear error."""
+    path = tmp_path / "nojac_model.py"
+    path.write_text(model_source(der2, jacobian=False))
+    gen = load_model(path)
+    state, phi, dphi, ddphi = next(_states())
+    with pytest.raises(ValueError, match="no Jacobian in this generated 2-link model"):
+        gen.model.jac(state, phi, dphi, ddphi, ROBOT.values())

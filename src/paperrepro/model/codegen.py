@@ -233,7 +233,7 @@ def _prelude(param_syms, stages: list, uses: dict) -> str:
     return "\n".join(lines)
 
 
-def model_source(der, origin: str = "the symbolic derivation") -> str:
+def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | None = None) -> str:
     """Python source of the numeric model of ``der`` (see the module docstring).
 
     Parameters
@@ -241,6 +241,10 @@ def model_source(der, origin: str = "the symbolic derivation") -> str:
     der : UPMDerivation
     origin : str
         Where the derivation came from, for the generated module's docstring.
+    jacobian : bool, optional
+        Generate ``jac``; default: for two links only.  The stiff integrator (the roller
+        racer's penalty model) is its only user, and the roller racer has two links; for
+        three links the Jacobian is over half of the generation time.
 
     Returns
     -------
@@ -255,11 +259,13 @@ def model_source(der, origin: str = "the symbolic derivation") -> str:
     # the Jacobian of the hoisted right-hand side (its constants are constants), hoisted again
     state = kernels[0].args[0][1]
     jac_hoist = Hoister(sorted(consts, key=str), "_j")
-    jac = jac_hoist(list(sp.Matrix(hoisted["rhs"]).jacobian(sp.Matrix(state))))
+    if (der.m == 1) if jacobian is None else jacobian:
+        hoisted["jac"] = jac_hoist(list(sp.Matrix(hoisted["rhs"]).jacobian(sp.Matrix(state))))
+        kernels.append(Kernel("jac", kernels[0].args, hoisted["jac"], (8, 8)))
     all_consts = consts | {k for k, _ in jac_hoist.defs}
     bodies, uses = [], {}
-    for kn in kernels + [Kernel("jac", kernels[0].args, jac, (8, 8))]:
-        exprs = jac if kn.name == "jac" else hoisted[kn.name]
+    for kn in kernels:
+        exprs = hoisted[kn.name]
         uses[kn.name] = [str(k) for k in _used(exprs, all_consts)]
         printer = NumPyPrinter() if kn.numpy else PythonCodePrinter({"standard": "python3"})
         bodies.append(_function(kn, exprs, uses[kn.name], printer))

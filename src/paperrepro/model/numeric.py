@@ -270,7 +270,7 @@ class GeneratedModel:
         self._key = None
         self._k: dict = {}
         k = gen.kernels
-        self._f_rhs, self._f_jac, self._f_kin = k["rhs"], k["jac"], k["kinetic"]
+        self._f_rhs, self._f_jac, self._f_kin = k["rhs"], k.get("jac"), k["kinetic"]
 
     def constants(self, params) -> dict:
         """Parameter-only constants of every kernel for ``params`` (one prelude call per new vector)."""
@@ -299,7 +299,18 @@ class GeneratedModel:
         return np.array(self._rhs(_floats(state), phi, dphi, ddphi, params))
 
     def jac(self, state, phi, dphi, ddphi, params) -> np.ndarray:
-        """Jacobian d(rhs)/d(state), shape (8, 8)."""
+        """Jacobian d(rhs)/d(state), shape (8, 8).
+
+        Raises
+        ------
+        ValueError
+            If the module has no ``jac`` (generated for two links only: the stiff runs').
+        """
+        if self._f_jac is None:
+            raise ValueError(
+                f"{self.gen.path}: no Jacobian in this generated {self.n_links}-link model; "
+                "stiff integration needs the two-link model or the pickled derivation"
+            )
         return np.array(self._f_jac(_floats(state), phi, dphi, ddphi, self.constants(params)["jac"]))
 
     def kinetic_vectorised(self, state_rows, phi, dphi, params):
