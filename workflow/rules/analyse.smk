@@ -51,6 +51,7 @@ rule compute_claims:
         **{name: result("simulate", f"{name}.csv") for name in CLAIM_EXPERIMENTS},
         **{name: result(*path.split("/")) for name, path in CLAIM_TABLES.items()},
         derivation=DERIVATION_N2,
+        model=MODEL_N2,
     output:
         claims=report(
             result("analyse", "claims.csv"),

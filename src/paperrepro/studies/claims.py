@@ -1166,7 +1166,7 @@ def claim_params(cfg: dict) -> dict:
 def claims_from_files(paths: dict, values: dict) -> dict:
     """Rule compute_claims: ``{"claims": claims.csv, "causes": causes.csv}`` from the rule's inputs.
 
-    ``paths``: ``derivation`` (pickle), the experiments of :data:`CLAIM_EXPERIMENTS` and the tables of
+    ``paths``: ``derivation`` (pickle), optionally ``model`` (the generated module), the experiments of :data:`CLAIM_EXPERIMENTS` and the tables of
     :data:`paperrepro.catalogue.claims.CLAIM_TABLES` by name (any missing one drops the claims that
     read it); ``values``: :func:`claim_params` of the run.
     """
@@ -1180,7 +1180,13 @@ def claims_from_files(paths: dict, values: dict) -> dict:
         if n in paths
     }
     tables = {n: read_csv(paths[n]) for n in CLAIM_TABLES if n in paths}
-    ev = Evidence(load_derivation(str(paths["derivation"])), dict(values["cfg"]), sims, tables)
+    # the numbers (drift averages, push terms) from the generated model when given: no lambdify here
+    model = None
+    if "model" in paths:
+        from paperrepro.model.numeric import load_model
+
+        model = load_model(paths["model"]).model
+    ev = Evidence(load_derivation(str(paths["derivation"])), dict(values["cfg"]), sims, tables, model=model)
     differing = {k: tuple(v) for k, v in dict(values.get("differing", {})).items()}
     claims, causes = claims_table(ev, differing)
     return {"claims": claims, "causes": causes}
