@@ -35,8 +35,8 @@ rule simulate_mujoco:
         f"{LOGS}/simulate_mujoco_{{gait}}.log",
     benchmark:
         bench("simulate_experiment_mujoco_{gait}")
-    # the longest jobs of a run (x-gait ~15 s of CPU), needing no derivation: started first
-    # (after the derivations, which unblock everything else) so they do not end the run alone
+    # long jobs (x-gait ~3.5 s of CPU with the compiled control callback) needing no derivation: started
+    # first (after the derivations, which unblock everything else) so they do not end the run alone
     priority: 18
     conda:
         "../envs/paperrepro.yaml"
