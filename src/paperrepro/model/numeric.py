@@ -240,19 +240,21 @@ def load_model(path) -> GeneratedDerivation:
     """
     from pathlib import Path
 
-    key = str(Path(path).resolve())
+    where = str(Path(path).resolve())
+    st = Path(path).stat()
+    key = (where, st.st_mtime_ns, st.st_size)  # a file rewritten in the same process is read again
     hit = _LOADED.get(key)
     if hit is None:
         source = Path(path).read_text()
         namespace: dict = {}
-        exec(compile(source, key, "exec"), namespace)  # noqa: S102 - our own generated module
+        exec(compile(source, where, "exec"), namespace)  # noqa: S102 - our own generated module
         if "KERNELS" not in namespace or "prelude" not in namespace:
             raise ValueError(f"{path} is not a generated model (rule generate_model writes one)")
-        hit = _LOADED[key] = GeneratedDerivation(namespace, key)
+        hit = _LOADED[key] = GeneratedDerivation(namespace, where)
     return hit
 
 
-_LOADED: dict[str, GeneratedDerivation] = {}
+_LOADED: dict[tuple, GeneratedDerivation] = {}
 
 
 class GeneratedModel:
