@@ -241,5 +241,7 @@ def test_exact_zero_test_sees_trigonometric_identities():
     assert _zero_on_the_circle(sp.sin(x + t) - sp.sin(x) * sp.cos(t) - sp.cos(x) * sp.sin(t)) is True
     # and it can fail: off by a term that vanishes only at some angles
     assert _zero_on_the_circle(sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1 + a * sp.sin(x) ** 3) is False
-    # an angle outside its sine or cosine: undecided, left to the fallback
+    # an angle outside its sine or cosine, or a cosine under a root: undecided, left to the fallback
     assert _zero_on_the_circle(x * sp.sin(x)) is None
+    assert _zero_on_the_circle(sp.sqrt(1 - sp.sin(x) ** 2) - sp.cos(x)) is None
+    assert _zero_on_the_circle(sp.Abs(sp.cos(x)) - sp.cos(x)) is None

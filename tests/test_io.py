@@ -161,13 +161,39 @@ def test_fast_csv_writer_writes_what_pandas_writes():
     check()
 
 
+def test_fast_csv_writer_on_narrow_tables():
+    """One or two columns, NaN-heavy: a lone empty field is where csv writers differ (pandas writes "")."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+    from hypothesis.extra.pandas import column, data_frames
+
+    from paperrepro.io import FLOAT_FORMAT, _numeric_csv
+
+    nan_or = st.sampled_from([float("nan"), 1.0, -0.0])
+    frames = st.integers(1, 2).flatmap(
+        lambda k: data_frames([column(f"c{i}", elements=nan_or, dtype=float) for i in range(k)])
+    )
+
+    @settings(max_examples=60, deadline=None)
+    @given(frames)
+    def check(df):
+        text = _numeric_csv(df)
+        assert text is None or text == df.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+
+    check()
+    assert _numeric_csv(pd.DataFrame({"a": [np.nan, 1.0]})) is None  # one column: left to pandas
+
+
 @pytest.mark.parametrize(
     "df",
     [
         pd.DataFrame({"label": ["a,b", 'say "x"'], "v": [1.0, 2.0]}),  # strings: quoting is pandas' job
         pd.DataFrame({"a,b": [1.0]}),  # a name that needs quoting
         pd.DataFrame({"v": pd.array([1, None], dtype="Int64")}),  # nullable
-        pd.DataFrame({"v": np.array([0.1], dtype=np.float32)}),  # float32 prints differently
+        pd.DataFrame({"v": np.array([0.1], dtype=np.float32), "w": [1.0]}),  # float32 prints differently
+        pd.DataFrame([[1.0, 2.0]], columns=["a", "a"]),  # duplicated names
+        pd.DataFrame([[1.0, 2.0]], columns=["", "b"]),  # an empty name pandas writes as ""
+        pd.DataFrame([[1.0, 2.0]], columns=[float("nan"), "b"]),  # a NaN label
     ],
 )
 def test_other_tables_go_through_pandas(tmp_path, df):

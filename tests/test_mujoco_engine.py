@@ -197,7 +197,8 @@ def test_native_callback_gives_the_python_callback_s_run_to_the_bit(monkeypatch)
     """
     from paperrepro.dynamics import mujoco_engine
 
-    robot = Robot.two_link(d1=1.0, d2=1.0, mu=0.3, nu=1.7)
+    # unequal links and pads: a mix-up of the links' entries in the callback's address table shows
+    robot = random_robot(np.random.default_rng(7))
     native = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
     eng = MujocoRobot(robot, [tiny_x_gait()], EngineSettings(h=5e-3))
     assert eng.native_callback() is not None  # numba and libmujoco are there: the native path ran above

@@ -109,8 +109,13 @@ def _numeric_csv(df: pd.DataFrame) -> str | None:
     """
     import numpy as np
 
-    names = [str(c) for c in df.columns]
-    if not names or any(ch in name for name in names for ch in ',"\n\r'):
+    # pandas quotes a lone empty field ("" for a one-column NaN row) and odd labels (empty, NaN,
+    # duplicated): those tables are left to it
+    cols = list(df.columns)
+    if len(cols) < 2 or df.columns.has_duplicates or not all(type(c) in (str, int) for c in cols):
+        return None
+    names = [str(c) for c in cols]
+    if any(not name or any(ch in name for ch in ',"\n\r') for name in names):
         return None
     cols = []
     for c in df.columns:

@@ -507,7 +507,8 @@ def link_parameters(robot) -> dict:
     for key, alt in names.items():
         val = getattr(robot, key, None)
         val = getattr(robot, alt) if val is None else val
-        out[key] = np.atleast_1d(np.asarray(val, dtype=float))
+        # contiguous float64 copies: the native callback reads them through their addresses
+        out[key] = np.ascontiguousarray(np.atleast_1d(np.asarray(val, dtype=float)), dtype=np.float64)
     n = out["M"].size
     if n < 2 or any(v.size != n for v in out.values()):
         raise ValueError(f"robot needs >= 2 links and one value per link for M, J, L, mu, nu, d, got {out}")

@@ -262,6 +262,8 @@ def _zero_on_the_circle(num: sp.Expr) -> bool | None:
     gens = [cosines[a] for a in angles] + [sines[a] for a in angles]
     if not gens:
         return sp.expand(e) == 0
+    if not e.is_polynomial(*gens):
+        return None  # a sine or cosine under a root, an Abs, a fractional power: not decided here
     basis = [cosines[a] ** 2 + sines[a] ** 2 - 1 for a in angles]
     _, rest = sp.reduced(e, basis, *gens, order="lex")
     return sp.expand(rest) == 0
