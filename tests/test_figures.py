@@ -118,6 +118,17 @@ def test_sweep_marks_the_paper_robot():
     assert fig.get_size_inches()[0] <= 12  # legible when shown at the report's width
 
 
+def test_a_two_point_log_grid_keeps_both_rows():
+    """nu/mu = (0.1, 10): cells meet at the geometric midpoint 1 and both rows stay on the log axis."""
+    grid = pd.DataFrame(
+        [(d, r, d, r, 0.0) for d in (-1.0, 0.0, 1.0) for r in (0.1, 10.0)], columns=["dL", "ratio", "x", "y", "theta"]
+    )
+    ax = [a for a in figures.plot_sweep(grid, "y_gait").axes if a.get_xlabel() == "pad position d / L"][0]
+    y_edges = np.unique(ax.collections[0].get_coordinates()[..., 1])
+    assert_allclose(y_edges, [0.01, 1.0, 100.0], rtol=1e-12)  # exp of log-midpoints: exact up to rounding
+    assert_allclose(figures.cell_edges([-1.0, 0.0, 1.0]), [-1.5, -0.5, 0.5, 1.5])
+
+
 def test_three_dimensional_sweep_is_drawn_at_the_run_slope():
     """A sweep with a slope axis (sweep_n_slope > 1) is drawn at the swept slope closest to the run's."""
     grid = pd.DataFrame(

@@ -487,6 +487,22 @@ def plot_sensitivity(sens: pd.DataFrame) -> Figure:
     return fig
 
 
+def cell_edges(centres, log: bool = False) -> np.ndarray:
+    """Edges of the cells around sorted grid ``centres``: midpoints, extended by half a cell at each end.
+
+    With ``log`` the midpoints are geometric, so a log-spaced axis (nu/mu) keeps every cell positive
+    and equally tall on a log scale; ``shading="nearest"`` takes linear midpoints, which for a
+    2-point grid such as (0.1, 10) puts the lower edge at -4.85 and cuts the lower row off.
+    """
+    v = np.log(np.asarray(centres, dtype=float)) if log else np.asarray(centres, dtype=float)
+    if v.size == 1:
+        e = np.array([v[0] - 0.5, v[0] + 0.5])
+    else:
+        mid = (v[:-1] + v[1:]) / 2
+        e = np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+    return np.exp(e) if log else e
+
+
 def plot_sweep(
     df: pd.DataFrame, gait: str, boundary=None, paper_point: tuple | None = None, slope: float | None = None
 ) -> Figure:
@@ -509,7 +525,8 @@ def plot_sweep(
     for ax, q in zip(axes[0], qs):
         Z = df.pivot(index="ratio", columns="dL", values=q).loc[ratio, dL].to_numpy()
         lim = np.nanmax(np.abs(Z)) or 1.0
-        pc = ax.pcolormesh(dL, ratio, Z, cmap="RdBu_r", vmin=-lim, vmax=lim, shading="nearest")
+        edges = cell_edges(dL), cell_edges(ratio, log=True)
+        pc = ax.pcolormesh(*edges, Z, cmap="RdBu_r", vmin=-lim, vmax=lim, shading="flat")
         fig.colorbar(pc, ax=ax, fraction=0.06, pad=0.02).set_label(names[q])
         if boundary is not None:
             bdL, bratio, allow, B = boundary
