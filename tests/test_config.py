@@ -210,3 +210,23 @@ def test_run_path_that_is_a_file_is_refused(tmp_path, top):
     (tmp_path / top / "ro").write_text("")
     with pytest.raises(ConfigError, match=f"{top}/ro exists and is not a folder"):
         check_run_paths(check_config({"run": "ro"}), tmp_path)
+
+
+def test_the_fast_yaml_loader_reads_our_files_as_pyyaml_does():
+    """safe_load (libyaml's parser when present) gives the same documents as yaml.safe_load."""
+    from pathlib import Path
+
+    import yaml
+
+    from paperrepro.config import safe_load
+
+    root = Path(__file__).resolve().parents[1]
+    files = [root / "config" / "config.yaml", root / "src" / "paperrepro" / "data" / "config.schema.yaml"]
+    files += sorted((root / "profiles").rglob("*.yaml"))
+    for path in files:
+        assert safe_load(path.read_text()) == yaml.safe_load(path.read_text()), path
+    assert safe_load("a: 1e-3\nb: 1.0e-3\nc: [1, x]\n") == {
+        "a": "1e-3",
+        "b": 0.001,
+        "c": [1, "x"],
+    }  # YAML 1.1 as PyYAML

@@ -68,9 +68,18 @@ class ConfigError(ValueError):
     """Invalid configuration value; the message names key, value and allowed range."""
 
 
+def safe_load(text):
+    """``yaml.safe_load`` through libyaml's C parser when PyYAML has it (10x faster, same documents).
+
+    The schema, the config and the recorded run configs are read by the Snakefile on every
+    invocation, so this is part of every no-op rerun.
+    """
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506 - a safe loader
+
+
 @functools.lru_cache(maxsize=1)
 def _packaged_schema() -> dict:
-    return yaml.safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
+    return safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
 
 
 def load_schema(path: str | Path | None = None) -> dict:
@@ -78,7 +87,7 @@ def load_schema(path: str | Path | None = None) -> dict:
     if path is None:
         return copy.deepcopy(_packaged_schema())
     with open(path) as fh:
-        return yaml.safe_load(fh)
+        return safe_load(fh)
 
 
 def paper_defaults(schema: dict | None = None) -> dict:
@@ -434,7 +443,7 @@ def recorded_config(folder: str | Path) -> dict | None:
     if not path.exists():
         return None
     try:
-        data = yaml.safe_load(path.read_text())
+        data = safe_load(path.read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise ConfigError(f"run folder {folder} is damaged: {path} cannot be read ({exc.__class__.__name__})") from None
     if not isinstance(data, dict):
