@@ -91,10 +91,32 @@ LOCKED_STEP = 1.0  # s: largest step in a locked section
 STABLE_HRHO = 3.0  # h * rho bound: well inside DOP853's real stability interval (~6.3), damping like exp(h lambda)
 
 
+def _dop853_coefficients():
+    """scipy's DOP853 coefficient module (it needs numpy only), without importing ``scipy.integrate``.
+
+    Importing it as ``scipy.integrate._ivp.dop853_coefficients`` runs ``scipy.integrate``'s
+    ``__init__`` first (quadrature, BVP, scipy.special, ...): 0.7-0.9 s of CPU in every sweep job,
+    which otherwise never touches scipy.  So the file is run on its own when it is where scipy keeps
+    it; otherwise (another layout) it is imported the usual way.
+    """
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.find_spec("scipy")  # locates the package without importing it
+    path = Path(spec.origin).parent / "integrate" / "_ivp" / "dop853_coefficients.py" if spec and spec.origin else None
+    if path is not None and path.is_file():
+        module_spec = importlib.util.spec_from_file_location("_paperrepro_dop853_coefficients", path)
+        module = importlib.util.module_from_spec(module_spec)
+        module_spec.loader.exec_module(module)
+        return module
+    from scipy.integrate._ivp import dop853_coefficients
+
+    return dop853_coefficients
+
+
 def tableau():
     """The 12-stage order-8 Dormand-Prince tableau ``(A, b, c)`` (Hairer, Norsett and Wanner's DOP853)."""
-    from scipy.integrate._ivp import dop853_coefficients as dop
-
+    dop = _dop853_coefficients()
     n = dop.N_STAGES
     return np.ascontiguousarray(dop.A[:n, :n]), np.ascontiguousarray(dop.B), np.ascontiguousarray(dop.C[:n])
 
