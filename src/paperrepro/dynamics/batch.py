@@ -39,6 +39,8 @@ sets is below 1 (``rtol``, ``atol``), so every member meets the tolerance.
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 import sympy as sp
 
@@ -193,15 +195,39 @@ class BatchModel:
         numbers = {p: sp.Float(fixed[str(p)], 17) for p in params if str(p) not in _FREE}
         self.free = [str(p) for p in free]
         self._free_index = [[str(p) for p in params].index(k) for k in self.free]
-        phi = der.phi[0]
+        self._phi = der.phi[0]
+        self._free_syms, self._numbers = free, numbers
+        self._vectorised = {}  # numpy versions of the factored coefficients, compiled on first use
+        self._n_coef = len(der.drift) + len(der.push) + 2  # and the two cross terms of the theta row
+
+    # The full factorisation (x-gait) and the symmetric-pad one (y-gait) are each built on first
+    # use: a sweep job needs one of them (~0.6 s of sympy each).
+    @cached_property
+    def _full(self):
+        der = self.der
         exprs = list(der.drift) + list(der.push)
         cross = [
             der.cross.get((2, "dphi1", "omega"), sp.Integer(0)),
             der.cross.get((2, "dphi1", "dphi1"), sp.Integer(0)),
         ]
-        self._monomials, self._coef, self._flat = _factor(exprs + cross, phi, free, numbers)
-        self._n_coef = len(exprs) + len(cross)
-        # y-gait reduction: verify symbolically that symmetric pads decouple x and theta
+        return _factor(exprs + cross, self._phi, self._free_syms, self._numbers)
+
+    @cached_property
+    def _y(self):
+        der = self.der
+        return _factor([der.drift[1, 1], der.push[1, 0], der.push[1, 1]], self._phi, self._free_syms, self._numbers)
+
+    _monomials = property(lambda self: self._full[0])
+    _coef = property(lambda self: self._full[1])
+    _flat = property(lambda self: self._full[2])
+    _y_monomials = property(lambda self: self._y[0])
+    _y_coef = property(lambda self: self._y[1])
+    _y_flat = property(lambda self: self._y[2])
+
+    @cached_property
+    def symmetric_pads_decouple(self) -> bool:
+        """True if the derivation shows that pads d1 = -d2 decouple x and theta (checked symbolically)."""
+        der = self.der
         rows = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "d1=-d2")}
         needed_zero = [
             ("x", "drift_y"),
@@ -215,12 +241,7 @@ class BatchModel:
             ("x", "cross_dphi1_dphi1"),
             ("theta", "cross_dphi1_dphi1"),
         ]
-        self.symmetric_pads_decouple = all(rows[k] == 0 for k in needed_zero)
-        self._y_monomials, self._y_coef, self._y_flat = _factor(
-            [der.drift[1, 1], der.push[1, 0], der.push[1, 1]], phi, free, numbers
-        )
-        self._phi = phi
-        self._vectorised = {}  # numpy versions of the factored coefficients, compiled on first use
+        return all(rows[k] == 0 for k in needed_zero)
 
     def check_links(self, robots: dict) -> None:
         """Raise ValueError unless the batch's ``M, J, L`` are the links this model was built for."""
