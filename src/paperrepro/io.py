@@ -111,14 +111,14 @@ def _numeric_csv(df: pd.DataFrame) -> str | None:
 
     # pandas quotes a lone empty field ("" for a one-column NaN row) and odd labels (empty, NaN,
     # duplicated): those tables are left to it
-    cols = list(df.columns)
-    if len(cols) < 2 or df.columns.has_duplicates or not all(type(c) in (str, int) for c in cols):
+    labels = list(df.columns)
+    if len(labels) < 2 or df.columns.has_duplicates or not all(type(c) in (str, int) for c in labels):
         return None
-    names = [str(c) for c in cols]
+    names = [str(c) for c in labels]
     if any(not name or any(ch in name for ch in ',"\n\r') for name in names):
         return None
     cols = []
-    for c in df.columns:
+    for c in labels:
         if not isinstance(df[c].dtype, np.dtype):  # pandas extension dtypes (nullable, categorical, ...)
             return None
         v = df[c].to_numpy()

@@ -103,18 +103,6 @@ def _shape(gaits, t):
     return [v[0] for v in vals], [v[1] for v in vals], [v[2] for v in vals]
 
 
-def bound_rhs(model, params):
-    """``f(state, phi, dphi, ddphi)``: the model's scalar right-hand side with ``params`` bound.
-
-    A generated model binds its constants for ``params`` once (no per-call lookup).
-    """
-    bind = getattr(model, "bound_rhs", None)
-    if bind is not None:
-        return bind(params)
-    f = model._rhs
-    return lambda state, phi, dphi, ddphi: f(state, phi, dphi, ddphi, params)
-
-
 def _hmax(gaits) -> float:
     """Step bound of a segment (:meth:`paperrepro.dynamics.gaits.Gait.max_step`); 0.0 means none to odeint."""
     h = min(g.max_step() for g in gaits)
@@ -159,7 +147,7 @@ def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, dur
 
     from scipy.integrate import odeint
 
-    rhs = bound_rhs(model, params)
+    rhs = model.bound_rhs(params)  # a generated model binds its constants for params once
     if len(gaits) == 1:  # one shape variable: no lists of steps per call (the hot loop of every run)
         at = gaits[0].at
 

@@ -122,6 +122,11 @@ class CompiledModel:
                 key = str(self.der.param_symbols()[i])
                 raise ValueError(f"{name}: the model is specialised to {key} = {v}, got {key} = {params[i]}")
 
+    def bound_rhs(self, params):
+        """``f(state, phi, dphi, ddphi)`` (list of 8 floats) with ``params`` bound: the integrators' hot loop."""
+        f = self._rhs
+        return lambda state, phi, dphi, ddphi: f(state, phi, dphi, ddphi, params)
+
     def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """State derivative (8,) at one instant."""
         return np.array(self._rhs(_floats(state), phi, dphi, ddphi, params))
@@ -278,15 +283,16 @@ class GeneratedModel:
         """Parameter-only constants of every kernel for ``params`` (one prelude call per new vector)."""
         key = tuple(params)
         if key != self._key:
-            if len(key) != len(self.gen.names):
-                raise ValueError(f"need {len(self.gen.names)} parameters ({', '.join(self.gen.names)}), got {len(key)}")
+            self.check_params(key)
             self._k, self._key = self.gen.prelude([float(v) for v in key]), key
         return self._k
 
     def check_params(self, params, name: str = "model") -> None:
         """Raise ValueError unless ``params`` has one value per parameter (any values are accepted)."""
         if len(params) != len(self.gen.names):
-            raise ValueError(f"{name}: need {len(self.gen.names)} parameters, got {len(params)}")
+            raise ValueError(
+                f"{name}: need {len(self.gen.names)} parameters ({', '.join(self.gen.names)}), got {len(params)}"
+            )
 
     def _rhs(self, state, phi, dphi, ddphi, params) -> list:
         return self._f_rhs(state, phi, dphi, ddphi, self.constants(params)["rhs"])
