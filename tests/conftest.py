@@ -61,10 +61,12 @@ def snakemake_cmd(*args, config=None):
     return cmd
 
 
-def run_snakemake(project, *args, config=None, check=True):
+def run_snakemake(project, *args, config=None, check=True, env=None):
+    import os
     import subprocess
 
-    proc = subprocess.run(snakemake_cmd(*args, config=config), cwd=project, capture_output=True, text=True)
+    env = None if env is None else os.environ | env
+    proc = subprocess.run(snakemake_cmd(*args, config=config), cwd=project, capture_output=True, text=True, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc

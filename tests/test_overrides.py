@@ -16,11 +16,12 @@ from .conftest import TINY, snakemake_cmd
 pytestmark = pytest.mark.e2e
 
 
-def sm(project, *args, config=None, check=True, quiet=True):
+def sm(project, *args, config=None, check=True, quiet=True, env=None):
     cmd = snakemake_cmd(*args, config=config) if quiet else [sys.executable, "-m", "snakemake", *args, "--cores", "2"]
     if not quiet and config:
         cmd += ["--config"] + [f"{k}={v}" for k, v in config.items()]
-    proc = subprocess.run(cmd, cwd=project, capture_output=True, text=True)
+    env = None if env is None else os.environ | env
+    proc = subprocess.run(cmd, cwd=project, capture_output=True, text=True, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc
@@ -128,14 +129,22 @@ def test_bad_input_stops_before_any_rule(project, over, message):
 
 
 def test_outputs_are_deterministic(project):
-    """Re-running simulations gives the same bytes (fixed tolerances, no random state, fixed float format)."""
+    """Re-running simulations gives the same bytes (fixed tolerances, no random state, fixed float format),
+    whether a job runs in the warm worker (the session's tiny run) or in its own fresh process."""
+    import json
+
     files = ["simulate/y_gait.csv", "simulate/x_gait.csv", "simulate/roller_x_gait.csv"]
     base = project / "results" / "tiny"
     before = {f: (base / f).read_bytes() for f in files}
+    usage = {p.name: json.loads(p.read_text()) for p in (project / "logs" / "tiny" / "bench").glob("*.usage.json")}
+    assert len(usage) >= 20 and any(u["warm"] for u in usage.values())  # the tiny run used the worker
     targets = [f"results/tiny/{f}" for f in files]
     # targets first: --forcerun takes every word after it up to the next option
-    sm(project, *targets, "--forcerun", "simulate_experiment", config=TINY | {"run": "tiny"})
+    own = {"PAPERREPRO_WARM": "0"}
+    sm(project, *targets, "--forcerun", "simulate_experiment", config=TINY | {"run": "tiny"}, env=own)
     assert {f: (base / f).read_bytes() for f in files} == before
+    rerun = json.loads((project / "logs" / "tiny" / "bench" / "simulate_experiment_x_gait.usage.json").read_text())
+    assert rerun["warm"] is False
 
 
 def test_killed_run_restarts_and_completes(project):

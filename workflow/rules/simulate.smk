@@ -32,7 +32,7 @@ rule simulate_mujoco:
         cycle=result("simulate", "mujoco_{gait}.csv"),
         cycles=result("simulate", "mujoco_{gait}_cycles.csv"),
     log:
-        f"{LOGS}/simulate_mujoco_{{gait}}.log",
+        f"{LOGS}/simulate_experiment_mujoco_{{gait}}.log",
     benchmark:
         bench("simulate_experiment_mujoco_{gait}")
     # long jobs (x-gait ~3.5 s of CPU with the compiled control callback) needing no derivation: started

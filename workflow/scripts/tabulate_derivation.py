@@ -6,6 +6,10 @@ more in start-up (sympy, pandas, unpickling) than in work.  Parameter-free: it r
 when the derivation or this code changes.
 """
 
+from paperrepro.warm import hand_over
+
+hand_over()  # imports below are done already if the warm worker takes the job
+
 from paperrepro.io import logged, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.erratum import erratum_table

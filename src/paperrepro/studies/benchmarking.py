@@ -36,7 +36,9 @@ and peak memory; :func:`plot_scaling` draws it.
 from __future__ import annotations
 
 import importlib.util
+import json
 import math
+import os
 import resource
 import shutil
 import subprocess
@@ -102,13 +104,20 @@ def _workflow_times(root: Path) -> tuple[float, float, float]:
             src = root / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
         cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "progress"]
+        # a worker of its own (paperrepro.warm), started by this run's first job: a cold reproduce pays
+        # for the worker's imports as a fresh machine would, not a worker left warm by an earlier run
+        env = os.environ | {"PAPERREPRO_WARM_TAG": f"benchmark-{os.getpid()}-{time.time_ns()}"}
         t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
+        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
         cold = time.perf_counter() - t0
         t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True)
+        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
         noop = time.perf_counter() - t0
-        peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+        # each job's own record (a job run in the worker is not a child of Snakemake's)
+        peak = max(
+            [json.loads(p.read_text())["max_rss_mb"] for p in tmp.glob("logs/**/*.usage.json")]
+            + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024]
+        )
         return cold, noop, peak
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
