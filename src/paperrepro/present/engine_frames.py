@@ -15,10 +15,15 @@ from __future__ import annotations
 
 import functools
 import json
+import mmap
 import os
+import select
+import signal
 import subprocess
 import sys
 import tempfile
+import time
+import traceback
 from pathlib import Path
 
 import matplotlib
@@ -35,44 +40,159 @@ __all__ = ["GL_BACKENDS", "gl_backend", "render_rows", "plot_engine_frames", "fr
 
 GL_BACKENDS = ("egl", "osmesa")
 
-# Child process: render MuJoCo poses top-down; reads a JSON job, writes an .npy stack of RGB images.
+_LEARNT: dict[str, bool] = {}
+"""Backend -> whether it rendered in this process (a backend that failed once is not tried again)."""
+
+# A fresh interpreter rendering one job (JSON file argv[1] -> .npy stack argv[2]), when forking cannot be used.
 _CHILD = r"""
 import json, sys
 import numpy as np
-import mujoco
-job = json.load(open(sys.argv[1]))
-m = mujoco.MjModel.from_xml_string(job["xml"])
-d = mujoco.MjData(m)
-cam = m.camera("top").id
-m.cam_fovy[cam] = job["height_m"]
-r = mujoco.Renderer(m, job["height"], job["width"])
-out = []
-for q in job["qpos"]:
-    d.qpos[:] = q
-    m.cam_pos[cam] = [job["centre"][0], job["centre"][1], job["z"]]
-    mujoco.mj_forward(m, d)
-    r.update_scene(d, camera=cam)
-    out.append(r.render().copy())
-np.save(sys.argv[2], np.stack(out))
+from paperrepro.present.engine_frames import _render
+np.save(sys.argv[2], _render(json.load(open(sys.argv[1])), sys.argv[3]))
 """
 
 
-def _run_child(job: dict, gl: str, timeout: float = 300.0) -> np.ndarray:
+def _render(job: dict, gl: str) -> np.ndarray:
+    """Render the job's poses with MuJoCo through GL backend ``gl``; runs in a child process only.
+
+    MuJoCo's own :class:`mujoco.Renderer` takes the GL backend fixed when ``mujoco`` was first imported
+    (``MUJOCO_GL``; the warm worker imports it with none set), so the child makes the backend's context
+    itself and renders with the same calls (``mjv_updateScene``, ``mjr_render``, ``mjr_readPixels``).
+    PyOpenGL fixes its platform when first imported: no process that imports it may fork a renderer.
+
+    Returns
+    -------
+    ndarray, shape (len(job["qpos"]), height, width, 3), uint8
+        Top row first.
+    """
+    import importlib
+
+    import mujoco
+
+    os.environ["MUJOCO_GL"] = os.environ["PYOPENGL_PLATFORM"] = gl
+    context = importlib.import_module(f"mujoco.{gl}").GLContext
+    m = mujoco.MjModel.from_xml_string(job["xml"])
+    d = mujoco.MjData(m)
+    height, width = job["height"], job["width"]
+    cam = mujoco.MjvCamera()
+    cam.type, cam.fixedcamid = mujoco.mjtCamera.mjCAMERA_FIXED, m.camera("top").id
+    m.cam_fovy[cam.fixedcamid] = job["height_m"]
+    m.cam_pos[cam.fixedcamid] = [job["centre"][0], job["centre"][1], job["z"]]
+    gl_context = context(width, height)
+    gl_context.make_current()
+    scene, option = mujoco.MjvScene(m, maxgeom=1000), mujoco.MjvOption()
+    mjr = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_150.value)
+    mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, mjr)
+    rect = mujoco.MjrRect(0, 0, width, height)
+    out = np.empty((len(job["qpos"]), height, width, 3), np.uint8)
+    for k, q in enumerate(job["qpos"]):
+        d.qpos[:] = q
+        mujoco.mj_forward(m, d)
+        mujoco.mjv_updateScene(m, d, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL.value, scene)
+        mujoco.mjr_render(rect, scene, mjr)
+        mujoco.mjr_readPixels(out[k], None, rect, mjr)
+    return out[:, ::-1].copy()  # OpenGL's rows run bottom-up
+
+
+def _fork_render(job: dict, gl: str, timeout: float) -> np.ndarray:
+    """:func:`_render` in a forked child (no interpreter start-up, imports done): pixels via shared memory.
+
+    The child's standard streams go to a pipe, read for the error message; a crash or a hang (killed
+    after ``timeout`` s) in the driver ends only the child.
+    """
+    shape = (len(job["qpos"]), job["height"], job["width"], 3)
+    buf = mmap.mmap(-1, int(np.prod(shape)))
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: never returns
+        code = 1
+        try:
+            os.close(r)
+            os.dup2(w, 1)
+            os.dup2(w, 2)
+            np.frombuffer(buf, np.uint8).reshape(shape)[:] = _render(job, gl)
+            code = 0
+        except BaseException:
+            traceback.print_exc(file=os.fdopen(os.dup(2), "w", closefd=True))
+        finally:
+            os._exit(code)
+    os.close(w)
+    message, deadline = b"", time.monotonic() + timeout
+    with os.fdopen(r, "rb", buffering=0) as pipe:
+        while select.select([pipe], [], [], max(0.0, deadline - time.monotonic()))[0]:
+            chunk = pipe.read(65536)
+            if not chunk:
+                break
+            message = (message + chunk)[-4000:]
+        else:
+            os.kill(pid, signal.SIGKILL)
+    status = os.waitpid(pid, 0)[1]
+    if status != 0:
+        raise RuntimeError(
+            f"MuJoCo renderer ({gl}) failed (wait status {status}): {message.decode(errors='replace')[-500:]}"
+        )
+    return np.frombuffer(buf, np.uint8).reshape(shape).copy()
+
+
+def _spawn_render(job: dict, gl: str, timeout: float) -> np.ndarray:
+    """:func:`_render` in a fresh interpreter (used when this process cannot fork a renderer)."""
     with tempfile.TemporaryDirectory() as tmp:
         src, dst = Path(tmp) / "job.json", Path(tmp) / "frames.npy"
         src.write_text(json.dumps(job))
-        env = dict(os.environ, MUJOCO_GL=gl, PYOPENGL_PLATFORM=gl)
+        env = dict(os.environ, MUJOCO_GL=gl, PYOPENGL_PLATFORM=gl, PYTHONPATH=os.pathsep.join(sys.path))
         proc = subprocess.run(
-            [sys.executable, "-c", _CHILD, str(src), str(dst)], env=env, capture_output=True, text=True, timeout=timeout
+            [sys.executable, "-c", _CHILD, str(src), str(dst), gl],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=timeout,
         )
         if proc.returncode != 0 or not dst.exists():
             raise RuntimeError(f"MuJoCo renderer ({gl}) failed: {proc.stderr.strip()[-500:]}")
         return np.load(dst)
 
 
-def _mjcf(robot) -> str:
-    """The engine's model plus a light floor and an orthographic top camera (``fovy`` = view height, m)."""
-    xml = build_mjcf(robot).replace('offwidth="640" offheight="480"', 'offwidth="2400" offheight="2400"')
+def _run_child(job: dict, gl: str, timeout: float = 300.0) -> np.ndarray:
+    """Render a job with backend ``gl`` in a child process: forked if this process can, else a fresh one."""
+    if hasattr(os, "fork") and "OpenGL" not in sys.modules:
+        return _fork_render(job, gl, timeout)
+    return _spawn_render(job, gl, timeout)
+
+
+def _render_any(job: dict, gls=None) -> tuple[np.ndarray, str]:
+    """Render with the first backend of ``gls`` (default :data:`GL_BACKENDS`) giving no blank frame.
+
+    Raises
+    ------
+    RuntimeError
+        If none does; the message names every backend tried and why it failed.
+    """
+    why = []
+    for gl in gls or GL_BACKENDS:
+        if _LEARNT.get(gl) is False:
+            why.append(f"{gl}: failed before")
+            continue
+        try:
+            images = _run_child(job, gl)
+        except (RuntimeError, subprocess.TimeoutExpired, OSError) as exc:
+            images, reason = None, str(exc)
+        else:  # a blank frame means a context without a scene
+            reason = (
+                "" if images.shape[1:3] == (job["height"], job["width"]) and images.std((1, 2, 3)).all() else "blank"
+            )
+        _LEARNT[gl] = not reason
+        if not reason:
+            return images, gl
+        why.append(f"{gl}: {reason}")
+    raise RuntimeError(f"no MuJoCo GL backend works here (tried {', '.join(gls or GL_BACKENDS)}): {'; '.join(why)}")
+
+
+def _mjcf(robot, width: int, height: int) -> str:
+    """The engine's model plus a light floor and an orthographic top camera (``fovy`` = view height, m).
+
+    The offscreen buffer is the image's size (``width x height`` pixels).
+    """
+    xml = build_mjcf(robot).replace('offwidth="640" offheight="480"', f'offwidth="{width}" offheight="{height}"')
     span = float(np.sum(link_parameters(robot)["L"]))
     floor = (
         f'<geom type="plane" size="{50 * span!r} {50 * span!r} 0.1" pos="0 0 {-0.2 * span!r}" '
@@ -94,18 +214,23 @@ class _Probe:
 
 @functools.cache
 def gl_backend() -> str | None:
-    """The first of :data:`GL_BACKENDS` with which MuJoCo renders here, or ``None`` (probed once per process)."""
+    """The first of :data:`GL_BACKENDS` with which MuJoCo renders here, or ``None`` (probed once per process).
+
+    :func:`plot_engine_frames` does not need it: it renders its frames with the first backend that works.
+    """
     job = dict(
-        xml=_mjcf(_Probe()), qpos=[[0.0, 0.0, 0.0, 0.5]], centre=[0.0, 0.0], z=8.0, height_m=5.0, width=32, height=32
+        xml=_mjcf(_Probe(), 32, 32),
+        qpos=[[0.0, 0.0, 0.0, 0.5]],
+        centre=[0.0, 0.0],
+        z=8.0,
+        height_m=5.0,
+        width=32,
+        height=32,
     )
-    for gl in GL_BACKENDS:
-        try:
-            img = _run_child(job, gl, timeout=120.0)
-        except (RuntimeError, subprocess.TimeoutExpired, OSError):
-            continue
-        if img.shape == (1, 32, 32, 3) and img.std() > 0:  # a blank image means a context without a scene
-            return gl
-    return None
+    try:
+        return _render_any(job)[1]
+    except RuntimeError:
+        return None
 
 
 def _qpos(row: pd.Series, n: int) -> list[float]:
@@ -114,10 +239,31 @@ def _qpos(row: pd.Series, n: int) -> list[float]:
     return [float(row.link1_x), float(row.link1_y), ang[0]] + list(np.diff(ang))
 
 
+def _render_job(robot, rows: pd.DataFrame, centre, width_m: float, height_m: float, pixels: int) -> dict:
+    n = link_parameters(robot)["M"].size
+    height = int(pixels)
+    width = max(1, int(round(pixels * width_m / height_m)))
+    span = float(np.sum(link_parameters(robot)["L"]))
+    return dict(
+        xml=_mjcf(robot, width, height),
+        qpos=[_qpos(r, n) for _, r in rows.iterrows()],
+        centre=[float(c) for c in centre],
+        z=4 * span,
+        height_m=float(height_m),
+        width=width,
+        height=height,
+    )
+
+
 def render_rows(
     robot, rows: pd.DataFrame, centre, width_m: float, height_m: float, pixels: int = 260, gl: str | None = None
 ) -> np.ndarray:
     """Render each row's pose top-down with MuJoCo; the view is ``width_m x height_m`` around ``centre``.
+
+    Parameters
+    ----------
+    gl : str, optional
+        The GL backend; default: the first of :data:`GL_BACKENDS` that renders.
 
     Returns
     -------
@@ -127,25 +273,10 @@ def render_rows(
     Raises
     ------
     RuntimeError
-        If no GL backend works (``gl=None`` and :func:`gl_backend` finds none) or rendering fails.
+        If no GL backend works (``gl=None``) or rendering with ``gl`` fails.
     """
-    gl = gl or gl_backend()
-    if gl is None:
-        raise RuntimeError(f"no MuJoCo GL backend works here (tried {', '.join(GL_BACKENDS)})")
-    n = link_parameters(robot)["M"].size
-    height = int(pixels)
-    width = max(1, int(round(pixels * width_m / height_m)))
-    span = float(np.sum(link_parameters(robot)["L"]))
-    job = dict(
-        xml=_mjcf(robot),
-        qpos=[_qpos(r, n) for _, r in rows.iterrows()],
-        centre=[float(c) for c in centre],
-        z=4 * span,
-        height_m=float(height_m),
-        width=width,
-        height=height,
-    )
-    return _run_child(job, gl)
+    job = _render_job(robot, rows, centre, width_m, height_m, pixels)
+    return _render_any(job, (gl,) if gl else None)[0]
 
 
 def frame_times_y(b: float, kappa: float) -> list[float]:
@@ -190,15 +321,16 @@ def _view(rows: pd.DataFrame, p: dict, margin: float = 0.25):
     return (lo + hi) / 2, *(hi - lo)
 
 
-def _choose(backend: str) -> str | None:
-    if backend not in ("auto", "renderer", "matplotlib"):
-        raise ValueError(f"backend must be 'auto', 'renderer' or 'matplotlib', got {backend!r}")
+def _frames(backend: str, robot, rows: pd.DataFrame, centre, w: float, h: float):
+    """The frames' images and GL backend, or ``(None, None)`` to draw them (``backend`` as in plot_engine_frames)."""
     if backend == "matplotlib":
-        return None
-    gl = gl_backend()
-    if gl is None and backend == "renderer":
-        raise RuntimeError(f"backend='renderer' but no MuJoCo GL backend works here (tried {', '.join(GL_BACKENDS)})")
-    return gl
+        return None, None
+    try:
+        return _render_any(_render_job(robot, rows, centre, w, h, 260))
+    except RuntimeError as exc:
+        if backend == "renderer":
+            raise RuntimeError(f"backend='renderer' but {exc}") from exc
+        return None, None
 
 
 def plot_engine_frames(
@@ -234,11 +366,12 @@ def plot_engine_frames(
         With attribute ``engine_backend``: ``"mujoco-egl"``, ``"mujoco-osmesa"`` or ``"matplotlib"``.
     """
     p = link_parameters(robot)
-    gl = _choose(backend)
+    if backend not in ("auto", "renderer", "matplotlib"):
+        raise ValueError(f"backend must be 'auto', 'renderer' or 'matplotlib', got {backend!r}")
     rows = _rows_at(cycle, frame_times)
     ncol = ncol or (3 if len(rows) % 4 and not len(rows) % 3 else 4)
     centre, w, h = _view(rows, p)
-    images = render_rows(robot, rows, centre, w, h, gl=gl) if gl else None
+    images, gl = _frames(backend, robot, rows, centre, w, h)
     nrow = int(np.ceil(len(rows) / ncol))
     fig = plt.figure(figsize=(10, 2.3 * nrow + 3.2))
     gs = fig.add_gridspec(nrow + 1, ncol, height_ratios=[1] * nrow + [1.4])
