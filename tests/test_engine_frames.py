@@ -1,5 +1,8 @@
 """Figs. 7 and 11 from the MuJoCo runs: both drawing paths (issue 17)."""
 
+import os
+import time
+
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
@@ -44,8 +47,13 @@ def test_matplotlib_path_draws_every_frame_and_the_trace(runs):
     assert "3 consecutive cycles" in trace.get_title()
 
 
+def _no_gl(job, gl, timeout=300.0):
+    raise RuntimeError(f"MuJoCo renderer ({gl}) failed: no driver (test)")
+
+
 def test_auto_falls_back_to_matplotlib_without_gl(runs, monkeypatch):
-    monkeypatch.setattr(engine_frames, "gl_backend", lambda: None)
+    monkeypatch.setattr(engine_frames, "_LEARNT", {})
+    monkeypatch.setattr(engine_frames, "_run_child", _no_gl)
     one, many = runs
     fig = plot_engine_frames(one, many, ROBOT, [0.0, 1.0], "y-gait", backend="auto", ncol=2)
     assert fig.engine_backend == "matplotlib"
@@ -90,3 +98,68 @@ def test_renderer_path_is_chosen_automatically_when_gl_works(runs):
     assert fig.engine_backend == f"mujoco-{gl_backend()}"
     image = fig.axes[0].images[0].get_array()
     assert image.std() > 0  # not a blank context
+
+
+PROBE_JOB = dict(
+    xml=engine_frames._mjcf(engine_frames._Probe(), 32, 24),
+    qpos=[[0.0, 0.0, 0.0, 0.5], [0.0, 0.0, 0.3, -0.5]],
+    centre=[0.0, 0.0],
+    z=8.0,
+    height_m=5.0,
+    width=32,
+    height=24,
+)
+
+
+@pytest.mark.parametrize(
+    "render, timeout, message",
+    [
+        (lambda job, gl: os.abort(), 30.0, r"\(signal 6\)"),
+        (lambda job, gl: time.sleep(30), 0.5, r"timed out after 0.5 s"),
+        (lambda job, gl: 1 / 0, 30.0, r"(?s)exit code 1\).*ZeroDivisionError"),
+    ],
+    ids=["crash", "hang", "error"],
+)
+def test_a_failing_renderer_ends_only_its_child(monkeypatch, render, timeout, message):
+    """A driver that crashes, hangs or raises ends the forked child; this process gets a RuntimeError."""
+    monkeypatch.setattr(engine_frames, "_render", render)
+    start = time.monotonic()
+    with pytest.raises(RuntimeError, match=message):
+        engine_frames._fork_render(PROBE_JOB, "egl", timeout)
+    assert time.monotonic() - start < 20.0
+    frames = np.full((2, 24, 32, 3), 7, np.uint8)
+    monkeypatch.setattr(engine_frames, "_render", lambda job, gl: frames)
+    np.testing.assert_array_equal(engine_frames._fork_render(PROBE_JOB, "egl", 30.0), frames)  # still usable
+
+
+def test_the_first_backend_giving_frames_is_used_and_a_failed_one_is_not_retried(monkeypatch):
+    """Fallback order EGL -> OSMesa; a blank frame counts as a failure (a context without a scene)."""
+    frames = np.zeros((2, 24, 32, 3), np.uint8)
+    frames[:, 5:9, 3:20] = 200
+
+    def render(job, gl):
+        if gl == "egl":
+            raise RuntimeError("no EGL device (test)")
+        return frames
+
+    monkeypatch.setattr(engine_frames, "_LEARNT", {})
+    monkeypatch.setattr(engine_frames, "_render", render)
+    images, gl = engine_frames._render_any(PROBE_JOB)
+    assert gl == "osmesa"
+    np.testing.assert_array_equal(images, frames)  # pixels come back through the shared buffer unchanged
+    assert engine_frames._LEARNT == {"egl": False, "osmesa": True}
+    assert engine_frames._render_any(PROBE_JOB)[1] == "osmesa"
+    monkeypatch.setattr(engine_frames, "_LEARNT", {})
+    monkeypatch.setattr(engine_frames, "_render", lambda job, gl: np.zeros((2, 24, 32, 3), np.uint8))
+    with pytest.raises(RuntimeError, match=r"egl: blank; osmesa: blank"):
+        engine_frames._render_any(PROBE_JOB)
+
+
+def test_forked_and_fresh_interpreter_renders_are_the_same_pixels():
+    """The fork (imports done) and the fresh interpreter (PyOpenGL loaded here already) render alike."""
+    needs_gl()
+    gl = gl_backend()
+    forked = engine_frames._fork_render(PROBE_JOB, gl, 120.0)
+    fresh = engine_frames._spawn_render(PROBE_JOB, gl, 120.0)
+    assert forked.shape == (2, 24, 32, 3) and forked.std() > 0
+    np.testing.assert_array_equal(forked, fresh)

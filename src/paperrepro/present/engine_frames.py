@@ -6,13 +6,19 @@ cycle of the gait; the bottom image is the trace of the centre of mass after sev
 Each frame is either rendered by MuJoCo's offscreen renderer (top-down orthographic camera, so the
 image maps linearly onto world coordinates and the centre-of-mass path can be drawn over it), or drawn
 with matplotlib from MuJoCo's body poses (the ``link{i}_x, link{i}_y, link{i}_angle`` columns of
-:func:`paperrepro.dynamics.mujoco_engine.simulate_mujoco`).  ``backend="auto"`` renders when a GL
-backend works here (EGL, then OSMesa; probed once per process in a subprocess, because MuJoCo picks its
-GL backend when it is first imported and a broken driver may crash the process) and draws otherwise.
+:func:`paperrepro.dynamics.mujoco_engine.simulate_mujoco`).  ``backend="auto"`` renders with the first
+GL backend that works here (EGL, then OSMesa) and draws if none does.
+
+Rendering happens in a child process, because a broken GL driver may crash or hang the process that
+uses it: the child is forked from the figure's own process (its imports done, so it pays only the GL
+context and the frames, ~0.3 s of CPU for Fig. 11), or, where this process has PyOpenGL loaded already
+(its platform is fixed then), a fresh interpreter.  A backend that failed is not tried again in the
+same process.
 """
 
 from __future__ import annotations
 
+import faulthandler
 import functools
 import json
 import mmap
@@ -110,14 +116,17 @@ def _fork_render(job: dict, gl: str, timeout: float) -> np.ndarray:
             os.close(r)
             os.dup2(w, 1)
             os.dup2(w, 2)
+            if faulthandler.is_enabled():  # a crash's Python traceback goes into the message too
+                faulthandler.enable(file=2)
             np.frombuffer(buf, np.uint8).reshape(shape)[:] = _render(job, gl)
             code = 0
         except BaseException:
-            traceback.print_exc(file=os.fdopen(os.dup(2), "w", closefd=True))
+            with os.fdopen(2, "w", closefd=False) as err:
+                traceback.print_exc(file=err)
         finally:
             os._exit(code)
     os.close(w)
-    message, deadline = b"", time.monotonic() + timeout
+    message, deadline, hung = b"", time.monotonic() + timeout, False
     with os.fdopen(r, "rb", buffering=0) as pipe:
         while select.select([pipe], [], [], max(0.0, deadline - time.monotonic()))[0]:
             chunk = pipe.read(65536)
@@ -126,11 +135,11 @@ def _fork_render(job: dict, gl: str, timeout: float) -> np.ndarray:
             message = (message + chunk)[-4000:]
         else:
             os.kill(pid, signal.SIGKILL)
-    status = os.waitpid(pid, 0)[1]
-    if status != 0:
-        raise RuntimeError(
-            f"MuJoCo renderer ({gl}) failed (wait status {status}): {message.decode(errors='replace')[-500:]}"
-        )
+            hung = True
+    code = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+    if hung or code != 0:
+        how = f"timed out after {timeout:g} s" if hung else f"exit code {code}" if code > 0 else f"signal {-code}"
+        raise RuntimeError(f"MuJoCo renderer ({gl}) failed ({how}): {message.decode(errors='replace').strip()[-500:]}")
     return np.frombuffer(buf, np.uint8).reshape(shape).copy()
 
 
@@ -190,9 +199,13 @@ def _render_any(job: dict, gls=None) -> tuple[np.ndarray, str]:
 def _mjcf(robot, width: int, height: int) -> str:
     """The engine's model plus a light floor and an orthographic top camera (``fovy`` = view height, m).
 
-    The offscreen buffer is the image's size (``width x height`` pixels).
+    The offscreen buffer is the image's size (``width x height`` pixels).  The light casts no shadow: it
+    shines straight down, as the camera looks, so every shadow lies under the body casting it, and the
+    shadow map (4096 x 4096 texels, re-drawn per frame) was 80 % of the rendering time; only the
+    antialiased edges of the links change, by a few grey levels.
     """
     xml = build_mjcf(robot).replace('offwidth="640" offheight="480"', f'offwidth="{width}" offheight="{height}"')
+    xml = xml.replace('directional="true"/>', 'directional="true" castshadow="false"/>')
     span = float(np.sum(link_parameters(robot)["L"]))
     floor = (
         f'<geom type="plane" size="{50 * span!r} {50 * span!r} 0.1" pos="0 0 {-0.2 * span!r}" '
