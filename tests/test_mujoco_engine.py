@@ -243,3 +243,47 @@ def test_end_samples_are_the_full_run_s_ends():
     assert_allclose(ends.to_numpy(), full.iloc[[0, -1]].to_numpy(), rtol=0, atol=0)
     with pytest.raises(ValueError, match="samples must be one of"):
         simulate_mujoco(robot, tiny_x_gait(), h=5e-3, samples="some")
+
+
+def test_a_run_stops_mujoco_s_clock_and_gives_back_its_callbacks(monkeypatch):
+    """During a run MuJoCo's profiling timers read a stopped clock; afterwards its own clock and no callbacks.
+
+    The clock never reaches the dynamics: the native run (clock stopped) equals the Python-callback run
+    (clock running) to the bit in test_native_callback_gives_the_python_callback_s_run_to_the_bit.
+    """
+    import mujoco
+
+    from paperrepro.dynamics import mujoco_engine
+
+    robot = Robot.two_link(d1=1.0, d2=1.0)
+    seen = {}
+    march = mujoco_engine._march
+
+    def spy(eng, *args):
+        out = march(eng, *args)
+        seen["step_s"] = eng.data.timer[mujoco.mjtTimer.mjTIMER_STEP].duration
+        seen["steps"] = eng.data.timer[mujoco.mjtTimer.mjTIMER_STEP].number
+        return out
+
+    monkeypatch.setattr(mujoco_engine, "_march", spy)
+    simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
+    assert seen["steps"] > 0 and seen["step_s"] == 0.0  # steps were timed, by a clock standing still
+    assert mujoco.get_mjcb_time() is None and mujoco.get_mjcb_control() is None
+    m = mujoco.MjModel.from_xml_string(build_mjcf(robot))
+    d = mujoco.MjData(m)
+    mujoco.mj_step(m, d, nstep=200)
+    assert d.timer[mujoco.mjtTimer.mjTIMER_STEP].duration > 0.0  # MuJoCo's own clock runs again
+
+
+def test_the_model_skips_only_stages_it_has_nothing_for():
+    """Contacts, constraints, springs and dampers are off; the model has no joint limit, damping or stiffness."""
+    import mujoco
+
+    m = mujoco.MjModel.from_xml_string(build_mjcf(Robot.two_link(d1=-1.0, d2=1.0)))
+    off = mujoco.mjtDisableBit
+    for flag in (off.mjDSBL_CONTACT, off.mjDSBL_CONSTRAINT, off.mjDSBL_SPRING, off.mjDSBL_DAMPER):
+        assert m.opt.disableflags & flag, flag
+    assert not m.jnt_limited.any() and m.neq == 0
+    assert_allclose(m.dof_damping, 0.0)
+    assert_allclose(m.jnt_stiffness, 0.0)
+    assert_allclose(m.dof_frictionloss, 0.0)

@@ -10,8 +10,9 @@ Model
   child of link ``i`` joined by a hinge at the front end of link ``i`` = back end of link ``i + 1``
   (the derivation's convention: ``p_i + L_i e_i = p_{i+1} - L_{i+1} e_{i+1}``).  Generalised
   coordinates ``(x_1, y_1, alpha_1, beta_1 .. beta_{n-1})`` with ``beta_j = alpha_{j+1} - alpha_j``.
-* Mass ``M_i`` and inertia ``J_i`` (about the link centre, z axis) are set explicitly; gravity off,
-  contacts off.  One site per pad at ``d_i`` along the link (signed, Eq. 3).
+* Mass ``M_i`` and inertia ``J_i`` (about the link centre, z axis) are set explicitly; gravity off;
+  contacts, constraints, joint springs and dampers off (:data:`_FLAGS`).  One site per pad at ``d_i``
+  along the link (signed, Eq. 3).
 * Pad force (Eqs. 3-5): every evaluation of the dynamics reads each pad site's velocity ``v`` from
   MuJoCo's body velocities and applies ``-mu v_par e_i - nu v_perp n_i`` at the site
   (``xfrc_applied``: the force, and its moment about the body's centre of mass).
@@ -27,7 +28,9 @@ Model
   :meth:`MujocoRobot.control` in the same order, so the same numbers to the bit) that MuJoCo calls
   without Python; the samples of each piece of the inputs are stepped and copied (MuJoCo's raw state)
   in C too, and the table's columns are computed for all samples at the end (:class:`_Recorder`).
-  The paper's 4-cycle x-gait (96,000 steps, 48,001 samples) takes ~2 s CPU instead of ~14 s.
+  During a run MuJoCo's profiling clock is stopped (:func:`_no_clock`) and the stages the model has
+  nothing for are off (:data:`_FLAGS`).  The paper's 4-cycle x-gait (96,000 steps, 48,001 samples)
+  takes ~1.2 s CPU instead of ~14 s.
 
 Inputs are evaluated piece by piece between their breakpoints (``Gait.segment``), as one-sided limits
 inside each piece.  The logistic reading of Eq. (17) jumps by ``3.7e-6 (B - A)`` at ``a`` and ``b``
@@ -244,6 +247,17 @@ _N_REALS = 5
 _CONTEXT_SYMBOL = "paperrepro_mujoco_context"
 _CONTEXT = None  # ctypes.c_int64 holding the address of the running robot's table (set by _march)
 _native = None  # None: not built yet; False: unavailable (no numba or no libmujoco found); else the cfunc
+_still_clock = None  # the C timer of _march (a cfunc of _no_clock), built with _native
+
+
+def _no_clock() -> float:
+    """MuJoCo's timer callback during a run: a clock that stands still (s).
+
+    MuJoCo's profiling timers (``mjData.timer``, which nothing here reads) read the monotonic clock about
+    80 times per RK4 step: 2.3 of the 10.5 us a step of the bare model costs here.  The dynamics never
+    read the clock, so the states are the same to the bit with it stopped.
+    """
+    return 0.0
 
 
 def _ptr_f64(typingctx, addr):
@@ -390,7 +404,7 @@ def _build_native():
     """
     global _native, _CONTEXT, carray, _mj_fwd_acceleration, _mj_solve_m, _mj_step, _mj_fwd_position
     global _mj_jac_subtree_com, _mj_mul_m, _ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table
-    global _sample_kernel
+    global _sample_kernel, _still_clock
     if _native is not None:
         return _native or None
     _native = False
@@ -424,6 +438,7 @@ def _build_native():
     )
     _native = cfunc(types.void(vp, vp), cache=True)(_native_control)
     _sample_kernel = njit(cache=True)(_sample_kernel)
+    _still_clock = cfunc(types.float64(), cache=True)(_no_clock)
     return _native
 
 
@@ -538,6 +553,12 @@ def _link_xml(i: int, p: dict, implicit: bool, inner: str) -> str:
     )
 
 
+_FLAGS = '<flag contact="disable" constraint="disable" spring="disable" damper="disable"/>'
+"""MuJoCo stages the model has nothing for: contacts, constraints (no limits, equalities or friction loss),
+joint springs and dampers.  Skipping them changes no number (the states are the same to the bit) and saves
+18 % of a step (6.8 instead of 8.2 us; the pad damping is the control callback's, or actuators')."""
+
+
 def build_mjcf(robot, h: float = 1e-3, formulation: str = "rk4") -> str:
     """MJCF text of the n_L-link robot (see the module notes).
 
@@ -571,7 +592,7 @@ def build_mjcf(robot, h: float = 1e-3, formulation: str = "rk4") -> str:
     span = float(np.sum(p["L"]))
     return (
         '<mujoco model="upm_robot"><compiler angle="radian" inertiafromgeom="false" autolimits="true"/>'
-        f'<option timestep="{h!r}" integrator="{integrator}" gravity="0 0 0"><flag contact="disable"/></option>'
+        f'<option timestep="{h!r}" integrator="{integrator}" gravity="0 0 0">{_FLAGS}</option>'
         '<visual><global offwidth="640" offheight="480"/></visual>'
         '<worldbody><light pos="0 0 20" dir="0 0 -1" directional="true"/>'
         f'<camera name="top" pos="0 0 {4 * span!r}" xyaxes="1 0 0 0 1 0"/>{inner}</worldbody>'
@@ -1068,9 +1089,9 @@ def _runs(schedule: list):
 def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str, t_end: float, keep) -> dict:
     """Step ``per`` RK4 steps per sample, ``n_out`` samples; MuJoCo's callbacks set only for the run.
 
-    The control callback is process-wide in MuJoCo, so it is installed here and always removed; MuJoCo's
-    warnings (its default handler writes MUJOCO_LOG.TXT into the working directory) are collected and
-    end the run with an :class:`EngineError`.  Only the samples ``keep`` (indices, ascending, from 0)
+    The control callback (and, with it, the timer of :func:`_no_clock`) is process-wide in MuJoCo, so it is
+    installed here and always removed; MuJoCo's warnings (its default handler writes MUJOCO_LOG.TXT into
+    the working directory) are collected and end the run with an :class:`EngineError`.  Only the samples ``keep`` (indices, ascending, from 0)
     are recorded; between them the steps of one piece of the inputs go to MuJoCo in one call.  Returns
     the table's columns (:meth:`_Recorder.columns`).
     """
@@ -1079,11 +1100,12 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
     row_of[keep] = np.arange(len(keep))
     rec.record(0)
     messages = []
-    previous = mj.get_mju_user_warning()
+    previous, clock = mj.get_mju_user_warning(), mj.get_mjcb_time()
     mj.set_mju_user_warning(messages.append)
     native = eng.native_callback()
     if native is not None:
         eng.use_native()
+        mj.set_mjcb_time(_still_clock.ctypes)  # MuJoCo's profiling timers: ~20 % of a step (_no_clock)
     mj.set_mjcb_control(eng.control if native is None else native)
 
     def check(k):
@@ -1124,6 +1146,7 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
         check(n_out)
     finally:
         mj.set_mjcb_control(None)
+        mj.set_mjcb_time(clock)
         mj.set_mju_user_warning(previous)
     return rec.columns(np.asarray(keep) * dt)
 
