@@ -417,5 +417,8 @@ def plot_engine_frames(
     how = f"rendered by MuJoCo ({gl})" if gl else "drawn from MuJoCo body poses"
     fig.suptitle(f"{title}\nMuJoCo run; frames {how}; grey: centre-of-mass path, squares: pads")
     fig.tight_layout()
+    # tight_layout leaves a placeholder layout engine, for which savefig draws the figure twice (a dry run
+    # first); the layout is final here, so the figure needs none: one draw, the same image
+    fig.set_layout_engine(None)
     fig.engine_backend = f"mujoco-{gl}" if gl else "matplotlib"
     return fig
