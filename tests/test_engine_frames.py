@@ -39,6 +39,7 @@ def test_matplotlib_path_draws_every_frame_and_the_trace(runs):
     fig = plot_engine_frames(one, many, ROBOT, times, "y-gait", backend="matplotlib")
     assert isinstance(fig, Figure)
     assert fig.engine_backend == "matplotlib"
+    assert fig.get_layout_engine() is None  # laid out already: savefig draws it once, not after a dry run
     assert len(fig.axes) == len(times) + 1
     frame = fig.axes[3]
     assert len(frame.lines) >= 2 + 3  # two links, joint, pads, CoM path, CoM marker

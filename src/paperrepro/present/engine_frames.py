@@ -107,40 +107,56 @@ def _fork_render(job: dict, gl: str, timeout: float) -> np.ndarray:
     after ``timeout`` s) in the driver ends only the child.
     """
     shape = (len(job["qpos"]), job["height"], job["width"], 3)
-    buf = mmap.mmap(-1, int(np.prod(shape)))
-    r, w = os.pipe()
-    pid = os.fork()
-    if pid == 0:  # the child: never returns
-        code = 1
-        try:
-            os.close(r)
-            os.dup2(w, 1)
-            os.dup2(w, 2)
-            if faulthandler.is_enabled():  # a crash's Python traceback goes into the message too
-                faulthandler.enable(file=2)
-            np.frombuffer(buf, np.uint8).reshape(shape)[:] = _render(job, gl)
-            code = 0
-        except BaseException:
-            with os.fdopen(2, "w", closefd=False) as err:
-                traceback.print_exc(file=err)
-        finally:
-            os._exit(code)
-    os.close(w)
+    with mmap.mmap(-1, int(np.prod(shape))) as buf:  # shared with the child (MAP_SHARED)
+        r, w = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: never returns
+            code = 1
+            try:
+                os.close(r)
+                os.dup2(w, 1)
+                os.dup2(w, 2)
+                if faulthandler.is_enabled():  # a crash's Python traceback goes into the message too
+                    faulthandler.enable(file=2)
+                np.frombuffer(buf, np.uint8).reshape(shape)[:] = _render(job, gl)
+                code = 0
+            except BaseException:
+                with os.fdopen(2, "w", closefd=False) as err:
+                    traceback.print_exc(file=err)
+            finally:
+                os._exit(code)
+        os.close(w)
+        _wait_child(pid, r, timeout, gl)
+        return np.frombuffer(buf, np.uint8).reshape(shape).copy()
+
+
+def _wait_child(pid: int, r: int, timeout: float, gl: str) -> None:
+    """Read the child's output from ``r`` until it closes, and reap it; kill it after ``timeout`` s.
+
+    Raises
+    ------
+    RuntimeError
+        If the child hung, failed or died of a signal; with the end of its output.
+    """
     message, deadline, hung = b"", time.monotonic() + timeout, False
-    with os.fdopen(r, "rb", buffering=0) as pipe:
-        while select.select([pipe], [], [], max(0.0, deadline - time.monotonic()))[0]:
-            chunk = pipe.read(65536)
+    poller = select.poll()
+    poller.register(r, select.POLLIN)
+    try:
+        while True:
+            if not poller.poll(max(0, int(1000 * (deadline - time.monotonic())))):
+                os.kill(pid, signal.SIGKILL)
+                hung = True
+                break
+            chunk = os.read(r, 65536)
             if not chunk:
                 break
             message = (message + chunk)[-4000:]
-        else:
-            os.kill(pid, signal.SIGKILL)
-            hung = True
+    finally:
+        os.close(r)
     code = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
     if hung or code != 0:
         how = f"timed out after {timeout:g} s" if hung else f"exit code {code}" if code > 0 else f"signal {-code}"
         raise RuntimeError(f"MuJoCo renderer ({gl}) failed ({how}): {message.decode(errors='replace').strip()[-500:]}")
-    return np.frombuffer(buf, np.uint8).reshape(shape).copy()
 
 
 def _spawn_render(job: dict, gl: str, timeout: float) -> np.ndarray:
