@@ -164,3 +164,16 @@ def test_forked_and_fresh_interpreter_renders_are_the_same_pixels():
     fresh = engine_frames._spawn_render(PROBE_JOB, gl, 120.0)
     assert forked.shape == (2, 24, 32, 3) and forked.std() > 0
     np.testing.assert_array_equal(forked, fresh)
+
+
+def test_a_child_is_forked_only_where_pyopengl_can_still_take_the_backend(monkeypatch):
+    """PyOpenGL keeps the platform it was first imported with: a loaded one allows forking for it only."""
+    import sys
+
+    monkeypatch.delitem(sys.modules, "OpenGL", raising=False)
+    assert engine_frames._can_fork("egl") and engine_frames._can_fork("osmesa")
+    monkeypatch.setitem(sys.modules, "OpenGL", object())
+    monkeypatch.setenv("PYOPENGL_PLATFORM", "egl")
+    assert engine_frames._can_fork("egl") and not engine_frames._can_fork("osmesa")
+    monkeypatch.delenv("PYOPENGL_PLATFORM")
+    assert not engine_frames._can_fork("egl")

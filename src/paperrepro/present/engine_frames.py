@@ -12,7 +12,7 @@ GL backend that works here (EGL, then OSMesa) and draws if none does.
 Rendering happens in a child process, because a broken GL driver may crash or hang the process that
 uses it: the child is forked from the figure's own process (its imports done, so it pays only the GL
 context and the frames, ~0.3 s of CPU for Fig. 11), or, where this process has PyOpenGL loaded already
-(its platform is fixed then), a fresh interpreter.  A backend that failed is not tried again in the
+for another platform (:func:`_can_fork`), a fresh interpreter.  A backend that failed is not tried again in the
 same process.
 """
 
@@ -64,7 +64,6 @@ def _render(job: dict, gl: str) -> np.ndarray:
     MuJoCo's own :class:`mujoco.Renderer` takes the GL backend fixed when ``mujoco`` was first imported
     (``MUJOCO_GL``; the warm worker imports it with none set), so the child makes the backend's context
     itself and renders with the same calls (``mjv_updateScene``, ``mjr_render``, ``mjr_readPixels``).
-    PyOpenGL fixes its platform when first imported: no process that imports it may fork a renderer.
 
     Returns
     -------
@@ -177,9 +176,20 @@ def _spawn_render(job: dict, gl: str, timeout: float) -> np.ndarray:
         return np.load(dst)
 
 
+def _can_fork(gl: str) -> bool:
+    """Whether a child forked from this process can render with ``gl``.
+
+    PyOpenGL fixes its platform (``PYOPENGL_PLATFORM``) when first imported: once loaded here (for
+    instance by ``import mujoco`` with ``MUJOCO_GL=egl`` set), a forked child can use that platform only.
+    """
+    if not hasattr(os, "fork"):
+        return False
+    return "OpenGL" not in sys.modules or os.environ.get("PYOPENGL_PLATFORM", "").strip().lower() == gl
+
+
 def _run_child(job: dict, gl: str, timeout: float = 300.0) -> np.ndarray:
     """Render a job with backend ``gl`` in a child process: forked if this process can, else a fresh one."""
-    if hasattr(os, "fork") and "OpenGL" not in sys.modules:
+    if _can_fork(gl):
         return _fork_render(job, gl, timeout)
     return _spawn_render(job, gl, timeout)
 
