@@ -202,3 +202,22 @@ def test_other_tables_go_through_pandas(tmp_path, df):
     assert _numeric_csv(df) is None
     write_csv(df, tmp_path / "t.csv")
     assert (tmp_path / "t.csv").read_text() == df.to_csv(index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
+
+
+def test_save_figure_draws_a_laid_out_figure_once(tmp_path):
+    """tight_layout leaves a placeholder layout engine, which made savefig draw twice (a dry run first)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from paperrepro.io import save_figure
+
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [1, 0])
+    fig.tight_layout()
+    draws = []
+    fig.canvas.mpl_connect("draw_event", lambda event: draws.append(event))
+    save_figure(fig, tmp_path / "f.png")
+    assert len(draws) == 1
+    assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

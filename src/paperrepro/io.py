@@ -236,7 +236,10 @@ def read_simulation(path: str | Path, duration: float | None = None, dt: float |
 def save_figure(fig, path: str | Path, dpi: int = 110) -> None:
     """Save a matplotlib figure atomically as PNG (no timestamp metadata) and close it."""
     import matplotlib.pyplot as plt
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
+    if isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine):
+        fig.set_layout_engine(None)  # laid out already (tight_layout): savefig draws once, not after a dry run
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None})
     plt.close(fig)

@@ -385,6 +385,13 @@ def _preload() -> None:
             importlib.import_module(info.name)
         except Exception as exc:
             print(f"warm worker: not preloaded {info.name}: {exc!r}", flush=True)
+    try:  # numba's CPU target registries: ~0.3 s at the first numba use of every job otherwise
+        from numba.core.registry import cpu_target
+
+        cpu_target.target_context.refresh()
+        cpu_target.typing_context.refresh()
+    except Exception as exc:
+        print(f"warm worker: numba target not prepared: {exc!r}", flush=True)
 
 
 def _run_job(request: dict, fds: list[int]) -> None:
