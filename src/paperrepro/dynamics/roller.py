@@ -77,6 +77,14 @@ class ExactRoller:
         """Kinetic energy (J)."""
         return np.asarray(self._kin(xi, phi, dphi, params), dtype=float)
 
+    def bound_rates(self, params):
+        """``(xi(s, phi, dphi), s_dot(s, phi, dphi, ddphi))`` with ``params`` bound: the integrator's hot loop.
+
+        The same numbers as :meth:`rates`, without looking the parameters up at every call.
+        """
+        xi, ds = self._xi, self._ds
+        return (lambda s, p, dp: xi(s, p, dp, params)), (lambda s, p, dp, ddp: ds(s, p, dp, ddp, params))
+
 
 class GeneratedRoller(ExactRoller):
     """:class:`ExactRoller` on the generated model's roller kernels (no sympy).
@@ -97,6 +105,13 @@ class GeneratedRoller(ExactRoller):
         self._vperp = lambda v, phi, dphi, params: vperp(v, phi, dphi, consts(params)["roller_vperp"])
         self._kin = lambda v, phi, dphi, params: kin(v, phi, dphi, consts(params)["roller_kinetic"])
         self.N = self.xi_p = self.C = self.c = None  # symbolic: on the derivation's RollerConstraint
+        self._consts, self._kernels = consts, (xi, ds)
+
+    def bound_rates(self, params):
+        """:meth:`ExactRoller.bound_rates` with the kernels' constants for ``params`` computed once."""
+        (xi, ds), k = self._kernels, self._consts(params)
+        kx, kd = k["roller_xi"], k["roller_ds"]
+        return (lambda s, p, dp: xi(s, p, dp, kx)), (lambda s, p, dp, ddp: ds(s, p, dp, ddp, kd))
 
 
 def exact_roller(der) -> ExactRoller:
@@ -182,6 +197,88 @@ def simulate_exact(
             "dissipated": 0.0,
             "work": np.nan,
             "side_velocity": side,
+        }
+    )
+
+
+def _march_ends(rates, gait: Gait, integrator: Integrator, t_out: np.ndarray, name: str) -> np.ndarray:
+    """:func:`simulate_exact`'s integration, segment by segment: the states at ``t_out`` (0 and the end), shape (2, 4)."""
+    from scipy.integrate import solve_ivp
+
+    xi_of, ds_of = rates
+    duration, breaks = float(gait.duration), gait.breaks
+    y, ends = np.zeros(4), {}
+    for i, (t0, t1) in enumerate(zip(breaks[:-1], breaks[1:])):
+        at = gait.segment(t0, t1).at
+
+        def fun(t, y, at=at):
+            p, dp, ddp = at(t)
+            s = y[3]
+            xi = xi_of(s, p, dp)
+            c, sn = np.cos(y[2]), np.sin(y[2])  # as simulate_exact: numpy's cos, sin
+            return [c * xi[0] - sn * xi[1], sn * xi[0] + c * xi[1], xi[2], ds_of(s, p, dp, ddp)]
+
+        first, last = i == 0, i == len(breaks) - 2  # only their interpolants are sampled
+        kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=first or last)
+        sol = solve_ivp(fun, (t0, t1), y, **kw)
+        if sol.status != 0:
+            reached = float(sol.t[-1]) if sol.t.size else t0
+            raise failure(name, reached, duration, f"integration step failed: {sol.message}")
+        if not np.all(np.isfinite(sol.y)):
+            raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
+        if first:
+            ends[0] = sol.sol(t_out[:1]).T[0]
+        if last:
+            ends[1] = sol.sol(t_out[1:]).T[0]
+        y = sol.y[:, -1]
+    return np.array([ends[0], ends[1]])
+
+
+def exact_ends(
+    model: ExactRoller,
+    gait: Gait,
+    robot: Robot,
+    name: str = "roller_exact",
+    dt: float = 0.01,
+    integrator: Integrator = EXACT,
+) -> pd.DataFrame:
+    """The first and last rows of :func:`simulate_exact` (``t = 0`` and ``t = duration``), without the samples between.
+
+    The same integration, segment by segment between the gait's breakpoints,
+    from the same states, so the same numbers (tested): the right-hand side
+    evaluates only the segment's active step (:meth:`paperrepro.dynamics.gaits.Gait.segment`;
+    the inactive steps add whole multiples of the step heights, the same sum), binds the
+    model's constants once (:meth:`ExactRoller.bound_rates`), and the integrator's
+    interpolant is built only on the first and the last segment.  For callers that need
+    the end position and speed only (net motion, rest, sensitivity).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Two rows, columns ``t, x, y, theta, phi, dx, dy, dtheta, dphi`` (m, rad, s).
+
+    Raises
+    ------
+    SimulationError
+        As :func:`simulate_exact`.
+    """
+    params = robot.values()
+    t_out = time_grid(float(gait.duration), dt)[[0, -1]]  # the grid's ends, as simulate_exact samples them
+    out = _march_ends(model.bound_rates(params), gait, integrator, t_out, name)
+    phi, dphi, _ = gait(t_out)
+    xi = np.array([model._xi(s, p, dp, params) for s, p, dp in zip(out[:, 3], phi, dphi)])
+    th = out[:, 2]
+    return pd.DataFrame(
+        {
+            "t": t_out,
+            "x": out[:, 0],
+            "y": out[:, 1],
+            "theta": th,
+            "phi": phi,
+            "dx": np.cos(th) * xi[:, 0] - np.sin(th) * xi[:, 1],
+            "dy": np.sin(th) * xi[:, 0] + np.cos(th) * xi[:, 1],
+            "dtheta": xi[:, 2],
+            "dphi": dphi,
         }
     )
 

@@ -7,7 +7,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from paperrepro.dynamics.roller import EXACT, agreement_time, exact_roller, simulate_exact, trajectory_distance
+from paperrepro.dynamics.roller import (
+    EXACT,
+    agreement_time,
+    exact_ends,
+    exact_roller,
+    simulate_exact,
+    trajectory_distance,
+)
 
 
 def convergence_study(
@@ -127,8 +134,8 @@ def _variants(der, cfg: dict, g: str, gait, perturbed, robot, baseline: dict) ->
     def penalty(gt, integrator=STIFF):
         return simulate_specialised(der, gt, pen, dt=dt, integrator=integrator, name=f"roller_{g}")
 
-    def wheels(gt, **kw):
-        return simulate_exact(exact, gt, free, dt=dt, name=f"roller_exact_{g}", **kw)
+    def wheels(gt, **kw):  # only the end row is read (_end_rows): the same integration, not sampled
+        return exact_ends(exact, gt, free, dt=dt, name=f"roller_exact_{g}", **kw)
 
     def reuse(name, run):
         return baseline[name] if name in baseline else run()

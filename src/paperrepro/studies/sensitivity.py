@@ -84,7 +84,7 @@ def _gait_quantities(der, cfg: dict) -> dict:
 
 
 def _roller_quantities(der, cfg: dict) -> dict:
-    from paperrepro.dynamics.roller import exact_roller, simulate_exact
+    from paperrepro.dynamics.roller import exact_ends, exact_roller
     from paperrepro.dynamics.simulation import STIFF, simulate_specialised
     from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
@@ -98,9 +98,8 @@ def _roller_quantities(der, cfg: dict) -> dict:
         p = net_motion(
             simulate_specialised(der, gait, robot, name=f"sensitivity_roller_{gname}", dt=cfg["dt"], integrator=STIFF)
         )
-        e = net_motion(
-            simulate_exact(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"])
-        )
+        # net motion needs the ends only: the same integration as simulate_exact, not sampled in between
+        e = net_motion(exact_ends(exact, gait, robot.replace(mu=0.0), name=f"sensitivity_exact_{gname}", dt=cfg["dt"]))
         out |= _roller_from(gname, p, e)
     return out
 
