@@ -153,3 +153,40 @@ def test_prop1_three_links_symbolic_matches_numeric(der3, model3, paper_cfg):
     valid = check[check.symbolic_valid]
     assert set(valid.reversed) == {"phi1+phi2"}
     assert set(valid.choice) == {"(+1, -1, -1)"}
+
+
+def test_pad_conditions_by_xreplace_are_those_by_subs(der3):
+    """The x and theta rows on the symmetric shape: xreplace (used) gives exactly what subs gives."""
+    sub = identical_substitution(der3, "general")
+    (p1, p2), (dp1, dp2), (ddp1, ddp2) = der3.phi, der3.dphi, der3.ddphi
+    ph, dph, ddph = sp.symbols("phi dphi ddphi", real=True)
+    shape = {p1: ph, p2: ph, dp1: dph, dp2: dph, ddp1: ddph, ddp2: ddph, der3.xi[0]: 0, der3.xi[2]: 0}
+    for row in (0, 2):
+        by_subs = der3.accel[row].subs(sub).subs(shape, simultaneous=True)
+        assert der3.accel[row].xreplace(sub).xreplace(shape) == by_subs
+
+
+def test_study_on_the_generated_model_agrees_with_the_compiled_one(der3, paper_cfg, tmp_path):
+    """study_from_files with the generated model: the same tables, residuals equal to 1e-10 of the motion scale."""
+    from paperrepro.model.codegen import model_source
+    from paperrepro.model.derivation import save_derivation
+    from paperrepro.model.numeric import load_model
+    from paperrepro.studies.three_link import study_from_files
+
+    p = dict(paper_cfg, fig3_duration=6.0)
+    save_derivation(der3, tmp_path / "upm_n3.pkl")
+    (tmp_path / "upm_n3_model.py").write_text(model_source(der3))
+    symmetry_table(der3).to_csv(tmp_path / "symmetry.csv", index=False)
+    generated = load_model(tmp_path / "upm_n3_model.py").model
+    sim = simulate(generated, three_link_y_gait(p), three_link_robot(p), dt=0.05)
+    sim.to_csv(tmp_path / "sim.csv", index=False)
+    args = (tmp_path / "upm_n3.pkl", tmp_path / "symmetry.csv", tmp_path / "sim.csv", p)
+    old, new = study_from_files(*args), study_from_files(*args, model_path=tmp_path / "upm_n3_model.py")
+    for key in ("pads", "summary"):
+        assert old[key].astype(str).equals(new[key].astype(str)), key
+    a, b = old["symmetry"], new["symmetry"]
+    assert a.drop(columns=[c for c in a if c.startswith("residual") or c == "scale"]).equals(
+        b.drop(columns=[c for c in b if c.startswith("residual") or c == "scale"])
+    )
+    for col in ("residual_x", "residual_y", "residual_theta", "scale"):
+        assert_allclose(b[col], a[col], rtol=0, atol=1e-10 * a.scale.min())

@@ -104,7 +104,8 @@ def y_gait_pad_conditions(der: UPMDerivation) -> dict:
     link_syms = sorted({v for k, v in sub.items() if k not in der.params["d"]}, key=str)
     equations, terms = [], {}
     for row, eq in ((0, "x"), (2, "theta")):
-        expr = der.accel[row].subs(sub).subs(shape, simultaneous=True)
+        # every key is a symbol: xreplace gives what subs(sub).subs(shape, simultaneous=True) gives, ~30x faster
+        expr = der.accel[row].xreplace(sub).xreplace(shape)
         # Group by the independent velocity monomials xi_y, dphi, ddphi, dphi^2.
         for name, var in (("xi_y", xi_y), ("dphi", dph), ("ddphi", ddph), ("dphi^2", dph**2)):
             coef = _coefficient(expr, var, (xi_y, dph, ddph))
@@ -122,12 +123,12 @@ def y_gait_pad_conditions(der: UPMDerivation) -> dict:
 
 def _coefficient(expr: sp.Expr, var: sp.Expr, allvars) -> sp.Expr:
     """Coefficient of monomial ``var`` in ``expr``, which is a polynomial of degree <= 2 in ``allvars``."""
-    zero = {v: 0 for v in allvars}
+    zero = {v: sp.Integer(0) for v in allvars}  # symbols only: xreplace gives what subs gives, without its matching
     if var.is_Pow:
         base = var.base
-        return sp.diff(expr, base, 2).subs(zero) / 2
-    others = {v: 0 for v in allvars if v != var}
-    return sp.diff(expr.subs(others), var).subs(zero)
+        return sp.diff(expr, base, 2).xreplace(zero) / 2
+    others = {v: sp.Integer(0) for v in allvars if v != var}
+    return sp.diff(expr.xreplace(others), var).xreplace(zero)
 
 
 def three_link_y_gait(p: dict) -> list[gaits.Gait]:
@@ -324,13 +325,27 @@ def summary(sim: pd.DataFrame, check: pd.DataFrame, pads: pd.DataFrame) -> pd.Da
     return pd.DataFrame(rows, columns=["quantity", "value", "expected", "holds", "note"])
 
 
-def study_from_files(derivation_path, symmetry_path, sim_path, p: dict) -> dict[str, pd.DataFrame]:
-    """Rule study_three_link: symmetry check, pad conditions and summary from rule inputs."""
+def study_from_files(derivation_path, symmetry_path, sim_path, p: dict, model_path=None) -> dict[str, pd.DataFrame]:
+    """Rule study_three_link: symmetry check, pad conditions and summary from rule inputs.
+
+    Parameters
+    ----------
+    derivation_path, symmetry_path, sim_path : path-like
+        ``upm_n3.pkl`` (the pad conditions are solved on it), ``symmetry_table_n3.csv``
+        and the ``three_link_y_gait`` simulation.
+    p : dict
+        The rule's configuration values.
+    model_path : path-like, optional
+        The generated three-link model (``upm_n3_model.py``, the one the ``three_link_y_gait``
+        experiment runs on): the Prop. 1 pairs are simulated on it instead of on the
+        derivation compiled here with sympy (about 1 s of lambdify; the same equations, so
+        the residuals agree to rounding and the integrator's tolerance).
+    """
     from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model
+    from paperrepro.model.numeric import compile_model, load_model
 
     der = load_derivation(str(derivation_path))
-    model = compile_model(der)
+    model = load_model(model_path).model if model_path is not None else compile_model(der)
     check = symmetry_check(pd.read_csv(symmetry_path), prop1_numeric(model, p, integrator_from(p)))
     pads = pad_table(der)
     return {"symmetry": check, "pads": pads, "summary": summary(pd.read_csv(sim_path), check, pads)}
