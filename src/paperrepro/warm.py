@@ -73,6 +73,7 @@ PRELOAD = (
     "scipy.optimize",
     "scipy.linalg",
     "sympy",
+    "sympy.physics.units",  # sympy.solve imports it (through simplify) on first use
     "yaml",
     "jsonschema",
     "jinja2",

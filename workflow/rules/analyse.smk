@@ -142,6 +142,7 @@ rule study_sensitivity:
 rule study_three_link:
     input:
         derivation=result(SYMBOLIC, "upm_n3.pkl"),
+        model=result(SYMBOLIC, "upm_n3_model.py"),
         symmetry=result(SYMBOLIC, "symmetry_table_n3.csv"),
         sim=result("simulate", "three_link_y_gait.csv"),
     output:

@@ -9,7 +9,11 @@ from paperrepro.studies.three_link import study_from_files
 
 with logged(snakemake.log[0]):
     tables = study_from_files(
-        snakemake.input.derivation, snakemake.input.symmetry, snakemake.input.sim, dict(snakemake.params.values)
+        snakemake.input.derivation,
+        snakemake.input.symmetry,
+        snakemake.input.sim,
+        dict(snakemake.params.values),
+        model_path=snakemake.input.model,
     )
     for key, df in tables.items():
         write_csv(df, snakemake.output[key])
