@@ -81,6 +81,7 @@ __all__ = [
     "x_net_motion",
     "y_net_motion",
     "warm_up",
+    "x_final_state",
 ]
 
 ACTIVE_STEP = 0.8  # active-section step of the x-gait kernel, in units of the transition time tau (1/s: logistic)
@@ -406,3 +407,189 @@ def warm_up() -> None:
         c,
         np.empty((3, 1)),
     )
+
+
+# --- One parameter set, full final state and dissipated energy (the gait optimiser) ---------------------------
+
+N_STATE_ROWS = 22  # per stage: D (3x3 row-major), F (3), and the 10 coefficients of the dissipation rate
+_TABLEAU: list = []  # (A, b, c), read once per process (tableau() runs scipy's coefficient file)
+
+
+def _cached_tableau():
+    if not _TABLEAU:
+        _TABLEAU.extend(tableau())
+    return _TABLEAU
+
+
+def _x_energy_rates(y, coef, out):
+    """Eq. 16 in the body frame plus the dissipation rate: ``(g_dot, xi_dot, E_dot)`` from ``coef`` (22).
+
+    ``xi_dot = D xi + F + omega (xi_y, -xi_x, 0)``, ``g_dot = R(theta) xi`` and
+    ``E_dot = 2 P = c + l . xi + Q_xx u^2 + Q_yy v^2 + Q_ww w^2 + Q_xy u v + Q_xw u w + Q_yw v w``
+    with ``xi = (u, v, w)`` and ``coef = (D, F, c, l, Q_xx, Q_yy, Q_ww, Q_xy, Q_xw, Q_yw)``.
+    """
+    c = math.cos(y[2])
+    s = math.sin(y[2])
+    u, v, w = y[3], y[4], y[5]
+    out[0] = c * u - s * v
+    out[1] = s * u + c * v
+    out[2] = w
+    out[3] = coef[0] * u + coef[1] * v + coef[2] * w + coef[9] + w * v
+    out[4] = coef[3] * u + coef[4] * v + coef[5] * w + coef[10] - w * u
+    out[5] = coef[6] * u + coef[7] * v + coef[8] * w + coef[11]
+    out[6] = (
+        coef[12]
+        + coef[13] * u
+        + coef[14] * v
+        + coef[15] * w
+        + coef[16] * u * u
+        + coef[17] * v * v
+        + coef[18] * w * w
+        + coef[19] * u * v
+        + coef[20] * u * w
+        + coef[21] * v * w
+    )
+
+
+def _x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out):
+    """Final ``(x, y, theta, xi_x, xi_y, omega, E_d)`` of one parameter set from rest (fixed-step DOP853 tableau).
+
+    ``tab`` (n_active_sections, n_active, n_stages, 22) stage coefficients, ``lock_tab``
+    (n_locked, 22), ``lock_steps`` (n_locked,), ``out`` (7,).
+    """
+    ns = A.shape[0]
+    y = np.zeros(7)
+    yi = np.empty(7)
+    k = np.empty((ns, 7))
+    for sec in range(locked.shape[0]):
+        j = index[sec]
+        n = lock_steps[j] if locked[sec] else n_active
+        h = lengths[sec] / n
+        for step in range(n):
+            for i in range(ns):
+                for m in range(7):
+                    acc = y[m]
+                    for q in range(i):
+                        acc += h * A[i, q] * k[q, m]
+                    yi[m] = acc
+                if locked[sec]:
+                    _x_energy_rates(yi, lock_tab[j], k[i])
+                else:
+                    _x_energy_rates(yi, tab[j, step, i], k[i])
+            for m in range(7):
+                acc = 0.0
+                for q in range(ns):
+                    acc += b[q] * k[q, m]
+                y[m] += h * acc
+    out[:] = y
+
+
+def _energy_kernel():
+    """The numba-compiled :func:`_x_energy_kernel` (``cache=True``), compiled or loaded on first use."""
+    if "energy" not in _COMPILED:
+        from numba import njit
+
+        g = globals()
+        g["_x_energy_rates"] = njit(cache=True)(g["_x_energy_rates"])  # the callee first: resolved as a global
+        _COMPILED["energy"] = njit(cache=True)(_x_energy_kernel)
+    return _COMPILED["energy"]
+
+
+_LAYOUTS: dict = {}  # gait -> its sections and layout, and (gait, n_active) -> stage inputs: a few recent ones
+
+
+def _remember(key, make):
+    if key not in _LAYOUTS:
+        if len(_LAYOUTS) > 16:
+            _LAYOUTS.clear()
+        _LAYOUTS[key] = make()
+    return _LAYOUTS[key]
+
+
+def _gait_layout(gait):
+    """Sections of ``gait``, their :func:`_layout`, the locked values of ``phi`` and ``(length, tau)`` per active one.
+
+    Kept for the last few gaits: an optimiser's finite-difference steps in the pads reuse the gait.
+    """
+
+    def make():
+        secs = sections(gait)
+        lock_phi = np.array([seg.offset for _, _, seg, is_locked in secs if is_locked])
+        active = [(t1 - t0, min(st.time_scale for st in seg.steps)) for t0, t1, seg, is_locked in secs if not is_locked]
+        return secs, _layout(secs), lock_phi, active
+
+    return _remember(gait, make)
+
+
+def _cached_stage_inputs(gait, secs, n_active: int, c: np.ndarray):
+    """:func:`_stage_inputs` of ``gait`` (its ``secs``), kept for the last few gaits and step counts."""
+    return _remember((gait, n_active), lambda: _stage_inputs(secs, n_active, c))
+
+
+def x_final_state(
+    rows,
+    gait,
+    active_step: float = ACTIVE_STEP,
+    min_steps: int = MIN_ACTIVE_STEPS,
+    locked_step: float = LOCKED_STEP,
+    hrho: float = STABLE_HRHO,
+) -> np.ndarray:
+    """Final state and dissipated energy of ONE parameter set after ``gait``, from rest at the origin.
+
+    The sweep kernel's method (fixed DOP853-tableau steps aligned with the gait's breakpoints, repeated
+    active sections tabulated once, ``h rho <= STABLE_HRHO``), for one point and the whole state.
+
+    Parameters
+    ----------
+    rows : callable
+        ``rows(phi, dphi, ddphi)`` -> array ``phi.shape + (22,)``: Eq. 16's body-frame coefficients
+        ``D`` (3x3 row-major, 1/s; the ``omega dphi`` cross term included) and ``F`` (3) of ``xi_dot =
+        D xi + F + omega (xi_y, -xi_x, 0)``, then the dissipation rate ``2P`` (W) as a quadratic in ``xi``:
+        ``c, l_x, l_y, l_w, Q_xx, Q_yy, Q_ww, Q_xy, Q_xw, Q_yw`` (:func:`_x_energy_rates`).
+    gait : paperrepro.dynamics.gaits.Gait
+    active_step, min_steps, locked_step : float, int, float
+        Step controls (see :func:`x_net_motion`; units of the transition time ``tau``, count, s).
+
+    Returns
+    -------
+    ndarray, shape (7,)
+        ``x, y, theta`` (m, m, rad), body velocities ``xi_x, xi_y, omega`` (m/s, m/s, rad/s), ``E_d`` (J).
+    """
+    A, b, c = _cached_tableau()
+    secs, (locked, index, lengths), lock_phi, active = _gait_layout(gait)
+    longest = max((length for length, _ in active), default=0.0)
+    n_active = max([math.ceil(length / (active_step * tau)) for length, tau in active] + [min_steps])
+    n_lock = len(lock_phi)
+    for _ in range(3):  # more steps if h rho > hrho on the stage coefficients (the omega dphi term included)
+        (phi, dphi, ddphi), act = _cached_stage_inputs(gait, secs, n_active, c)
+        zero = np.zeros(n_lock)
+        coef = np.asarray(
+            rows(
+                np.concatenate([lock_phi, phi.ravel()]),
+                np.concatenate([zero, dphi.ravel()]),
+                np.concatenate([zero, ddphi.ravel()]),
+            ),
+            dtype=float,
+        )  # (n_lock + n_stage, 22): one call for the locked sections and every stage
+        rho = np.sqrt((coef[:, :9] ** 2).sum(axis=1))  # |D|_F (1/s), a bound on the spectral radius
+        need = math.ceil(longest * rho[n_lock:].max(initial=0.0) / hrho)
+        if need <= n_active:
+            break
+        n_active = need
+    tab = coef[n_lock:].reshape(phi.shape + (N_STATE_ROWS,)) if phi.size else np.zeros((1, 1, len(c), N_STATE_ROWS))
+    lock_len = lengths[locked]
+    lock_steps = np.maximum(np.ceil(lock_len / locked_step), np.ceil(lock_len * rho[:n_lock] / hrho))
+    out = np.empty(7)
+    _energy_kernel()(
+        locked,
+        np.where(locked, index, act),
+        lengths,
+        n_active,
+        np.ascontiguousarray(tab),
+        np.ascontiguousarray(coef[:n_lock]),
+        np.ascontiguousarray(lock_steps.astype(np.int64)),
+        A,
+        b,
+        out,
+    )
+    return out

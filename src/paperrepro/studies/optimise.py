@@ -81,6 +81,8 @@ TOL_THETA = 1e-3
 TOL_REST = 1e-3
 EDGE = 10.0
 OBJECTIVES = ("time", "energy")
+# step controls of the optimiser's kernel (:func:`paperrepro.dynamics.kernels.x_final_state`)
+KERNEL_STEPS = {"active_step": 0.6, "min_steps": 32, "locked_step": 1.0, "hrho": 0.5}
 
 
 @dataclass(frozen=True)
@@ -167,6 +169,141 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
     }
 
 
+# Body velocities xi = (xi_x, xi_y, omega) at which the right-hand side is probed (:func:`body_rows`): rest, the
+# unit vectors, their negatives and the pairwise sums fix an affine acceleration (the first four) and a quadratic
+# dissipation rate (the first ten) exactly; the last probe checks both.
+_PROBES = np.array(
+    [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1], [1, 1, 0], [1, 0, 1], [0, 1, 1]]
+    + [[0.3, -0.7, 0.45]],
+    dtype=float,
+)
+
+
+def _monomials(xi, degree: int) -> list:
+    """``1, u, v, w`` (degree 1) and ``u^2, v^2, w^2, u v, u w, v w`` (degree 2) of ``xi = (u, v, w)``."""
+    u, v, w = xi
+    return [1.0, u, v, w] + ([u * u, v * v, w * w, u * v, u * w, v * w] if degree == 2 else [])
+
+
+_AFFINE = np.linalg.inv([_monomials(p, 1) for p in _PROBES[:4]])  # probe values -> (F, dA/du, dA/dv, dA/dw)
+_QUADRATIC = np.linalg.inv([_monomials(p, 2) for p in _PROBES[:10]])  # probe values -> the 10 coefficients
+_STRUCTURE_TOL = 1e-9  # relative: the check probe's reconstruction error (rounding is ~1e-15)
+_TWINS: dict = {}
+
+
+def _numpy_twin(f):
+    """``f`` (scalar code on floats through :mod:`math`) with numpy's ufuncs in place of math's: same code, arrays.
+
+    The right-hand side is generated as scalar code (fastest per call for LSODA); re-binding its globals
+    evaluates the very same expressions over many ``phi`` at once.
+    """
+    import math
+    import types
+
+    hit = _TWINS.get(id(f))
+    if hit is None or hit[0] is not f:
+        g = dict(f.__globals__)
+        for name in f.__code__.co_names:
+            v = g.get(name)
+            if v is math:
+                g[name] = np
+            elif callable(v) and v is getattr(math, name, None):
+                g[name] = getattr(np, name)  # AttributeError: a math function numpy lacks
+        hit = _TWINS[id(f)] = (f, types.FunctionType(f.__code__, g, f.__name__, f.__defaults__, f.__closure__))
+    return hit[1]
+
+
+def _scalar_rhs(model, params):
+    """The model's generated right-hand side ``f(state, phi, dphi, ddphi, last)`` and its last argument for ``params``."""
+    if hasattr(model, "constants"):  # GeneratedModel: the parameter-only constants of params
+        return model._f_rhs, model.constants(params)["rhs"]
+    return model._rhs, params  # CompiledModel
+
+
+def body_rows(model: CompiledModel, robot: Robot):
+    """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state`, from the model's rhs.
+
+    Eq. 16 in body velocities ``xi = (xi_x, xi_y, omega)``: the acceleration ``a = R(theta)^T (x_ddot,
+    y_ddot), theta_ddot`` is affine in ``xi`` at given ``(phi, dphi, ddphi)``, ``a = D xi + F`` (friction is
+    viscous, the ``omega dphi`` cross term is linear in ``omega``), and the dissipation rate ``2P`` is a
+    quadratic form in the pad velocities, so quadratic in ``xi``.  Both are read off the model's own
+    right-hand side at ``theta = 0`` and the body velocities :data:`_PROBES` (exact up to rounding), and
+    checked at one more ``xi``: a model without this structure raises instead of being integrated wrongly.
+
+    Raises
+    ------
+    ValueError
+        If the check probe disagrees with the affine/quadratic reconstruction (relative 1e-9).
+    """
+    f, last = _scalar_rhs(model, robot.values())
+    f = _numpy_twin(f)
+    n_probe = len(_PROBES)
+    zero = np.zeros((n_probe, 1))
+    state = [zero, zero, zero, *(_PROBES[:, j : j + 1] for j in range(3)), zero, zero]
+
+    def rows(phi, dphi, ddphi):
+        shape = np.shape(phi)
+        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
+        n = p.shape[1]
+        out = f(state, [p], [dp], [ddp], last)
+        acc = np.empty((n_probe, 3, n))  # body-frame accelerations at theta = 0 (R = 1)
+        for i in range(3):
+            acc[:, i] = out[3 + i]
+        diss = np.empty((n_probe, n))
+        diss[:] = out[6]
+        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, n)  # F, then column j of D
+        quad = _QUADRATIC @ diss[:10]
+        _check_structure(lin, quad, acc[-1], diss[-1])
+        res = np.empty((n, 22))
+        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(n, 9)  # D[i, j] = d a_i / d xi_j, row-major
+        res[:, 9:12] = lin[0].T
+        res[:, 12:] = quad.T
+        return res.reshape(shape + (22,))
+
+    return rows
+
+
+def _check_structure(lin: np.ndarray, quad: np.ndarray, acc: np.ndarray, diss: np.ndarray) -> None:
+    """Raise unless ``lin`` (4, 3, n) and ``quad`` (10, n) reproduce ``acc`` (3, n) and ``diss`` (n) at the check probe."""
+    xi = _PROBES[-1]
+    err_a = np.abs(np.tensordot(_monomials(xi, 1), lin, 1) - acc).max(axis=0) / (1.0 + np.abs(lin).max(axis=(0, 1)))
+    err_e = np.abs(np.array(_monomials(xi, 2)) @ quad - diss) / (1.0 + np.abs(quad).max(axis=0))
+    if max(err_a.max(initial=0.0), err_e.max(initial=0.0)) > _STRUCTURE_TOL:
+        raise ValueError(
+            "the model's right-hand side is not affine in the body velocities (acceleration) and quadratic "
+            "(dissipation rate); the fixed-step kernel does not apply"
+        )
+
+
+def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
+    """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.kernels.x_final_state`).
+
+    Same quantities from the same model; the kernel's fixed order-8 steps are aligned with the gait's
+    breakpoints (error about 1e-10 against LSODA at rtol 1e-12, see ``tests/test_optimise.py``) and the
+    result varies smoothly with the design between changes of the step counts.
+    """
+    from paperrepro.dynamics.kernels import x_final_state
+
+    s = x_final_state(body_rows(model, design_robot(x, cfg)), design_gait(x, cfg["sigmoid"]), **KERNEL_STEPS)
+    speed = float(np.sqrt(s[3] ** 2 + s[4] ** 2 + (cfg["half_length"] * s[5]) ** 2))  # |R xi| = |xi|
+    return {
+        "x": float(s[0]),
+        "y": float(s[1]),
+        "theta": float(s[2]),
+        "duration": x.duration,
+        "dissipated": float(s[6]),
+        "end_speed": speed,
+        "per_time": float(s[0]) / x.duration,
+        "per_energy": float(s[0]) / float(s[6]),
+    }
+
+
+def _have_numba() -> bool:
+    from paperrepro.dynamics.kernels import HAVE_NUMBA
+
+    return HAVE_NUMBA
+
+
 def meets_constraints(x: Design, e: dict) -> bool:
     """The constraints of the module docstring at tolerance (not the optimiser's 99 % margin)."""
     return bool(
@@ -198,7 +335,12 @@ def _on_edge(x: Design, slack: float = 1e-6) -> Design:
 
 
 def optimise_x_gait(
-    model: CompiledModel, cfg: dict, objective: str = "time", maxiter: int = 40, start: Design | None = None
+    model: CompiledModel,
+    cfg: dict,
+    objective: str = "time",
+    maxiter: int = 40,
+    start: Design | None = None,
+    method: str = "auto",
 ) -> dict:
     """Optimise the x-gait family for ``objective`` ("time" or "energy") under the constraints.
 
@@ -214,10 +356,13 @@ def optimise_x_gait(
     Raises
     ------
     ValueError
-        If ``objective`` is unknown.
+        If ``objective`` or ``method`` is unknown.
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    if method not in ("auto", "kernel", "lsoda"):
+        raise ValueError(f"method must be auto, kernel or lsoda, got {method!r}")
+    fast = method == "kernel" or (method == "auto" and _have_numba())
     bounds = _bounds(cfg)
     names = list(BOUNDS)
     lo = np.array([bounds[k][0] for k in names])
@@ -234,7 +379,7 @@ def optimise_x_gait(
         key = np.asarray(z, float).tobytes()
         if key not in cache:
             d = design(z)
-            cache[key] = evaluate(model, d, cfg)
+            cache[key] = evaluate_kernel(model, d, cfg) if fast else evaluate(model, d, cfg)
             history.append(asdict(d) | cache[key])
         return cache[key]
 
