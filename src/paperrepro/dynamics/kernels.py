@@ -411,6 +411,8 @@ def warm_up() -> None:
 
 # --- One parameter set, full final state and dissipated energy (the gait optimiser) ---------------------------
 
+FINAL_ACTIVE_STEP = 0.6  # x_final_state: active-section step (units of tau)
+FINAL_HRHO = 0.5  # x_final_state: h * rho bound for accuracy, not only stability (decay per step e^{-0.5})
 N_STATE_ROWS = 22  # per stage: D (3x3 row-major), F (3), and the 10 coefficients of the dissipation rate
 _TABLEAU: list = []  # (A, b, c), read once per process (tableau() runs scipy's coefficient file)
 
@@ -529,10 +531,10 @@ def _cached_stage_inputs(gait, secs, n_active: int, c: np.ndarray):
 def x_final_state(
     rows,
     gait,
-    active_step: float = ACTIVE_STEP,
+    active_step: float = FINAL_ACTIVE_STEP,
     min_steps: int = MIN_ACTIVE_STEPS,
     locked_step: float = LOCKED_STEP,
-    hrho: float = STABLE_HRHO,
+    hrho: float = FINAL_HRHO,
 ) -> np.ndarray:
     """Final state and dissipated energy of ONE parameter set after ``gait``, from rest at the origin.
 

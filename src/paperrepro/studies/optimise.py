@@ -34,11 +34,27 @@ bounds), so the energy objective also requires the cycle to go at least as
 far as the paper's x-gait: ``x Delta <= x Delta_paper``.
 
 Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
-finite-difference gradients, started from the paper's x-gait.  Each
-evaluation integrates the cycle with LSODA (rtol 1e-8, final state only).  It
-finds a local optimum; the result is re-simulated independently with the
-reference integrator (:func:`paperrepro.dynamics.simulation.simulate`) before it is
-reported.
+finite-difference gradients, started from the paper's x-gait.  Each of the
+search's evaluations integrates one cycle (final state and dissipated energy
+only) with the compiled fixed-step order-8 kernel
+:func:`paperrepro.dynamics.kernels.x_final_state` (:func:`evaluate_kernel`;
+numba, about 3 ms against 50 ms for LSODA at rtol 1e-8, and more accurate:
+within 2e-9 of LSODA at rtol 1e-12 over the bounds, where LSODA at rtol 1e-8
+errs by up to 5e-8).  Eq. 16's body-frame coefficients at every stage of the
+kernel are read off the model's own right-hand side (:func:`body_rows`), so it
+integrates the same equations.  Without numba (or ``method="lsoda"``) each
+evaluation is LSODA at rtol 1e-8 (:func:`evaluate`).  The paper's gait and the
+optimum are always evaluated by :func:`evaluate` (LSODA) for the result table
+and the feasibility verdict.  SLSQP finds a local optimum; the result is
+re-simulated independently with the reference integrator
+(:func:`paperrepro.dynamics.simulation.simulate`) before it is reported.
+
+The search path is sensitive to the integrator's last digits: the 1e-4
+difference steps turn an evaluation error of 1e-8 into a gradient error of
+1e-4 (1 in the y constraint's gradient at the paper's gait), so LSODA's and
+the kernel's searches take different paths to the same optimum (per unit
+time: 7e-5 apart, per unit energy: 2e-6, the same spread as LSODA's own under
+a change of BLAS threads).
 """
 
 from __future__ import annotations
@@ -61,6 +77,8 @@ __all__ = [
     "design_gait",
     "design_robot",
     "evaluate",
+    "evaluate_kernel",
+    "body_rows",
     "optimise_x_gait",
     "OBJECTIVES",
     "TOL_Y",
@@ -81,7 +99,9 @@ TOL_THETA = 1e-3
 TOL_REST = 1e-3
 EDGE = 10.0
 OBJECTIVES = ("time", "energy")
-# step controls of the optimiser's kernel (:func:`paperrepro.dynamics.kernels.x_final_state`)
+# step controls of the search's kernel (:func:`paperrepro.dynamics.kernels.x_final_state`): active steps of 0.6 tau
+# (at least 32), locked steps of at most 1 s, and h rho <= 0.5 everywhere (the decay across a locked section is
+# resolved, not only stable: h rho = 3 errs by 1e-5 after a fast stroke)
 KERNEL_STEPS = {"active_step": 0.6, "min_steps": 32, "locked_step": 1.0, "hrho": 0.5}
 
 
@@ -278,9 +298,11 @@ def _check_structure(lin: np.ndarray, quad: np.ndarray, acc: np.ndarray, diss: n
 def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
     """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.kernels.x_final_state`).
 
-    Same quantities from the same model; the kernel's fixed order-8 steps are aligned with the gait's
-    breakpoints (error about 1e-10 against LSODA at rtol 1e-12, see ``tests/test_optimise.py``) and the
-    result varies smoothly with the design between changes of the step counts.
+    Same quantities from the same model (:func:`body_rows`); the kernel's fixed order-8 steps are aligned
+    with the gait's breakpoints (:data:`KERNEL_STEPS`).  Against LSODA at rtol 1e-12 over the bounds: within
+    2e-9 in ``x, y, theta`` and the end speed (1e-10 at most designs), 2e-10 relative in the dissipated energy
+    (``tests/test_optimise.py``).  Between changes of the step counts the result varies smoothly with the
+    design, which the finite-difference gradients need.
     """
     from paperrepro.dynamics.kernels import x_final_state
 
@@ -321,6 +343,26 @@ def _bounds(cfg: dict) -> dict:
     return b
 
 
+def _search_integrator(method: str):
+    """The search's evaluation: :func:`evaluate_kernel` (``kernel``, or ``auto`` with numba) or :func:`evaluate`."""
+    if method not in ("auto", "kernel", "lsoda"):
+        raise ValueError(f"method must be auto, kernel or lsoda, got {method!r}")
+    return evaluate_kernel if method == "kernel" or (method == "auto" and _have_numba()) else evaluate
+
+
+def _constraints(ev, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
+    """SLSQP's inequality constraints (module docstring) at ``margin`` of each tolerance, on scaled variables."""
+    cons = [
+        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
+        {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
+    ]
+    if objective == "energy":
+        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+    return cons
+
+
 def _on_edge(x: Design, slack: float = 1e-6) -> Design:
     """``x`` with ``active`` raised onto the edge condition ``s * active / 2 >= EDGE`` if it misses by < ``slack``.
 
@@ -344,6 +386,16 @@ def optimise_x_gait(
 ) -> dict:
     """Optimise the x-gait family for ``objective`` ("time" or "energy") under the constraints.
 
+    Parameters
+    ----------
+    model, cfg : CompiledModel or GeneratedModel, dict
+        Eq. 16 for two links; the run's configuration.
+    objective, maxiter, start : str, int, Design
+        What to minimise (module docstring), SLSQP's iteration budget, the start (default: the paper's x-gait).
+    method : {"auto", "kernel", "lsoda"}
+        The search's cycle integrations: the compiled kernel (:func:`evaluate_kernel`), LSODA at rtol 1e-8
+        (:func:`evaluate`), or ``auto``: the kernel when numba is installed.
+
     Returns
     -------
     dict
@@ -351,7 +403,7 @@ def optimise_x_gait(
         ``start`` and ``start_evaluation``, ``success``, ``message``,
         ``feasible`` (constraints met at the returned design), ``evaluations``
         (number of cycle integrations) and ``history`` (DataFrame, one row per
-        evaluation).
+        evaluation of the search, with its integrator's values).
 
     Raises
     ------
@@ -360,9 +412,7 @@ def optimise_x_gait(
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
-    if method not in ("auto", "kernel", "lsoda"):
-        raise ValueError(f"method must be auto, kernel or lsoda, got {method!r}")
-    fast = method == "kernel" or (method == "auto" and _have_numba())
+    integrate = _search_integrator(method)
     bounds = _bounds(cfg)
     names = list(BOUNDS)
     lo = np.array([bounds[k][0] for k in names])
@@ -379,22 +429,13 @@ def optimise_x_gait(
         key = np.asarray(z, float).tobytes()
         if key not in cache:
             d = design(z)
-            cache[key] = evaluate_kernel(model, d, cfg) if fast else evaluate(model, d, cfg)
+            cache[key] = integrate(model, d, cfg)
             history.append(asdict(d) | cache[key])
         return cache[key]
 
     key = "per_time" if objective == "time" else "per_energy"
-
-    margin = 0.99
     start_eval = evaluate(model, x0, cfg)
-    cons = [
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
-        {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
-    ]
-    if objective == "energy":
-        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+    cons = _constraints(ev, design, objective, start_eval)
     base = abs(start_eval[key]) or 1.0
     res = minimize(
         lambda z: ev(z)[key] / base,
@@ -404,7 +445,13 @@ def optimise_x_gait(
         constraints=cons,
         options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4},
     )
-    best = _on_edge(design(res.x)).snapped(cfg["dt"])
+    return _outcome(model, cfg, objective, res, design(res.x), (x0, start_eval), history)
+
+
+def _outcome(model, cfg: dict, objective: str, res, found: Design, start: tuple, history: list) -> dict:
+    """:func:`optimise_x_gait`'s result: SLSQP's design on the edge and snapped to ``dt``, evaluated by LSODA."""
+    x0, start_eval = start
+    best = _on_edge(found).snapped(cfg["dt"])
     out = evaluate(model, best, cfg)
     feasible = meets_constraints(best, out)
     if objective == "energy":
