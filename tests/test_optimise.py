@@ -232,3 +232,25 @@ def test_search_history_is_the_lsoda_function_to_the_integrators_tolerance(der2,
     assert_allclose(a[list(BOUNDS)].to_numpy(), b[list(BOUNDS)].to_numpy(), rtol=0, atol=0)
     assert_allclose(a[["x", "y", "theta", "end_speed"]], b[["x", "y", "theta", "end_speed"]], rtol=0, atol=1e-7)
     assert_allclose(a.dissipated, b.dissipated, rtol=1e-7)
+
+
+def test_search_falls_back_to_lsoda_without_numba(monkeypatch):
+    from paperrepro.dynamics import kernels
+    from paperrepro.studies.optimise import _search_integrator
+
+    assert _search_integrator("lsoda") is evaluate
+    assert _search_integrator("kernel") is evaluate_kernel
+    monkeypatch.setattr(kernels, "HAVE_NUMBA", False)
+    assert _search_integrator("auto") is evaluate
+    monkeypatch.setattr(kernels, "HAVE_NUMBA", True)
+    assert _search_integrator("auto") is evaluate_kernel
+
+
+def test_final_state_kernel_warm_up_leaves_a_usable_kernel():
+    """The one-step warm-up compiles (or loads) the kernel; a zero-coefficient problem then stays at rest."""
+    from paperrepro.dynamics import gaits
+    from paperrepro.dynamics.kernels import warm_up_final_state, x_final_state
+
+    warm_up_final_state()
+    out = x_final_state(lambda phi, dphi, ddphi: np.zeros(np.shape(phi) + (22,)), gaits.x_gait())
+    assert_allclose(out, np.zeros(7), rtol=0, atol=0)

@@ -82,6 +82,7 @@ __all__ = [
     "y_net_motion",
     "warm_up",
     "x_final_state",
+    "warm_up_final_state",
 ]
 
 ACTIVE_STEP = 0.8  # active-section step of the x-gait kernel, in units of the transition time tau (1/s: logistic)
@@ -595,3 +596,20 @@ def x_final_state(
         out,
     )
     return out
+
+
+def warm_up_final_state() -> None:
+    """Compile (or load from numba's cache) the :func:`x_final_state` kernel on a one-step problem."""
+    A, b, _ = _cached_tableau()
+    _energy_kernel()(
+        np.array([False]),
+        np.zeros(1, np.int64),
+        np.ones(1),
+        1,
+        np.zeros((1, 1, len(b), N_STATE_ROWS)),
+        np.zeros((0, N_STATE_ROWS)),
+        np.zeros(0, np.int64),
+        A,
+        b,
+        np.empty(7),
+    )
