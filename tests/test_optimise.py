@@ -244,6 +244,14 @@ def test_search_falls_back_to_lsoda_without_numba(monkeypatch):
     assert _search_integrator("auto") is evaluate
     monkeypatch.setattr(kernels, "HAVE_NUMBA", True)
     assert _search_integrator("auto") is evaluate_kernel
+    assert _search_integrator("auto", lambda f: None) is evaluate_kernel
+
+    def refused(f):
+        raise ValueError("not affine")
+
+    with pytest.warns(UserWarning, match="searching with LSODA"):
+        assert _search_integrator("auto", refused) is evaluate
+    assert _search_integrator("kernel", refused) is evaluate_kernel  # asked for: no trial, no fallback
 
 
 def test_final_state_kernel_warm_up_leaves_a_usable_kernel():

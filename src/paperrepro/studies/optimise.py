@@ -343,11 +343,25 @@ def _bounds(cfg: dict) -> dict:
     return b
 
 
-def _search_integrator(method: str):
-    """The search's evaluation: :func:`evaluate_kernel` (``kernel``, or ``auto`` with numba) or :func:`evaluate`."""
+def _search_integrator(method: str, trial=None):
+    """The search's evaluation: :func:`evaluate_kernel` (``kernel``, or ``auto`` with numba) or :func:`evaluate`.
+
+    With ``auto``, ``trial(evaluate_kernel)`` is run first (an evaluation of the start): a model the kernel cannot
+    take (:func:`body_rows` raises, or its code uses a function numpy lacks) falls back to LSODA with a warning.
+    """
     if method not in ("auto", "kernel", "lsoda"):
         raise ValueError(f"method must be auto, kernel or lsoda, got {method!r}")
-    return evaluate_kernel if method == "kernel" or (method == "auto" and _have_numba()) else evaluate
+    if method == "lsoda" or (method == "auto" and not _have_numba()):
+        return evaluate
+    if method == "auto" and trial is not None:
+        try:
+            trial(evaluate_kernel)
+        except (ValueError, AttributeError, TypeError) as exc:
+            import warnings
+
+            warnings.warn(f"optimiser: the compiled kernel does not apply ({exc}); searching with LSODA", stacklevel=3)
+            return evaluate
+    return evaluate_kernel
 
 
 def _constraints(ev, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
@@ -412,12 +426,12 @@ def optimise_x_gait(
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
-    integrate = _search_integrator(method)
+    x0 = start or paper_design(cfg)
+    integrate = _search_integrator(method, lambda f: f(model, x0, cfg))
     bounds = _bounds(cfg)
     names = list(BOUNDS)
     lo = np.array([bounds[k][0] for k in names])
     hi = np.array([bounds[k][1] for k in names])
-    x0 = start or paper_design(cfg)
     z0 = np.clip((np.array([getattr(x0, k) for k in names]) - lo) / (hi - lo), 0, 1)
     cache: dict[bytes, dict] = {}
     history = []
