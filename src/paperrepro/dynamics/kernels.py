@@ -540,7 +540,9 @@ def x_final_state(
     """Final state and dissipated energy of ONE parameter set after ``gait``, from rest at the origin.
 
     The sweep kernel's method (fixed DOP853-tableau steps aligned with the gait's breakpoints, repeated
-    active sections tabulated once, ``h rho <= STABLE_HRHO``), for one point and the whole state.
+    active sections tabulated once) for one point and the whole state, with the step bound ``h rho <= hrho``
+    chosen for accuracy (``rho`` the Frobenius norm of ``D`` at every stage and locked value of ``phi``):
+    ``h rho = 3`` is stable but errs by 1e-5 in ``x`` after a fast stroke (the decay across a locked section).
 
     Parameters
     ----------
@@ -552,6 +554,8 @@ def x_final_state(
     gait : paperrepro.dynamics.gaits.Gait
     active_step, min_steps, locked_step : float, int, float
         Step controls (see :func:`x_net_motion`; units of the transition time ``tau``, count, s).
+    hrho : float
+        Largest ``h rho`` in any section (default :data:`FINAL_HRHO`).
 
     Returns
     -------
@@ -563,7 +567,7 @@ def x_final_state(
     longest = max((length for length, _ in active), default=0.0)
     n_active = max([math.ceil(length / (active_step * tau)) for length, tau in active] + [min_steps])
     n_lock = len(lock_phi)
-    for _ in range(3):  # more steps if h rho > hrho on the stage coefficients (the omega dphi term included)
+    for attempt in range(3):  # more steps if h rho > hrho on the stage coefficients (the omega dphi term included)
         (phi, dphi, ddphi), act = _cached_stage_inputs(gait, secs, n_active, c)
         zero = np.zeros(n_lock)
         coef = np.asarray(
@@ -576,7 +580,7 @@ def x_final_state(
         )  # (n_lock + n_stage, 22): one call for the locked sections and every stage
         rho = np.sqrt((coef[:, :9] ** 2).sum(axis=1))  # |D|_F (1/s), a bound on the spectral radius
         need = math.ceil(longest * rho[n_lock:].max(initial=0.0) / hrho)
-        if need <= n_active:
+        if need <= n_active or attempt == 2:  # the tables stay those of n_active steps
             break
         n_active = need
     tab = coef[n_lock:].reshape(phi.shape + (N_STATE_ROWS,)) if phi.size else np.zeros((1, 1, len(c), N_STATE_ROWS))
