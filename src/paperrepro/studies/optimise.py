@@ -34,11 +34,27 @@ bounds), so the energy objective also requires the cycle to go at least as
 far as the paper's x-gait: ``x Delta <= x Delta_paper``.
 
 Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
-finite-difference gradients, started from the paper's x-gait.  Each
-evaluation integrates the cycle with LSODA (rtol 1e-8, final state only).  It
-finds a local optimum; the result is re-simulated independently with the
-reference integrator (:func:`paperrepro.dynamics.simulation.simulate`) before it is
-reported.
+finite-difference gradients, started from the paper's x-gait.  Each of the
+search's evaluations integrates one cycle (final state and dissipated energy
+only) with the compiled fixed-step order-8 kernel
+:func:`paperrepro.dynamics.kernels.x_final_state` (:func:`evaluate_kernel`;
+numba, about 3 ms against 50 ms for LSODA at rtol 1e-8, and more accurate:
+within 2e-9 of LSODA at rtol 1e-12 over the bounds, where LSODA at rtol 1e-8
+errs by up to 5e-8).  Eq. 16's body-frame coefficients at every stage of the
+kernel are read off the model's own right-hand side (:func:`body_rows`), so it
+integrates the same equations.  Without numba (or ``method="lsoda"``) each
+evaluation is LSODA at rtol 1e-8 (:func:`evaluate`).  The paper's gait and the
+optimum are always evaluated by :func:`evaluate` (LSODA) for the result table
+and the feasibility verdict.  SLSQP finds a local optimum; the result is
+re-simulated independently with the reference integrator
+(:func:`paperrepro.dynamics.simulation.simulate`) before it is reported.
+
+The search path is sensitive to the integrator's last digits: the 1e-4
+difference steps turn an evaluation error of 1e-8 into a gradient error of
+1e-4 (1 in the y constraint's gradient at the paper's gait), so LSODA's and
+the kernel's searches take different paths to the same optimum (per unit
+time: 7e-5 apart, per unit energy: 2e-6, the same spread as LSODA's own under
+a change of BLAS threads).
 """
 
 from __future__ import annotations
@@ -61,6 +77,8 @@ __all__ = [
     "design_gait",
     "design_robot",
     "evaluate",
+    "evaluate_kernel",
+    "body_rows",
     "optimise_x_gait",
     "OBJECTIVES",
     "TOL_Y",
@@ -81,6 +99,10 @@ TOL_THETA = 1e-3
 TOL_REST = 1e-3
 EDGE = 10.0
 OBJECTIVES = ("time", "energy")
+# step controls of the search's kernel (:func:`paperrepro.dynamics.kernels.x_final_state`): active steps of 0.6 tau
+# (at least 32), locked steps of at most 1 s, and h rho <= 0.5 everywhere (the decay across a locked section is
+# resolved, not only stable: h rho = 3 errs by 1e-5 after a fast stroke)
+KERNEL_STEPS = {"active_step": 0.6, "min_steps": 32, "locked_step": 1.0, "hrho": 0.5}
 
 
 @dataclass(frozen=True)
@@ -167,6 +189,143 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
     }
 
 
+# Body velocities xi = (xi_x, xi_y, omega) at which the right-hand side is probed (:func:`body_rows`): rest, the
+# unit vectors, their negatives and the pairwise sums fix an affine acceleration (the first four) and a quadratic
+# dissipation rate (the first ten) exactly; the last probe checks both.
+_PROBES = np.array(
+    [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1], [1, 1, 0], [1, 0, 1], [0, 1, 1]]
+    + [[0.3, -0.7, 0.45]],
+    dtype=float,
+)
+
+
+def _monomials(xi, degree: int) -> list:
+    """``1, u, v, w`` (degree 1) and ``u^2, v^2, w^2, u v, u w, v w`` (degree 2) of ``xi = (u, v, w)``."""
+    u, v, w = xi
+    return [1.0, u, v, w] + ([u * u, v * v, w * w, u * v, u * w, v * w] if degree == 2 else [])
+
+
+_AFFINE = np.linalg.inv([_monomials(p, 1) for p in _PROBES[:4]])  # probe values -> (F, dA/du, dA/dv, dA/dw)
+_QUADRATIC = np.linalg.inv([_monomials(p, 2) for p in _PROBES[:10]])  # probe values -> the 10 coefficients
+_STRUCTURE_TOL = 1e-9  # relative: the check probe's reconstruction error (rounding is ~1e-15)
+_TWINS: dict = {}
+
+
+def _numpy_twin(f):
+    """``f`` (scalar code on floats through :mod:`math`) with numpy's ufuncs in place of math's: same code, arrays.
+
+    The right-hand side is generated as scalar code (fastest per call for LSODA); re-binding its globals
+    evaluates the very same expressions over many ``phi`` at once.
+    """
+    import math
+    import types
+
+    hit = _TWINS.get(id(f))
+    if hit is None or hit[0] is not f:
+        g = dict(f.__globals__)
+        for name in f.__code__.co_names:
+            v = g.get(name)
+            if v is math:
+                g[name] = np
+            elif callable(v) and v is getattr(math, name, None):
+                g[name] = getattr(np, name)  # AttributeError: a math function numpy lacks
+        hit = _TWINS[id(f)] = (f, types.FunctionType(f.__code__, g, f.__name__, f.__defaults__, f.__closure__))
+    return hit[1]
+
+
+def _scalar_rhs(model, params):
+    """The model's generated right-hand side ``f(state, phi, dphi, ddphi, last)`` and its last argument for ``params``."""
+    if hasattr(model, "constants"):  # GeneratedModel: the parameter-only constants of params
+        return model._f_rhs, model.constants(params)["rhs"]
+    return model._rhs, params  # CompiledModel
+
+
+def body_rows(model: CompiledModel, robot: Robot):
+    """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state`, from the model's rhs.
+
+    Eq. 16 in body velocities ``xi = (xi_x, xi_y, omega)``: the acceleration ``a = R(theta)^T (x_ddot,
+    y_ddot), theta_ddot`` is affine in ``xi`` at given ``(phi, dphi, ddphi)``, ``a = D xi + F`` (friction is
+    viscous, the ``omega dphi`` cross term is linear in ``omega``), and the dissipation rate ``2P`` is a
+    quadratic form in the pad velocities, so quadratic in ``xi``.  Both are read off the model's own
+    right-hand side at ``theta = 0`` and the body velocities :data:`_PROBES` (exact up to rounding), and
+    checked at one more ``xi``: a model without this structure raises instead of being integrated wrongly.
+
+    Raises
+    ------
+    ValueError
+        If the check probe disagrees with the affine/quadratic reconstruction (relative 1e-9).
+    """
+    f, last = _scalar_rhs(model, robot.values())
+    f = _numpy_twin(f)
+    n_probe = len(_PROBES)
+    zero = np.zeros((n_probe, 1))
+    state = [zero, zero, zero, *(_PROBES[:, j : j + 1] for j in range(3)), zero, zero]
+
+    def rows(phi, dphi, ddphi):
+        shape = np.shape(phi)
+        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
+        n = p.shape[1]
+        out = f(state, [p], [dp], [ddp], last)
+        acc = np.empty((n_probe, 3, n))  # body-frame accelerations at theta = 0 (R = 1)
+        for i in range(3):
+            acc[:, i] = out[3 + i]
+        diss = np.empty((n_probe, n))
+        diss[:] = out[6]
+        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, n)  # F, then column j of D
+        quad = _QUADRATIC @ diss[:10]
+        _check_structure(lin, quad, acc[-1], diss[-1])
+        res = np.empty((n, 22))
+        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(n, 9)  # D[i, j] = d a_i / d xi_j, row-major
+        res[:, 9:12] = lin[0].T
+        res[:, 12:] = quad.T
+        return res.reshape(shape + (22,))
+
+    return rows
+
+
+def _check_structure(lin: np.ndarray, quad: np.ndarray, acc: np.ndarray, diss: np.ndarray) -> None:
+    """Raise unless ``lin`` (4, 3, n) and ``quad`` (10, n) reproduce ``acc`` (3, n) and ``diss`` (n) at the check probe."""
+    xi = _PROBES[-1]
+    err_a = np.abs(np.tensordot(_monomials(xi, 1), lin, 1) - acc).max(axis=0) / (1.0 + np.abs(lin).max(axis=(0, 1)))
+    err_e = np.abs(np.array(_monomials(xi, 2)) @ quad - diss) / (1.0 + np.abs(quad).max(axis=0))
+    if max(err_a.max(initial=0.0), err_e.max(initial=0.0)) > _STRUCTURE_TOL:
+        raise ValueError(
+            "the model's right-hand side is not affine in the body velocities (acceleration) and quadratic "
+            "(dissipation rate); the fixed-step kernel does not apply"
+        )
+
+
+def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
+    """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.kernels.x_final_state`).
+
+    Same quantities from the same model (:func:`body_rows`); the kernel's fixed order-8 steps are aligned
+    with the gait's breakpoints (:data:`KERNEL_STEPS`).  Against LSODA at rtol 1e-12 over the bounds: within
+    2e-9 in ``x, y, theta`` and the end speed (1e-10 at most designs), 2e-10 relative in the dissipated energy
+    (``tests/test_optimise.py``).  Between changes of the step counts the result varies smoothly with the
+    design, which the finite-difference gradients need.
+    """
+    from paperrepro.dynamics.kernels import x_final_state
+
+    s = x_final_state(body_rows(model, design_robot(x, cfg)), design_gait(x, cfg["sigmoid"]), **KERNEL_STEPS)
+    speed = float(np.sqrt(s[3] ** 2 + s[4] ** 2 + (cfg["half_length"] * s[5]) ** 2))  # |R xi| = |xi|
+    return {
+        "x": float(s[0]),
+        "y": float(s[1]),
+        "theta": float(s[2]),
+        "duration": x.duration,
+        "dissipated": float(s[6]),
+        "end_speed": speed,
+        "per_time": float(s[0]) / x.duration,
+        "per_energy": float(s[0]) / float(s[6]),
+    }
+
+
+def _have_numba() -> bool:
+    from paperrepro.dynamics.kernels import HAVE_NUMBA
+
+    return HAVE_NUMBA
+
+
 def meets_constraints(x: Design, e: dict) -> bool:
     """The constraints of the module docstring at tolerance (not the optimiser's 99 % margin)."""
     return bool(
@@ -184,6 +343,40 @@ def _bounds(cfg: dict) -> dict:
     return b
 
 
+def _search_integrator(method: str, trial=None):
+    """The search's evaluation: :func:`evaluate_kernel` (``kernel``, or ``auto`` with numba) or :func:`evaluate`.
+
+    With ``auto``, ``trial(evaluate_kernel)`` is run first (an evaluation of the start): a model the kernel cannot
+    take (:func:`body_rows` raises, or its code uses a function numpy lacks) falls back to LSODA with a warning.
+    """
+    if method not in ("auto", "kernel", "lsoda"):
+        raise ValueError(f"method must be auto, kernel or lsoda, got {method!r}")
+    if method == "lsoda" or (method == "auto" and not _have_numba()):
+        return evaluate
+    if method == "auto" and trial is not None:
+        try:
+            trial(evaluate_kernel)
+        except (ValueError, AttributeError, TypeError) as exc:
+            import warnings
+
+            warnings.warn(f"optimiser: the compiled kernel does not apply ({exc}); searching with LSODA", stacklevel=3)
+            return evaluate
+    return evaluate_kernel
+
+
+def _constraints(ev, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
+    """SLSQP's inequality constraints (module docstring) at ``margin`` of each tolerance, on scaled variables."""
+    cons = [
+        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
+        {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
+    ]
+    if objective == "energy":
+        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+    return cons
+
+
 def _on_edge(x: Design, slack: float = 1e-6) -> Design:
     """``x`` with ``active`` raised onto the edge condition ``s * active / 2 >= EDGE`` if it misses by < ``slack``.
 
@@ -198,9 +391,24 @@ def _on_edge(x: Design, slack: float = 1e-6) -> Design:
 
 
 def optimise_x_gait(
-    model: CompiledModel, cfg: dict, objective: str = "time", maxiter: int = 40, start: Design | None = None
+    model: CompiledModel,
+    cfg: dict,
+    objective: str = "time",
+    maxiter: int = 40,
+    start: Design | None = None,
+    method: str = "auto",
 ) -> dict:
     """Optimise the x-gait family for ``objective`` ("time" or "energy") under the constraints.
+
+    Parameters
+    ----------
+    model, cfg : CompiledModel or GeneratedModel, dict
+        Eq. 16 for two links; the run's configuration.
+    objective, maxiter, start : str, int, Design
+        What to minimise (module docstring), SLSQP's iteration budget, the start (default: the paper's x-gait).
+    method : {"auto", "kernel", "lsoda"}
+        The search's cycle integrations: the compiled kernel (:func:`evaluate_kernel`), LSODA at rtol 1e-8
+        (:func:`evaluate`), or ``auto``: the kernel when numba is installed.
 
     Returns
     -------
@@ -209,20 +417,21 @@ def optimise_x_gait(
         ``start`` and ``start_evaluation``, ``success``, ``message``,
         ``feasible`` (constraints met at the returned design), ``evaluations``
         (number of cycle integrations) and ``history`` (DataFrame, one row per
-        evaluation).
+        evaluation of the search, with its integrator's values).
 
     Raises
     ------
     ValueError
-        If ``objective`` is unknown.
+        If ``objective`` or ``method`` is unknown.
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    x0 = start or paper_design(cfg)
+    integrate = _search_integrator(method, lambda f: f(model, x0, cfg))
     bounds = _bounds(cfg)
     names = list(BOUNDS)
     lo = np.array([bounds[k][0] for k in names])
     hi = np.array([bounds[k][1] for k in names])
-    x0 = start or paper_design(cfg)
     z0 = np.clip((np.array([getattr(x0, k) for k in names]) - lo) / (hi - lo), 0, 1)
     cache: dict[bytes, dict] = {}
     history = []
@@ -234,22 +443,13 @@ def optimise_x_gait(
         key = np.asarray(z, float).tobytes()
         if key not in cache:
             d = design(z)
-            cache[key] = evaluate(model, d, cfg)
+            cache[key] = integrate(model, d, cfg)
             history.append(asdict(d) | cache[key])
         return cache[key]
 
     key = "per_time" if objective == "time" else "per_energy"
-
-    margin = 0.99
     start_eval = evaluate(model, x0, cfg)
-    cons = [
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
-        {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
-    ]
-    if objective == "energy":
-        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+    cons = _constraints(ev, design, objective, start_eval)
     base = abs(start_eval[key]) or 1.0
     res = minimize(
         lambda z: ev(z)[key] / base,
@@ -259,7 +459,13 @@ def optimise_x_gait(
         constraints=cons,
         options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4},
     )
-    best = _on_edge(design(res.x)).snapped(cfg["dt"])
+    return _outcome(model, cfg, objective, res, design(res.x), (x0, start_eval), history)
+
+
+def _outcome(model, cfg: dict, objective: str, res, found: Design, start: tuple, history: list) -> dict:
+    """:func:`optimise_x_gait`'s result: SLSQP's design on the edge and snapped to ``dt``, evaluated by LSODA."""
+    x0, start_eval = start
+    best = _on_edge(found).snapped(cfg["dt"])
     out = evaluate(model, best, cfg)
     feasible = meets_constraints(best, out)
     if objective == "energy":
