@@ -136,13 +136,13 @@ def test_kernel_evaluation_agrees_with_tight_lsoda(which, generated2, der2, pape
 def test_numpy_twin_is_the_scalar_rhs_on_arrays(generated2, model2, paper_cfg):
     """The re-bound right-hand side equals the scalar one point by point (1e-13 relative): the same expressions."""
     from paperrepro.model.numeric import compile_model
-    from paperrepro.studies.optimise import _numpy_twin, _scalar_rhs
+    from paperrepro.studies.optimise import _numpy_twin
 
     params = design_robot(Design(0.8, 7.0, 3.0, 6.0, 0.5, -0.9), paper_cfg).values()
     rng = np.random.default_rng(0)
     pts = rng.uniform(-1.5, 1.5, size=(8, 6))  # theta, three velocities, phi, dphi (ddphi = 2 dphi)
     for model in (compile_model(generated2), model2):
-        f, last = _scalar_rhs(model, params)
+        f, last = model.rhs_kernel(params)
         twin = _numpy_twin(f)
         state = [np.zeros(8), np.zeros(8), pts[:, 0], pts[:, 1], pts[:, 2], pts[:, 3], np.zeros(8), np.zeros(8)]
         vec = twin(state, [pts[:, 4]], [pts[:, 5]], [2 * pts[:, 5]], last)
@@ -174,11 +174,14 @@ def test_body_rows_refuse_a_rhs_that_is_not_affine_in_the_velocities(paper_cfg):
     """A drag quadratic in the velocity cannot be tabulated as D xi + F: the check probe raises."""
     from paperrepro.studies.optimise import body_rows
 
+    def quadratic(state, phi, dphi, ddphi, params):
+        u = state[3]
+        return [u, 0 * u, 0 * u, -u * abs(u) + math.sin(phi[0]), 0 * u, 0 * u, u * u, 0 * u]
+
     class Quadratic:
         @staticmethod
-        def _rhs(state, phi, dphi, ddphi, params):
-            u = state[3]
-            return [u, 0 * u, 0 * u, -u * abs(u) + math.sin(phi[0]), 0 * u, 0 * u, u * u, 0 * u]
+        def rhs_kernel(params):
+            return quadratic, params
 
     rows = body_rows(Quadratic(), design_robot(paper_design(paper_cfg), paper_cfg))
     with pytest.raises(ValueError, match="not affine"):

@@ -127,6 +127,13 @@ class CompiledModel:
         f = self._rhs
         return lambda state, phi, dphi, ddphi: f(state, phi, dphi, ddphi, params)
 
+    def rhs_kernel(self, params) -> tuple:
+        """``(f, last)``: the plain right-hand side ``f(state, phi, dphi, ddphi, last)`` and its last argument.
+
+        For code that re-binds ``f`` (e.g. to numpy arrays: the optimiser's coefficient probe).
+        """
+        return self._rhs, params
+
     def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """State derivative (8,) at one instant."""
         return np.array(self._rhs(_floats(state), phi, dphi, ddphi, params))
@@ -301,6 +308,10 @@ class GeneratedModel:
         """``f(state, phi, dphi, ddphi)`` (list of 8 floats) with the constants of ``params`` bound once."""
         f, k = self._f_rhs, self.constants(params)["rhs"]
         return lambda state, phi, dphi, ddphi: f(state, phi, dphi, ddphi, k)
+
+    def rhs_kernel(self, params) -> tuple:
+        """``(f, last)``: the generated ``rhs(state, phi, dphi, ddphi, constants)`` and the constants of ``params``."""
+        return self._f_rhs, self.constants(params)["rhs"]
 
     def rhs(self, state, phi, dphi, ddphi, params) -> np.ndarray:
         """State derivative (8,) at one instant."""

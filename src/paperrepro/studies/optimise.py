@@ -233,13 +233,6 @@ def _numpy_twin(f):
     return hit[1]
 
 
-def _scalar_rhs(model, params):
-    """The model's generated right-hand side ``f(state, phi, dphi, ddphi, last)`` and its last argument for ``params``."""
-    if hasattr(model, "constants"):  # GeneratedModel: the parameter-only constants of params
-        return model._f_rhs, model.constants(params)["rhs"]
-    return model._rhs, params  # CompiledModel
-
-
 def body_rows(model: CompiledModel, robot: Robot):
     """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state`, from the model's rhs.
 
@@ -255,7 +248,7 @@ def body_rows(model: CompiledModel, robot: Robot):
     ValueError
         If the check probe disagrees with the affine/quadratic reconstruction (relative 1e-9).
     """
-    f, last = _scalar_rhs(model, robot.values())
+    f, last = model.rhs_kernel(robot.values())
     f = _numpy_twin(f)
     n_probe = len(_PROBES)
     zero = np.zeros((n_probe, 1))
