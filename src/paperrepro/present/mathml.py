@@ -22,7 +22,10 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
+from sympy.core.traversal import bottom_up
+from sympy.functions.elementary.hyperbolic import HyperbolicFunction
 from sympy.printing.mathml import MathMLPresentationPrinter
+from sympy.simplify.trigsimp import _futrig
 
 __all__ = ["SYMBOLS", "parse", "paper_form", "mark_differences", "to_mathml", "ErratumFormula", "erratum_formula"]
 
@@ -93,38 +96,68 @@ def _from_sc(expr: sp.Expr) -> sp.Expr:
     return sp.factor_terms(sp.factor(expr)).xreplace({_S: sp.sin(PHI), _C: sp.cos(PHI)})
 
 
+@lru_cache(maxsize=4096)
+def _futrig_node(e: sp.Expr) -> sp.Expr:
+    """sympy's per-node step of ``futrig`` (the default ``trigsimp``), once per sub-expression."""
+    return _futrig(e)
+
+
+def _trigsimp(expr: sp.Expr) -> sp.Expr:
+    """``sympy.trigsimp(expr)``, the same result, with each distinct sub-expression simplified once.
+
+    ``trigsimp``'s default method is ``futrig``: its step applied bottom-up to every node, then a
+    leading rational redistributed.  The step is a function of the node alone, so it is memoised
+    across the expressions typeset (pad velocities and the kinetic energy share coefficients and
+    sub-terms).  Anything with hyperbolic functions (which ``futrig`` also rewrites) goes to ``trigsimp``.
+    """
+    expr = sp.sympify(expr)
+    if not expr.args or expr.has(HyperbolicFunction) or getattr(expr, "_eval_trigsimp", None) is not None:
+        return sp.trigsimp(expr)
+    e = bottom_up(expr, _futrig_node)
+    if e != expr and e.is_Mul and e.args[0].is_Rational:
+        e = sp.Mul(*e.as_coeff_Mul())
+    return e
+
+
 @lru_cache(maxsize=1024)
 def _trig_form(expr: sp.Expr) -> sp.Expr:
-    """``factor_terms(trigsimp(expr))``, once per expression (``trigsimp`` is half of the typesetting's CPU)."""
-    return sp.factor_terms(sp.trigsimp(expr))
+    """``factor_terms(trigsimp(expr))``, once per expression."""
+    return sp.factor_terms(_trigsimp(expr))
 
 
-def _forms(expr: sp.Expr) -> list[sp.Expr]:
-    """Equivalent forms of ``expr`` in powers of sin phi_1 and cos phi_1 (numerator and denominator reduced apart)."""
-    return list(_cached_forms(expr))
+def _forms(expr: sp.Expr, trigsimp: bool = True) -> list[sp.Expr]:
+    """Equivalent forms of ``expr`` in powers of sin phi_1 and cos phi_1 (numerator and denominator reduced apart).
+
+    With ``trigsimp``, :func:`_trig_form` of ``expr`` is a candidate too (it recombines
+    products of sines and cosines of phi_1 and theta into sums of angles, as the paper prints
+    the pad velocities of Sec. 4.1, and keeps multiple angles).
+    """
+    sc = list(_sc_forms(expr))
+    return [_trig_form(expr), *sc] if trigsimp else sc
 
 
 @lru_cache(maxsize=1024)
-def _cached_forms(expr: sp.Expr) -> tuple[sp.Expr, ...]:
-    """:func:`_forms`, once per expression: erratum rows repeat derived terms (Sec. 4.2 and 4.4.1,
-    the pad cases of Sec. 4.5.2) and pad velocities share coefficients."""
+def _sc_forms(expr: sp.Expr) -> tuple[sp.Expr, ...]:
+    """The powers-of-sin/cos forms of :func:`_forms`, once per expression: erratum rows repeat derived terms
+    (Sec. 4.2 and 4.4.1, the pad cases of Sec. 4.5.2) and pad velocities share coefficients."""
     num, den = sp.fraction(sp.together(_to_sc(expr)))
     kinds = ("homogeneous", "c", "s")
     # the three reductions often coincide (a constant denominator): each distinct one is factored once
     nums = {_from_sc(r) for r in {_reduce(num, k) for k in kinds}}
     dens = {_from_sc(r) for r in {_reduce(den, k) for k in kinds}}
-    return (_trig_form(expr), *(sp.factor_terms(n / d) for n, d in itertools.product(nums, dens)))
+    return tuple(sp.factor_terms(n / d) for n, d in itertools.product(nums, dens))
 
 
 def _closest(forms: list[sp.Expr], like: sp.Expr | None) -> sp.Expr:
-    if like is None:
-        return min(forms, key=lambda f: (sp.count_ops(f), sp.srepr(f)))
-
-    def cost(f):
-        _, marked = mark_differences(like, f)
-        return (_marked_size(marked), sp.count_ops(f), sp.srepr(f))
-
-    return min(forms, key=cost)
+    """The first form of least ``(marked size against like, count_ops, srepr)``, each key computed only for ties."""
+    forms = list(dict.fromkeys(forms))  # equal forms cost the same: the first one stands for them
+    if like is not None:
+        sizes = [_marked_size(mark_differences(like, f)[1]) for f in forms]
+        forms = [f for f, k in zip(forms, sizes) if k == min(sizes)]
+    if len(forms) > 1:
+        ops = [sp.count_ops(f) for f in forms]
+        forms = [f for f, k in zip(forms, ops) if k == min(ops)]
+    return forms[0] if len(forms) == 1 else min(forms, key=sp.srepr)
 
 
 _VELOCITIES = tuple(SYMBOLS[n] for n in ("dx", "dy", "dtheta", "dphi1"))
@@ -158,12 +191,16 @@ def paper_form(expr: sp.Expr, like: sp.Expr | None = None) -> sp.Expr:
     Returns
     -------
     sympy.Expr
-        Mathematically equal to ``expr``.
+        Mathematically equal to ``expr``; without multiple angles unless ``expr`` is a polynomial in
+        the velocities (kinetic energy, pad velocities), whose coefficients may keep trigsimp's form.
     """
     like = sp.factor_terms(like) if like is not None else None
     if any(expr.has(v) for v in _VELOCITIES):
         return _by_velocity(expr, like)
-    return _closest(_forms(expr), like)
+    # A coefficient of Eq. 16 (a ratio of polynomials in sin, cos of phi_1): only the powers-of-sin/cos
+    # forms, as the paper prints Eq. 22, Eq. 26 and A_D.  trigsimp's form keeps the multiple angles of the
+    # derivation (cos(4 phi_1) over a simplified denominator); it never was the closest and cost ~2.7 s.
+    return _closest(_forms(expr, trigsimp=False), like)
 
 
 # ----------------------------------------------------------------------------------------
