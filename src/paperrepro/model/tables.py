@@ -135,16 +135,20 @@ def reduced_terms_table(ders: list[UPMDerivation]):
     import pandas as pd
 
     out = []
+    text: dict = {}  # str of each distinct expression once (a term often repeats across pad cases)
     for der in ders:
         for pads in pad_cases(der.n_links):
             for row in coefficient_table(der, pads):
+                expr = row["expr"]
+                if expr not in text:
+                    text[expr] = str(expr)
                 out.append(
                     {
                         "n_links": der.n_links,
                         "pads": pads,
                         "equation": row["equation"],
                         "term": row["term"],
-                        "expression": str(row["expr"]),
+                        "expression": text[expr],
                     }
                 )
     return pd.DataFrame(out, columns=["n_links", "pads", "equation", "term", "expression"])

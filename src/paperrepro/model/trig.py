@@ -47,13 +47,16 @@ def has_nested_fraction(expr: sp.Expr) -> bool:
     return any(p.exp.is_negative and p.base.is_Add for p in expr.atoms(sp.Pow))
 
 
+@lru_cache(maxsize=2048)
 def simplify_ratio(expr: sp.Expr) -> sp.Expr:
     """Simplify one coefficient: canonical numerator over canonical denominator.
 
     The derivation produces ratios of trigonometric polynomials that are already
     linear in sin/cos (see :class:`Trig`), so ``expand`` alone is canonical and
     exact; ``together``/``TR8`` run only where a nested fraction or a product of
-    trigonometric factors is actually present.
+    trigonometric factors is actually present.  Once per expression: the coefficient
+    tables ask for the same one under every pad case it does not depend on (67
+    distinct of 171 for two and three links), and ``factor_terms`` is most of the cost.
     """
     num, den = sp.fraction(expr)
     if has_nested_fraction(num) or has_nested_fraction(den):
@@ -82,6 +85,14 @@ def _collect(parts: dict, k: tuple, c, s) -> None:
     cs.append(c)
     if nz != 0:
         ss.append(s)
+
+
+def _wave_vector(f: sp.Expr, phi: list) -> tuple:
+    """Integer ``k`` with ``f.args[0] == k . phi`` (``f`` a sine or cosine), else ValueError."""
+    k = tuple(f.args[0].coeff(p) for p in phi)
+    if any(not v.is_Integer for v in k) or sp.expand(f.args[0] - sum(v * p for v, p in zip(k, phi))) != 0:
+        raise ValueError(f"argument is not an integer combination of phi: {f}")
+    return tuple(int(v) for v in k)
 
 
 class Trig:
@@ -183,6 +194,10 @@ class Trig:
     def from_expr(cls, expr: sp.Expr, phi: list) -> Trig:
         """Parse an expression linear in sin/cos of integer combinations of ``phi``.
 
+        Terms are gathered per wave vector and each coefficient expanded once (not once per
+        term, which made parsing quadratic in the terms of a wave vector), and each distinct
+        trigonometric argument is resolved into its wave vector once.
+
         Raises
         ------
         ValueError
@@ -190,27 +205,27 @@ class Trig:
             not an integer combination of ``phi``.
         """
         m = len(phi)
-        out = cls(m)
+        parts: dict = {}  # wave vector -> ([cos coefficients], [sin coefficients]), as in __mul__
+        waves: dict = {}  # trigonometric argument -> wave vector
+        zero = sp.Integer(0)
         for term in sp.Add.make_args(sp.expand(expr)):
-            trig = [f for f in sp.Mul.make_args(term) if isinstance(f, (sp.sin, sp.cos))]
+            factors = sp.Mul.make_args(term)
+            trig = [f for f in factors if isinstance(f, (sp.sin, sp.cos))]
             if len(trig) > 1 or any(
-                isinstance(f.as_base_exp()[0], (sp.sin, sp.cos)) and f.as_base_exp()[1] != 1
-                for f in sp.Mul.make_args(term)
+                isinstance(f.as_base_exp()[0], (sp.sin, sp.cos)) and f.as_base_exp()[1] != 1 for f in factors
             ):
                 raise ValueError(f"not linear in sin/cos: {term}")
             if not trig:
-                out._add((0,) * m, term, sp.Integer(0))
+                _collect(parts, (0,) * m, term, zero)
                 continue
             f = trig[0]
-            coef = term / f
-            k = tuple(f.args[0].coeff(p) for p in phi)
-            if any(not v.is_Integer for v in k) or sp.expand(f.args[0] - sum(v * p for v, p in zip(k, phi))) != 0:
-                raise ValueError(f"argument is not an integer combination of phi: {f}")
-            k = tuple(int(v) for v in k)
-            if isinstance(f, sp.cos):
-                out._add(k, coef, sp.Integer(0))
-            else:
-                out._add(k, sp.Integer(0), coef)
+            if f.args[0] not in waves:
+                waves[f.args[0]] = _wave_vector(f, phi)
+            k, coef = waves[f.args[0]], term / f
+            _collect(parts, k, *((coef, zero) if isinstance(f, sp.cos) else (zero, coef)))
+        out = cls(m)
+        for k, (cs, ss) in parts.items():
+            out._add(k, sp.Add(*cs), sp.Add(*ss))
         return out
 
     def is_zero(self) -> bool:
