@@ -111,3 +111,44 @@ def test_evaluate_float_matches_lambdify():
         np.testing.assert_allclose(value, f(*point), rtol=1e-13)
     with pytest.raises(ZeroDivisionError):
         evaluate_float(1 / (P1 - P2), {P1: 0.5, P2: 0.5})
+
+
+def _random_sums(n: int, seed: int = 11) -> list:
+    """Expanded sums like the coefficient tables' numerators: rational coefficients, symbols, sin/cos of phi."""
+    import random
+
+    rng = random.Random(seed)
+    syms = sp.symbols("L M mu nu d1 d2", positive=True)
+    trig = [sp.cos(P1), sp.sin(P1 + 2 * P2), sp.cos(2 * P1 - 2 * P2), sp.sin(3 * P1 + 3 * P2), sp.Integer(1)]
+    out = []
+    for _ in range(n):
+        terms = []
+        for _ in range(rng.randint(1, 7)):
+            coeff = sp.Rational(rng.choice([-3, -2, -1, 1, 2, 5]), rng.choice([1, 1, 2, 3, 6, 9]))
+            mono = sp.Mul(*[s ** rng.randint(0, 2) for s in rng.sample(syms, 3)])
+            terms.append(coeff * mono * rng.choice(trig))
+        out.append(sp.expand(sp.Add(*terms)))
+    return out
+
+
+FACTOR_CASES = [
+    sp.Symbol("x") / 2 + 1,  # sympy leaves the 1/2 in the sum (clear=False)
+    sp.Symbol("x") / 6 + sp.Symbol("y") / 3 + sp.Symbol("z") / 2,  # no common base, rational gcd 1/6
+    -sp.Symbol("x") - sp.Symbol("y"),
+    sp.cos(2 * P1 - 2 * P2) * sp.Symbol("nu") - 3 * sp.Symbol("mu"),  # the argument factored: cos(2*(phi1 - phi2))
+    sp.exp(-sp.Symbol("x") - 2) + sp.Symbol("y") * sp.exp(-sp.Symbol("x") - 2),
+    (sp.Symbol("x") + 1) * sp.Symbol("y") + (2 * sp.Symbol("x") + 2) * sp.Symbol("z"),  # sums as factors
+    sp.Symbol("x") ** sp.Symbol("k") + sp.Symbol("x") ** (2 * sp.Symbol("k")),
+    sp.sqrt(2) * sp.Symbol("x") + 2 * sp.Symbol("y"),
+    sp.Float(0.5) * sp.Symbol("x") + sp.Symbol("y"),
+]
+
+
+@pytest.mark.parametrize("expr", FACTOR_CASES + _random_sums(60))
+def test_factor_terms_is_sympys(expr):
+    """The memoised factor_terms builds exactly sympy's expression (same tree, not only equal)."""
+    from paperrepro.model.trig import factor_terms
+
+    assert sp.srepr(factor_terms(expr)) == sp.srepr(sp.factor_terms(expr))
+    num, den = sp.fraction(expr / (sp.Symbol("M") * 3 + sp.Symbol("J")))
+    assert sp.srepr(factor_terms(num / den)) == sp.srepr(sp.factor_terms(num / den))

@@ -215,7 +215,7 @@ def derived_expression(der: UPMDerivation, term: str, pads: str) -> sp.Expr:
         expr = der.pad_velocity[kind][i]
     else:
         raise KeyError(term)
-    return expr.subs(inertial).subs(sub)
+    return expr.xreplace(inertial).xreplace(sub)  # symbols for expressions in neither: what subs gives, faster
 
 
 def _numerically_zero(expr: sp.Expr, n: int = 3) -> bool:
@@ -282,10 +282,12 @@ def _is_zero(expr: sp.Expr) -> bool:
     """
     if not _numerically_zero(expr):
         return False
-    num, _ = sp.fraction(sp.together(sp.expand(expr)))
-    exact = _zero_on_the_circle(num)
+    # the numerator over a common denominator of the unexpanded terms (the test expands it): expanding
+    # first splits every ratio into a fraction per term, which together() then has to recombine
+    exact = _zero_on_the_circle(sp.fraction(sp.together(expr))[0])
     if exact is not None:
         return exact
+    num, _ = sp.fraction(sp.together(sp.expand(expr)))
     num = sp.expand(TR8(sp.expand(sp.expand_trig(num))))
     return num == 0 or sp.simplify(num) == 0
 

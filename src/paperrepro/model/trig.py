@@ -13,6 +13,8 @@ from functools import lru_cache
 
 import numpy as np
 import sympy as sp
+from sympy.core.exprtools import gcd_terms
+from sympy.core.mul import _keep_coeff
 from sympy.simplify.fu import TR8
 
 
@@ -68,7 +70,79 @@ def simplify_ratio(expr: sp.Expr) -> sp.Expr:
         den = sp.expand(TR8(den))
     if num == 0:
         return sp.Integer(0)
-    return sp.factor_terms(num) / sp.factor_terms(den)
+    return factor_terms(num) / factor_terms(den)
+
+
+def factor_terms(expr: sp.Expr) -> sp.Expr:
+    """``sympy.factor_terms(expr)`` (default flags): the same expression, each distinct node worked once.
+
+    A copy of sympy's recursion (``exprtools.factor_terms``) memoised per node: the coefficient
+    tables ask for thousands of terms that repeat (the same ``cos(phi1 + 2*phi2)`` argument
+    in every term, the same terms under several pad cases).  For a sum whose terms share no
+    base, sympy's ``gcd_terms`` only takes out the rational gcd of the coefficients, which is
+    done here without its ``Term``/``Factors`` objects (:func:`_gcd_free_terms`).  Anything
+    unusual (sums, integrals, non-commutative or non-``Expr`` objects) goes to sympy.
+    """
+    if not isinstance(expr, sp.Expr) or not expr.is_commutative or expr.has(sp.Sum, sp.Integral):
+        return sp.factor_terms(expr)
+    return _factor_terms_node(expr)
+
+
+@lru_cache(maxsize=16384)
+def _factor_terms_node(expr: sp.Expr) -> sp.Expr:
+    """``do`` of sympy's ``factor_terms`` (radical=False, clear=False, fraction=False, sign=True)."""
+    if expr.is_Atom:
+        return expr
+    if expr.is_Pow or expr.is_Function or not hasattr(expr, "args_cnc"):
+        args = expr.args
+        new = tuple([_factor_terms_node(a) for a in args])
+        return expr if new == args else expr.func(*new)
+    cont, p = expr.as_content_primitive(radical=False, clear=False)
+    if p.is_Add:
+        terms = [_factor_terms_node(a) for a in sp.Add.make_args(p)]
+        if not any(a.as_coeff_Mul()[0].extract_multiplicatively(-1) is None for a in terms):
+            cont, terms = -cont, [-a for a in terms]
+        special = {}
+        for i, a in enumerate(terms):
+            e = a.as_base_exp()[1]
+            if e.is_Mul and e != sp.Mul(*e.args):
+                terms[i] = sp.Dummy()
+                special[terms[i]] = a
+        p = None if special else _gcd_free_terms(terms)
+        if p is None:
+            p = gcd_terms(sp.Add._from_args(terms), isprimitive=True, clear=False, fraction=False).xreplace(special)
+    elif p.args:
+        p = p.func(*[_factor_terms_node(a) for a in p.args])
+    return _keep_coeff(cont, p, clear=False, sign=True)
+
+
+def _gcd_free_terms(terms: list) -> sp.Expr | None:
+    """``gcd_terms(Add(*terms), isprimitive=True, clear=False, fraction=False)`` when no base is common
+    to all terms (else None): the gcd is the rational ``g`` of the coefficients alone, and sympy's
+    ``not clear`` rule puts it back into the sum when a term is then left with an integer coefficient."""
+    if len(terms) < 2:
+        return None
+    common = None
+    for t in terms:
+        coeff, rest = t.as_coeff_Mul()
+        powers = [f.as_base_exp() for f in sp.Mul.make_args(rest)]
+        if not coeff.is_Rational or any(not ((b.is_Symbol or b.is_Function) and e.is_Integer) for b, e in powers):
+            return None  # Term would treat the factor otherwise (a sum's content, a symbolic power)
+        bases = {b for b, _ in powers}
+        common = bases if common is None else common & bases
+    if common:
+        return None
+    g = terms[0].as_coeff_Mul()[0]
+    for t in terms[1:]:
+        g = g.gcd(t.as_coeff_Mul()[0])
+    numer = sp.Add(*[t / g for t in terms])
+    coeff = g
+    if not coeff.is_Integer and numer.is_Add:
+        n, den = coeff.as_numer_denom()
+        scaled = numer / den
+        if any(a.as_coeff_Mul()[0].is_Integer for a in scaled.args):
+            numer, coeff = scaled, n
+    return _keep_coeff(coeff, numer, clear=False)
 
 
 def canon_coefficient(expr: sp.Expr) -> sp.Expr:
@@ -354,7 +428,11 @@ def _definite_parity(T: Trig, Tf: Trig) -> int | None:
     """``1`` if ``Tf == T``, ``-1`` if ``Tf == -T``, else None (coefficients are canonical, so ``==`` is exact)."""
     if Tf.terms == T.terms:
         return 1
-    if Tf.terms == (-T).terms:
+    # Tf == -T: the expanded coefficients cancel exactly term by term (Add collects like monomials),
+    # which asks no expand of -T
+    if Tf.terms.keys() == T.terms.keys() and all(
+        c + Tf.terms[k][0] == 0 and s + Tf.terms[k][1] == 0 for k, (c, s) in T.terms.items()
+    ):
         return -1
     return None
 
