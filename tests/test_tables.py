@@ -50,3 +50,15 @@ def test_reduced_terms_table_shape(der2):
     assert set(df.pads) == set(PAD_CASES)
     assert len(df) == len(PAD_CASES) * 3 * 7  # per pad case: 3 equations x (3 drift + 2 push + 2 cross)
     assert np.all([sp.sympify(e) is not None for e in df.expression])  # every expression parses back
+
+
+def test_expression_text_is_str(der2):
+    """The memoising printer writes exactly str() of every coefficient (shared sub-terms printed once)."""
+    from paperrepro.model.tables import ExpressionText
+
+    text = ExpressionText()
+    exprs = [row["expr"] for pads in pad_cases(2) for row in coefficient_table(der2, pads)]
+    x = sp.Symbol("x")
+    exprs += [sp.Float(2.5) * x + sp.Float(1.0), (x + 1) ** -2 / 3, -x / 2 - sp.Rational(1, 3), sp.Integer(0)]
+    assert [text(e) for e in exprs] == [str(e) for e in exprs]
+    assert [text(e) for e in exprs] == [str(e) for e in exprs]  # the second pass from the memo

@@ -152,3 +152,14 @@ def test_factor_terms_is_sympys(expr):
     assert sp.srepr(factor_terms(expr)) == sp.srepr(sp.factor_terms(expr))
     num, den = sp.fraction(expr / (sp.Symbol("M") * 3 + sp.Symbol("J")))
     assert sp.srepr(factor_terms(num / den)) == sp.srepr(sp.factor_terms(num / den))
+
+
+@pytest.mark.parametrize("flip", [{0}, {1}, {0, 1}])
+def test_flipped_is_the_term_by_term_rebuild(flip):
+    """flipped moves each term without re-adding: the same canonical terms as building it with _add."""
+    expr = 3 * sp.cos(P1 - 2 * P2) + sp.Symbol("L") * sp.sin(2 * P1 + P2) - sp.sin(P2) / 2 + 1
+    t = Trig.from_expr(expr, PHI)
+    slow = Trig(2)
+    for k, (c, s) in t.terms.items():
+        slow._add(tuple(-v if j in flip else v for j, v in enumerate(k)), c, s)
+    assert t.flipped(flip).terms == slow.terms

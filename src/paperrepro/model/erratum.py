@@ -26,7 +26,7 @@ import sympy as sp
 from sympy.simplify.fu import TR8
 
 from paperrepro.model.derivation import J, L, M, UPMDerivation, d, d1, d2, mu, nu
-from paperrepro.model.tables import coefficient_table, identical_substitution
+from paperrepro.model.tables import ExpressionText, coefficient_table, identical_substitution
 from paperrepro.model.trig import evaluate_float
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
@@ -345,6 +345,7 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
     if der.n_links != 2:
         raise ValueError("the paper prints two-link expressions only; pass the n_L = 2 derivation")
     rows = []
+    text = ExpressionText()
     for pe in PRINTED:
         derived = derived_expression(der, pe.term, pe.pads)
         agrees = _is_zero(pe.printed - derived)
@@ -358,8 +359,8 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
             {
                 "location": pe.location,
                 "term": pe.term,
-                "printed": str(pe.printed),
-                "derived": str(derived),
+                "printed": text(pe.printed),
+                "derived": text(derived),
                 "agrees": bool(agrees),
                 "note": note,
             }

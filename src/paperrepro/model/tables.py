@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sympy as sp
+from sympy.printing.str import StrPrinter
 
 from paperrepro.model.derivation import FIBER, J, L, M, UPMDerivation, d, mu, nu
 from paperrepro.model.trig import simplify_ratio
@@ -135,20 +136,45 @@ def reduced_terms_table(ders: list[UPMDerivation]):
     import pandas as pd
 
     out = []
-    text: dict = {}  # str of each distinct expression once (a term often repeats across pad cases)
+    text = ExpressionText()  # str of each distinct expression and sub-expression once
     for der in ders:
         for pads in pad_cases(der.n_links):
             for row in coefficient_table(der, pads):
-                expr = row["expr"]
-                if expr not in text:
-                    text[expr] = str(expr)
                 out.append(
                     {
                         "n_links": der.n_links,
                         "pads": pads,
                         "equation": row["equation"],
                         "term": row["term"],
-                        "expression": text[expr],
+                        "expression": text(row["expr"]),
                     }
                 )
     return pd.DataFrame(out, columns=["n_links", "pads", "equation", "term", "expression"])
+
+
+class ExpressionText(StrPrinter):
+    """``str(expr)`` for many expressions, each distinct sub-expression printed once.
+
+    sympy's ``str`` is ``StrPrinter({"order": None}).doprint``; a node's text does not depend on
+    where it sits (the parent only adds parentheses), except a Float's (trailing zeros depend on the
+    nesting level), so expressions with a Float are printed by ``str`` itself.  The tables print
+    hundreds of terms that recur across equations and pad cases (sorting a sum's terms for printing
+    is most of the cost).
+    """
+
+    def __init__(self):
+        super().__init__({"order": None})
+        self._memo: dict = {}
+
+    def __call__(self, expr: sp.Expr) -> str:
+        if not isinstance(expr, sp.Basic) or expr.atoms(sp.Float):
+            return str(expr)
+        return self.doprint(expr)
+
+    def _print(self, expr, **kwargs) -> str:
+        if kwargs or not isinstance(expr, sp.Basic):
+            return super()._print(expr, **kwargs)
+        hit = self._memo.get(expr)
+        if hit is None:
+            hit = self._memo[expr] = super()._print(expr)
+        return hit

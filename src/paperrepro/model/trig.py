@@ -259,9 +259,15 @@ class Trig:
 
     def flipped(self, js) -> Trig:
         """The polynomial with ``phi_j -> -phi_j`` for every ``j`` in ``js``."""
+        # Flipping is injective on normalised wave vectors (k1' = -k2' would need k1 = -k2, both normalised):
+        # each term moves to its own place, its coefficients already expanded; only a sine whose wave
+        # vector is renormalised changes sign (and is expanded as _add would).
         out = Trig(self.m)
         for k, (c, s) in self.terms.items():
-            out._add(tuple(-v if j in js else v for j, v in enumerate(k)), c, s)
+            kf = tuple(-v if j in js else v for j, v in enumerate(k))
+            if next((v for v in kf if v != 0), 0) < 0:
+                kf, s = tuple(-v for v in kf), canon_coefficient(-s)
+            out.terms[kf] = (c, s)
         return out
 
     @classmethod
