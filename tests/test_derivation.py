@@ -145,3 +145,22 @@ def test_link_masses_restored_as_cancel_of_the_substitution():
             assert sp.srepr(ctx._to_masses(c)) == sp.srepr(sp.cancel(c.subs(ctx.to_masses)))
             checked += 1
     assert checked >= 5
+
+
+def test_pickle_loads_the_roller_constraint_on_use(der2, tmp_path):
+    """The roller racer's constraint rides in the pickle as a nested pickle, unpickled when first used."""
+    import pickle
+
+    from paperrepro.model.derivation import save_derivation
+
+    save_derivation(der2, tmp_path / "d.pkl")
+    back = pickle.loads((tmp_path / "d.pkl").read_bytes())
+    assert "roller" not in back.__dict__  # not unpickled yet
+    assert back.roller == der2.roller and back.roller.ds_expr == der2.roller.ds_expr
+    assert back == der2
+    # a pickle written before (roller in the state itself) loads as it did
+    old = object.__new__(type(der2))
+    old.__setstate__(dict(der2.__dict__))
+    assert old.roller == der2.roller
+    with pytest.raises(AttributeError):
+        back.no_such_field  # noqa: B018

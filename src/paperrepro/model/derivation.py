@@ -123,7 +123,32 @@ class UPMDerivation:
     torque: list
     pad_velocity: dict
     body_positions: list = field(default_factory=list)
-    roller: object = None
+    roller: object = field(default_factory=lambda: None)  # no class attribute: __getattr__ loads it on use
+
+    def __getstate__(self) -> dict:
+        """Pickled state with ``roller`` as a pickle of its own, unpickled on first use (:meth:`__getattr__`).
+
+        The roller racer's constraint expressions are almost half of the two-link pickle's load
+        time (0.1 s) and most jobs that load the derivation (tables, figures, claims) never use them.
+        """
+        state = dict(self.__dict__)
+        roller = state.pop("roller", None)
+        state["_roller_pickle"] = None if roller is None else pickle.dumps(roller, protocol=pickle.HIGHEST_PROTOCOL)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        state = dict(state)
+        if "_roller_pickle" in state:  # else a pickle written before the lazy field: roller in the state
+            self.__dict__["_roller_pickle"] = state.pop("_roller_pickle")
+        self.__dict__.update(state)
+
+    def __getattr__(self, name: str):
+        """``roller`` of an unpickled derivation, unpickled now (only called when the attribute is missing)."""
+        if name != "roller" or "_roller_pickle" not in self.__dict__:
+            raise AttributeError(name)
+        blob = self.__dict__.pop("_roller_pickle")
+        self.__dict__["roller"] = None if blob is None else pickle.loads(blob)
+        return self.__dict__["roller"]
 
     @property
     def m(self) -> int:
