@@ -5,8 +5,9 @@ from __future__ import annotations
 import re
 
 import pandas as pd
-import sympy as sp
 from markupsafe import Markup
+
+from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
 
 from .claims_view import correction_of
 from .mathml import erratum_formula, paper_form, parse, to_mathml
@@ -40,7 +41,7 @@ def term_label(term: str) -> Markup:
 def _typeset(r) -> tuple[str, str, bool]:
     """MathML of one erratum row: printed as printed, derived in the form closest to it, differences marked."""
     if str(r.agrees) == "True":
-        p = sp.factor_terms(parse(r.printed))
+        p = factor_terms(parse(r.printed))
         return to_mathml(p), to_mathml(paper_form(parse(r.derived), like=p)), False
     f = erratum_formula(r.printed, r.derived)
     return f.printed, f.derived, f.differs

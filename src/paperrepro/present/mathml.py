@@ -27,6 +27,8 @@ from sympy.functions.elementary.hyperbolic import HyperbolicFunction
 from sympy.printing.mathml import MathMLPresentationPrinter
 from sympy.simplify.trigsimp import _futrig
 
+from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
+
 __all__ = ["SYMBOLS", "parse", "paper_form", "mark_differences", "to_mathml", "ErratumFormula", "erratum_formula"]
 
 _NAMES = ("M", "J", "L", "mu", "nu", "d", "d1", "d2", "d3", "phi1", "theta", "dx", "dy", "dtheta", "dphi1")
@@ -93,7 +95,7 @@ def _reduce(poly: sp.Expr, eliminate: str) -> sp.Expr:
 
 @lru_cache(maxsize=1024)
 def _from_sc(expr: sp.Expr) -> sp.Expr:
-    return sp.factor_terms(sp.factor(expr)).xreplace({_S: sp.sin(PHI), _C: sp.cos(PHI)})
+    return factor_terms(sp.factor(expr)).xreplace({_S: sp.sin(PHI), _C: sp.cos(PHI)})
 
 
 @lru_cache(maxsize=4096)
@@ -122,7 +124,7 @@ def _trigsimp(expr: sp.Expr) -> sp.Expr:
 @lru_cache(maxsize=1024)
 def _trig_form(expr: sp.Expr) -> sp.Expr:
     """``factor_terms(trigsimp(expr))``, once per expression."""
-    return sp.factor_terms(_trigsimp(expr))
+    return factor_terms(_trigsimp(expr))
 
 
 def _forms(expr: sp.Expr, trigsimp: bool = True) -> list[sp.Expr]:
@@ -145,7 +147,7 @@ def _sc_forms(expr: sp.Expr) -> tuple[sp.Expr, ...]:
     # the three reductions often coincide (a constant denominator): each distinct one is factored once
     nums = {_from_sc(r) for r in {_reduce(num, k) for k in kinds}}
     dens = {_from_sc(r) for r in {_reduce(den, k) for k in kinds}}
-    return tuple(sp.factor_terms(n / d) for n, d in itertools.product(nums, dens))
+    return tuple(factor_terms(n / d) for n, d in itertools.product(nums, dens))
 
 
 def _closest(forms: list[sp.Expr], like: sp.Expr | None) -> sp.Expr:
@@ -194,7 +196,7 @@ def paper_form(expr: sp.Expr, like: sp.Expr | None = None) -> sp.Expr:
         Mathematically equal to ``expr``; without multiple angles unless ``expr`` is a polynomial in
         the velocities (kinetic energy, pad velocities), whose coefficients may keep trigsimp's form.
     """
-    like = sp.factor_terms(like) if like is not None else None
+    like = factor_terms(like) if like is not None else None
     if any(expr.has(v) for v in _VELOCITIES):
         return _by_velocity(expr, like)
     # A coefficient of Eq. 16 (a ratio of polynomials in sin, cos of phi_1): only the powers-of-sin/cos
@@ -452,7 +454,7 @@ class ErratumFormula:
 
 def erratum_formula(printed: str, derived: str) -> ErratumFormula:
     """Typeset one row of ``erratum.csv``: derived in the form closest to printed, differences marked."""
-    p = sp.factor_terms(parse(printed))
+    p = factor_terms(parse(printed))
     d = paper_form(parse(derived), like=p)
     mp, md = mark_differences(p, d)
     return ErratumFormula(to_mathml(mp), to_mathml(md), bool(mp.atoms(Marked) or md.atoms(Marked)))
