@@ -127,7 +127,8 @@ def _random_sums(n: int, seed: int = 11) -> list:
             coeff = sp.Rational(rng.choice([-3, -2, -1, 1, 2, 5]), rng.choice([1, 1, 2, 3, 6, 9]))
             mono = sp.Mul(*[s ** rng.randint(0, 2) for s in rng.sample(syms, 3)])
             terms.append(coeff * mono * rng.choice(trig))
-        out.append(sp.expand(sp.Add(*terms)))
+        common = rng.choice([1, 1, syms[0], syms[1] ** 2 * syms[3], sp.cos(P1) / syms[2], 1 / syms[4] ** 2])
+        out.append(sp.expand(sp.Add(*terms) * common))  # a base common to all terms, in numerators or denominators
     return out
 
 
@@ -144,7 +145,7 @@ FACTOR_CASES = [
 ]
 
 
-@pytest.mark.parametrize("expr", FACTOR_CASES + _random_sums(60))
+@pytest.mark.parametrize("expr", FACTOR_CASES + _random_sums(120))
 def test_factor_terms_is_sympys(expr):
     """The memoised factor_terms builds exactly sympy's expression (same tree, not only equal)."""
     from paperrepro.model.trig import factor_terms

@@ -78,10 +78,10 @@ def factor_terms(expr: sp.Expr) -> sp.Expr:
 
     A copy of sympy's recursion (``exprtools.factor_terms``) memoised per node: the coefficient
     tables ask for thousands of terms that repeat (the same ``cos(phi1 + 2*phi2)`` argument
-    in every term, the same terms under several pad cases).  For a sum whose terms share no
-    base, sympy's ``gcd_terms`` only takes out the rational gcd of the coefficients, which is
-    done here without its ``Term``/``Factors`` objects (:func:`_gcd_free_terms`).  Anything
-    unusual (sums, integrals, non-commutative or non-``Expr`` objects) goes to sympy.
+    in every term, the same terms under several pad cases).  For a sum of monomials (symbols and
+    functions to integer powers) sympy's ``gcd_terms`` is done here without its ``Term``/``Factors``
+    objects (:func:`_gcd_free_terms`).  Anything unusual (sums, integrals, non-commutative or
+    non-``Expr`` objects) goes to sympy.
     """
     if not isinstance(expr, sp.Expr) or not expr.is_commutative or expr.has(sp.Sum, sp.Integral):
         return sp.factor_terms(expr)
@@ -117,32 +117,42 @@ def _factor_terms_node(expr: sp.Expr) -> sp.Expr:
 
 
 def _gcd_free_terms(terms: list) -> sp.Expr | None:
-    """``gcd_terms(Add(*terms), isprimitive=True, clear=False, fraction=False)`` when no base is common
-    to all terms (else None): the gcd is the rational ``g`` of the coefficients alone, and sympy's
-    ``not clear`` rule puts it back into the sum when a term is then left with an integer coefficient."""
+    """``gcd_terms(Add(*terms), isprimitive=True, clear=False, fraction=False)`` for monomial terms, else None.
+
+    With every factor a symbol or function to an integer power and rational coefficients, sympy's
+    ``Term`` gcd is the rational gcd ``g`` of the coefficients times each base common to all
+    numerators (denominators) at its least power; the terms are divided by it, and sympy's
+    ``not clear`` rule puts a rational ``g`` back into the sum when a term is then left with an
+    integer coefficient.  The same steps without the ``Term``/``Factors`` objects.
+    """
     if len(terms) < 2:
         return None
-    common = None
+    coeffs, powers = [], []
     for t in terms:
         coeff, rest = t.as_coeff_Mul()
-        powers = [f.as_base_exp() for f in sp.Mul.make_args(rest)]
-        if not coeff.is_Rational or any(not ((b.is_Symbol or b.is_Function) and e.is_Integer) for b, e in powers):
+        pw = dict(f.as_base_exp() for f in sp.Mul.make_args(rest))
+        if not coeff.is_Rational or any(not ((b.is_Symbol or b.is_Function) and e.is_Integer) for b, e in pw.items()):
             return None  # Term would treat the factor otherwise (a sum's content, a symbolic power)
-        bases = {b for b, _ in powers}
-        common = bases if common is None else common & bases
-    if common:
-        return None
-    g = terms[0].as_coeff_Mul()[0]
-    for t in terms[1:]:
-        g = g.gcd(t.as_coeff_Mul()[0])
-    numer = sp.Add(*[t / g for t in terms])
-    coeff = g
+        coeffs.append(coeff)
+        powers.append(pw)
+    g = coeffs[0]
+    for k in coeffs[1:]:
+        g = g.gcd(k)
+    common = {}
+    for sign in (1, -1):  # numerator bases (positive powers), then denominator bases
+        shared = set.intersection(*[{b for b, e in pw.items() if e * sign > 0} for pw in powers])
+        common.update({b: sign * min(pw[b] * sign for pw in powers) for b in shared})
+    cont = (
+        g * sp.Mul(*[b**e for b, e in common.items() if e > 0]) / sp.Mul(*[b**-e for b, e in common.items() if e < 0])
+    )
+    numer = sp.Add(*[t / cont for t in terms])
+    coeff, factors = cont.as_coeff_Mul()
     if not coeff.is_Integer and numer.is_Add:
         n, den = coeff.as_numer_denom()
         scaled = numer / den
         if any(a.as_coeff_Mul()[0].is_Integer for a in scaled.args):
             numer, coeff = scaled, n
-    return _keep_coeff(coeff, numer, clear=False)
+    return _keep_coeff(coeff, factors * numer, clear=False)
 
 
 def canon_coefficient(expr: sp.Expr) -> sp.Expr:
