@@ -26,7 +26,7 @@ import sympy as sp
 from sympy.simplify.fu import TR8
 
 from paperrepro.model.derivation import J, L, M, UPMDerivation, d, d1, d2, mu, nu
-from paperrepro.model.tables import coefficient_table, identical_substitution
+from paperrepro.model.tables import ExpressionText, coefficient_table, identical_substitution
 from paperrepro.model.trig import evaluate_float
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
@@ -215,7 +215,7 @@ def derived_expression(der: UPMDerivation, term: str, pads: str) -> sp.Expr:
         expr = der.pad_velocity[kind][i]
     else:
         raise KeyError(term)
-    return expr.subs(inertial).subs(sub)
+    return expr.xreplace(inertial).xreplace(sub)  # symbols for expressions in neither: what subs gives, faster
 
 
 def _numerically_zero(expr: sp.Expr, n: int = 3) -> bool:
@@ -282,10 +282,12 @@ def _is_zero(expr: sp.Expr) -> bool:
     """
     if not _numerically_zero(expr):
         return False
-    num, _ = sp.fraction(sp.together(sp.expand(expr)))
-    exact = _zero_on_the_circle(num)
+    # the numerator over a common denominator of the unexpanded terms (the test expands it): expanding
+    # first splits every ratio into a fraction per term, which together() then has to recombine
+    exact = _zero_on_the_circle(sp.fraction(sp.together(expr))[0])
     if exact is not None:
         return exact
+    num, _ = sp.fraction(sp.together(sp.expand(expr)))
     num = sp.expand(TR8(sp.expand(sp.expand_trig(num))))
     return num == 0 or sp.simplify(num) == 0
 
@@ -343,6 +345,7 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
     if der.n_links != 2:
         raise ValueError("the paper prints two-link expressions only; pass the n_L = 2 derivation")
     rows = []
+    text = ExpressionText()
     for pe in PRINTED:
         derived = derived_expression(der, pe.term, pe.pads)
         agrees = _is_zero(pe.printed - derived)
@@ -356,8 +359,8 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
             {
                 "location": pe.location,
                 "term": pe.term,
-                "printed": str(pe.printed),
-                "derived": str(derived),
+                "printed": text(pe.printed),
+                "derived": text(derived),
                 "agrees": bool(agrees),
                 "note": note,
             }

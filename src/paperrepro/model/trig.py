@@ -13,6 +13,8 @@ from functools import lru_cache
 
 import numpy as np
 import sympy as sp
+from sympy.core.exprtools import gcd_terms
+from sympy.core.mul import _keep_coeff
 from sympy.simplify.fu import TR8
 
 
@@ -47,13 +49,16 @@ def has_nested_fraction(expr: sp.Expr) -> bool:
     return any(p.exp.is_negative and p.base.is_Add for p in expr.atoms(sp.Pow))
 
 
+@lru_cache(maxsize=2048)
 def simplify_ratio(expr: sp.Expr) -> sp.Expr:
     """Simplify one coefficient: canonical numerator over canonical denominator.
 
     The derivation produces ratios of trigonometric polynomials that are already
     linear in sin/cos (see :class:`Trig`), so ``expand`` alone is canonical and
     exact; ``together``/``TR8`` run only where a nested fraction or a product of
-    trigonometric factors is actually present.
+    trigonometric factors is actually present.  Once per expression: the coefficient
+    tables ask for the same one under every pad case it does not depend on (67
+    distinct of 171 for two and three links), and ``factor_terms`` is most of the cost.
     """
     num, den = sp.fraction(expr)
     if has_nested_fraction(num) or has_nested_fraction(den):
@@ -65,7 +70,89 @@ def simplify_ratio(expr: sp.Expr) -> sp.Expr:
         den = sp.expand(TR8(den))
     if num == 0:
         return sp.Integer(0)
-    return sp.factor_terms(num) / sp.factor_terms(den)
+    return factor_terms(num) / factor_terms(den)
+
+
+def factor_terms(expr: sp.Expr) -> sp.Expr:
+    """``sympy.factor_terms(expr)`` (default flags): the same expression, each distinct node worked once.
+
+    A copy of sympy's recursion (``exprtools.factor_terms``) memoised per node: the coefficient
+    tables ask for thousands of terms that repeat (the same ``cos(phi1 + 2*phi2)`` argument
+    in every term, the same terms under several pad cases).  For a sum of monomials (symbols and
+    functions to integer powers) sympy's ``gcd_terms`` is done here without its ``Term``/``Factors``
+    objects (:func:`_gcd_free_terms`).  Anything unusual (sums, integrals, non-commutative or
+    non-``Expr`` objects) goes to sympy.
+    """
+    if not isinstance(expr, sp.Expr) or not expr.is_commutative or expr.has(sp.Sum, sp.Integral):
+        return sp.factor_terms(expr)
+    return _factor_terms_node(expr)
+
+
+@lru_cache(maxsize=16384)
+def _factor_terms_node(expr: sp.Expr) -> sp.Expr:
+    """``do`` of sympy's ``factor_terms`` (radical=False, clear=False, fraction=False, sign=True)."""
+    if expr.is_Atom:
+        return expr
+    if expr.is_Pow or expr.is_Function or not hasattr(expr, "args_cnc"):
+        args = expr.args
+        new = tuple([_factor_terms_node(a) for a in args])
+        return expr if new == args else expr.func(*new)
+    cont, p = expr.as_content_primitive(radical=False, clear=False)
+    if p.is_Add:
+        terms = [_factor_terms_node(a) for a in sp.Add.make_args(p)]
+        if not any(a.as_coeff_Mul()[0].extract_multiplicatively(-1) is None for a in terms):
+            cont, terms = -cont, [-a for a in terms]
+        special = {}
+        for i, a in enumerate(terms):
+            e = a.as_base_exp()[1]
+            if e.is_Mul and e != sp.Mul(*e.args):
+                terms[i] = sp.Dummy()
+                special[terms[i]] = a
+        p = None if special else _gcd_free_terms(terms)
+        if p is None:
+            p = gcd_terms(sp.Add._from_args(terms), isprimitive=True, clear=False, fraction=False).xreplace(special)
+    elif p.args:
+        p = p.func(*[_factor_terms_node(a) for a in p.args])
+    return _keep_coeff(cont, p, clear=False, sign=True)
+
+
+def _gcd_free_terms(terms: list) -> sp.Expr | None:
+    """``gcd_terms(Add(*terms), isprimitive=True, clear=False, fraction=False)`` for monomial terms, else None.
+
+    With every factor a symbol or function to an integer power and rational coefficients, sympy's
+    ``Term`` gcd is the rational gcd ``g`` of the coefficients times each base common to all
+    numerators (denominators) at its least power; the terms are divided by it, and sympy's
+    ``not clear`` rule puts a rational ``g`` back into the sum when a term is then left with an
+    integer coefficient.  The same steps without the ``Term``/``Factors`` objects.
+    """
+    if len(terms) < 2:
+        return None
+    coeffs, powers = [], []
+    for t in terms:
+        coeff, rest = t.as_coeff_Mul()
+        pw = dict(f.as_base_exp() for f in sp.Mul.make_args(rest))
+        if not coeff.is_Rational or any(not ((b.is_Symbol or b.is_Function) and e.is_Integer) for b, e in pw.items()):
+            return None  # Term would treat the factor otherwise (a sum's content, a symbolic power)
+        coeffs.append(coeff)
+        powers.append(pw)
+    g = coeffs[0]
+    for k in coeffs[1:]:
+        g = g.gcd(k)
+    common = {}
+    for sign in (1, -1):  # numerator bases (positive powers), then denominator bases
+        shared = set.intersection(*[{b for b, e in pw.items() if e * sign > 0} for pw in powers])
+        common.update({b: sign * min(pw[b] * sign for pw in powers) for b in shared})
+    cont = (
+        g * sp.Mul(*[b**e for b, e in common.items() if e > 0]) / sp.Mul(*[b**-e for b, e in common.items() if e < 0])
+    )
+    numer = sp.Add(*[t / cont for t in terms])
+    coeff, factors = cont.as_coeff_Mul()
+    if not coeff.is_Integer and numer.is_Add:
+        n, den = coeff.as_numer_denom()
+        scaled = numer / den
+        if any(a.as_coeff_Mul()[0].is_Integer for a in scaled.args):
+            numer, coeff = scaled, n
+    return _keep_coeff(coeff, factors * numer, clear=False)
 
 
 def canon_coefficient(expr: sp.Expr) -> sp.Expr:
@@ -82,6 +169,14 @@ def _collect(parts: dict, k: tuple, c, s) -> None:
     cs.append(c)
     if nz != 0:
         ss.append(s)
+
+
+def _wave_vector(f: sp.Expr, phi: list) -> tuple:
+    """Integer ``k`` with ``f.args[0] == k . phi`` (``f`` a sine or cosine), else ValueError."""
+    k = tuple(f.args[0].coeff(p) for p in phi)
+    if any(not v.is_Integer for v in k) or sp.expand(f.args[0] - sum(v * p for v, p in zip(k, phi))) != 0:
+        raise ValueError(f"argument is not an integer combination of phi: {f}")
+    return tuple(int(v) for v in k)
 
 
 class Trig:
@@ -174,14 +269,24 @@ class Trig:
 
     def flipped(self, js) -> Trig:
         """The polynomial with ``phi_j -> -phi_j`` for every ``j`` in ``js``."""
+        # Flipping is injective on normalised wave vectors (k1' = -k2' would need k1 = -k2, both normalised):
+        # each term moves to its own place, its coefficients already expanded; only a sine whose wave
+        # vector is renormalised changes sign (and is expanded as _add would).
         out = Trig(self.m)
         for k, (c, s) in self.terms.items():
-            out._add(tuple(-v if j in js else v for j, v in enumerate(k)), c, s)
+            kf = tuple(-v if j in js else v for j, v in enumerate(k))
+            if next((v for v in kf if v != 0), 0) < 0:
+                kf, s = tuple(-v for v in kf), canon_coefficient(-s)
+            out.terms[kf] = (c, s)
         return out
 
     @classmethod
     def from_expr(cls, expr: sp.Expr, phi: list) -> Trig:
         """Parse an expression linear in sin/cos of integer combinations of ``phi``.
+
+        Terms are gathered per wave vector and each coefficient expanded once (not once per
+        term, which made parsing quadratic in the terms of a wave vector), and each distinct
+        trigonometric argument is resolved into its wave vector once.
 
         Raises
         ------
@@ -190,27 +295,27 @@ class Trig:
             not an integer combination of ``phi``.
         """
         m = len(phi)
-        out = cls(m)
+        parts: dict = {}  # wave vector -> ([cos coefficients], [sin coefficients]), as in __mul__
+        waves: dict = {}  # trigonometric argument -> wave vector
+        zero = sp.Integer(0)
         for term in sp.Add.make_args(sp.expand(expr)):
-            trig = [f for f in sp.Mul.make_args(term) if isinstance(f, (sp.sin, sp.cos))]
+            factors = sp.Mul.make_args(term)
+            trig = [f for f in factors if isinstance(f, (sp.sin, sp.cos))]
             if len(trig) > 1 or any(
-                isinstance(f.as_base_exp()[0], (sp.sin, sp.cos)) and f.as_base_exp()[1] != 1
-                for f in sp.Mul.make_args(term)
+                isinstance(f.as_base_exp()[0], (sp.sin, sp.cos)) and f.as_base_exp()[1] != 1 for f in factors
             ):
                 raise ValueError(f"not linear in sin/cos: {term}")
             if not trig:
-                out._add((0,) * m, term, sp.Integer(0))
+                _collect(parts, (0,) * m, term, zero)
                 continue
             f = trig[0]
-            coef = term / f
-            k = tuple(f.args[0].coeff(p) for p in phi)
-            if any(not v.is_Integer for v in k) or sp.expand(f.args[0] - sum(v * p for v, p in zip(k, phi))) != 0:
-                raise ValueError(f"argument is not an integer combination of phi: {f}")
-            k = tuple(int(v) for v in k)
-            if isinstance(f, sp.cos):
-                out._add(k, coef, sp.Integer(0))
-            else:
-                out._add(k, sp.Integer(0), coef)
+            if f.args[0] not in waves:
+                waves[f.args[0]] = _wave_vector(f, phi)
+            k, coef = waves[f.args[0]], term / f
+            _collect(parts, k, *((coef, zero) if isinstance(f, sp.cos) else (zero, coef)))
+        out = cls(m)
+        for k, (cs, ss) in parts.items():
+            out._add(k, sp.Add(*cs), sp.Add(*ss))
         return out
 
     def is_zero(self) -> bool:
@@ -339,7 +444,11 @@ def _definite_parity(T: Trig, Tf: Trig) -> int | None:
     """``1`` if ``Tf == T``, ``-1`` if ``Tf == -T``, else None (coefficients are canonical, so ``==`` is exact)."""
     if Tf.terms == T.terms:
         return 1
-    if Tf.terms == (-T).terms:
+    # Tf == -T: the expanded coefficients cancel exactly term by term (Add collects like monomials),
+    # which asks no expand of -T
+    if Tf.terms.keys() == T.terms.keys() and all(
+        c + Tf.terms[k][0] == 0 and s + Tf.terms[k][1] == 0 for k, (c, s) in T.terms.items()
+    ):
         return -1
     return None
 
