@@ -197,7 +197,7 @@ def bench_files():
     ]
     files = [bench(job) for job in jobs]
     files += [f"logs/symbolic/bench/derive_equations_n{n}.tsv" for n in (2, 3)]
-    return files + ["logs/symbolic/bench/tabulate_derivation.tsv"]
+    return files + [f"logs/symbolic/bench/tabulate_{name}.tsv" for name in ("two_link", "derivation")]
 
 
 def benchmark_files():

@@ -20,14 +20,31 @@ rule derive_equations:
         "../scripts/derive_equations.py"
 
 
+# The two-link tables first, from the two-link derivation alone: the erratum's typesetting
+# (the longest symbolic job) waits only for them, not for the three-link derivation.
+rule tabulate_two_link:
+    input:
+        result(SYMBOLIC, "upm_n2.pkl"),
+    output:
+        erratum=result(SYMBOLIC, "erratum.csv"),
+        symmetry=result(SYMBOLIC, "symmetry_table_n2.csv"),
+    log:
+        "logs/symbolic/tabulate_two_link.log",
+    benchmark:
+        "logs/symbolic/bench/tabulate_two_link.tsv"
+    priority: 16
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/tabulate_two_link.py"
+
+
 rule tabulate_derivation:
     input:
         n2=result(SYMBOLIC, "upm_n2.pkl"),
         n3=result(SYMBOLIC, "upm_n3.pkl"),
     output:
         terms=result(SYMBOLIC, "reduced_terms.csv"),
-        erratum=result(SYMBOLIC, "erratum.csv"),
-        symmetry_n2=result(SYMBOLIC, "symmetry_table_n2.csv"),
         symmetry_n3=result(SYMBOLIC, "symmetry_table_n3.csv"),
     log:
         "logs/symbolic/tabulate_derivation.log",

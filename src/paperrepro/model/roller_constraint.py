@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from paperrepro.model.trig import canon
+from paperrepro.model.trig import canon, derivative
 
 if TYPE_CHECKING:  # the derivation module imports this one
     from paperrepro.model.derivation import UPMDerivation
@@ -76,7 +76,9 @@ def constrain(der: UPMDerivation) -> RollerConstraint:
     s, ds = sp.symbols("s ds", real=True)
     xi_sub = N * s + xi_p * dphi
     # time derivative of xi along the motion: d/dt = ds d/ds + dphi d/dphi + ddphi d/d(dphi)
-    xi_dot = N * ds + sp.diff(N, phi) * dphi * s + sp.diff(xi_p, phi) * dphi**2 + xi_p * ddphi
+    # derivative() builds what sp.diff does, without its per-node dispatch (0.3 s on xi_p)
+    d_N, d_xi_p = N.applyfunc(lambda e: derivative(e, phi)), xi_p.applyfunc(lambda e: derivative(e, phi))
+    xi_dot = N * ds + d_N * dphi * s + d_xi_p * dphi**2 + xi_p * ddphi
     Mtot = der.mass_matrix[0, 0]
     m_tt = der.mass_matrix[2, 2]
     m_tp = der.mass_matrix[2, 3]
@@ -90,7 +92,7 @@ def constrain(der: UPMDerivation) -> RollerConstraint:
     )
     # E is linear in ds through xi_dot = N ds + ...: the coefficient is N^T diag(M, M, m_tt) N
     lin = Mtot * (N[0] ** 2 + N[1] ** 2) + m_tt * N[2] ** 2
-    rest = (N.T * E.subs(ds, 0))[0]
+    rest = (N.T * E.xreplace({ds: 0}))[0]  # ds is a plain symbol: no subs machinery (0.6 s)
     return RollerConstraint(s, ds, C, c, N, xi_p, xi_sub, -rest / lin)
 
 
