@@ -25,6 +25,7 @@ rule check_symmetry:
 rule check_engine:
     input:
         model=MODEL_N2,
+        kernels=KERNELS,
         mujoco_y_gait=result("simulate", "mujoco_y_gait.csv"),
         mujoco_x_gait=result("simulate", "mujoco_x_gait.csv"),
     output:
@@ -170,6 +171,7 @@ rule study_three_link:
 rule optimise_gait:
     input:
         MODEL_N2,
+        KERNELS,
     output:
         result=result("analyse", "optimised_x_gait_{objective}.csv"),
         history=result("analyse", "optimised_x_gait_{objective}_history.csv"),

@@ -120,6 +120,8 @@ SYMBOLIC_DIR = f"results/{SYMBOLIC}"
 DERIVATION_N2 = f"{SYMBOLIC_DIR}/upm_n2.pkl"
 # the numeric model generated from it (plain Python, no sympy): what simulations load
 MODEL_N2 = f"{SYMBOLIC_DIR}/upm_n2_model.py"
+# which numba kernels are compiled (by compile_kernels): an input of the jobs that use them
+KERNELS = f"{SYMBOLIC_DIR}/compiled_kernels.csv"
 
 
 wildcard_constraints:
@@ -196,8 +198,16 @@ def bench_files():
         for k in range(config["sweep_chunks"])
     ]
     files = [bench(job) for job in jobs]
-    files += [f"logs/symbolic/bench/derive_equations_n{n}.tsv" for n in (2, 3)]
-    return files + [f"logs/symbolic/bench/tabulate_{name}.tsv" for name in ("two_link", "derivation")]
+    symbolic = [f"derive_equations_n{n}" for n in (2, 3)] + [
+        f"generate_model_n{n}" for n in (2, 3)
+    ]
+    symbolic += [
+        "tabulate_two_link",
+        "tabulate_derivation",
+        "typeset_erratum",
+        "compile_kernels",
+    ]
+    return files + [f"logs/symbolic/bench/{job}.tsv" for job in symbolic]
 
 
 def benchmark_files():

@@ -108,3 +108,19 @@ rule generate_model:
         "../envs/paperrepro.yaml"
     script:
         "../scripts/generate_model.py"
+
+
+# numba compiles a kernel at its first call; on a fresh clone the jobs sharing a kernel would
+# each compile it at once (paperrepro.studies.precompile). Compiled once here, they load it.
+rule compile_kernels:
+    output:
+        KERNELS,
+    log:
+        "logs/symbolic/compile_kernels.log",
+    benchmark:
+        "logs/symbolic/bench/compile_kernels.tsv"
+    priority: 19
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/compile_kernels.py"

@@ -28,6 +28,8 @@ ruleorder: simulate_mujoco > simulate_experiment
 
 
 rule simulate_mujoco:
+    input:
+        kernels=KERNELS,
     output:
         cycle=result("simulate", "mujoco_{gait}.csv"),
         cycles=result("simulate", "mujoco_{gait}_cycles.csv"),
@@ -50,6 +52,7 @@ rule simulate_mujoco:
 rule sweep_chunk:
     input:
         DERIVATION_N2,
+        KERNELS,
     output:
         result("sweep", "{gait}_chunk{chunk}.csv"),
     log:
