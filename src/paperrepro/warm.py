@@ -386,6 +386,17 @@ def _preload() -> None:
             importlib.import_module(info.name)
         except Exception as exc:
             print(f"warm worker: not preloaded {info.name}: {exc!r}", flush=True)
+    try:  # matplotlib's fonts (text and mathtext): loaded at a figure's first draw otherwise
+        import io
+
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots()
+        ax.set_title(r"$\theta$ (rad)", fontweight="bold")
+        fig.savefig(io.BytesIO(), format="png")
+        plt.close(fig)
+    except Exception as exc:
+        print(f"warm worker: fonts not loaded: {exc!r}", flush=True)
     try:  # numba's CPU target registries: ~0.3 s at the first numba use of every job otherwise
         from numba.core.registry import cpu_target
 

@@ -484,7 +484,8 @@ def _x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps
                 for q in range(ns):
                     acc += b[q] * k[q, m]
                 y[m] += h * acc
-    out[:] = y
+    for m in range(7):  # not out[:] = y: its shape check would compile numba's string formatting (~3 s)
+        out[m] = y[m]
 
 
 def _energy_kernel():
