@@ -96,29 +96,36 @@ def _timed(fn, *args, repeat: int = 1):
     return best, val
 
 
-def _workflow_times(root: Path) -> tuple[float, float, float]:
-    """Cold reproduce and no-op rerun of a fresh copy of the workflow; peak RSS (MiB) of its jobs."""
+def _workflow_times(root: Path) -> dict:
+    """Cold reproduces and a no-op rerun of fresh copies of the workflow; peak RSS (MiB) of their jobs.
+
+    ``fresh``: as on a fresh clone after install: a numba cache of its own, empty (every kernel is
+    compiled, by ``compile_kernels``) and a warm worker of its own (:mod:`paperrepro.warm`), started
+    by the run's first job.  ``compiled``: a second copy of the workflow with that cache kept, i.e.
+    every later reproduce on the machine.  ``noop``: the second copy run again.
+    """
     tmp = Path(tempfile.mkdtemp(prefix="paperrepro-bench-"))
     try:
-        for name in ("Snakefile", "workflow", "config", "profiles"):
-            src = root / name
-            (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / name)
         cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "progress"]
-        # a worker of its own (paperrepro.warm), started by this run's first job: a cold reproduce pays
-        # for the worker's imports as a fresh machine would, not a worker left warm by an earlier run
-        env = os.environ | {"PAPERREPRO_WARM_TAG": f"benchmark-{os.getpid()}-{time.time_ns()}"}
-        t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
-        cold = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=tmp, check=True, capture_output=True, env=env)
-        noop = time.perf_counter() - t0
+        out = {}
+        for case in ("fresh", "compiled", "noop"):
+            work = tmp / ("fresh" if case == "fresh" else "again")
+            # a worker of each copy's own: the second run must not find the first one's still warm
+            tag = f"benchmark-{os.getpid()}-{work.name}"
+            env = os.environ | {"NUMBA_CACHE_DIR": str(tmp / "numba-cache"), "PAPERREPRO_WARM_TAG": tag}
+            if not work.exists():
+                for name in ("Snakefile", "workflow", "config", "profiles"):
+                    src = root / name
+                    (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
+            t0 = time.perf_counter()
+            subprocess.run(cmd, cwd=work, check=True, capture_output=True, env=env)
+            out[case] = time.perf_counter() - t0
         # each job's own record (a job run in the worker is not a child of Snakemake's)
-        peak = max(
-            [json.loads(p.read_text())["max_rss_mb"] for p in tmp.glob("logs/**/*.usage.json")]
+        out["peak"] = max(
+            [json.loads(p.read_text())["max_rss_mb"] for p in tmp.glob("*/logs/**/*.usage.json")]
             + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024]
         )
-        return cold, noop, peak
+        return out
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -355,26 +362,38 @@ def run_benchmarks(
         )
     )
     if workflow:
-        cold_wf, noop, peak = _workflow_times(Path(root))
+        wf = _workflow_times(Path(root))
         rows.append(
             _row(
                 "cold full reproduce",
-                cold_wf,
+                wf["fresh"],
                 nan,
                 1,
                 nan,
-                "fresh copy, after install, every figure and the report; target <= 40 s",
+                "as from a fresh clone after install: fresh copy, empty numba cache (kernels compiled), new warm "
+                "worker; every figure and the report; target <= 40 s",
             )
         )
-        rows.append(_row("no-op rerun", noop, nan, 1, nan, "target <= 2 s"))
+        rows.append(
+            _row(
+                "cold full reproduce, kernels compiled",
+                wf["compiled"],
+                nan,
+                1,
+                nan,
+                "another fresh copy with the numba cache of the run before (every later reproduce on the machine)",
+            )
+        )
+        rows.append(_row("no-op rerun", wf["noop"], nan, 1, nan, "target <= 2 s"))
         rows.append(
             _row(
                 "peak memory (MiB)",
-                peak,
+                wf["peak"],
                 nan,
                 1,
                 nan,
-                "max RSS of any workflow job (the value is MiB, not s); target <= 2048",
+                "max RSS of any workflow job (the value is MiB, not s; a job in the warm worker counts the pages "
+                "it shares with it); target <= 2048",
             )
         )
     rows.append(
