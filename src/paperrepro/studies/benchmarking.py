@@ -114,6 +114,7 @@ def _workflow_times(root: Path) -> dict:
             tag = f"benchmark-{os.getpid()}-{work.name}"
             env = os.environ | {"NUMBA_CACHE_DIR": str(tmp / "numba-cache"), "PAPERREPRO_WARM_TAG": tag}
             if not work.exists():
+                work.mkdir()
                 for name in ("Snakefile", "workflow", "config", "profiles"):
                     src = root / name
                     (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
