@@ -176,6 +176,15 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
         name="optimised_x_gait evaluation",
         integrator=Integrator("LSODA", rtol, atol),
     )
+    return _cycle_result(y, x, cfg)
+
+
+def _cycle_result(y, x: Design, cfg: dict) -> dict:
+    """:func:`evaluate`'s dict from the end of one cycle of ``x``: ``(x, y, theta)``, three velocities, ``E_d``.
+
+    The velocities are ``(x_dot, y_dot, theta_dot)`` (LSODA) or the body-frame ``(xi_x, xi_y, omega)``
+    (kernel); the end speed ``|(v_x, v_y, L omega)|`` is the same in both, since ``|R xi| = |xi|``.
+    """
     speed = float(np.sqrt(y[3] ** 2 + y[4] ** 2 + (cfg["half_length"] * y[5]) ** 2))
     return {
         "x": float(y[0]),
@@ -300,17 +309,7 @@ def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
     from paperrepro.dynamics.kernels import x_final_state
 
     s = x_final_state(body_rows(model, design_robot(x, cfg)), design_gait(x, cfg["sigmoid"]), **KERNEL_STEPS)
-    speed = float(np.sqrt(s[3] ** 2 + s[4] ** 2 + (cfg["half_length"] * s[5]) ** 2))  # |R xi| = |xi|
-    return {
-        "x": float(s[0]),
-        "y": float(s[1]),
-        "theta": float(s[2]),
-        "duration": x.duration,
-        "dissipated": float(s[6]),
-        "end_speed": speed,
-        "per_time": float(s[0]) / x.duration,
-        "per_energy": float(s[0]) / float(s[6]),
-    }
+    return _cycle_result(s, x, cfg)
 
 
 def _have_numba() -> bool:
