@@ -171,13 +171,18 @@ def test_worker_key_follows_environment_and_code(tmp_path, monkeypatch):
     assert stamp() != before
 
 
-def test_no_worker_in_an_unsafe_folder_or_a_scheduler_job(tmp_path, monkeypatch):
+def test_no_worker_in_an_unsafe_folder_or_a_scheduler_job(tmp_path_factory, monkeypatch):
+    tmp_path = tmp_path_factory.mktemp("u")  # short: a socket's address is at most 107 bytes
     monkeypatch.setenv("XDG_RUNTIME_DIR", str(tmp_path))
     folder = tmp_path / f"paperrepro-warm-{os.getuid()}"
     folder.mkdir(mode=0o700)
     assert warm.socket_path().startswith(str(folder))
     folder.chmod(0o777)
     assert warm.socket_path() is None
+    long = tmp_path / ("x" * 90)
+    long.mkdir()
+    monkeypatch.setenv("XDG_RUNTIME_DIR", str(long))
+    assert warm.socket_path() is None  # longer than a Unix socket's address can be
     monkeypatch.setenv("SLURM_JOB_ID", "42")
     assert not warm.enabled()
     monkeypatch.delenv("SLURM_JOB_ID")

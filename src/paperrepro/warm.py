@@ -144,7 +144,8 @@ def worker_key() -> str:
 def socket_path() -> str | None:
     """Path of this process's worker socket (None where there is no private folder)."""
     folder = _folder()
-    return None if folder is None else os.path.join(folder, worker_key() + ".sock")
+    path = None if folder is None else os.path.join(folder, worker_key() + ".sock")
+    return path if path and len(os.fsencode(path)) < 100 else None  # AF_UNIX paths end at 107 bytes
 
 
 def usage_path(log: str) -> str:
