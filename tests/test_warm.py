@@ -233,3 +233,30 @@ def test_every_workflow_script_hands_over_before_its_imports():
         first = [node for node in body if not (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant))]
         assert ast.unparse(first[0]) == "from paperrepro.warm import hand_over", script.name
         assert ast.unparse(first[1]) == "hand_over()", script.name
+
+
+def test_a_new_worker_removes_the_files_of_workers_long_gone(tmp_path):
+    old, recent = tmp_path / "old", tmp_path / "recent"
+    for key in (old, recent):
+        for suffix in (".lock", ".log", ".sock"):
+            Path(f"{key}{suffix}").write_text("")
+    day_ago = time.time() - 2 * 86400
+    for suffix in (".lock", ".log", ".sock"):
+        os.utime(f"{old}{suffix}", (day_ago, day_ago))
+    warm._tidy(str(tmp_path), keep="new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["recent.lock", "recent.log", "recent.sock"]
+
+
+def test_tidying_spares_a_live_workers_files(tmp_path):
+    import fcntl
+
+    lock = tmp_path / "live.lock"
+    lock.write_text("")
+    (tmp_path / "live.log").write_text("")
+    day_ago = time.time() - 2 * 86400
+    for f in tmp_path.iterdir():
+        os.utime(f, (day_ago, day_ago))
+    with open(lock) as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        warm._tidy(str(tmp_path), keep="new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["live.lock", "live.log"]

@@ -521,6 +521,38 @@ def _kill(pid: int, sig: int) -> None:
             pass
 
 
+def _tidy(folder: str, keep: str, age: float = 86400.0) -> None:
+    """Remove the files of workers gone for over ``age`` seconds (older code versions) from ``folder``.
+
+    A worker's files are ``<key>.lock``, ``.log``, ``.sock`` (and ``.sock.starting``); a key is
+    left alone while its lock is held (its worker is alive) or any of its files is recent.
+    """
+    import fcntl
+    import glob
+
+    now = time.time()
+    for lock in glob.glob(os.path.join(folder, "*.lock")):
+        key = os.path.basename(lock)[: -len(".lock")]
+        files = glob.glob(os.path.join(folder, glob.escape(key) + ".*"))
+        if key == keep or any(now - os.lstat(f).st_mtime < age for f in files if os.path.lexists(f)):
+            continue
+        try:
+            fd = os.open(lock, os.O_RDWR)
+        except OSError:
+            continue
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)  # not held: no worker of this key is alive
+            for f in files:
+                try:
+                    os.unlink(f)
+                except OSError:
+                    pass
+        except OSError:
+            pass
+        finally:
+            os.close(fd)
+
+
 def serve(path: str, idle: float = IDLE_SECONDS, preload: bool = True) -> None:
     """Run the worker on socket ``path`` until it has had no job for ``idle`` seconds.
 
@@ -540,6 +572,7 @@ def serve(path: str, idle: float = IDLE_SECONDS, preload: bool = True) -> None:
         return
     starting = path + ".starting"
     open(starting, "w").close()
+    _tidy(os.path.dirname(path), keep=os.path.basename(path)[: -len(".sock")])
     try:
         if preload:
             _preload()
