@@ -190,9 +190,11 @@ def _recv(sock: socket.socket) -> dict | None:
 # the client: first lines of every workflow script
 
 
-def _write_usage(log: str | None, usage: dict) -> None:
+def _write_usage(log: str | None, started: float, cpu_s: float, max_rss_mb: float, warm: bool) -> None:
+    """Write the job's resource record (:func:`usage_path` of its log) atomically; wall time since ``started``."""
     if not log:
         return
+    usage = {"wall_s": time.monotonic() - started, "cpu_s": cpu_s, "max_rss_mb": max_rss_mb, "warm": warm}
     path = usage_path(log)
     try:
         os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -220,15 +222,8 @@ def _record_here(log: str | None, started: float) -> None:
 
     def record():
         me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-        _write_usage(
-            log,
-            {
-                "wall_s": time.monotonic() - started,
-                "cpu_s": me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime,
-                "max_rss_mb": max(me.ru_maxrss, kids.ru_maxrss) / 1024,
-                "warm": False,
-            },
-        )
+        cpu = me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+        _write_usage(log, started, cpu, max(me.ru_maxrss, kids.ru_maxrss) / 1024, warm=False)
 
     atexit.register(record)
 
@@ -318,15 +313,7 @@ def _wait_for_job(sock: socket.socket, log: str | None, started: float) -> None:
         sys.stderr.write("paperrepro: the warm worker's supervisor of this job ended without a status\n")
         sys.stderr.flush()
         os._exit(1)
-    _write_usage(
-        log,
-        {
-            "wall_s": time.monotonic() - started,
-            "cpu_s": done["cpu_s"],
-            "max_rss_mb": done["max_rss_mb"],
-            "warm": True,
-        },
-    )
+    _write_usage(log, started, done["cpu_s"], done["max_rss_mb"], warm=True)
     status = done["status"]
     sys.stdout.flush()
     sys.stderr.flush()
@@ -456,14 +443,13 @@ def _supervise(conn: socket.socket) -> None:
     import signal
 
     signal.signal(signal.SIGCHLD, signal.SIG_DFL)
-    msg, fds, _flags, _addr = socket.recv_fds(conn, 1 << 20, 3)
-    n = _HEADER.unpack(msg[: _HEADER.size])[0]
-    body = msg[_HEADER.size :]
-    while len(body) < n:
-        part = conn.recv(n - len(body))
-        if not part:
-            os._exit(0)
-        body += part
+    # the descriptors travel with the message's first bytes: take the header with them, then the body
+    head, fds, _flags, _addr = socket.recv_fds(conn, _HEADER.size, 3)
+    if head and len(head) < _HEADER.size:
+        head += _recv_exact(conn, _HEADER.size - len(head)) or b""
+    body = _recv_exact(conn, _HEADER.unpack(head)[0]) if len(head) == _HEADER.size else None
+    if body is None:  # the client went away mid-request
+        os._exit(0)
     request = json.loads(body)
     pid = os.fork()
     if pid == 0:
