@@ -31,6 +31,8 @@ import os
 print("numpy preloaded:", "numpy" in sys.modules, flush=True)
 print("cwd:", os.getcwd(), "var:", os.environ.get("JOB_VAR"), "argv:", sys.argv[1:], flush=True)
 print("to stderr", file=sys.stderr, flush=True)
+import signal
+print("signals:", [str(signal.getsignal(s)) for s in (signal.SIGPIPE, signal.SIGINT, signal.SIGTERM)], flush=True)
 {body}
 """
 
@@ -90,6 +92,9 @@ def test_a_handed_over_job_runs_with_its_own_streams_cwd_env_and_status(worker, 
     assert "to stderr" in done.stderr
     usage = _usage(tmp_path, "job")
     assert usage["warm"] is True and usage["cpu_s"] >= 0 and usage["max_rss_mb"] > 10
+    cold = _run(script, _env(tmp_path, PAPERREPRO_WARM="0", JOB_VAR="seven"), "--flag")
+    signals = [line for line in cold.stdout.splitlines() if line.startswith("signals:")]
+    assert signals and signals[0] in done.stdout  # the signal dispositions of a fresh interpreter
 
 
 def test_without_a_worker_the_job_runs_here_and_records_itself(tmp_path):

@@ -400,7 +400,8 @@ def _run_job(request: dict, fds: list[int]) -> None:
     import signal
 
     os.setpgid(0, 0)
-    for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP, signal.SIGQUIT, signal.SIGCHLD, signal.SIGPIPE):
+    # the dispositions a fresh interpreter starts with (SIGPIPE stays ignored, as Python sets it)
+    for sig in (signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGCHLD):
         signal.signal(sig, signal.SIG_DFL)
     signal.signal(signal.SIGINT, signal.default_int_handler)
     for target, fd in zip((0, 1, 2), fds):
