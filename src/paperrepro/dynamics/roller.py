@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.dynamics.gaits import Gait
-from paperrepro.dynamics.simulation import Integrator, failure, non_finite_failure, time_grid
+from paperrepro.dynamics.simulation import Integrator, check_solution, time_grid
 from paperrepro.model.numeric import GeneratedDerivation, compiled
 from paperrepro.model.robot import Robot
 
@@ -156,55 +156,55 @@ def simulate_exact(
         c, s = np.cos(y[2]), np.sin(y[2])
         return [c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2], ds]
 
-    from scipy.integrate import solve_ivp
-
     y = np.zeros(4)
     out = np.empty((len(t_out), 4))
     filled = np.zeros(len(t_out), dtype=bool)
     breaks = gait.breaks
     for t0, t1 in zip(breaks[:-1], breaks[1:]):
-        sol = solve_ivp(
-            fun, (t0, t1), y, method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=True
-        )
-        if sol.status != 0:
-            reached = float(sol.t[-1]) if sol.t.size else t0
-            raise failure(name, reached, duration, f"integration step failed: {sol.message}")
-        if not np.all(np.isfinite(sol.y)):
-            raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
+        sol = _solve_segment(fun, t0, t1, y, integrator, name, duration, dense=True)
         sel = (t_out >= t0 - 1e-12) & (t_out <= t1 + 1e-12) & ~filled
         out[sel] = sol.sol(t_out[sel]).T
         filled |= sel
         y = sol.y[:, -1]
+    columns, xi = _motion_columns(model, gait, params, t_out, out)
+    phi, dphi = columns["phi"], columns["dphi"]
+    side = np.abs(model.side_velocity([xi[:, 0], xi[:, 1], xi[:, 2]], phi, dphi, params)).max(axis=0)
+    kin = model.kinetic([xi[:, 0], xi[:, 1], xi[:, 2]], phi, dphi, params)
+    return pd.DataFrame(columns | {"kinetic": kin, "dissipated": 0.0, "work": np.nan, "side_velocity": side})
+
+
+def _solve_segment(fun, t0: float, t1: float, y, integrator: Integrator, name: str, duration: float, dense: bool):
+    """One segment of the roller racer's integration (:func:`scipy.integrate.solve_ivp`), checked."""
+    from scipy.integrate import solve_ivp
+
+    kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=dense)
+    return check_solution(solve_ivp(fun, (t0, t1), y, **kw), t0, name, duration)
+
+
+def _motion_columns(model, gait: Gait, params, t_out: np.ndarray, out: np.ndarray) -> tuple[dict, np.ndarray]:
+    """Columns ``t, x, y, theta, phi, dx, dy, dtheta, dphi`` from the states ``out`` (x, y, theta, s) at ``t_out``.
+
+    Also returns the body velocities ``xi`` (n, 3), recovered from ``s`` by the model's constraint.
+    """
     phi, dphi, _ = gait(t_out)
     xi = np.array([model._xi(s, p, dp, params) for s, p, dp in zip(out[:, 3], phi, dphi)])
     th = out[:, 2]
-    dx = np.cos(th) * xi[:, 0] - np.sin(th) * xi[:, 1]
-    dy = np.sin(th) * xi[:, 0] + np.cos(th) * xi[:, 1]
-    side = np.abs(model.side_velocity([xi[:, 0], xi[:, 1], xi[:, 2]], phi, dphi, params)).max(axis=0)
-    kin = model.kinetic([xi[:, 0], xi[:, 1], xi[:, 2]], phi, dphi, params)
-    return pd.DataFrame(
-        {
-            "t": t_out,
-            "x": out[:, 0],
-            "y": out[:, 1],
-            "theta": th,
-            "phi": phi,
-            "dx": dx,
-            "dy": dy,
-            "dtheta": xi[:, 2],
-            "dphi": dphi,
-            "kinetic": kin,
-            "dissipated": 0.0,
-            "work": np.nan,
-            "side_velocity": side,
-        }
-    )
+    columns = {
+        "t": t_out,
+        "x": out[:, 0],
+        "y": out[:, 1],
+        "theta": th,
+        "phi": phi,
+        "dx": np.cos(th) * xi[:, 0] - np.sin(th) * xi[:, 1],
+        "dy": np.sin(th) * xi[:, 0] + np.cos(th) * xi[:, 1],
+        "dtheta": xi[:, 2],
+        "dphi": dphi,
+    }
+    return columns, xi
 
 
 def _march_ends(rates, gait: Gait, integrator: Integrator, t_out: np.ndarray, name: str) -> np.ndarray:
     """:func:`simulate_exact`'s integration, segment by segment: the states at ``t_out`` (0 and the end), shape (2, 4)."""
-    from scipy.integrate import solve_ivp
-
     xi_of, ds_of = rates
     duration, breaks = float(gait.duration), gait.breaks
     y, ends = np.zeros(4), {}
@@ -219,13 +219,7 @@ def _march_ends(rates, gait: Gait, integrator: Integrator, t_out: np.ndarray, na
             return [c * xi[0] - sn * xi[1], sn * xi[0] + c * xi[1], xi[2], ds_of(s, p, dp, ddp)]
 
         first, last = i == 0, i == len(breaks) - 2  # only their interpolants are sampled
-        kw = dict(method=integrator.method, rtol=integrator.rtol, atol=integrator.atol, dense_output=first or last)
-        sol = solve_ivp(fun, (t0, t1), y, **kw)
-        if sol.status != 0:
-            reached = float(sol.t[-1]) if sol.t.size else t0
-            raise failure(name, reached, duration, f"integration step failed: {sol.message}")
-        if not np.all(np.isfinite(sol.y)):
-            raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
+        sol = _solve_segment(fun, t0, t1, y, integrator, name, duration, dense=first or last)
         if first:
             ends[0] = sol.sol(t_out[:1]).T[0]
         if last:
@@ -265,22 +259,7 @@ def exact_ends(
     params = robot.values()
     t_out = time_grid(float(gait.duration), dt)[[0, -1]]  # the grid's ends, as simulate_exact samples them
     out = _march_ends(model.bound_rates(params), gait, integrator, t_out, name)
-    phi, dphi, _ = gait(t_out)
-    xi = np.array([model._xi(s, p, dp, params) for s, p, dp in zip(out[:, 3], phi, dphi)])
-    th = out[:, 2]
-    return pd.DataFrame(
-        {
-            "t": t_out,
-            "x": out[:, 0],
-            "y": out[:, 1],
-            "theta": th,
-            "phi": phi,
-            "dx": np.cos(th) * xi[:, 0] - np.sin(th) * xi[:, 1],
-            "dy": np.sin(th) * xi[:, 0] + np.cos(th) * xi[:, 1],
-            "dtheta": xi[:, 2],
-            "dphi": dphi,
-        }
-    )
+    return pd.DataFrame(_motion_columns(model, gait, params, t_out, out)[0])
 
 
 def trajectory_distance(a: pd.DataFrame, b: pd.DataFrame, L: float = 1.0) -> np.ndarray:

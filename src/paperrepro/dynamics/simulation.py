@@ -134,6 +134,22 @@ def non_finite_failure(times, sol, t0: float, name: str, duration: float) -> Sim
     return failure(name, reached, duration, f"non-finite state (NaN or inf) by t = {times[bad]:.4f} s")
 
 
+def check_solution(sol, t0: float, name: str, duration: float):
+    """``sol`` (a :func:`scipy.integrate.solve_ivp` result from ``t0``) if it succeeded with finite states.
+
+    Raises
+    ------
+    SimulationError
+        If the integrator stopped (naming the time reached) or a state is NaN or inf.
+    """
+    if sol.status != 0:
+        reached = float(sol.t[-1]) if sol.t.size else t0
+        raise failure(name, reached, duration, f"integration step failed: {sol.message}")
+    if not np.all(np.isfinite(sol.y)):
+        raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
+    return sol
+
+
 def _lsoda_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name, duration):
     """One segment with ODEPACK's LSODA through :func:`scipy.integrate.odeint`.
 
@@ -226,11 +242,7 @@ def _solve_ivp_segment(model, gaits, params, integrator, y, t0, t1, t_sel, name,
         sol = solve_ivp(fun, (t0, t1), y, **kw)
     except (ValueError, FloatingPointError, ArithmeticError, np.linalg.LinAlgError) as exc:
         raise failure(name, t0, duration, f"non-finite state (overflow in the right-hand side: {exc})") from exc
-    if sol.status != 0:
-        reached = float(sol.t[-1]) if sol.t.size else t0
-        raise failure(name, reached, duration, f"integration step failed: {sol.message}")
-    if not np.all(np.isfinite(sol.y)):
-        raise non_finite_failure(sol.t, sol.y.T, t0, name, duration)
+    check_solution(sol, t0, name, duration)
     vals = sol.sol(t_sel).T if t_sel.size else np.empty((0, len(y)))
     return vals, sol.y[:, -1]
 
