@@ -342,10 +342,10 @@ def study_from_files(derivation_path, symmetry_path, sim_path, p: dict, model_pa
         the residuals agree to rounding and the integrator's tolerance).
     """
     from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model, load_model
+    from paperrepro.model.numeric import compile_model, load_numeric
 
     der = load_derivation(str(derivation_path))
-    model = load_model(model_path).model if model_path is not None else compile_model(der)
+    model = compile_model(der if model_path is None else load_numeric(model_path))
     check = symmetry_check(pd.read_csv(symmetry_path), prop1_numeric(model, p, integrator_from(p)))
     pads = pad_table(der)
     return {"symmetry": check, "pads": pads, "summary": summary(pd.read_csv(sim_path), check, pads)}
