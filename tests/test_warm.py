@@ -116,6 +116,18 @@ def test_an_exception_in_a_handed_over_job_fails_it_with_its_traceback(worker, t
     assert not (tmp_path / "logs" / "bench" / "boom.usage.json").exists() or _usage(tmp_path, "boom")["warm"]
 
 
+def test_an_ignored_signal_stays_ignored_in_the_handed_over_job(worker, tmp_path):
+    """A job started in the background (SIGINT ignored, inherited) ignores it in the worker too, like a fresh one."""
+    env, _ = worker
+    script = _script(tmp_path, "bg")
+    ignore = lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)  # noqa: E731
+    warm_run = _run(script, env, preexec_fn=ignore)
+    cold_run = _run(script, _env(tmp_path, PAPERREPRO_WARM="0"), preexec_fn=ignore)
+    assert "numpy preloaded: True" in warm_run.stdout
+    line = next(x for x in cold_run.stdout.splitlines() if x.startswith("signals:"))
+    assert "'1', '1'" in line and line in warm_run.stdout  # SIGPIPE and SIGINT ignored in both
+
+
 def _wait_for(path: Path, seconds: float = 30) -> str:
     deadline = time.time() + seconds
     while not (path.exists() and path.read_text().strip()):

@@ -274,6 +274,8 @@ def hand_over() -> None:
             "env": dict(os.environ),
             "path": sys.path,
             "main": os.path.abspath(main),
+            # dispositions this process inherited (a background job's SIGINT is ignored): the job gets the same
+            "ignored": _ignored_signals(),
         }
         _send(sock, request, _std_fds())
         reply = _recv(sock)
@@ -285,6 +287,13 @@ def hand_over() -> None:
         _record_here(log, started)
         return
     _wait_for_job(sock, log, started)
+
+
+def _ignored_signals() -> list[str]:
+    """Those of :data:`_FORWARDED` this process ignores (inherited from its parent; Python keeps them)."""
+    import signal
+
+    return [name for name in _FORWARDED if signal.getsignal(getattr(signal, name)) == signal.SIG_IGN]
 
 
 def enabled() -> bool:
@@ -306,7 +315,7 @@ def _wait_for_job(sock: socket.socket, log: str | None, started: float) -> None:
         except OSError:
             pass
 
-    for name in _FORWARDED:
+    for name in set(_FORWARDED) - set(_ignored_signals()):  # an ignored signal stays ignored, as in the job
         signal.signal(getattr(signal, name), forward)
     done = _recv(sock)
     if done is None:
@@ -400,10 +409,12 @@ def _run_job(request: dict, fds: list[int]) -> None:
     import signal
 
     os.setpgid(0, 0)
-    # the dispositions a fresh interpreter starts with (SIGPIPE stays ignored, as Python sets it)
-    for sig in (signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT, signal.SIGCHLD):
-        signal.signal(sig, signal.SIG_DFL)
-    signal.signal(signal.SIGINT, signal.default_int_handler)
+    # the dispositions the client started with, as a fresh interpreter in its place would have them: an
+    # inherited SIG_IGN kept, SIGINT otherwise raising KeyboardInterrupt; SIGPIPE stays ignored, as Python sets it
+    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+    for name in _FORWARDED:
+        default = signal.default_int_handler if name == "SIGINT" else signal.SIG_DFL
+        signal.signal(getattr(signal, name), signal.SIG_IGN if name in request["ignored"] else default)
     for target, fd in zip((0, 1, 2), fds):
         os.dup2(fd, target)
     for fd in fds:
