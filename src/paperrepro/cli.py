@@ -16,6 +16,8 @@ import webbrowser
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from paperrepro.paths import run_names, run_paths
+
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -53,7 +55,7 @@ def rebuild_command(root: Path, run: str, target: str = "report") -> str:
 
     cmd = f"snakemake --cores 2 {target}"
     try:
-        cfg = recorded_config(root / "results" / run)
+        cfg = recorded_config(run_paths(run, root).results)
     except ConfigError:
         cfg = None
     if cfg is not None:
@@ -70,7 +72,7 @@ def cmd_view(args) -> int:
     """Print the report's path and open it in the default browser."""
     run = _check_run_name(args.run)
     root = _root(args.root)
-    path = root / "report" / run / "index.html"
+    path = run_paths(run, root).report
     if not path.exists():
         print(
             f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n"
@@ -118,14 +120,10 @@ def run_table(root: Path) -> pd.DataFrame:
     """Runs under ``results/`` with their parameters (differences from the paper's), claim counts and state."""
     import pandas as pd
 
-    from paperrepro.config import RESERVED_RUNS, paper_defaults
+    from paperrepro.config import paper_defaults
 
     defaults = paper_defaults()
-    rows = [
-        _run_row(d, defaults)
-        for d in sorted((root / "results").glob("*/"))
-        if d.is_dir() and d.name not in RESERVED_RUNS and not d.name.startswith(".")
-    ]
+    rows = [_run_row(run_paths(run, root).results, defaults) for run in run_names(root)]
     return pd.DataFrame(rows, columns=["run", *STATUSES, "parameters", "state"])
 
 
@@ -145,7 +143,7 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
 
     frames = []
     for run in dict.fromkeys((a, b)):
-        path = root / "results" / _check_run_name(run) / "analyse" / "claims.csv"
+        path = run_paths(_check_run_name(run), root).file("analyse", "claims.csv")
         if not path.exists():
             raise CliError(f"run '{run}' has no claims yet ({path}); build it with: {rebuild_command(root, run)}")
         try:

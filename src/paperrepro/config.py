@@ -25,6 +25,8 @@ from pathlib import Path
 
 import yaml
 
+from paperrepro.paths import RESERVED_RUNS, run_paths
+
 __all__ = [
     "ConfigError",
     "RENAMED",
@@ -44,7 +46,6 @@ __all__ = [
 ]
 
 PAPER_RUN = "paper"
-RESERVED_RUNS = ("symbolic", "logs")  # results/symbolic is the shared cache; logs/ holds every run's logs
 RUN_MAX = 80
 _RUN_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._=+-]*$")
 RENAMED = {
@@ -439,7 +440,7 @@ def recorded_config(folder: str | Path) -> dict | None:
     ConfigError
         If the record exists but is not a YAML mapping.
     """
-    path = Path(folder) / "analyse" / "run_config.yaml"
+    path = Path(folder) / "analyse" / "run_config.yaml"  # RunPaths.run_config of the folder
     if not path.exists():
         return None
     try:
@@ -466,9 +467,8 @@ def check_run_paths(cfg: dict, root: str | Path = ".") -> None:
     ConfigError
         One line naming the path.
     """
-    run, root = cfg["run"], Path(root)
-    for top in ("results", "report", "logs"):
-        path = root / top / run
+    run = cfg["run"]
+    for top, path in run_paths(run, root).top_folders().items():
         if path.exists() and not path.is_dir():
             raise ConfigError(
                 f"config key 'run' = {run!r}: {top}/{run} exists and is not a folder; remove it or choose another run name"
@@ -488,7 +488,7 @@ def check_recorded_run(cfg: dict, root: str | Path = ".", defaults: dict | None 
         or saying the record is damaged.
     """
     run = cfg["run"]
-    old = recorded_config(Path(root) / "results" / run)
+    old = recorded_config(run_paths(run, root).results)
     if old is None:
         return
     diff = _diff_text(old, cfg, defaults or paper_defaults())

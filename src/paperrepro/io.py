@@ -23,6 +23,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from paperrepro.paths import RESULTS, SYMBOLIC, run_paths
+
 if TYPE_CHECKING:  # pandas is imported where tables are read: record_config writes YAML only (~0.4 s CPU)
     import pandas as pd
 
@@ -84,13 +86,13 @@ def rebuild_command(path: str | Path) -> str:
     path = Path(path)
     parts = path.parts
     cmd = f"snakemake --cores 2 --forcerun {path}"
-    if "results" in parts[:-2]:
-        i = parts.index("results")
+    if RESULTS in parts[:-2]:
+        i = parts.index(RESULTS)
         run = parts[i + 1]
-        recorded = Path(*parts[: i + 2]) / "analyse" / "run_config.yaml"
-        if run != "symbolic" and recorded.exists() and recorded != path:
+        recorded = run_paths(run, Path(*parts[:i]) if i else ".").run_config
+        if run != SYMBOLIC and recorded.exists() and recorded != path:
             cmd += f" --configfile {recorded}"
-        elif run not in ("paper", "symbolic"):
+        elif run not in ("paper", SYMBOLIC):
             cmd += f" --config run={run}"
     return cmd
 

@@ -35,6 +35,7 @@ from paperrepro.config import (
     load_schema,
     paper_defaults,
 )
+from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
 from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
 
 # The schema is package data (workflow/schemas/config.schema.yaml links to it).
@@ -113,15 +114,15 @@ onerror:
     release(_RUN_LOCK[0] if _RUN_LOCK else None)
 
 
-RESULTS = f"results/{RUN}"
-LOGS = f"logs/{RUN}"
+PATHS = run_paths(RUN)
+LOGS = str(PATHS.logs)
 INVOCATION = f"{LOGS}/invocation.json"
-SYMBOLIC_DIR = f"results/{SYMBOLIC}"
-DERIVATION_N2 = f"{SYMBOLIC_DIR}/upm_n2.pkl"
+REPORT_HTML = str(PATHS.report)
+DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 # the numeric model generated from it (plain Python, no sympy): what simulations load
-MODEL_N2 = f"{SYMBOLIC_DIR}/upm_n2_model.py"
+MODEL_N2 = str(symbolic_file("upm_n2_model.py"))
 # which numba kernels are compiled (by compile_kernels): an input of the jobs that use them
-KERNELS = f"{SYMBOLIC_DIR}/compiled_kernels.csv"
+KERNELS = str(symbolic_file("compiled_kernels.csv"))
 
 
 wildcard_constraints:
@@ -135,14 +136,12 @@ wildcard_constraints:
 
 def result(stage, name):
     """Path of an output file: results/<run>/<stage>/<name>, or results/symbolic/<name>."""
-    return (
-        f"{SYMBOLIC_DIR}/{name}" if stage == SYMBOLIC else f"{RESULTS}/{stage}/{name}"
-    )
+    return str(PATHS.file(stage, name))
 
 
 def bench(job):
     """Benchmark file of a run's job: logs/<run>/bench/<job>.tsv."""
-    return f"{LOGS}/bench/{job}.tsv"
+    return str(PATHS.bench(job))
 
 
 ROLLER_EXPERIMENTS = [
@@ -207,7 +206,7 @@ def bench_files():
         "typeset_erratum",
         "compile_kernels",
     ]
-    return files + [f"logs/symbolic/bench/{job}.tsv" for job in symbolic]
+    return files + [str(symbolic_bench(job)) for job in symbolic]
 
 
 def benchmark_files():
@@ -236,7 +235,7 @@ def paper_run():
     Read through params, not inputs: building an override run's report must not build
     the paper run; the digest rebuilds the report once the paper run changes.
     """
-    folder = Path("results/paper")
+    folder = run_paths("paper").results
     if RUN == "paper" or not (folder / "analyse" / "claims.csv").exists():
         return {}
     files = ["analyse/claims.csv", "analyse/run_config.yaml"]

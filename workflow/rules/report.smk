@@ -5,7 +5,7 @@ rule build_report:
     input:
         unpack(report_inputs),
     output:
-        f"report/{RUN}/index.html",
+        REPORT_HTML,
     log:
         f"{LOGS}/build_report.log",
     conda:

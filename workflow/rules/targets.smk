@@ -14,12 +14,12 @@ rule reproduce:
         result("analyse", "optimisation.csv"),
         [result("sweep", f"{gait}.csv") for gait in SWEEP_GAITS],
         figure_files(),
-        f"report/{RUN}/index.html",
+        REPORT_HTML,
 
 
 rule report:
     input:
-        f"report/{RUN}/index.html",
+        REPORT_HTML,
 
 
 rule sweeps:

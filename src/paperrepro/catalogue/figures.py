@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from paperrepro.catalogue.experiments import ROBOT_KEYS, STEP_KEYS
+from paperrepro.paths import STAGES, SYMBOLIC
 
 __all__ = [
     "STAGES",
@@ -29,11 +30,6 @@ __all__ = [
     "figure_params",
 ]
 
-STAGES = ("derive", "simulate", "analyse", "sweep", "figures", "benchmarks")
-"""A run's output folders, ``results/<run>/<stage>/``."""
-
-SYMBOLIC = "symbolic"
-"""Stage name of the shared, parameter-free cache ``results/symbolic/``."""
 
 DERIVATION = (SYMBOLIC, "upm_n2.pkl")
 """The two-link derivation of Eq. (16)."""

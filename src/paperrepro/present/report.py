@@ -19,6 +19,8 @@ from pathlib import Path
 import pandas as pd
 from markupsafe import Markup
 
+from paperrepro.paths import run_paths
+
 from . import tables
 from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
 from .captions import FIGURES, SECTIONS, FigureInfo
@@ -186,7 +188,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     causes = _read(paths, "causes")
     err = pd.read_csv(paths["erratum"])
     erratum = erratum_context(err, _read(paths, "erratum_typeset"))
-    paper_run = Path(extra.get("paper_run") or root / "results" / "paper")
+    paper_run = Path(extra.get("paper_run") or run_paths("paper", root).results)
     context = {
         "run": cfg["run"],
         "verdicts": verdict_groups(claims, err),
