@@ -1,0 +1,44 @@
+"""The paper's claims and our findings, one small check per claim, and the independent divergences behind
+the failures.
+
+Every claim is catalogued in :mod:`paperrepro.catalogue.claims` (id, section, kind, measure,
+tolerance rule, config keys, inputs) with its words in :mod:`paperrepro.catalogue.quotes`; its
+check is a function of an :class:`Evidence` (pipeline outputs) returning an :class:`Outcome`,
+judged by the rule of its kind (:mod:`.judging`).  Nothing here holds a reproduced number.
+
+Modules: :mod:`.evidence` and :mod:`.rest` (what the checks read; states at rest),
+:mod:`.judging` (one rule per kind of sentence), the checks by section of the paper
+(:mod:`.sec1_6`, :mod:`.sec2_3`, :mod:`.sec4_3`, :mod:`.sec4_4`, :mod:`.sec4_5`,
+:mod:`.sec4_6_5`, :mod:`.findings`), :mod:`.causes` and :mod:`.distances` (``causes.csv``) and
+:mod:`.table` (``claims.csv``, the headline).  Importing the package registers every check.
+"""
+
+from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS
+
+from . import findings, sec1_6, sec2_3, sec4_3, sec4_4, sec4_5, sec4_6_5  # noqa: F401  (register the checks)
+from .causes import CAUSE_COLUMNS, CAUSE_DETECTORS
+from .evidence import Evidence, Outcome
+from .table import (
+    CLAIM_COLUMNS,
+    claim_params,
+    claims_from_files,
+    claims_table,
+    headline,
+    headline_from_files,
+    tolerance_rules,
+)
+
+__all__ = [
+    "CLAIM_COLUMNS",
+    "CAUSE_COLUMNS",
+    "CAUSE_DETECTORS",
+    "CLAIM_EXPERIMENTS",
+    "Evidence",
+    "Outcome",
+    "claims_table",
+    "claims_from_files",
+    "claim_params",
+    "headline",
+    "headline_from_files",
+    "tolerance_rules",
+]

@@ -1,0 +1,244 @@
+"""The independent divergences behind the failing claims (``causes.csv``), each found from the evidence.
+
+A detector returns a cause only when the evidence shows it: an id, one sentence a reader of the
+paper understands, its size, the evidence, and for the one we cannot explain the hypotheses tried
+with what each gave (computed here, not typed in).  :mod:`.table` assigns every failing claim the
+first of its candidate causes that a detector found; a cause listed explains at least one claim.
+Symbols are written as in the result files (``mu``, ``Gamma_d``, ``s^2``); the report typesets them.
+"""
+
+from __future__ import annotations
+
+import math
+
+from paperrepro.catalogue.claims import PAPER, printed_tolerance, rule_tolerance
+from paperrepro.model.derivation import FIBER
+
+from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
+from .sec1_6 import turning_text
+from .sec2_3 import interface_jumps
+from .sec4_4 import tau_max
+
+__all__ = ["CAUSE_COLUMNS", "CAUSE_DETECTORS", "unexplained"]
+
+CAUSE_COLUMNS = [
+    "cause_id",
+    "description",
+    "size",
+    "lead_claim",
+    "paper_value",
+    "ours",
+    "difference",
+    "evidence",
+    "hypotheses",
+    "claims",
+]
+
+
+def _cause(cause_id, description, size, evidence, lead, paper="", ours="", difference="", hypotheses="") -> dict:
+    return {
+        "cause_id": cause_id,
+        "description": description,
+        "size": size,
+        "lead_claim": lead,
+        "paper_value": paper,
+        "ours": ours,
+        "difference": difference,
+        "evidence": evidence,
+        "hypotheses": hypotheses,
+    }
+
+
+def _pct(ours: float, paper: float) -> str:
+    return f"{(ours - paper) / abs(paper):+.1%}"
+
+
+def unexplained(claim_id: str, description: str) -> dict:
+    """The row of a failing claim that no detector explains (none should remain; the report shows it)."""
+    return _cause(
+        f"unexplained_{claim_id}",
+        f"not explained: {description}",
+        "",
+        "claims.csv",
+        claim_id,
+        hypotheses="none tried",
+    )
+
+
+def _printed_swap(ev) -> dict | None:
+    """The erratum shows the printed Eq. 26 with mu and nu swapped."""
+    err = ev.tables.get("erratum")
+    if err is None:
+        return None
+    bad = ~err.agrees.astype(str).eq("True") & err.note.fillna("").str.contains("mu and nu")
+    rows = err[(err.location == "Eq. 26") & bad]
+    if rows.empty:
+        return None
+    printed, derived = tau_max(ev, "printed"), tau_max(ev, "derived")
+    return _cause(
+        SWAP,
+        "Eq. 26 is printed with mu and nu swapped (Gamma_p also with s^2 and c^2 swapped), and the paper's "
+        "numbers that use it follow the misprint: the 2.0 s time constant of Sec. 4.4.3 and Fig. 4's worked example",
+        f"largest time constant 1/Gamma_d {printed:.3g} s printed, {derived:.4g} s derived ({_pct(derived, printed)})",
+        "derive/erratum.csv rows location='Eq. 26', term=" + ", ".join(rows.term) + "; claims.csv printed_* rows",
+        "printed_terms_eq26",
+        PAPER["y_gait_tau_max"],
+        f"{derived:.4g}",
+        _pct(derived, float(PAPER["y_gait_tau_max"])),
+    )
+
+
+def _printed_garbled(ev) -> dict | None:
+    """Printed expressions that no candidate correction (swaps, signs, pads) maps onto the derivation."""
+    err = ev.tables.get("erratum")
+    if err is None:
+        return None
+    rows = err[~err.agrees.astype(str).eq("True") & err.note.fillna("").str.contains("no single candidate")]
+    if rows.empty:
+        return None
+    return _cause(
+        GARBLED,
+        "printed expressions of Secs. 4.1-4.5 differ from the derivation in ways no single correction or pair of "
+        "them (mu <-> nu, s^2 <-> c^2, a sign, the pads, phi -> -phi) explains: misprints beyond the mu <-> nu swap",
+        f"{len(rows)} of {len(err)} printed expressions",
+        "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
+        "printed_terms_eq22",
+        f"{len(err)} expressions",
+        f"{len(err) - int((~err.agrees.astype(str).eq('True')).sum())} agree",
+    )
+
+
+def _eq17_reading(ev) -> dict | None:
+    """The reading of the garbled Eq. 17 in force is not C^2 at the interfaces, where a quintic reading is."""
+    from paperrepro.setup import y_gait_from
+
+    sym = rule_tolerance("symmetry")
+    jump = interface_jumps(y_gait_from(ev.cfg))
+    if jump <= sym or interface_jumps(y_gait_from(ev.cfg | {"sigmoid": "quintic"})) > sym:
+        return None
+    return _cause(
+        EQ17,
+        f"Eq. 17 is garbled in print; the '{ev.cfg['sigmoid']}' reading we use jumps at the active/locked interfaces "
+        "where the paper assumes zero derivatives (a quintic reading is smooth there but moves the robot less)",
+        f"largest jump {jump:.1e} of phi, phi' (b-a), phi'' (b-a)^2, scaled by B - A",
+        "config sigmoid/slope; claims.csv input_interfaces_smooth (computed from the gait)",
+        "input_interfaces_smooth",
+        "0",
+        f"{jump:.1e}",
+    )
+
+
+def _locking_too_short(ev) -> dict | None:
+    """Ten seconds of locking do not bring the x-gait to rest: its residuals at rest stay above the tolerance."""
+    if "x_gait" not in ev.sims:
+        return None
+    tol, rest = rule_tolerance("cancellation"), ev.at_rest("x_gait")
+    sm = ev.slow_mode
+    tau = 1.0 / sm["rate"]
+    if max(abs(rest["y"]), abs(rest["theta"])) <= tol or ev.locked >= 5 * tau:
+        return None
+    x = ev.sims["x_gait"]
+    paper_tau = 1.0 / min(float(v) for v in PAPER["drift_averages"].values())
+    return _cause(
+        LOCK,
+        f"the locked sections ({ev.locked:g} s) are too short for the robot to come to rest: the paper sizes them "
+        f"from the diagonal drift terms (largest time constant 1/0.75 = {paper_tau:.2f} s), but x, y and theta are "
+        f"coupled and the drift matrix's slowest mode has a time constant of {tau:.2f} s",
+        f"{ev.locked:g} s of locking leaves {rest['y']:.2g} m in y and {rest['theta']:.2g} rad in theta at rest after "
+        f"the x-gait ({float(x.y.iloc[-1]):.2g} m, {float(x.theta.iloc[-1]):.2g} rad at {float(x.t.iloc[-1]):g} s, "
+        f"still moving): {ev.locked / tau:.1f} time constants, exp(-{ev.locked / tau:.1f}) = "
+        f"{math.exp(-ev.locked / tau):.1%} of a section's velocity left",
+        "states continued to rest with the shape locked (claims.csv x_gait_net_y, x_gait_net_theta); eigenvalues of "
+        f"A_D at the held shapes (slowest {sm['rate']:.4g} 1/s at phi = {sm['phi']:g}); " + _long_rest_text(ev),
+        "x_gait_net_y",
+        "0",
+        f"{rest['y']:.2g}",
+    )
+
+
+def _long_rest_text(ev) -> str:
+    sens = ev.tables.get("sensitivity")
+    if sens is None:
+        return "no sensitivity table"
+    d = sens[(sens.factor == "locked_duration") & (sens.quantity == "x_gait_net_y")]
+    if d.empty:
+        return "no locked-duration rows"
+    d = d.assign(value=d.value.astype(float)).sort_values("value")
+    return "analyse/sensitivity.csv, y at the x-gait's end vs locked duration: " + ", ".join(
+        f"{v:g} s {r:.1e}" for v, r in zip(d.value, d.result)
+    )
+
+
+def _labels_swapped(ev) -> dict | None:
+    """The drift averages match the paper's only as a set: the printed labels are permuted."""
+    paper, avg = PAPER["drift_averages"], ev.drift_avg
+    tol = max(printed_tolerance(v) for v in paper.values())
+    ours, theirs = sorted(abs(v) for v in avg.values()), sorted(float(v) for v in paper.values())
+    same_set = all(abs(a - b) <= tol for a, b in zip(ours, theirs))
+    direct = all(abs(abs(avg[k]) - float(paper[k])) <= tol for k in FIBER)
+    if not same_set or direct:
+        return None
+    big = max(avg, key=lambda k: abs(avg[k]))
+    return _cause(
+        LABELS,
+        f"the printed drift averages are ours with the labels swapped: {abs(avg[big]):.3f} is the {big} average, "
+        "0.75 the other two (the paper labels 3.91 as x)",
+        f"x: printed 3.91, ours {abs(avg['x']):.3f}; {big}: printed {paper[big]}, ours {abs(avg[big]):.3f}; as a set "
+        f"they agree within {tol:g}",
+        "analyse/sensitivity.csv rows factor='none (robot only)', quantity=drift_average_*; claims.csv "
+        "drift_average_* (sorted values agree)",
+        "drift_average_x",
+        paper["x"],
+        f"{abs(avg['x']):.3f}",
+        _pct(abs(avg["x"]), float(paper["x"])),
+    )
+
+
+def _roller_keeps_energy(ev) -> dict | None:
+    """The roller racer dissipates nothing along its wheels: no rest, end position ill-conditioned."""
+    t = ev.tables.get("roller_summary")
+    if t is None:
+        return None
+    x = t[(t.gait == "x_gait") & (t.model == "exact")]
+    shift = t[(t.gait == "x_gait") & t.model.str.contains(r"s \+1%")].shift_from_baseline
+    if x.empty or x.at_rest.astype(str).eq("True").all():
+        return None
+    v = float(x.end_speed.iloc[0])
+    return _cause(
+        ROLLER,
+        "the roller racer is not driftless: with mass and no-slip wheels it keeps its kinetic energy while the shape "
+        "is locked, so under the x-gait it never comes to rest and its end position is not a net motion of the gait",
+        f"end speed {v:.3g} m/s after the x-gait; end position shifts by {float(shift.max()):.3g} m for s + 1 %",
+        "analyse/roller_summary.csv rows gait=x_gait (at_rest, end_speed, shift_from_baseline)",
+        "roller_driftless",
+        "0",
+        f"{v:.3g}",
+    )
+
+
+def _robot_turns(ev) -> dict | None:
+    """The robot's orientation changes under a y-gait stroke on the x-gait's pads."""
+    t = ev.turning_stroke
+    if abs(t["theta"]) <= rule_tolerance("cancellation"):
+        return None
+    return _cause(
+        TURNS,
+        "the robot can change its orientation: the y-gait's input on the x-gait's pads turns it",
+        f"{t['theta']:+.3f} rad ({math.degrees(t['theta']):+.0f} degrees) per stroke, at rest",
+        turning_text(ev) + " (computed in the claims study with the run's model and integrator)",
+        "orientation_fixed",
+        "0",
+        f"{t['theta']:+.3f}",
+    )
+
+
+CAUSE_DETECTORS = (
+    _printed_swap,
+    _printed_garbled,
+    _eq17_reading,
+    _locking_too_short,
+    _labels_swapped,
+    _roller_keeps_energy,
+    _robot_turns,
+)
+"""Every detector but the distances' (:func:`paperrepro.studies.claims.distances.distances_unexplained`)."""

@@ -1,0 +1,147 @@
+"""What the claim checks read: the run's outputs (:class:`Evidence`) and what a check finds (:class:`Outcome`).
+
+Besides the pipeline's tables, :class:`Evidence` computes, once each, the few quantities several
+checks share and that no simulation file holds: the drift averages (Sec. 4.5.2), the slow mode of
+the drift matrix at the gait's held shapes, states continued to rest with the shape locked (a
+zero the paper argues at rest is judged there, :mod:`.rest`) and the turning stroke (Sec. 1.2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from paperrepro.studies.quantities import drift_averages, net_motion
+
+from .rest import continue_to_rest, slowest_rate
+
+__all__ = ["Evidence", "Outcome"]
+
+
+@dataclass
+class Outcome:
+    """What a check found: values, whether the claim holds, and the causes that could explain a failure."""
+
+    paper_value: object
+    reproduced_value: object
+    holds: bool
+    tolerance: object
+    interpretation: str
+    causes: tuple = ()
+
+
+class Evidence:
+    """The pipeline outputs the checks read, with the quantities several checks share.
+
+    Parameters
+    ----------
+    der : UPMDerivation
+        Two-link derivation.
+    cfg : dict
+        Validated configuration of the run.
+    sims : dict
+        Experiment name -> simulation DataFrame (any of :data:`CLAIM_EXPERIMENTS`).
+    tables : dict
+        ``symmetry``, ``sensitivity``, ``roller_summary``, ``three_link_summary``, ``erratum``,
+        ``engine_check`` -> DataFrame (any subset).
+    model : CompiledModel, optional
+        Compiled from ``der`` when not given.
+    """
+
+    def __init__(self, der, cfg: dict, sims: dict, tables: dict, model=None):
+        self.der, self.cfg, self.sims, self.tables = der, dict(cfg), dict(sims), dict(tables)
+        self._model = model
+        self._rest: dict = {}
+
+    def has(self, name: str) -> bool:
+        return name == "derivation" or name in self.sims or name in self.tables
+
+    @cached_property
+    def model(self):
+        from paperrepro.model.numeric import compile_model
+
+        return self._model if self._model is not None else compile_model(self.der)
+
+    @cached_property
+    def gammas(self) -> dict:
+        from paperrepro.studies.quantities import gamma_functions
+
+        return gamma_functions(self.der, self.cfg)
+
+    @cached_property
+    def drift_avg(self) -> dict:
+        from paperrepro.setup import x_gait_robot
+
+        return drift_averages(self.model, x_gait_robot(self.cfg))
+
+    @property
+    def locked(self) -> float:
+        """Length of a locked section (s): ``kappa - (b - a)``."""
+        return self.cfg["kappa"] - (self.cfg["active_end"] - self.cfg["active_start"])
+
+    def robot(self, name: str):
+        """The robot of an experiment: the x-gait's pads d1 = d2 = d, else the y-gait's d1 = -d, d2 = d."""
+        from paperrepro.setup import x_gait_robot, y_gait_robot
+
+        return x_gait_robot(self.cfg) if name.startswith("x_gait") else y_gait_robot(self.cfg)
+
+    def x_segments(self) -> list[dict]:
+        """Net motion of the x-gait's four composite sections a, b, c, d (Sec. 4.5.3), between samples."""
+        P = self.cfg["x_period"]
+        return [net_motion(self.sims["x_gait"], k * P, (k + 1) * P) for k in range(4)]
+
+    def at_rest(self, name: str, t: float | None = None) -> dict:
+        """The state of experiment ``name`` at ``t`` (default: its end) continued to rest, shape locked.
+
+        Returns
+        -------
+        dict
+            ``x, y, theta`` at rest (m, rad), ``t_rest`` (s of continued locking it took) and
+            ``speed`` (largest velocity at ``t``, m/s or rad/s); see :func:`.rest.continue_to_rest`.
+        """
+        df = self.sims[name]
+        i = len(df) - 1 if t is None else int(np.argmin(np.abs(df.t.to_numpy() - t)))
+        key = (name, i)
+        if key not in self._rest:
+            self._rest[key] = continue_to_rest(self.model, self.robot(name), df.iloc[i], name=f"{name}_at_rest")
+        return self._rest[key]
+
+    def x_segments_at_rest(self) -> list[dict]:
+        """The x-gait's composite sections a, b, c, d between states continued to rest (Sec. 4.5.4).
+
+        The paper's identities are about states at rest at 0, 30, 60, 90 and 120 s; each boundary
+        state is continued with the shape locked until at rest, and the sections' net motions are
+        the differences of those rest positions.
+        """
+        P = self.cfg["x_period"]
+        ends = [{"x": 0.0, "y": 0.0, "theta": 0.0}] + [self.at_rest("x_gait", k * P) for k in range(1, 5)]
+        return [{k: b[k] - a[k] for k in ("x", "y", "theta")} for a, b in zip(ends, ends[1:])]
+
+    @cached_property
+    def slow_mode(self) -> dict:
+        """Slowest decay rate (1/s) of the x-gait's drift matrix at each held shape, and the slowest overall."""
+        from paperrepro.setup import x_gait_robot
+
+        held = sorted({0.0, abs(self.cfg["phi_to"] - self.cfg["phi_from"])})
+        rates = {ph: slowest_rate(self.model, x_gait_robot(self.cfg), ph) for ph in held}
+        phi = min(rates, key=rates.get)
+        return {"rates": rates, "phi": phi, "rate": rates[phi]}
+
+    @cached_property
+    def turning_stroke(self) -> dict:
+        """One stroke of the y-gait's input (Eq. 27) on the x-gait's pads d1 = d2 = d, continued to rest.
+
+        Returns
+        -------
+        dict
+            ``x, y, theta`` at rest (m, rad), ``t_rest`` (s), and ``theta_end`` at the gait's end.
+        """
+        from paperrepro.dynamics.simulation import simulate
+        from paperrepro.setup import x_gait_robot, y_gait_from
+
+        robot = x_gait_robot(self.cfg)
+        df = simulate(self.model, y_gait_from(self.cfg), robot, name="turning_stroke", dt=self.cfg.get("dt", 0.01))
+        rest = continue_to_rest(self.model, robot, df.iloc[-1], name="turning_stroke_at_rest")
+        return rest | {"theta_end": float(df.theta.iloc[-1])}

@@ -1,0 +1,93 @@
+"""Checks of what the introduction (Sec. 1) and the conclusions (Sec. 6) say the paper shows.
+
+The introduction claims the robot moves along two perpendicular directions but "cannot change its
+orientation"; the check for the latter runs one stroke of the y-gait's input on the x-gait's
+pads (:attr:`Evidence.turning_stroke`) and continues it to rest.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from paperrepro.catalogue.claims import check, rule_tolerance
+
+from .evidence import Outcome
+from .judging import LOCK, ROLLER, TURNS, direction, zero_at_rest
+
+__all__ = ["turning_text"]
+
+
+def turning_text(ev) -> str:
+    """The turning stroke in words, with its numbers (evidence of ``orientation_fixed``)."""
+    p, t = ev.cfg, ev.turning_stroke
+    return (
+        f"turning stroke: one stroke of the y-gait's input (Eq. 27, phi {p['phi_from']:g} -> {p['phi_to']:g} -> "
+        f"{p['phi_from']:g} rad, {p['active_end'] - p['active_start']:g} s active, {ev.locked:g} s locked) on the "
+        f"x-gait's pads d1 = d2 = {p['pad']:g} m ends at rest turned by {t['theta']:+.3f} rad and displaced by "
+        f"({t['x']:+.3f}, {t['y']:+.3f}) m"
+    )
+
+
+@check("orientation_fixed")
+def orientation_fixed(ev):
+    t = ev.turning_stroke
+    return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + " (theta, rad).", (TURNS,))
+
+
+@check("two_directions")
+def two_directions(ev):
+    y = ev.sims["y_gait"]
+    ny = {k: float(y[k].iloc[-1] - y[k].iloc[0]) for k in ("x", "y")}
+    rx = ev.at_rest("x_gait")
+    along_y = direction(ny["y"], ny["x"], "")
+    along_x = direction(rx["x"], rx["y"], "")
+    worst = max(along_y.reproduced_value, along_x.reproduced_value)
+    return Outcome(
+        0.0,
+        worst,
+        along_y.holds and along_x.holds,
+        rule_tolerance("direction"),
+        f"y-gait: along y {ny['y']:+.4f} m, off {ny['x']:.2g} m; x-gait at rest: along x {rx['x']:+.4f} m, off "
+        f"{rx['y']:.2g} m; value: the larger off-axis fraction.",
+        (LOCK,),
+    )
+
+
+@check("roller_driftless")
+def roller_driftless(ev):
+    from paperrepro.setup import x_gait_from
+    from paperrepro.studies.quantities import locked_sections
+
+    r = ev.sims["roller_exact_x_gait"]
+    t = r.t.to_numpy()
+    held = np.zeros(len(t), dtype=bool)
+    for a, b in locked_sections(x_gait_from(ev.cfg)):
+        held |= (t > a) & (t <= b)
+    v = float(np.max(np.hypot(r.dx.to_numpy()[held], r.dy.to_numpy()[held]))) if held.any() else 0.0
+    tol = rule_tolerance("integrator")
+    return Outcome(
+        0.0,
+        v,
+        v <= tol,
+        tol,
+        "largest speed (m/s) of the exact no-slip roller racer while the x-gait holds its shape: a driftless "
+        "system does not move with its input at rest; the roller racer with mass keeps its momentum.",
+        (ROLLER,),
+    )
+
+
+@check("only_desired_direction")
+def only_desired_direction(ev):
+    y, rx = ev.sims["y_gait"], ev.at_rest("x_gait")
+    off_y = max(abs(float(y.x.iloc[-1])), abs(float(y.theta.iloc[-1])))
+    off_x = max(abs(rx["y"]), abs(rx["theta"]))
+    x = ev.sims["x_gait"]
+    flight = max(off_y, abs(float(x.y.iloc[-1])), abs(float(x.theta.iloc[-1])))
+    return zero_at_rest(
+        max(off_y, off_x),
+        flight,
+        rx["t_rest"],
+        f"largest |x|, |theta| after the y-gait ({off_y:.2g}) and |y|, |theta| after the x-gait at rest "
+        f"(y {rx['y']:+.3g} m, theta {rx['theta']:+.3g} rad).",
+        (LOCK,),
+    )

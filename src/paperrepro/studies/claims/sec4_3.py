@@ -1,0 +1,103 @@
+"""Checks of Sec. 4.3 and the pad conditions (Secs. 4.4.1, 4.5, 4.5.1): Proposition 1, Table 1, Eqs. 25 and 29."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from paperrepro.catalogue.claims import PAPER, check
+from paperrepro.studies.quantities import pad_solutions
+from paperrepro.studies.symmetry import choice_label, valid_choices
+
+from .evidence import Evidence, Outcome
+from .judging import exact, zero
+
+__all__: list[str] = []
+
+
+def _prop1(ev: Evidence, key: str, var: str) -> Outcome:
+    sym = ev.tables["symmetry"]
+    num = sym[sym.kind == "numeric"]
+    res = dict(zip(num.quantity, num.residual))
+    return zero(
+        "symmetry", res[key], f"max residual over the Fig. 3 run; motion scale max|{var}| = {res[f'max|{var}(r)|']:.3g}"
+    )
+
+
+@check("prop1_x_even")
+def prop1_x_even(ev):
+    return _prop1(ev, "max|x(r) - x(r_bar)|", "x")
+
+
+@check("prop1_y_odd")
+def prop1_y_odd(ev):
+    return _prop1(ev, "max|y(r) + y(r_bar)|", "y")
+
+
+@check("prop1_theta_odd")
+def prop1_theta_odd(ev):
+    return _prop1(ev, "max|theta(r) + theta(r_bar)|", "theta")
+
+
+@check("table1_unique_choice")
+def table1_unique_choice(ev):
+    sym = ev.tables["symmetry"]
+    valid, paper = valid_choices(sym, "general"), choice_label(PAPER["table1_choice"])
+    others = {p: ", ".join(valid_choices(sym, p)) for p in ("d1=-d2", "d1=d2")}
+    return exact(
+        paper,
+        "; ".join(valid),
+        valid == [paper],
+        "parity of every drift, push and cross coefficient, general pads. Valid for d1 = -d2: "
+        f"{others['d1=-d2']}; for d1 = d2: {others['d1=d2']} (x, theta vanish for d1 = -d2, their sign is free).",
+    )
+
+
+def _solutions_text(sols: list) -> str:
+    return "; ".join(", ".join(f"{k} = {v}" for k, v in s.items()) for s in sols) or "no solution"
+
+
+@check("pads_y_gait")
+def pads_y_gait(ev):
+    sols = pad_solutions(ev.der, [("x", "push_dphi1"), ("theta", "drift_y"), ("theta", "push_dphi1")])
+    ok = any(s and all(str(k) == "d1" and str(v) == "-d2" for k, v in s.items()) for s in sols)
+    return exact(
+        "d1 = -d2",
+        _solutions_text(sols),
+        ok,
+        "derived x push = theta drift_y = theta push = 0 identically in phi, solved for (d1, d2). The theta cross "
+        "term does not vanish, as the paper notes; it is harmless from rest.",
+    )
+
+
+@check("pads_x_gait")
+def pads_x_gait(ev):
+    p, box = ev.cfg, np.linspace(-ev.cfg["pad"], ev.cfg["pad"], 21)
+    best = max(
+        ((abs(ev.model.push([0.5], _robot(p, d1, d2).values())[0, 0]), d1, d2) for d1 in box for d2 in box),
+        key=lambda r: r[0],
+    )
+    return exact(
+        "d1 = d2",
+        f"argmax at d1 = {best[1]:g}, d2 = {best[2]:g}",
+        bool(np.isclose(best[1], best[2])),
+        "|x push| over the box |d_i| <= d at phi = 0.5 rad; derived x push is nu (d1 + d2) sin(phi) / 2M (the paper "
+        "prints mu).",
+    )
+
+
+def _robot(p: dict, d1: float, d2: float):
+    from paperrepro.model.robot import Robot
+
+    return Robot.two_link(M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p["mu"], nu=p["nu"], d1=d1, d2=d2)
+
+
+@check("x_conditions_unsatisfiable")
+def x_conditions_unsatisfiable(ev):
+    sols = pad_solutions(ev.der, [("y", "drift_x"), ("y", "push_dphi1"), ("theta", "drift_x"), ("theta", "push_dphi1")])
+    return exact(
+        "no solution",
+        _solutions_text(sols),
+        not sols,
+        "y drift_x, y push, theta drift_x, theta push = 0 identically in phi (the theta cross term, never zero, "
+        "left out as in Sec. 4.4.1): the cos(3 phi) parts are L (nu - mu), independent of the pads.",
+    )
