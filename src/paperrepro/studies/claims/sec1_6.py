@@ -49,7 +49,7 @@ def two_directions(ev):
         rule_tolerance("direction"),
         f"y-gait: along y {ny['y']:+.4f} m, off {ny['x']:.2g} m; x-gait at rest: along x {rx['x']:+.4f} m, off "
         f"{rx['y']:.2g} m; value: the larger off-axis fraction.",
-        (LOCK,),
+        (LOCK, TURNS),
     )
 
 
@@ -89,5 +89,5 @@ def only_desired_direction(ev):
         rx["t_rest"],
         f"largest |x|, |theta| after the y-gait ({off_y:.2g}) and |y|, |theta| after the x-gait at rest "
         f"(y {rx['y']:+.3g} m, theta {rx['theta']:+.3g} rad).",
-        (LOCK,),
+        (TURNS, LOCK) if off_y > rule_tolerance("cancellation") else (LOCK,),
     )

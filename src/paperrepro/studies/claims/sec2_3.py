@@ -136,27 +136,26 @@ def printed_terms_a_d(ev):
     return _printed_terms(ev, "printed_terms_a_d")
 
 
-def mirror_residual(gait, a: float, b: float, kappa: float) -> float:
-    """Largest ``|phi(c + u) - phi(c - u)|`` (rad) about ``c``, the middle of the middle locked section.
+def mirror_residual(df, a: float, b: float, kappa: float) -> float:
+    """Largest ``|phi(c + u) - phi(c - u)|`` (rad) of a simulated shape about ``c``, the middle locked section's middle.
 
     Definition 3: the two active sections, ``[a, b]`` and ``[a + kappa, b + kappa]``, are mirror
-    images about ``c = (b + a + kappa) / 2``.
+    images about ``c = (b + a + kappa) / 2``; ``phi`` is interpolated between samples.
     """
     c = 0.5 * (b + a + kappa)
     u = np.linspace(0.0, c - a, 2001)
-    return float(np.max(np.abs(gait(c + u)[0] - gait(c - u)[0])))
+    t, phi = df.t.to_numpy(), df.phi.to_numpy()
+    return float(np.max(np.abs(np.interp(c + u, t, phi) - np.interp(c - u, t, phi))))
 
 
 @check("gait_mirrored")
 def gait_mirrored(ev):
-    from paperrepro.setup import y_gait_from
-
     p = ev.cfg
-    res = mirror_residual(y_gait_from(p), p["active_start"], p["active_end"], p["kappa"])
+    res = mirror_residual(ev.sims["y_gait"], p["active_start"], p["active_end"], p["kappa"])
     return zero(
         "symmetry",
         res,
-        f"{reading(ev)}; largest |phi(c + u) - phi(c - u)| (rad) of the y-gait about c = "
+        f"{reading(ev)}; largest |phi(c + u) - phi(c - u)| (rad) of the simulated y-gait about c = "
         f"{0.5 * (p['active_end'] + p['active_start'] + p['kappa']):g} s.",
         (EQ17,),
     )

@@ -19,7 +19,7 @@ from paperrepro.studies.quantities import (
 )
 
 from .evidence import Outcome
-from .judging import DISTANCES, SWAP, bound, exact, printed, reading, zero
+from .judging import DISTANCES, SWAP, TURNS, bound, exact, printed, reading, zero
 
 __all__ = ["tau_max", "drift_halves", "fig4_boundary"]
 
@@ -28,7 +28,7 @@ __all__ = ["tau_max", "drift_halves", "fig4_boundary"]
 def y_gait_net_x_theta(ev):
     y = ev.sims["y_gait"]
     worst = max(float(np.max(np.abs(y.x))), float(np.max(np.abs(y.theta))))
-    return zero("symmetry", worst, "max |x|, |theta| over the y-gait, pads d1 = -d, d2 = d")
+    return zero("symmetry", worst, "max |x|, |theta| over the y-gait, pads d1 = -d, d2 = d", (TURNS,))
 
 
 @check("gamma_d_positive")
@@ -207,6 +207,7 @@ def fig7_y_cycles(ev):
     c = ev.sims["y_gait_cycles"]
     worst = max(float(np.max(np.abs(c.x))), float(np.max(np.abs(c.theta))))
     moved = abs(net_motion(c)["y"])
-    out = zero("symmetry", worst, f"max |x|, |theta| over {ev.cfg.get('cycles', '?')} cycles; net y {moved:.4f} m")
+    text = f"max |x|, |theta| over {ev.cfg.get('cycles', '?')} cycles; net y {moved:.4f} m"
+    out = zero("symmetry", worst, text, (TURNS,))
     out.holds = out.holds and moved > rule_tolerance("cancellation")
     return out
