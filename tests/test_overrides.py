@@ -129,22 +129,14 @@ def test_bad_input_stops_before_any_rule(project, over, message):
 
 
 def test_outputs_are_deterministic(project):
-    """Re-running simulations gives the same bytes (fixed tolerances, no random state, fixed float format),
-    whether a job runs in the warm worker (the session's tiny run) or in its own fresh process."""
-    import json
-
+    """Re-running simulations gives the same bytes (fixed tolerances, no random state, fixed float format)."""
     files = ["simulate/y_gait.csv", "simulate/x_gait.csv", "simulate/roller_x_gait.csv"]
     base = project / "results" / "tiny"
     before = {f: (base / f).read_bytes() for f in files}
-    usage = {p.name: json.loads(p.read_text()) for p in (project / "logs" / "tiny" / "bench").glob("*.usage.json")}
-    assert len(usage) >= 20 and any(u["warm"] for u in usage.values())  # the tiny run used the worker
     targets = [f"results/tiny/{f}" for f in files]
     # targets first: --forcerun takes every word after it up to the next option
-    own = {"PAPERREPRO_WARM": "0"}
-    sm(project, *targets, "--forcerun", "simulate_experiment", config=TINY | {"run": "tiny"}, env=own)
+    sm(project, *targets, "--forcerun", "simulate_experiment", config=TINY | {"run": "tiny"})
     assert {f: (base / f).read_bytes() for f in files} == before
-    rerun = json.loads((project / "logs" / "tiny" / "bench" / "simulate_experiment_x_gait.usage.json").read_text())
-    assert rerun["warm"] is False
 
 
 def test_killed_run_restarts_and_completes(project):

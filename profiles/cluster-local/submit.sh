@@ -2,7 +2,6 @@
 # Submit a snakemake job script as a detached local process; print a job id like a scheduler.
 # Each submission is recorded in .snakemake/cluster-local-submitted.txt (checked by the tests).
 jobscript="$1"
-# a scheduler job has no warm worker to share (src/paperrepro/warm.py): imitate one
-PAPERREPRO_WARM=0 nohup bash "$jobscript" > "${jobscript}.out" 2>&1 &
+nohup bash "$jobscript" > "${jobscript}.out" 2>&1 &
 echo "local-$!"
 mkdir -p .snakemake && echo "local-$! $jobscript" >> .snakemake/cluster-local-submitted.txt

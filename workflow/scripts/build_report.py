@@ -1,9 +1,5 @@
 """Rule build_report: report/<run>/index.html, one self-contained offline file."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 import json
 from pathlib import Path
 

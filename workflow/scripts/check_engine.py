@@ -1,9 +1,5 @@
 """Rule check_engine: our integration of Eq. (16) vs MuJoCo at two steps -> analyse/engine_check.csv."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, read_csv, write_csv
 from paperrepro.model.numeric import load_numeric
 from paperrepro.studies.engine_check import check_engine

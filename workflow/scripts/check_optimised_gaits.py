@@ -1,9 +1,5 @@
 """Rule check_optimised_gaits: independent re-simulation of each optimum, compared with the paper's x-gait."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.optimise import check_from_files
 

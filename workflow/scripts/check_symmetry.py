@@ -1,9 +1,5 @@
 """Rule check_symmetry: Table 1 (every sign choice of Lemma 2) plus Prop. 1 residuals."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.symmetry import symmetry_report
 

@@ -1,9 +1,5 @@
 """Rule compile_kernels: the package's numba kernels compiled once (or loaded) before the jobs that use them."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.precompile import compile_kernels
 

@@ -1,9 +1,5 @@
 """Rule compute_claims: claims.csv (every claim of the paper against the pipeline's outputs) and causes.csv."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.claims import claims_from_files
 

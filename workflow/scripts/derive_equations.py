@@ -1,9 +1,5 @@
 """Rule derive_equations: sympy derivation of Eq. (16), pickled as the shared cache."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged
 from paperrepro.model.derivation import derive_upm, save_derivation
 

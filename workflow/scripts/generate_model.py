@@ -1,9 +1,5 @@
 """Rule generate_model: the derivation's numeric model as a plain-Python module (paperrepro.model.codegen)."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged
 from paperrepro.model.codegen import write_model
 

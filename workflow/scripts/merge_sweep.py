@@ -1,9 +1,5 @@
 """Rule merge_sweep: the chunks of one sweep back into one table in grid order."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, read_csv, write_csv
 from paperrepro.studies.sweeps import merge_chunks
 

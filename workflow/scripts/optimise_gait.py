@@ -1,9 +1,5 @@
 """Rule optimise_gait: the x-gait family optimised per unit time or per unit dissipated energy."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.optimise import optimise_from_files
 

@@ -1,9 +1,5 @@
 """Rule plot_figure: one figure as PNG, drawn by the function its catalogue entry names."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from importlib import import_module
 
 from paperrepro.io import logged, save_figure

@@ -1,9 +1,5 @@
 """Rule record_config: the run's validated configuration, for `paperrepro runs` and provenance."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_yaml
 
 with logged(snakemake.log[0]):

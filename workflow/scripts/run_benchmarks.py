@@ -1,9 +1,5 @@
 """Rule run_benchmarks: benchmarks.csv (ours vs careful and naive loops) and scaling.csv (target `benchmarks`)."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from pathlib import Path
 
 from paperrepro.io import logged, write_csv

@@ -1,9 +1,5 @@
 """Rule simulate_experiment: one simulation CSV (t, x, y, theta, phi, ...) every dt."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.experiments import run_experiment
 

@@ -1,9 +1,5 @@
 """Rule simulate_mujoco: one MuJoCo run of `cycles` gait repeats -> its first cycle and all cycles (CSV)."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.experiments import run_mujoco_experiment
 

@@ -1,9 +1,5 @@
 """Rule study_roller: roller racer end positions, rest, sensitivity, and penalty-vs-exact convergence."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, read_csv, write_csv
 from paperrepro.model.numeric import load_numeric
 from paperrepro.studies.roller_study import roller_study

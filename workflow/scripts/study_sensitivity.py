@@ -1,9 +1,5 @@
 """Rule study_sensitivity: every numeric claim vs the reading of Eq. 17, s and the locked duration."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, read_csv, write_csv
 from paperrepro.model.numeric import load_numeric
 from paperrepro.studies.sensitivity import sensitivity_study

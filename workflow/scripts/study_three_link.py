@@ -1,9 +1,5 @@
 """Rule study_three_link: Prop. 1 for three links (symbolic and numeric), y-gait pads, summary."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.studies.three_link import study_from_files
 

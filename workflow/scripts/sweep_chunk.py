@@ -1,9 +1,5 @@
 """Rule sweep_chunk: net motion of one gait over one chunk of the (d/L, nu/mu) grid (batched)."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.studies.sweeps import sweep_chunk

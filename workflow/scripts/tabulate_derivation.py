@@ -4,10 +4,6 @@ One job for the two: they share the coefficient tables computed once per derivat
 case.  Parameter-free: it reruns only when a derivation or this code changes.
 """
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.tables import reduced_terms_table

@@ -4,10 +4,6 @@ From the two-link derivation alone, so the erratum's typesetting need not wait f
 three-link one.  Parameter-free: it reruns only when the derivation or this code changes.
 """
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 from paperrepro.io import logged, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.erratum import erratum_table

@@ -1,9 +1,5 @@
 """Rule typeset_erratum: erratum_typeset.csv, the MathML of every erratum row (shared by every run's report)."""
 
-from paperrepro.warm import hand_over
-
-hand_over()  # imports below are done already if the warm worker takes the job
-
 import pandas as pd
 
 from paperrepro.io import logged, write_csv

@@ -31,39 +31,28 @@ def git_state(root: Path) -> tuple[str, bool | None]:
 
 
 def job_times(bench_files: list) -> pd.DataFrame:
-    """One row per Snakemake ``benchmark:`` file: job, wall time (s), CPU (s), max RSS (MB), process, end time.
+    """One row per Snakemake ``benchmark:`` file: job, wall time (s), CPU (s), max RSS (MB), end time.
 
-    Wall time is Snakemake's (the job's process lives exactly as long as the job).  CPU seconds and
-    peak RSS come from the job's own record ``<job>.usage.json`` beside the benchmark file when it
-    has one (:mod:`paperrepro.warm`: a job run by the warm worker is a process Snakemake's sampler
-    does not see; ``process`` says where it ran, and its RSS includes the pages it shares with the
-    worker), else from the benchmark file.  Unreadable or empty files are skipped (a job that never
-    ran has none).
+    Every job is the process Snakemake starts, so its benchmark file is the job's whole account:
+    wall time, CPU seconds (``cpu_time``) and peak resident memory (``max_rss``, MB).  Unreadable or
+    empty files are skipped (a job that never ran has none).
     """
-    import json
-
     rows = []
     for f in sorted({Path(f) for f in bench_files}):
         try:
             b = pd.read_csv(f, sep="\t")
-            row = {
-                "job": f.stem,
-                "wall time (s)": float(b["s"].iloc[0]),
-                "CPU (s)": float(b["cpu_time"].iloc[0]) if "cpu_time" in b else float("nan"),
-                "max RSS (MB)": float(b["max_rss"].iloc[0]) if "max_rss" in b else float("nan"),
-                "process": "own",
-                "end": f.stat().st_mtime,
-            }
+            rows.append(
+                {
+                    "job": f.stem,
+                    "wall time (s)": float(b["s"].iloc[0]),
+                    "CPU (s)": float(b["cpu_time"].iloc[0]) if "cpu_time" in b else float("nan"),
+                    "max RSS (MB)": float(b["max_rss"].iloc[0]) if "max_rss" in b else float("nan"),
+                    "end": f.stat().st_mtime,
+                }
+            )
         except (OSError, ValueError, KeyError, IndexError, pd.errors.EmptyDataError):
             continue
-        try:
-            usage = json.loads(f.with_suffix(".usage.json").read_text())
-            row |= {"CPU (s)": float(usage["cpu_s"]), "max RSS (MB)": float(usage["max_rss_mb"])}
-            row["process"] = "warm worker" if usage.get("warm") else "own"
-        except (OSError, ValueError, KeyError, TypeError):
-            pass
-        rows.append(row)
-    df = pd.DataFrame(rows, columns=["job", "wall time (s)", "CPU (s)", "max RSS (MB)", "process", "end"])
+    df = pd.DataFrame(rows, columns=["job", "wall time (s)", "CPU (s)", "max RSS (MB)", "end"])
     return df.sort_values("wall time (s)", ascending=False, ignore_index=True)
 
 

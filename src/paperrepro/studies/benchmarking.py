@@ -36,7 +36,6 @@ and peak memory; :func:`plot_scaling` draws it.
 from __future__ import annotations
 
 import importlib.util
-import json
 import math
 import os
 import resource
@@ -100,8 +99,7 @@ def _workflow_times(root: Path) -> dict:
     """Cold reproduces and a no-op rerun of fresh copies of the workflow; peak RSS (MiB) of their jobs.
 
     ``fresh``: as on a fresh clone after install: a numba cache of its own, empty (every kernel is
-    compiled, by ``compile_kernels``) and a warm worker of its own (:mod:`paperrepro.warm`), started
-    by the run's first job.  ``compiled``: a second copy of the workflow with that cache kept, i.e.
+    compiled, by ``compile_kernels``).  ``compiled``: a second copy of the workflow with that cache kept, i.e.
     every later reproduce on the machine.  ``noop``: the second copy run again.
     """
     tmp = Path(tempfile.mkdtemp(prefix="paperrepro-bench-"))
@@ -110,9 +108,7 @@ def _workflow_times(root: Path) -> dict:
         out = {}
         for case in ("fresh", "compiled", "noop"):
             work = tmp / ("fresh" if case == "fresh" else "again")
-            # a worker of each copy's own: the second run must not find the first one's still warm
-            tag = f"benchmark-{os.getpid()}-{work.name}"
-            env = os.environ | {"NUMBA_CACHE_DIR": str(tmp / "numba-cache"), "PAPERREPRO_WARM_TAG": tag}
+            env = os.environ | {"NUMBA_CACHE_DIR": str(tmp / "numba-cache")}
             if not work.exists():
                 work.mkdir()
                 for name in ("Snakefile", "workflow", "config", "profiles"):
@@ -121,14 +117,24 @@ def _workflow_times(root: Path) -> dict:
             t0 = time.perf_counter()
             subprocess.run(cmd, cwd=work, check=True, capture_output=True, env=env)
             out[case] = time.perf_counter() - t0
-        # each job's own record (a job run in the worker is not a child of Snakemake's)
+        # every job is a child of Snakemake's, so its benchmark file has its peak RSS (MB)
+        peaks = [_bench_max_rss(p) for p in tmp.glob("*/logs/**/*.tsv")]
         out["peak"] = max(
-            [json.loads(p.read_text())["max_rss_mb"] for p in tmp.glob("*/logs/**/*.usage.json")]
-            + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024]
+            [p for p in peaks if p == p] + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024]
         )
         return out
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _bench_max_rss(path: Path) -> float:
+    """``max_rss`` (MB) of one Snakemake benchmark file; NaN where it has none."""
+    try:
+        rows = path.read_text().splitlines()
+        head, first = rows[0].split("\t"), rows[1].split("\t")
+        return float(first[head.index("max_rss")])
+    except (OSError, IndexError, ValueError):
+        return float("nan")
 
 
 def _careful_module(root: Path):
@@ -371,8 +377,8 @@ def run_benchmarks(
                 nan,
                 1,
                 nan,
-                "as from a fresh clone after install: fresh copy, empty numba cache (kernels compiled), new warm "
-                "worker; every figure and the report; target <= 40 s",
+                "as from a fresh clone after install: fresh copy, empty numba cache (kernels compiled); every "
+                "figure and the report; target <= 40 s",
             )
         )
         rows.append(
@@ -393,8 +399,7 @@ def run_benchmarks(
                 nan,
                 1,
                 nan,
-                "max RSS of any workflow job (the value is MiB, not s; a job in the warm worker counts the pages "
-                "it shares with it); target <= 2048",
+                "max RSS of any workflow job (the value is MiB, not s); target <= 2048",
             )
         )
     rows.append(
