@@ -45,7 +45,7 @@ sweep_n_dL: 32
 sweep_ratio_min: 0.1
 sweep_ratio_max: 10.0
 sweep_n_ratio: 32
-sweep_chunks: 2
+sweep_chunks: 1
 sweep_rtol: 1.0e-8
 sweep_n_slope: 1     # >1: a third axis, the logistic slope s in [sweep_slope_min, sweep_slope_max]
 sweep_slope_min: 3.0

@@ -107,7 +107,7 @@ def model3(der3):
 
 @pytest.fixture(scope="session")
 def generated2(der2, tmp_path_factory):
-    """The two-link model as the pipeline generates it (rule generate_model), loaded without sympy."""
+    """The two-link model as the pipeline generates it (rule derive_equations), loaded without sympy."""
     from paperrepro.model.codegen import model_source
     from paperrepro.model.numeric import load_model
 

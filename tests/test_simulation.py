@@ -193,7 +193,7 @@ def test_pipeline_simulation_is_the_configured_one(tiny_project, name):
     df = pd.read_csv(run / "simulate" / f"{name}.csv")
     cfg = check_config(TINY | {"run": "tiny"})
     p = experiment_params(name, cfg)
-    # the pipeline's own model file (rule generate_model): same code, in-process
+    # the pipeline's own model file (rule derive_equations): same code, in-process
     ref = run_experiment(name, p, str(tiny_project / "results" / "symbolic" / "upm_n2_model.py"))
     cols = ["t", "x", "y", "theta", "phi", "dissipated", "work"]
     assert_allclose(df[cols].to_numpy(), ref[cols].to_numpy(), rtol=1e-11, atol=1e-13)

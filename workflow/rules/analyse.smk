@@ -88,7 +88,6 @@ rule study_roller:
         f"{LOGS}/study_roller.log",
     benchmark:
         bench("study_roller")
-    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -129,7 +128,6 @@ rule study_sensitivity:
         f"{LOGS}/study_sensitivity.log",
     benchmark:
         bench("study_sensitivity")
-    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -158,7 +156,6 @@ rule study_three_link:
         f"{LOGS}/study_three_link.log",
     benchmark:
         bench("study_three_link")
-    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -179,7 +176,6 @@ rule optimise_gait:
         f"{LOGS}/optimise_gait_{{objective}}.log",
     benchmark:
         bench("optimise_gait_{objective}")
-    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:

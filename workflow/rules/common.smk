@@ -25,7 +25,8 @@ from paperrepro.catalogue import (
     figure_params,
     n_links,
 )
-from paperrepro.catalogue.figures import CaptionFile
+from paperrepro.catalogue.experiments import simulation_batches
+from paperrepro.catalogue.figures import figure_sheets
 from paperrepro.config import (
     ConfigError,
     check_config,
@@ -126,8 +127,6 @@ KERNELS = str(symbolic_file("compiled_kernels.csv"))
 
 
 wildcard_constraints:
-    experiment="|".join(EXPERIMENTS),
-    figure="|".join(FIGURES),
     n_links=r"[2-9]",
     gait="|".join(SWEEP_GAITS),
     chunk=r"[0-9]{1,4}",
@@ -157,10 +156,23 @@ def figure_files(names=FIGURES):
     return [result("figures", f"{name}.png") for name in names]
 
 
-def figure_inputs(wildcards):
-    """Named input files of figure {figure} (catalogue entry), for unpack()."""
+def sheet_inputs(names):
+    """Every input file of the figures ``names`` (one sheet), once each."""
+    files = {
+        result(*where) for name in names for where in FIGURES[name].inputs.values()
+    }
+    return sorted(files)
+
+
+def sheet_params(names, cfg):
+    """Per figure of a sheet: the function that draws it, its named input files, its config values."""
     return {
-        key: result(*where) for key, where in FIGURES[wildcards.figure].inputs.items()
+        name: {
+            "function": FIGURES[name].function,
+            "inputs": {k: result(*where) for k, where in FIGURES[name].inputs.items()},
+            "values": figure_params(name, cfg),
+        }
+        for name in names
     }
 
 
@@ -188,8 +200,9 @@ STUDY_JOBS = [
 
 def bench_files():
     """Benchmark files of every job of the run the report comes from (the timing table)."""
-    jobs = STUDY_JOBS + [f"simulate_experiment_{e}" for e in EXPERIMENTS]
-    jobs += [f"plot_figure_{name}" for name in FIGURES]
+    jobs = STUDY_JOBS + [f"simulate_{batch}" for batch in simulation_batches()]
+    jobs += [f"simulate_mujoco_{gait}" for gait in SWEEP_GAITS]
+    jobs += [f"plot_{sheet}" for sheet in figure_sheets()]
     jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
     jobs += [
         f"sweep_chunk_{gait}_{k}"
@@ -197,9 +210,7 @@ def bench_files():
         for k in range(config["sweep_chunks"])
     ]
     files = [bench(job) for job in jobs]
-    symbolic = [f"derive_equations_n{n}" for n in (2, 3)] + [
-        f"generate_model_n{n}" for n in (2, 3)
-    ]
+    symbolic = [f"derive_equations_n{n}" for n in (2, 3)]
     symbolic += [
         "tabulate_two_link",
         "tabulate_derivation",

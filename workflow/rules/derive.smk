@@ -2,14 +2,16 @@
 # results/symbolic/ and shared by every run; each run gets its own copy under derive/.
 
 
+# The derivation is pickled (for the symbolic tables) and written as plain Python
+# (paperrepro.model.codegen) in the same job: simulations load that module without sympy.
 rule derive_equations:
     output:
-        result(SYMBOLIC, "upm_n{n_links}.pkl"),
+        derivation=result(SYMBOLIC, "upm_n{n_links}.pkl"),
+        model=result(SYMBOLIC, "upm_n{n_links}_model.py"),
     log:
         "logs/symbolic/derive_equations_n{n_links}.log",
     benchmark:
         "logs/symbolic/bench/derive_equations_n{n_links}.tsv"
-    priority: 20
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -32,7 +34,6 @@ rule tabulate_two_link:
         "logs/symbolic/tabulate_two_link.log",
     benchmark:
         "logs/symbolic/bench/tabulate_two_link.tsv"
-    priority: 16
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -50,7 +51,6 @@ rule tabulate_derivation:
         "logs/symbolic/tabulate_derivation.log",
     benchmark:
         "logs/symbolic/bench/tabulate_derivation.tsv"
-    priority: 15
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -68,7 +68,6 @@ rule typeset_erratum:
         "logs/symbolic/typeset_erratum.log",
     benchmark:
         "logs/symbolic/bench/typeset_erratum.tsv"
-    priority: 15
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -92,24 +91,6 @@ rule publish_derive_tables:
         " && cp {input.erratum} {output.erratum}.tmp && mv {output.erratum}.tmp {output.erratum}) 2> {log}"
 
 
-# The numeric model as plain Python (paperrepro.model.codegen): simulations load it without
-# sympy, the pickle or lambdify (~1.5 s of every simulation job before).
-rule generate_model:
-    input:
-        result(SYMBOLIC, "upm_n{n_links}.pkl"),
-    output:
-        result(SYMBOLIC, "upm_n{n_links}_model.py"),
-    log:
-        "logs/symbolic/generate_model_n{n_links}.log",
-    benchmark:
-        "logs/symbolic/bench/generate_model_n{n_links}.tsv"
-    priority: 20
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/generate_model.py"
-
-
 # numba compiles a kernel at its first call; on a fresh clone the jobs sharing a kernel would
 # each compile it at once (paperrepro.studies.precompile). Compiled once here, they load it.
 rule compile_kernels:
@@ -119,7 +100,6 @@ rule compile_kernels:
         "logs/symbolic/compile_kernels.log",
     benchmark:
         "logs/symbolic/bench/compile_kernels.tsv"
-    priority: 19
     conda:
         "../envs/paperrepro.yaml"
     script:

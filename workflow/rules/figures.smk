@@ -1,27 +1,32 @@
-# Every figure: one rule for all of them. Each figure's inputs, config keys, caption, report
-# category and the function that draws it are its entry in paperrepro.catalogue.figures.FIGURES.
+# Every figure, drawn sheet by sheet: one job per sheet of paperrepro.catalogue.figures
+# (figures that read the same simulations), so matplotlib is imported once per sheet, not
+# once per figure. Each figure's inputs, config keys, caption, report category and the
+# function that draws it are its entry in FIGURES; a change of a key redraws its sheet.
 
 
-rule plot_figure:
-    input:
-        unpack(figure_inputs),
-    output:
-        report(
-            result("figures", "{figure}.png"),
-            caption="../report/figure.rst",
-            category=lambda wildcards: FIGURES[wildcards.figure].category,
-        ),
-    log:
-        f"{LOGS}/plot_figure_{{figure}}.log",
-    benchmark:
-        bench("plot_figure_{figure}")
-    conda:
-        "../envs/paperrepro.yaml"
-    params:
-        function=lambda wildcards: FIGURES[wildcards.figure].function,
-        values=lambda wildcards: figure_params(wildcards.figure, config),
-        caption=lambda wildcards: CaptionFile(
-            f"workflow/report/{FIGURES[wildcards.figure].caption}"
-        ),
-    script:
-        "../scripts/plot_figure.py"
+for sheet, names in figure_sheets().items():
+
+    rule:
+        name:
+            f"plot_{sheet}"
+        input:
+            sheet_inputs(names),
+        output:
+            **{
+                name: report(
+                    result("figures", f"{name}.png"),
+                    caption=f"../report/{FIGURES[name].caption}",
+                    category=FIGURES[name].category,
+                )
+                for name in names
+            },
+        log:
+            f"{LOGS}/plot_{sheet}.log",
+        benchmark:
+            bench(f"plot_{sheet}")
+        conda:
+            "../envs/paperrepro.yaml"
+        params:
+            figures=sheet_params(names, config),
+        script:
+            "../scripts/plot_figures.py"

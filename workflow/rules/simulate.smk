@@ -1,30 +1,30 @@
-# Every simulation: one job per experiment (paperrepro.catalogue.experiments.EXPERIMENTS), and
-# the (d/L, nu/mu) sweeps in chunks.
+# Every simulation: one job per batch of experiments (paperrepro.catalogue.experiments:
+# experiments that share their inputs and nearly all their keys), the MuJoCo runs, and the
+# (d/L, nu/mu) sweeps in chunks.
 
 
-rule simulate_experiment:
-    input:
-        lambda wildcards: result(
-            SYMBOLIC, f"upm_n{n_links(wildcards.experiment)}_model.py"
-        ),
-    output:
-        result("simulate", "{experiment}.csv"),
-    log:
-        f"{LOGS}/simulate_experiment_{{experiment}}.log",
-    benchmark:
-        bench("simulate_experiment_{experiment}")
-    priority: 5
-    conda:
-        "../envs/paperrepro.yaml"
-    params:
-        experiment="{experiment}",
-        values=lambda wildcards: experiment_params(wildcards.experiment, config),
-    script:
-        "../scripts/simulate_experiment.py"
+for batch, names in simulation_batches().items():
 
-
-# mujoco_<gait>.csv also matches {experiment}.csv: the MuJoCo rule writes it (with the cycles).
-ruleorder: simulate_mujoco > simulate_experiment
+    rule:
+        name:
+            f"simulate_{batch}"
+        input:
+            **{
+                name: result(SYMBOLIC, f"upm_n{n_links(name)}_model.py")
+                for name in names
+            },
+        output:
+            **{name: result("simulate", f"{name}.csv") for name in names},
+        log:
+            f"{LOGS}/simulate_{batch}.log",
+        benchmark:
+            bench(f"simulate_{batch}")
+        conda:
+            "../envs/paperrepro.yaml"
+        params:
+            values={name: experiment_params(name, config) for name in names},
+        script:
+            "../scripts/simulate_experiments.py"
 
 
 rule simulate_mujoco:
@@ -34,12 +34,9 @@ rule simulate_mujoco:
         cycle=result("simulate", "mujoco_{gait}.csv"),
         cycles=result("simulate", "mujoco_{gait}_cycles.csv"),
     log:
-        f"{LOGS}/simulate_experiment_mujoco_{{gait}}.log",
+        f"{LOGS}/simulate_mujoco_{{gait}}.log",
     benchmark:
-        bench("simulate_experiment_mujoco_{gait}")
-    # long jobs (x-gait ~3.5 s of CPU with the compiled control callback) needing no derivation: started
-    # first (after the derivations, which unblock everything else) so they do not end the run alone
-    priority: 18
+        bench("simulate_mujoco_{gait}")
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -59,7 +56,6 @@ rule sweep_chunk:
         f"{LOGS}/sweep_chunk_{{gait}}_{{chunk}}.log",
     benchmark:
         bench("sweep_chunk_{gait}_{chunk}")
-    priority: 10
     conda:
         "../envs/paperrepro.yaml"
     params:

@@ -37,6 +37,7 @@ __all__ = [
     "EXPERIMENTS",
     "experiment_params",
     "n_links",
+    "simulation_batches",
 ]
 
 ROBOT_KEYS = ("mass", "inertia", "half_length", "mu", "nu", "pad")
@@ -72,11 +73,16 @@ class Experiment:
         One of :data:`KINDS`.
     n_links : int
         Which cached derivation it reads (``results/symbolic/upm_n<n_links>.pkl``).
+    batch : str
+        The simulation job that runs it (rule ``simulate_<batch>``); experiments of one batch
+        share their inputs and nearly all their keys, so running them in one process saves a
+        start-up and the imports without giving up a rerun anyone needs.  Empty: a job of its own.
     """
 
     keys: tuple
     kind: str = "viscous"
     n_links: int = 2
+    batch: str = ""
 
 
 _Y = ROBOT_KEYS + STEP_KEYS + SAMPLING_KEYS
@@ -85,16 +91,16 @@ _ROLLER = LINK_KEYS + ("roller_mu", "roller_nu", "dt") + STEP_KEYS
 _EXACT = LINK_KEYS + ("dt",) + STEP_KEYS
 
 EXPERIMENTS = {
-    "fig3_forward": Experiment(ROBOT_KEYS + FIG3_KEYS + SAMPLING_KEYS),
-    "fig3_reverse": Experiment(ROBOT_KEYS + FIG3_KEYS + SAMPLING_KEYS),
-    "y_gait": Experiment(_Y),
-    "x_gait": Experiment(_X),
-    "roller_y_gait": Experiment(_ROLLER, "roller"),
-    "roller_x_gait": Experiment(_ROLLER + ("x_period",), "roller"),
-    "roller_exact_y_gait": Experiment(_EXACT, "roller_exact"),
-    "roller_exact_x_gait": Experiment(_EXACT + ("x_period",), "roller_exact"),
-    "y_gait_cycles": Experiment(_Y + ("cycles",)),
-    "x_gait_cycles": Experiment(_X + ("cycles",)),
+    "fig3_forward": Experiment(ROBOT_KEYS + FIG3_KEYS + SAMPLING_KEYS, batch="fig3"),
+    "fig3_reverse": Experiment(ROBOT_KEYS + FIG3_KEYS + SAMPLING_KEYS, batch="fig3"),
+    "y_gait": Experiment(_Y, batch="y_gait"),
+    "x_gait": Experiment(_X, batch="x_gait"),
+    "roller_y_gait": Experiment(_ROLLER, "roller", batch="roller"),
+    "roller_x_gait": Experiment(_ROLLER + ("x_period",), "roller", batch="roller"),
+    "roller_exact_y_gait": Experiment(_EXACT, "roller_exact", batch="roller_exact"),
+    "roller_exact_x_gait": Experiment(_EXACT + ("x_period",), "roller_exact", batch="roller_exact"),
+    "y_gait_cycles": Experiment(_Y + ("cycles",), batch="y_gait"),
+    "x_gait_cycles": Experiment(_X + ("cycles",), batch="x_gait"),
     "three_link_y_gait": Experiment(_Y, "three_link", 3),
     "mujoco_y_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),
     "mujoco_x_gait": Experiment(_X + ("cycles", "mujoco_step"), "mujoco"),
@@ -116,3 +122,13 @@ def n_links(name: str) -> int:
 def experiment_params(name: str, cfg: dict) -> dict:
     """The configuration keys experiment ``name`` reads, with their values from ``cfg``."""
     return {k: cfg[k] for k in _experiment(name).keys}
+
+
+def simulation_batches() -> dict:
+    """Batch name -> names of its experiments, for every experiment but the MuJoCo ones (rule
+    ``simulate_mujoco``), in catalogue order; an experiment without a batch is a batch of its own."""
+    batches: dict = {}
+    for name, exp in EXPERIMENTS.items():
+        if exp.kind != "mujoco":
+            batches.setdefault(exp.batch or name, []).append(name)
+    return {batch: tuple(names) for batch, names in batches.items()}

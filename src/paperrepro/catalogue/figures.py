@@ -28,6 +28,7 @@ __all__ = [
     "REPORT_TABLES",
     "CaptionFile",
     "figure_params",
+    "figure_sheets",
 ]
 
 
@@ -57,6 +58,12 @@ class Figure:
         Category of ``snakemake --report``.
     report_key : str
         Name of the PNG among the inputs of the report rule.
+    section : str
+        Report section it appears in.
+    sheet : str
+        The plotting job that draws it (rule ``plot_<sheet>``): figures of one sheet read the
+        same simulations, so one process draws them all and pays matplotlib's import once; a
+        change of any of their keys redraws the sheet.  Empty: a job of its own.
     """
 
     function: str
@@ -66,6 +73,7 @@ class Figure:
     category: str = "Figures"
     report_key: str = ""
     section: str = "sweeps"
+    sheet: str = ""
 
 
 def _sim(*names: str) -> dict:
@@ -77,23 +85,25 @@ _SHAPE = ROBOT_KEYS + ("active_end", "kappa")
 _ROLLERS = _sim("y_gait", "x_gait", "roller_y_gait", "roller_x_gait", "roller_exact_y_gait", "roller_exact_x_gait")
 
 
-def _paper(number: str, inputs: dict, keys: tuple = ()) -> Figure:
+def _paper(number: str, sheet: str, inputs: dict, keys: tuple = ()) -> Figure:
     """Paper figure ``number`` ("02" ... "12"): ``figure_NN``, caption ``figNN.rst``."""
-    return Figure(_FIG + f"figure_{number}", inputs, keys, f"fig{number}.rst", "Figures", f"fig{number}")
+    return Figure(_FIG + f"figure_{number}", inputs, keys, f"fig{number}.rst", "Figures", f"fig{number}", sheet=sheet)
 
 
 FIGURES = {
-    "fig02": _paper("02", {}, STEP_KEYS),
-    "fig03": _paper("03", _sim("fig3_forward", "fig3_reverse")),
-    "fig04": _paper("04", {"derivation": DERIVATION}),
-    "fig05": _paper("05", _sim("y_gait") | {"model": MODEL}, ROBOT_KEYS),
-    "fig06": _paper("06", _sim("y_gait"), _SHAPE),
-    "fig07": _paper("07", _sim("mujoco_y_gait", "mujoco_y_gait_cycles"), _SHAPE),
-    "fig08": _paper("08", {"model": MODEL}, ROBOT_KEYS),
-    "fig09": _paper("09", _sim("x_gait")),
-    "fig10": _paper("10", _sim("x_gait"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
-    "fig11": _paper("11", _sim("mujoco_x_gait", "mujoco_x_gait_cycles"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
-    "fig12": _paper("12", _ROLLERS, ("roller_mu", "roller_nu")),
+    "fig02": _paper("02", "inputs", {}, STEP_KEYS),
+    "fig03": _paper("03", "inputs", _sim("fig3_forward", "fig3_reverse")),
+    "fig04": _paper("04", "inputs", {"derivation": DERIVATION}),
+    "fig05": _paper("05", "y_gait", _sim("y_gait") | {"model": MODEL}, ROBOT_KEYS),
+    "fig06": _paper("06", "y_gait", _sim("y_gait"), _SHAPE),
+    "fig07": _paper("07", "y_gait", _sim("mujoco_y_gait", "mujoco_y_gait_cycles"), _SHAPE),
+    "fig08": _paper("08", "inputs", {"model": MODEL}, ROBOT_KEYS),
+    "fig09": _paper("09", "x_gait", _sim("x_gait")),
+    "fig10": _paper("10", "x_gait", _sim("x_gait"), ROBOT_KEYS + STEP_KEYS + ("x_period",)),
+    "fig11": _paper(
+        "11", "x_gait", _sim("mujoco_x_gait", "mujoco_x_gait_cycles"), ROBOT_KEYS + STEP_KEYS + ("x_period",)
+    ),
+    "fig12": _paper("12", "roller", _ROLLERS, ("roller_mu", "roller_nu")),
     "roller_convergence": Figure(
         _FIG + "figure_roller_convergence",
         {"convergence": ("analyse", "roller_convergence.csv"), "curves": ("analyse", "roller_convergence_curves.csv")},
@@ -101,6 +111,7 @@ FIGURES = {
         "roller_convergence.rst",
         "Figures",
         "fig_convergence",
+        sheet="roller",
     ),
     "sensitivity": Figure(
         _FIG + "figure_sensitivity",
@@ -109,6 +120,7 @@ FIGURES = {
         "sensitivity.rst",
         "Figures",
         "fig_sensitivity",
+        sheet="studies",
     ),
     "sweep_y_gait": Figure(
         _FIG + "figure_sweep_y_gait",
@@ -117,6 +129,7 @@ FIGURES = {
         "sweep.rst",
         "Sweeps",
         "fig_sweep_y_gait",
+        sheet="sweeps",
     ),
     "sweep_x_gait": Figure(
         _FIG + "figure_sweep_x_gait",
@@ -125,9 +138,16 @@ FIGURES = {
         "sweep.rst",
         "Sweeps",
         "fig_sweep_x_gait",
+        sheet="sweeps",
     ),
     "three_link": Figure(
-        _FIG + "figure_three_link", _sim("three_link_y_gait"), _SHAPE, "three_link.rst", "Three links", "fig_three_link"
+        _FIG + "figure_three_link",
+        _sim("three_link_y_gait"),
+        _SHAPE,
+        "three_link.rst",
+        "Three links",
+        "fig_three_link",
+        sheet="studies",
     ),
     "optimised_x_gait": Figure(
         _FIG + "figure_optimised",
@@ -137,6 +157,7 @@ FIGURES = {
         "optimisation.rst",
         "Gait optimisation",
         "fig_optimised",
+        sheet="studies",
     ),
     "engine_difference": Figure(
         _FIG + "figure_engine_difference",
@@ -146,6 +167,7 @@ FIGURES = {
         "Independent engine",
         "fig_engine_difference",
         "engine",
+        sheet="x_gait",
     ),
 }
 """Figure name (its PNG's stem) -> :class:`Figure`."""
@@ -179,6 +201,14 @@ class CaptionFile(str):
 
     def text(self) -> str:
         return Path(self).read_text(encoding="utf-8")
+
+
+def figure_sheets() -> dict:
+    """Sheet name -> names of its figures, in catalogue order (a figure without a sheet is one of its own)."""
+    sheets: dict = {}
+    for name, fig in FIGURES.items():
+        sheets.setdefault(fig.sheet or name, []).append(name)
+    return {sheet: tuple(names) for sheet, names in sheets.items()}
 
 
 def figure_params(name: str, cfg: dict) -> dict:

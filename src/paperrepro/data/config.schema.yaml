@@ -374,12 +374,12 @@ properties:
     type: integer
     minimum: 1
     maximum: 1024
-    default: 2
+    default: 1
     description: "Sweeps: number of chunk jobs per gait (spread over cores or cluster nodes)."
     x-symbol: "—"
     x-unit: "—"
     x-rule: "sweep_chunks <= sweep_n_dL sweep_n_ratio"
-    x-reason: "every chunk needs at least one grid point; 2 fills this 2-core machine, raise it on a cluster."
+    x-reason: "every chunk needs at least one grid point; a sweep of the paper's grid is seconds of work, so one job per gait; raise it on a cluster for large grids."
   sweep_rtol:
     type: number
     minimum: 1.0e-12

@@ -261,7 +261,7 @@ def load_model(path) -> GeneratedDerivation:
         namespace: dict = {}
         exec(compile(source, where, "exec"), namespace)  # noqa: S102 - our own generated module
         if "KERNELS" not in namespace or "prelude" not in namespace:
-            raise ValueError(f"{path} is not a generated model (rule generate_model writes one)")
+            raise ValueError(f"{path} is not a generated model (rule derive_equations writes one)")
         hit = _LOADED[key] = GeneratedDerivation(namespace, where)
     return hit
 
