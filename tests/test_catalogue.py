@@ -20,7 +20,8 @@ from paperrepro.catalogue import (
     figure_params,
     n_links,
 )
-from paperrepro.catalogue.figures import STAGES
+from paperrepro.catalogue.experiments import simulation_batches
+from paperrepro.catalogue.figures import STAGES, figure_sheets
 from paperrepro.config import load_schema
 
 from .conftest import ROOT, copy_workflow
@@ -30,6 +31,7 @@ SCHEMA_KEYS = set(load_schema()["properties"])
 
 
 def test_catalogue_imports_only_the_standard_library():
+    """The catalogue is read at parse time; so is paths.py, which it may use and which must stay stdlib-only too."""
     allowed = set(sys.stdlib_module_names) | {"paperrepro"}
     for path in CATALOGUE.glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
@@ -38,8 +40,8 @@ def test_catalogue_imports_only_the_standard_library():
                 names = [node.module]
             for name in names:
                 assert name.split(".")[0] in allowed, f"{path.name} imports {name}"
-                if name.startswith("paperrepro"):
-                    assert name.startswith("paperrepro.catalogue"), f"{path.name} imports {name}"
+                if name.startswith("paperrepro"):  # itself, or the paths module (standard library only too)
+                    assert name.startswith(("paperrepro.catalogue", "paperrepro.paths")), f"{path.name} imports {name}"
 
 
 def test_catalogue_import_loads_no_heavy_module():
@@ -138,4 +140,20 @@ def test_every_figure_input_is_made_by_a_rule(tmp_path):
     cmd = [sys.executable, "-m", "snakemake", *targets, "-n", "--cores", "1"]
     proc = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert "plot_figure" in proc.stdout + proc.stderr
+    out = proc.stdout + proc.stderr
+    assert all(f"plot_{sheet}" in out for sheet in figure_sheets()), out[-2000:]
+
+
+def test_every_simulation_is_in_one_batch_of_one_derivation():
+    """Each non-MuJoCo experiment runs in exactly one simulate_<batch> job, whose experiments read one model."""
+    batches = simulation_batches()
+    members = [name for names in batches.values() for name in names]
+    assert sorted(members) == sorted(n for n, e in EXPERIMENTS.items() if e.kind != "mujoco")
+    for batch, names in batches.items():
+        assert len({EXPERIMENTS[n].n_links for n in names}) == 1, batch
+
+
+def test_every_figure_is_on_one_sheet():
+    sheets = figure_sheets()
+    assert sorted(n for names in sheets.values() for n in names) == sorted(FIGURES)
+    assert not set(sheets) & {"figure", "figures"}  # rule names plot_<sheet> stay distinct from the script's

@@ -1,4 +1,4 @@
-"""Job start-up cost: the modules a workflow script imports do not pull heavy packages it never uses (issue 15).
+"""Job start-up cost: the modules a workflow script imports do not pull heavy packages it never uses .
 
 Every Snakemake job is a fresh Python process, so an unused import is paid by every job of its rule
 (sympy ~0.4 s CPU, numba ~0.3 s, scipy.integrate ~0.5 s, pandas ~0.4 s).  Each case imports what one
@@ -12,7 +12,7 @@ import sys
 import pytest
 
 CASES = {
-    # simulate_experiment / simulate_mujoco: sympy and scipy come with the derivation and the solver,
+    # simulate_<batch> / simulate_mujoco: sympy and scipy come with the derivation and the solver,
     # numba with the first MuJoCo model
     "paperrepro.studies.experiments": ("sympy", "scipy", "numba", "mujoco"),
     # engine-frame figures use the MJCF builder only

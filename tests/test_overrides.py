@@ -68,44 +68,36 @@ def test_noop_rerun_does_nothing(project):
     assert "Nothing to be done" in proc.stdout + proc.stderr
 
 
-def planned_figures(text: str) -> set:
-    """Figures a dry run would plot (the {figure} wildcard of rule plot_figure)."""
-    return set(re.findall(r"wildcards: figure=(\w+)", text))
-
-
 @pytest.mark.parametrize(
     "change, expected, absent",
     [
-        (
+        (  # the y-gait's input: its simulations and every sheet drawing the input, not the derivation
             {"slope": 14.0},
-            {"simulate_experiment", "compute_claims", "build_report", "study_roller", "fig05"},
-            {"derive_equations", "tabulate_terms", "compare_erratum", "fig04", "fig08"},
+            {"simulate_y_gait", "compute_claims", "build_report", "study_roller", "plot_y_gait", "plot_inputs"},
+            {"derive_equations", "tabulate_derivation", "tabulate_two_link", "check_symmetry"},
         ),
         (  # the budgets of the studies reach their rules (once dead keys: nothing read them)
             {"sensitivity_n": 3},
-            {"study_sensitivity", "compute_claims", "build_report", "sensitivity"},
-            {"simulate_experiment", "optimise_gait", "study_roller", "fig05"},
+            {"study_sensitivity", "compute_claims", "build_report", "plot_studies"},
+            {"simulate_y_gait", "optimise_gait", "study_roller", "plot_y_gait", "plot_x_gait"},
         ),
         (
             {"optimise_maxiter": 5},
-            {"optimise_gait", "check_optimised_gaits", "build_report", "optimised_x_gait"},
-            {"simulate_experiment", "study_sensitivity", "study_roller", "fig05"},
+            {"optimise_gait", "check_optimised_gaits", "build_report", "plot_studies"},
+            {"simulate_x_gait", "study_sensitivity", "study_roller", "plot_x_gait"},
         ),
-        (
+        (  # the penalty roller racer only: not the exact one, which has no friction coefficients
             {"roller_nu": 5000.0},
-            {"simulate_experiment", "study_roller", "compute_claims", "build_report", "fig12"},
-            {"derive_equations", "check_symmetry", "fig05", "fig03", "fig09"},
+            {"simulate_roller", "study_roller", "compute_claims", "build_report", "plot_roller"},
+            {"derive_equations", "check_symmetry", "simulate_roller_exact", "simulate_y_gait", "plot_y_gait"},
         ),
     ],
 )
 def test_parameter_change_reruns_exactly_its_rules(project, change, expected, absent):
     proc = sm(project, "-n", config=TINY | {"run": "tiny"} | change, quiet=False)
-    jobs = job_stats(proc.stdout)
-    planned = set(jobs) | planned_figures(proc.stdout)
+    planned = set(job_stats(proc.stdout))
     assert expected <= planned, sorted(planned)
     assert not (absent & planned), sorted(planned)
-    if "roller_nu" in change:
-        assert jobs["simulate_experiment"] == 2  # roller_y_gait and roller_x_gait only
 
 
 # The schema's and the cross-key rules' messages are unit-tested key by key in test_config.py;
@@ -135,7 +127,15 @@ def test_outputs_are_deterministic(project):
     before = {f: (base / f).read_bytes() for f in files}
     targets = [f"results/tiny/{f}" for f in files]
     # targets first: --forcerun takes every word after it up to the next option
-    sm(project, *targets, "--forcerun", "simulate_experiment", config=TINY | {"run": "tiny"})
+    sm(
+        project,
+        *targets,
+        "--forcerun",
+        "simulate_y_gait",
+        "simulate_x_gait",
+        "simulate_roller",
+        config=TINY | {"run": "tiny"},
+    )
     assert {f: (base / f).read_bytes() for f in files} == before
 
 

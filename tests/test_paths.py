@@ -1,5 +1,6 @@
 """The one module that spells the project's folders (paperrepro.paths)."""
 
+import sys
 from pathlib import Path
 
 import pytest
@@ -37,3 +38,16 @@ def test_run_names_skips_the_cache_hidden_folders_and_files(tmp_path):
 def test_stages_are_the_folders_a_run_has():
     assert set(STAGES) >= {"derive", "simulate", "analyse", "figures"}
     assert all(Path(s).name == s for s in STAGES)
+
+
+def test_paths_module_imports_only_the_standard_library():
+    import ast
+
+    import paperrepro.paths as mod
+
+    tree = ast.parse(open(mod.__file__).read())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import | ast.ImportFrom):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
+            for name in names:
+                assert name.split(".")[0] in sys.stdlib_module_names | {"__future__"}, name
