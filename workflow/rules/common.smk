@@ -214,7 +214,6 @@ def bench_files():
     symbolic += [
         "tabulate_two_link",
         "tabulate_derivation",
-        "typeset_erratum",
         "compile_kernels",
     ]
     return files + [str(symbolic_bench(job)) for job in symbolic]

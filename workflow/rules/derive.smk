@@ -22,14 +22,17 @@ rule derive_equations:
         "../scripts/derive_equations.py"
 
 
-# The two-link tables first, from the two-link derivation alone: the erratum's typesetting
-# (the longest symbolic job) waits only for them, not for the three-link derivation.
+# The two-link tables, from the two-link derivation alone: the erratum's typesetting (the
+# longest symbolic step) waits only for it, not for the three-link derivation.
 rule tabulate_two_link:
     input:
         result(SYMBOLIC, "upm_n2.pkl"),
     output:
         erratum=result(SYMBOLIC, "erratum.csv"),
         symmetry=result(SYMBOLIC, "symmetry_table_n2.csv"),
+        # MathML of every erratum row for the report: seconds of sympy, parameter-free, so once
+        # beside the derivation instead of in every run's build_report
+        typeset=result(SYMBOLIC, "erratum_typeset.csv"),
     log:
         "logs/symbolic/tabulate_two_link.log",
     benchmark:
@@ -55,23 +58,6 @@ rule tabulate_derivation:
         "../envs/paperrepro.yaml"
     script:
         "../scripts/tabulate_derivation.py"
-
-
-# MathML of every erratum row for the report: seconds of sympy per row, parameter-free, so once
-# beside the derivation instead of in every run's build_report.
-rule typeset_erratum:
-    input:
-        result(SYMBOLIC, "erratum.csv"),
-    output:
-        result(SYMBOLIC, "erratum_typeset.csv"),
-    log:
-        "logs/symbolic/typeset_erratum.log",
-    benchmark:
-        "logs/symbolic/bench/typeset_erratum.tsv"
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/typeset_erratum.py"
 
 
 # A copy needs no Python: a script job would spend ~1 s of CPU importing pandas for it.
