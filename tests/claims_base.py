@@ -8,7 +8,6 @@ a constructed input (a scaled trajectory, a study table with one row changed).  
 import the fixtures from here.
 """
 
-import numpy as np
 import pandas as pd
 import pytest
 
@@ -46,7 +45,7 @@ def long_rest(model2, paper_cfg):
 
 @pytest.fixture(scope="session")
 def pads_swapped(model2, paper_cfg):
-    """The y-gait on the x-gait's pads d1 = d2 = d."""
+    """The y-gait on the x-gait's pads d1 = d2 = d (experiment ``turning_stroke``)."""
     from paperrepro.setup import x_gait_robot, y_gait_from
 
     return _sim(model2, y_gait_from(paper_cfg), x_gait_robot(paper_cfg))
@@ -119,8 +118,8 @@ def _roller(y, x) -> dict:
 
 
 @pytest.fixture(scope="session")
-def base(der2, model2, paper_cfg, sims, sym):
-    s = dict(sims) | {"y_gait_cycles": sims["y_gait"], "x_gait_cycles": sims["x_gait"]}
+def base(der2, model2, paper_cfg, sims, sym, pads_swapped):
+    s = dict(sims) | {"y_gait_cycles": sims["y_gait"], "x_gait_cycles": sims["x_gait"], "turning_stroke": pads_swapped}
     s |= _roller(sims["y_gait"], sims["x_gait"])
     return cl.Evidence(der2, paper_cfg, s, _tables(sym, sims), model=model2)
 
@@ -137,5 +136,3 @@ def _status(ev, claim_id) -> bool:
 @pytest.fixture(scope="session")
 def base_status(base):
     return {c.claim_id: _status(base, c.claim_id) for c in cat.CLAIMS}
-
-

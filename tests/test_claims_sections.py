@@ -8,7 +8,6 @@ import pytest
 import sympy as sp
 
 from paperrepro.catalogue import claims as cat
-from paperrepro.studies import claims as cl
 from paperrepro.studies.claims import findings, sec2_3, sec4_3
 from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
 from tests.claims_base import (  # noqa: F401  (fixtures)
@@ -142,7 +141,7 @@ PERTURB = {
     "fig4_example": "example d/L = +1/3",
     "printed_fig4_example": "example d/L = +1",
     "push_one_signed_dL1": lambda b: _ev(b, b.cfg | {"pad": -0.25}),
-    "y_gait_time_constant": lambda b: _ev(b, b.cfg | {"mu": 0.5, "nu": 0.5}),
+    "y_gait_time_constant": lambda b: _ev(b, b.cfg | {"mu": 0.4, "nu": 0.4}),  # 1/Gamma_d = 2.5 s > 2.0
     "printed_y_gait_time_constant": lambda b: _ev(b, b.cfg | {"mu": 1.0, "nu": 1.0}),
     "y_gait_locked_sufficient": lambda b: _ev(b, b.cfg | {"kappa": 12.0}),
     "y_gait_push_sign": lambda b: _ev(b, y_gait=b.sims["y_gait"].assign(phi=lambda d: 2 * d.phi)),
@@ -154,7 +153,7 @@ PERTURB = {
     "x_gait_structure": lambda b: _ev(
         b, x_gait=b.sims["x_gait"].assign(phi=lambda d: np.where(d.t > 60, 0.5, 1) * d.phi)
     ),
-    "x_gait_translated_at_60": lambda b: _ev(b, x_gait=b.sims["x_gait"].assign(y=0.0, dy=0.0)),
+    "x_gait_translated_at_60": lambda b: _ev(b, x_gait=b.sims["x_gait"].assign(y=0.0, dy=0.0, theta=0.0, dtheta=0.0)),
     "x_gait_net_x": lambda b: _scaled(b, "x_gait", "x", -0.452),
     "roller_y_gait_no_motion": lambda b: _ev(b, roller_y_gait=b.sims["y_gait"]),
     "roller_x_gait_larger": lambda b: _ev(b, roller_x_gait=b.sims["x_gait"].assign(x=lambda d: 0.5 * d.x, y=0.0)),
@@ -181,7 +180,9 @@ PERTURB = {
     "gait_mirrored": lambda b: _ev(b, y_gait=b.sims["y_gait"].assign(phi=lambda d: d.phi + 1e-3 * d.t)),
     "y_gait_structure": lambda b: _ev(b, b.cfg | {"kappa": 12.0}),
     "roller_zero_phase_shift": lambda b: _ev(b, roller_exact_y_gait=b.sims["y_gait"]),
-    "roller_x_gait_similar": lambda b: _ev(b, roller_exact_x_gait=b.sims["x_gait"].rename(columns={"x": "y", "y": "x"})),
+    "roller_x_gait_similar": lambda b: _ev(
+        b, roller_exact_x_gait=b.sims["x_gait"].rename(columns={"x": "y", "y": "x"})
+    ),
 }
 LONG_REST = (
     "locked_duration x_gait_identity_y x_gait_identity_theta x_gait_net_y max_time_constant_rest x_gait_rest_at_30 "
@@ -247,5 +248,3 @@ def test_pads_x_gait_fails_for_a_push_odd_in_the_pads(base, monkeypatch):
     assert _status(base, "pads_x_gait")
     monkeypatch.setattr(sec4_3, "_robot", lambda p, d1, d2: orig(p, d1, -d2))
     assert not _status(base, "pads_x_gait")
-
-

@@ -587,7 +587,16 @@ CLAIMS: tuple[ClaimSpec, ...] = (
 
 # Sentences of the introduction, Sec. 2, Sec. 3 and the conclusions, and the rest of Secs. 4.4-4.6 (issue 23)
 CLAIMS += (
-    _c("orientation_fixed", "Sec. 1.2", _P, _Q, "cancellation", "the robot cannot change its orientation", (), _DER),
+    _c(
+        "orientation_fixed",
+        "Sec. 1.2",
+        _P,
+        _Q,
+        "cancellation",
+        "the robot cannot change its orientation",
+        (),
+        ("turning_stroke",),
+    ),
     _c(
         "two_directions",
         "Sec. 1.2",
@@ -702,6 +711,7 @@ CLAIM_EXPERIMENTS = (
     "roller_x_gait",
     "roller_exact_y_gait",
     "roller_exact_x_gait",
+    "turning_stroke",
 )
 """Simulations (``simulate/<name>.csv``) rule ``compute_claims`` reads."""
 

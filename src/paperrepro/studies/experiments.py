@@ -48,6 +48,8 @@ def _viscous(name: str, p: dict) -> tuple[Robot, gaits.Gait]:
     if name in ("fig3_forward", "fig3_reverse"):
         gait = fig3_from(p)
         return x_gait_robot(p), gaits.reverse(gait) if name == "fig3_reverse" else gait
+    if name == "turning_stroke":  # the y-gait's input on the x-gait's pads (Sec. 1.2's orientation claim)
+        return x_gait_robot(p), y_gait_from(p)
     if name.startswith("y_gait"):
         robot, gait = y_gait_robot(p), y_gait_from(p)
     else:

@@ -226,7 +226,7 @@ def _robot_turns(ev) -> dict | None:
         "the robot can change its orientation: the y-gait's input turns it unless the pads sit at d1 = -d2 "
         "(Eq. 25), e.g. on the x-gait's pads d1 = d2",
         f"{t['theta']:+.3f} rad ({math.degrees(t['theta']):+.0f} degrees) per stroke, at rest",
-        turning_text(ev) + " (computed in the claims study with the run's model and integrator)",
+        "simulate/turning_stroke.csv continued to rest with the shape locked: " + turning_text(ev),
         "orientation_fixed",
         "0",
         f"{t['theta']:+.3f}",

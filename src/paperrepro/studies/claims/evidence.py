@@ -82,10 +82,11 @@ class Evidence:
         return self.cfg["kappa"] - (self.cfg["active_end"] - self.cfg["active_start"])
 
     def robot(self, name: str):
-        """The robot of an experiment: the x-gait's pads d1 = d2 = d, else the y-gait's d1 = -d, d2 = d."""
+        """The robot of an experiment: the x-gait's pads d1 = d2 = d (x-gait, turning stroke), else d1 = -d, d2 = d."""
         from paperrepro.setup import x_gait_robot, y_gait_robot
 
-        return x_gait_robot(self.cfg) if name.startswith("x_gait") else y_gait_robot(self.cfg)
+        x_pads = name.startswith("x_gait") or name == "turning_stroke"
+        return x_gait_robot(self.cfg) if x_pads else y_gait_robot(self.cfg)
 
     def x_segments(self) -> list[dict]:
         """Net motion of the x-gait's four composite sections a, b, c, d (Sec. 4.5.3), between samples."""
@@ -131,17 +132,14 @@ class Evidence:
 
     @cached_property
     def turning_stroke(self) -> dict:
-        """One stroke of the y-gait's input (Eq. 27) on the x-gait's pads d1 = d2 = d, continued to rest.
+        """Experiment ``turning_stroke`` (the y-gait's input, Eq. 27, on the x-gait's pads d1 = d2 = d) at rest.
 
         Returns
         -------
         dict
-            ``x, y, theta`` at rest (m, rad), ``t_rest`` (s), and ``theta_end`` at the gait's end.
+            ``x, y, theta`` at rest (m, rad), ``t_rest`` (s of continued locking), ``theta_end``
+            (rad) at the stroke's last sample and ``t_end`` (s).
         """
-        from paperrepro.dynamics.simulation import simulate
-        from paperrepro.setup import x_gait_robot, y_gait_from
-
-        robot = x_gait_robot(self.cfg)
-        df = simulate(self.model, y_gait_from(self.cfg), robot, name="turning_stroke", dt=self.cfg.get("dt", 0.01))
-        rest = continue_to_rest(self.model, robot, df.iloc[-1], name="turning_stroke_at_rest")
-        return rest | {"theta_end": float(df.theta.iloc[-1])}
+        df = self.sims["turning_stroke"]
+        rest = self.at_rest("turning_stroke")
+        return rest | {"theta_end": float(df.theta.iloc[-1]), "t_end": float(df.t.iloc[-1])}

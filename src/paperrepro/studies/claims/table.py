@@ -43,8 +43,8 @@ CLAIM_COLUMNS = [
     "kind",
     "measure",
     "cause",
-    "where",
     "quote",
+    "where",
 ]
 
 
