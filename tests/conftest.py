@@ -6,6 +6,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
+# the claims tests import helpers from their shared fixture module before naming it in pytest_plugins
+pytest.register_assert_rewrite("tests.claims_base")
+
 
 def pytest_collection_modifyitems(config, items):
     """With pytest-xdist (``-n``), every e2e test runs on one worker: they share the session's tiny run."""

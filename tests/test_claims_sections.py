@@ -10,17 +10,9 @@ import sympy as sp
 from paperrepro.catalogue import claims as cat
 from paperrepro.studies.claims import findings, sec2_3, sec4_3
 from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
-from tests.claims_base import (  # noqa: F401  (fixtures)
-    _engine_perturbed,
-    _ev,
-    _status,
-    base,
-    base_status,
-    long_rest,
-    pads_swapped,
-    sims,
-    sym,
-)
+from tests.claims_base import _engine_perturbed, _ev, _status
+
+pytest_plugins = ("tests.claims_base",)  # the fixtures: base, base_status, long_rest, pads_swapped
 
 # --- the catalogue ---------------------------------------------------------------------------------
 
