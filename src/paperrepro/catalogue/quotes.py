@@ -37,8 +37,6 @@ QUOTES: dict[str, tuple[str, str]] = {
     # Sec. 1
     "orientation_fixed": (
         "Sec. 1.2",
-        "this system can locomote in the plane independently along two perpendicular directions provided that one "
-        "designs the right input, or gait, and also specifies the location of the friction pads along the system's "
         "links; however, the system cannot change its orientation.",
     ),
     "two_directions": (

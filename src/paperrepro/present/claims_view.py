@@ -15,6 +15,7 @@ import re
 import pandas as pd
 from markupsafe import Markup
 
+from .mathml import quote_html, symbols_html
 from .tables import fmt
 
 __all__ = [
@@ -26,9 +27,11 @@ __all__ = [
     "divergences",
     "figure_verdict",
     "correction_of",
+    "top_summary",
 ]
 
-STATUS_LABEL = {"reproduced": "reproduced", "not_reproduced": "not reproduced", "qualitative": "qualitative"}
+STATUS_LABEL = {"reproduced": "reproduced", "not_reproduced": "not reproduced", "qualitative": "not judged"}
+"""Badge text per status; ``qualitative`` rows are those whose paper value assumes parameters the run changes."""
 
 _SECTION_TITLES = [
     ("3", "Sec. 3: allowable inputs"),
@@ -77,13 +80,15 @@ def _claim(row) -> dict:
     return {
         "id": row.claim_id,
         "section": row.section,
-        "description": row.description,
-        "paper": fmt(row.paper_value),
-        "ours": fmt(row.reproduced_value),
+        "description": Markup(symbols_html(row.description)),
+        "quote": Markup(quote_html(getattr(row, "quote", "") or "")),
+        "where": getattr(row, "where", "") or "",
+        "paper": Markup(symbols_html(fmt(row.paper_value))),
+        "ours": Markup(symbols_html(fmt(row.reproduced_value))),
         "status": row.status,
         "label": STATUS_LABEL.get(row.status, row.status),
         "tolerance": fmt(row.tolerance),
-        "interpretation": row.interpretation,
+        "interpretation": Markup(symbols_html(row.interpretation)),
         "abs_error": fmt(row.abs_error),
         "rel_error": fmt(row.rel_error),
         "kind": row.kind,
@@ -223,11 +228,14 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
     if causes is not None and len(causes):
         for r in causes.fillna("").itertuples(index=False):
             ids = [i for i in _split_ids(r.claims) if i in by_id] or list(failing.claim_id[failing.cause == r.cause_id])
+            hyp = str(getattr(r, "hypotheses", "") or "")
             out.append(
                 {
-                    "title": r.description,
+                    "title": Markup(symbols_html(r.description)),
                     "cause": r.cause_id,
+                    "size": Markup(symbols_html(getattr(r, "size", "") or "")),
                     "evidence": _link_evidence(r.evidence),
+                    "hypotheses": [Markup(symbols_html(h)) for h in hyp.split(" | ") if h and h != "none tried"],
                     "claims": [by_id[i] for i in ids],
                 }
             )
@@ -272,3 +280,85 @@ def figure_verdict(claim_ids: list[str], by_id: dict) -> dict:
         "partly": f"partly reproduced ({n_ok} of {n} claims)",
     }[badge]
     return {"badge": badge, "text": text}
+
+
+def _quote_of(claims: pd.DataFrame, ids: list[str]) -> tuple[str, str, str]:
+    """``(claim id, quote, where)`` of the first of ``ids`` with a quote of the paper."""
+    rows = claims.set_index("claim_id")
+    for cid in ids:
+        if cid in rows.index and str(rows.at[cid, "quote"] or "").strip():
+            return cid, str(rows.at[cid, "quote"]), str(rows.at[cid, "where"])
+    return (ids[0] if ids else ""), "", ""
+
+
+def _count(rows: pd.DataFrame) -> dict:
+    judged = rows[rows.status != "qualitative"]
+    return {"n": len(judged), "ok": int((judged.status == "reproduced").sum()), "not_judged": len(rows) - len(judged)}
+
+
+def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataFrame, differing: dict) -> dict:
+    """The report's first screen: the independent divergences, one line each, then the counts.
+
+    Each divergence is a row of ``causes.csv`` that explains at least one failing ``paper`` row of
+    ``claims.csv``: the paper's words (the quote of its lead claim), the paper's value, ours, the
+    difference and the cause, all as written there.  Unexplained divergences come first, then by
+    the number of paper rows each explains.
+
+    Parameters
+    ----------
+    claims, causes, err : pandas.DataFrame
+        ``claims.csv``, ``causes.csv`` (or None) and ``derive/erratum.csv``.
+    differing : dict
+        Config key -> ``(value, paper value)`` for the keys the run changes (empty for the paper run).
+
+    Returns
+    -------
+    dict
+        ``rows`` (dicts: ``cause``, ``quote``, ``where``, ``claim``, ``paper``, ``ours``,
+        ``difference``, ``description``, ``n_claims``, ``unexplained``), ``n_unexplained``,
+        ``counts`` (``numbers``, ``statements``, ``findings``, ``formulas``: ``n``, ``ok``,
+        ``not_judged``), ``not_judged`` and ``differing``.
+    """
+    paper = claims[claims.kind == "paper"]
+    failing = paper[paper.status == "not_reproduced"]
+    rows = []
+    if causes is not None and len(causes):
+        for r in causes.fillna("").itertuples(index=False):
+            ids = [i for i in _split_ids(r.claims) if i in set(failing.claim_id)]
+            if not ids:
+                continue
+            lead = [str(getattr(r, "lead_claim", ""))] if str(getattr(r, "lead_claim", "")) in ids else []
+            cid, quote, where = _quote_of(claims, lead + ids)
+            rows.append(
+                {
+                    "cause": r.cause_id,
+                    "claim": cid,
+                    "quote": Markup(quote_html(quote)) if quote else "",
+                    "quote_text": quote,
+                    "where": where,
+                    "paper": Markup(symbols_html(getattr(r, "paper_value", ""))),
+                    "ours": Markup(symbols_html(getattr(r, "ours", ""))),
+                    "difference": Markup(symbols_html(getattr(r, "difference", ""))),
+                    "description": Markup(symbols_html(r.description)),
+                    "description_text": str(r.description),
+                    "title": Markup(symbols_html(getattr(r, "title", "") or r.cause_id.replace("_", " "))),
+                    "n_claims": len(ids),
+                    "unexplained": r.cause_id.startswith("unexplained") or str(r.description).startswith("unexplained"),
+                }
+            )
+    rows.sort(key=lambda d: (not d["unexplained"], -d["n_claims"]))
+    agrees = err.agrees.astype(str) == "True"
+    counts = {
+        "numbers": _count(paper[paper.measure == "numeric"]),
+        "statements": _count(paper[paper.measure != "numeric"]),
+        "findings": _count(claims[claims.kind != "paper"]),
+        "formulas": {"n": len(err), "ok": int(agrees.sum()), "not_judged": 0},
+    }
+    return {
+        "rows": rows,
+        "n_unexplained": sum(d["unexplained"] for d in rows),
+        "n_failing": len(failing),
+        "counts": counts,
+        "not_judged": int((paper.status == "qualitative").sum()),
+        "differing": differing,
+    }

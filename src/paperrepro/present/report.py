@@ -24,7 +24,7 @@ from paperrepro.paths import run_paths
 from . import tables
 from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
 from .captions import FIGURES, SECTIONS, FigureInfo
-from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, verdict_groups
+from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, top_summary, verdict_groups
 from .page import figure_image, image, render, write_text
 from .provenance import provenance
 
@@ -139,8 +139,13 @@ def _engine_context(paths: dict) -> dict | None:
     }
 
 
+def _differing(cfg: dict, defaults: dict) -> dict:
+    """Config key -> ``(value, paper value)`` for the keys the run changes."""
+    return {k: (cfg.get(k), v) for k, v in defaults.items() if k in cfg and cfg.get(k) != v}
+
+
 def _config_context(cfg: dict, defaults: dict) -> dict:
-    diffs = {k: (cfg.get(k), v) for k, v in defaults.items() if k in cfg and cfg.get(k) != v}
+    diffs = _differing(cfg, defaults)
     rows = pd.DataFrame(
         [
             {"key": k, "value": cfg.get(k), "paper": defaults.get(k, ""), "differs": "yes" if k in diffs else ""}
@@ -192,6 +197,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     context = {
         "run": cfg["run"],
         "verdicts": verdict_groups(claims, err),
+        "top": top_summary(claims, causes, err, _differing(cfg, defaults)),
         "divergences": divergences(claims, causes, err),
         "groups": claim_groups(claims),
         "erratum": erratum,
@@ -251,6 +257,11 @@ a{color:#0b57d0}nav{font-size:.9em;margin:.6em 0 1.2em;display:flex;flex-wrap:wr
 .card{border:1px solid #e1e4e8;border-radius:8px;padding:.7em .9em;background:#fafbfc}
 .card h3{margin:0 0 .3em;font-size:1em}.card .big{font-size:1.5em;font-weight:700}
 .card ul{margin:.3em 0 0;padding-left:1.1em;font-size:.9em}
+h2.top{margin-top:.6em}
+table.top{table-layout:fixed;font-size:.84em}table.top td{white-space:nowrap;overflow:hidden;text-overflow:ellipsis}
+table.top col.q{width:43%}table.top col.v{width:11%}table.top col.d{width:11%}table.top col.c{width:24%}
+table.top a.q{color:inherit;text-decoration:none}
+p.counts{font-size:.85em;color:#57606a;margin:.4em 0}
 .div-list{padding-left:1.2em}.div-list li{margin:.45em 0}
 .scroll{overflow-x:auto;max-width:100%;margin:.6em 0}
 table{border-collapse:collapse;font-size:.86em;width:100%}

@@ -114,6 +114,10 @@ def normalise_claims(claims: pd.DataFrame) -> pd.DataFrame:
         c["cause"] = ""
     for col in ("kind", "measure", "cause", "tolerance", "interpretation", "section", "description"):
         c[col] = c[col].fillna("").astype(str)
+    for col in ("quote", "where"):  # older files have neither
+        if col not in c:
+            c[col] = ""
+        c[col] = c[col].fillna("")
     return c
 
 

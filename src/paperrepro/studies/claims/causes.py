@@ -23,6 +23,7 @@ __all__ = ["CAUSE_COLUMNS", "CAUSE_DETECTORS", "unexplained"]
 
 CAUSE_COLUMNS = [
     "cause_id",
+    "title",
     "description",
     "size",
     "lead_claim",
@@ -55,7 +56,7 @@ def _pct(ours: float, paper: float) -> str:
 
 def unexplained(claim_id: str, description: str) -> dict:
     """The row of a failing claim that no detector explains (none should remain; the report shows it)."""
-    return _cause(
+    return {"title": f"unexplained: {description}"} | _cause(
         f"unexplained_{claim_id}",
         f"not explained: {description}",
         "",
@@ -75,15 +76,15 @@ def _printed_swap(ev) -> dict | None:
     if rows.empty:
         return None
     printed, derived = tau_max(ev, "printed"), tau_max(ev, "derived")
-    return _cause(
+    return {"title": "Eq. 26 printed with mu <-> nu swapped"} | _cause(
         SWAP,
         "Eq. 26 is printed with mu and nu swapped (Gamma_p also with s^2 and c^2 swapped), and the paper's "
         "numbers that use it follow the misprint: the 2.0 s time constant of Sec. 4.4.3 and Fig. 4's worked example",
         f"largest time constant 1/Gamma_d {printed:.3g} s printed, {derived:.4g} s derived ({_pct(derived, printed)})",
         "derive/erratum.csv rows location='Eq. 26', term=" + ", ".join(rows.term) + "; claims.csv printed_* rows",
         "printed_terms_eq26",
-        PAPER["y_gait_tau_max"],
-        f"{derived:.4g}",
+        f"{PAPER['y_gait_tau_max']} s",
+        f"{derived:.4g} s",
         _pct(derived, float(PAPER["y_gait_tau_max"])),
     )
 
@@ -96,15 +97,16 @@ def _printed_garbled(ev) -> dict | None:
     rows = err[~err.agrees.astype(str).eq("True") & err.note.fillna("").str.contains("no single candidate")]
     if rows.empty:
         return None
-    return _cause(
+    return {"title": "misprints beyond the mu <-> nu swap"} | _cause(
         GARBLED,
         "printed expressions of Secs. 4.1-4.5 differ from the derivation in ways no single correction or pair of "
         "them (mu <-> nu, s^2 <-> c^2, a sign, the pads, phi -> -phi) explains: misprints beyond the mu <-> nu swap",
         f"{len(rows)} of {len(err)} printed expressions",
         "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
         "printed_terms_eq22",
-        f"{len(err)} expressions",
-        f"{len(err) - int((~err.agrees.astype(str).eq('True')).sum())} agree",
+        f"{len(err)} formulas",
+        f"{len(rows)} differ",
+        f"{len(rows) / len(err):.0%} of them",
     )
 
 
@@ -116,7 +118,7 @@ def _eq17_reading(ev) -> dict | None:
     jump = interface_jumps(y_gait_from(ev.cfg))
     if jump <= sym or interface_jumps(y_gait_from(ev.cfg | {"sigmoid": "quintic"})) > sym:
         return None
-    return _cause(
+    return {"title": f"our '{ev.cfg['sigmoid']}' reading of the garbled Eq. 17"} | _cause(
         EQ17,
         f"Eq. 17 is garbled in print; the '{ev.cfg['sigmoid']}' reading we use jumps at the active/locked interfaces "
         "where the paper assumes zero derivatives (a quintic reading is smooth there but moves the robot less)",
@@ -125,11 +127,17 @@ def _eq17_reading(ev) -> dict | None:
         "input_interfaces_smooth",
         "0",
         f"{jump:.1e}",
+        f"{jump:.2%} of B - A",
     )
 
 
 def _locking_too_short(ev) -> dict | None:
-    """Ten seconds of locking do not bring the x-gait to rest: its residuals at rest stay above the tolerance."""
+    """Ten seconds of locking do not bring the x-gait to rest: the slow mode of the coupled drift matrix.
+
+    Found when the x-gait's y or theta at rest exceeds the cancellation tolerance and the locked
+    sections are shorter than five time constants of the slowest eigenvalue of ``A_D`` at the shape
+    the last locked section holds (the paper's own criterion, Sec. 4.4.2, with the coupled rate).
+    """
     if "x_gait" not in ev.sims:
         return None
     tol, rest = rule_tolerance("cancellation"), ev.at_rest("x_gait")
@@ -138,21 +146,26 @@ def _locking_too_short(ev) -> dict | None:
     if max(abs(rest["y"]), abs(rest["theta"])) <= tol or ev.locked >= 5 * tau:
         return None
     x = ev.sims["x_gait"]
-    paper_tau = 1.0 / min(float(v) for v in PAPER["drift_averages"].values())
-    return _cause(
+    slowest_avg = min(float(v) for v in PAPER["drift_averages"].values())
+    n = ev.locked / tau
+    return {"title": f"{ev.locked:g} s of locking leave {rest['y']:.1e} m in y"} | _cause(
         LOCK,
-        f"the locked sections ({ev.locked:g} s) are too short for the robot to come to rest: the paper sizes them "
-        f"from the diagonal drift terms (largest time constant 1/0.75 = {paper_tau:.2f} s), but x, y and theta are "
-        f"coupled and the drift matrix's slowest mode has a time constant of {tau:.2f} s",
-        f"{ev.locked:g} s of locking leaves {rest['y']:.2g} m in y and {rest['theta']:.2g} rad in theta at rest after "
-        f"the x-gait ({float(x.y.iloc[-1]):.2g} m, {float(x.theta.iloc[-1]):.2g} rad at {float(x.t.iloc[-1]):g} s, "
-        f"still moving): {ev.locked / tau:.1f} time constants, exp(-{ev.locked / tau:.1f}) = "
-        f"{math.exp(-ev.locked / tau):.1%} of a section's velocity left",
-        "states continued to rest with the shape locked (claims.csv x_gait_net_y, x_gait_net_theta); eigenvalues of "
-        f"A_D at the held shapes (slowest {sm['rate']:.4g} 1/s at phi = {sm['phi']:g}); " + _long_rest_text(ev),
-        "x_gait_net_y",
-        "0",
-        f"{rest['y']:.2g}",
+        f"the locked sections are too short for the robot to come to rest: the paper sizes them from the diagonal "
+        f"drift terms (largest time constant 1/{slowest_avg:g} = {1 / slowest_avg:.2f} s), but the coupled drift "
+        f"matrix A_D has a slow mode of {tau:.2f} s (rate {sm['rate']:.3f} 1/s); {ev.locked:g} s is {n:.1f} of "
+        f"them, leaving exp(-{n:.1f}) = {math.exp(-n):.1%} of a section's velocity",
+        f"{ev.locked:g} s of locking leaves {rest['y']:.2g} m in y and {rest['theta']:.2g} rad in theta after the "
+        f"x-gait, at rest ({math.exp(-n):.1%} of the slow mode left per locked section)",
+        f"states continued to rest with the shape locked ({rest['t_rest']:.0f} s more; at {float(x.t.iloc[-1]):g} s "
+        f"the robot still moves: y {float(x.y.iloc[-1]):.2g} m, theta {float(x.theta.iloc[-1]):.2g} rad); "
+        f"eigenvalues of A_D at the held shapes ("
+        + ", ".join(f"{r:.3f} 1/s at phi = {ph:g}" for ph, r in sm["rates"].items())
+        + "); "
+        + _long_rest_text(ev),
+        "locked_duration",
+        f"{ev.locked:g} s suffice",
+        f"5 tau = {5 * tau:.1f} s",
+        f"{5 * tau / ev.locked - 1:+.0%}",
     )
 
 
@@ -179,7 +192,7 @@ def _labels_swapped(ev) -> dict | None:
     if not same_set or direct:
         return None
     big = max(avg, key=lambda k: abs(avg[k]))
-    return _cause(
+    return {"title": "the drift averages' labels are permuted"} | _cause(
         LABELS,
         f"the printed drift averages are ours with the labels swapped: {abs(avg[big]):.3f} is the {big} average, "
         "0.75 the other two (the paper labels 3.91 as x)",
@@ -188,8 +201,8 @@ def _labels_swapped(ev) -> dict | None:
         "analyse/sensitivity.csv rows factor='none (robot only)', quantity=drift_average_*; claims.csv "
         "drift_average_* (sorted values agree)",
         "drift_average_x",
-        paper["x"],
-        f"{abs(avg['x']):.3f}",
+        f"x: {paper['x']}",
+        f"x: {abs(avg['x']):.3f}",
         _pct(abs(avg["x"]), float(paper["x"])),
     )
 
@@ -204,15 +217,16 @@ def _roller_keeps_energy(ev) -> dict | None:
     if x.empty or x.at_rest.astype(str).eq("True").all():
         return None
     v = float(x.end_speed.iloc[0])
-    return _cause(
+    return {"title": "the roller racer keeps its energy: not driftless"} | _cause(
         ROLLER,
         "the roller racer is not driftless: with mass and no-slip wheels it keeps its kinetic energy while the shape "
         "is locked, so under the x-gait it never comes to rest and its end position is not a net motion of the gait",
         f"end speed {v:.3g} m/s after the x-gait; end position shifts by {float(shift.max()):.3g} m for s + 1 %",
         "analyse/roller_summary.csv rows gait=x_gait (at_rest, end_speed, shift_from_baseline)",
         "roller_driftless",
-        "0",
-        f"{v:.3g}",
+        "0 m/s",
+        f"{v:.3g} m/s",
+        "never at rest",
     )
 
 
@@ -221,15 +235,16 @@ def _robot_turns(ev) -> dict | None:
     t = ev.turning_stroke
     if abs(t["theta"]) <= rule_tolerance("cancellation"):
         return None
-    return _cause(
+    return {"title": "the robot can turn: the y-gait's input on pads d1 = d2"} | _cause(
         TURNS,
         "the robot can change its orientation: the y-gait's input turns it unless the pads sit at d1 = -d2 "
         "(Eq. 25), e.g. on the x-gait's pads d1 = d2",
         f"{t['theta']:+.3f} rad ({math.degrees(t['theta']):+.0f} degrees) per stroke, at rest",
         "simulate/turning_stroke.csv continued to rest with the shape locked: " + turning_text(ev),
         "orientation_fixed",
-        "0",
-        f"{t['theta']:+.3f}",
+        "theta Delta = 0 rad",
+        f"{t['theta']:+.3f} rad",
+        f"{math.degrees(t['theta']):+.0f} degrees",
     )
 
 

@@ -116,12 +116,13 @@ def distances_unexplained(ev) -> dict | None:
     dy, dx = (y - py) / abs(py), (abs(x) - abs(px)) / abs(px)
     return {
         "cause_id": DISTANCES,
+        "title": "unexplained: both printed distances",
         "description": "unexplained: the printed net distances of the two gaits are not reproduced, and no reading "
         "of the paper we tried gives both",
         "size": f"y-gait {y:.4f} vs 0.372 ({dy:+.1%}); x-gait {x:+.4f} vs -0.452 ({dx:+.1%} in magnitude)",
         "lead_claim": "y_gait_net_y",
-        "paper_value": f"{PAPER['y_gait_net_y']}; {PAPER['x_gait_net_x']}",
-        "ours": f"{y:.4f}; {x:+.4f}",
+        "paper_value": f"{PAPER['y_gait_net_y']}; {PAPER['x_gait_net_x']} m",
+        "ours": f"{y:.3f}; {x:+.3f} m",
         "difference": f"{dy:+.1%}; {dx:+.1%}",
         "evidence": "simulate/y_gait.csv, simulate/x_gait.csv; analyse/sensitivity.csv; the models below",
         "hypotheses": " | ".join(hypotheses(ev)),

@@ -122,13 +122,21 @@ class Evidence:
 
     @cached_property
     def slow_mode(self) -> dict:
-        """Slowest decay rate (1/s) of the x-gait's drift matrix at each held shape, and the slowest overall."""
+        """Slowest decay rate (1/s) of the x-gait's drift matrix ``A_D`` (Sec. 4.5.2) at each held shape.
+
+        Returns
+        -------
+        dict
+            ``rates``: held shape ``phi`` (rad) -> slowest rate; ``phi`` and ``rate``: those of the
+            last locked section (the gait ends straight, ``phi = phi_from``), the one whose residual
+            the gait's end shows; ``slowest``: the smallest rate over all held shapes.
+        """
         from paperrepro.setup import x_gait_robot
 
-        held = sorted({0.0, abs(self.cfg["phi_to"] - self.cfg["phi_from"])})
+        held = sorted({abs(self.cfg["phi_from"]), abs(self.cfg["phi_to"] - self.cfg["phi_from"])})
         rates = {ph: slowest_rate(self.model, x_gait_robot(self.cfg), ph) for ph in held}
-        phi = min(rates, key=rates.get)
-        return {"rates": rates, "phi": phi, "rate": rates[phi]}
+        phi = abs(self.cfg["phi_from"])
+        return {"rates": rates, "phi": phi, "rate": rates[phi], "slowest": min(rates.values())}
 
     @cached_property
     def turning_stroke(self) -> dict:

@@ -102,7 +102,7 @@ def max_time_constant_rest(ev):
     rates = ", ".join(f"{r:.4g} 1/s at phi = {ph:g}" for ph, r in sm["rates"].items())
     return design(
         paper,
-        sm["rate"],
+        sm["slowest"],
         ev.locked,
         f"The paper takes its largest time constant from the diagonal drift averages (smallest {paper:g} 1/s); "
         f"the drift matrix A_D couples x, y and theta, and its slowest eigenvalue at the held shapes is {rates}.",
