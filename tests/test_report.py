@@ -38,6 +38,8 @@ def _claims(y_value=0.3803, y_status="not_reproduced"):
             "paper",
             "numeric",
             "",
+            r"it is clear from Fig. 3 that $x(\phi_1) = x(\bar{\phi}_1)$",
+            "Sec. 4.3, Fig. 3",
         ],
         [
             "y_gait_net_y",
@@ -53,6 +55,8 @@ def _claims(y_value=0.3803, y_status="not_reproduced"):
             "paper",
             "numeric",
             "slope" if y_status != "reproduced" else "",
+            r"the net motion along the y direction at the end of the gait is $y\Delta = 0.372$",
+            "Sec. 4.4.4, Fig. 5",
         ],
         [
             "pads_y_gait",
@@ -68,6 +72,8 @@ def _claims(y_value=0.3803, y_status="not_reproduced"):
             "paper",
             "qualitative",
             "",
+            "The solution that ensures the first three conditions are satisfied is given by",
+            "Sec. 4.4.1, Eq. 25",
         ],
         [
             "roller_x_gait_at_rest",
@@ -83,6 +89,8 @@ def _claims(y_value=0.3803, y_status="not_reproduced"):
             "finding",
             "numeric",
             "rolling",
+            "",
+            "",
         ],
     ]
     return pd.DataFrame(rows, columns=COLUMNS)
@@ -122,10 +130,40 @@ def inputs(tmp_path):
     _claims().to_csv(paths["claims"], index=False)
     pd.DataFrame(
         [
-            ["slope", "No single slope s matches both printed distances", "sensitivity.csv factor s", "y_gait_net_y"],
-            ["rolling", "The roller racer is never at rest", "roller_convergence.csv", "roller_x_gait_at_rest"],
+            [
+                "slope",
+                "unexplained: both distances",
+                "unexplained: no single slope s matches both printed distances",
+                "sensitivity.csv factor s",
+                "0.372; -0.452 m",
+                "0.380; -0.430 m",
+                "+2.2%; -4.8%",
+                "mu and nu swapped: y 0.2156",
+                "y_gait_net_y",
+            ],
+            [
+                "rolling",
+                "keeps energy",
+                "The roller racer is never at rest",
+                "roller_convergence.csv",
+                "0",
+                "15",
+                "",
+                "",
+                "roller_x_gait_at_rest",
+            ],
         ],
-        columns=["cause_id", "description", "evidence", "claims"],
+        columns=[
+            "cause_id",
+            "title",
+            "description",
+            "evidence",
+            "paper_value",
+            "ours",
+            "difference",
+            "hypotheses",
+            "claims",
+        ],
     ).to_csv(paths["causes"], index=False)
     pd.DataFrame(
         [
@@ -209,16 +247,42 @@ def test_report_is_complete_offline_and_readable_by_all(inputs, tmp_path):
     assert "derive_equations" in text and "plot_fig05" in text
 
 
-def test_verdicts_and_divergences_come_from_the_results(inputs, tmp_path):
+def test_the_top_lists_the_divergences_then_the_counts(inputs, tmp_path):
     _, text = _build(inputs, tmp_path)
-    top = text[text.index('id="summary"') : text.index('id="claims"')]
-    # paper numbers: prop1 ok, y_gait_net_y not; qualitative: pads ok; findings: 0 of 1; formulas 1 of 2 agree
-    assert re.search(r'The paper&#39;s numbers.*?<span class="big">1</span> of 2', top, re.S)
-    assert re.search(r'Its qualitative claims.*?<span class="big">1</span> of 1', top, re.S)
-    assert re.search(r'Our findings beyond the paper.*?<span class="big">0</span> of 1', top, re.S)
-    assert re.search(r'Its printed formulas.*?<span class="big">1</span> of 2', top, re.S)
-    assert "No single slope s matches both printed distances" in top and "μ and ν swapped" in top
-    assert 'href="#err-1"' in top
+    top = text[text.index('id="summary"') : text.index('id="divergences"')]
+    # one divergence: the failing finding (roller) is not the paper's and its cause is not counted
+    assert "1 independent divergence from the paper" in top and "(1 unexplained)" in top
+    row = top[top.index("<tbody>") : top.index("</tbody>")]
+    assert row.count("<tr>") == 1
+    assert "the net motion along the y direction" in row and "<math" in row  # the quote, its LaTeX typeset
+    assert "0.372; −0.452 m" in row and "0.380; −0.430 m" in row and "+2.2%; −4.8%" in row
+    assert 'href="#cause-slope"' in row and "keeps energy" not in row
+    # counts, secondary: paper numbers prop1 ok, y_gait_net_y not; statements: pads; findings 0 of 1; formulas 1 of 2
+    counts = top[top.index('class="counts"') :]
+    assert "printed numbers 1 of 2 reproduced" in counts and "statements 1 of 1" in counts
+    assert "printed formulas 1 of 2 agree" in counts and "checks of our own 0 of 1 hold" in counts
+    assert "mu" not in re.sub(r"<[^>]+>", "", row)  # no ASCII stand-ins
+
+
+def test_the_divergences_show_size_evidence_and_hypotheses(inputs, tmp_path):
+    _, text = _build(inputs, tmp_path)
+    div = text[text.index('id="divergences"') : text.index('id="claims"')]
+    assert "no single slope s matches both printed distances" in div and "μ and ν swapped" in div
+    assert 'href="#err-1"' in div
+
+
+def test_an_override_run_says_what_was_judged(inputs, tmp_path):
+    paths, _ = inputs
+    claims = _claims()
+    claims.loc[claims.claim_id == "y_gait_net_y", ["status", "cause"]] = ["qualitative", ""]
+    claims.to_csv(paths["claims"], index=False)
+    _, text = _build(inputs, tmp_path, cfg=check_config({"mu": 0.3}) | {"run": "mu_03"})
+    top = text[text.index('id="summary"') : text.index('id="divergences"')]
+    assert "0 independent divergences" in top and "1 sentence whose value assumes" in top
+    assert "<code>mu</code> = 0.3 (paper 0.5)" in top and "not judged" in top
+    assert "printed numbers 1 of 1 reproduced" in top
+    row = text[text.index('id="claim-y_gait_net_y"') : text.index("</tr>", text.index('id="claim-y_gait_net_y"'))]
+    assert "not judged" in row
 
 
 def test_reproduced_only_where_the_claims_are(inputs, tmp_path):
@@ -333,7 +397,7 @@ def test_older_claims_and_benchmarks(inputs, tmp_path):
     # without causes.csv every failing claim is its own entry, with the first sentence of its interpretation
     assert "net y of the y-gait" in top and "half a unit of the last digit." in top and "More text" not in top
     # without kind/measure: every claim is the paper's, numeric where its value is a number
-    assert re.search(r"The paper&#39;s numbers.*?<span class=\"big\">1</span> of 3", text, re.S)
+    assert "printed numbers 1 of 3 reproduced" in text
     assert 'id="fig_speedups"' in text
     assert 'class="anim"' not in text  # no simulations passed: no animation, no error
 

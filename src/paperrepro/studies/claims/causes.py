@@ -232,6 +232,8 @@ def _roller_keeps_energy(ev) -> dict | None:
 
 def _robot_turns(ev) -> dict | None:
     """The robot's orientation changes under a y-gait stroke on the x-gait's pads."""
+    if "turning_stroke" not in ev.sims:
+        return None
     t = ev.turning_stroke
     if abs(t["theta"]) <= rule_tolerance("cancellation"):
         return None
