@@ -8,6 +8,7 @@ import pytest
 import sympy as sp
 
 from paperrepro.catalogue import claims as cat
+from paperrepro.studies import claims as cl
 from paperrepro.studies.claims import findings, sec2_3, sec4_3
 from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
 from tests.claims_base import _engine_perturbed, _ev, _status
@@ -110,6 +111,19 @@ def _not_turning(base):
     return ev
 
 
+def _mass_changed(base, how):
+    """The derivation with its mass matrix changed by ``how`` (a perturbed Eq. 13)."""
+    import dataclasses
+
+    der = dataclasses.replace(base.der, mass_matrix=how(base.der.mass_matrix.copy()))
+    return cl.Evidence(der, base.cfg, base.sims, base.tables, model=base.model)
+
+
+def _entry(m, i, j, value):
+    m[i, j] = value
+    return m
+
+
 def _erratum_inverted(base):
     err = base.tables["erratum"]
     return _ev(base, tables={"erratum": err.assign(agrees=~err.agrees.astype(bool), note="no single candidate")})
@@ -172,6 +186,8 @@ PERTURB = {
     "gait_mirrored": lambda b: _ev(b, y_gait=b.sims["y_gait"].assign(phi=lambda d: d.phi + 1e-3 * d.t)),
     "y_gait_structure": lambda b: _ev(b, b.cfg | {"kappa": 12.0}),
     "roller_zero_phase_shift": lambda b: _ev(b, roller_exact_y_gait=b.sims["y_gait"]),
+    "matrices_symmetric": lambda b: _mass_changed(b, lambda m: _entry(m, 2, 3, m[2, 3] + sp.Symbol("phi1"))),
+    "kinetic_energy_sec4_1": lambda b: _mass_changed(b, lambda m: _entry(m, 3, 3, 2 * m[3, 3])),
     "roller_x_gait_similar": lambda b: _ev(
         b, roller_exact_x_gait=b.sims["x_gait"].rename(columns={"x": "y", "y": "x"})
     ),

@@ -50,6 +50,16 @@ QUOTES: dict[str, tuple[str, str]] = {
         "planning is the existence of drift in the dynamics of the system",
     ),
     # Sec. 2
+    "matrices_symmetric": (
+        "Sec. 2.5, Eqs. 5-6",
+        r"Note that both the Rayleigh power function matrix, $\mathcal{D}(q)$, and the mass matrix, $\mathcal{M}(q)$, "
+        "that were, respectively, defined in Eqs. (5) and (6) are symmetric matrices.",
+    ),
+    "kinetic_energy_sec4_1": (
+        "Sec. 4.1",
+        r"one can determine the kinetic energy as $\mathcal{L}(q, \dot{q}) = M(\dot{x}^2 + \dot{y}^2) + \left(J + "
+        r"M(L \cos \phi_1)^2 \right) \dot{\theta}^2 + \left(J + M(L \sin \phi_1)^2 \right) \dot{\phi}_1^2$",
+    ),
     "lemma1_mass_nonsingular": (
         "Sec. 2.5, Lemma 1",
         "Any top left square submatrix of the mass matrix is nonsingular.",

@@ -159,3 +159,45 @@ def gait_mirrored(ev):
         f"{0.5 * (p['active_end'] + p['active_start'] + p['kappa']):g} s.",
         (EQ17,),
     )
+
+
+def _equal_links(der) -> dict:
+    """Substitution of the two-link example's identical links (Sec. 4): M1 = M2 = M, J1 = J2 = J, L1 = L2 = L."""
+    import sympy as sp
+
+    return {s: sp.Symbol(k, positive=True) for k in ("M", "J", "L") for s in der.params[k]}
+
+
+@check("matrices_symmetric")
+def matrices_symmetric(ev):
+    import sympy as sp
+
+    der = ev.der
+    asym = [sp.simplify(m - m.T) != sp.zeros(*m.shape) for m in (der.mass_matrix, der.damping_matrix)]
+    return exact(
+        "M = M^T, D = D^T",
+        f"mass matrix {'not ' if asym[0] else ''}symmetric, Rayleigh matrix {'not ' if asym[1] else ''}symmetric",
+        not any(asym),
+        "simplify(A - A^T) = 0 for the reduced mass matrix (Eq. 13) and the Rayleigh matrix (Eq. 15) of the derivation.",
+    )
+
+
+@check("kinetic_energy_sec4_1")
+def kinetic_energy_sec4_1(ev):
+    import sympy as sp
+
+    der = ev.der
+    sub = _equal_links(der)
+    M, J, L = (sp.Symbol(k, positive=True) for k in ("M", "J", "L"))
+    v = sp.Matrix([*der.xi, *der.dphi])
+    derived = (v.T * der.mass_matrix.subs(sub) * v)[0] / 2
+    (phi,), (vx, vy, w), (dphi,) = der.phi, der.xi, der.dphi
+    printed = M * (vx**2 + vy**2) + (J + M * (L * sp.cos(phi)) ** 2) * w**2 + (J + M * (L * sp.sin(phi)) ** 2) * dphi**2
+    diff = sp.simplify(sp.expand_trig(derived - printed))
+    return exact(
+        "printed L(q, q')",
+        "equal" if diff == 0 else f"differs by {diff}",
+        diff == 0,
+        "kinetic energy 1/2 v^T M v of the derivation (body velocities, which leave the translational part "
+        "unchanged) with identical links, against the printed expression of Sec. 4.1.",
+    )

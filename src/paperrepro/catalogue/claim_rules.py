@@ -1,0 +1,113 @@
+"""Vocabulary of the claims catalogue (standard library only): the paper's printed values, the
+tolerance rules stated once, and :class:`ClaimSpec` (see :mod:`paperrepro.catalogue.claims`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = [
+    "ClaimSpec",
+    "PAPER",
+    "TOLERANCE_RULES",
+    "ROBOT",
+    "STEP",
+    "XGAIT",
+    "YGAIT",
+    "printed_tolerance",
+    "rule_tolerance",
+]
+
+ROBOT = ("mass", "inertia", "half_length", "mu", "nu", "pad")
+STEP = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")
+XGAIT = ROBOT + STEP + ("x_period",)
+YGAIT = ROBOT + STEP
+
+# The paper's printed values as printed (text keeps the printed precision), compared against only.
+PAPER = {
+    "table1_choice": (1, -1, -1),
+    "y_gait_net_y": "0.372",
+    "x_gait_net_x": "-0.452",
+    "x_gait_net_y": "0",
+    "x_gait_net_theta": "0",
+    "drift_averages": {"x": "3.91", "y": "0.75", "theta": "0.75"},
+    "locked_duration": "10",
+    "y_gait_tau_max": "2.0",
+    "fig4_example": {"dL": -1.0 / 3.0, "ratio": 0.5},
+}
+
+# One statement per tolerance rule; numbers where the rule has one (None: taken from the print).
+TOLERANCE_RULES = {
+    "printed": (None, "half a unit of the last printed digit of the paper's number"),
+    "cancellation": (
+        5e-4,
+        "a zero (or an identity) the paper argues exactly: judged at the precision of its printed "
+        "results, half a unit of the third decimal (x Delta = -0.452)",
+    ),
+    "symmetry": (1e-9, "integrator error: the property is exact (a symmetry or an exact zero of the forcing)"),
+    "rate": (1e-4, "relative error of a fitted exponential rate: integrator error over a locked section"),
+    "exact": (0.0, "exact: symbolic (sympy) or a count/sign, no tolerance"),
+    "rest": (math.exp(-5), "at rest: speed below exp(-5) of its value at the section start (Sec. 4.4.2, 5 tau)"),
+    "no_motion": (0.01, "no net motion: below 1 % of the viscous robot's net distance under the same gait"),
+    "model_gap": (1e-2, "two models of one system agree: end positions within 1e-2 m"),
+    "integrator": (1e-6, "integrator level of the roller models: a distance (m) or speed (m/s) below 1e-6"),
+    "at_rest": (
+        1e-9,
+        "at rest: a state is continued with the shape locked until every velocity (m/s, rad/s) is below 1e-9; "
+        "what is left to drift is then below 1e-9 / 0.36 = 3e-9 m at the slowest rate of the drift matrix",
+    ),
+    "direction": (
+        0.05,
+        "motion along an axis: the net displacement off that axis is below 5 % of the displacement along it "
+        "(within 2.9 degrees of the axis)",
+    ),
+    "bound": (None, "a bound the paper states: holds when ours lies on the stated side of the printed number"),
+    "design": (
+        None,
+        "a design argument in the limit the paper argues: the paper's own criterion (rest after five time "
+        "constants, Sec. 4.4.2) applied with our time constant",
+    ),
+    "engine": (
+        1e-6,
+        "two engines, one model: final x, y (m) and theta (rad) of MuJoCo at its fine step within 1e-6 of our "
+        "integration (2.5e-6 of the gaits' ~0.4 m net motion; MuJoCo's own RK4 error is ~2e-7 at 5e-3 s)",
+    ),
+}
+
+
+def rule_tolerance(rule: str) -> float:
+    """The number of a tolerance rule (:data:`TOLERANCE_RULES`)."""
+    tol = TOLERANCE_RULES[rule][0]
+    if tol is None:
+        raise ValueError(f"rule {rule!r} takes its tolerance from the printed number: use printed_tolerance")
+    return tol
+
+
+def printed_tolerance(text: str) -> float:
+    """Half a unit of the last printed digit: ``"0.372" -> 5e-4``, ``"2.0" -> 0.05``, ``"10" -> 0.5``."""
+    digits = text.strip().lstrip("+-")
+    decimals = len(digits.split(".")[1]) if "." in digits else 0
+    return 0.5 * 10.0**-decimals
+
+
+@dataclass(frozen=True)
+class ClaimSpec:
+    """One claim: where the paper makes it, what it is, what it reads."""
+
+    claim_id: str
+    section: str
+    kind: str
+    measure: str
+    rule: str
+    description: str
+    depends: tuple = ()
+    reads: tuple = ()
+
+
+def _c(claim_id, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
+    return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads))
+
+
+_P, _F, _N, _Q = "paper", "finding", "numeric", "qualitative"
+_DER = ("derivation",)
