@@ -93,8 +93,33 @@ def _model_hypotheses(ev) -> list[str]:
         + both(y_gait_robot(p).replace(**swap), x_gait_robot(p).replace(**swap)),
         f"the printed Gamma_d, Gamma_p of Eq. 26 in the y equation: y {printed:.4f}",
         "pads mirrored (d -> -d): " + both(*mirrored),
+        _pad_offsets(ev, both),
         f"the x-gait judged at rest instead of at 120 s: x {ev.at_rest('x_gait')['x']:+.4f}",
     ]
+
+
+_PAD_SCALES = (0.8, 0.9, 1.0, 1.1, 1.2)  # pad distance d as a multiple of the run's, both gaits
+
+
+def _pad_offsets(ev, both) -> str:
+    """The pad distance d (m) at which each printed distance is met, by interpolation over :data:`_PAD_SCALES`."""
+    from paperrepro.dynamics.simulation import final_state
+    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+
+    p = ev.cfg
+    d = [k * p["pad"] for k in _PAD_SCALES]
+    y = [abs(final_state(ev.model, y_gait_from(p), y_gait_robot(p | {"pad": v}))[1]) for v in d]
+    x = [final_state(ev.model, x_gait_from(p), x_gait_robot(p | {"pad": v}))[0] for v in d]
+    table = pd.DataFrame({"value": d, "y": y, "x": x})
+    parts = []
+    for col, other, target, label in (("y", "x", PAPER["y_gait_net_y"], "y"), ("x", "y", PAPER["x_gait_net_x"], "x")):
+        hits = _crossings(table.rename(columns={col: "result"}), float(target))
+        at = [float(np.interp(h, table.value, table[other])) for h in hits]
+        parts.append(
+            "; ".join(f"d = {h:.3f} m gives {label} {target} with {other} {a:+.4f}" for h, a in zip(hits, at))
+            or f"no d gives {label} {target}"
+        )
+    return f"pad distance d over {min(d):g}-{max(d):g} m (both gaits): " + "; ".join(parts)
 
 
 def hypotheses(ev) -> list[str]:
