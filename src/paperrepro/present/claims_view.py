@@ -250,7 +250,14 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
         out.append(
             {"title": r.description, "cause": "", "evidence": _link_evidence(first), "claims": [by_id[r.claim_id]]}
         )
-    out.sort(key=lambda d: not any(c["status"] == "not_reproduced" for c in d["claims"]))
+    # as the top lists them: unexplained first, then by the number of failing claims each explains
+    out.sort(
+        key=lambda d: (
+            not any(c["status"] == "not_reproduced" for c in d["claims"]),
+            not str(d["title"]).startswith("unexplained"),
+            -sum(c["status"] == "not_reproduced" for c in d["claims"]),
+        )
+    )
     wrong = err[err.agrees.astype(str) != "True"].reset_index()
     for k, (fix, g) in enumerate(wrong.groupby(wrong.note.map(correction_of), sort=False)):
         links = [

@@ -148,7 +148,7 @@ def _locking_too_short(ev) -> dict | None:
     x = ev.sims["x_gait"]
     slowest_avg = min(float(v) for v in PAPER["drift_averages"].values())
     n = ev.locked / tau
-    return {"title": f"{ev.locked:g} s of locking leave {rest['y']:.1e} m in y"} | _cause(
+    return {"title": f"{ev.locked:g} s of locking leave {abs(rest['y']):.2g} m in y"} | _cause(
         LOCK,
         f"the locked sections are too short for the robot to come to rest: the paper sizes them from the diagonal "
         f"drift terms (largest time constant 1/{slowest_avg:g} = {1 / slowest_avg:.2f} s), but the coupled drift "
