@@ -102,3 +102,27 @@ def test_closest_form_is_the_first_of_least_cost():
     forms = [sp.cos(2 * phi) * mu / M, -(mu * c**2 + nu * s**2) / M, -(nu * c**2 + mu * s**2) / M]
     assert mathml._closest(forms, printed) == forms[2]
     assert mathml._closest(forms[:2], None) == min(forms[:2], key=lambda f: (sp.count_ops(f), sp.srepr(f)))
+
+
+def test_quotes_typeset_the_papers_latex():
+    from paperrepro.present.mathml import quote_html
+
+    out = quote_html(r"we have ${}_x\Delta = -0.452$ while $x\bar{\gamma}_x = 3.91rd$ & more")
+    assert out.count("<math") == 2 and "&amp; more" in out
+    assert "<mi>Δ</mi>" in out and "<mo>−</mo><mn>0.452</mn>" in out and '<mover accent="true">' in out
+    assert "\\" not in out and "$" not in out
+
+
+def test_plain_symbol_names_become_mathml_and_text_stays_escaped():
+    import re
+
+    from paperrepro.present.mathml import symbols_html
+
+    out = symbols_html("Eq. 26 with mu <-> nu, Gamma_d, s^2 <-> c^2, exp(-3.7) = 2.4% <b>, d1 = -d2, -0.452 m")
+    text = re.sub(r"<math.*?</math>", "", out)
+    for ascii_name in ("mu", "nu", "Gamma", "^2", "exp", "<->"):
+        assert ascii_name not in text, ascii_name
+    assert "&lt;b&gt;" in out and "−0.452 m" in out
+    assert "<msub><mi>Γ</mi><mi>d</mi></msub>" in out and "<mi>μ</mi>" in out
+    assert "<msup><mi>e</mi><mrow><mo>−</mo><mn>3.7</mn></mrow></msup>" in out
+    assert symbols_html("emulate the nucleus") == "emulate the nucleus"  # whole words only
