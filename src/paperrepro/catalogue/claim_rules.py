@@ -9,7 +9,13 @@ from dataclasses import dataclass
 
 __all__ = [
     "ClaimSpec",
+    "claim",
     "PAPER",
+    "PAPER_KIND",
+    "FINDING_KIND",
+    "NUMERIC",
+    "QUALITATIVE",
+    "DERIVATION",
     "TOLERANCE_RULES",
     "ROBOT",
     "STEP",
@@ -105,9 +111,11 @@ class ClaimSpec:
     reads: tuple = ()
 
 
-def _c(claim_id, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
+def claim(claim_id, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
     return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads))
 
 
-_P, _F, _N, _Q = "paper", "finding", "numeric", "qualitative"
-_DER = ("derivation",)
+PAPER_KIND, FINDING_KIND, NUMERIC, QUALITATIVE = "paper", "finding", "numeric", "qualitative"
+"""The values of ``kind`` and ``measure``."""
+DERIVATION = ("derivation",)
+"""``reads`` of a claim that needs only the symbolic derivation."""

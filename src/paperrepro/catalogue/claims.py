@@ -42,22 +42,25 @@ __all__ = [
 ]
 
 from .claim_rules import (
-    _DER,
-    _F,
-    _N,
-    _P,
-    _Q,
+    DERIVATION,
+    FINDING_KIND,
+    NUMERIC,
     PAPER,
+    PAPER_KIND,
+    QUALITATIVE,
     ROBOT,
     TOLERANCE_RULES,
     XGAIT,
     YGAIT,
     ClaimSpec,
-    _c,
+    claim,
     printed_tolerance,
     rule_tolerance,
 )
 from .claims_more import MORE_CLAIMS
+
+# shorthand for the rows below
+_P, _F, _N, _Q, _DER, _c = PAPER_KIND, FINDING_KIND, NUMERIC, QUALITATIVE, DERIVATION, claim
 
 CLAIMS: tuple[ClaimSpec, ...] = (
     _c(

@@ -5,7 +5,18 @@
 
 from __future__ import annotations
 
-from .claim_rules import _DER, _N, _P, _Q, XGAIT, ClaimSpec, _c
+from .claim_rules import (
+    DERIVATION,
+    NUMERIC,
+    PAPER_KIND,
+    QUALITATIVE,
+    XGAIT,
+    ClaimSpec,
+    claim,
+)
+
+# shorthand for the rows below
+_P, _N, _Q, _DER, _c = PAPER_KIND, NUMERIC, QUALITATIVE, DERIVATION, claim
 
 __all__ = ["MORE_CLAIMS"]
 
