@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-from paperrepro.catalogue.claims import PAPER, printed_tolerance, rule_tolerance
+from paperrepro.catalogue.claims import PAPER, printed_tolerance, rule_tolerance, spec
 from paperrepro.model.derivation import FIBER
 
 from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
@@ -76,6 +76,12 @@ def _printed_swap(ev) -> dict | None:
     if rows.empty:
         return None
     printed, derived = tau_max(ev, "printed"), tau_max(ev, "derived")
+    changed = [k for k in spec("y_gait_time_constant").depends if k in ev.differing]
+    if changed:  # the paper's 2.0 s is for its parameters: compare the two formulas at this run's instead
+        paper_v, ours_v, diff = f"{printed:.4g} s (printed Eq. 26)", f"{derived:.4g} s", _pct(derived, printed)
+    else:
+        paper_v, ours_v = f"{PAPER['y_gait_tau_max']} s", f"{derived:.4g} s"
+        diff = _pct(derived, float(PAPER["y_gait_tau_max"]))
     return {"title": "Eq. 26 printed with mu <-> nu swapped"} | _cause(
         SWAP,
         "Eq. 26 is printed with mu and nu swapped (Gamma_p also with s^2 and c^2 swapped), and the paper's "
@@ -83,9 +89,9 @@ def _printed_swap(ev) -> dict | None:
         f"largest time constant 1/Gamma_d {printed:.3g} s printed, {derived:.4g} s derived ({_pct(derived, printed)})",
         "derive/erratum.csv rows location='Eq. 26', term=" + ", ".join(rows.term) + "; claims.csv printed_* rows",
         "printed_terms_eq26",
-        f"{PAPER['y_gait_tau_max']} s",
-        f"{derived:.4g} s",
-        _pct(derived, float(PAPER["y_gait_tau_max"])),
+        paper_v,
+        ours_v,
+        diff,
     )
 
 

@@ -54,6 +54,9 @@ class Evidence:
         self.der, self.cfg, self.sims, self.tables = der, dict(cfg), dict(sims), dict(tables)
         self._model = model
         self._rest: dict = {}
+        # config key -> (value, paper value) of the run's overrides; set by the claims table, read by
+        # the cause detectors whose sizes compare with numbers the paper printed for its parameters
+        self.differing: dict = {}
 
     def has(self, name: str) -> bool:
         return name == "derivation" or name in self.sims or name in self.tables

@@ -100,6 +100,7 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
         rows.append(_row(sp, out))
         candidates[sp.claim_id] = out.causes
     claims = _mark_parameter_dependence(pd.DataFrame(rows, columns=CLAIM_COLUMNS), differing or {})
+    ev.differing = dict(differing or {})
     found = _detect(ev)
     explained: dict[str, list[str]] = {}
     for i, r in claims.iterrows():
