@@ -43,7 +43,9 @@ def test_an_override_run_marks_the_rows_it_cannot_judge(base):
     claims, causes = cl.claims_table(base, {"mu": (0.3, 0.5)})
     c = claims.set_index("claim_id")
     assert c.loc["y_gait_net_y", "status"] == "qualitative" and c.loc["y_gait_net_y", "cause"] == ""
-    assert c.loc["y_gait_net_y", "interpretation"].startswith("not judged: the paper's value assumes")
+    assert c.loc["y_gait_net_y", "interpretation"].startswith(
+        "not judged: the paper value assumes the paper's parameters"
+    )
     assert c.loc["prop1_x_even", "status"] == "reproduced"  # holds for any parameters: judged
     assert c.loc["orientation_fixed", "status"] == "not_reproduced"  # the paper says it for any robot
     h = cl.headline(claims, causes, {"mu": (0.3, 0.5)})

@@ -126,7 +126,7 @@ def _mark_parameter_dependence(df: pd.DataFrame, differing: dict) -> pd.DataFram
             continue
         changed = ", ".join(f"{k} = {differing[k][0]} (paper {differing[k][1]})" for k in keys)
         df.at[i, "interpretation"] = (
-            f"not judged: the paper's value assumes its parameters and this run changes {changed}; shown for "
+            f"not judged: the paper value assumes the paper's parameters and this run changes {changed}; shown for "
             f"comparison (status without the change: {df.at[i, 'status']}). " + df.at[i, "interpretation"]
         )
         df.at[i, "status"], df.at[i, "cause"] = "qualitative", ""
