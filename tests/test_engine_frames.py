@@ -1,6 +1,6 @@
 """Figs. 7 and 11 from the MuJoCo runs: both drawing paths (issue 17)."""
 
-import os
+import json
 import time
 
 import numpy as np
@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.mujoco_engine import simulate_mujoco
+from paperrepro.dynamics.mujoco_engine.frames import render_mjcf
 from paperrepro.model.robot import Robot
 from paperrepro.present import engine_frames
 from paperrepro.present.engine_frames import (
@@ -102,7 +103,7 @@ def test_renderer_path_is_chosen_automatically_when_gl_works(runs):
 
 
 PROBE_JOB = dict(
-    xml=engine_frames._mjcf(engine_frames._Probe(), 32, 24),
+    xml=render_mjcf(engine_frames._Probe(), 32, 24),
     qpos=[[0.0, 0.0, 0.0, 0.5], [0.0, 0.0, 0.3, -0.5]],
     centre=[0.0, 0.0],
     z=8.0,
@@ -112,68 +113,73 @@ PROBE_JOB = dict(
 )
 
 
+def _renderer(monkeypatch, code):
+    """Make the renderer's process run ``code`` (argv: JOB.json FRAMES.npy GL) instead of the real renderer."""
+    monkeypatch.setattr(engine_frames, "_RENDERER", ("-c", code))
+
+
 @pytest.mark.parametrize(
-    "render, timeout, message",
+    "code, timeout, message",
     [
-        (lambda job, gl: os.abort(), 30.0, r"\(signal 6\)"),
-        (lambda job, gl: time.sleep(30), 0.5, r"timed out after 0.5 s"),
-        (lambda job, gl: 1 / 0, 30.0, r"(?s)exit code 1\).*ZeroDivisionError"),
+        ("import os; os.abort()", 30.0, r"\(signal 6\)"),
+        ("import time; time.sleep(30)", 0.5, r"timed out after 0.5 s"),
+        ("1 / 0", 30.0, r"(?s)exit code 1\).*ZeroDivisionError"),
     ],
     ids=["crash", "hang", "error"],
 )
-def test_a_failing_renderer_ends_only_its_child(monkeypatch, render, timeout, message):
-    """A driver that crashes, hangs or raises ends the forked child; this process gets a RuntimeError."""
-    monkeypatch.setattr(engine_frames, "_render", render)
+def test_a_failing_renderer_ends_only_its_process(monkeypatch, code, timeout, message):
+    """A driver that crashes, hangs or raises ends the renderer's process; this one gets a RuntimeError."""
+    _renderer(monkeypatch, code)
     start = time.monotonic()
     with pytest.raises(RuntimeError, match=message):
-        engine_frames._fork_render(PROBE_JOB, "egl", timeout)
+        engine_frames._run_child(PROBE_JOB, "egl", timeout)
     assert time.monotonic() - start < 20.0
-    frames = np.full((2, 24, 32, 3), 7, np.uint8)
-    monkeypatch.setattr(engine_frames, "_render", lambda job, gl: frames)
-    np.testing.assert_array_equal(engine_frames._fork_render(PROBE_JOB, "egl", 30.0), frames)  # still usable
+
+
+def test_the_renderer_process_gets_the_job_and_the_backend(monkeypatch, tmp_path):
+    """The job goes to the child as JSON, the backend as its argument and MUJOCO_GL; the frames come back."""
+    seen = tmp_path / "seen.json"
+    _renderer(
+        monkeypatch,
+        "import json, os, sys; import numpy as np; job = json.load(open(sys.argv[1])); "
+        f"json.dump([job, sys.argv[3], os.environ['MUJOCO_GL']], open({str(seen)!r}, 'w')); "
+        "np.save(sys.argv[2], np.full((2, 24, 32, 3), 7, np.uint8))",
+    )
+    frames = engine_frames._run_child(PROBE_JOB, "osmesa", 60.0)
+    np.testing.assert_array_equal(frames, np.full((2, 24, 32, 3), 7, np.uint8))
+    assert json.loads(seen.read_text()) == [PROBE_JOB, "osmesa", "osmesa"]
 
 
 def test_the_first_backend_giving_frames_is_used_and_a_failed_one_is_not_retried(monkeypatch):
     """Fallback order EGL -> OSMesa; a blank frame counts as a failure (a context without a scene)."""
     frames = np.zeros((2, 24, 32, 3), np.uint8)
     frames[:, 5:9, 3:20] = 200
+    calls = []
 
-    def render(job, gl):
+    def run_child(job, gl, timeout=300.0):
+        calls.append(gl)
         if gl == "egl":
             raise RuntimeError("no EGL device (test)")
         return frames
 
     monkeypatch.setattr(engine_frames, "_LEARNT", {})
-    monkeypatch.setattr(engine_frames, "_render", render)
+    monkeypatch.setattr(engine_frames, "_run_child", run_child)
     images, gl = engine_frames._render_any(PROBE_JOB)
     assert gl == "osmesa"
-    np.testing.assert_array_equal(images, frames)  # pixels come back through the shared buffer unchanged
+    np.testing.assert_array_equal(images, frames)
     assert engine_frames._LEARNT == {"egl": False, "osmesa": True}
     assert engine_frames._render_any(PROBE_JOB)[1] == "osmesa"
+    assert calls == ["egl", "osmesa", "osmesa"]  # egl, failed once, is not started again
     monkeypatch.setattr(engine_frames, "_LEARNT", {})
-    monkeypatch.setattr(engine_frames, "_render", lambda job, gl: np.zeros((2, 24, 32, 3), np.uint8))
+    monkeypatch.setattr(engine_frames, "_run_child", lambda job, gl, timeout=300.0: np.zeros((2, 24, 32, 3), np.uint8))
     with pytest.raises(RuntimeError, match=r"egl: blank; osmesa: blank"):
         engine_frames._render_any(PROBE_JOB)
 
 
-def test_forked_and_fresh_interpreter_renders_are_the_same_pixels():
-    """The fork (imports done) and the fresh interpreter (PyOpenGL loaded here already) render alike."""
+def test_the_real_renderer_draws_the_probe():
+    """``python -m paperrepro.dynamics.mujoco_engine.frames`` renders non-blank frames of the job's size."""
     needs_gl()
-    gl = gl_backend()
-    forked = engine_frames._fork_render(PROBE_JOB, gl, 120.0)
-    fresh = engine_frames._spawn_render(PROBE_JOB, gl, 120.0)
-    assert forked.shape == (2, 24, 32, 3) and forked.std() > 0
-    np.testing.assert_array_equal(forked, fresh)
-
-
-def test_a_child_is_forked_only_where_pyopengl_can_still_take_the_backend(monkeypatch):
-    """PyOpenGL keeps the platform it was first imported with: a loaded one allows forking for it only."""
-    import sys
-
-    monkeypatch.delitem(sys.modules, "OpenGL", raising=False)
-    assert engine_frames._can_fork("egl") and engine_frames._can_fork("osmesa")
-    monkeypatch.setitem(sys.modules, "OpenGL", object())
-    monkeypatch.setenv("PYOPENGL_PLATFORM", "egl")
-    assert engine_frames._can_fork("egl") and not engine_frames._can_fork("osmesa")
-    monkeypatch.delenv("PYOPENGL_PLATFORM")
-    assert not engine_frames._can_fork("egl")
+    frames = engine_frames._run_child(PROBE_JOB, gl_backend(), 120.0)
+    assert frames.shape == (2, 24, 32, 3) and frames.dtype == np.uint8
+    assert frames.std(axis=(1, 2, 3)).all()
+    assert not np.array_equal(frames[0], frames[1])  # the two poses differ

@@ -17,6 +17,8 @@ CASES = {
     "paperrepro.studies.experiments": ("sympy", "scipy", "numba", "mujoco"),
     # engine-frame figures use the MJCF builder only
     "paperrepro.dynamics.mujoco_engine": ("numba", "mujoco", "sympy"),
+    # the engine-frame renderer's own process (python -m ...mujoco_engine.frames): numpy and mujoco only
+    "paperrepro.dynamics.mujoco_engine.frames": ("pandas", "numba", "matplotlib", "sympy", "scipy"),
     # check_symmetry reads simulation tables only
     "paperrepro.studies.symmetry": ("sympy", "scipy"),
     # plot jobs: the derivation is loaded by the few figures that need it

@@ -18,10 +18,9 @@ def test_an_empty_cache_gets_every_kernel_group(tmp_path):
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.strip() == "3"
     index = {p.name.split("-")[0] for p in tmp_path.rglob("*.nbi")}
-    # the sweep's x-gait kernel, the optimiser's final-state kernel, MuJoCo's sampling kernel and callback
-    for kernel in ("kernels._x_kernel", "kernels._x_energy_kernel", "mujoco_engine._sample_kernel"):
+    # the sweep's x-gait kernel, the optimiser's final-state kernel, the kernels of MuJoCo's control callback
+    for kernel in ("kernels._x_kernel", "kernels._x_energy_kernel", "forces.pad_kernel", "shape.track_kernel"):
         assert kernel in index, sorted(index)
-    assert any(name.startswith("mujoco_engine._native_control") for name in index), sorted(index)
 
 
 def test_the_table_has_a_row_per_group_with_its_cost():

@@ -9,27 +9,21 @@ with matplotlib from MuJoCo's body poses (the ``link{i}_x, link{i}_y, link{i}_an
 :func:`paperrepro.dynamics.mujoco_engine.simulate_mujoco`).  ``backend="auto"`` renders with the first
 GL backend that works here (EGL, then OSMesa) and draws if none does.
 
-Rendering happens in a child process, because a broken GL driver may crash or hang the process that
-uses it: the child is forked from the figure's own process (its imports done, so it pays only the GL
-context and the frames, ~0.3 s of CPU for Fig. 11), or, where this process has PyOpenGL loaded already
-for another platform (:func:`_can_fork`), a fresh interpreter.  A backend that failed is not tried again in the
-same process.
+Rendering happens in a process of its own, because a broken GL driver may crash or hang the process
+that uses it: :func:`_run_child` starts ``python -m paperrepro.dynamics.mujoco_engine.frames`` with
+``subprocess`` (a fresh interpreter importing only numpy and mujoco, ~0.3 s before its first frame) and
+reads the frames back from a ``.npy`` file; a crash, an error or a hang (killed after a timeout) ends only
+that process.  A backend that failed is not tried again in the same process.
 """
 
 from __future__ import annotations
 
-import faulthandler
 import functools
 import json
-import mmap
 import os
-import select
-import signal
 import subprocess
 import sys
 import tempfile
-import time
-import traceback
 from pathlib import Path
 
 import matplotlib
@@ -40,158 +34,49 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from ..dynamics.mujoco_engine import build_mjcf, link_parameters  # noqa: E402
+from ..dynamics.mujoco_engine.frames import GL_BACKENDS, render_mjcf  # noqa: E402
+from ..dynamics.mujoco_engine.model import link_parameters  # noqa: E402
 
 __all__ = ["GL_BACKENDS", "gl_backend", "render_rows", "plot_engine_frames", "frame_times_y", "frame_times_x"]
-
-GL_BACKENDS = ("egl", "osmesa")
 
 _LEARNT: dict[str, bool] = {}
 """Backend -> whether it rendered in this process (a backend that failed once is not tried again)."""
 
-# A fresh interpreter rendering one job (JSON file argv[1] -> .npy stack argv[2]), when forking cannot be used.
-_CHILD = r"""
-import json, sys
-import numpy as np
-from paperrepro.present.engine_frames import _render
-np.save(sys.argv[2], _render(json.load(open(sys.argv[1])), sys.argv[3]))
-"""
+_RENDERER = ("-m", "paperrepro.dynamics.mujoco_engine.frames")
+"""Interpreter arguments of the renderer's process, before ``JOB.json FRAMES.npy GL``."""
 
 
-def _render(job: dict, gl: str) -> np.ndarray:
-    """Render the job's poses with MuJoCo through GL backend ``gl``; runs in a child process only.
+def _run_child(job: dict, gl: str, timeout: float = 300.0) -> np.ndarray:
+    """Render a job with backend ``gl`` in a process of its own (see the module notes).
 
-    MuJoCo's own :class:`mujoco.Renderer` takes the GL backend fixed when ``mujoco`` was first imported
-    (``MUJOCO_GL``; the warm worker imports it with none set), so the child makes the backend's context
-    itself and renders with the same calls (``mjv_updateScene``, ``mjr_render``, ``mjr_readPixels``).
-
-    Returns
-    -------
-    ndarray, shape (len(job["qpos"]), height, width, 3), uint8
-        Top row first.
-    """
-    import importlib
-
-    import mujoco
-
-    os.environ["MUJOCO_GL"] = os.environ["PYOPENGL_PLATFORM"] = gl
-    context = importlib.import_module(f"mujoco.{gl}").GLContext
-    m = mujoco.MjModel.from_xml_string(job["xml"])
-    d = mujoco.MjData(m)
-    height, width = job["height"], job["width"]
-    cam = mujoco.MjvCamera()
-    cam.type, cam.fixedcamid = mujoco.mjtCamera.mjCAMERA_FIXED, m.camera("top").id
-    m.cam_fovy[cam.fixedcamid] = job["height_m"]
-    m.cam_pos[cam.fixedcamid] = [job["centre"][0], job["centre"][1], job["z"]]
-    gl_context = context(width, height)
-    gl_context.make_current()
-    scene, option = mujoco.MjvScene(m, maxgeom=1000), mujoco.MjvOption()
-    mjr = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_150.value)
-    mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, mjr)
-    rect = mujoco.MjrRect(0, 0, width, height)
-    out = np.empty((len(job["qpos"]), height, width, 3), np.uint8)
-    for k, q in enumerate(job["qpos"]):
-        d.qpos[:] = q
-        mujoco.mj_forward(m, d)
-        mujoco.mjv_updateScene(m, d, option, None, cam, mujoco.mjtCatBit.mjCAT_ALL.value, scene)
-        mujoco.mjr_render(rect, scene, mjr)
-        mujoco.mjr_readPixels(out[k], None, rect, mjr)
-    return out[:, ::-1].copy()  # OpenGL's rows run bottom-up
-
-
-def _fork_render(job: dict, gl: str, timeout: float) -> np.ndarray:
-    """:func:`_render` in a forked child (no interpreter start-up, imports done): pixels via shared memory.
-
-    The child's standard streams go to a pipe, read for the error message; a crash or a hang (killed
-    after ``timeout`` s) in the driver ends only the child.
-    """
-    shape = (len(job["qpos"]), job["height"], job["width"], 3)
-    with mmap.mmap(-1, int(np.prod(shape))) as buf:  # shared with the child (MAP_SHARED)
-        r, w = os.pipe()
-        pid = os.fork()
-        if pid == 0:  # the child: never returns
-            code = 1
-            try:
-                os.close(r)
-                os.dup2(w, 1)
-                os.dup2(w, 2)
-                if faulthandler.is_enabled():  # a crash's Python traceback goes into the message too
-                    faulthandler.enable(file=2)
-                np.frombuffer(buf, np.uint8).reshape(shape)[:] = _render(job, gl)
-                code = 0
-            except BaseException:
-                with os.fdopen(2, "w", closefd=False) as err:
-                    traceback.print_exc(file=err)
-            finally:
-                os._exit(code)
-        os.close(w)
-        _wait_child(pid, r, timeout, gl)
-        return np.frombuffer(buf, np.uint8).reshape(shape).copy()
-
-
-def _wait_child(pid: int, r: int, timeout: float, gl: str) -> None:
-    """Read the child's output from ``r`` until it closes, and reap it; kill it after ``timeout`` s.
+    The child gets this process's ``sys.path`` (the same package, installed or not) and ``MUJOCO_GL`` /
+    ``PYOPENGL_PLATFORM`` set to ``gl`` before it imports anything.
 
     Raises
     ------
     RuntimeError
-        If the child hung, failed or died of a signal; with the end of its output.
+        If the child hung (killed after ``timeout`` s), failed or died of a signal; with the end of its
+        error output.
     """
-    message, deadline, hung = b"", time.monotonic() + timeout, False
-    poller = select.poll()
-    poller.register(r, select.POLLIN)
-    try:
-        while True:
-            if not poller.poll(max(0, int(1000 * (deadline - time.monotonic())))):
-                os.kill(pid, signal.SIGKILL)
-                hung = True
-                break
-            chunk = os.read(r, 65536)
-            if not chunk:
-                break
-            message = (message + chunk)[-4000:]
-    finally:
-        os.close(r)
-    code = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
-    if hung or code != 0:
-        how = f"timed out after {timeout:g} s" if hung else f"exit code {code}" if code > 0 else f"signal {-code}"
-        raise RuntimeError(f"MuJoCo renderer ({gl}) failed ({how}): {message.decode(errors='replace').strip()[-500:]}")
-
-
-def _spawn_render(job: dict, gl: str, timeout: float) -> np.ndarray:
-    """:func:`_render` in a fresh interpreter (used when this process cannot fork a renderer)."""
     with tempfile.TemporaryDirectory() as tmp:
         src, dst = Path(tmp) / "job.json", Path(tmp) / "frames.npy"
         src.write_text(json.dumps(job))
         env = dict(os.environ, MUJOCO_GL=gl, PYOPENGL_PLATFORM=gl, PYTHONPATH=os.pathsep.join(sys.path))
-        proc = subprocess.run(
-            [sys.executable, "-c", _CHILD, str(src), str(dst), gl],
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-        )
-        if proc.returncode != 0 or not dst.exists():
-            raise RuntimeError(f"MuJoCo renderer ({gl}) failed: {proc.stderr.strip()[-500:]}")
+        try:
+            proc = subprocess.run(
+                [sys.executable, *_RENDERER, str(src), str(dst), gl],
+                env=env,
+                capture_output=True,
+                text=True,
+                timeout=timeout,
+            )
+        except subprocess.TimeoutExpired as exc:  # subprocess.run has killed the child
+            raise RuntimeError(f"MuJoCo renderer ({gl}) failed (timed out after {timeout:g} s)") from exc
+        code = proc.returncode
+        if code != 0 or not dst.exists():
+            how = f"exit code {code}" if code >= 0 else f"signal {-code}"
+            raise RuntimeError(f"MuJoCo renderer ({gl}) failed ({how}): {proc.stderr.strip()[-500:]}")
         return np.load(dst)
-
-
-def _can_fork(gl: str) -> bool:
-    """Whether a child forked from this process can render with ``gl``.
-
-    PyOpenGL fixes its platform (``PYOPENGL_PLATFORM``) when first imported: once loaded here (for
-    instance by ``import mujoco`` with ``MUJOCO_GL=egl`` set), a forked child can use that platform only.
-    """
-    if not hasattr(os, "fork"):
-        return False
-    return "OpenGL" not in sys.modules or os.environ.get("PYOPENGL_PLATFORM", "").strip().lower() == gl
-
-
-def _run_child(job: dict, gl: str, timeout: float = 300.0) -> np.ndarray:
-    """Render a job with backend ``gl`` in a child process: forked if this process can, else a fresh one."""
-    if _can_fork(gl):
-        return _fork_render(job, gl, timeout)
-    return _spawn_render(job, gl, timeout)
 
 
 def _render_any(job: dict, gls=None) -> tuple[np.ndarray, str]:
@@ -222,27 +107,6 @@ def _render_any(job: dict, gls=None) -> tuple[np.ndarray, str]:
     raise RuntimeError(f"no MuJoCo GL backend works here (tried {', '.join(gls or GL_BACKENDS)}): {'; '.join(why)}")
 
 
-def _mjcf(robot, width: int, height: int) -> str:
-    """The engine's model plus a light floor and an orthographic top camera (``fovy`` = view height, m).
-
-    The offscreen buffer is the image's size (``width x height`` pixels).  The light casts no shadow: it
-    shines straight down, as the camera looks, so every shadow lies under the body casting it, and the
-    shadow map (4096 x 4096 texels, re-drawn per frame) was 80 % of the rendering time; only the
-    antialiased edges of the links change, by a few grey levels.
-    """
-    xml = build_mjcf(robot).replace('offwidth="640" offheight="480"', f'offwidth="{width}" offheight="{height}"')
-    xml = xml.replace('directional="true"/>', 'directional="true" castshadow="false"/>')
-    span = float(np.sum(link_parameters(robot)["L"]))
-    floor = (
-        f'<geom type="plane" size="{50 * span!r} {50 * span!r} 0.1" pos="0 0 {-0.2 * span!r}" '
-        'rgba="0.96 0.96 0.94 1" contype="0" conaffinity="0"/>'
-    )
-    cam = f'<camera name="top" pos="0 0 {4 * span!r}" xyaxes="1 0 0 0 1 0" projection="orthographic" fovy="1"/>'
-    start = xml.index('<camera name="top"')
-    end = xml.index("/>", start) + 2
-    return xml[:start] + floor + cam + xml[end:]
-
-
 class _Probe:
     """A two-link stand-in robot for probing the renderer (any object with per-link M, J, L, mu, nu, d)."""
 
@@ -258,7 +122,7 @@ def gl_backend() -> str | None:
     :func:`plot_engine_frames` does not need it: it renders its frames with the first backend that works.
     """
     job = dict(
-        xml=_mjcf(_Probe(), 32, 32),
+        xml=render_mjcf(_Probe(), 32, 32),
         qpos=[[0.0, 0.0, 0.0, 0.5]],
         centre=[0.0, 0.0],
         z=8.0,
@@ -284,7 +148,7 @@ def _render_job(robot, rows: pd.DataFrame, centre, width_m: float, height_m: flo
     width = max(1, int(round(pixels * width_m / height_m)))
     span = float(np.sum(link_parameters(robot)["L"]))
     return dict(
-        xml=_mjcf(robot, width, height),
+        xml=render_mjcf(robot, width, height),
         qpos=[_qpos(r, n) for _, r in rows.iterrows()],
         centre=[float(c) for c in centre],
         z=4 * span,

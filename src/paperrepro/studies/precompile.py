@@ -24,7 +24,7 @@ KERNEL_COLUMNS = ["kernel", "used_by", "cpu_s", "wall_s"]
 
 
 def _mujoco_control() -> None:
-    """Two steps of the MuJoCo y-gait at the paper's values: compiles its control callback and kernels."""
+    """Two samples of the MuJoCo y-gait at the paper's values: compiles the kernels its control callback calls."""
     from paperrepro.config import check_config, paper_defaults
     from paperrepro.dynamics.mujoco_engine import simulate_mujoco
     from paperrepro.studies.experiments import build_experiment, experiment_params
@@ -53,7 +53,7 @@ def compile_kernels() -> pd.DataFrame:
     groups = (
         ("x-gait sweep (fixed-step DOP853)", "sweep_chunk", kernels.warm_up),
         ("x-gait final state and energy", "optimise_gait", kernels.warm_up_final_state),
-        ("MuJoCo control callback and sampling", "simulate_mujoco, check_engine", _mujoco_control),
+        ("MuJoCo control callback's kernels", "simulate_mujoco, check_engine", _mujoco_control),
     )
     rows = []
     for name, users, build in groups:

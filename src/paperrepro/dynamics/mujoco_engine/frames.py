@@ -96,7 +96,10 @@ def main(argv=None) -> int:
     """Entry point: ``JOB.json FRAMES.npy GL`` -> the frames of :func:`render` saved with ``numpy.save``."""
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 3:
-        print("usage: python -m paperrepro.dynamics.mujoco_engine.frames JOB.json FRAMES.npy {egl|osmesa}", file=sys.stderr)
+        print(
+            "usage: python -m paperrepro.dynamics.mujoco_engine.frames JOB.json FRAMES.npy {egl|osmesa}",
+            file=sys.stderr,
+        )
         return 2
     job_path, out_path, gl = args
     with open(job_path) as f:

@@ -32,11 +32,14 @@ class MujocoRobot:
     inputs : Gait or list of Gait, optional
         Shape inputs ``phi_j(t)`` (one per joint; :class:`paperrepro.gaits.Gait` or any object with
         ``at(t) -> (phi, dphi, ddphi)``).  Without inputs the hinges are free (no torque).
-    settings : EngineSettings
+    settings : EngineSettings, optional
+        Default :class:`EngineSettings` ().
     """
 
-    def __init__(self, robot, inputs=None, settings: EngineSettings = EngineSettings()):
+    def __init__(self, robot, inputs=None, settings: EngineSettings | None = None):
         import mujoco
+
+        settings = settings or EngineSettings()
 
         forces.compile_kernels()
         shape.compile_kernels()
@@ -80,6 +83,7 @@ class MujocoRobot:
         if not np.array_equal(self.hinge_v, np.arange(first, first + self.n - 1)):
             raise RuntimeError("hinge dofs are expected to be contiguous in MuJoCo's dof order")
         self._hinges = slice(first, first + self.n - 1)
+        self._hinge_dofs = [int(j) for j in self.hinge_v]
         self._gain = self._minv[:, self._hinges]  # a view: mj_solveM refreshes it in place
         self._mu, self._nu = self.params["mu"], self.params["nu"]
         self._rk4 = settings.formulation == "rk4"
@@ -143,10 +147,13 @@ class MujocoRobot:
 
         Hinge accelerations respond linearly to hinge torques: with zero torque MuJoCo's smooth
         acceleration gives ``a_0``; the hinge block of ``M^-1`` (``mj_solveM``) gives the response.
+        The common case (RK4, project gaits) makes two compiled calls and two MuJoCo calls: this runs
+        ~0.4 million times per x-gait, and each Python-level call costs ~0.5-1 us.
         """
         mj = self.mujoco
         qfrc = self._qfrc
-        qfrc[self._hinges] = 0.0
+        for j in self._hinge_dofs:  # ~0.1 us per hinge; a slice assignment into MuJoCo's buffer costs ~1 us
+            qfrc[j] = 0.0
         if self._rk4:
             power = forces.pad_kernel(
                 *self._views, self.sites, self.bodies, self.roots, self._mu, self._nu, self._xfrc, self._pads
@@ -164,19 +171,38 @@ class MujocoRobot:
                 mj.mj_fwdAcceleration(m, d)
                 a0, gain = self._implicit_response()
             s = self.settings
-            work = shape.torque_kernel(
-                a0,
-                gain,
-                self._qpos,
-                self._qvel,
-                self.hinge_q,
-                self.hinge_v,
-                self.desired(d.time),
-                s.kp,
-                s.kd,
-                qfrc,
-                self.torque,
-            )
+            if self._table is not None:
+                work = shape.track_kernel(
+                    d.time,
+                    *self.window,
+                    *self._table,
+                    float(self.n),
+                    self._desired_buf,
+                    a0,
+                    gain,
+                    self._qpos,
+                    self._qvel,
+                    self.hinge_q,
+                    self.hinge_v,
+                    s.kp,
+                    s.kd,
+                    qfrc,
+                    self.torque,
+                )
+            else:
+                work = shape.torque_kernel(
+                    a0,
+                    gain,
+                    self._qpos,
+                    self._qvel,
+                    self.hinge_q,
+                    self.hinge_v,
+                    self.desired(d.time),
+                    s.kp,
+                    s.kd,
+                    qfrc,
+                    self.torque,
+                )
         ctrl = self._ctrl
         ctrl[0] = work
         ctrl[1] = power
@@ -269,4 +295,3 @@ class MujocoRobot:
                 mj.mjtWarning.mjWARN_BADCTRL,
             )
         )
-

@@ -13,12 +13,16 @@ from __future__ import annotations
 
 import math
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from . import shape
 from .model import EngineError, EngineSettings
 from .robot import MujocoRobot
+
+if TYPE_CHECKING:  # for the annotation only: simulate_mujoco imports pandas when it makes the table
+    import pandas
 
 __all__ = ["simulate_mujoco"]
 
@@ -326,4 +330,3 @@ def simulate_mujoco(
         formulation=settings.formulation,
     )
     return df
-

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["step_table", "inputs_kernel", "inputs_series", "torque_kernel", "compile_kernels"]
+__all__ = ["step_table", "inputs_kernel", "inputs_series", "torque_kernel", "track_kernel", "compile_kernels"]
 
 _KINDS = {"logistic": 0, "logistic_normalised": 1, "quintic": 2}
 """Codes of the readings of Eq. (17) (:data:`paperrepro.dynamics.gaits.SIGMOIDS`) in :func:`step_table`."""
@@ -113,17 +113,30 @@ def torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc,
     return power
 
 
+def track_kernel(
+    t, lo, hi, offsets, table, scale, desired, a0, gain, qpos, qvel, hinge_q, hinge_v, kp, kd, qfrc, torque
+):
+    """:func:`inputs_kernel` at ``t`` clamped to ``[lo, hi]``, then :func:`torque_kernel`: one compiled call.
+
+    The control callback runs at every RK4 stage (~0.4 million times per x-gait) and each call into a
+    compiled function costs ~0.9 us of dispatch, so the input and the torque are one call.  Same
+    operations in the same order as :meth:`MujocoRobot.desired` followed by :func:`torque_kernel`.
+    Returns the input power ``tau . beta_dot`` (W).
+    """
+    inputs_kernel(min(max(t, lo), hi), offsets, table, scale, desired)
+    return torque_kernel(a0, gain, qpos, qvel, hinge_q, hinge_v, desired, kp, kd, qfrc, torque)
+
 
 _compiled = False
 
 
 def compile_kernels() -> None:
-    """Compile :func:`inputs_kernel`, :func:`inputs_series` and :func:`torque_kernel` with numba, once.
+    """Compile :func:`inputs_kernel`, :func:`inputs_series`, :func:`torque_kernel`, :func:`track_kernel` with numba, once.
 
     ``cache=True``: loaded from ``__pycache__`` after the first run; without numba the same code runs
     interpreted.
     """
-    global inputs_kernel, inputs_series, torque_kernel, _compiled
+    global inputs_kernel, inputs_series, torque_kernel, track_kernel, _compiled
     if _compiled:
         return
     _compiled = True
@@ -131,6 +144,6 @@ def compile_kernels() -> None:
         from numba import njit
     except ImportError:  # pragma: no cover - same code, interpreted
         return
-    inputs_kernel, inputs_series, torque_kernel = (
-        njit(cache=True)(f) for f in (inputs_kernel, inputs_series, torque_kernel)
-    )
+    # inputs_series and track_kernel call the other two: numba resolves those globals at their first call
+    inputs_kernel, torque_kernel = njit(cache=True)(inputs_kernel), njit(cache=True)(torque_kernel)
+    inputs_series, track_kernel = njit(cache=True)(inputs_series), njit(cache=True)(track_kernel)
