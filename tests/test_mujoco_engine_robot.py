@@ -9,7 +9,7 @@ from paperrepro.dynamics.mujoco_engine import MujocoRobot, simulate_mujoco
 from paperrepro.model.kinematics import link_angles, pose
 from paperrepro.model.robot import Robot
 
-from .mujoco_cases import TINY, random_robot, random_state
+from .mujoco_cases import TINY, random_robot, random_state, tiny_x_gait
 
 
 @pytest.mark.parametrize("n", [2, 3])
@@ -43,3 +43,19 @@ def test_prescribed_angle_tracks_the_input(n):
     names = ["phi"] + [f"phi{j}" for j in range(2, n)]
     inside = ~np.isin(df.t.round(9), np.round(np.concatenate([g.breaks for g in inputs]), 9))
     assert_allclose(df.loc[inside, names].to_numpy(), want[inside], atol=1e-7)  # off the logistic's jumps
+
+
+def test_fast_callback_gives_the_method_s_run_to_the_bit(monkeypatch):
+    """``callback()``'s closure does what ``control`` does, in the same order: identical tables.
+
+    The tiny x-gait's logistic steps jump at their breakpoints, so the piece switches and the shape jumps
+    (``jump_shape``, which calls MuJoCo's forward pass with the callback installed) are exercised too.
+    """
+    # unequal links and pads: a mix-up of the links' arrays in the closure shows
+    robot = random_robot(np.random.default_rng(7))
+    eng = MujocoRobot(robot, [tiny_x_gait()])
+    assert eng.callback() != eng.control  # project gaits under RK4: the closure
+    fast = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
+    monkeypatch.setattr(MujocoRobot, "callback", lambda self: self.control)
+    method = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
+    assert_allclose(fast.to_numpy(), method.to_numpy(), rtol=0, atol=0)

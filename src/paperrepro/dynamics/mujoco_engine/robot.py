@@ -2,8 +2,8 @@
 
 MuJoCo builds its own equations of motion from the MJCF (:mod:`.model`); this class adds what MuJoCo
 has no element for in the RK4 formulation -- the pad forces (:mod:`.forces`) and the computed hinge
-torque (:mod:`.shape`) -- in MuJoCo's control callback (``mujoco.set_mjcb_control``, a Python
-callable: :meth:`MujocoRobot.control`), which MuJoCo calls inside ``mj_forward`` at every Runge-Kutta
+torque (:mod:`.shape`) -- in MuJoCo's control callback (``mujoco.set_mjcb_control`` with a Python
+callable: :meth:`MujocoRobot.callback`), which MuJoCo calls inside ``mj_forward`` at every Runge-Kutta
 stage, so both are re-evaluated where the integrator needs them (4th order).  The input work
 ``int tau . beta_dot dt`` and the dissipated energy ``int 2P dt`` (Eq. 5) are written as the rates of
 two activation states (``ctrl``), which the same RK4 integrates.  It also maps states between MuJoCo's
@@ -55,6 +55,7 @@ class MujocoRobot:
         if inputs is not None and len(inputs) != self.n - 1:
             raise ValueError(f"{self.n} links need {self.n - 1} shape inputs, got {len(inputs)}")
         self.inputs = inputs
+        self._piece = [None] * 4  # (lo, hi, offsets, table) of the active piece, for :meth:`callback`
         self.set_active(inputs)
         self.bodies = np.array([m.body(f"link{i + 1}").id for i in range(self.n)])
         self.sites = np.array([m.site(f"pad{i + 1}").id for i in range(self.n)])
@@ -115,6 +116,8 @@ class MujocoRobot:
         """Inputs to follow from now on (one piece of each, see ``_Segments``) and the time window they hold in."""
         self.active, self.window = pieces, window
         self._table = None if pieces is None else shape.step_table(pieces)
+        if self._table is not None:  # read by the callback of :meth:`callback` at every stage
+            self._piece[:] = [*window, *self._table]
 
     def desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
@@ -141,6 +144,64 @@ class MujocoRobot:
         mass += m.opt.timestep * (mom[2:].T * -m.actuator_biasprm[2:, 2]) @ mom[2:]
         inv = np.linalg.inv(mass)
         return inv @ d.qfrc_smooth, inv[np.ix_(self.hinge_v, self.hinge_v)]
+
+    def callback(self):
+        """The control callback to install with ``mujoco.set_mjcb_control``: :meth:`control`, or its fast form.
+
+        For the RK4 formulation with project gaits (a step table) a closure doing what :meth:`control`
+        does, the same calls in the same order (the same numbers to the bit), with every array and
+        function bound to a local: it runs at every RK4 stage (~0.4 million times per x-gait), where
+        the ~20 attribute look-ups of the method cost ~1 us of the ~6 us a stage spends in Python.
+        """
+        if not self._rk4 or self._table is None:
+            return self.control
+        mj, s = self.mujoco, self.settings
+        pad, track = forces.pad_kernel, shape.track_kernel
+        fwd_acceleration, solve_m = mj.mj_fwdAcceleration, mj.mj_solveM
+        site_xpos, site_xmat, cvel, subtree_com, xipos = self._views
+        sites, bodies, roots, mu, nu, xfrc, pads = (
+            self.sites,
+            self.bodies,
+            self.roots,
+            self._mu,
+            self._nu,
+            self._xfrc,
+            self._pads,
+        )
+        qpos, qvel, qfrc, qacc, ctrl = self._qpos, self._qvel, self._qfrc, self._qacc, self._ctrl
+        minv, unit, gain, buf, torque = self._minv, self._unit, self._gain, self._desired_buf, self.torque
+        hinge_q, hinge_v, dofs, piece = self.hinge_q, self.hinge_v, self._hinge_dofs, self._piece
+        scale, kp, kd = float(self.n), s.kp, s.kd
+
+        def control(m, d):
+            for j in dofs:
+                qfrc[j] = 0.0
+            power = pad(site_xpos, site_xmat, cvel, subtree_com, xipos, sites, bodies, roots, mu, nu, xfrc, pads)
+            fwd_acceleration(m, d)
+            solve_m(m, d, minv, unit)
+            lo, hi, offsets, table = piece
+            ctrl[0] = track(
+                d.time,
+                lo,
+                hi,
+                offsets,
+                table,
+                scale,
+                buf,
+                qacc,
+                gain,
+                qpos,
+                qvel,
+                hinge_q,
+                hinge_v,
+                kp,
+                kd,
+                qfrc,
+                torque,
+            )
+            ctrl[1] = power
+
+        return control
 
     def control(self, m, d):
         """MuJoCo control callback (every RK4 stage): pad forces, computed hinge torque, energy rates.

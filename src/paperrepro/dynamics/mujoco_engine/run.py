@@ -213,7 +213,7 @@ def _march(eng: MujocoRobot, inputs, dt: float, per: int, n_out: int, name: str,
     messages = []
     previous = mj.get_mju_user_warning()
     mj.set_mju_user_warning(messages.append)
-    mj.set_mjcb_control(eng.control)
+    mj.set_mjcb_control(eng.callback())
 
     def check(k):
         """Raise if MuJoCo warned, or a recorded row is not finite, by sample ``k``."""
