@@ -9,7 +9,7 @@ from paperrepro.dynamics.mujoco_engine import MujocoRobot, simulate_mujoco
 from paperrepro.model.kinematics import link_angles, pose
 from paperrepro.model.robot import Robot
 
-from .mujoco_cases import TINY, random_robot, random_state, tiny_x_gait
+from .mujoco_cases import TINY, Wrapped, random_robot, random_state, tiny_x_gait
 
 
 @pytest.mark.parametrize("n", [2, 3])
@@ -59,3 +59,22 @@ def test_fast_callback_gives_the_method_s_run_to_the_bit(monkeypatch):
     monkeypatch.setattr(MujocoRobot, "callback", lambda self: self.control)
     method = simulate_mujoco(robot, tiny_x_gait(), h=5e-3)
     assert_allclose(fast.to_numpy(), method.to_numpy(), rtol=0, atol=0)
+
+
+def test_fast_callback_hands_over_when_the_inputs_lose_their_step_table():
+    """Inputs set later without a step table (or none) are followed by ``control``, never by a stale table."""
+    robot = Robot.two_link()
+    gait = gaits.y_gait(duration=4.0, **TINY)
+    eng = MujocoRobot(robot, [gait])
+    fast = eng.callback()
+    eng.set_state(0.0, 0.0, 0.0, [gait.at(0.3)[0]])
+    for inputs in ([Wrapped(gait.scaled(0.5))], None):  # another input: a stale table would give another torque
+        eng.set_active(inputs)
+        eng.data.time = 0.3
+        fast(eng.model, eng.data)
+        want = eng.data.qfrc_applied.copy(), eng.data.ctrl.copy()
+        eng.data.qfrc_applied[:], eng.data.ctrl[:] = 0.0, 0.0
+        eng.control(eng.model, eng.data)
+        assert_allclose(eng.data.qfrc_applied, want[0], rtol=0, atol=0)
+        assert_allclose(eng.data.ctrl, want[1], rtol=0, atol=0)
+    assert eng.data.ctrl[0] == 0.0  # no inputs: no input work

@@ -116,8 +116,8 @@ class MujocoRobot:
         """Inputs to follow from now on (one piece of each, see ``_Segments``) and the time window they hold in."""
         self.active, self.window = pieces, window
         self._table = None if pieces is None else shape.step_table(pieces)
-        if self._table is not None:  # read by the callback of :meth:`callback` at every stage
-            self._piece[:] = [*window, *self._table]
+        # read by the closure of :meth:`callback` at every stage; without a table it hands over to control()
+        self._piece[:] = [None] * 4 if self._table is None else [*window, *self._table]
 
     def desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
@@ -171,15 +171,17 @@ class MujocoRobot:
         qpos, qvel, qfrc, qacc, ctrl = self._qpos, self._qvel, self._qfrc, self._qacc, self._ctrl
         minv, unit, gain, buf, torque = self._minv, self._unit, self._gain, self._desired_buf, self.torque
         hinge_q, hinge_v, dofs, piece = self.hinge_q, self.hinge_v, self._hinge_dofs, self._piece
-        scale, kp, kd = float(self.n), s.kp, s.kd
+        scale, kp, kd, method = float(self.n), s.kp, s.kd, self.control
 
         def control(m, d):
+            lo, hi, offsets, table = piece
+            if table is None:  # inputs without a step table (or none) since: the general method
+                return method(m, d)
             for j in dofs:
                 qfrc[j] = 0.0
             power = pad(site_xpos, site_xmat, cvel, subtree_com, xipos, sites, bodies, roots, mu, nu, xfrc, pads)
             fwd_acceleration(m, d)
             solve_m(m, d, minv, unit)
-            lo, hi, offsets, table = piece
             ctrl[0] = track(
                 d.time,
                 lo,
