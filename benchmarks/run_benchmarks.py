@@ -3,6 +3,7 @@
     python benchmarks/run_benchmarks.py                 # benchmarks.csv, scaling.csv, scaling.png
     python benchmarks/run_benchmarks.py --no-workflow   # skip the cold-reproduce timing
     python benchmarks/run_benchmarks.py --no-chunked    # scaling in this process only (no cluster-local jobs)
+    python benchmarks/run_benchmarks.py --baseline-ref 1ec4e96   # also time that commit's cold reproduce
 
 Writes results/paper/benchmarks/{benchmarks.csv, scaling.csv, scaling.png}; the closing notes
 state every speed target of issue 15 against the careful loop (benchmarks/careful_loop.py).
@@ -25,11 +26,16 @@ if __name__ == "__main__":
     ap.add_argument("--no-workflow", action="store_true", help="skip cold reproduce / no-op rerun timings")
     ap.add_argument("--no-scaling", action="store_true", help="skip the scaling benchmark")
     ap.add_argument("--no-chunked", action="store_true", help="scaling: skip the chunk jobs (cluster-local profile)")
+    ap.add_argument(
+        "--baseline-ref",
+        metavar="COMMIT",
+        help="also time this commit's cold reproduce in the same window (baseline_s of 'cold full reproduce')",
+    )
     ap.add_argument("--out", default=str(ROOT / "results" / "paper" / "benchmarks" / "benchmarks.csv"))
     args = ap.parse_args()
     start = time.perf_counter()
     der, cfg = derive_upm(2), check_config({})
-    table = run_benchmarks(der, cfg, ROOT, workflow=not args.no_workflow)
+    table = run_benchmarks(der, cfg, ROOT, workflow=not args.no_workflow, baseline_ref=args.baseline_ref)
     write_csv(table, args.out)
     print(table.to_string(index=False))
     print(f"\nwritten to {args.out}")

@@ -95,30 +95,54 @@ def _timed(fn, *args, repeat: int = 1):
     return best, val
 
 
-def _workflow_times(root: Path) -> dict:
+def _copy_workflow(src_root: Path, work: Path) -> None:
+    """The files a reproduce needs (Snakefile, workflow/, config/, profiles/) copied into ``work``."""
+    work.mkdir(parents=True)
+    for name in ("Snakefile", "workflow", "config", "profiles"):
+        src = src_root / name
+        if src.exists():
+            (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
+
+
+def _export_commit(root: Path, ref: str, dest: Path) -> None:
+    """The tree of commit ``ref`` of the repository at ``root`` written into ``dest`` (``git archive``)."""
+    dest.mkdir(parents=True)
+    archive = subprocess.run(["git", "-C", str(root), "archive", ref], check=True, capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(dest)], input=archive, check=True)
+
+
+def _workflow_times(root: Path, baseline_ref: str | None = None) -> dict:
     """Cold reproduces and a no-op rerun of fresh copies of the workflow; peak RSS (MiB) of their jobs.
 
     ``fresh``: as on a fresh clone after install: a numba cache of its own, empty (every kernel is
     compiled, by ``compile_kernels``).  ``compiled``: a second copy of the workflow with that cache kept, i.e.
-    every later reproduce on the machine.  ``noop``: the second copy run again.
+    every later reproduce on the machine.  ``noop``: the second copy run again.  With ``baseline_ref``
+    (a commit of the repository at ``root``), ``baseline_fresh`` is the cold reproduce of that commit, timed
+    in the same window: its tree is exported with ``git archive`` and its package put first on
+    ``PYTHONPATH``, with a numba cache of its own.
     """
     tmp = Path(tempfile.mkdtemp(prefix="paperrepro-bench-"))
     try:
         cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--quiet", "progress"]
         out = {}
-        for case in ("fresh", "compiled", "noop"):
-            work = tmp / ("fresh" if case == "fresh" else "again")
-            env = os.environ | {"NUMBA_CACHE_DIR": str(tmp / "numba-cache")}
+        cases = [("fresh", root, "fresh"), ("compiled", root, "again"), ("noop", root, "again")]
+        if baseline_ref:
+            base = tmp / "baseline-src"
+            _export_commit(root, baseline_ref, base)
+            cases.insert(0, ("baseline_fresh", base, "baseline"))
+        for case, src_root, folder in cases:
+            work = tmp / folder
+            env = os.environ | {"NUMBA_CACHE_DIR": str(tmp / f"numba-cache-{src_root.name}")}
+            if src_root != root:
+                env["PYTHONPATH"] = os.pathsep.join([str(src_root / "src"), env.get("PYTHONPATH", "")])
             if not work.exists():
-                work.mkdir()
-                for name in ("Snakefile", "workflow", "config", "profiles"):
-                    src = root / name
-                    (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
+                _copy_workflow(src_root, work)
             t0 = time.perf_counter()
             subprocess.run(cmd, cwd=work, check=True, capture_output=True, env=env)
             out[case] = time.perf_counter() - t0
         # every job is a child of Snakemake's, so its benchmark file has its peak RSS (MB)
-        peaks = [_bench_max_rss(p) for p in tmp.glob("*/logs/**/*.tsv")]
+        peaks = [_bench_max_rss(p) for p in tmp.glob("fresh/logs/**/*.tsv")]
+        peaks += [_bench_max_rss(p) for p in tmp.glob("again/logs/**/*.tsv")]
         out["peak"] = max(
             [p for p in peaks if p == p] + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024]
         )
@@ -337,9 +361,22 @@ def _sweep_rows(der, cfg: dict, careful, naive, naive_points: int, careful_point
 
 
 def run_benchmarks(
-    der, cfg: dict, root: str | Path, naive_points: int = 2, careful_points: int = 16, workflow: bool = True
+    der,
+    cfg: dict,
+    root: str | Path,
+    naive_points: int = 2,
+    careful_points: int = 16,
+    workflow: bool = True,
+    baseline_ref: str | None = None,
 ) -> pd.DataFrame:
     """Measure every case of the benchmark table (see module docstring).
+
+    Parameters
+    ----------
+    baseline_ref : str, optional
+        A commit of the repository at ``root``: its cold reproduce is timed in the same window and
+        becomes the ``baseline_s`` of the row "cold full reproduce" (e.g. the commit before a change
+        of the workflow's plumbing).
 
     Returns
     -------
@@ -369,16 +406,17 @@ def run_benchmarks(
         )
     )
     if workflow:
-        wf = _workflow_times(Path(root))
+        wf = _workflow_times(Path(root), baseline_ref)
         rows.append(
             _row(
                 "cold full reproduce",
                 wf["fresh"],
-                nan,
+                wf.get("baseline_fresh", nan),
                 1,
                 nan,
                 "as from a fresh clone after install: fresh copy, empty numba cache (kernels compiled); every "
-                "figure and the report; target <= 40 s",
+                "figure and the report; target <= 40 s"
+                + (f"; baseline_s: commit {baseline_ref} timed the same way, just before" if baseline_ref else ""),
             )
         )
         rows.append(
