@@ -363,3 +363,20 @@ def test_independent_engine_section_is_generated_from_its_table(inputs, tmp_path
     _engine_table(3e-5).to_csv(paths["engine_check"], index=False)  # another table, another sentence
     _, text = _build(inputs, tmp_path)
     assert "within 3.0e-05" in text and "within 2.0e-08" not in text
+
+
+def test_provenance_says_whether_the_environment_matches_the_lock(inputs, tmp_path):
+    paths, _ = inputs
+    _, text = _build(inputs, tmp_path)
+    assert "environment not recorded for this run" in text
+    paths["environment"] = tmp_path / "environment.csv"
+    rows = [["numpy", "2.4.6", "2.4.6", "match"], ["rich", "not installed", "15.0.0", "not in lock"]]
+    pd.DataFrame(rows, columns=["package", "locked", "installed", "status"]).to_csv(paths["environment"], index=False)
+    _, text = _build(inputs, tmp_path)
+    assert "environment matches requirements.lock (1 package)" in text
+    rows[0] = ["numpy", "2.4.6", "2.5.0", "differs"]
+    pd.DataFrame(rows, columns=["package", "locked", "installed", "status"]).to_csv(paths["environment"], index=False)
+    _, text = _build(inputs, tmp_path)
+    env = text[text.index('id="environment"') : text.index("</li>", text.index('id="environment"'))]
+    assert "environment differs from requirements.lock in 1 of 1 packages: numpy 2.5.0 (locked 2.4.6)" in env
+    assert "<td>numpy</td><td>2.5.0</td><td>2.4.6</td>" in env and "rich" not in env.split("<table>")[1]

@@ -16,3 +16,14 @@ def precompile() -> None:
     from pathlib import Path
 
     compileall.compile_dir(str(Path(__file__).parent), quiet=1)
+
+
+def __getattr__(name: str):
+    """``paperrepro.open_run`` and ``paperrepro.Run`` load :mod:`paperrepro.runs` on first use, so
+    ``import paperrepro`` (done by every workflow job) stays cheap."""
+    if name in ("open_run", "Run"):
+        import importlib
+
+        # by name: the package root sits below every layer (import-linter), while runs sits high
+        return getattr(importlib.import_module("paperrepro.runs"), name)
+    raise AttributeError(f"module 'paperrepro' has no attribute {name!r}")

@@ -140,9 +140,11 @@ def summary(rows: list[dict]) -> str:
     locked = [r for r in rows if r["status"] != "not in lock"]
     off = [r for r in locked if r["status"] != "match"]
     extra = len(rows) - len(locked)
-    tail = f"; {extra} further package{'s' if extra != 1 else ''} installed that the lock does not name" if extra else ""
+    tail = (
+        f"; {extra} further package{'s' if extra != 1 else ''} installed that the lock does not name" if extra else ""
+    )
     if not off:
-        return f"environment matches {LOCK_FILE} ({len(locked)} packages){tail}"
+        return f"environment matches {LOCK_FILE} ({len(locked)} package{'s' if len(locked) != 1 else ''}){tail}"
     listed = ", ".join(f"{r['package']} {r['installed']} (locked {r['locked']})" for r in off)
     return f"environment differs from {LOCK_FILE} in {len(off)} of {len(locked)} packages: {listed}{tail}"
 

@@ -214,3 +214,18 @@ rule check_optimised_gaits:
         values=lambda wildcards: experiment_params("x_gait", config),
     script:
         "../scripts/check_optimised_gaits.py"
+
+
+rule record_environment:
+    output:
+        result("analyse", "environment.csv"),
+    log:
+        f"{LOGS}/record_environment.log",
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        lock=LOCK_FILE,
+        # reruns (and so rebuilds the report) when the lock or an installed version changes
+        fingerprint=fingerprint(LOCK_FILE),
+    script:
+        "../scripts/record_environment.py"

@@ -1,4 +1,4 @@
-# Parse time: the config check, the run lock, and path helpers. Only the catalogue, config and
+# Parse time: the config check, the run lock, and path helpers. Only the catalogue, config, lockcheck and
 # runlock modules of paperrepro are imported here (standard library, jsonschema, yaml): every
 # rule's inputs and params are read from the catalogue's tables.
 import hashlib
@@ -35,6 +35,7 @@ from paperrepro.config import (
     load_schema,
     paper_defaults,
 )
+from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
 from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
 
@@ -118,6 +119,9 @@ PATHS = run_paths(RUN)
 LOGS = str(PATHS.logs)
 INVOCATION = f"{LOGS}/invocation.json"
 REPORT_HTML = str(PATHS.report)
+# the tested set of packages at the project root (README, "Set up"), which the run's environment
+# is compared with (rule record_environment)
+LOCK_FILE = str(Path(workflow.basedir) / _LOCK_NAME)
 DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 # the numeric model generated from it (plain Python, no sympy): what simulations load
 MODEL_N2 = str(symbolic_file("upm_n2_model.py"))

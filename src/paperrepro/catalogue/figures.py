@@ -165,6 +165,7 @@ REPORT_TABLES = {
     "three_link_symmetry": ("analyse", "three_link_symmetry.csv"),
     "optimisation": ("analyse", "optimisation.csv"),
     "engine_check": ("analyse", "engine_check.csv"),
+    "environment": ("analyse", "environment.csv"),
 }
 """Tables the HTML report reads besides the figures and the simulations, name -> ``(stage, filename)``."""
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["PACKAGES", "git_state", "job_times", "provenance"]
+__all__ = ["PACKAGES", "environment_status", "git_state", "job_times", "provenance"]
 
 PACKAGES = ("paperrepro", "numpy", "scipy", "sympy", "matplotlib", "pandas", "mujoco", "jinja2", "snakemake")
 """Packages whose versions the report lists."""
@@ -117,3 +117,28 @@ def provenance(
         "job_seconds": float(times["wall time (s)"].sum()) if len(times) else 0.0,
         "wall_seconds": wall,
     }
+
+
+def environment_status(table: pd.DataFrame | None) -> dict:
+    """The report's line on ``requirements.lock``, from the run's ``analyse/environment.csv``.
+
+    Parameters
+    ----------
+    table : DataFrame or None
+        The record of rule ``record_environment`` (columns :data:`paperrepro.lockcheck.COLUMNS`);
+        None for a run that has none.
+
+    Returns
+    -------
+    dict
+        ``summary`` ("environment matches requirements.lock (N packages)" or the packages that
+        differ, installed vs locked), ``matches`` (bool, None when not compared) and ``differs``
+        (rows of the locked packages whose installed version is another or missing).
+    """
+    from paperrepro.lockcheck import summary
+
+    if table is None:
+        return {"summary": "environment not recorded for this run", "matches": None, "differs": []}
+    rows = table.fillna("").astype(str).to_dict("records")
+    differs = [r for r in rows if r["status"] in ("differs", "missing")]
+    return {"summary": summary(rows), "matches": bool(rows) and not differs, "differs": differs}

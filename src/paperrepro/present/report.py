@@ -26,7 +26,7 @@ from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
 from .captions import FIGURES, SECTIONS, FigureInfo
 from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, verdict_groups
 from .page import figure_image, image, render, write_text
-from .provenance import provenance
+from .provenance import environment_status, provenance
 
 __all__ = ["CSS", "build_report", "engine_sentence", "write_report"]
 
@@ -208,6 +208,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "sigmoid": cfg.get("sigmoid", ""),
         "comparison": comparison_context(cfg, claims, paths, paper_run) if cfg["run"] != "paper" else None,
         "prov": provenance(bench_files, root, extra.get("command"), extra.get("cores")),
+        "environment": environment_status(_read(paths, "environment")),
         "prov_table": None,
         "speedups": None,
         "scaling": None,

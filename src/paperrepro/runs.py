@@ -1,0 +1,205 @@
+"""A finished run's results from Python: ``paperrepro.open_run("paper").simulation("y_gait")``.
+
+:func:`open_run` returns a :class:`Run`, a small read-only view of one run folder
+(``results/<run>/``, laid out by :mod:`paperrepro.paths`): its recorded configuration, the claims,
+causes and erratum tables, each simulation's table, and the paths of its figures and report.
+Tables are read when asked for (through :func:`paperrepro.io.read_csv`, which checks each file
+against the sidecar it was written with), so opening a run costs nothing.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from paperrepro.catalogue import EXPERIMENTS, FIGURES
+from paperrepro.paths import RESULTS, RunPaths, run_names
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+__all__ = ["Run", "open_run"]
+
+
+class Run:
+    """One run's results, read-only.
+
+    Parameters
+    ----------
+    paths : paperrepro.paths.RunPaths
+        The run's files (its folder ``results/<run>`` must exist).
+
+    Attributes
+    ----------
+    name : str
+        The run's name (config key ``run``).
+    folder : pathlib.Path
+        ``results/<run>``.
+    """
+
+    __slots__ = ("_paths",)
+
+    def __init__(self, paths: RunPaths):
+        object.__setattr__(self, "_paths", paths)
+
+    def __setattr__(self, key, value):
+        raise AttributeError(f"a Run is read-only (cannot set {key!r})")
+
+    def __repr__(self) -> str:
+        return f"Run({self.name!r}, folder={str(self.folder)!r})"
+
+    @property
+    def name(self) -> str:
+        return self._paths.run
+
+    @property
+    def folder(self) -> Path:
+        return self._paths.results
+
+    @property
+    def config(self) -> dict:
+        """The configuration the run was built with (``analyse/run_config.yaml``; a new dict each time).
+
+        Keys are the config keys of ``config/README.md`` (e.g. ``mu``, ``nu`` in N s/m, ``d`` and
+        ``L`` in m, ``sigmoid``).
+        """
+        from paperrepro.config import recorded_config
+
+        cfg = recorded_config(self.folder)
+        if cfg is None:
+            raise FileNotFoundError(f"run {self.name!r} has no recorded configuration ({self._paths.run_config})")
+        return cfg
+
+    def _table(self, stage: str, name: str) -> pd.DataFrame:
+        from paperrepro.io import read_csv
+
+        return read_csv(self._paths.file(stage, name))
+
+    @property
+    def claims(self) -> pd.DataFrame:
+        """``analyse/claims.csv``: one row per claim of the paper (``claim_id``, ``status``, ``kind``, ``cause``, ...)."""
+        return self._table("analyse", "claims.csv")
+
+    @property
+    def causes(self) -> pd.DataFrame:
+        """``analyse/causes.csv``: what explains each claim that does not reproduce."""
+        return self._table("analyse", "causes.csv")
+
+    @property
+    def erratum(self) -> pd.DataFrame:
+        """``derive/erratum.csv``: each printed expression of Eq. (16) against the derived one."""
+        return self._table("derive", "erratum.csv")
+
+    @property
+    def experiments(self) -> list[str]:
+        """The simulations this run has (``simulate/<experiment>.csv``), sorted."""
+        folder = self._paths.results / "simulate"
+        return sorted(p.stem for p in folder.glob("*.csv")) if folder.is_dir() else []
+
+    def simulation(self, experiment: str) -> pd.DataFrame:
+        """The table of one simulation, ``simulate/<experiment>.csv``.
+
+        Parameters
+        ----------
+        experiment : str
+            An experiment of the catalogue (``y_gait``, ``x_gait``, ``fig3_forward``, ...).
+
+        Returns
+        -------
+        DataFrame
+            Columns ``t`` (s), ``x``, ``y`` (m), ``theta``, ``phi`` (rad), ... sampled every ``dt``.
+
+        Raises
+        ------
+        ValueError
+            ``experiment`` is not one of the catalogue's (the message lists this run's).
+        FileNotFoundError
+            The experiment is known but this run has not simulated it (yet).
+        """
+        path = self._paths.file("simulate", f"{experiment}.csv")
+        if experiment not in EXPERIMENTS and not path.exists():
+            have = ", ".join(self.experiments) or "none"
+            raise ValueError(f"unknown experiment {experiment!r}; run {self.name!r} has: {have}")
+        if not path.exists():
+            raise FileNotFoundError(f"run {self.name!r} has no simulation {experiment!r} yet ({path})")
+        return self._table("simulate", f"{experiment}.csv")
+
+    @property
+    def figures(self) -> list[str]:
+        """The figures this run has (``figures/<name>.png``), sorted."""
+        folder = self._paths.results / "figures"
+        return sorted(p.stem for p in folder.glob("*.png")) if folder.is_dir() else []
+
+    def figure(self, name: str) -> Path:
+        """The path of one figure, ``figures/<name>.png`` (``name`` as ``fig05`` or ``fig05.png``).
+
+        Raises
+        ------
+        ValueError
+            ``name`` is not a figure of the catalogue (the message lists this run's).
+        FileNotFoundError
+            The figure is known but not made in this run (yet).
+        """
+        name = name.removesuffix(".png")
+        path = self._paths.file("figures", f"{name}.png")
+        if name not in FIGURES and not path.exists():
+            have = ", ".join(self.figures) or "none"
+            raise ValueError(f"unknown figure {name!r}; run {self.name!r} has: {have}")
+        if not path.exists():
+            raise FileNotFoundError(f"run {self.name!r} has no figure {name!r} yet ({path})")
+        return path
+
+    @property
+    def report(self) -> Path:
+        """The path of the run's HTML report, ``report/<run>/index.html``.
+
+        Raises
+        ------
+        FileNotFoundError
+            The report has not been built.
+        """
+        path = self._paths.report
+        if not path.exists():
+            raise FileNotFoundError(f"run {self.name!r} has no report yet ({path})")
+        return path
+
+
+def open_run(name_or_path: str | Path, root: str | Path = ".") -> Run:
+    """Open a finished run for reading.
+
+    Parameters
+    ----------
+    name_or_path : str or pathlib.Path
+        A run's name (``"paper"``: ``<root>/results/paper``) or the path of a run folder
+        (``.../results/<run>``; its project folder is two levels up).
+    root : str or pathlib.Path
+        The project folder names are looked up in (default: the working directory).
+
+    Returns
+    -------
+    Run
+
+    Raises
+    ------
+    FileNotFoundError
+        No such run; the message lists the runs under ``<root>/results``.
+
+    Examples
+    --------
+    >>> import paperrepro
+    >>> r = paperrepro.open_run("paper")  # doctest: +SKIP
+    >>> r.simulation("y_gait").y.iloc[-1]  # doctest: +SKIP
+    -0.380...
+    """
+    given = Path(name_or_path)
+    if len(given.parts) > 1 or (given.is_dir() and given.parent.name == RESULTS):
+        folder = given
+        paths = RunPaths(folder.name, folder.parent.parent)
+        if paths.results.resolve() != folder.resolve() or not folder.is_dir():
+            raise FileNotFoundError(f"{folder} is not a run folder (results/<run>)")
+        return Run(paths)
+    paths = RunPaths(str(name_or_path), root)
+    if str(name_or_path) not in run_names(root):
+        have = ", ".join(run_names(root)) or "none"
+        raise FileNotFoundError(f"no run {str(name_or_path)!r} under {Path(root) / RESULTS}; runs there: {have}")
+    return Run(paths)

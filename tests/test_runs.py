@@ -1,0 +1,90 @@
+"""paperrepro.open_run: a finished run's tables and files from Python, on a small fake run folder."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+from numpy.testing import assert_allclose
+
+import paperrepro
+from paperrepro.io import write_csv, write_yaml
+from paperrepro.paths import run_paths
+
+
+@pytest.fixture
+def project(tmp_path):
+    """A project folder with one run ``paper``: config, claims, causes, erratum, one simulation, a figure, the report."""
+    paths = run_paths("paper", tmp_path)
+    for stage in ("analyse", "derive", "simulate", "figures"):
+        (paths.results / stage).mkdir(parents=True)
+    write_yaml({"run": "paper", "mu": 1.0, "nu": 10.0}, paths.run_config)
+    write_csv(
+        pd.DataFrame({"claim_id": ["y_gait_net_y"], "status": ["not_reproduced"]}), paths.file("analyse", "claims.csv")
+    )
+    write_csv(pd.DataFrame({"cause_id": ["slope"], "claims": ["y_gait_net_y"]}), paths.file("analyse", "causes.csv"))
+    write_csv(pd.DataFrame({"term": ["drift_x"], "agrees": [True]}), paths.file("derive", "erratum.csv"))
+    t = np.linspace(0.0, 1.0, 11)
+    sim = pd.DataFrame({"t": t, "x": 0 * t, "y": -0.38 * t, "theta": 0 * t, "phi": np.sin(t)})
+    write_csv(sim, paths.file("simulate", "y_gait.csv"))
+    paths.file("figures", "fig05.png").write_bytes(b"\x89PNG")
+    paths.report.parent.mkdir(parents=True)
+    paths.report.write_text("<html></html>")
+    (tmp_path / "results" / "symbolic").mkdir()  # the shared cache is not a run
+    return tmp_path
+
+
+def test_open_run_reads_each_table_and_path(project):
+    r = paperrepro.open_run("paper", root=project)
+    assert r.name == "paper" and r.config == {"run": "paper", "mu": 1.0, "nu": 10.0}
+    assert list(r.claims.claim_id) == ["y_gait_net_y"] and list(r.causes.cause_id) == ["slope"]
+    assert bool(r.erratum.agrees.iloc[0]) is True
+    assert_allclose(r.simulation("y_gait").y.iloc[-1], -0.38, rtol=0, atol=1e-12)
+    assert r.experiments == ["y_gait"] and r.figures == ["fig05"]
+    assert r.figure("fig05") == r.figure("fig05.png") == project / "results/paper/figures/fig05.png"
+    assert r.report == project / "report/paper/index.html"
+
+
+def test_open_run_by_folder_path(project):
+    r = paperrepro.open_run(project / "results" / "paper")
+    assert r.name == "paper" and r.experiments == ["y_gait"]
+    with pytest.raises(FileNotFoundError, match="is not a run folder"):
+        paperrepro.open_run(project / "results" / "other")
+
+
+def test_unknown_run_experiment_figure_say_what_exists(project):
+    with pytest.raises(FileNotFoundError, match=r"no run 'soft' under .*results; runs there: paper$"):
+        paperrepro.open_run("soft", root=project)
+    with pytest.raises(FileNotFoundError, match="runs there: none"):
+        paperrepro.open_run("paper", root=project / "elsewhere")
+    r = paperrepro.open_run("paper", root=project)
+    with pytest.raises(ValueError, match=r"unknown experiment 'y_giat'; run 'paper' has: y_gait$"):
+        r.simulation("y_giat")
+    with pytest.raises(FileNotFoundError, match="no simulation 'x_gait' yet"):
+        r.simulation("x_gait")
+    with pytest.raises(ValueError, match=r"unknown figure 'fig99'; run 'paper' has: fig05$"):
+        r.figure("fig99")
+    with pytest.raises(FileNotFoundError, match="no figure 'fig06' yet"):
+        r.figure("fig06")
+    (project / "report/paper/index.html").unlink()
+    with pytest.raises(FileNotFoundError, match="no report yet"):
+        _ = r.report
+
+
+def test_run_is_read_only_and_tables_are_copies(project):
+    r = paperrepro.open_run("paper", root=project)
+    with pytest.raises(AttributeError, match="read-only"):
+        r.name = "other"
+    r.config["mu"] = 99.0
+    claims = r.claims
+    claims.loc[0, "status"] = "reproduced"
+    assert r.config["mu"] == 1.0 and r.claims.status.iloc[0] == "not_reproduced"
+
+
+def test_open_run_is_loaded_lazily():
+    code = "import sys, paperrepro; a = 'paperrepro.runs' in sys.modules; paperrepro.open_run; print(a, 'paperrepro.runs' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "True"]
+    with pytest.raises(AttributeError, match="no attribute 'open_runs'"):
+        _ = paperrepro.open_runs
