@@ -2,7 +2,10 @@
 
 import numpy as np
 import pytest
+import sympy as sp
 from numpy.testing import assert_allclose
+from scipy.integrate import solve_ivp
+from scipy.special import expit
 
 from paperrepro.dynamics import gaits
 
@@ -93,3 +96,84 @@ def test_bad_parameters_raise():
         gaits.sigmoid_step(0, 5, 0, 1, kind="tanh")
     with pytest.raises(ValueError, match="period >= kappa"):
         gaits.x_gait(period=10.0)
+
+
+def _y_gait_by_expit(p):
+    """Eq. (27) in the project's reading of Eq. (17), built apart from :mod:`paperrepro.dynamics.gaits`.
+
+    ``f(t) = A + (B - A) expit(s (t - (a + b)/2))`` on ``a < t < b``, ``A`` at and before ``a``, ``B``
+    at and after ``b`` (config/README.md, "Interpretations"); ``phi = f(t) - f(t - kappa)`` (Eq. 18).
+    Derivatives in closed form: ``expit' = s e (1 - e)``, ``expit'' = s^2 e (1 - e)(1 - 2e)``.
+    """
+    a, b, A, B, s, kappa = (p[k] for k in ("active_start", "active_end", "phi_from", "phi_to", "slope", "kappa"))
+
+    def f(tau):
+        tau = np.asarray(tau, float)
+        e = expit(s * (tau - 0.5 * (a + b)))
+        inside = (tau > a) & (tau < b)
+        val = np.where(inside, A + (B - A) * e, np.where(tau <= a, A, B))
+        d1 = np.where(inside, (B - A) * s * e * (1 - e), 0.0)
+        d2 = np.where(inside, (B - A) * s**2 * e * (1 - e) * (1 - 2 * e), 0.0)
+        return np.array([val, d1, d2])
+
+    return lambda t: f(t) - f(np.asarray(t, float) - kappa), (a, b, kappa, kappa + b, 2 * kappa)
+
+
+def test_y_gait_input_equals_an_independent_build(paper_cfg):
+    """phi, phi-dot, phi-ddot of Eq. (27) from expit agree with the package's, both evaluation paths, to 1e-9.
+
+    Measured worst 4.4e-16 (rounding: expit vs tanh). The expit build's own derivatives are checked by
+    central differences at h = 1e-6 s (truncation O(h^2 s^3) ~ 1e-10, rounding O(eps/h) ~ 1e-10; measured
+    1.2e-10, 1.6e-10), so a wrong closed form there would show too.
+    """
+    from paperrepro.setup import y_gait_from
+    from paperrepro.studies.experiments import experiment_params
+
+    p = experiment_params("y_gait", paper_cfg)
+    ref, breaks = _y_gait_by_expit(p)
+    gait = y_gait_from(p)
+    t = np.unique(np.concatenate([np.linspace(0.0, 2 * p["kappa"], 6001), np.array(breaks) + 1e-9]))
+    want = ref(t)
+    assert_allclose(np.array(gait(t)), want, rtol=0, atol=1e-9)
+    assert_allclose(np.array([gait.at(x) for x in t]).T, want, rtol=0, atol=1e-9)
+    h, inner = 1e-6, t[np.all(np.abs(t[:, None] - np.array(breaks)[None]) > 1e-3, axis=1)]
+    assert_allclose(ref(inner)[1], (ref(inner + h)[0] - ref(inner - h)[0]) / (2 * h), rtol=0, atol=1e-9)
+    assert_allclose(ref(inner)[2], (ref(inner + h)[1] - ref(inner - h)[1]) / (2 * h), rtol=0, atol=1e-9)
+
+
+def test_y_gait_end_state_from_the_independent_input_and_model(model2, paper_cfg):
+    """The expit input driving the inertial Euler-Lagrange equations (model/naive.py) ends the y-gait
+    where the package's input driving the generated Eq. (16) does, to 1e-8 (x, y, theta and rates).
+
+    DOP853 at rtol 1e-12 between the input's breakpoints against the package's LSODA at rtol 1e-10:
+    measured worst 3.3e-11 (m, rad). A slope off by a factor of two anywhere in the package's input
+    moves y by about 0.05 m.
+    """
+    from paperrepro.dynamics.simulation import final_state
+    from paperrepro.model.naive import inertial_lagrangian
+    from paperrepro.studies.experiments import build_experiment, experiment_params
+
+    p = experiment_params("y_gait", paper_cfg)
+    robot, gait, integ = build_experiment("y_gait", p)
+    ours = final_state(model2, gait, robot, integrator=integ)[:6]
+
+    lag = inertial_lagrangian()
+    A, b = sp.linear_eq_to_matrix(lag.equations, lag.ddq)  # the fiber rows as A q_dd = b
+    args = [*lag.q, *lag.dq, lag.phi, lag.dphi, lag.ddphi, *lag.params]
+    fA, fb = sp.lambdify(args, A, "numpy", cse=True), sp.lambdify(args, b, "numpy", cse=True)
+    params = list(robot.values())
+    ref, breaks = _y_gait_by_expit(p)
+
+    def rhs(t, y):
+        phi, dphi, ddphi = (float(v) for v in ref(t))
+        vals = [*y, phi, dphi, ddphi, *params]
+        acc = np.linalg.solve(np.array(fA(*vals), float), np.array(fb(*vals), float).ravel())
+        return np.concatenate([y[3:], acc])
+
+    y, edges = np.zeros(6), [0.0, *breaks[1:]]
+    for t0, t1 in zip(edges[:-1], edges[1:]):
+        sol = solve_ivp(rhs, (t0, t1), y, method="DOP853", rtol=1e-12, atol=1e-14)
+        assert sol.success, sol.message
+        y = sol.y[:, -1]
+    assert abs(y[1]) > 0.1  # the y-gait moves: -0.380 m in the paper's run
+    assert_allclose(ours, y, rtol=0, atol=1e-8)
