@@ -122,9 +122,10 @@ def _y_gait_by_expit(p):
 def test_y_gait_input_equals_an_independent_build(paper_cfg):
     """phi, phi-dot, phi-ddot of Eq. (27) from expit agree with the package's, both evaluation paths, to 1e-9.
 
-    Measured worst 4.4e-16 (rounding: expit vs tanh). The expit build's own derivatives are checked by
-    central differences at h = 1e-6 s (truncation O(h^2 s^3) ~ 1e-10, rounding O(eps/h) ~ 1e-10; measured
-    1.2e-10, 1.6e-10), so a wrong closed form there would show too.
+    Measured worst 5.6e-15 (rounding: expit vs tanh). The expit build's own derivatives are checked by
+    central differences at h = 1e-6 s, divided by the step as rounded, ``(t + h) - (t - h)`` (truncation
+    h^2 / 6 times the third derivative ~ 1e-11; rounding a few ulps of values up to s (B - A)/4 = 1.25
+    over 2h ~ 1e-9; measured 1.3e-10 for phi-dot, 6.4e-10 for phi-ddot), so a wrong closed form shows too.
     """
     from paperrepro.setup import y_gait_from
     from paperrepro.studies.experiments import experiment_params
@@ -137,8 +138,9 @@ def test_y_gait_input_equals_an_independent_build(paper_cfg):
     assert_allclose(np.array(gait(t)), want, rtol=0, atol=1e-9)
     assert_allclose(np.array([gait.at(x) for x in t]).T, want, rtol=0, atol=1e-9)
     h, inner = 1e-6, t[np.all(np.abs(t[:, None] - np.array(breaks)[None]) > 1e-3, axis=1)]
-    assert_allclose(ref(inner)[1], (ref(inner + h)[0] - ref(inner - h)[0]) / (2 * h), rtol=0, atol=1e-9)
-    assert_allclose(ref(inner)[2], (ref(inner + h)[1] - ref(inner - h)[1]) / (2 * h), rtol=0, atol=1e-9)
+    up, down = ref(inner + h), ref(inner - h)
+    step = (inner + h) - (inner - h)  # not 2h: t + h is rounded to the ulp of t (3.6e-15 at t = 17 s)
+    assert_allclose(ref(inner)[1:], (up[:2] - down[:2]) / step, rtol=0, atol=2e-9)
 
 
 def test_y_gait_end_state_from_the_independent_input_and_model(model2, paper_cfg):
