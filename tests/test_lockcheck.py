@@ -80,20 +80,45 @@ def test_main_prints_the_packages_that_differ(tmp_path, capsys):
         lockcheck.main([str(tmp_path / "absent.lock")])
 
 
+def test_exact_fails_on_any_difference_and_names_it(tmp_path, capsys):
+    lock, freeze = tmp_path / "requirements.lock", tmp_path / "freeze.txt"
+    lock.write_text("numpy==2.4.6 \\\n    --hash=sha256:00\nscipy==1.17.1\n")
+    freeze.write_text("numpy==2.4.6\nscipy==1.17.1\n")
+    assert lockcheck.main(["--exact", str(lock), str(freeze)]) == 0
+    assert capsys.readouterr().out.startswith("0 of 2 packages")
+    freeze.write_text("numpy==2.4.6\nscipy==1.17.1\nrich==15.0.0\n")  # one more than the lock
+    assert lockcheck.main(["--exact", str(lock), str(freeze)]) == 1
+    assert "rich" in capsys.readouterr().out
+    freeze.write_text("numpy==2.5.0\n")
+    assert lockcheck.main([str(lock), str(freeze)]) == 0  # without --exact: a report, not a verdict
+    assert lockcheck.main(["--exact", str(lock), str(freeze)]) == 1
+    out = capsys.readouterr().out
+    assert "2.5.0" in out and "scipy" in out
+    assert lockcheck.main(["--exact"]) == 2
+
+
+def test_exact_fails_when_pyproject_declares_what_the_lock_does_not_pin(tmp_path, capsys):
+    """A dependency added to pyproject.toml after the lock was compiled (e.g. a new test plugin) fails, named."""
+    (tmp_path / "pyproject.toml").write_text(
+        '[project]\nname = "x"\ndependencies = ["numpy>=2"]\n'
+        '[project.optional-dependencies]\ntest = ["pytest-timeout>=2.3", "scipy<1.17"]\n'
+    )
+    lock = tmp_path / "requirements.lock"
+    lock.write_text("numpy==2.4.6\nscipy==1.17.1\n")
+    found = lockcheck.uncovered(tmp_path / "pyproject.toml", lock)
+    assert len(found) == 2
+    assert found[0].startswith("pytest-timeout (pytest-timeout>=2.3) is declared in pyproject.toml but not pinned")
+    assert found[1] == "scipy==1.17.1 in requirements.lock is outside scipy<1.17 of pyproject.toml"
+    freeze = tmp_path / "freeze.txt"
+    freeze.write_text(lock.read_text())
+    assert lockcheck.main(["--exact", str(lock), str(freeze)]) == 1
+    assert "stale lock: pytest-timeout" in capsys.readouterr().out
+
+
 def test_the_project_lock_pins_every_declared_dependency():
     """Every dependency of pyproject (runtime and [test]) has an exact pin with hashes in requirements.lock."""
-    import tomllib
-
-    from packaging.requirements import Requirement
-
-    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    text = (ROOT / lockcheck.LOCK_FILE).read_text()
-    pins = lockcheck.parse_pins(text)
-    for spec in [*project["dependencies"], *project["optional-dependencies"]["test"]]:
-        req = Requirement(spec)
-        name = lockcheck.normalise(req.name)
-        assert name in pins, f"{name} is not in requirements.lock: refresh it (README, Set up)"
-        assert req.specifier.contains(pins[name]), f"{name}=={pins[name]} is outside pyproject's {req.specifier}"
-    blocks = text.split("\n")
+    assert lockcheck.uncovered(ROOT / "pyproject.toml", ROOT / lockcheck.LOCK_FILE) == []
+    blocks = (ROOT / lockcheck.LOCK_FILE).read_text().split("\n")
     pinned = [i for i, line in enumerate(blocks) if lockcheck.parse_pins(line)]
+    assert len(pinned) > 50, "requirements.lock looks truncated"
     assert all("--hash=sha256:" in blocks[i + 1] for i in pinned), "a pin without hashes"

@@ -9,7 +9,8 @@ provenance shows it; ``.ci/run`` uses :func:`main` to print which packages of th
 the ranges allow differ from the lock.
 
 Run as ``python -m paperrepro.lockcheck LOCK`` (compare the environment with a lock) or
-``python -m paperrepro.lockcheck LOCK OTHER`` (compare two pin files).
+``python -m paperrepro.lockcheck LOCK OTHER`` (compare two pin files); ``--exact`` first makes
+any difference exit 1.
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ __all__ = [
     "environment_rows",
     "summary",
     "fingerprint",
+    "uncovered",
     "write_rows",
     "main",
 ]
@@ -165,6 +167,43 @@ def fingerprint(lock: str | Path) -> str:
     return h.hexdigest()[:16]
 
 
+def uncovered(pyproject: str | Path, lock: str | Path, extras: tuple[str, ...] = ("test",)) -> list[str]:
+    """The dependencies ``pyproject.toml`` declares that ``lock`` does not pin inside their range.
+
+    Parameters
+    ----------
+    pyproject, lock : str or pathlib.Path
+        The project's ``pyproject.toml`` and its lock.
+    extras : tuple of str
+        Optional-dependency groups the lock covers besides the runtime ones.
+
+    Returns
+    -------
+    list of str
+        One message per declared requirement that is unpinned or pinned outside its specifier
+        (e.g. a test dependency added to ``pyproject.toml`` after the lock was compiled); empty
+        when the lock covers them all.
+    """
+    import tomllib
+
+    from packaging.requirements import Requirement  # not at import: the workflow parses with this module
+
+    project = tomllib.loads(Path(pyproject).read_text(encoding="utf-8"))["project"]
+    specs = [*project.get("dependencies", [])]
+    for extra in extras:
+        specs += project.get("optional-dependencies", {}).get(extra, [])
+    pins = read_pins(lock)
+    out = []
+    for spec in specs:
+        req = Requirement(spec)
+        name = normalise(req.name)
+        if name not in pins:
+            out.append(f"{req.name} ({spec}) is declared in {Path(pyproject).name} but not pinned in {Path(lock).name}")
+        elif not req.specifier.contains(pins[name], prereleases=True):
+            out.append(f"{req.name}=={pins[name]} in {Path(lock).name} is outside {spec} of {Path(pyproject).name}")
+    return out
+
+
 def write_rows(rows: list[dict], path: str | Path) -> None:
     """Write ``rows`` (:data:`COLUMNS`) as CSV at ``path``."""
     with open(path, "w", encoding="utf-8", newline="") as fh:
@@ -184,27 +223,37 @@ def main(argv: list[str] | None = None) -> int:
     """Command line: print where an environment (or a second pin file) differs from a lock.
 
     ``python -m paperrepro.lockcheck LOCK`` compares this interpreter's distributions with
-    ``LOCK``; ``python -m paperrepro.lockcheck LOCK OTHER`` compares the pins of ``OTHER`` (e.g. the
-    newest versions the ranges allow) with ``LOCK``.  Exit status 0 either way: the caller decides
-    what a difference means.
+    ``LOCK``; ``python -m paperrepro.lockcheck LOCK OTHER`` compares the pins of ``OTHER`` (the
+    newest versions the ranges allow, or ``pip freeze`` output) with ``LOCK``.  Exit status 0
+    either way, the caller deciding what a difference means, unless ``--exact`` comes first:
+    then 1 when any package differs, is missing, or is present on one side only (how
+    ``.ci/run`` checks that ``pip freeze`` after the README's install equals the lock), or when
+    the ``pyproject.toml`` beside the lock declares a dependency the lock does not pin in range
+    (:func:`uncovered`).
     """
-    args = sys.argv[1:] if argv is None else argv
+    args = sys.argv[1:] if argv is None else list(argv)
+    exact = bool(args) and args[0] == "--exact"
+    if exact:
+        args = args[1:]
     if len(args) not in (1, 2):
-        print("usage: python -m paperrepro.lockcheck LOCK [OTHER]", file=sys.stderr)
+        print("usage: python -m paperrepro.lockcheck [--exact] LOCK [OTHER]", file=sys.stderr)
         return 2
     locked = read_pins(args[0])
+    project = Path(args[0]).with_name("pyproject.toml")
+    stale = uncovered(project, args[0]) if exact and project.exists() else []
+    for line in stale:
+        print(f"stale lock: {line}; refresh it (README, Set up)")
     if len(args) == 1:
-        rows = compare(locked, installed_versions(), extra=False)
+        rows = compare(locked, installed_versions(), extra=exact)
         print(summary(rows))
-        off = [r for r in rows if r["status"] != "match"]
     else:
         rows = compare(locked, read_pins(args[1]))
         rows = [{k: ("absent" if v == MISSING else v) for k, v in r.items()} for r in rows]
-        off = [r for r in rows if r["status"] != "match"]
-        print(f"{len(off)} of {len(rows)} packages of {args[1]} differ from {args[0]}")
+        print(f"{sum(r['status'] != 'match' for r in rows)} of {len(rows)} packages of {args[1]} differ from {args[0]}")
+    off = [r for r in rows if r["status"] != "match"]
     if off:
-        print(_table(off, "installed" if len(args) == 1 else "newest"))
-    return 0
+        print(_table(off, "installed" if len(args) == 1 else "other"))
+    return 1 if exact and (off or stale) else 0
 
 
 if __name__ == "__main__":
