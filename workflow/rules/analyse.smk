@@ -217,6 +217,8 @@ rule record_environment:
         result("analyse", "environment.csv"),
     log:
         f"{LOGS}/record_environment.log",
+    benchmark:
+        bench("record_environment")
     conda:
         "../envs/paperrepro.yaml"
     params:

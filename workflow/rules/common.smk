@@ -208,6 +208,7 @@ def bench_files():
     jobs += [f"simulate_mujoco_{gait}" for gait in SWEEP_GAITS]
     jobs += [f"plot_{sheet}" for sheet in figure_sheets()]
     jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
+    jobs += ["record_environment"]
     jobs += [
         f"sweep_chunk_{gait}_{k}"
         for gait in SWEEP_GAITS

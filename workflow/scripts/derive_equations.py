@@ -5,6 +5,8 @@ from paperrepro.model.codegen import write_model
 from paperrepro.model.derivation import derive_upm, save_derivation
 
 with logged(snakemake.log[0]):
-    save_derivation(derive_upm(snakemake.params.n_links, identical=snakemake.params.identical), snakemake.output.derivation)
+    save_derivation(
+        derive_upm(snakemake.params.n_links, identical=snakemake.params.identical), snakemake.output.derivation
+    )
     # from the pickle, so the module is exactly what any later reader of the cache would generate
     write_model(snakemake.output.derivation, snakemake.output.model)
