@@ -148,8 +148,9 @@ def test_y_gait_end_state_from_the_independent_input_and_model(model2, paper_cfg
     where the package's input driving the generated Eq. (16) does, to 1e-8 (x, y, theta and rates).
 
     DOP853 at rtol 1e-12 between the input's breakpoints against the package's LSODA at rtol 1e-10:
-    measured worst 3.3e-11 (m, rad). A slope off by a factor of two anywhere in the package's input
-    moves y by about 0.05 m.
+    measured worst 1.1e-11 m (in y, which ends at -0.380 m). The logistic slope halved in the scalar
+    path the integrator evaluates (``Step.at``) moves the end state by 0.21; halved in the vectorised
+    path only, the end state is unchanged and the input test above fails instead.
     """
     from paperrepro.dynamics.simulation import final_state
     from paperrepro.model.naive import inertial_lagrangian
