@@ -73,10 +73,10 @@ def run_snakemake(project, *args, config=None, check=True, env=None):
 
 
 def copy_workflow(dest: Path) -> Path:
-    """Copy the workflow (Snakefile, rules, config, profiles; no outputs) into ``dest``."""
+    """Copy the workflow (Snakefile, rules, config, profiles, the lock; no outputs) into ``dest``."""
     import shutil
 
-    for name in ("Snakefile", "workflow", "config", "profiles"):
+    for name in ("Snakefile", "workflow", "config", "profiles", "requirements.lock"):
         src = ROOT / name
         (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / name)
     return dest

@@ -76,6 +76,7 @@ def test_main_prints_the_packages_that_differ(tmp_path, capsys):
     out = capsys.readouterr().out
     assert out.startswith(f"1 of 2 packages of {b} differ from {a}")
     assert "numpy" in out and "2.4.6" in out and "2.5.0" in out and "scipy" not in out
+    assert out.splitlines()[1].split() == ["package", "locked", "b"]  # the other file's name heads its column
     with pytest.raises(FileNotFoundError):
         lockcheck.main([str(tmp_path / "absent.lock")])
 

@@ -88,3 +88,16 @@ def test_open_run_is_loaded_lazily():
     assert out == ["False", "True"]
     with pytest.raises(AttributeError, match="no attribute 'open_runs'"):
         _ = paperrepro.open_runs
+
+
+@pytest.mark.e2e
+def test_open_run_reads_a_real_run(tiny_project):
+    """The tiny end-to-end run, opened by name: each table as the workflow wrote it."""
+    r = paperrepro.open_run("tiny", root=tiny_project)
+    folder = tiny_project / "results" / "tiny"
+    want = pd.read_csv(folder / "simulate" / "y_gait.csv")
+    assert_allclose(r.simulation("y_gait")[["t", "y"]].to_numpy(), want[["t", "y"]].to_numpy(), rtol=0, atol=0)
+    assert r.config["run"] == "tiny"
+    assert list(r.claims.claim_id) == list(pd.read_csv(folder / "analyse" / "claims.csv").claim_id)
+    assert {"y_gait", "x_gait"} <= set(r.experiments) and "fig05" in r.figures
+    assert r.report == tiny_project / "report" / "tiny" / "index.html"

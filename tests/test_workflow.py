@@ -9,7 +9,7 @@ import zipfile
 import pandas as pd
 import pytest
 
-from .conftest import copy_workflow, run_snakemake
+from .conftest import ROOT, copy_workflow, run_snakemake
 
 pytestmark = pytest.mark.e2e
 
@@ -86,6 +86,11 @@ def test_tiny_run_analysis_figures_report(tiny_run):
         assert (tiny_run / "figures" / f"fig{n}.png").stat().st_size > 1000
     html = (tiny_run.parents[1] / "report" / "tiny" / "index.html").read_text()
     assert "claims reproduced" in html and html.count("data:image/png;base64,") >= 10
+    from paperrepro import lockcheck
+
+    # the run's record of its interpreter against the lock reaches the provenance, as this process sees it
+    assert lockcheck.summary(lockcheck.environment_rows(ROOT / lockcheck.LOCK_FILE)) in html
+    assert "requirements.lock (" in html or "differs from requirements.lock" in html
 
 
 def test_bad_config_fails_before_any_rule(project):

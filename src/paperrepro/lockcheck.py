@@ -252,7 +252,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{sum(r['status'] != 'match' for r in rows)} of {len(rows)} packages of {args[1]} differ from {args[0]}")
     off = [r for r in rows if r["status"] != "match"]
     if off:
-        print(_table(off, "installed" if len(args) == 1 else "other"))
+        print(_table(off, "installed" if len(args) == 1 else Path(args[1]).stem))
     return 1 if exact and (off or stale) else 0
 
 
