@@ -50,10 +50,12 @@ class Run:
 
     @property
     def name(self) -> str:
+        """The run's name (config key ``run``; ``paper`` for the paper's values)."""
         return self._paths.run
 
     @property
     def folder(self) -> Path:
+        """The run's results folder, ``results/<run>``."""
         return self._paths.results
 
     @property
