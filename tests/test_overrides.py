@@ -71,10 +71,11 @@ def test_noop_rerun_does_nothing(project):
 @pytest.mark.parametrize(
     "change, expected, absent",
     [
-        (  # the y-gait's input: its simulations and every sheet drawing the input, not the derivation
+        (  # every input's slope (Fig. 3's too, so Prop. 1's numeric check): simulations, not the derivation
             {"slope": 14.0},
-            {"simulate_y_gait", "compute_claims", "build_report", "study_roller", "plot_y_gait", "plot_inputs"},
-            {"derive_equations", "tabulate_derivation", "tabulate_two_link", "check_symmetry"},
+            {"simulate_y_gait", "simulate_fig3", "check_symmetry", "compute_claims", "build_report"}
+            | {"study_roller", "plot_y_gait", "plot_inputs"},
+            {"derive_equations", "tabulate_derivation", "tabulate_two_link"},
         ),
         (  # the budgets of the studies reach their rules (once dead keys: nothing read them)
             {"sensitivity_n": 3},
