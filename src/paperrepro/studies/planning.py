@@ -1,0 +1,645 @@
+"""Motion planning to any pose ``(X, Y, Theta)`` with the paper's allowable segments (Eqs. 17-18).
+
+Inputs
+------
+A plan is a sequence of shape levels ``0 = phi_0, phi_1, ..., phi_n = 0`` (rad).  Segment ``k``
+is one active section of the run's timing (``a = 0``, ``b = active_end - active_start``,
+slope ``s``, the run's reading of Eq. 17) in which ``phi`` goes monotonically from ``phi_{k-1}``
+to ``phi_k`` (``phi_dot`` keeps its sign, Sec. 3.1), followed by a locked section of
+``kappa - (b - a)`` s (``phi_dot = 0``) in which the robot comes to rest (Sec. 4.5.2).  A plan
+of ``n`` segments lasts ``n kappa`` s (15 s each with the paper's values) and ends straight
+(``phi = 0``) and at rest.  Levels are bounded by :data:`PHI_MAX` (the joint angle ``2 phi``
+stays below ``pi``).
+
+Method
+------
+1. **Stroke primitives.**  With the pads and links fixed, the net motion of one segment from
+   rest depends only on its two levels, and is an element of SE(2) in the robot's body frame
+   (the fiber dynamics do not depend on the pose).  Every segment between two levels of a grid
+   (:data:`GRID`) is integrated once from rest (:func:`primitive_table`) with the compiled
+   fixed-step kernel of the optimiser
+   (:func:`paperrepro.dynamics.kernels.x_final_state` on Eq. 16's body-frame coefficients,
+   :func:`paperrepro.studies.optimise.body_rows`).
+2. **Discrete search.**  A beam search over level sequences composes the primitives in SE(2)
+   (:func:`beam_search`), keeping the states closest to the target, and records every sequence
+   that returns to ``phi = 0``.  Composition is exact up to the little motion left at the end of
+   each locked section (velocities decay like ``exp(-t/tau)``, Sec. 4.5.2).
+3. **Continuous refinement.**  The interior levels of the best sequences (shortest first) are
+   refined by :func:`scipy.optimize.least_squares` on the integration of the *whole* input from
+   rest (the same kernel), to :data:`REFINE_TOL`.
+4. **Verification.**  The refined input is simulated from rest with the paper runs' integrator
+   (LSODA through :func:`paperrepro.dynamics.simulation.simulate`, the run's ``rtol``, ``atol``);
+   the plan is accepted only if that simulation ends within :data:`TOL_POSITION` m and
+   :data:`TOL_ANGLE` rad of the target.
+
+Limits: plans end straight and at rest; ``Theta`` is taken modulo ``2 pi`` (wrapped to
+``(-pi, pi]``); the segment timing is the run's (not optimised); a target is refused when no
+plan of at most ``max_time`` s is found, or when it lies beyond ``n`` times the largest
+single-segment displacement (a necessary condition, checked first).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import least_squares
+
+from paperrepro.dynamics import gaits
+from paperrepro.model.robot import Robot
+
+__all__ = [
+    "PHI_MAX",
+    "GRID",
+    "TOL_POSITION",
+    "TOL_ANGLE",
+    "REFINE_TOL",
+    "PlanError",
+    "Timing",
+    "timing_from",
+    "levels_gait",
+    "Evaluator",
+    "compose",
+    "wrap",
+    "primitive_table",
+    "beam_search",
+    "Plan",
+    "plan_motion",
+    "plan_table",
+    "reach_bound",
+]
+
+PHI_MAX = 1.4  # rad: |phi| bound of a level (joint angle 2 phi < pi with margin)
+GRID = np.round(np.linspace(-1.4, 1.4, 15), 10)  # rad: levels of the primitives (0 included)
+TOL_POSITION = 1e-3  # m: accepted error of the reached (x, y)
+TOL_ANGLE = 1e-3  # rad: accepted error of the reached theta
+REFINE_TOL = 1e-7  # m and rad: target of the continuous refinement (the verification differs by ~1e-9)
+SETTLE_LOCKS = 3.0  # extra locked sections at the end of a plan: residual speed ~1e-6 m/s
+BEAM = 40  # chains of cycles kept per depth of the beam search
+CYCLE_SEGMENTS = 4  # cycles (0 -> ... -> 0) of up to this many segments are enumerated
+STEP_SEGMENTS = 3  # chains are extended by cycles of up to this many segments
+REFINE_BELOW = 0.3  # refine only sequences whose composed error is below this (m, with L rad)
+CANDIDATES = 12  # sequences refined at most
+ERROR_BIN = 0.05  # m: candidates are refined nearest first in bins of this composed error, shortest first in a bin
+
+
+class PlanError(ValueError):
+    """A target that cannot be planned: not finite, out of reach, or no plan found within the time."""
+
+
+@dataclass(frozen=True)
+class Timing:
+    """Timing of one segment: active section ``active`` s (slope ``slope`` 1/s, Eq. 17 reading ``kind``),
+    then locked section ``locked`` s; the last segment's lock is longer by ``settle`` s so the input ends at rest."""
+
+    active: float
+    locked: float
+    slope: float
+    kind: str = "logistic"
+    settle: float = 0.0
+
+    @property
+    def period(self) -> float:
+        """Duration of one segment (s)."""
+        return self.active + self.locked
+
+
+def timing_from(cfg: dict, settle: float | None = None) -> Timing:
+    """The run's segment timing: the y-gait's active section ``b - a`` and lock ``kappa - (b - a)`` (Eq. 27).
+
+    ``settle`` (s, default :data:`SETTLE_LOCKS` locked sections) lengthens the last lock: after one
+    locked section of the paper's 10 s the robot still drifts at ~2e-3 m/s (the slowest drift time
+    constant is 3.91 s, Sec. 4.5.2), which would carry it ~8e-3 m further, more than the tolerance.
+    """
+    active = float(cfg["active_end"]) - float(cfg["active_start"])
+    locked = float(cfg["kappa"]) - active
+    return Timing(
+        active, locked, float(cfg["slope"]), cfg["sigmoid"], SETTLE_LOCKS * locked if settle is None else settle
+    )
+
+
+def levels_gait(levels, timing: Timing, name: str = "plan") -> gaits.Gait:
+    """The input visiting ``levels`` (rad): one monotone active section per change of level, each then locked.
+
+    Parameters
+    ----------
+    levels : sequence of float
+        ``phi_0, ..., phi_n`` (rad); ``phi(0) = phi_0``.
+    timing : Timing
+
+    Returns
+    -------
+    Gait
+        ``n`` segments of ``timing.period`` s; a segment with equal levels is a locked section only.
+    """
+    levels = [float(v) for v in levels]
+    steps = []
+    for k, (lo, hi) in enumerate(zip(levels[:-1], levels[1:])):
+        if hi != lo:
+            t0 = k * timing.period
+            steps.append(gaits.sigmoid_step(t0, t0 + timing.active, 0.0, hi - lo, timing.slope, timing.kind))
+    duration = max(1, len(levels) - 1) * timing.period + timing.settle
+    return gaits.Gait(tuple(steps), duration, name, offset=levels[0], meta={"levels": tuple(levels)})
+
+
+def wrap(angle):
+    """``angle`` (rad) wrapped to ``(-pi, pi]``."""
+    return np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2 * np.pi)
+
+
+def compose(pose: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """SE(2) product: the pose after motion ``g`` (given in the body frame of ``pose``); shapes (..., 3)."""
+    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
+    return np.stack(
+        [
+            pose[..., 0] + c * g[..., 0] - s * g[..., 1],
+            pose[..., 1] + s * g[..., 0] + c * g[..., 1],
+            pose[..., 2] + g[..., 2],
+        ],
+        axis=-1,
+    )
+
+
+class Evaluator:
+    """Final state of a level sequence from rest with the compiled kernel (Eq. 16 of ``model`` for ``robot``).
+
+    The input of :func:`levels_gait` is integrated with the fixed-step order-8 kernel of
+    :func:`paperrepro.dynamics.kernels.x_final_state` (the same numba kernel, called on a layout built
+    here): every segment is an active section of ``n_active`` steps and a locked section.  Eq. 16's
+    coefficients at a segment's stage times depend only on its two levels, so they are computed once per
+    pair of levels and kept (an optimiser's finite differences change one level, so two segments).
+
+    Parameters
+    ----------
+    model : CompiledModel or GeneratedModel
+        The two-link model.
+    robot : Robot
+        Links and pads.
+    timing : Timing
+    """
+
+    def __init__(self, model, robot: Robot, timing: Timing):
+        from paperrepro.dynamics import kernels
+
+        self.model, self.robot, self.timing = model, robot, timing
+        self.rows = affine_rows(model, robot)
+        self.calls = 0
+        self._A, self._b, c = kernels.tableau()
+        unit = gaits.sigmoid_step(0.0, timing.active, 0.0, 1.0, timing.slope, timing.kind)
+        rho = self._rho(np.linspace(-PHI_MAX, PHI_MAX, 15))
+        self.n_active = max(
+            KERNEL_STEPS["min_steps"],
+            math.ceil(timing.active / (KERNEL_STEPS["active_step"] * unit.time_scale)),
+            math.ceil(2.0 * timing.active * float(rho.max()) / KERNEL_STEPS["hrho"]),  # 2: margin for the phi_dot terms
+        )
+        h = timing.active / self.n_active
+        t = (np.arange(self.n_active)[:, None] + c[None, :]) * h
+        self._g = unit(np.clip(t, 1e-9, timing.active - 1e-9))  # unit step and its derivatives at the stage times
+        self._active: dict = {}
+        self._locked: dict = {}
+
+    def _rho(self, phi) -> np.ndarray:
+        """``|D|_F`` (1/s) at rest at shapes ``phi``."""
+        phi = np.asarray(phi, dtype=float)
+        return np.sqrt((self.rows(phi, 0 * phi, 0 * phi)[..., :9] ** 2).sum(axis=-1))
+
+    def _segment(self, lo: float, hi: float) -> np.ndarray:
+        key = (lo, hi)
+        if key not in self._active:
+            if len(self._active) > 4096:
+                self._active.clear()
+            g, dg, ddg = self._g
+            d = hi - lo
+            self._active[key] = self.rows(lo + d * g, d * dg, d * ddg)
+        return self._active[key]
+
+    def _lock(self, phi: float, length: float):
+        key = (phi, length)
+        if key not in self._locked:
+            if len(self._locked) > 4096:
+                self._locked.clear()
+            row = self.rows(np.array([phi]), np.zeros(1), np.zeros(1))[0]
+            rho = float(np.sqrt((row[:9] ** 2).sum()))
+            steps = max(math.ceil(length / KERNEL_STEPS["locked_step"]), math.ceil(length * rho / KERNEL_STEPS["hrho"]))
+            self._locked[key] = (row, steps)
+        return self._locked[key]
+
+    def final(self, levels) -> np.ndarray:
+        """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s)."""
+        from paperrepro.dynamics.kernels import _energy_kernel
+
+        self.calls += 1
+        levels = [float(v) for v in levels]
+        n = len(levels) - 1
+        tm = self.timing
+        tab = np.stack([self._segment(lo, hi) for lo, hi in zip(levels[:-1], levels[1:])])
+        lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
+        locks = [self._lock(phi, length) for phi, length in zip(levels[1:], lock_len)]
+        locked = np.tile(np.array([False, True]), n)
+        index = np.repeat(np.arange(n, dtype=np.int64), 2)
+        lengths = np.ravel(np.column_stack([np.full(n, tm.active), lock_len]))
+        out = np.empty(7)
+        _energy_kernel()(
+            locked,
+            index,
+            lengths,
+            self.n_active,
+            tab,
+            np.ascontiguousarray([r for r, _ in locks]),
+            np.array([k for _, k in locks], dtype=np.int64),
+            self._A,
+            self._b,
+            out,
+        )
+        return out
+
+
+# Step controls of the planner's kernel: coarser than the optimiser's (0.6 tau, h rho <= 0.5), which resolve
+# 1e-9; these err by ~1e-8 against LSODA, far below the 1e-3 tolerance, at half the cost.
+KERNEL_STEPS = {"active_step": 1.0, "min_steps": 32, "locked_step": 1.0, "hrho": 1.0}
+
+
+def affine_rows(model, robot: Robot):
+    """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state` without the dissipation.
+
+    :func:`paperrepro.studies.optimise.body_rows` reads Eq. 16's body-frame ``xi_dot = D xi + F`` off the
+    model's right-hand side at four body velocities and the dissipation rate at ten more; the planner needs
+    no energy, so only the four affine probes are evaluated (the dissipation columns are zero) and one check
+    probe confirms the affine structure.
+    """
+    from paperrepro.studies.optimise import _AFFINE, _PROBES, _numpy_twin
+
+    f, last = model.rhs_kernel(robot.values())
+    f = _numpy_twin(f)
+    probes = np.concatenate([_PROBES[:4], _PROBES[-1:]])
+    zero = np.zeros((len(probes), 1))
+    state = [zero, zero, zero, *(probes[:, j : j + 1] for j in range(3)), zero, zero]
+
+    def rows(phi, dphi, ddphi):
+        shape = np.shape(phi)
+        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
+        out = f(state, [p], [dp], [ddp], last)
+        acc = np.stack([np.broadcast_to(out[3 + i], (len(probes), p.shape[1])) for i in range(3)], axis=1)
+        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, -1)  # F, then column j of D
+        check = lin[0] + np.tensordot(probes[-1], lin[1:], 1)
+        if np.abs(check - acc[-1]).max(initial=0.0) > 1e-9 * (1.0 + np.abs(lin).max(initial=0.0)):
+            raise ValueError("the model's right-hand side is not affine in the body velocities")
+        res = np.zeros((p.shape[1], 22))
+        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(-1, 9)  # D[i, j] = d a_i / d xi_j, row-major
+        res[:, 9:12] = lin[0].T
+        return res.reshape(shape + (22,))
+
+    return rows
+
+
+def primitive_table(ev: Evaluator, grid=GRID) -> np.ndarray:
+    """Net motion ``(x, y, theta)`` of one segment from level ``grid[i]`` to ``grid[j]``, from rest: (G, G, 3).
+
+    The diagonal (no change of level) is zero: a locked section from rest does not move.  Each segment
+    is followed by ``timing.settle`` s of lock, so the entry is its whole motion, drift included.
+    """
+    n = len(grid)
+    table = np.zeros((n, n, 3))
+    for i in range(n):
+        for j in range(n):
+            if i != j:
+                table[i, j] = ev.final([grid[i], grid[j]])[:3]
+    return table
+
+
+def _error(pose: np.ndarray, target: np.ndarray, length: float) -> np.ndarray:
+    d = pose - target
+    return np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2 + (length * wrap(d[..., 2])) ** 2)
+
+
+def cycles(table: np.ndarray, grid, max_segments: int = CYCLE_SEGMENTS) -> tuple[list, np.ndarray]:
+    """Every level sequence from ``phi = 0`` back to ``phi = 0`` of 2 .. ``max_segments`` segments, composed.
+
+    Returns
+    -------
+    seqs : list of tuple of int
+        Level indices into ``grid`` (first and last the index of 0; no level repeated consecutively).
+    poses : ndarray (n, 3)
+        The composed SE(2) motion of each (m, m, rad).
+    """
+    import itertools
+
+    zero = int(np.argmin(np.abs(np.asarray(grid))))
+    seqs, poses = [], []
+    for n in range(2, max_segments + 1):
+        inner = np.array(list(itertools.product(range(len(grid)), repeat=n - 1)), dtype=np.int64).reshape(-1, n - 1)
+        full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
+        full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
+        pose = np.zeros((len(full), 3))
+        for k in range(n):
+            pose = compose(pose, table[full[:, k], full[:, k + 1]])
+        seqs.extend(map(tuple, full))
+        poses.append(pose)
+    return seqs, np.concatenate(poses)
+
+
+def relative(pose: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """``pose^-1 target`` in SE(2): the target seen from ``pose`` (shapes (..., 3) and (3,))."""
+    d = target[:2] - pose[..., :2]
+    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
+    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1], target[2] - pose[..., 2]], axis=-1)
+
+
+def _embed(pose: np.ndarray, length: float) -> np.ndarray:
+    """Points ``(x, y, L cos theta, L sin theta)``: Euclidean distance there ~ the pose error with theta wrapped."""
+    return np.stack([pose[..., 0], pose[..., 1], length * np.cos(pose[..., 2]), length * np.sin(pose[..., 2])], -1)
+
+
+def beam_search(table: np.ndarray, grid, target, n_max: int, length: float = 1.0, beam: int = BEAM) -> list:
+    """Sequences of cycles (:func:`cycles`) whose composed motion approaches ``target``, shortest first.
+
+    A plan is a chain of cycles ``c_1 ... c_k`` then a last cycle ``c`` chosen as the nearest (k-d tree over
+    every cycle) to ``(c_1 ... c_k)^-1 target`` (meet in the middle).  At each depth the ``beam`` chains whose
+    best completion is nearest the target are extended by every cycle of at most :data:`STEP_SEGMENTS`
+    segments.
+
+    Parameters
+    ----------
+    table : ndarray (G, G, 3)
+        :func:`primitive_table`.
+    grid : sequence of float
+        Its levels (rad); must contain 0.
+    target : (3,) array
+        ``(X, Y, Theta)`` (m, m, rad).
+    n_max : int
+        Most segments of a plan.
+    length : float
+        Metres per radian in the pose error.
+    beam : int
+        Chains kept per depth.
+
+    Returns
+    -------
+    list of (float, tuple)
+        ``(composed error, levels)`` of the complete plans found, ordered by number of segments, then error.
+    """
+    from scipy.spatial import cKDTree
+
+    grid = np.asarray(grid, dtype=float)
+    target = np.asarray(target, dtype=float)
+    seqs, poses = cycles(table, grid)
+    lengths = np.array([len(q) - 1 for q in seqs])
+    tree = cKDTree(_embed(poses, length))
+    steps = np.flatnonzero(lengths <= STEP_SEGMENTS)
+    found = []
+    chains = [((), np.zeros(3), 0)]  # (cycle indices, pose, segments)
+    seen = set()
+    while chains:
+        at = np.array([c[1] for c in chains])
+        dist, idx = tree.query(_embed(relative(at, target), length), k=8)
+        for (chain, _pose, n), ds, js in zip(chains, dist, idx):
+            for d, j in zip(ds, js):
+                if n + lengths[j] <= n_max:
+                    key = (*chain, j)
+                    if key not in seen:
+                        seen.add(key)
+                        found.append((float(d), n + int(lengths[j]), key))
+        # extend every chain by every short cycle, keep those whose completion is nearest
+        src = np.repeat(np.arange(len(chains)), len(steps))
+        nxt = np.tile(steps, len(chains))
+        seg = np.array([chains[i][2] for i in src]) + lengths[nxt]
+        ok = seg + 2 <= n_max  # room for a last cycle
+        src, nxt, seg = src[ok], nxt[ok], seg[ok]
+        if not len(src):
+            break
+        new = compose(at[src], poses[nxt])
+        d, _ = tree.query(_embed(relative(new, target), length), k=1)
+        sel = np.argsort(d)[:beam]
+        chains = [((*chains[src[i]][0], int(nxt[i])), new[i], int(seg[i])) for i in sel]
+    out = []
+    for d, n, key in sorted(found, key=lambda r: (r[1], r[0])):
+        levels = [0.0]
+        for j in key:
+            levels.extend(grid[list(seqs[j][1:])])
+        out.append((d, tuple(float(v) for v in levels)))
+    return out
+
+
+def reach_bound(table: np.ndarray, n: int) -> tuple[float, float]:
+    """Largest distance (m) and rotation (rad) any ``n`` segments can produce: ``n`` times the largest primitive.
+
+    A necessary condition only (a segment's motion depends on its levels alone, so ``n`` of them move at
+    most ``n`` times the largest single one).
+    """
+    return n * float(np.hypot(table[..., 0], table[..., 1]).max()), n * float(np.abs(table[..., 2]).max())
+
+
+@dataclass
+class Plan:
+    """A planned input and its verification.
+
+    Attributes
+    ----------
+    target : tuple
+        ``(X, Y, Theta)`` (m, m, rad; Theta wrapped to ``(-pi, pi]``).
+    levels : tuple
+        ``phi_0 = 0, ..., phi_n = 0`` (rad).
+    timing : Timing
+    reached : tuple
+        ``(x, y, theta)`` at the end of the verifying simulation (m, m, rad).
+    error : tuple
+        ``(|dx|, |dy|, |dtheta|)`` (m, m, rad; angle difference wrapped).
+    end_speed : float
+        ``sqrt(x_dot^2 + y_dot^2 + (L theta_dot)^2)`` at the end (m/s).
+    planning_s : float
+        Wall time of the planning (primitives, search, refinement), s; ``verify_s`` of the verification.
+    simulation : DataFrame
+        The verifying simulation (:data:`paperrepro.dynamics.simulation.COLUMNS`).
+    """
+
+    target: tuple
+    levels: tuple
+    timing: Timing
+    reached: tuple = ()
+    error: tuple = ()
+    end_speed: float = float("nan")
+    planning_s: float = float("nan")
+    verify_s: float = float("nan")
+    evaluations: int = 0
+    simulation: pd.DataFrame | None = field(default=None, repr=False)
+
+    @property
+    def n_segments(self) -> int:
+        return len(self.levels) - 1
+
+    @property
+    def duration(self) -> float:
+        return self.n_segments * self.timing.period + self.timing.settle
+
+    @property
+    def ok(self) -> bool:
+        return bool(self.error) and max(self.error[:2]) <= TOL_POSITION and self.error[2] <= TOL_ANGLE
+
+
+def _refine(ev: Evaluator, levels: tuple, target: np.ndarray, length: float):
+    """Interior levels refined by least squares on the whole input's kernel integration; (levels, residual)."""
+    interior = np.array(levels[1:-1], dtype=float)
+
+    def residual(z):
+        s = ev.final([0.0, *z, 0.0])
+        return np.array([s[0] - target[0], s[1] - target[1], length * wrap(s[2] - target[2])])
+
+    res = least_squares(
+        residual, interior, bounds=(-PHI_MAX, PHI_MAX), xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=60 * len(interior)
+    )
+    return (0.0, *map(float, res.x), 0.0), float(np.abs(res.fun).max())
+
+
+def _checked_target(target) -> np.ndarray:
+    t = np.asarray(target, dtype=float)
+    if t.shape != (3,) or not np.all(np.isfinite(t)):
+        raise PlanError(f"target must be three finite numbers X Y THETA (m, m, rad), got {tuple(target)}")
+    return np.array([t[0], t[1], float(wrap(t[2]))])
+
+
+def search_plan(ev: Evaluator, target, max_time: float, table: np.ndarray | None = None, grid=GRID) -> tuple:
+    """Steps 1-3 of the module docstring: the refined levels reaching ``target`` (kernel residual <= REFINE_TOL).
+
+    Raises
+    ------
+    PlanError
+        Target not finite, beyond :func:`reach_bound` within ``max_time``, or no sequence refined to the target.
+    """
+    target = _checked_target(target)
+    length = float(np.mean(ev.robot.L))
+    n_max = int(math.floor((max_time - ev.timing.settle) / ev.timing.period + 1e-9))
+    if n_max < 1:
+        raise PlanError(
+            f"--max-time {max_time:g} s is shorter than one segment and the final settling lock "
+            f"({ev.timing.period + ev.timing.settle:g} s)"
+        )
+    if np.all(np.abs(target) <= [TOL_POSITION, TOL_POSITION, TOL_ANGLE]):
+        return (0.0, 0.0)
+    table = primitive_table(ev, grid) if table is None else table
+    dist, rot = reach_bound(table, n_max)
+    if math.hypot(target[0], target[1]) > dist or abs(target[2]) > rot:
+        raise PlanError(
+            f"target ({target[0]:g} m, {target[1]:g} m, {target[2]:g} rad) is out of reach within {max_time:g} s: "
+            f"{n_max} segments move at most {dist:.3g} m and turn at most {rot:.3g} rad"
+        )
+    found = beam_search(table, grid, target, n_max, length)
+    tried = 0
+    # nearest first in bins of ERROR_BIN, shortest first within a bin; 3 interior levels for 3 equations
+    ranked = sorted(
+        (f for f in found if f[0] <= REFINE_BELOW and len(f[1]) >= 5), key=lambda f: (f[0] // ERROR_BIN, len(f[1]))
+    )
+    for _err, seq in ranked:
+        if tried >= CANDIDATES:
+            break
+        tried += 1
+        levels, resid = _refine(ev, seq, target, length)
+        if resid <= REFINE_TOL:
+            return levels
+    raise PlanError(
+        f"no plan reaches ({target[0]:g} m, {target[1]:g} m, {target[2]:g} rad) within {max_time:g} s "
+        f"({tried} candidate sequences refined)"
+    )
+
+
+def verify(model, robot: Robot, levels, timing: Timing, cfg: dict, target=None, name: str = "plan") -> dict:
+    """Step 4: simulate the whole input from rest with the paper runs' integrator (LSODA, the run's tolerances).
+
+    Returns
+    -------
+    dict
+        ``simulation`` (DataFrame), ``reached`` (x, y, theta), ``error`` (|dx|, |dy|, |dtheta| wrapped, when
+        ``target`` is given) and ``end_speed`` (m/s).
+    """
+    from paperrepro.dynamics.simulation import simulate
+    from paperrepro.setup import integrator_from
+
+    df = simulate(
+        model, levels_gait(levels, timing, name), robot, name=name, dt=cfg["dt"], integrator=integrator_from(cfg)
+    )
+    last = df.iloc[-1]
+    out = {
+        "simulation": df,
+        "reached": (float(last.x), float(last.y), float(last.theta)),
+        "end_speed": float(np.sqrt(last.dx**2 + last.dy**2 + (float(np.mean(robot.L)) * last.dtheta) ** 2)),
+    }
+    if target is not None:
+        t = _checked_target(target)
+        out["error"] = (abs(last.x - t[0]), abs(last.y - t[1]), float(abs(wrap(last.theta - t[2]))))
+    return out
+
+
+def plan_motion(model, robot: Robot, cfg: dict, target, max_time: float = 600.0, table=None) -> Plan:
+    """Plan an input from rest at the origin to ``target`` and verify it (module docstring, steps 1-4).
+
+    Parameters
+    ----------
+    model : CompiledModel or GeneratedModel
+        Two-link Eq. 16.
+    robot : Robot
+        Links and pads of the run (the planner's and the verification's).
+    cfg : dict
+        The run's configuration (timing, reading of Eq. 17, ``dt``, ``rtol``, ``atol``).
+    target : sequence of 3 float
+        ``(X, Y, Theta)`` (m, m, rad).
+    max_time : float
+        Longest input allowed (s).
+    table : ndarray, optional
+        A :func:`primitive_table` for this robot and timing (computed if not given).
+
+    Raises
+    ------
+    PlanError
+        See :func:`search_plan`; also if the verification misses the tolerance.
+    """
+    t0 = time.perf_counter()
+    timing = timing_from(cfg)
+    ev = Evaluator(model, robot, timing)
+    target = _checked_target(target)
+    levels = search_plan(ev, target, max_time, table)
+    planning = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    checked = verify(model, robot, levels, timing, cfg, target)
+    plan = Plan(
+        tuple(float(t) for t in target),
+        tuple(levels),
+        timing,
+        checked["reached"],
+        checked["error"],
+        checked["end_speed"],
+        planning,
+        time.perf_counter() - t1,
+        ev.calls,
+        checked["simulation"],
+    )
+    if not plan.ok:
+        raise PlanError(
+            f"the planned input misses the target when simulated from rest: error {plan.error[0]:.2e} m, "
+            f"{plan.error[1]:.2e} m, {plan.error[2]:.2e} rad"
+        )
+    return plan
+
+
+def plan_table(plan: Plan) -> pd.DataFrame:
+    """One row per segment: index, start and end (s), levels from and to (rad), and the pose at its end."""
+    df = plan.simulation
+    rows = []
+    for k, (lo, hi) in enumerate(zip(plan.levels[:-1], plan.levels[1:])):
+        t_end = (k + 1) * plan.timing.period
+        last = df.iloc[int(np.argmin(np.abs(df.t.to_numpy() - t_end)))] if df is not None else None
+        rows.append(
+            {
+                "segment": k + 1,
+                "t_start": k * plan.timing.period,
+                "t_active_end": k * plan.timing.period + plan.timing.active,
+                "t_end": t_end,
+                "phi_from": lo,
+                "phi_to": hi,
+                "x": float(last.x) if last is not None else np.nan,
+                "y": float(last.y) if last is not None else np.nan,
+                "theta": float(last.theta) if last is not None else np.nan,
+            }
+        )
+    return pd.DataFrame(rows)

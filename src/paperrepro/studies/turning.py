@@ -1,0 +1,290 @@
+"""Turning in place, which the paper says cannot be done (Sec. 1.2), and the pad placement that allows it.
+
+The paper states that the two-link robot "cannot change its orientation".  For its own model
+that is false: with the x-gait's pads (``d1 = d2 = d``, Eq. 29) one stroke of the y-gait's
+input (``phi`` 0 -> B -> 0 with active and locked sections, Eq. 27) ends at rest turned and
+displaced; with the y-gait's pads (``d1 = -d2``, Eq. 25) it does not turn (the theta push and
+cross terms vanish).  So sequences of allowable segments can cancel the translation and keep a
+rotation: a **theta-gait**.
+
+Finding the theta-gait (:func:`find_theta_gait`)
+-----------------------------------------------
+Inputs are level sequences ``0, phi_1, ..., phi_{n-1}, 0`` (:mod:`paperrepro.studies.planning`:
+one monotone active section per segment, each locked, a settling lock at the end).
+
+1. For each number of segments ``n`` in :data:`SEGMENTS`, every sequence of interior levels on
+   the grid :data:`paperrepro.studies.planning.GRID` is scored by composing the segments'
+   SE(2) motions (:func:`paperrepro.studies.planning.primitive_table`); those ending within
+   :data:`NEAR` m of the origin are ranked by ``|theta|``.
+2. The best :data:`STARTS` of each ``n`` are refined by SLSQP (:func:`scipy.optimize.minimize`):
+   maximise ``|theta|`` subject to ``x = y = 0`` at the end of the whole input (integrated from
+   rest by the compiled kernel), levels within ``+-PHI_MAX``.
+3. The refined gait with the largest ``|theta|`` per unit time that meets ``|x|, |y| <=``
+   :data:`TOL_XY` is simulated from rest with the paper runs' integrator (LSODA), which decides.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import minimize
+
+from paperrepro.studies import planning
+
+__all__ = [
+    "SEGMENTS",
+    "TOL_XY",
+    "MIN_TURN",
+    "find_theta_gait",
+    "theta_gait_table",
+    "theta_gait_claim",
+    "stroke_rotation_sweep",
+    "theta_gait_from_files",
+    "levels_from_table",
+]
+
+SEGMENTS = (3, 4, 5, 6)  # numbers of segments searched (the grid has 15 levels: 15^(n-1) sequences)
+NEAR = 0.2  # m: composed end distance from the origin for a sequence to be refined
+STARTS = 3  # refined sequences per number of segments
+TOL_XY = 1e-3  # m: |x|, |y| at the end (issue 26)
+MIN_TURN = 0.1  # rad: smallest net rotation that counts as turning (issue 26)
+
+
+def _enumerate(table: np.ndarray, grid, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """All level-index sequences ``0, i_1, ..., i_{n-1}, 0`` (no repeated consecutive level) and their composed poses."""
+    zero = int(np.argmin(np.abs(np.asarray(grid))))
+    inner = np.array(list(itertools.product(range(len(grid)), repeat=n - 1)), dtype=np.int64).reshape(-1, n - 1)
+    full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
+    full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
+    pose = np.zeros((len(full), 3))
+    for k in range(n):
+        pose = planning.compose(pose, table[full[:, k], full[:, k + 1]])
+    return full, pose
+
+
+def _refine_turn(ev: planning.Evaluator, levels: tuple, sign: float):
+    """SLSQP: maximise ``sign * theta`` subject to ``x = y = 0`` (equality constraints); (levels, final state)."""
+    cache: dict = {}
+
+    def final(z):
+        key = np.asarray(z, float).tobytes()
+        if key not in cache:
+            cache[key] = ev.final([0.0, *z, 0.0])
+        return cache[key]
+
+    cons = [{"type": "eq", "fun": lambda z: final(z)[:2]}]
+    res = minimize(
+        lambda z: -sign * final(z)[2],
+        np.array(levels[1:-1], dtype=float),
+        method="SLSQP",
+        bounds=[(-planning.PHI_MAX, planning.PHI_MAX)] * (len(levels) - 2),
+        constraints=cons,
+        options={"maxiter": 100, "ftol": 1e-10, "eps": 1e-6},
+    )
+    z = np.clip(res.x, -planning.PHI_MAX, planning.PHI_MAX)
+    return (0.0, *map(float, z), 0.0), final(z)
+
+
+def find_theta_gait(model, robot, cfg: dict, segments=SEGMENTS) -> dict:
+    """Search and refine the theta-gait (module docstring) and verify it with LSODA.
+
+    Parameters
+    ----------
+    model : CompiledModel or GeneratedModel
+        Two-link Eq. 16.
+    robot : Robot
+        The robot (pads ``d1, d2``) the gait is found for.
+    cfg : dict
+        The run's configuration (segment timing, reading of Eq. 17, ``dt``, tolerances).
+    segments : sequence of int
+        Numbers of segments to search.
+
+    Returns
+    -------
+    dict
+        ``levels`` (rad), ``timing`` (:class:`paperrepro.studies.planning.Timing`), ``reached`` (x, y,
+        theta of the LSODA run), ``end_speed`` (m/s), ``rate`` (|theta| per second, rad/s),
+        ``simulation`` (DataFrame), ``candidates`` (DataFrame: every refined sequence with its kernel result),
+        ``evaluations`` (kernel integrations).
+
+    Raises
+    ------
+    RuntimeError
+        If no refined sequence ends within :data:`TOL_XY` of the origin turned by at least :data:`MIN_TURN`.
+    """
+    timing = planning.timing_from(cfg)
+    ev = planning.Evaluator(model, robot, timing)
+    grid = planning.GRID
+    table = planning.primitive_table(ev, grid)
+    rows = []
+    for n in segments:
+        full, pose = _enumerate(table, grid, n)
+        near = np.flatnonzero(np.hypot(pose[:, 0], pose[:, 1]) <= NEAR)
+        order = near[np.argsort(-np.abs(pose[near, 2]))][:STARTS]
+        for i in order:
+            start = tuple(float(v) for v in grid[full[i]])
+            levels, s = _refine_turn(ev, start, float(np.sign(pose[i, 2]) or 1.0))
+            duration = n * timing.period + timing.settle
+            rows.append(
+                {
+                    "segments": n,
+                    "start": " ".join(f"{v:g}" for v in start),
+                    "levels": " ".join(f"{v:.6f}" for v in levels),
+                    "x": s[0],
+                    "y": s[1],
+                    "theta": s[2],
+                    "duration": duration,
+                    "rate": abs(s[2]) / duration,
+                    "meets": bool(max(abs(s[0]), abs(s[1])) <= TOL_XY and abs(s[2]) >= MIN_TURN),
+                }
+            )
+    cand = pd.DataFrame(rows)
+    good = cand[cand.meets]
+    if good.empty:
+        raise RuntimeError(f"no theta-gait found: no refined sequence of {tuple(segments)} segments ends at the origin")
+    best = good.loc[good.rate.idxmax()]
+    levels = tuple(float(v) for v in best.levels.split())
+    checked = planning.verify(model, robot, levels, timing, cfg, name="theta_gait")
+    x, y, theta = checked["reached"]
+    return {
+        "levels": levels,
+        "timing": timing,
+        "reached": checked["reached"],
+        "end_speed": checked["end_speed"],
+        "rate": abs(theta) / float(best.duration),
+        "duration": float(best.duration),
+        "simulation": checked["simulation"],
+        "candidates": cand,
+        "evaluations": ev.calls,
+        "meets": bool(max(abs(x), abs(y)) <= TOL_XY and abs(theta) >= MIN_TURN),
+    }
+
+
+def theta_gait_table(found: dict, robot) -> pd.DataFrame:
+    """``simulate/theta_gait.csv``: the LSODA simulation (``t, x, y, theta, phi, ...``) with the pads ``d1, d2`` (m)."""
+    df = found["simulation"].copy()
+    df["d1"], df["d2"] = float(robot.d[0]), float(robot.d[1])
+    return df
+
+
+def levels_from_table(df: pd.DataFrame, timing: planning.Timing) -> tuple:
+    """The levels of a theta-gait read back from its simulation table (``phi`` at the end of each segment)."""
+    t = df.t.to_numpy()
+    n = int(round((t[-1] - timing.settle) / timing.period))
+    ends = [int(np.argmin(np.abs(t - k * timing.period))) for k in range(n + 1)]
+    return tuple(float(np.round(df.phi.iloc[i], 12)) if k else 0.0 for k, i in enumerate(ends))
+
+
+def summary_table(found: dict, robot, mujoco: pd.DataFrame | None = None) -> pd.DataFrame:
+    """``analyse/theta_gait.csv``: the finding (ours and, when given, the MuJoCo run of the same input)."""
+    x, y, theta = found["reached"]
+    row = {
+        "engine": "ours (Eq. 16, LSODA)",
+        "segments": len(found["levels"]) - 1,
+        "levels": " ".join(f"{v:.6f}" for v in found["levels"]),
+        "d1": float(robot.d[0]),
+        "d2": float(robot.d[1]),
+        "duration": found["duration"],
+        "x": x,
+        "y": y,
+        "theta": theta,
+        "rate": abs(theta) / found["duration"],
+        "end_speed": found["end_speed"],
+        "meets": found["meets"],
+    }
+    rows = [row]
+    if mujoco is not None:
+        last = mujoco[mujoco.t <= found["duration"] + 1e-9].iloc[-1]
+        rows.append(
+            row
+            | {
+                "engine": "MuJoCo (RK4)",
+                "x": float(last.x),
+                "y": float(last.y),
+                "theta": float(last.theta),
+                "rate": abs(float(last.theta)) / found["duration"],
+                "end_speed": float(math.sqrt(last.dx**2 + last.dy**2 + (robot.L[0] * last.dtheta) ** 2)),
+                "meets": bool(max(abs(last.x), abs(last.y)) <= TOL_XY and abs(last.theta) >= MIN_TURN),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def theta_gait_claim(summary: pd.DataFrame) -> dict:
+    """The theta-gait as a claims row (columns of ``analyse/claims.csv``), kind ``finding``.
+
+    Holds when our run (and the MuJoCo run, when in ``summary``) ends within :data:`TOL_XY` m of the
+    origin, at rest, turned by at least :data:`MIN_TURN` rad: the paper's "cannot change its
+    orientation" (Sec. 1.2) is then contradicted by its own model.
+    """
+    ours = summary.iloc[0]
+    holds = bool(summary.meets.all())
+    mj = summary[summary.engine.str.startswith("MuJoCo")]
+    check = (
+        f"; MuJoCo ends at ({mj.x.iloc[0]:.2e}, {mj.y.iloc[0]:.2e}) m, {mj.theta.iloc[0]:.4f} rad" if len(mj) else ""
+    )
+    return {
+        "claim_id": "theta_gait_turns",
+        "section": "Sec. 1.2",
+        "description": (
+            f"a gait of {int(ours.segments)} allowable segments (levels {ours.levels} rad) turns the robot in "
+            f"place by {ours.theta:.4f} rad in {ours.duration:g} s ({ours.rate:.2e} rad/s), ending at rest at "
+            f"({ours.x:.1e}, {ours.y:.1e}) m{check}"
+        ),
+        "paper_value": 0.0,
+        "reproduced_value": float(ours.theta),
+        "abs_error": abs(float(ours.theta)),
+        "rel_error": np.nan,
+        "tolerance": f"|x|, |y| <= {TOL_XY:g} m and |theta| >= {MIN_TURN:g} rad",
+        "status": "reproduced" if holds else "not_reproduced",
+        "interpretation": "the paper's model turns in place with pads d1 = d2 (x-gait pads), which the paper says it cannot",
+        "kind": "finding",
+        "measure": "numeric",
+        "cause": "",
+        "quote": "however, the system cannot change its orientation.",
+        "where": "Sec. 1.2",
+    }
+
+
+def stroke_rotation_sweep(model_for, cfg: dict, pads_over_L=np.linspace(-1.0, 1.0, 9), amplitude: float = 1.0):
+    """Net motion of one y-gait stroke (``phi`` 0 -> B -> 0, at rest) over pad positions ``d1, d2``.
+
+    Parameters
+    ----------
+    model_for : callable
+        ``robot -> model`` (a model the kernel can take for that robot).
+    pads_over_L : sequence of float
+        ``d / L`` values of both pads (a square grid).
+    amplitude : float
+        ``B`` (rad).
+
+    Returns
+    -------
+    DataFrame
+        ``d1, d2`` (m), ``x, y, theta`` (m, m, rad) at rest after the stroke.
+    """
+    from paperrepro.setup import robot_from
+
+    timing = planning.timing_from(cfg)
+    L = float(cfg["half_length"])
+    rows = []
+    for a in pads_over_L:
+        for b in pads_over_L:
+            robot = robot_from(cfg, (a * L, b * L))
+            s = planning.Evaluator(model_for(robot), robot, timing).final([0.0, amplitude, 0.0])
+            rows.append({"d1": a * L, "d2": b * L, "x": s[0], "y": s[1], "theta": s[2]})
+    return pd.DataFrame(rows)
+
+
+def theta_gait_from_files(model_path, cfg: dict) -> dict:
+    """Experiment ``theta_gait``: find it for the x-gait's pads and return its simulation table and candidates."""
+    from paperrepro.model.numeric import compile_model, load_numeric
+    from paperrepro.setup import x_gait_robot
+
+    robot = x_gait_robot(cfg)
+    model = compile_model(load_numeric(model_path), robot)
+    found = find_theta_gait(model, robot, cfg)
+    return {"found": found, "table": theta_gait_table(found, robot), "robot": robot}
