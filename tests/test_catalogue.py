@@ -98,9 +98,20 @@ def test_experiment_links_and_claim_inputs():
     for path in CLAIM_TABLES.values():
         stage, _, filename = path.partition("/")
         assert stage in STAGES and "/" not in filename
-    assert {e.kind for e in EXPERIMENTS.values()} == {"viscous", "roller", "roller_exact", "three_link", "mujoco"}
+    assert {e.kind for e in EXPERIMENTS.values()} == {
+        "viscous",
+        "roller",
+        "roller_exact",
+        "three_link",
+        "mujoco",
+        "theta",
+    }
     mujoco = {name for name, e in EXPERIMENTS.items() if e.kind == "mujoco"}
-    assert mujoco == {"mujoco_y_gait", "mujoco_x_gait"}  # DESIGN.md; their rule writes mujoco_<gait>_cycles.csv too
+    assert mujoco == {
+        "mujoco_y_gait",
+        "mujoco_x_gait",
+        "mujoco_theta_gait",
+    }  # DESIGN.md; their rule writes mujoco_<gait>_cycles.csv too
     assert all({"cycles", "mujoco_step"} <= set(EXPERIMENTS[m].keys) for m in mujoco)
 
 

@@ -5,6 +5,8 @@ paperrepro runs              the runs under results/ with their parameters and c
 paperrepro compare RUN RUN   the claims of two runs side by side
 paperrepro check [KEY=VALUE ...] [--configfile FILE]
                              validate a configuration as the workflow does, without Snakemake
+paperrepro plan X Y THETA [--run RUN] [--max-time S] [--out PREFIX]
+                             plan allowable segments from rest to the pose (m, m, rad), verify by simulation
 """
 
 from __future__ import annotations
@@ -207,6 +209,76 @@ def cmd_check(args) -> int:
     return 0
 
 
+def _plan_config(root: Path, run: str | None) -> dict:
+    """The configuration a plan uses: the run's recorded one (``--run``), else ``config/config.yaml``."""
+    import yaml
+
+    from paperrepro.config import ConfigError, check_config
+
+    if run is not None:
+        path = run_paths(_check_run_name(run), root).results / "analyse" / "run_config.yaml"
+        if not path.is_file():
+            raise CliError(f"run {run!r} has no recorded configuration ({path}); build it with snakemake first")
+    else:
+        path = root / "config" / "config.yaml"
+    cfg = yaml.safe_load(path.read_text()) if path.is_file() else {}
+    try:
+        return check_config(dict(cfg or {}))
+    except ConfigError as err:
+        raise CliError(f"invalid configuration in {path}: {err}") from None
+
+
+def cmd_plan(args) -> int:
+    """Plan allowable segments from rest at the origin to ``X Y THETA`` and verify them by a fresh simulation."""
+    import math
+
+    from paperrepro.paths import symbolic_file
+
+    target = (args.x, args.y, args.theta)
+    if not all(math.isfinite(v) for v in target):
+        raise CliError(f"target must be finite numbers X Y THETA (m, m, rad), got {target}")
+    root = _root(args.root)
+    cfg = _plan_config(root, args.run)
+    model_path = root / symbolic_file("upm_n2_model.py")
+    if not model_path.is_file():
+        raise CliError(
+            f"no generated model at {model_path}; build it with: snakemake --cores 1 {symbolic_file('upm_n2_model.py')}"
+        )
+    from paperrepro.model.numeric import compile_model, load_numeric
+    from paperrepro.present.turning_view import plot_plan
+    from paperrepro.setup import x_gait_robot
+    from paperrepro.studies.planning import PlanError, plan_motion, plan_table
+
+    robot = x_gait_robot(cfg)
+    model = compile_model(load_numeric(model_path), robot)
+    try:
+        plan = plan_motion(model, robot, cfg, target, max_time=args.max_time)
+    except PlanError as err:
+        raise CliError(f"refused: {err}") from None
+    seg = plan_table(plan)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    seg.to_csv(out.with_suffix(".csv"), index=False)
+    plan.simulation.to_csv(out.parent / f"{out.name}_path.csv", index=False)
+    plot_plan(plan.simulation, seg, robot, plan.target).savefig(out.with_suffix(".png"), dpi=120)
+    print(
+        f"plan to ({plan.target[0]:g} m, {plan.target[1]:g} m, {plan.target[2]:g} rad), pads d1 = {robot.d[0]:g} m, d2 = {robot.d[1]:g} m"
+    )
+    print(
+        f"{plan.n_segments} segments, {plan.duration:g} s (each {plan.timing.active:g} s active + {plan.timing.locked:g} s locked, then {plan.timing.settle:g} s to rest):"
+    )
+    for r in seg.itertuples():
+        print(f"  {r.segment:3d}  t = {r.t_start:7.1f} s  phi {r.phi_from:+.6f} -> {r.phi_to:+.6f} rad")
+    print(
+        f"reached ({plan.reached[0]:.6f} m, {plan.reached[1]:.6f} m, {plan.reached[2]:.6f} rad); error "
+        f"{plan.error[0]:.1e} m, {plan.error[1]:.1e} m, {plan.error[2]:.1e} rad; end speed {plan.end_speed:.1e} m/s"
+    )
+    print(
+        f"planning {plan.planning_s:.1f} s, verification (LSODA) {plan.verify_s:.1f} s; wrote {out.with_suffix('.csv')}, {out.parent / (out.name + '_path.csv')}, {out.with_suffix('.png')}"
+    )
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser (every argument with its help)."""
     parser = argparse.ArgumentParser(
@@ -232,6 +304,16 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")
     k.add_argument("--configfile", action="append", metavar="FILE", help="YAML file merged over config/config.yaml")
     k.set_defaults(func=cmd_check)
+    p = sub.add_parser(
+        "plan", help="plan allowable segments from rest to a pose X Y THETA and verify them by simulation"
+    )
+    p.add_argument("x", type=float, metavar="X", help="target x of the centre of mass (m)")
+    p.add_argument("y", type=float, metavar="Y", help="target y of the centre of mass (m)")
+    p.add_argument("theta", type=float, metavar="THETA", help="target orientation theta (rad, taken modulo 2 pi)")
+    p.add_argument("--run", default=None, help="take the robot (pads d1 = d2 = pad) and timing from this run's config")
+    p.add_argument("--max-time", type=float, default=600.0, help="longest planned input (s, default 600)")
+    p.add_argument("--out", default="plan", help="prefix of the written files PREFIX.csv, PREFIX_path.csv, PREFIX.png")
+    p.set_defaults(func=cmd_plan)
     return parser
 
 

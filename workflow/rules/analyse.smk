@@ -210,3 +210,29 @@ rule check_optimised_gaits:
         values=lambda wildcards: experiment_params("x_gait", config),
     script:
         "../scripts/check_optimised_gaits.py"
+
+
+# Turning in place (issue 26): the theta-gait's finding beside MuJoCo, the stroke's motion over
+# the pads, and one planned motion verified by a fresh simulation.
+rule study_turning:
+    input:
+        model=MODEL_N2,
+        theta_gait=result("simulate", "theta_gait.csv"),
+        mujoco=result("simulate", "mujoco_theta_gait.csv"),
+        kernels=KERNELS,
+    output:
+        summary=result("analyse", "theta_gait.csv"),
+        pads=result("analyse", "turning_pads.csv"),
+        plan=result("analyse", "plan_example.csv"),
+        plan_path=result("analyse", "plan_example_path.csv"),
+    log:
+        f"{LOGS}/study_turning.log",
+    benchmark:
+        bench("study_turning")
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=experiment_params("theta_gait", config),
+        target=list(PLAN_EXAMPLE),
+    script:
+        "../scripts/study_turning.py"

@@ -25,7 +25,7 @@ from paperrepro.catalogue import (
     figure_params,
     n_links,
 )
-from paperrepro.catalogue.experiments import simulation_batches
+from paperrepro.catalogue.experiments import PLAN_EXAMPLE, simulation_batches
 from paperrepro.catalogue.figures import figure_sheets
 from paperrepro.config import (
     ConfigError,
@@ -195,6 +195,8 @@ STUDY_JOBS = [
     "optimise_gait_energy",
     "check_optimised_gaits",
     "check_engine",
+    "simulate_mujoco_theta_gait",
+    "study_turning",
 ]
 
 

@@ -87,3 +87,24 @@ rule merge_sweep:
         "../envs/paperrepro.yaml"
     script:
         "../scripts/merge_sweep.py"
+
+
+# The theta-gait in MuJoCo: the input found by simulate_theta_gait (its levels read back from
+# its table), repeated `cycles` times.
+rule simulate_mujoco_theta_gait:
+    input:
+        theta_gait=result("simulate", "theta_gait.csv"),
+        kernels=KERNELS,
+    output:
+        cycle=result("simulate", "mujoco_theta_gait.csv"),
+        cycles=result("simulate", "mujoco_theta_gait_cycles.csv"),
+    log:
+        f"{LOGS}/simulate_mujoco_theta_gait.log",
+    benchmark:
+        bench("simulate_mujoco_theta_gait")
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        values=experiment_params("mujoco_theta_gait", config),
+    script:
+        "../scripts/simulate_mujoco_theta_gait.py"

@@ -20,6 +20,8 @@ experiment               input                                      robot
 ``three_link_y_gait``    ``phi1 = phi2`` = Eq. 27 scaled to 2B/3     3 links, pads (-d, 0, d)
 ``mujoco_y_gait``        ``cycles`` repeats of Eq. 27 in MuJoCo      as ``y_gait`` (Fig. 7)
 ``mujoco_x_gait``        ``cycles`` repeats of Eq. 30 in MuJoCo      as ``x_gait`` (Fig. 11)
+``theta_gait``           allowable segments found to turn in place  pads d1 = d2 = d
+``mujoco_theta_gait``    ``cycles`` repeats of it in MuJoCo          as ``theta_gait``
 =======================  =========================================  ==========================
 """
 
@@ -55,10 +57,11 @@ SAMPLING_KEYS = ("dt", "rtol", "atol")
 FIG3_KEYS = ("sigmoid", "slope", "fig3_a", "fig3_b", "fig3_B", "fig3_duration")
 """The Fig. 3 input f_{a,b,0,B,s} and its duration."""
 
-KINDS = ("viscous", "roller", "roller_exact", "three_link", "mujoco")
+KINDS = ("viscous", "roller", "roller_exact", "three_link", "mujoco", "theta")
 """``viscous``: Eq. 16 with the run's mu, nu; ``roller``: Eq. 16 with the penalty friction of
 Sec. 4.6; ``roller_exact``: the nonholonomic roller racer; ``three_link``: Eq. 16 for three links; ``mujoco``: the robot in the MuJoCo engine (RK4, step ``mujoco_step``),
-one run of ``cycles`` repeats giving ``mujoco_<gait>.csv`` (its first cycle) and ``mujoco_<gait>_cycles.csv``."""
+one run of ``cycles`` repeats giving ``mujoco_<gait>.csv`` (its first cycle) and ``mujoco_<gait>_cycles.csv``;
+``theta``: the theta-gait, searched by the pipeline (:mod:`paperrepro.studies.turning`), then simulated."""
 
 
 @dataclass(frozen=True)
@@ -104,6 +107,8 @@ EXPERIMENTS = {
     "three_link_y_gait": Experiment(_Y, "three_link", 3),
     "mujoco_y_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),
     "mujoco_x_gait": Experiment(_X + ("cycles", "mujoco_step"), "mujoco"),
+    "theta_gait": Experiment(_Y, "theta", batch="theta_gait"),
+    "mujoco_theta_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),
 }
 """Experiment name -> :class:`Experiment` (names fixed by DESIGN.md section 4)."""
 
@@ -132,3 +137,7 @@ def simulation_batches() -> dict:
         if exp.kind != "mujoco":
             batches.setdefault(exp.batch or name, []).append(name)
     return {batch: tuple(names) for batch, names in batches.items()}
+
+
+PLAN_EXAMPLE = (0.5, 0.5, 1.5707963267948966)
+"""The pose (m, m, rad) the report's planned motion reaches: ``(0.5 m, 0.5 m, pi/2)`` from rest at the origin."""

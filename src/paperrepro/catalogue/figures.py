@@ -169,6 +169,36 @@ FIGURES = {
         "engine",
         sheet="x_gait",
     ),
+    "theta_gait": Figure(
+        "paperrepro.present.turning_view.figure_theta_gait",
+        _sim("theta_gait", "mujoco_theta_gait", "mujoco_theta_gait_cycles"),
+        ROBOT_KEYS + STEP_KEYS,
+        "theta_gait.rst",
+        "Turning",
+        "fig_theta_gait",
+        "turning",
+        sheet="turning",
+    ),
+    "turning_pads": Figure(
+        "paperrepro.present.turning_view.figure_turning_pads",
+        {"pads": ("analyse", "turning_pads.csv")},
+        (),
+        "turning_pads.rst",
+        "Turning",
+        "fig_turning_pads",
+        "turning",
+        sheet="turning",
+    ),
+    "plan_example": Figure(
+        "paperrepro.present.turning_view.figure_plan_example",
+        {"plan": ("analyse", "plan_example.csv"), "path": ("analyse", "plan_example_path.csv")},
+        ROBOT_KEYS,
+        "plan_example.rst",
+        "Turning",
+        "fig_plan_example",
+        "turning",
+        sheet="turning",
+    ),
 }
 """Figure name (its PNG's stem) -> :class:`Figure`."""
 
@@ -187,6 +217,9 @@ REPORT_TABLES = {
     "three_link_symmetry": ("analyse", "three_link_symmetry.csv"),
     "optimisation": ("analyse", "optimisation.csv"),
     "engine_check": ("analyse", "engine_check.csv"),
+    "theta_gait": ("analyse", "theta_gait.csv"),
+    "turning_pads": ("analyse", "turning_pads.csv"),
+    "plan_example": ("analyse", "plan_example.csv"),
 }
 """Tables the HTML report reads besides the figures and the simulations, name -> ``(stage, filename)``."""
 

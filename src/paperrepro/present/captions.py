@@ -58,6 +58,7 @@ SECTIONS = {
     "sensitivity": "Beyond the paper: how the claims move with the gait's reading",
     "three-link": "Beyond the paper: three links, two inputs",
     "optimisation": "Beyond the paper: gait optimisation",
+    "turning": "Turning, which the paper says cannot be done",
 }
 
 _Y = ("y_gait_net_y", "y_gait_net_x_theta")

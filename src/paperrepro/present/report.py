@@ -102,7 +102,9 @@ def _beyond_tables(paths: dict) -> dict:
         df = _read(paths, key)
         if df is not None:
             t[key] = Markup(tables.table_html(df, title=title, collapse_after=collapse, flag_columns=tables.FLAGS))
-    return t
+    from .turning_view import turning_tables
+
+    return t | turning_tables(paths)
 
 
 def engine_sentence(check: pd.DataFrame) -> str:

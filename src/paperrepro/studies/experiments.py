@@ -103,6 +103,10 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
     """
     from paperrepro.model.numeric import load_numeric
 
+    if EXPERIMENTS.get(name) is not None and EXPERIMENTS[name].kind == "theta":
+        from paperrepro.studies.turning import theta_gait_experiment
+
+        return theta_gait_experiment(p, derivation_path)
     robot, gait, integrator = build_experiment(name, p)
     der = load_numeric(derivation_path)
     if der.n_links != n_links(name):

@@ -52,6 +52,10 @@ from paperrepro.dynamics import gaits
 from paperrepro.model.robot import Robot
 
 __all__ = [
+    "DEFAULT_MAX_TIME",
+    "search_plan",
+    "verify",
+    "cycles",
     "PHI_MAX",
     "GRID",
     "TOL_POSITION",
@@ -74,6 +78,7 @@ __all__ = [
 
 PHI_MAX = 1.4  # rad: |phi| bound of a level (joint angle 2 phi < pi with margin)
 GRID = np.round(np.linspace(-1.4, 1.4, 15), 10)  # rad: levels of the primitives (0 included)
+DEFAULT_MAX_TIME = 600.0  # s: longest planned input unless told (--max-time)
 TOL_POSITION = 1e-3  # m: accepted error of the reached (x, y)
 TOL_ANGLE = 1e-3  # rad: accepted error of the reached theta
 REFINE_TOL = 1e-7  # m and rad: target of the continuous refinement (the verification differs by ~1e-9)
@@ -415,7 +420,7 @@ def beam_search(table: np.ndarray, grid, target, n_max: int, length: float = 1.0
         sel = np.argsort(d)[:beam]
         chains = [((*chains[src[i]][0], int(nxt[i])), new[i], int(seg[i])) for i in sel]
     out = []
-    for d, n, key in sorted(found, key=lambda r: (r[1], r[0])):
+    for d, _n, key in sorted(found, key=lambda r: (r[1], r[0])):
         levels = [0.0]
         for j in key:
             levels.extend(grid[list(seqs[j][1:])])
@@ -571,7 +576,7 @@ def verify(model, robot: Robot, levels, timing: Timing, cfg: dict, target=None, 
     return out
 
 
-def plan_motion(model, robot: Robot, cfg: dict, target, max_time: float = 600.0, table=None) -> Plan:
+def plan_motion(model, robot: Robot, cfg: dict, target, max_time: float = DEFAULT_MAX_TIME, table=None) -> Plan:
     """Plan an input from rest at the origin to ``target`` and verify it (module docstring, steps 1-4).
 
     Parameters
@@ -594,10 +599,10 @@ def plan_motion(model, robot: Robot, cfg: dict, target, max_time: float = 600.0,
     PlanError
         See :func:`search_plan`; also if the verification misses the tolerance.
     """
+    target = _checked_target(target)  # before any work: a target that is not finite is refused at once
     t0 = time.perf_counter()
     timing = timing_from(cfg)
     ev = Evaluator(model, robot, timing)
-    target = _checked_target(target)
     levels = search_plan(ev, target, max_time, table)
     planning = time.perf_counter() - t0
     t1 = time.perf_counter()

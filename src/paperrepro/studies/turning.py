@@ -35,6 +35,11 @@ from scipy.optimize import minimize
 from paperrepro.studies import planning
 
 __all__ = [
+    "PAD_GRID",
+    "theta_gait_experiment",
+    "run_mujoco_theta_gait",
+    "study_from_files",
+    "summary_table",
     "SEGMENTS",
     "TOL_XY",
     "MIN_TURN",
@@ -249,7 +254,10 @@ def theta_gait_claim(summary: pd.DataFrame) -> dict:
     }
 
 
-def stroke_rotation_sweep(model_for, cfg: dict, pads_over_L=np.linspace(-1.0, 1.0, 9), amplitude: float = 1.0):
+PAD_GRID = tuple(np.round(np.linspace(-1.0, 1.0, 9), 10))  # d/L of the pad sweep
+
+
+def stroke_rotation_sweep(model_for, cfg: dict, pads_over_L=PAD_GRID, amplitude: float = 1.0):
     """Net motion of one y-gait stroke (``phi`` 0 -> B -> 0, at rest) over pad positions ``d1, d2``.
 
     Parameters
@@ -280,7 +288,7 @@ def stroke_rotation_sweep(model_for, cfg: dict, pads_over_L=np.linspace(-1.0, 1.
 
 
 def theta_gait_from_files(model_path, cfg: dict) -> dict:
-    """Experiment ``theta_gait``: find it for the x-gait's pads and return its simulation table and candidates."""
+    """Find the theta-gait for the x-gait's pads (``d1 = d2 = d``) from the generated model at ``model_path``."""
     from paperrepro.model.numeric import compile_model, load_numeric
     from paperrepro.setup import x_gait_robot
 
@@ -288,3 +296,84 @@ def theta_gait_from_files(model_path, cfg: dict) -> dict:
     model = compile_model(load_numeric(model_path), robot)
     found = find_theta_gait(model, robot, cfg)
     return {"found": found, "table": theta_gait_table(found, robot), "robot": robot}
+
+
+def theta_gait_experiment(p: dict, model_path) -> pd.DataFrame:
+    """Experiment ``theta_gait`` (rule ``simulate_theta_gait``): the found gait's LSODA simulation table."""
+    import logging
+
+    out = theta_gait_from_files(model_path, p)
+    f = out["found"]
+    logging.info(
+        "theta_gait: levels %s, end (%.2e, %.2e) m, theta %.6f rad in %g s, %d kernel integrations",
+        f["levels"],
+        *f["reached"],
+        f["duration"],
+        f["evaluations"],
+    )
+    return out["table"]
+
+
+def run_mujoco_theta_gait(p: dict, theta_gait_csv) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Experiment ``mujoco_theta_gait``: the same input (levels read back from ``theta_gait.csv``) in MuJoCo.
+
+    ``cycles`` repeats, RK4 with step ``mujoco_step``; returns ``(first cycle, all cycles)`` as
+    :func:`paperrepro.studies.experiments.run_mujoco_experiment`.
+    """
+    from paperrepro.dynamics.gaits import repeat
+    from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
+    from paperrepro.setup import x_gait_robot
+    from paperrepro.studies.experiments import first_cycle
+
+    timing = planning.timing_from(p)
+    levels = levels_from_table(pd.read_csv(theta_gait_csv), timing)
+    gait = planning.levels_gait(levels, timing, "theta_gait")
+    df = simulate_mujoco(
+        x_gait_robot(p),
+        repeat(gait, p["cycles"]),
+        dt=p["dt"],
+        name="mujoco_theta_gait",
+        settings=EngineSettings(h=p["mujoco_step"]),
+    )
+    return first_cycle(df, gait.duration), df
+
+
+def study_from_files(paths: dict, cfg: dict, target) -> dict[str, pd.DataFrame]:
+    """Rule study_turning: the finding (ours and MuJoCo), the stroke's motion over the pads, one planned motion.
+
+    Returns
+    -------
+    dict
+        ``summary`` (``analyse/theta_gait.csv``), ``pads`` (:func:`stroke_rotation_sweep`), ``plan`` (segments of
+        the plan to ``target``, with its reached pose and times) and ``plan_path`` (its verifying simulation).
+    """
+    from paperrepro.model.numeric import compile_model, load_numeric
+    from paperrepro.setup import x_gait_robot
+
+    der = load_numeric(paths["model"])
+    robot = x_gait_robot(cfg)
+    timing = planning.timing_from(cfg)
+    ours = pd.read_csv(paths["theta_gait"])
+    last = ours.iloc[-1]
+    levels = levels_from_table(ours, timing)
+    found = {
+        "levels": levels,
+        "reached": (float(last.x), float(last.y), float(last.theta)),
+        "duration": float(last.t),
+        "end_speed": float(math.sqrt(last.dx**2 + last.dy**2 + (robot.L[0] * last.dtheta) ** 2)),
+    }
+    found["meets"] = bool(max(abs(last.x), abs(last.y)) <= TOL_XY and abs(last.theta) >= MIN_TURN)
+    summary = summary_table(found, robot, pd.read_csv(paths["mujoco"]))
+    pads = stroke_rotation_sweep(lambda r: compile_model(der, r), cfg)
+    model = compile_model(der, robot)
+    plan = planning.plan_motion(model, robot, cfg, target, max_time=planning.DEFAULT_MAX_TIME)
+    seg = planning.plan_table(plan)
+    for k, v in zip(("target_x", "target_y", "target_theta"), plan.target):
+        seg[k] = v
+    seg["planning_s"], seg["verify_s"], seg["error_xy"], seg["error_theta"] = (
+        plan.planning_s,
+        plan.verify_s,
+        max(plan.error[:2]),
+        plan.error[2],
+    )
+    return {"summary": summary, "pads": pads, "plan": seg, "plan_path": plan.simulation}

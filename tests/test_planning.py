@@ -1,0 +1,105 @@
+"""Planning with allowable segments: SE(2) algebra, the inputs' structure, refusals, and planned motions
+verified by fresh simulations of the whole input (e2e)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from paperrepro.setup import robot_from, x_gait_robot
+from paperrepro.studies import planning as P
+
+
+@pytest.fixture(scope="module")
+def setup(generated2, paper_cfg):
+    from paperrepro.model.numeric import compile_model
+
+    robot = x_gait_robot(paper_cfg)
+    return compile_model(generated2, robot), robot, paper_cfg
+
+
+def test_compose_and_relative_are_inverse():
+    rng = np.random.default_rng(3)
+    a, b = rng.normal(size=(2, 50, 3))
+    ab = P.compose(a, b)
+    for k in range(50):
+        np.testing.assert_allclose(P.relative(a[k], ab[k]), b[k], atol=1e-12)  # a^-1 (a b) = b
+
+
+def test_levels_gait_is_allowable(paper_cfg):
+    """Every active section keeps the sign of phi_dot (Eq. 17), every locked section has phi_dot = 0 (Eq. 18)."""
+    timing = P.timing_from(paper_cfg)
+    levels = (0.0, 0.7, -1.2, 0.3, 0.0)
+    gait = P.levels_gait(levels, timing)
+    assert gait.duration == pytest.approx(4 * timing.period + timing.settle)
+    for k, (lo, hi) in enumerate(zip(levels[:-1], levels[1:])):
+        t0 = k * timing.period
+        t = np.linspace(t0 + 1e-6, t0 + timing.active - 1e-6, 400)
+        assert np.all(np.sign(gait(t)[1]) == np.sign(hi - lo))
+        locked = np.linspace(t0 + timing.active + 1e-6, t0 + timing.period - 1e-6, 50)
+        phi, dphi, _ = gait(locked)
+        np.testing.assert_allclose(dphi, 0.0, atol=0)
+        np.testing.assert_allclose(phi, hi, atol=1e-5 * abs(hi - lo))  # the clamped logistic's end jump
+
+
+def test_wrap():
+    np.testing.assert_allclose(
+        P.wrap([0.0, math.pi, -math.pi, 3 * math.pi / 2, 2 * math.pi]),
+        [0, math.pi, math.pi, -math.pi / 2, 0],
+        atol=1e-15,
+    )
+
+
+@pytest.mark.parametrize("target", [(math.nan, 0.0, 0.0), (0.0, math.inf, 0.0), (0.0, 0.0, math.nan)])
+def test_non_finite_target_is_refused_before_any_work(target, paper_cfg):
+    with pytest.raises(P.PlanError, match="finite"):
+        P.plan_motion(None, None, paper_cfg, target)
+
+
+def test_far_target_is_refused(setup):
+    model, robot, cfg = setup
+    with pytest.raises(P.PlanError, match="out of reach within 600 s"):
+        P.plan_motion(model, robot, cfg, (1e9, 0.0, 0.0), max_time=600.0)
+
+
+def test_kernel_evaluator_matches_lsoda(setup):
+    """The planner's kernel (its own layout, cached segment tables) against the paper runs' integrator."""
+    model, robot, cfg = setup
+    ev = P.Evaluator(model, robot, P.timing_from(cfg))
+    levels = (0.0, -0.7, -1.35, 0.48, 1.4, 0.0)
+    got = ev.final(levels)[:3]
+    ref = P.verify(model, robot, levels, ev.timing, cfg)["reached"]
+    np.testing.assert_allclose(got, ref, atol=1e-7)
+
+
+@pytest.mark.e2e
+@pytest.mark.parametrize(
+    "target",
+    [(0.0, 0.0, 0.3), (0.5, 0.0, 0.0), (0.3, -0.2, 0.2)],
+    ids=["pure_turn", "pure_translation", "mixed"],
+)
+def test_plan_reaches_target_in_a_fresh_simulation(setup, target):
+    from paperrepro.dynamics.simulation import simulate
+    from paperrepro.setup import integrator_from
+
+    model, robot, cfg = setup
+    plan = P.plan_motion(model, robot, cfg, target)
+    # a fresh simulation of the whole planned input from rest, independent of the planner's own verification
+    df = simulate(model, P.levels_gait(plan.levels, plan.timing), robot, dt=cfg["dt"], integrator=integrator_from(cfg))
+    last = df.iloc[-1]
+    np.testing.assert_allclose([last.x, last.y], target[:2], atol=P.TOL_POSITION)
+    assert abs(P.wrap(last.theta - target[2])) <= P.TOL_ANGLE
+    assert math.hypot(last.dx, last.dy) < 1e-4  # at rest
+    lv = np.array(plan.levels)
+    assert lv[0] == lv[-1] == 0.0 and np.all(np.abs(lv) <= P.PHI_MAX)
+
+
+@pytest.mark.e2e
+def test_planner_with_wrong_pads_misses(setup):
+    """Levels planned for pads (0.5 d, 0.5 d) do not reach the target on the run's robot (d1 = d2 = d)."""
+    model, robot, cfg = setup
+    wrong = robot_from(cfg, (0.5 * cfg["pad"], 0.5 * cfg["pad"]))
+    target = (0.3, -0.2, 0.2)
+    levels = P.search_plan(P.Evaluator(model, wrong, P.timing_from(cfg)), target, 600.0)
+    err = P.verify(model, robot, levels, P.timing_from(cfg), cfg, target)["error"]
+    assert max(err) > 10 * P.TOL_POSITION
