@@ -165,3 +165,18 @@ def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
         check=True,
     ).stdout.split()
     assert str(venv) in where[0] and where[1] == "mu-0.3"
+
+
+def test_plan_refuses_a_target_that_is_not_finite_in_one_line(capsys, tmp_path):
+    from paperrepro.cli import main
+
+    assert main(["--root", str(tmp_path), "plan", "nan", "0", "0"]) != 0
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "finite" in err
+
+
+def test_plan_without_a_generated_model_says_how_to_build_it(capsys, tmp_path):
+    from paperrepro.cli import main
+
+    assert main(["--root", str(tmp_path), "plan", "0.1", "0", "0"]) != 0
+    assert "snakemake --cores 1" in capsys.readouterr().err

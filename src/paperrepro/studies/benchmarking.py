@@ -356,6 +356,7 @@ def run_benchmarks(
     naive_derive = time.perf_counter() - t0
     rows = _single_rows(der, cfg, careful, naive, naive_derive)
     rows += _sweep_rows(der, cfg, careful, naive, naive_points, careful_points)
+    rows.append(planning_row(der, cfg))
     nan = float("nan")
     rows.append(
         _row(
@@ -413,6 +414,31 @@ def run_benchmarks(
         )
     )
     return pd.DataFrame(rows, columns=BENCH_COLUMNS)
+
+
+def planning_row(der, cfg: dict) -> dict:
+    """``paperrepro plan 0.5 0.5 pi/2`` in this process: the planning's wall time (target <= 20 s on 2 cores).
+
+    The time counts the stroke primitives, the search and the refinement (numba kernel already compiled, as
+    for the other rows); the LSODA verification is stated in ``notes``; ``accuracy`` is the largest error of
+    the verified pose (m or rad).
+    """
+    from paperrepro.catalogue.experiments import PLAN_EXAMPLE
+    from paperrepro.model.numeric import compile_model
+    from paperrepro.setup import x_gait_robot
+    from paperrepro.studies.planning import plan_motion
+
+    robot = x_gait_robot(cfg)
+    plan = plan_motion(compile_model(der, robot), robot, cfg, PLAN_EXAMPLE)
+    return _row(
+        "plan to (0.5 m, 0.5 m, pi/2)",
+        plan.planning_s,
+        float("nan"),
+        1,
+        max(plan.error),
+        f"primitives, search and refinement; {plan.n_segments} segments, {plan.duration:g} s of input; "
+        f"verification by LSODA {plan.verify_s:.2f} s more; target <= 20 s on 2 cores",
+    )
 
 
 def target_notes(table: pd.DataFrame) -> list[str]:
