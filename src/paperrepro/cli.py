@@ -258,9 +258,10 @@ def cmd_plan(args) -> int:
     seg = plan_table(plan)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    seg.to_csv(out.with_suffix(".csv"), index=False)
-    plan.simulation.to_csv(out.parent / f"{out.name}_path.csv", index=False)
-    plot_plan(plan.simulation, seg, robot, plan.target).savefig(out.with_suffix(".png"), dpi=120)
+    files = [out.parent / f"{out.name}{tail}" for tail in (".csv", "_path.csv", ".png")]  # PREFIX may hold dots
+    seg.to_csv(files[0], index=False)
+    plan.simulation.to_csv(files[1], index=False)
+    plot_plan(plan.simulation, seg, robot, plan.target).savefig(files[2], dpi=120)
     print(
         f"plan to ({plan.target[0]:g} m, {plan.target[1]:g} m, {plan.target[2]:g} rad), pads d1 = {robot.d[0]:g} m, d2 = {robot.d[1]:g} m"
     )
@@ -274,7 +275,8 @@ def cmd_plan(args) -> int:
         f"{plan.error[0]:.1e} m, {plan.error[1]:.1e} m, {plan.error[2]:.1e} rad; end speed {plan.end_speed:.1e} m/s"
     )
     print(
-        f"planning {plan.planning_s:.1f} s, verification (LSODA) {plan.verify_s:.1f} s; wrote {out.with_suffix('.csv')}, {out.parent / (out.name + '_path.csv')}, {out.with_suffix('.png')}"
+        f"planning {plan.planning_s:.1f} s, verification (LSODA) {plan.verify_s:.1f} s; wrote "
+        + ", ".join(map(str, files))
     )
     return 0
 

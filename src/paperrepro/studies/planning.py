@@ -198,13 +198,15 @@ class Evaluator:
         self.n_active = max(
             KERNEL_STEPS["min_steps"],
             math.ceil(timing.active / (KERNEL_STEPS["active_step"] * unit.time_scale)),
-            math.ceil(2.0 * timing.active * float(rho.max()) / KERNEL_STEPS["hrho"]),  # 2: margin for the phi_dot terms
+            # 1.25: margin for the phi_dot terms of D in active sections
+            math.ceil(1.25 * timing.active * float(rho.max()) / KERNEL_STEPS["hrho"]),
         )
         h = timing.active / self.n_active
         t = (np.arange(self.n_active)[:, None] + c[None, :]) * h
         self._g = unit(np.clip(t, 1e-9, timing.active - 1e-9))  # unit step and its derivatives at the stage times
         self._active: dict = {}
         self._locked: dict = {}
+        self._tab, self._keys = None, []  # the last input's stage tables, updated in place segment by segment
 
     def _rho(self, phi) -> np.ndarray:
         """``|D|_F`` (1/s) at rest at shapes ``phi``."""
@@ -240,7 +242,15 @@ class Evaluator:
         levels = [float(v) for v in levels]
         n = len(levels) - 1
         tm = self.timing
-        tab = np.stack([self._segment(lo, hi) for lo, hi in zip(levels[:-1], levels[1:])])
+        keys = list(zip(levels[:-1], levels[1:]))
+        if self._tab is None or len(keys) != len(self._keys):
+            self._tab, self._keys = np.stack([self._segment(*k) for k in keys]), keys
+        else:
+            for i, k in enumerate(keys):
+                if k != self._keys[i]:
+                    self._tab[i] = self._segment(*k)
+            self._keys = keys
+        tab = self._tab
         lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
         locks = [self._lock(phi, length) for phi, length in zip(levels[1:], lock_len)]
         locked = np.tile(np.array([False, True]), n)
