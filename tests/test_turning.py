@@ -18,9 +18,14 @@ def _summary(x, y, theta):
     )
 
 
-def test_claim_row_has_the_claims_columns_and_judges_the_end_state():
-    from paperrepro.studies.claims import CLAIM_COLUMNS
+# analyse/claims.csv's columns (the output contract)
+CLAIM_COLUMNS = (
+    "claim_id section description paper_value reproduced_value abs_error rel_error tolerance status "
+    "interpretation kind measure cause quote where"
+).split()
 
+
+def test_claim_row_has_the_claims_columns_and_judges_the_end_state():
     row = T.theta_gait_claim(_summary(2e-4, -3e-4, -0.18))
     assert set(CLAIM_COLUMNS) <= set(row) and row["kind"] == "finding" and row["status"] == "reproduced"
     assert T.theta_gait_claim(_summary(2e-3, 0.0, -0.18))["status"] == "not_reproduced"  # not back at the origin

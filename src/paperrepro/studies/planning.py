@@ -17,13 +17,14 @@ Method
    rest depends only on its two levels, and is an element of SE(2) in the robot's body frame
    (the fiber dynamics do not depend on the pose).  Every segment between two levels of a grid
    (:data:`GRID`) is integrated once from rest (:func:`primitive_table`) with the compiled
-   fixed-step kernel of the optimiser
-   (:func:`paperrepro.dynamics.kernels.x_final_state` on Eq. 16's body-frame coefficients,
-   :func:`paperrepro.studies.optimise.body_rows`).
-2. **Discrete search.**  A beam search over level sequences composes the primitives in SE(2)
-   (:func:`beam_search`), keeping the states closest to the target, and records every sequence
-   that returns to ``phi = 0``.  Composition is exact up to the little motion left at the end of
-   each locked section (velocities decay like ``exp(-t/tau)``, Sec. 4.5.2).
+   fixed-step order-8 kernel of the optimiser (:class:`Evaluator`: the numba kernel of
+   :func:`paperrepro.dynamics.kernels.x_final_state` on Eq. 16's body-frame coefficients read off
+   the model's right-hand side, :func:`affine_rows`).
+2. **Discrete search.**  Every cycle (``0 -> ... -> 0``) of up to :data:`CYCLE_SEGMENTS` segments
+   on the grid is composed in SE(2) (:func:`cycles`); a beam search chains cycles and completes
+   each chain with the cycle nearest (k-d tree) to what is left of the target (meet in the
+   middle, :func:`beam_search`).  Composition is exact up to the little motion left at the end of
+   each locked section (velocities decay like ``exp(-t/tau)``, Sec. 4.5.2), which step 3 removes.
 3. **Continuous refinement.**  The interior levels of the best sequences (shortest first) are
    refined by :func:`scipy.optimize.least_squares` on the integration of the *whole* input from
    rest (the same kernel), to :data:`REFINE_TOL`.
@@ -48,10 +49,28 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from paperrepro.dynamics import gaits
 from paperrepro.model.robot import Robot
+from paperrepro.studies.segments import (
+    GRID,
+    KERNEL_STEPS,
+    PHI_MAX,
+    SETTLE_LOCKS,
+    Evaluator,
+    Timing,
+    affine_rows,
+    compose,
+    levels_gait,
+    primitive_table,
+    relative,
+    timing_from,
+    wrap,
+)
 
 __all__ = [
+    "KERNEL_STEPS",
+    "SETTLE_LOCKS",
+    "affine_rows",
+    "relative",
     "DEFAULT_MAX_TIME",
     "search_plan",
     "verify",
@@ -76,13 +95,10 @@ __all__ = [
     "reach_bound",
 ]
 
-PHI_MAX = 1.4  # rad: |phi| bound of a level (joint angle 2 phi < pi with margin)
-GRID = np.round(np.linspace(-1.4, 1.4, 15), 10)  # rad: levels of the primitives (0 included)
 DEFAULT_MAX_TIME = 600.0  # s: longest planned input unless told (--max-time)
 TOL_POSITION = 1e-3  # m: accepted error of the reached (x, y)
 TOL_ANGLE = 1e-3  # rad: accepted error of the reached theta
 REFINE_TOL = 1e-7  # m and rad: target of the continuous refinement (the verification differs by ~1e-9)
-SETTLE_LOCKS = 3.0  # extra locked sections at the end of a plan: residual speed ~1e-6 m/s
 BEAM = 40  # chains of cycles kept per depth of the beam search
 CYCLE_SEGMENTS = 4  # cycles (0 -> ... -> 0) of up to this many segments are enumerated
 STEP_SEGMENTS = 3  # chains are extended by cycles of up to this many segments
@@ -95,243 +111,10 @@ class PlanError(ValueError):
     """A target that cannot be planned: not finite, out of reach, or no plan found within the time."""
 
 
-@dataclass(frozen=True)
-class Timing:
-    """Timing of one segment: active section ``active`` s (slope ``slope`` 1/s, Eq. 17 reading ``kind``),
-    then locked section ``locked`` s; the last segment's lock is longer by ``settle`` s so the input ends at rest."""
-
-    active: float
-    locked: float
-    slope: float
-    kind: str = "logistic"
-    settle: float = 0.0
-
-    @property
-    def period(self) -> float:
-        """Duration of one segment (s)."""
-        return self.active + self.locked
-
-
-def timing_from(cfg: dict, settle: float | None = None) -> Timing:
-    """The run's segment timing: the y-gait's active section ``b - a`` and lock ``kappa - (b - a)`` (Eq. 27).
-
-    ``settle`` (s, default :data:`SETTLE_LOCKS` locked sections) lengthens the last lock: after one
-    locked section of the paper's 10 s the robot still drifts at ~2e-3 m/s (the slowest drift time
-    constant is 3.91 s, Sec. 4.5.2), which would carry it ~8e-3 m further, more than the tolerance.
-    """
-    active = float(cfg["active_end"]) - float(cfg["active_start"])
-    locked = float(cfg["kappa"]) - active
-    return Timing(
-        active, locked, float(cfg["slope"]), cfg["sigmoid"], SETTLE_LOCKS * locked if settle is None else settle
-    )
-
-
-def levels_gait(levels, timing: Timing, name: str = "plan") -> gaits.Gait:
-    """The input visiting ``levels`` (rad): one monotone active section per change of level, each then locked.
-
-    Parameters
-    ----------
-    levels : sequence of float
-        ``phi_0, ..., phi_n`` (rad); ``phi(0) = phi_0``.
-    timing : Timing
-
-    Returns
-    -------
-    Gait
-        ``n`` segments of ``timing.period`` s; a segment with equal levels is a locked section only.
-    """
-    levels = [float(v) for v in levels]
-    steps = []
-    for k, (lo, hi) in enumerate(zip(levels[:-1], levels[1:])):
-        if hi != lo:
-            t0 = k * timing.period
-            steps.append(gaits.sigmoid_step(t0, t0 + timing.active, 0.0, hi - lo, timing.slope, timing.kind))
-    duration = max(1, len(levels) - 1) * timing.period + timing.settle
-    return gaits.Gait(tuple(steps), duration, name, offset=levels[0], meta={"levels": tuple(levels)})
-
-
-def wrap(angle):
-    """``angle`` (rad) wrapped to ``(-pi, pi]``."""
-    return np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2 * np.pi)
-
-
-def compose(pose: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """SE(2) product: the pose after motion ``g`` (given in the body frame of ``pose``); shapes (..., 3)."""
-    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
-    return np.stack(
-        [
-            pose[..., 0] + c * g[..., 0] - s * g[..., 1],
-            pose[..., 1] + s * g[..., 0] + c * g[..., 1],
-            pose[..., 2] + g[..., 2],
-        ],
-        axis=-1,
-    )
-
-
-class Evaluator:
-    """Final state of a level sequence from rest with the compiled kernel (Eq. 16 of ``model`` for ``robot``).
-
-    The input of :func:`levels_gait` is integrated with the fixed-step order-8 kernel of
-    :func:`paperrepro.dynamics.kernels.x_final_state` (the same numba kernel, called on a layout built
-    here): every segment is an active section of ``n_active`` steps and a locked section.  Eq. 16's
-    coefficients at a segment's stage times depend only on its two levels, so they are computed once per
-    pair of levels and kept (an optimiser's finite differences change one level, so two segments).
-
-    Parameters
-    ----------
-    model : CompiledModel or GeneratedModel
-        The two-link model.
-    robot : Robot
-        Links and pads.
-    timing : Timing
-    """
-
-    def __init__(self, model, robot: Robot, timing: Timing):
-        from paperrepro.dynamics import kernels
-
-        self.model, self.robot, self.timing = model, robot, timing
-        self.rows = affine_rows(model, robot)
-        self.calls = 0
-        self._A, self._b, c = kernels.tableau()
-        unit = gaits.sigmoid_step(0.0, timing.active, 0.0, 1.0, timing.slope, timing.kind)
-        rho = self._rho(np.linspace(-PHI_MAX, PHI_MAX, 15))
-        self.n_active = max(
-            KERNEL_STEPS["min_steps"],
-            math.ceil(timing.active / (KERNEL_STEPS["active_step"] * unit.time_scale)),
-            # 1.25: margin for the phi_dot terms of D in active sections
-            math.ceil(1.25 * timing.active * float(rho.max()) / KERNEL_STEPS["hrho"]),
-        )
-        h = timing.active / self.n_active
-        t = (np.arange(self.n_active)[:, None] + c[None, :]) * h
-        self._g = unit(np.clip(t, 1e-9, timing.active - 1e-9))  # unit step and its derivatives at the stage times
-        self._active: dict = {}
-        self._locked: dict = {}
-        self._tab, self._keys = None, []  # the last input's stage tables, updated in place segment by segment
-
-    def _rho(self, phi) -> np.ndarray:
-        """``|D|_F`` (1/s) at rest at shapes ``phi``."""
-        phi = np.asarray(phi, dtype=float)
-        return np.sqrt((self.rows(phi, 0 * phi, 0 * phi)[..., :9] ** 2).sum(axis=-1))
-
-    def _segment(self, lo: float, hi: float) -> np.ndarray:
-        key = (lo, hi)
-        if key not in self._active:
-            if len(self._active) > 4096:
-                self._active.clear()
-            g, dg, ddg = self._g
-            d = hi - lo
-            self._active[key] = self.rows(lo + d * g, d * dg, d * ddg)
-        return self._active[key]
-
-    def _lock(self, phi: float, length: float):
-        key = (phi, length)
-        if key not in self._locked:
-            if len(self._locked) > 4096:
-                self._locked.clear()
-            row = self.rows(np.array([phi]), np.zeros(1), np.zeros(1))[0]
-            rho = float(np.sqrt((row[:9] ** 2).sum()))
-            steps = max(math.ceil(length / KERNEL_STEPS["locked_step"]), math.ceil(length * rho / KERNEL_STEPS["hrho"]))
-            self._locked[key] = (row, steps)
-        return self._locked[key]
-
-    def final(self, levels) -> np.ndarray:
-        """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s)."""
-        from paperrepro.dynamics.kernels import _energy_kernel
-
-        self.calls += 1
-        levels = [float(v) for v in levels]
-        n = len(levels) - 1
-        tm = self.timing
-        keys = list(zip(levels[:-1], levels[1:]))
-        if self._tab is None or len(keys) != len(self._keys):
-            self._tab, self._keys = np.stack([self._segment(*k) for k in keys]), keys
-        else:
-            for i, k in enumerate(keys):
-                if k != self._keys[i]:
-                    self._tab[i] = self._segment(*k)
-            self._keys = keys
-        tab = self._tab
-        lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
-        locks = [self._lock(phi, length) for phi, length in zip(levels[1:], lock_len)]
-        locked = np.tile(np.array([False, True]), n)
-        index = np.repeat(np.arange(n, dtype=np.int64), 2)
-        lengths = np.ravel(np.column_stack([np.full(n, tm.active), lock_len]))
-        out = np.empty(7)
-        _energy_kernel()(
-            locked,
-            index,
-            lengths,
-            self.n_active,
-            tab,
-            np.ascontiguousarray([r for r, _ in locks]),
-            np.array([k for _, k in locks], dtype=np.int64),
-            self._A,
-            self._b,
-            out,
-        )
-        return out
-
-
-# Step controls of the planner's kernel: coarser than the optimiser's (0.6 tau, h rho <= 0.5), which resolve
-# 1e-9; these err by ~1e-8 against LSODA, far below the 1e-3 tolerance, at half the cost.
-KERNEL_STEPS = {"active_step": 1.0, "min_steps": 32, "locked_step": 1.0, "hrho": 1.0}
-
-
-def affine_rows(model, robot: Robot):
-    """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state` without the dissipation.
-
-    :func:`paperrepro.studies.optimise.body_rows` reads Eq. 16's body-frame ``xi_dot = D xi + F`` off the
-    model's right-hand side at four body velocities and the dissipation rate at ten more; the planner needs
-    no energy, so only the four affine probes are evaluated (the dissipation columns are zero) and one check
-    probe confirms the affine structure.
-    """
-    from paperrepro.studies.optimise import _AFFINE, _PROBES, _numpy_twin
-
-    f, last = model.rhs_kernel(robot.values())
-    f = _numpy_twin(f)
-    probes = np.concatenate([_PROBES[:4], _PROBES[-1:]])
-    zero = np.zeros((len(probes), 1))
-    state = [zero, zero, zero, *(probes[:, j : j + 1] for j in range(3)), zero, zero]
-
-    def rows(phi, dphi, ddphi):
-        shape = np.shape(phi)
-        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
-        out = f(state, [p], [dp], [ddp], last)
-        acc = np.stack([np.broadcast_to(out[3 + i], (len(probes), p.shape[1])) for i in range(3)], axis=1)
-        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, -1)  # F, then column j of D
-        check = lin[0] + np.tensordot(probes[-1], lin[1:], 1)
-        if np.abs(check - acc[-1]).max(initial=0.0) > 1e-9 * (1.0 + np.abs(lin).max(initial=0.0)):
-            raise ValueError("the model's right-hand side is not affine in the body velocities")
-        res = np.zeros((p.shape[1], 22))
-        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(-1, 9)  # D[i, j] = d a_i / d xi_j, row-major
-        res[:, 9:12] = lin[0].T
-        return res.reshape(shape + (22,))
-
-    return rows
-
-
-def primitive_table(ev: Evaluator, grid=GRID) -> np.ndarray:
-    """Net motion ``(x, y, theta)`` of one segment from level ``grid[i]`` to ``grid[j]``, from rest: (G, G, 3).
-
-    The diagonal (no change of level) is zero: a locked section from rest does not move.  Each segment
-    is followed by ``timing.settle`` s of lock, so the entry is its whole motion, drift included.
-    """
-    n = len(grid)
-    table = np.zeros((n, n, 3))
-    for i in range(n):
-        for j in range(n):
-            if i != j:
-                table[i, j] = ev.final([grid[i], grid[j]])[:3]
-    return table
-
-
-def _error(pose: np.ndarray, target: np.ndarray, length: float) -> np.ndarray:
-    d = pose - target
-    return np.sqrt(d[..., 0] ** 2 + d[..., 1] ** 2 + (length * wrap(d[..., 2])) ** 2)
-
-
-def cycles(table: np.ndarray, grid, max_segments: int = CYCLE_SEGMENTS) -> tuple[list, np.ndarray]:
-    """Every level sequence from ``phi = 0`` back to ``phi = 0`` of 2 .. ``max_segments`` segments, composed.
+def cycles(
+    table: np.ndarray, grid, max_segments: int = CYCLE_SEGMENTS, min_segments: int = 2
+) -> tuple[list, np.ndarray]:
+    """Every level sequence from ``phi = 0`` back to ``phi = 0`` of ``min_segments .. max_segments`` segments, composed.
 
     Returns
     -------
@@ -344,7 +127,7 @@ def cycles(table: np.ndarray, grid, max_segments: int = CYCLE_SEGMENTS) -> tuple
 
     zero = int(np.argmin(np.abs(np.asarray(grid))))
     seqs, poses = [], []
-    for n in range(2, max_segments + 1):
+    for n in range(min_segments, max_segments + 1):
         inner = np.array(list(itertools.product(range(len(grid)), repeat=n - 1)), dtype=np.int64).reshape(-1, n - 1)
         full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
         full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
@@ -354,13 +137,6 @@ def cycles(table: np.ndarray, grid, max_segments: int = CYCLE_SEGMENTS) -> tuple
         seqs.extend(map(tuple, full))
         poses.append(pose)
     return seqs, np.concatenate(poses)
-
-
-def relative(pose: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """``pose^-1 target`` in SE(2): the target seen from ``pose`` (shapes (..., 3) and (3,))."""
-    d = target[:2] - pose[..., :2]
-    c, s = np.cos(pose[..., 2]), np.sin(pose[..., 2])
-    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1], target[2] - pose[..., 2]], axis=-1)
 
 
 def _embed(pose: np.ndarray, length: float) -> np.ndarray:

@@ -25,7 +25,6 @@ one monotone active section per segment, each locked, a settling lock at the end
 
 from __future__ import annotations
 
-import itertools
 import math
 
 import numpy as np
@@ -59,15 +58,9 @@ MIN_TURN = 0.1  # rad: smallest net rotation that counts as turning (issue 26)
 
 
 def _enumerate(table: np.ndarray, grid, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """All level-index sequences ``0, i_1, ..., i_{n-1}, 0`` (no repeated consecutive level) and their composed poses."""
-    zero = int(np.argmin(np.abs(np.asarray(grid))))
-    inner = np.array(list(itertools.product(range(len(grid)), repeat=n - 1)), dtype=np.int64).reshape(-1, n - 1)
-    full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
-    full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
-    pose = np.zeros((len(full), 3))
-    for k in range(n):
-        pose = planning.compose(pose, table[full[:, k], full[:, k + 1]])
-    return full, pose
+    """All level-index sequences ``0, i_1, ..., i_{n-1}, 0`` (no level repeated consecutively) and their composed poses."""
+    seqs, poses = planning.cycles(table, grid, n, min_segments=n)
+    return np.array(seqs, dtype=np.int64).reshape(-1, n + 1), poses
 
 
 def _refine_turn(ev: planning.Evaluator, levels: tuple, sign: float):
