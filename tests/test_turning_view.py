@@ -30,7 +30,11 @@ def test_plan_figure_draws_start_end_and_at_most_six_poses_between():
 
 
 def test_tables_only_for_files_that_exist(tmp_path):
+    from paperrepro.studies.turning import summary_table
+
     path = tmp_path / "theta_gait.csv"
-    pd.DataFrame({"engine": ["ours"], "theta": [-0.18]}).to_csv(path, index=False)
-    out = V.turning_tables({"theta_gait": path, "plan_example": tmp_path / "missing.csv"})
-    assert set(out) == {"theta_gait"} and "<table" in out["theta_gait"]
+    found = {"levels": (0.0, 1.0, -1.0, 0.0), "duration": 75.0, "reached": (1e-7, -2e-7, -0.18), "end_speed": 1e-8}
+    summary_table(found | {"meets": True}, x_gait_robot(CFG)).to_csv(path, index=False)
+    out = V.turning_tables({"theta_gait_summary": path, "plan_example": tmp_path / "missing.csv"})
+    assert set(out) == {"theta_gait_summary"} and "<table" in out["theta_gait_summary"]
+    assert "cannot change its orientation" in out["theta_gait_summary"] and "-0.1800 rad" in out["theta_gait_summary"]

@@ -217,7 +217,7 @@ REPORT_TABLES = {
     "three_link_symmetry": ("analyse", "three_link_symmetry.csv"),
     "optimisation": ("analyse", "optimisation.csv"),
     "engine_check": ("analyse", "engine_check.csv"),
-    "theta_gait": ("analyse", "theta_gait.csv"),
+    "theta_gait_summary": ("analyse", "theta_gait.csv"),  # "theta_gait" is the experiment's simulation
     "turning_pads": ("analyse", "turning_pads.csv"),
     "plan_example": ("analyse", "plan_example.csv"),
 }

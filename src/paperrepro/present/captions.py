@@ -241,5 +241,36 @@ FIGURES = [
         (),
         "optimisation",
     ),
+    FigureInfo(
+        "fig_theta_gait",
+        "Theta-gait",
+        "",
+        "Experiment mujoco_theta_gait: the gait of allowable segments found by the pipeline to turn the robot "
+        "in place (pads d1 = d2 = d), in MuJoCo, frame by frame and over several cycles.",
+        "The last frame: the robot back at the start, at rest and turned, which the paper says it cannot do "
+        "(Sec. 1.2); over cycles the centre of mass keeps returning to the origin.",
+        (),
+        "turning",
+    ),
+    FigureInfo(
+        "fig_turning_pads",
+        "Stroke vs pads",
+        "",
+        "One stroke of the y-gait's input (phi 0 -> 1 -> 0, at rest) for pad positions d1, d2: net rotation and "
+        "displacement.",
+        "Zero rotation on the line d1 = -d2 (the y-gait's pads, Eq. 25) and only there nearby; the x-gait's "
+        "pads d1 = d2 = d turn the robot.",
+        (),
+        "turning",
+    ),
+    FigureInfo(
+        "fig_plan_example",
+        "Planned motion",
+        "",
+        "paperrepro plan to (0.5 m, 0.5 m, pi/2): the verifying simulation's path, the robot at key poses.",
+        "The robot ends on the target, turned by a quarter turn; turning costs detours and many segments.",
+        (),
+        "turning",
+    ),
 ]
 """Every figure of the report in reading order."""

@@ -136,11 +136,21 @@ def turning_tables(paths: dict) -> dict:
     from . import tables
 
     specs = {
-        "theta_gait": "The theta-gait: our integration and MuJoCo",
+        "theta_gait_summary": "The theta-gait: our integration and MuJoCo",
         "plan_example": "A planned motion: its segments and the pose after each",
     }
     out = {}
     for key, title in specs.items():
         if key in paths and Path(paths[key]).exists():
-            out[key] = Markup(tables.table_html(pd.read_csv(paths[key]), title=title, collapse_after=14))
+            df = pd.read_csv(paths[key])
+            html = tables.table_html(df, title=title, collapse_after=14)
+            if key == "theta_gait_summary":
+                from markupsafe import escape
+
+                from paperrepro.studies.turning import theta_gait_claim
+
+                row = theta_gait_claim(df)
+                verdict = "holds" if row["status"] == "reproduced" else "does not hold"
+                html = f"<p>The paper: \u201c{escape(row['quote'])}\u201d ({row['where']}). Found here ({verdict}): {escape(row['description'])}.</p>\n{html}"
+            out[key] = Markup(html)
     return out

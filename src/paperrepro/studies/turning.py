@@ -130,7 +130,7 @@ def find_theta_gait(model, robot, cfg: dict, segments=SEGMENTS) -> dict:
                 {
                     "segments": n,
                     "start": " ".join(f"{v:g}" for v in start),
-                    "levels": " ".join(f"{v:.6f}" for v in levels),
+                    "levels": " ".join(f"{v + 0.0:.6f}" for v in levels),
                     "x": s[0],
                     "y": s[1],
                     "theta": s[2],
@@ -182,7 +182,7 @@ def summary_table(found: dict, robot, mujoco: pd.DataFrame | None = None) -> pd.
     row = {
         "engine": "ours (Eq. 16, LSODA)",
         "segments": len(found["levels"]) - 1,
-        "levels": " ".join(f"{v:.6f}" for v in found["levels"]),
+        "levels": " ".join(f"{v + 0.0:.6f}" for v in found["levels"]),
         "d1": float(robot.d[0]),
         "d2": float(robot.d[1]),
         "duration": found["duration"],
