@@ -128,6 +128,13 @@ def figure_plan_example(inputs: dict, values: dict):
     plan = pd.read_csv(inputs["plan"])
     path = pd.read_csv(inputs["path"])
     target = tuple(float(plan[k].iloc[0]) for k in ("target_x", "target_y", "target_theta"))
+    if path.empty:  # the planner refused the target for this run's robot or timing
+        fig, ax = plt.subplots(figsize=(7, 2))
+        ax.axis("off")
+        ax.text(
+            0.5, 0.5, f"no plan to {target}:\n{plan.refused.iloc[0]}", ha="center", va="center", wrap=True, fontsize=9
+        )
+        return fig
     return plot_plan(path, plan, x_gait_robot(values), target)
 
 

@@ -33,7 +33,8 @@ Method
    the plan is accepted only if that simulation ends within :data:`TOL_POSITION` m and
    :data:`TOL_ANGLE` rad of the target.
 
-Limits: plans end straight and at rest; ``Theta`` is taken modulo ``2 pi`` (wrapped to
+Limits: plans end straight and at rest and have at most :data:`MAX_SEGMENTS` segments; ``Theta``
+is taken modulo ``2 pi`` (wrapped to
 ``(-pi, pi]``); the segment timing is the run's (not optimised); a target is refused when no
 plan of at most ``max_time`` s is found, or when it lies beyond ``n`` times the largest
 single-segment displacement (a necessary condition, checked first).
@@ -99,6 +100,7 @@ DEFAULT_MAX_TIME = 600.0  # s: longest planned input unless told (--max-time)
 TOL_POSITION = 1e-3  # m: accepted error of the reached (x, y)
 TOL_ANGLE = 1e-3  # rad: accepted error of the reached theta
 REFINE_TOL = 1e-7  # m and rad: target of the continuous refinement (the verification differs by ~1e-9)
+MAX_SEGMENTS = 40  # most segments of a plan (the refinement's cost grows with their number)
 BEAM = 40  # chains of cycles kept per depth of the beam search
 CYCLE_SEGMENTS = 4  # cycles (0 -> ... -> 0) of up to this many segments are enumerated
 STEP_SEGMENTS = 3  # chains are extended by cycles of up to this many segments
@@ -301,7 +303,7 @@ def search_plan(ev: Evaluator, target, max_time: float, table: np.ndarray | None
     """
     target = _checked_target(target)
     length = float(np.mean(ev.robot.L))
-    n_max = int(math.floor((max_time - ev.timing.settle) / ev.timing.period + 1e-9))
+    n_max = min(MAX_SEGMENTS, int(math.floor((max_time - ev.timing.settle) / ev.timing.period + 1e-9)))
     if n_max < 1:
         raise PlanError(
             f"--max-time {max_time:g} s is shorter than one segment and the final settling lock "
@@ -313,7 +315,8 @@ def search_plan(ev: Evaluator, target, max_time: float, table: np.ndarray | None
     dist, rot = reach_bound(table, n_max)
     if math.hypot(target[0], target[1]) > dist or abs(target[2]) > rot:
         raise PlanError(
-            f"target ({target[0]:g} m, {target[1]:g} m, {target[2]:g} rad) is out of reach within {max_time:g} s: "
+            f"target ({target[0]:g} m, {target[1]:g} m, {target[2]:g} rad) is out of reach within {max_time:g} s "
+            f"(at most {MAX_SEGMENTS} segments): "
             f"{n_max} segments move at most {dist:.3g} m and turn at most {rot:.3g} rad"
         )
     found = beam_search(table, grid, target, n_max, length)

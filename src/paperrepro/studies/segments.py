@@ -23,6 +23,7 @@ __all__ = [
     "PHI_MAX",
     "GRID",
     "SETTLE_LOCKS",
+    "SETTLE_MIN",
     "KERNEL_STEPS",
     "Timing",
     "timing_from",
@@ -38,6 +39,7 @@ __all__ = [
 PHI_MAX = 1.4  # rad: |phi| bound of a level (joint angle 2 phi < pi with margin)
 GRID = np.round(np.linspace(-1.4, 1.4, 15), 10)  # rad: levels of the primitives (0 included)
 SETTLE_LOCKS = 3.0  # extra locked sections at the end of a plan: residual speed ~1e-6 m/s
+SETTLE_MIN = 30.0  # s: and at least this long (about 8 of the slowest drift time constant, 3.91 s, Sec. 4.5.2)
 
 
 @dataclass(frozen=True)
@@ -60,15 +62,16 @@ class Timing:
 def timing_from(cfg: dict, settle: float | None = None) -> Timing:
     """The run's segment timing: the y-gait's active section ``b - a`` and lock ``kappa - (b - a)`` (Eq. 27).
 
-    ``settle`` (s, default :data:`SETTLE_LOCKS` locked sections) lengthens the last lock: after one
-    locked section of the paper's 10 s the robot still drifts at ~2e-3 m/s (the slowest drift time
-    constant is 3.91 s, Sec. 4.5.2), which would carry it ~8e-3 m further, more than the tolerance.
+    ``settle`` (s, default :data:`SETTLE_LOCKS` locked sections, at least :data:`SETTLE_MIN`)
+    lengthens the last lock: after one locked section of the paper's 10 s the robot still drifts at
+    ~2e-3 m/s (the slowest drift time constant is 3.91 s, Sec. 4.5.2), which would carry it ~8e-3 m
+    further, more than the tolerance.
     """
     active = float(cfg["active_end"]) - float(cfg["active_start"])
     locked = float(cfg["kappa"]) - active
-    return Timing(
-        active, locked, float(cfg["slope"]), cfg["sigmoid"], SETTLE_LOCKS * locked if settle is None else settle
-    )
+    if settle is None:
+        settle = max(SETTLE_LOCKS * locked, SETTLE_MIN)
+    return Timing(active, locked, float(cfg["slope"]), cfg["sigmoid"], settle)
 
 
 def levels_gait(levels, timing: Timing, name: str = "plan") -> gaits.Gait:

@@ -25,6 +25,7 @@ one monotone active section per segment, each locked, a settling lock at the end
 
 from __future__ import annotations
 
+import logging
 import math
 
 import numpy as np
@@ -108,10 +109,10 @@ def find_theta_gait(model, robot, cfg: dict, segments=SEGMENTS) -> dict:
         ``simulation`` (DataFrame), ``candidates`` (DataFrame: every refined sequence with its kernel result),
         ``evaluations`` (kernel integrations).
 
-    Raises
-    ------
-    RuntimeError
-        If no refined sequence ends within :data:`TOL_XY` of the origin turned by at least :data:`MIN_TURN`.
+    Notes
+    -----
+    If no refined sequence ends within :data:`TOL_XY` of the origin turned by at least :data:`MIN_TURN`, the
+    one ending nearest the origin is returned with ``meets`` False (and a warning is logged).
     """
     timing = planning.timing_from(cfg)
     ev = planning.Evaluator(model, robot, timing)
@@ -141,8 +142,9 @@ def find_theta_gait(model, robot, cfg: dict, segments=SEGMENTS) -> dict:
             )
     cand = pd.DataFrame(rows)
     good = cand[cand.meets]
-    if good.empty:
-        raise RuntimeError(f"no theta-gait found: no refined sequence of {tuple(segments)} segments ends at the origin")
+    if good.empty:  # reported as a finding that does not hold, not a failed run (e.g. a run's short locks)
+        logging.warning("no refined sequence of %s segments ends within %g m of the origin", tuple(segments), TOL_XY)
+        good = cand.assign(miss=np.hypot(cand.x, cand.y)).nsmallest(1, "miss")
     best = good.loc[good.rate.idxmax()]
     levels = tuple(float(v) for v in best.levels.split())
     checked = planning.verify(model, robot, levels, timing, cfg, name="theta_gait")
@@ -293,8 +295,6 @@ def theta_gait_from_files(model_path, cfg: dict) -> dict:
 
 def theta_gait_experiment(p: dict, model_path) -> pd.DataFrame:
     """Experiment ``theta_gait`` (rule ``simulate_theta_gait``): the found gait's LSODA simulation table."""
-    import logging
-
     out = theta_gait_from_files(model_path, p)
     f = out["found"]
     logging.info(
@@ -359,14 +359,20 @@ def study_from_files(paths: dict, cfg: dict, target) -> dict[str, pd.DataFrame]:
     summary = summary_table(found, robot, pd.read_csv(paths["mujoco"]))
     pads = stroke_rotation_sweep(lambda r: compile_model(der, r), cfg)
     model = compile_model(der, robot)
-    plan = planning.plan_motion(model, robot, cfg, target, max_time=planning.DEFAULT_MAX_TIME)
-    seg = planning.plan_table(plan)
-    for k, v in zip(("target_x", "target_y", "target_theta"), plan.target):
-        seg[k] = v
-    seg["planning_s"], seg["verify_s"], seg["error_xy"], seg["error_theta"] = (
-        plan.planning_s,
-        plan.verify_s,
-        max(plan.error[:2]),
-        plan.error[2],
-    )
-    return {"summary": summary, "pads": pads, "plan": seg, "plan_path": plan.simulation}
+    try:
+        plan = planning.plan_motion(model, robot, cfg, target, max_time=planning.DEFAULT_MAX_TIME)
+    except planning.PlanError as err:  # the run's robot or timing may not reach it: say so, do not fail the run
+        logging.warning("plan to %s refused: %s", tuple(target), err)
+        seg = pd.DataFrame([{"segment": 0, "refused": str(err)}])
+        path = pd.DataFrame(columns=["t", "x", "y", "theta", "phi"])
+    else:
+        seg, path = planning.plan_table(plan), plan.simulation
+        seg["planning_s"], seg["verify_s"], seg["error_xy"], seg["error_theta"] = (
+            plan.planning_s,
+            plan.verify_s,
+            max(plan.error[:2]),
+            plan.error[2],
+        )
+    for k, v in zip(("target_x", "target_y", "target_theta"), target):
+        seg[k] = float(v)
+    return {"summary": summary, "pads": pads, "plan": seg, "plan_path": path}
