@@ -212,6 +212,23 @@ rule check_optimised_gaits:
         "../scripts/check_optimised_gaits.py"
 
 
+rule record_environment:
+    output:
+        result("analyse", "environment.csv"),
+    log:
+        f"{LOGS}/record_environment.log",
+    benchmark:
+        bench("record_environment")
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        lock=LOCK_FILE,
+        # reruns (and so rebuilds the report) when the lock or an installed version changes
+        fingerprint=fingerprint(LOCK_FILE),
+    script:
+        "../scripts/record_environment.py"
+
+
 # Turning in place (issue 26): the theta-gait's finding beside MuJoCo, the stroke's motion over
 # the pads, and one planned motion verified by a fresh simulation.
 rule study_turning:

@@ -184,7 +184,7 @@ class Evaluator:
 
     def final(self, levels) -> np.ndarray:
         """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s)."""
-        from paperrepro.dynamics.kernels import _energy_kernel
+        from paperrepro.dynamics.kernels import final_state_kernel
 
         self.calls += 1
         levels = [float(v) for v in levels]
@@ -205,7 +205,7 @@ class Evaluator:
         index = np.repeat(np.arange(n, dtype=np.int64), 2)
         lengths = np.ravel(np.column_stack([np.full(n, tm.active), lock_len]))
         out = np.empty(7)
-        _energy_kernel()(
+        final_state_kernel()(
             locked,
             index,
             lengths,
@@ -225,6 +225,10 @@ class Evaluator:
 KERNEL_STEPS = {"active_step": 1.0, "min_steps": 32, "locked_step": 1.0, "hrho": 1.0}
 
 
+# body velocities xi = (xi_x, xi_y, omega) probed: rest and the unit vectors fix the affine acceleration, the last checks it
+_PROBES = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0.3, -0.7, 0.45]], dtype=float)
+
+
 def affine_rows(model, robot: Robot):
     """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state` without the dissipation.
 
@@ -233,11 +237,11 @@ def affine_rows(model, robot: Robot):
     no energy, so only the four affine probes are evaluated (the dissipation columns are zero) and one check
     probe confirms the affine structure.
     """
-    from paperrepro.studies.optimise import _AFFINE, _PROBES, _numpy_twin
+    from paperrepro.studies.optimise import numpy_twin
 
     f, last = model.rhs_kernel(robot.values())
-    f = _numpy_twin(f)
-    probes = np.concatenate([_PROBES[:4], _PROBES[-1:]])
+    f = numpy_twin(f)
+    probes = _PROBES
     zero = np.zeros((len(probes), 1))
     state = [zero, zero, zero, *(probes[:, j : j + 1] for j in range(3)), zero, zero]
 
@@ -246,7 +250,7 @@ def affine_rows(model, robot: Robot):
         p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
         out = f(state, [p], [dp], [ddp], last)
         acc = np.stack([np.broadcast_to(out[3 + i], (len(probes), p.shape[1])) for i in range(3)], axis=1)
-        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, -1)  # F, then column j of D
+        lin = np.concatenate([acc[:1], acc[1:4] - acc[:1]])  # F (at rest), then column j of D
         check = lin[0] + np.tensordot(probes[-1], lin[1:], 1)
         if np.abs(check - acc[-1]).max(initial=0.0) > 1e-9 * (1.0 + np.abs(lin).max(initial=0.0)):
             raise ValueError("the model's right-hand side is not affine in the body velocities")
