@@ -83,6 +83,7 @@ __all__ = [
     "warm_up",
     "x_final_state",
     "warm_up_final_state",
+    "final_state_kernel",
 ]
 
 ACTIVE_STEP = 0.8  # active-section step of the x-gait kernel, in units of the transition time tau (1/s: logistic)
@@ -486,6 +487,16 @@ def _x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps
                 y[m] += h * acc
     for m in range(7):  # not out[:] = y: its shape check would compile numba's string formatting (~3 s)
         out[m] = y[m]
+
+
+def final_state_kernel():
+    """The compiled kernel of :func:`x_final_state`, for callers that lay out their own sections.
+
+    Signature ``(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out)`` as
+    :func:`_x_energy_kernel`; :class:`paperrepro.studies.segments.Evaluator` keeps its stage tables
+    per segment and calls it directly.
+    """
+    return _energy_kernel()
 
 
 def _energy_kernel():

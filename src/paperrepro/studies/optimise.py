@@ -79,6 +79,7 @@ __all__ = [
     "evaluate",
     "evaluate_kernel",
     "body_rows",
+    "numpy_twin",
     "optimise_x_gait",
     "OBJECTIVES",
     "TOL_Y",
@@ -240,6 +241,11 @@ def _numpy_twin(f):
                 g[name] = getattr(np, name)  # AttributeError: a math function numpy lacks
         hit = _TWINS[id(f)] = (f, types.FunctionType(f.__code__, g, f.__name__, f.__defaults__, f.__closure__))
     return hit[1]
+
+
+def numpy_twin(f):
+    """The model's scalar right-hand side ``f`` evaluated with numpy's ufuncs (same code, arrays); see :func:`body_rows`."""
+    return _numpy_twin(f)
 
 
 def body_rows(model: CompiledModel, robot: Robot):
