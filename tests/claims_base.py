@@ -76,6 +76,17 @@ def _engine_perturbed(base, **offsets):
     return _ev(base, tables={"engine_check": _engine_table(sims, offsets)})
 
 
+def theta_gait_summary(mujoco_xy=(4e-7, 8e-7), theta=-0.186) -> pd.DataFrame:
+    """A constructed ``analyse/theta_gait.csv``: a turn in place by ``theta`` (rad), ours and MuJoCo's."""
+    row = {"segments": 6, "levels": "0 1 -1 0", "d1": 1.0, "d2": 1.0, "duration": 120.0, "rate": theta / 120}
+    return pd.DataFrame(
+        [
+            row | {"engine": "ours", "x": -1e-7, "y": 3e-7, "theta": theta},
+            row | {"engine": "MuJoCo", "x": mujoco_xy[0], "y": mujoco_xy[1], "theta": theta},
+        ]
+    )
+
+
 def _tables(sym, sims=None) -> dict:
     sens = [
         ("locked_duration", v, q, r)
@@ -92,6 +103,7 @@ def _tables(sym, sims=None) -> dict:
             + [{"location": "Eq. 26", "term": "Gamma_d", "agrees": False, "note": "agrees after mu and nu swapped"}]
         ),
         "three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, True]}),
+        "theta_gait_summary": theta_gait_summary(),
         **({"engine_check": _engine_table(sims)} if sims else {}),
         "roller_summary": pd.DataFrame(
             {

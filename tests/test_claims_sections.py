@@ -11,7 +11,7 @@ from paperrepro.catalogue import claims as cat
 from paperrepro.studies import claims as cl
 from paperrepro.studies.claims import findings, sec2_3, sec4_3
 from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
-from tests.claims_base import _engine_perturbed, _ev, _status
+from tests.claims_base import _engine_perturbed, _ev, _status, theta_gait_summary
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, base_status, long_rest, pads_swapped
 
@@ -180,6 +180,8 @@ PERTURB = {
     "x_gait_net_theta": lambda b: _shifted_from(b, "theta", b.cfg["x_period"] * 4),
     "fig11_x_cycles": lambda b: _ev(b, x_gait_cycles=b.sims["x_gait"].assign(y=lambda d: d.y - 0.1 * d.x)),
     "orientation_fixed": _not_turning,
+    # the independent engine ends the theta-gait 1 cm off its start: not a turn in place
+    "theta_gait_turns": lambda b: _ev(b, tables={"theta_gait_summary": theta_gait_summary(mujoco_xy=(1e-2, 0.0))}),
     "two_directions": lambda b: _shifted_from(b, "y", 4 * b.cfg["x_period"], 0.1),
     "roller_driftless": lambda b: _ev(b, roller_exact_x_gait=b.sims["x_gait"]),
     "lemma1_mass_nonsingular": lambda b: _ev(b, b.cfg | {"inertia": -1.0}),
@@ -256,3 +258,9 @@ def test_pads_x_gait_fails_for_a_push_odd_in_the_pads(base, monkeypatch):
     assert _status(base, "pads_x_gait")
     monkeypatch.setattr(sec4_3, "_robot", lambda p, d1, d2: orig(p, d1, -d2))
     assert not _status(base, "pads_x_gait")
+
+
+def test_theta_gait_turns_needs_a_turn_of_at_least_a_tenth_of_a_radian(base):
+    assert _status(base, "theta_gait_turns")
+    small = _ev(base, tables={"theta_gait_summary": theta_gait_summary(theta=-0.05)})
+    assert not _status(small, "theta_gait_turns")

@@ -68,6 +68,11 @@ TOLERANCE_RULES = {
         "motion along an axis: the net displacement off that axis is below 5 % of the displacement along it "
         "(within 2.9 degrees of the axis)",
     ),
+    "turn_in_place": (
+        1e-3,
+        "a turn in place: ends at rest within 1e-3 m of its start in x and y, turned by at least 0.1 rad, in our "
+        "integration and in MuJoCo's",
+    ),
     "bound": (None, "a bound the paper states: holds when ours lies on the stated side of the printed number"),
     "design": (
         None,

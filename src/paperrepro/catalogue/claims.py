@@ -536,6 +536,7 @@ CLAIM_TABLES = {
     "three_link_summary": "analyse/three_link_summary.csv",
     "erratum": "derive/erratum.csv",
     "engine_check": "analyse/engine_check.csv",
+    "theta_gait_summary": "analyse/theta_gait.csv",
 }
 """Other tables it reads (path in the run folder); none of them depends on ``claims.csv``."""
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from .claim_rules import (
     DERIVATION,
+    FINDING_KIND,
     NUMERIC,
     PAPER_KIND,
     QUALITATIVE,
@@ -30,6 +31,17 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         "the robot cannot change its orientation",
         (),
         ("turning_stroke",),
+    ),
+    _c(
+        "theta_gait_turns",
+        "Sec. 1.2",
+        FINDING_KIND,
+        _Q,
+        "turn_in_place",
+        "a gait of the paper's allowable segments (Eqs. 17-18), found by search, turns the robot in place "
+        "(evidence against orientation_fixed)",
+        (),
+        ("theta_gait_summary",),
     ),
     _c(
         "two_directions",

@@ -236,6 +236,17 @@ def _roller_keeps_energy(ev) -> dict | None:
     )
 
 
+def _theta_gait_text(ev) -> str:
+    """The searched turn in place (finding ``theta_gait_turns``), when the run has it."""
+    if "theta_gait_summary" not in ev.tables:
+        return ""
+    g = ev.tables["theta_gait_summary"].iloc[0]
+    return (
+        f"; and a gait of {int(g.segments)} allowable segments turns it in place by {g.theta:+.3f} rad, ending at "
+        f"({g.x:+.1e}, {g.y:+.1e}) m (analyse/theta_gait.csv, finding theta_gait_turns)"
+    )
+
+
 def _robot_turns(ev) -> dict | None:
     """The robot's orientation changes under a y-gait stroke on the x-gait's pads."""
     if "turning_stroke" not in ev.sims:
@@ -248,7 +259,9 @@ def _robot_turns(ev) -> dict | None:
         "the robot can change its orientation: the y-gait's input turns it unless the pads sit at d1 = -d2 "
         "(Eq. 25), e.g. on the x-gait's pads d1 = d2",
         f"{t['theta']:+.3f} rad ({math.degrees(t['theta']):+.0f} degrees) per stroke, at rest",
-        "simulate/turning_stroke.csv continued to rest with the shape locked: " + turning_text(ev),
+        "simulate/turning_stroke.csv continued to rest with the shape locked: "
+        + turning_text(ev)
+        + _theta_gait_text(ev),
         "orientation_fixed",
         "theta Delta = 0 rad",
         f"{t['theta']:+.3f} rad",

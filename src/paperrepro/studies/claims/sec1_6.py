@@ -34,6 +34,25 @@ def orientation_fixed(ev):
     return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + " (theta, rad).", (TURNS,))
 
 
+@check("theta_gait_turns")
+def theta_gait_turns(ev):
+    """The searched theta-gait (``analyse/theta_gait.csv``, :mod:`paperrepro.studies.turning`) at rest."""
+    summary = ev.tables["theta_gait_summary"]
+    tol = rule_tolerance("turn_in_place")
+    ends = {row.engine: row for row in summary.itertuples()}
+    ours = summary.iloc[0]
+    holds = all(max(abs(r.x), abs(r.y)) <= tol and abs(r.theta) >= 0.1 for r in ends.values())
+    where = "; ".join(f"{e} ends at ({r.x:+.1e}, {r.y:+.1e}) m turned {r.theta:+.4f} rad" for e, r in ends.items())
+    return Outcome(
+        0.0,
+        float(ours.theta),
+        holds,
+        tol,
+        f"{int(ours.segments)} allowable segments (levels {ours.levels} rad) on pads d1 = {ours.d1:g} m, "
+        f"d2 = {ours.d2:g} m, {ours.duration:g} s ({abs(ours.rate):.2e} rad/s): {where}.",
+    )
+
+
 @check("two_directions")
 def two_directions(ev):
     y = ev.sims["y_gait"]
