@@ -105,7 +105,7 @@ def test_check_command(tmp_path, capsys):
     assert "run name: mu-0.3000001" in capsys.readouterr().out
     assert main(["--root", str(tmp_path), "check", "M=2"]) == 2
     assert capsys.readouterr().err.strip() == (
-        "paperrepro: invalid configuration: config key 'M' was renamed to 'mass' (DESIGN.md section 3): use mass=2"
+        "paperrepro: invalid configuration: config key 'M' was renamed to 'mass': use mass=2 (in a config file: `mass: 2`)"
     )
     assert main(["--root", str(tmp_path), "check", "--configfile", str(tmp_path / "nope.yaml")]) == 2
     err = capsys.readouterr().err

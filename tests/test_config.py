@@ -7,12 +7,14 @@ import pytest
 import yaml
 
 from paperrepro.config import (
+    CONFIG_FILE_MAX,
     RENAMED,
     ConfigError,
     check_config,
     check_recorded_run,
     check_run_folder,
     check_run_paths,
+    load_config_file,
     load_schema,
     paper_defaults,
     readme_table,
@@ -230,3 +232,81 @@ def test_the_fast_yaml_loader_reads_our_files_as_pyyaml_does():
         "b": 0.001,
         "c": [1, "x"],
     }  # YAML 1.1 as PyYAML
+
+
+def _alias_bomb(levels: int = 9) -> str:
+    """A YAML value that expands to 9^levels items through nested aliases (each level nine of the last)."""
+    lines = ["a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1]"]
+    lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]" for i in range(1, levels)]
+    return "\n".join(lines) + "\n"
+
+
+def test_config_file_refuses_aliases_in_one_line(tmp_path):
+    path = tmp_path / "bomb.yaml"
+    path.write_text(_alias_bomb())
+    with pytest.raises(ConfigError, match=r"^config file .*bomb.yaml: line 2: YAML aliases \(\*a0\) are not allowed"):
+        load_config_file(path)
+
+
+@pytest.mark.timeout(20)  # the expanded value took 82 s and 3.5 GB to format before ending in MemoryError
+def test_alias_bomb_value_is_refused_without_expanding_it():
+    bomb = [1] * 9
+    for _ in range(8):
+        bomb = [bomb] * 9  # shared references, as YAML aliases build them: 9^9 leaves
+    with pytest.raises(ConfigError, match=r"^config key 'mu': a list of 9 items is not a number >= 0.001"):
+        check_config({"mu": bomb})
+
+
+def test_config_file_refuses_repeated_keys_naming_both_lines(tmp_path):
+    path = tmp_path / "dup.yaml"
+    path.write_text("mu: 0.3\nnu: 2\nmu: 0.4\n")
+    with pytest.raises(ConfigError, match=r"^config file .*dup.yaml: key 'mu' is given twice \(lines 1 and 3\)"):
+        load_config_file(path)
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("- mu\n- nu\n", r"holds a list of 2 items, not a mapping of config keys"),
+        ("just text\n", r"holds 'just text', not a mapping"),
+        ("mu: [1,\n", r"line 2: not valid YAML"),
+        ("\nM: 2\n", r"line 2: config key 'M' was renamed to 'mass': write `mass: 2`$"),
+        ("mu: 0.3\nbogus: 1\n", r"line 2: unknown config key 'bogus'"),
+        ("mu: !!python/object:os.system ls\n", r"not valid YAML"),
+    ],
+)
+def test_config_file_shapes_are_refused_in_one_line(tmp_path, text, message):
+    path = tmp_path / "c.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError, match=message) as info:
+        load_config_file(path)
+    assert "\n" not in str(info.value) and "DESIGN.md" not in str(info.value)
+
+
+def test_config_file_size_is_bounded(tmp_path):
+    path = tmp_path / "big.yaml"
+    path.write_text("mu: 0.3\n" + "#" * CONFIG_FILE_MAX)
+    with pytest.raises(ConfigError, match=r"big.yaml is \d+ bytes: a config file is at most"):
+        load_config_file(path)
+    with pytest.raises(ConfigError, match=r"nope.yaml does not exist \(examples: config/examples/\)"):
+        load_config_file(tmp_path / "nope.yaml")
+
+
+@pytest.mark.parametrize("key", ["mu", "run", "sigmoid", "zzz" * 1000])
+def test_a_hostile_value_is_never_echoed_whole(key):
+    with pytest.raises(ConfigError) as info:
+        check_config({key: "x" * 1_000_000})
+    assert len(str(info.value)) < 1200 and "\n" not in str(info.value)
+
+
+def test_renamed_key_message_names_both_syntaxes():
+    with pytest.raises(ConfigError) as info:
+        check_config({"M": 2})
+    assert str(info.value) == "config key 'M' was renamed to 'mass': use mass=2 (in a config file: `mass: 2`)"
+
+
+def test_examples_are_valid_config_files():
+    examples = sorted((ROOT / "config" / "examples").glob("*.yaml"))
+    assert examples
+    for path in examples:
+        check_config(load_config_file(ROOT / "config" / "config.yaml") | load_config_file(path))

@@ -182,23 +182,15 @@ def _parse_overrides(items: list[str]) -> dict:
 
 def cmd_check(args) -> int:
     """Validate config/config.yaml, ``--configfile`` files and KEY=VALUE overrides as the workflow does."""
-    import yaml
-
-    from paperrepro.config import ConfigError, check_config, check_run_folder
+    from paperrepro.config import ConfigError, check_config, check_run_folder, load_config_file
 
     root = _root(args.root)
     cfg = {}
     base = root / "config" / "config.yaml"  # outside a project: the packaged defaults
-    for name in [base] * base.is_file() + list(args.configfile or []):
-        path = Path(name)
-        if not path.is_file():
-            raise CliError(f"config file {path} does not exist")
-        data = yaml.safe_load(path.read_text()) or {}
-        if not isinstance(data, dict):
-            raise CliError(f"config file {path} is not a mapping of config keys")
-        cfg.update(data)
-    cfg.update(_parse_overrides(args.overrides))
     try:
+        for name in [base] * base.is_file() + list(args.configfile or []):
+            cfg.update(load_config_file(name))
+        cfg.update(_parse_overrides(args.overrides))
         checked = check_config(cfg)
         check_run_folder(checked, root)
     except ConfigError as err:

@@ -29,7 +29,10 @@ from paperrepro.paths import RESERVED_RUNS, run_paths
 
 __all__ = [
     "ConfigError",
+    "CONFIG_FILE_MAX",
     "RENAMED",
+    "brief",
+    "load_config_file",
     "RESERVED_RUNS",
     "load_schema",
     "paper_defaults",
@@ -78,6 +81,119 @@ def safe_load(text):
     return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506 - a safe loader
 
 
+CONFIG_FILE_MAX = 256 * 1024  # bytes: the paper's config is 3 kB; a larger file is not a config
+BRIEF_MAX = 40  # characters of a value a message shows
+
+
+def brief(value) -> str:
+    """A value as a message shows it: ``repr`` up to :data:`BRIEF_MAX` characters, a container by its size.
+
+    A hostile value (a megabyte string, a list built from nested YAML aliases) is never
+    formatted whole: a list or mapping is described without looking inside it.
+    """
+    if isinstance(value, dict):
+        return f"a mapping of {len(value)} keys"
+    if isinstance(value, list | tuple | set):
+        return f"a list of {len(value)} items"
+    if isinstance(value, str) and len(value) > BRIEF_MAX:
+        return repr(value[:BRIEF_MAX]) + f"... ({len(value)} characters)"
+    text = repr(value)
+    return text if len(text) <= BRIEF_MAX else text[:BRIEF_MAX] + "..."
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """YAML for config files: no aliases (``*name``), no repeated keys; every refusal names the line.
+
+    The pure-Python loader, because the checks hook into its composer and constructor.
+    Refusing aliases bounds the work: nine levels of nine aliases expand to 9^9 values.
+    """
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise ConfigError(
+                f"line {event.start_mark.line + 1}: YAML aliases (*{event.anchor[:BRIEF_MAX]}) are not "
+                "allowed in a config file; write the value itself"
+            )
+        return super().compose_node(parent, index)
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            try:
+                first = seen.setdefault(key, line)
+            except TypeError:  # an unhashable key ([1, 2]: ...): the constructor refuses it below
+                continue
+            if first != line:
+                raise ConfigError(
+                    f"key {brief(key)} is given twice (lines {first} and {line}); keep one (otherwise the last "
+                    "would silently win)"
+                )
+        return super().construct_mapping(node, deep=deep)
+
+
+def load_config_file(path: str | Path) -> dict:
+    """Read a config file strictly: size, YAML syntax, aliases, repeated and unknown keys, shape.
+
+    Values are left to :func:`check_config`, which judges the merged configuration; a
+    renamed (one-letter) or unknown key is refused here, with its line.
+
+    Raises
+    ------
+    ConfigError
+        One line beginning ``config file <path>``: missing or unreadable, over
+        :data:`CONFIG_FILE_MAX` bytes, not YAML, an alias, a repeated key (both lines),
+        not a mapping, or a renamed or unknown key.
+    """
+    path = Path(path)
+    where = f"config file {path}"
+    try:
+        size = path.stat().st_size
+        if size > CONFIG_FILE_MAX:
+            raise ConfigError(f"{where} is {size} bytes: a config file is at most {CONFIG_FILE_MAX} bytes")
+        text = path.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{where} does not exist (examples: config/examples/)") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{where} cannot be read ({exc.__class__.__name__})") from None
+    try:
+        data = yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    except ConfigError as err:
+        raise ConfigError(f"{where}: {err}") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f", line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or exc.__class__.__name__
+        raise ConfigError(f"{where}{at}: not valid YAML ({str(problem)[:80]})") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{where}: holds {brief(data)}, not a mapping of config keys (write `key: value` lines)")
+    props = load_schema()["properties"]
+    lines = _key_lines(text)
+    for key, value in data.items():
+        at = f", line {lines[key]}" if key in lines else ""
+        if key in RENAMED:
+            raise ConfigError(
+                f"{where}{at}: config key '{key}' was renamed to '{RENAMED[key]}': write `{RENAMED[key]}: {brief(value)}`"
+            )
+        if key not in props:
+            raise ConfigError(f"{where}{at}: unknown config key {brief(key)}: allowed keys are " + ", ".join(props))
+    return data
+
+
+def _key_lines(text: str) -> dict:
+    """Line of each top-level key of a YAML mapping (for messages only)."""
+    lines = {}
+    for i, line in enumerate(text.splitlines(), 1):
+        m = re.match(r"^([A-Za-z_][A-Za-z0-9_]*)\s*:", line)
+        if m:
+            lines.setdefault(m.group(1), i)
+    return lines
+
+
 @functools.lru_cache(maxsize=1)
 def _packaged_schema() -> dict:
     return safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
@@ -120,12 +236,12 @@ def _check_run_text(run) -> str:
     if isinstance(run, (int, float)) and not isinstance(run, bool):
         run = str(run)
     if not isinstance(run, str):
-        raise ConfigError(f"config key 'run': {run!r} is not a string")
+        raise ConfigError(f"config key 'run': {brief(run)} is not a string")
     if len(run) > RUN_MAX:
         raise ConfigError(f"config key 'run' is {len(run)} characters long: must be at most {RUN_MAX}")
     if not _RUN_RE.match(run) or ".." in run:
         raise ConfigError(
-            f"config key 'run' = {run!r} is not allowed: must be a non-empty name of letters, digits, "
+            f"config key 'run' = {brief(run)} is not allowed: must be a non-empty name of letters, digits, "
             "'.', '_', '=', '+', '-' starting with a letter or digit, without path separators or '..'"
         )
     if run in RESERVED_RUNS:
@@ -158,6 +274,9 @@ def _schema_error(cfg: dict, schema: dict) -> str | None:
     for key, value in cfg.items():  # NaN passes every comparison of jsonschema: refuse it here
         if isinstance(value, float) and not math.isfinite(value):
             return f"config key '{key}': {value!r} is not {range_text(props[key])} (must be finite)"
+        if not isinstance(value, str | int | float | bool) and value is not None:
+            # before jsonschema, whose messages would format the whole value (an alias bomb: 9^9 items)
+            return f"config key '{key}': {brief(value)} is not {range_text(props[key])}"
     errors = list(Draft202012Validator(schema).iter_errors(cfg))
     if not errors:
         return None
@@ -169,10 +288,10 @@ def _schema_error(cfg: dict, schema: dict) -> str | None:
     key = err.path[0]
     spec, value = props[key], cfg[key]
     if err.validator in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum"):
-        return f"config key '{key}' = {value!r} is out of range: must be {range_text(spec)}"
+        return f"config key '{key}' = {brief(value)} is out of range: must be {range_text(spec)}"
     if err.validator == "enum":
-        return f"config key '{key}' = {value!r} is not allowed: must be {range_text(spec)}"
-    return f"config key '{key}': {value!r} is not {range_text(spec)}"
+        return f"config key '{key}' = {brief(value)} is not allowed: must be {range_text(spec)}"
+    return f"config key '{key}': {brief(value)} is not {range_text(spec)}"
 
 
 def _need(cond: bool, msg: str) -> None:
@@ -378,9 +497,10 @@ def run_name(cfg: dict, defaults: dict) -> str:
 def _old_key_error(config: dict) -> None:
     for key in config:
         if key in RENAMED:
+            new = RENAMED[key]
             raise ConfigError(
-                f"config key '{key}' was renamed to '{RENAMED[key]}' (DESIGN.md section 3): "
-                f"use {RENAMED[key]}={config[key]}"
+                f"config key '{key}' was renamed to '{new}': use {new}={brief(config[key])} "
+                f"(in a config file: `{new}: {brief(config[key])}`)"
             )
 
 
@@ -414,7 +534,7 @@ def check_config(config: dict, schema: dict | None = None) -> dict:
     _old_key_error(config)
     unknown = [k for k in config if k not in props]
     if unknown:
-        raise ConfigError(f"unknown config key '{unknown[0]}': allowed keys are " + ", ".join(sorted(props)))
+        raise ConfigError(f"unknown config key {brief(unknown[0])}: allowed keys are " + ", ".join(sorted(props)))
     defaults = paper_defaults(schema)
     cfg = dict(defaults)
     cfg.update({k: _coerce(v, props[k]) for k, v in config.items() if k != "run"})
@@ -455,7 +575,7 @@ def recorded_config(folder: str | Path) -> dict | None:
 def _diff_text(old: dict, new: dict, defaults: dict) -> str:
     keys = [k for k in new if k != "run" and old.get(k, defaults.get(k)) != new[k]]
     keys += [k for k in old if k not in new and k != "run"]
-    shown = [f"{k}: recorded {old.get(k, defaults.get(k))!r}, requested {new.get(k)!r}" for k in keys[:6]]
+    shown = [f"{k}: recorded {brief(old.get(k, defaults.get(k)))}, requested {brief(new.get(k))}" for k in keys[:6]]
     return "; ".join(shown) + (f"; and {len(keys) - 6} more" if len(keys) > 6 else "")
 
 

@@ -32,6 +32,7 @@ from paperrepro.config import (
     check_recorded_run,
     check_run_paths,
     differences,
+    load_config_file,
     load_schema,
     paper_defaults,
 )
@@ -43,6 +44,12 @@ SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
 _SCHEMA = load_schema()
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
+    # Snakemake has read config/config.yaml and every --configfile already, leniently (a repeated
+    # key: the last wins; aliases expanded): read each again strictly before judging the values
+    for _file in dict.fromkeys(
+        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])]
+    ):
+        load_config_file(_file)
     # the run name first, then keys, types, ranges, cross-key rules; then the run's folders
     _checked = check_config(config, _SCHEMA)
     check_run_paths(_checked)
