@@ -16,6 +16,7 @@ from markupsafe import Markup
 
 from .claims_view import STATUS_LABEL
 from .page import figure_image, render, write_text
+from .style import CSS
 from .tables import fmt, normalise_claims
 
 __all__ = [
@@ -195,7 +196,5 @@ def write_comparison(run_a: str | Path, run_b: str | Path, out: str | Path) -> P
             )
     claims_b = normalise_claims(pd.read_csv(run_b / "analyse" / "claims.csv"))
     ctx = _context(run_b.name, run_config(run_b), claims_b, _simulations(run_b), run_a.name, run_a)
-    from .report import CSS
-
     write_text(render("compare.html.j2", comparison=ctx, css=Markup(CSS)), out)
     return Path(out)
