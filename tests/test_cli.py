@@ -23,9 +23,13 @@ def _run(root: Path, name: str, cfg: dict | None = None, statuses=("reproduced",
     claims = pd.DataFrame(
         {
             "claim_id": [f"c{i}" for i in range(len(statuses))],
+            "description": [f"claim {i}" for i in range(len(statuses))],
             "paper_value": [0.1 * i for i in range(len(statuses))],
             "reproduced_value": [0.1 * i + 0.01 for i in range(len(statuses))],
             "status": list(statuses),
+            "tolerance": [0.05] * len(statuses),
+            "section": ["4.1"] * len(statuses),
+            "interpretation": [""] * len(statuses),
         }
     )
     write_csv(claims, folder / "claims.csv")
@@ -103,11 +107,11 @@ def test_check_command(tmp_path, capsys):
     (tmp_path / "config" / "config.yaml").write_text((ROOT / "config" / "config.yaml").read_text())
     assert main(["--root", str(tmp_path), "check", "mu=0.3000001"]) == 0
     assert "run name: mu-0.3000001" in capsys.readouterr().out
-    assert main(["--root", str(tmp_path), "check", "M=2"]) == 2
+    assert main(["--root", str(tmp_path), "check", "M=2"]) == 1
     assert capsys.readouterr().err.strip() == (
         "paperrepro: invalid configuration: config key 'M' was renamed to 'mass': use mass=2 (in a config file: `mass: 2`)"
     )
-    assert main(["--root", str(tmp_path), "check", "--configfile", str(tmp_path / "nope.yaml")]) == 2
+    assert main(["--root", str(tmp_path), "check", "--configfile", str(tmp_path / "nope.yaml")]) == 1
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "nope.yaml does not exist" in err
 
@@ -165,3 +169,47 @@ def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
         check=True,
     ).stdout.split()
     assert str(venv) in where[0] and where[1] == "mu-0.3"
+
+
+@pytest.mark.parametrize(
+    "argv, named",
+    [
+        (["--bogus"], "unrecognized arguments: --bogus"),
+        (["view", "--bogus"], "unrecognized arguments: --bogus"),
+        (["compare", "paper"], "the following arguments are required: RUN_B"),
+        (["frobnicate"], "invalid choice: 'frobnicate'"),
+        ([], "missing COMMAND"),
+    ],
+)
+def test_usage_errors_name_the_argument_and_exit_2(argv, named, capsys):
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    err = capsys.readouterr().err
+    assert info.value.code == 2 and named in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("argv", [["view", "nothere", "--no-browser"], ["compare", "paper", "nothere"]])
+def test_unknown_run_exits_1_listing_the_runs(tmp_path, argv, capsys):
+    _run(tmp_path, "paper")
+    _run(tmp_path, "soft", {"mu": 0.3})
+    assert main(["--root", str(tmp_path), *argv]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no run 'nothere'" in err and "(runs: paper, soft)" in err
+
+
+def test_compare_prints_and_writes_the_page(tmp_path, capsys):
+    _run(tmp_path, "paper")
+    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "qualitative"))
+    assert main(["--root", str(tmp_path), "compare", "paper", "soft"]) == 0
+    out, err = capsys.readouterr()
+    page = tmp_path / "report" / "paper" / "compare-soft.html"
+    assert "soft status" in out and "qualitative = not judged" in out
+    assert f"comparison page written to {page}" in err
+    html = page.read_text()
+    assert html.startswith("<!DOCTYPE html>") and "claim 1" in html and "mu" in html
+
+
+def test_runs_explains_qualitative(tmp_path, capsys):
+    _run(tmp_path, "paper")
+    assert main(["--root", str(tmp_path), "runs"]) == 0
+    assert "qualitative = not judged" in capsys.readouterr().out

@@ -2,9 +2,13 @@
 
 paperrepro view [RUN]        print the report's path and open it in the browser
 paperrepro runs              the runs under results/ with their parameters and claim counts
-paperrepro compare RUN RUN   the claims of two runs side by side
+paperrepro compare RUN RUN   the claims of two runs side by side, also written as a page
+                             report/<RUN_A>/compare-<RUN_B>.html
 paperrepro check [KEY=VALUE ...] [--configfile FILE]
                              validate a configuration as the workflow does, without Snakemake
+
+exit status: 0 done; 1 the run, its report or claims do not exist (the runs are listed) or the
+configuration is invalid; 2 a usage error (unknown flag, missing or malformed argument)
 """
 
 from __future__ import annotations
@@ -24,10 +28,28 @@ if TYPE_CHECKING:
 __all__ = ["main", "run_table", "compare_runs", "rebuild_command"]
 
 STATUSES = ("reproduced", "not_reproduced", "qualitative")
+QUALITATIVE_NOTE = (
+    "qualitative = not judged: the paper states no number to compare with, or its number assumes "
+    "parameters this run changed (shown for comparison)"
+)
 
 
 class CliError(Exception):
-    """A user-facing error: printed as one line ``paperrepro: ...``, exit status 2."""
+    """A user-facing error: printed as one line ``paperrepro: ...``, exit status 1 (2 for a usage error)."""
+
+    status = 1
+
+
+class UsageError(CliError):
+    """A malformed argument (argparse's convention: exit status 2)."""
+
+    status = 2
+
+
+def _unknown_run(root: Path, run: str) -> CliError:
+    runs = run_names(root)
+    listed = ", ".join(runs) if runs else "none yet; make one with: snakemake --cores 2"
+    return CliError(f"no run '{run}' under {run_paths(run, root).results.parent} (runs: {listed})")
 
 
 def _root(path: str | None) -> Path:
@@ -36,7 +58,7 @@ def _root(path: str | None) -> Path:
 
 def _check_run_name(run: str) -> str:
     if not run or "/" in run or "\\" in run or ".." in run:
-        raise CliError(f"invalid run name {run!r}: no path separators or '..'")
+        raise UsageError(f"invalid run name {run!r}: no path separators or '..'")
     return run
 
 
@@ -73,6 +95,8 @@ def cmd_view(args) -> int:
     run = _check_run_name(args.run)
     root = _root(args.root)
     path = run_paths(run, root).report
+    if not path.exists() and not run_paths(run, root).results.is_dir():
+        raise _unknown_run(root, run)
     if not path.exists():
         print(
             f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n"
@@ -134,6 +158,7 @@ def cmd_runs(args) -> int:
         print("paperrepro: no runs under results/ yet; make one with: snakemake --cores 2", file=sys.stderr)
         return 1
     print(table.to_string(index=False))
+    print(QUALITATIVE_NOTE)
     return 0
 
 
@@ -144,6 +169,8 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
     frames = []
     for run in dict.fromkeys((a, b)):
         path = run_paths(_check_run_name(run), root).file("analyse", "claims.csv")
+        if not run_paths(run, root).results.is_dir():
+            raise _unknown_run(root, run)
         if not path.exists():
             raise CliError(f"run '{run}' has no claims yet ({path}); build it with: {rebuild_command(root, run)}")
         try:
@@ -160,11 +187,27 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
 
 
 def cmd_compare(args) -> int:
-    """Print the side-by-side claims."""
+    """Print the side-by-side claims and write them, with parameters and trajectories, as a page."""
     import pandas as pd
 
+    root = _root(args.root)
+    table = compare_runs(root, args.a, args.b)
     with pd.option_context("display.width", 200, "display.max_colwidth", 40):
-        print(compare_runs(_root(args.root), args.a, args.b).to_string(index=False))
+        print(table.to_string(index=False))
+    print(QUALITATIVE_NOTE)
+    sys.stdout.flush()
+    from paperrepro.present.compare import write_comparison
+
+    out = Path(args.out) if args.out else run_paths(args.a, root).report_folder / f"compare-{args.b}.html"
+    try:
+        write_comparison(run_paths(args.a, root).results, run_paths(args.b, root).results, out)
+    except OSError as exc:
+        raise CliError(f"cannot write {out}: {exc.strerror or exc.__class__.__name__}") from None
+    except (KeyError, ValueError) as exc:  # claims.csv of an older layout: the table above is all there is
+        raise CliError(
+            f"comparison page not written: a claims table lacks {exc} (rebuild the runs to write the page)"
+        ) from None
+    print(f"paperrepro: comparison page written to {out}", file=sys.stderr)
     return 0
 
 
@@ -175,8 +218,11 @@ def _parse_overrides(items: list[str]) -> dict:
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key:
-            raise CliError(f"override {item!r} is not KEY=VALUE")
-        out[key] = yaml.safe_load(value) if value else value
+            raise UsageError(f"override {item!r} is not KEY=VALUE")
+        try:
+            out[key] = yaml.safe_load(value) if value else value
+        except yaml.YAMLError:  # as snakemake --config: what is not YAML is a string (the check judges it)
+            out[key] = value
     return out
 
 
@@ -209,7 +255,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--root", default=None, help="project folder holding results/ and report/ (default: current directory)"
     )
-    sub = parser.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
+    # not required=True: argparse would report a missing COMMAND before naming an unknown flag
+    sub = parser.add_subparsers(dest="cmd", metavar="COMMAND")
     v = sub.add_parser("view", help="print a run's report path and open it in the browser")
     v.add_argument("run", nargs="?", default="paper", help="run name, a folder under report/ (default: paper)")
     v.add_argument("--no-browser", action="store_true", help="only print the path")
@@ -219,6 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("compare", help="claims of two runs side by side")
     c.add_argument("a", metavar="RUN_A", help="first run name (a folder under results/)")
     c.add_argument("b", metavar="RUN_B", help="second run name (may be the same as RUN_A)")
+    c.add_argument("--out", metavar="FILE", help="the page to write (default: report/RUN_A/compare-RUN_B.html)")
     c.set_defaults(func=cmd_compare)
     k = sub.add_parser("check", help="validate a configuration as the workflow does, without running anything")
     k.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")
@@ -229,12 +277,17 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """Entry point of the ``paperrepro`` console script."""
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")  # exits 2
+    if args.cmd is None:
+        parser.error("missing COMMAND: one of view, runs, compare, check")
     try:
         return args.func(args)
     except CliError as err:
         print(f"paperrepro: {err}", file=sys.stderr)
-        return 2
+        return err.status
     except BrokenPipeError:  # `paperrepro compare a b | head`: the reader left, nothing more to say
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's final flush does not raise again
