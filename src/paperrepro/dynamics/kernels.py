@@ -62,7 +62,10 @@ def _kernel():
     if "x" not in _COMPILED:
         from numba import njit
 
+        from .numba_cache import check_cache
+
         g = globals()
+        check_cache(g["_x_rates"], g["_contract"], _x_kernel)  # a damaged cache file would fail every call
         for name in ("_x_rates", "_contract"):  # callees first: the kernel resolves them as compiled globals
             g[name] = njit(cache=True)(g[name])
         _COMPILED["x"] = njit(cache=True)(_x_kernel)
@@ -493,7 +496,10 @@ def _energy_kernel():
     if "energy" not in _COMPILED:
         from numba import njit
 
+        from .numba_cache import check_cache
+
         g = globals()
+        check_cache(g["_x_energy_rates"], _x_energy_kernel)
         g["_x_energy_rates"] = njit(cache=True)(g["_x_energy_rates"])  # the callee first: resolved as a global
         _COMPILED["energy"] = njit(cache=True)(_x_energy_kernel)
     return _COMPILED["energy"]

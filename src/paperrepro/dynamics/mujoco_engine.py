@@ -92,6 +92,9 @@ def _compile_kernels() -> None:
         from numba import njit
     except ImportError:  # pragma: no cover - same code, interpreted
         return
+    from .numba_cache import check_cache
+
+    check_cache(_pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel)
     _pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel = (
         njit(cache=True)(f) for f in (_pad_kernel, _inputs_kernel, _inputs_series, _torque_kernel)
     )
@@ -436,6 +439,9 @@ def _build_native():
     _ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table = (
         intrinsic(f) for f in (_ptr_f64, _ptr_i64, _address_of, _as_voidptr, _context_table)
     )
+    from .numba_cache import check_cache
+
+    check_cache(_native_control, _sample_kernel, _no_clock)
     _native = cfunc(types.void(vp, vp), cache=True)(_native_control)
     _sample_kernel = njit(cache=True)(_sample_kernel)
     _still_clock = cfunc(types.float64(), cache=True)(_no_clock)
