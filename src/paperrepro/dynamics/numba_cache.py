@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import glob
 import os
-import pickle
 import sys
 
 __all__ = ["check_cache"]
