@@ -1,10 +1,12 @@
 """Atomic, deterministic writing and checked reading: a damaged intermediate stops with one line."""
 
+import errno
+
 import numpy as np
 import pandas as pd
 import pytest
 
-from paperrepro.io import DamagedFile, logged, read_csv, read_simulation, rebuild_command, write_csv
+from paperrepro.io import DamagedFile, OutputError, logged, read_csv, read_simulation, rebuild_command, write_csv
 
 
 def _simulation(n=301, dt=0.01):
@@ -221,3 +223,44 @@ def test_save_figure_draws_a_laid_out_figure_once(tmp_path):
     save_figure(fig, tmp_path / "f.png")
     assert len(draws) == 1
     assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _fail_on(monkeypatch, errno_value, nth: int):
+    """``os.replace`` of paperrepro.io raises ``errno_value`` on its ``nth`` call (0: the first)."""
+    import os as _os
+
+    calls = []
+    real = _os.replace
+
+    def replace(src, dst):
+        calls.append(dst)
+        if len(calls) - 1 == nth:
+            raise OSError(errno_value, _os.strerror(errno_value), str(dst))
+        return real(src, dst)
+
+    monkeypatch.setattr("paperrepro.io.os.replace", replace)
+
+
+@pytest.mark.parametrize("nth", [0, 1])
+@pytest.mark.parametrize("code, name", [(errno.ENOSPC, "ENOSPC"), (errno.EACCES, "EACCES")])
+def test_a_failed_write_keeps_neither_file_and_says_so_in_one_line(tmp_path, monkeypatch, nth, code, name):
+    path = tmp_path / "out.csv"
+    write_csv(pd.DataFrame({"a": [1.0, 2.0], "b": [3, 4]}), path)  # an earlier output, replaced below
+    _fail_on(monkeypatch, code, nth)  # 0: the CSV's rename fails, 1: the sidecar's (after the CSV's)
+    with pytest.raises(OutputError) as info:
+        write_csv(pd.DataFrame({"a": [5.0], "b": [6]}), path)
+    message = str(info.value)
+    assert "\n" not in message and f"({name})" in message and message.startswith("[Errno") is False
+    assert "cannot write" in message and "out.csv" in message
+    assert getattr(info.value, "one_line", False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == (["out.csv", ".out.csv.meta.json"] if nth == 0 else [])
+
+
+def test_a_write_that_fills_the_disk_leaves_no_temporary_file(tmp_path, monkeypatch):
+    def full(self, *args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr("pandas.DataFrame.to_csv", full)
+    with pytest.raises(OutputError, match=r"^cannot write .*t\.csv: No space left on device \(ENOSPC\); nothing"):
+        write_csv(pd.DataFrame({"a": ["x"]}), tmp_path / "t.csv")
+    assert list(tmp_path.iterdir()) == []

@@ -41,6 +41,9 @@ __all__ = [
     "check_run_folder",
     "check_run_paths",
     "check_recorded_run",
+    "HISTORY_NAME",
+    "record_history",
+    "run_update",
     "run_name",
     "config_digest",
     "differences",
@@ -616,7 +619,63 @@ def check_recorded_run(cfg: dict, root: str | Path = ".", defaults: dict | None 
         raise ConfigError(
             f"run '{run}' was built with other parameters (results/{run}/analyse/run_config.yaml): {diff}. "
             f"Choose another run= name (or omit run=), or delete results/{run} to rebuild it"
+            + ("" if run == PAPER_RUN else f" (or name it explicitly, run={run}, to update it in place)")
         )
+
+
+def run_update(cfg: dict, root: str | Path = ".", defaults: dict | None = None, explicit: bool = False) -> str | None:
+    """How ``cfg`` differs from what its run folder was built with, if the run may be updated in place.
+
+    A run named explicitly (``--config run=soft mu=0.4``) other than ``paper`` is updated in
+    place: Snakemake reruns exactly the rules whose ``params`` changed, and the previous
+    values go to ``analyse/run_config_history.yaml`` (:func:`record_history`). ``paper``
+    always holds the paper's values, and an automatic name is made from the values, so
+    neither is ever updated.
+
+    Returns
+    -------
+    str or None
+        The differences (recorded and requested values, one line), or None when the folder
+        is new or was built with these values.
+
+    Raises
+    ------
+    ConfigError
+        The run is ``paper`` or automatically named and was built with other values, or its
+        record is damaged.
+    """
+    run = cfg["run"]
+    old = recorded_config(run_paths(run, root).results)
+    if old is None:
+        return None
+    diff = _diff_text(old, cfg, defaults or paper_defaults())
+    if diff and (run == PAPER_RUN or not explicit):
+        check_recorded_run(cfg, root, defaults)  # raises, with the differences
+    return diff or None
+
+
+HISTORY_NAME = "run_config_history.yaml"
+
+
+def record_history(cfg: dict, root: str | Path = ".") -> Path | None:
+    """Append the run's recorded configuration to ``analyse/run_config_history.yaml`` before it changes.
+
+    Returns the history file, or None when the run has no record yet or the record equals ``cfg``
+    or is the history's last entry already (a restarted update does not record it twice).
+    """
+    paths = run_paths(cfg["run"], root)
+    old = recorded_config(paths.results)
+    if old is None or old == cfg:
+        return None
+    history = paths.file("analyse", HISTORY_NAME)
+    entries = safe_load(history.read_text()) if history.exists() else None
+    entries = entries if isinstance(entries, list) else []
+    if entries and entries[-1] == old:
+        return history
+    tmp = history.with_name(f".{history.name}.tmp")
+    tmp.write_text(yaml.safe_dump(entries + [old], sort_keys=False))
+    tmp.replace(history)
+    return history
 
 
 def check_run_folder(cfg: dict, root: str | Path = ".", defaults: dict | None = None) -> None:

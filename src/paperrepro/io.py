@@ -15,6 +15,7 @@ rebuilds it.
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
@@ -30,6 +31,8 @@ if TYPE_CHECKING:  # pandas is imported where tables are read: record_config wri
 
 __all__ = [
     "atomic_path",
+    "atomic_paths",
+    "OutputError",
     "write_csv",
     "read_csv",
     "read_simulation",
@@ -52,20 +55,74 @@ def _umask() -> int:
     return mask
 
 
+class OutputError(OSError):
+    """An output cannot be written (full disk, no permission): one line naming the file."""
+
+    one_line = True
+
+    def __str__(self) -> str:  # the message alone, not OSError's "[Errno 28] ..." form
+        return str(self.args[0])
+
+
+def _output_error(path: Path, exc: OSError) -> OutputError:
+    name = errno.errorcode.get(exc.errno, "") if exc.errno else ""
+    reason = f"{exc.strerror or exc.__class__.__name__}" + (f" ({name})" if name else "")
+    hint = {
+        errno.ENOSPC: "free disk space",
+        errno.EDQUOT: "free disk space (quota)",
+        errno.EACCES: "make the folder writable",
+        errno.EPERM: "make the folder writable",
+        errno.EROFS: "run on a writable file system",
+    }.get(exc.errno, "fix the cause")
+    err = OutputError(f"cannot write {path}: {reason}; nothing of it was kept; {hint} and run the same command again")
+    err.errno, err.filename = exc.errno, str(path)
+    return err
+
+
 @contextmanager
-def atomic_path(path: str | Path):
-    """Yield a temporary path next to ``path``; rename it to ``path`` on success."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+def atomic_paths(*paths: str | Path, mode: int | None = None):
+    """Yield temporary paths next to ``paths``; rename every one into place only when all are written.
+
+    A file and its sidecar are written through one call, so either both are replaced or
+    neither (a failure between the renames removes what was renamed already). An ``OSError``
+    (full disk, no permission) becomes one :class:`OutputError` line naming the file, and no
+    temporary file is left.
+    """
+    paths = [Path(p) for p in paths]
+    tmps: list[Path] = []
+    placed: list[Path] = []
+    current = paths[0]
     try:
-        yield Path(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; outputs are meant to be shared
-        os.replace(tmp, path)
+        for path in paths:
+            current = path
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+            os.close(fd)
+            tmps.append(Path(tmp))
+        current = paths[0]
+        yield tmps if len(tmps) > 1 else tmps[0]
+        mode = 0o666 & ~_umask() if mode is None else mode  # mkstemp makes 0600; outputs are meant to be shared
+        for tmp, path in zip(tmps, paths):
+            current = path
+            os.chmod(tmp, mode)
+            os.replace(tmp, path)
+            placed.append(path)
+    except OSError as exc:
+        if placed:  # both or neither: a file without its sidecar (or beside an old one) is not kept
+            for path in paths:
+                path.unlink(missing_ok=True)
+        if isinstance(exc, OutputError):
+            raise
+        raise _output_error(current, exc) from None
     finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        for tmp in tmps:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+
+
+def atomic_path(path: str | Path, mode: int | None = None):
+    """Yield a temporary path next to ``path``; rename it to ``path`` on success (see :func:`atomic_paths`)."""
+    return atomic_paths(path, mode=mode)
 
 
 SIMULATION_COLUMNS = ("t", "x", "y", "theta", "phi")
@@ -136,7 +193,7 @@ def _numeric_csv(df: pd.DataFrame) -> str | None:
 def write_csv(df: pd.DataFrame, path: str | Path) -> None:
     """Write ``df`` atomically with :data:`FLOAT_FORMAT` and no index, and its sidecar (rows, columns, sha256)."""
     path = Path(path)
-    with atomic_path(path) as tmp:
+    with atomic_paths(path, _meta_path(path)) as (tmp, mtmp):
         text = _numeric_csv(df)
         if text is None:
             df.to_csv(tmp, index=False, float_format=FLOAT_FORMAT, lineterminator="\n")
@@ -148,8 +205,7 @@ def write_csv(df: pd.DataFrame, path: str | Path) -> None:
             "columns": [str(c) for c in df.columns],
             "sha256": hashlib.sha256(Path(tmp).read_bytes()).hexdigest(),
         }
-        with atomic_path(_meta_path(path)) as mtmp:
-            Path(mtmp).write_text(json.dumps(meta, separators=(",", ":")) + "\n")
+        Path(mtmp).write_text(json.dumps(meta, separators=(",", ":")) + "\n")
 
 
 def _verify_sidecar(path: Path) -> dict | None:

@@ -29,14 +29,17 @@ from paperrepro.catalogue.figures import CaptionFile
 from paperrepro.config import (
     ConfigError,
     check_config,
-    check_recorded_run,
+    HISTORY_NAME,
     check_run_paths,
     differences,
     load_config_file,
     load_schema,
     paper_defaults,
+    record_history,
+    run_update,
 )
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
+from paperrepro.preflight import PreflightError, preflight
 from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
 
 # The schema is package data (workflow/schemas/config.schema.yaml links to it).
@@ -56,12 +59,20 @@ try:
 except ConfigError as err:
     sys.stderr.write(f"paperrepro: invalid configuration: {err}\n")
     sys.exit(1)
+# A run folder built with other values: an explicitly named run (not `paper`) is updated in
+# place, any other is refused here, before Snakemake lists the jobs.
 try:
-    check_recorded_run(_checked, ".", PAPER_DEFAULTS)
-except (
-    ConfigError
-) as err:  # a dry run may show what would change; a real run is refused in onstart
-    sys.stderr.write(f"paperrepro: warning: {err}; a real run is refused\n")
+    _EXPLICIT_RUN = "run" in config
+    _UPDATE = run_update(_checked, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN)
+except ConfigError as err:
+    sys.stderr.write(f"paperrepro: {err}\n")
+    sys.exit(1)
+if _UPDATE:
+    sys.stderr.write(
+        f"paperrepro: run '{_checked['run']}' was built with other values and is updated in place "
+        f"({_UPDATE}): the rules that read a changed value rerun; the earlier values are kept in "
+        f"results/{_checked['run']}/analyse/{HISTORY_NAME}\n"
+    )
 config.clear()
 config.update(_checked)
 
@@ -83,11 +94,12 @@ def _cores():
 
 onstart:
     try:
+        preflight([PATHS.results, PATHS.report, PATHS.logs, LOCK_FOLDER])
         _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
-        check_recorded_run(
-            config, ".", PAPER_DEFAULTS
-        )  # never overwrite a run built with other values
-    except (RunLocked, ConfigError) as err:
+        # under the lock: the folder may have changed since parse time
+        if run_update(config, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN):
+            record_history(config)
+    except (RunLocked, ConfigError, PreflightError, OSError) as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
     from paperrepro.studies.sweeps import (

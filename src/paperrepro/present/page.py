@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import base64
 import io
-import os
 from importlib import resources
 from pathlib import Path
 
@@ -15,16 +14,10 @@ __all__ = ["write_text", "render", "image", "figure_image"]
 
 def write_text(text: str, out: str | Path, mode: int = 0o644) -> None:
     """Write ``text`` atomically to ``out`` with permissions ``mode`` (readable by all, to share or serve)."""
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
-    try:
+    from paperrepro.io import atomic_path
+
+    with atomic_path(out, mode=mode) as tmp:  # a full disk or no permission: one line naming the file
         tmp.write_text(text, encoding="utf-8")
-        os.chmod(tmp, mode)
-        os.replace(tmp, out)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 def _template_source(name: str) -> str:
