@@ -155,7 +155,7 @@ def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
         (["--version"], 0),
         (["runs"], 1),
         (["check", "mu=0.3"], 0),
-        (["check", "M=2"], 2),
+        (["check", "M=2"], 1),  # an invalid configuration: 1, as snakemake --config M=2
     ):
         proc = subprocess.run([exe, *args], cwd=work, env=env, capture_output=True, text=True)
         assert proc.returncode == code, (args, proc.stdout, proc.stderr)

@@ -253,7 +253,12 @@ def test_a_failed_write_keeps_neither_file_and_says_so_in_one_line(tmp_path, mon
     assert "\n" not in message and f"({name})" in message and message.startswith("[Errno") is False
     assert "cannot write" in message and "out.csv" in message
     assert getattr(info.value, "one_line", False)
-    assert sorted(p.name for p in tmp_path.iterdir()) == (["out.csv", ".out.csv.meta.json"] if nth == 0 else [])
+    left = sorted(p.name for p in tmp_path.iterdir())
+    if nth == 0:  # nothing was replaced: the earlier pair is kept, and still reads back
+        assert left == [".out.csv.meta.json", "out.csv"]
+        assert read_csv(path)["a"].tolist() == [1.0, 2.0]
+    else:  # the CSV was replaced but not its sidecar: neither is kept, so a rerun rebuilds both
+        assert left == []
 
 
 def test_a_write_that_fills_the_disk_leaves_no_temporary_file(tmp_path, monkeypatch):

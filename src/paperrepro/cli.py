@@ -20,6 +20,7 @@ import webbrowser
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from paperrepro.io import OutputError
 from paperrepro.paths import run_names, run_paths
 
 if TYPE_CHECKING:
@@ -288,6 +289,9 @@ def main(argv=None) -> int:
     except CliError as err:
         print(f"paperrepro: {err}", file=sys.stderr)
         return err.status
+    except OutputError as err:  # compare's page on a full disk or a read-only folder
+        print(f"paperrepro: {err}", file=sys.stderr)
+        return 1
     except BrokenPipeError:  # `paperrepro compare a b | head`: the reader left, nothing more to say
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's final flush does not raise again

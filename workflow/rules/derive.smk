@@ -2,14 +2,16 @@
 # results/symbolic/ and shared by every run; each run gets its own copy under derive/.
 
 
+# The derivation is pickled (for the symbolic tables) and written as plain Python
+# (paperrepro.model.codegen) in the same job: simulations load that module without sympy.
 rule derive_equations:
     output:
-        result(SYMBOLIC, "upm_n{n_links}.pkl"),
+        derivation=result(SYMBOLIC, "upm_n{n_links}.pkl"),
+        model=result(SYMBOLIC, "upm_n{n_links}_model.py"),
     log:
         "logs/symbolic/derive_equations_n{n_links}.log",
     benchmark:
         "logs/symbolic/bench/derive_equations_n{n_links}.tsv"
-    priority: 20
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -20,19 +22,21 @@ rule derive_equations:
         "../scripts/derive_equations.py"
 
 
-# The two-link tables first, from the two-link derivation alone: the erratum's typesetting
-# (the longest symbolic job) waits only for them, not for the three-link derivation.
+# The two-link tables, from the two-link derivation alone: the erratum's typesetting (the
+# longest symbolic step) waits only for it, not for the three-link derivation.
 rule tabulate_two_link:
     input:
         result(SYMBOLIC, "upm_n2.pkl"),
     output:
         erratum=result(SYMBOLIC, "erratum.csv"),
         symmetry=result(SYMBOLIC, "symmetry_table_n2.csv"),
+        # MathML of every erratum row for the report: seconds of sympy, parameter-free, so once
+        # beside the derivation instead of in every run's build_report
+        typeset=result(SYMBOLIC, "erratum_typeset.csv"),
     log:
         "logs/symbolic/tabulate_two_link.log",
     benchmark:
         "logs/symbolic/bench/tabulate_two_link.tsv"
-    priority: 16
     conda:
         "../envs/paperrepro.yaml"
     script:
@@ -50,29 +54,10 @@ rule tabulate_derivation:
         "logs/symbolic/tabulate_derivation.log",
     benchmark:
         "logs/symbolic/bench/tabulate_derivation.tsv"
-    priority: 15
     conda:
         "../envs/paperrepro.yaml"
     script:
         "../scripts/tabulate_derivation.py"
-
-
-# MathML of every erratum row for the report: seconds of sympy per row, parameter-free, so once
-# beside the derivation instead of in every run's build_report.
-rule typeset_erratum:
-    input:
-        result(SYMBOLIC, "erratum.csv"),
-    output:
-        result(SYMBOLIC, "erratum_typeset.csv"),
-    log:
-        "logs/symbolic/typeset_erratum.log",
-    benchmark:
-        "logs/symbolic/bench/typeset_erratum.tsv"
-    priority: 15
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/typeset_erratum.py"
 
 
 # A copy needs no Python: a script job would spend ~1 s of CPU importing pandas for it.
@@ -92,24 +77,6 @@ rule publish_derive_tables:
         " && cp {input.erratum} {output.erratum}.tmp && mv {output.erratum}.tmp {output.erratum}) 2> {log}"
 
 
-# The numeric model as plain Python (paperrepro.model.codegen): simulations load it without
-# sympy, the pickle or lambdify (~1.5 s of every simulation job before).
-rule generate_model:
-    input:
-        result(SYMBOLIC, "upm_n{n_links}.pkl"),
-    output:
-        result(SYMBOLIC, "upm_n{n_links}_model.py"),
-    log:
-        "logs/symbolic/generate_model_n{n_links}.log",
-    benchmark:
-        "logs/symbolic/bench/generate_model_n{n_links}.tsv"
-    priority: 20
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/generate_model.py"
-
-
 # numba compiles a kernel at its first call; on a fresh clone the jobs sharing a kernel would
 # each compile it at once (paperrepro.studies.precompile). Compiled once here, they load it.
 rule compile_kernels:
@@ -119,7 +86,6 @@ rule compile_kernels:
         "logs/symbolic/compile_kernels.log",
     benchmark:
         "logs/symbolic/bench/compile_kernels.tsv"
-    priority: 19
     conda:
         "../envs/paperrepro.yaml"
     script:
