@@ -18,6 +18,8 @@ from paperrepro.config import (
     load_schema,
     paper_defaults,
     readme_table,
+    record_history,
+    run_update,
 )
 
 from .conftest import ROOT, TINY
@@ -196,6 +198,27 @@ def test_recorded_run_missing_new_keys_counts_them_as_defaults(tmp_path):
     check_recorded_run(cfg, tmp_path)
     with pytest.raises(ConfigError, match="sensitivity_n: recorded 8, requested 3"):
         check_recorded_run(check_config({"run": "old", "sensitivity_n": 3}), tmp_path)
+
+
+def test_an_explicitly_named_run_is_updated_in_place_and_its_old_values_kept(tmp_path):
+    old = check_config({"mu": 0.3, "run": "soft"})
+    _record(tmp_path, old)
+    new = check_config({"mu": 0.4, "run": "soft"})
+    assert run_update(old, tmp_path, explicit=True) is None  # same values: nothing to update
+    assert "mu: recorded 0.3, requested 0.4" in run_update(new, tmp_path, explicit=True)
+    history = record_history(new, tmp_path)
+    assert yaml.safe_load(history.read_text()) == [old]
+    record_history(new, tmp_path)  # a restarted update records the old values once
+    assert yaml.safe_load(history.read_text()) == [old]
+    assert [p.name for p in history.parent.iterdir() if p.name.endswith(".tmp")] == []
+
+
+@pytest.mark.parametrize("run, explicit", [("paper", True), ("mu-0.3", False)])
+def test_paper_and_automatically_named_runs_are_never_updated(tmp_path, run, explicit):
+    """`paper` holds the paper's values, an automatic name is made from the values: both are refused."""
+    _record(tmp_path, check_config({"run": run}) | {"mu": 0.7})
+    with pytest.raises(ConfigError, match=rf"run '{run}' was built with other parameters .*mu: recorded 0.7"):
+        run_update(check_config({"run": run}), tmp_path, explicit=explicit)
 
 
 def test_damaged_record_is_refused(tmp_path):

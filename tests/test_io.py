@@ -1,6 +1,8 @@
 """Atomic, deterministic writing and checked reading: a damaged intermediate stops with one line."""
 
 import errno
+import re
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -268,4 +270,32 @@ def test_a_write_that_fills_the_disk_leaves_no_temporary_file(tmp_path, monkeypa
     monkeypatch.setattr("pandas.DataFrame.to_csv", full)
     with pytest.raises(OutputError, match=r"^cannot write .*t\.csv: No space left on device \(ENOSPC\); nothing"):
         write_csv(pd.DataFrame({"a": ["x"]}), tmp_path / "t.csv")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_full_disk_inside_a_job_is_one_line_on_stderr_and_in_the_log(tmp_path, capfd):
+    """A write outside atomic_paths (a library's own file) meeting ENOSPC: one line, no traceback, exit 1."""
+    log = tmp_path / "rule.log"
+    with pytest.raises(SystemExit, match="1"), logged(log):
+        raise OSError(errno.ENOSPC, "No space left on device", str(tmp_path / "cache.nbi"))
+    err = capfd.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert re.match(r"paperrepro: cannot write .*cache\.nbi: No space left on device \(ENOSPC\)", err)
+    assert log.read_text() == err
+
+
+def test_a_written_csv_with_a_write_through_sidecar_needs_both(tmp_path, monkeypatch):
+    """The sidecar's own write failing (ENOSPC after the CSV was written): neither file, one OutputError."""
+    real = Path.write_text
+
+    def write_text(self, *args, **kwargs):
+        if ".meta.json" in self.name:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "write_text", write_text)
+    with pytest.raises(
+        OutputError, match=r"cannot write .*s\.csv: No space left on device \(ENOSPC\)"
+    ):  # the output, not its sidecar
+        write_csv(pd.DataFrame({"a": [1.0]}), tmp_path / "s.csv")
     assert list(tmp_path.iterdir()) == []

@@ -2,12 +2,17 @@
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 import zipfile
+from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
+
+from paperrepro.config import check_config
 
 from .conftest import copy_workflow, run_snakemake
 
@@ -146,3 +151,48 @@ def test_report_zip_offline(project):
         assert any(n.endswith(f"/{name}.png") for n in names), name
     warnings = [ln for ln in proc.stderr.splitlines() if re.search(r"\((WARNING|ERROR|SEVERE)/\d\)", ln)]
     assert not warnings, "\n".join(warnings)
+
+
+def test_an_interpreter_path_with_a_space_is_refused_before_planning(fresh, tmp_path):
+    """Snakemake starts script jobs with the interpreter's path unquoted (snakemake issue 2645)."""
+    spaced = tmp_path / "my venv"
+    spaced.symlink_to(sys.prefix, target_is_directory=True)  # the same environment, reached through a space
+    python = spaced / "bin" / Path(sys.executable).name
+    proc = subprocess.run([python, "-m", "snakemake", "-n", "--cores", "1"], cwd=fresh, capture_output=True, text=True)
+    assert proc.returncode == 1
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro:")]
+    assert len(lines) == 1 and "contains a space" in lines[0] and "snakemake issue 2645" in lines[0], proc.stderr
+    assert "Traceback" not in proc.stderr and "Job stats" not in proc.stdout + proc.stderr
+
+
+def test_a_run_built_with_other_values_is_refused_before_the_job_table(fresh):
+    """An automatically named run whose record differs (edited by hand): one line, before any plan is printed."""
+    record = fresh / "results" / "mu-0.3" / "analyse" / "run_config.yaml"
+    record.parent.mkdir(parents=True)
+    record.write_text(yaml.safe_dump(check_config({"mu": 0.3}) | {"nu": 2.5}, sort_keys=False))
+    try:
+        proc = dry_run(fresh, "--config", "mu=0.3")
+    finally:
+        shutil.rmtree(fresh / "results" / "mu-0.3")
+    assert proc.returncode == 1
+    out = proc.stdout + proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro:")]
+    assert len(lines) == 1 and "run 'mu-0.3' was built with other parameters" in lines[0], out[-1500:]
+    assert "nu: recorded 2.5, requested 1" in lines[0] and "Job stats" not in out and "Traceback" not in out
+
+
+def test_an_explicitly_named_run_with_other_values_is_updated_in_place(fresh):
+    """run=NAME (not paper) built with other values: the plan says so and reruns what the change reaches."""
+    record = fresh / "results" / "soft" / "analyse" / "run_config.yaml"
+    record.parent.mkdir(parents=True)
+    record.write_text(yaml.safe_dump(check_config({"run": "soft", "mu": 0.3}), sort_keys=False))
+    try:
+        proc = dry_run(fresh, "--config", "run=soft", "mu=0.4")
+        recorded = sorted(p.name for p in record.parent.iterdir())  # a dry run records nothing
+    finally:
+        shutil.rmtree(fresh / "results" / "soft")
+    assert proc.returncode == 0, proc.stderr[-1500:]
+    lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro:")]
+    assert len(lines) == 1 and "is updated in place (mu: recorded 0.3, requested 0.4)" in lines[0], proc.stderr
+    assert "run_config_history.yaml" in lines[0] and recorded == ["run_config.yaml"]
+    # which jobs such an update reruns: test_overrides.py::test_parameter_change_reruns_exactly_its_rules

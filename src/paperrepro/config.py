@@ -673,8 +673,11 @@ def record_history(cfg: dict, root: str | Path = ".") -> Path | None:
     if entries and entries[-1] == old:
         return history
     tmp = history.with_name(f".{history.name}.tmp")
-    tmp.write_text(yaml.safe_dump(entries + [old], sort_keys=False))
-    tmp.replace(history)
+    try:  # config sits below io (no atomic_path here): the same rename, and no partial file left
+        tmp.write_text(yaml.safe_dump(entries + [old], sort_keys=False))
+        tmp.replace(history)
+    finally:
+        tmp.unlink(missing_ok=True)
     return history
 
 

@@ -64,6 +64,10 @@ class OutputError(OSError):
         return str(self.args[0])
 
 
+_WRITE_ERRORS = (errno.ENOSPC, errno.EDQUOT, errno.EACCES, errno.EPERM, errno.EROFS)
+"""What a write meets when the disk or the folder refuses it (not a defect of the code)."""
+
+
 def _output_error(path: Path, exc: OSError) -> OutputError:
     name = errno.errorcode.get(exc.errno, "") if exc.errno else ""
     reason = f"{exc.strerror or exc.__class__.__name__}" + (f" ({name})" if name else "")
@@ -320,9 +324,14 @@ def logged(path: str | Path):
         try:
             yield fh
         except BaseException as exc:
+            if isinstance(exc, OSError) and exc.errno in _WRITE_ERRORS and not getattr(exc, "one_line", False):
+                exc = _output_error(Path(exc.filename or path), exc)  # a write outside atomic_paths
             if getattr(exc, "one_line", False):  # a user-facing error: its message says it all
                 for out in (fh, sys.__stderr__):
-                    print(f"paperrepro: {exc}", file=out, flush=True)
+                    try:
+                        print(f"paperrepro: {exc}", file=out, flush=True)
+                    except OSError:  # the log is on the full disk too: stderr still says it
+                        pass
                 raise SystemExit(1) from None
             import traceback
 

@@ -40,7 +40,7 @@ from paperrepro.config import (
     run_update,
 )
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
-from paperrepro.preflight import PreflightError, preflight
+from paperrepro.preflight import PreflightError, check_interpreter, preflight
 from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
 
 # The schema is package data (workflow/schemas/config.schema.yaml links to it).
@@ -76,6 +76,26 @@ if _UPDATE:
     )
 config.clear()
 config.update(_checked)
+
+
+def _uses_conda():
+    """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
+    try:
+        return "conda" in {
+            str(m).lower() for m in workflow.deployment_settings.deployment_method
+        }
+    except AttributeError:
+        return False
+
+
+# Every script job starts as `<interpreter> <script>`, the path unquoted (snakemake issue
+# 2645): an interpreter path with a space would fail every job, so refuse it before planning.
+if not _uses_conda():
+    try:
+        check_interpreter()
+    except PreflightError as err:
+        sys.stderr.write(f"paperrepro: {err}\n")
+        sys.exit(1)
 
 RUN = config["run"]
 

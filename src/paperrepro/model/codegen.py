@@ -296,7 +296,7 @@ def write_model(derivation_path, path) -> None:
     from paperrepro.model.derivation import load_derivation
 
     source = model_source(load_derivation(derivation_path), origin=Path(derivation_path).name)
-    path = Path(path)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(source)
-    tmp.replace(path)
+    from paperrepro.io import atomic_path
+
+    with atomic_path(path) as tmp:  # a full disk: one line, no partial module
+        tmp.write_text(source)

@@ -525,12 +525,10 @@ d1, d2 = sp.symbols("d1 d2", real=True)
 
 def save_derivation(der: UPMDerivation, path: str | Path) -> None:
     """Pickle a derivation (sympy objects pickle exactly)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    with open(tmp, "wb") as fh:
+    from paperrepro.io import atomic_path
+
+    with atomic_path(path) as tmp, open(tmp, "wb") as fh:  # a full disk: one line, no partial pickle
         pickle.dump(der, fh, protocol=pickle.HIGHEST_PROTOCOL)
-    tmp.replace(path)
 
 
 @lru_cache(maxsize=8)
