@@ -1,6 +1,7 @@
 """The ``paperrepro`` command line: help, version, runs (damaged ones too), compare, view, check, the wheel."""
 
 import os
+import re
 import subprocess
 import sys
 import sysconfig
@@ -175,7 +176,8 @@ def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
     "argv, named",
     [
         (["--bogus"], "unrecognized arguments: --bogus"),
-        (["view", "--bogus"], "unrecognized arguments: --bogus"),
+        (["view", "--bogus"], "paperrepro view: error: unrecognized arguments: --bogus"),  # the command's usage
+        (["check", "--bogus"], "paperrepro check: error: unrecognized arguments: --bogus"),
         (["compare", "paper"], "the following arguments are required: RUN_B"),
         (["frobnicate"], "invalid choice: 'frobnicate'"),
         ([], "missing COMMAND"),
@@ -213,3 +215,28 @@ def test_runs_explains_qualitative(tmp_path, capsys):
     _run(tmp_path, "paper")
     assert main(["--root", str(tmp_path), "runs"]) == 0
     assert "qualitative = not judged" in capsys.readouterr().out
+
+
+def test_a_malformed_override_is_a_usage_error_and_a_bad_value_an_invalid_configuration(tmp_path, capsys):
+    """Same kinds, same codes as the workflow: not KEY=VALUE exits 2; a value out of range exits 1."""
+    assert main(["--root", str(tmp_path), "check", "mu"]) == 2
+    assert "override 'mu' is not KEY=VALUE" in capsys.readouterr().err
+    assert main(["--root", str(tmp_path), "check", "mu=abc"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("paperrepro: invalid configuration: config key 'mu'")
+
+
+def test_compare_on_a_full_disk_is_one_line_and_leaves_no_page(tmp_path, capsys, monkeypatch):
+    import errno
+
+    _run(tmp_path, "paper")
+    _run(tmp_path, "soft", {"mu": 0.3})
+
+    def full(self, *args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr("pathlib.Path.write_text", full)
+    assert main(["--root", str(tmp_path), "compare", "paper", "soft"]) == 1
+    err = capsys.readouterr().err.splitlines()[-1]
+    assert re.match(r"paperrepro: cannot write .*compare-soft\.html: No space left on device \(ENOSPC\)", err)
+    assert [p.name for p in (tmp_path / "report" / "paper").iterdir()] == []

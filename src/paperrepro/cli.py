@@ -202,7 +202,9 @@ def cmd_compare(args) -> int:
     out = Path(args.out) if args.out else run_paths(args.a, root).report_folder / f"compare-{args.b}.html"
     try:
         write_comparison(run_paths(args.a, root).results, run_paths(args.b, root).results, out)
-    except OSError as exc:
+    except OutputError as exc:  # full disk, no permission: io's one line names the file
+        raise CliError(str(exc)) from None
+    except OSError as exc:  # a folder where the page should go, a path too long
         raise CliError(f"cannot write {out}: {exc.strerror or exc.__class__.__name__}") from None
     except (KeyError, ValueError) as exc:  # claims.csv of an older layout: the table above is all there is
         raise CliError(
@@ -273,6 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")
     k.add_argument("--configfile", action="append", metavar="FILE", help="YAML file merged over config/config.yaml")
     k.set_defaults(func=cmd_check)
+    parser._subparsers_by_name = {"view": v, "runs": r, "compare": c, "check": k}
     return parser
 
 
@@ -280,8 +283,9 @@ def main(argv=None) -> int:
     """Entry point of the ``paperrepro`` console script."""
     parser = build_parser()
     args, extra = parser.parse_known_args(argv)
-    if extra:
-        parser.error(f"unrecognized arguments: {' '.join(extra)}")  # exits 2
+    if extra:  # named by the command's own usage line when there is one
+        where = parser._subparsers_by_name.get(args.cmd, parser)
+        where.error(f"unrecognized arguments: {' '.join(extra)}")  # exits 2
     if args.cmd is None:
         parser.error("missing COMMAND: one of view, runs, compare, check")
     try:
@@ -289,9 +293,6 @@ def main(argv=None) -> int:
     except CliError as err:
         print(f"paperrepro: {err}", file=sys.stderr)
         return err.status
-    except OutputError as err:  # compare's page on a full disk or a read-only folder
-        print(f"paperrepro: {err}", file=sys.stderr)
-        return 1
     except BrokenPipeError:  # `paperrepro compare a b | head`: the reader left, nothing more to say
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's final flush does not raise again

@@ -23,7 +23,7 @@ properties:
     x-reason: >
       a folder name on every file system: no path separators or `..`, at most 80
       characters; `paper` is the paper's values only; `symbolic` and `logs` are
-      reserved; an existing run folder built with other values is refused.
+      reserved; an existing run folder built with other values is updated in place when named explicitly (not paper), refused otherwise.
   mass:
     type: number
     minimum: 0.001
@@ -341,7 +341,7 @@ properties:
     description: "Sweeps: number of d/L values."
     x-symbol: "—"
     x-unit: "—"
-    x-reason: "a grid needs both ends; 512 x 512 points take hours on two cores."
+    x-reason: "a grid needs both ends; 512 x 512 is 256 times the default grid (a sweep that large prints its estimated time before it starts)."
   sweep_ratio_min:
     type: number
     minimum: 0.001
@@ -399,7 +399,7 @@ properties:
     description: "Sweeps: number of logistic slopes s (a third grid axis); 1 keeps the run's own slope."
     x-symbol: "s"
     x-unit: "—"
-    x-reason: "1 gives the paper's two-dimensional grid; 64 slopes of a 32 x 32 grid already cost minutes (see the estimate printed before a large sweep)."
+    x-reason: "1 gives the paper's two-dimensional grid; 64 slopes of a 32 x 32 grid are 64 times the default sweep (see the estimate printed before a large sweep)."
   sweep_slope_min:
     type: number
     minimum: 0.5

@@ -62,7 +62,7 @@ def _render(job: dict, gl: str) -> np.ndarray:
     """Render the job's poses with MuJoCo through GL backend ``gl``; runs in a child process only.
 
     MuJoCo's own :class:`mujoco.Renderer` takes the GL backend fixed when ``mujoco`` was first imported
-    (``MUJOCO_GL``; the warm worker imports it with none set), so the child makes the backend's context
+    (``MUJOCO_GL``; a job may have imported it with none set), so the child makes the backend's context
     itself and renders with the same calls (``mjv_updateScene``, ``mjr_render``, ``mjr_readPixels``).
 
     Returns
