@@ -1,0 +1,132 @@
+"""Faults a user meets before any job runs, tried one by one on a copy of the workflow.
+
+    python benchmarks/faults.py            # prints one row per case: exit status, lines, traceback, seconds
+    python benchmarks/faults.py --csv F    # also writes the table as CSV
+
+Every case is a dry run or a ``paperrepro`` command in a temporary copy of the workflow
+(nothing is built, nothing is written here). The expected behaviour of each case is one
+``paperrepro:`` line without a traceback and a non-zero exit status; the two cases where
+Snakemake fails before it reads the workflow (``M=2`` and a missing ``--configfile`` with a
+traceback; a list-shaped or ``!!python`` file with its two-line WorkflowError) are marked
+``upstream``. Faults during a run (a full disk, a damaged numba cache, Ctrl-C) are
+tested in tests/test_io.py, tests/test_numba_cache.py and tests/test_overrides.py.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPERREPRO = Path(sys.executable).with_name("paperrepro")
+
+
+def _snakemake(*args: str, python: str | Path = sys.executable) -> list:
+    return [str(python), "-m", "snakemake", "-n", "--cores", "1", *args]
+
+
+def _cases(work: Path, tmp: Path) -> list[tuple[str, list, str]]:
+    """(name, command, expectation) of every case; files the cases need are written under ``tmp``."""
+    files = {
+        "duplicate.yaml": "mu: 0.3\nmu: 0.4\n",
+        "alias_bomb.yaml": "a: &a [x, x, x, x, x, x, x, x, x]\n"
+        + "".join(f"{c}: &{c} [{', '.join(['*' + p] * 9)}]\n" for p, c in zip("abcdefgh", "bcdefghi"))
+        + "mu: *i\n",
+        "one_letter.yaml": "M: 2\n",
+        "list.yaml": "- mu\n- 0.3\n",
+        "python_tag.yaml": "mu: !!python/object/apply:os.getpid []\n",
+    }
+    for name, text in files.items():
+        (tmp / name).write_text(text)
+    spaced = tmp / "a venv"
+    spaced.symlink_to(sys.prefix, target_is_directory=True)
+    record = work / "results" / "mu-0.3" / "analyse" / "run_config.yaml"
+    record.parent.mkdir(parents=True)
+    sys.path.insert(0, str(ROOT / "src"))
+    from paperrepro.config import check_config
+
+    record.write_text(yaml.safe_dump(check_config({"mu": 0.3}) | {"nu": 2.5}, sort_keys=False))
+    one_line = "one line"
+    return [
+        ("--config M=2 (old one-letter key)", _snakemake("--config", "M=2"), "upstream"),
+        ("--config mu=abc", _snakemake("--config", "mu=abc"), one_line),
+        ("--config mu=-1", _snakemake("--config", "mu=-1"), one_line),
+        ("--config kappa=0.5 (kappa <= b)", _snakemake("--config", "kappa=0.5"), one_line),
+        ("--config bogus=1 (unknown key)", _snakemake("--config", "bogus=1"), one_line),
+        ("--config run=../x", _snakemake("--config", "run=../x"), one_line),
+        ("--config sweep_n_dL=100000", _snakemake("--config", "sweep_n_dL=100000"), one_line),
+        ("--configfile missing.yaml", _snakemake("--configfile", str(tmp / "missing.yaml")), "upstream"),
+        *(
+            (f"--configfile {name}", _snakemake("--configfile", str(tmp / name)), one_line)
+            for name in ("duplicate.yaml", "alias_bomb.yaml", "one_letter.yaml")
+        ),
+        # Snakemake's own loader refuses these before the workflow is read: its WorkflowError, two lines
+        *(
+            (f"--configfile {n}", _snakemake("--configfile", str(tmp / n)), "upstream")
+            for n in ("list.yaml", "python_tag.yaml")
+        ),
+        ("interpreter path with a space", _snakemake(python=spaced / "bin" / Path(sys.executable).name), one_line),
+        ("automatic run name, record differs", _snakemake("--config", "mu=0.3"), one_line),
+        ("paperrepro --bogus", [PAPERREPRO, "--bogus"], "usage, exit 2"),
+        ("paperrepro view --bogus", [PAPERREPRO, "view", "--bogus"], "usage, exit 2"),
+        ("paperrepro compare paper", [PAPERREPRO, "compare", "paper"], "usage, exit 2"),
+        ("paperrepro check mu", [PAPERREPRO, "check", "mu"], "usage, exit 2"),
+        ("paperrepro view nothere", [PAPERREPRO, "view", "nothere", "--no-browser"], one_line),
+        ("paperrepro compare nothere paper", [PAPERREPRO, "compare", "nothere", "paper"], one_line),
+        ("paperrepro check M=2", [PAPERREPRO, "check", "M=2"], one_line),
+    ]
+
+
+def run_cases() -> list[dict]:
+    """Run every case in a fresh copy of the workflow; one row per case."""
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="paperrepro-faults-") as tmp:
+        tmp = Path(tmp)
+        work = tmp / "project"
+        work.mkdir()
+        for name in ("Snakefile", "workflow", "config", "profiles"):
+            src = ROOT / name
+            (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
+        for name, cmd, expected in _cases(work, tmp):
+            start = time.perf_counter()
+            proc = subprocess.run([str(c) for c in cmd], cwd=work, capture_output=True, text=True, timeout=300)
+            out = proc.stdout + proc.stderr
+            ours = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro")]
+            rows.append(
+                {
+                    "case": name,
+                    "expected": expected,
+                    "exit": proc.returncode,
+                    "traceback": "Traceback" in out,
+                    "paperrepro_lines": len(ours),
+                    "seconds": round(time.perf_counter() - start, 1),
+                    "message": (ours[-1] if ours else out.strip().splitlines()[-1] if out.strip() else "")[:160],
+                }
+            )
+    return rows
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--csv", metavar="FILE", help="also write the table as CSV")
+    args = ap.parse_args()
+    rows = run_cases()
+    for row in rows:
+        print(
+            f"{row['case']:<40} exit {row['exit']}  tb {'yes' if row['traceback'] else 'no ':<3} {row['seconds']:>5} s  {row['message']}"
+        )
+    if args.csv:
+        with open(args.csv, "w", newline="") as fh:
+            writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+    bad = [r for r in rows if r["expected"] != "upstream" and (r["exit"] == 0 or r["traceback"])]
+    sys.exit(1 if bad else 0)
