@@ -299,3 +299,22 @@ def test_a_written_csv_with_a_write_through_sidecar_needs_both(tmp_path, monkeyp
     ):  # the output, not its sidecar
         write_csv(pd.DataFrame({"a": [1.0]}), tmp_path / "s.csv")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_ctrl_c_inside_a_job_is_one_line_and_exit_130(tmp_path, capfd):
+    log = tmp_path / "build_report.log"
+    with pytest.raises(SystemExit, match="130"), logged(log):
+        raise KeyboardInterrupt
+    err = capfd.readouterr().err
+    assert err == "paperrepro: interrupted in build_report; its outputs are not kept; run the same command again\n"
+    assert log.read_text() == err
+
+
+def test_a_defect_prints_its_traceback_once(tmp_path, capfd):
+    """A bug is not a user's fault: the traceback stays, once on stderr and once in the log, and the job exits 1."""
+    log = tmp_path / "rule.log"
+    with pytest.raises(SystemExit, match="1"), logged(log):
+        raise ZeroDivisionError("a defect")
+    err = capfd.readouterr().err
+    assert err.count("Traceback") == 1 and err.rstrip().endswith("ZeroDivisionError: a defect")
+    assert log.read_text().count("Traceback") == 1

@@ -307,12 +307,22 @@ def save_figure(fig, path: str | Path, dpi: int = 110) -> None:
     plt.close(fig)
 
 
+def _say(text: str, log) -> None:
+    """``text`` to the job's log and to the terminal (stderr, which Snakemake shows)."""
+    import sys
+
+    for out in (log, sys.__stderr__):
+        try:
+            print(text, file=out, flush=True)
+        except OSError:  # the log is on the full disk too: stderr still says it
+            pass
+
+
 @contextmanager
 def logged(path: str | Path):
     """Send this block's stdout, stderr and ``logging`` output to the log file ``path``."""
     import contextlib
     import logging
-    import sys
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -327,18 +337,21 @@ def logged(path: str | Path):
             if isinstance(exc, OSError) and exc.errno in _WRITE_ERRORS and not getattr(exc, "one_line", False):
                 exc = _output_error(Path(exc.filename or path), exc)  # a write outside atomic_paths
             if getattr(exc, "one_line", False):  # a user-facing error: its message says it all
-                for out in (fh, sys.__stderr__):
-                    try:
-                        print(f"paperrepro: {exc}", file=out, flush=True)
-                    except OSError:  # the log is on the full disk too: stderr still says it
-                        pass
+                _say(f"paperrepro: {exc}", fh)
                 raise SystemExit(1) from None
+            if isinstance(exc, KeyboardInterrupt):  # Ctrl-C: Snakemake removes this job's outputs
+                _say(
+                    f"paperrepro: interrupted in {path.stem}; its outputs are not kept; run the same command again", fh
+                )
+                raise SystemExit(130) from None  # 128 + SIGINT, the shell's convention
+            if isinstance(exc, SystemExit):
+                raise
             import traceback
 
-            traceback.print_exc(file=fh)
-            fh.flush()
-            traceback.print_exc(file=sys.__stderr__)
-            raise
+            # a defect: its traceback once in the log and once on stderr, not again by the interpreter
+            text = traceback.format_exc()
+            _say(text.rstrip("\n"), fh)
+            raise SystemExit(1) from None
         finally:
             root.removeHandler(handler)
 

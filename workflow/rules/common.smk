@@ -115,7 +115,7 @@ def _cores():
 
 onstart:
     try:
-        preflight([PATHS.results, PATHS.report, PATHS.logs, LOCK_FOLDER])
+        preflight([PATHS.results, PATHS.report_folder, PATHS.logs, LOCK_FOLDER])
         _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
         # under the lock: the folder may have changed since parse time
         if run_update(config, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN):
