@@ -7,11 +7,18 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
+E2E_TIMEOUT = 1200
+"""Seconds an e2e test may take (pytest-timeout): the first one also builds the session's tiny run,
+a whole reproduce on a tiny config. A unit test gets pyproject's ``timeout``."""
+
+
 def pytest_collection_modifyitems(config, items):
     """With pytest-xdist (``-n``), every e2e test runs on one worker: they share the session's tiny run."""
     for item in items:
         if item.get_closest_marker("e2e"):
             item.add_marker(pytest.mark.xdist_group("e2e"))
+            if not item.get_closest_marker("timeout"):
+                item.add_marker(pytest.mark.timeout(E2E_TIMEOUT))
 
 
 @pytest.fixture(scope="session")
