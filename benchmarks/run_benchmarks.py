@@ -5,7 +5,7 @@
     python benchmarks/run_benchmarks.py --no-chunked    # scaling in this process only (no cluster-local jobs)
 
 Writes results/paper/benchmarks/{benchmarks.csv, scaling.csv, scaling.png}; the closing notes
-state every speed target of issue 15 against the careful loop (benchmarks/careful_loop.py).
+state every speed target against the careful loop (benchmarks/careful_loop.py).
 The benchmarks table alone is also the Snakemake target `benchmarks`.
 """
 

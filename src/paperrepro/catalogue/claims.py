@@ -459,7 +459,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
     ),
     _c(
         "engine_agrees_y_gait",
-        "Sec. 4.4.4, Fig. 7 (issue 17)",
+        "Sec. 4.4.4, Fig. 7 (independent engine)",
         _F,
         _N,
         "engine",
@@ -469,7 +469,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
     ),
     _c(
         "engine_agrees_x_gait",
-        "Sec. 4.5.4, Fig. 11 (issue 17)",
+        "Sec. 4.5.4, Fig. 11 (independent engine)",
         _F,
         _N,
         "engine",
@@ -479,7 +479,7 @@ CLAIMS: tuple[ClaimSpec, ...] = (
     ),
     _c(
         "engine_converges",
-        "Figs. 7 and 11 (issue 17)",
+        "Figs. 7 and 11 (independent engine)",
         _F,
         _Q,
         "exact",
