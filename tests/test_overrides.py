@@ -189,3 +189,36 @@ def test_two_runs_at_once(project):
         assert_allclose(df[["x", "y", "theta"]].to_numpy(), ref[["x", "y", "theta"]].to_numpy(), rtol=1e-11, atol=1e-13)
         finals[k] = df.y.iloc[-1]
     assert abs(finals[1] - finals[2]) > 1e-3 * abs(finals[1])  # nu matters: the runs did not share a result
+
+
+def test_ctrl_c_during_the_report_build_keeps_nothing_partial_and_the_rerun_completes(project):
+    """SIGINT to the whole foreground group (what Ctrl-C sends) while build_report runs."""
+    cfg = TINY | {"run": "tiny"}
+    cmd = [*snakemake_cmd("--forcerun", "build_report", config=cfg)]
+    cmd.remove("--quiet")
+    cmd.remove("progress")  # the job's start line tells when to interrupt
+    log = project / "ctrl_c.log"
+    with open(log, "w") as out:
+        proc = subprocess.Popen(
+            cmd,
+            cwd=project,
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # as a terminal's foreground job
+        )
+        deadline = time.time() + 120
+        while time.time() < deadline and "rule build_report" not in log.read_text():
+            time.sleep(0.05)
+        time.sleep(1.0)
+        os.killpg(proc.pid, signal.SIGINT)
+        proc.wait(timeout=120)
+    text = log.read_text()
+    log.unlink()
+    report = project / "report" / "tiny"
+    if "paperrepro: interrupted in build_report" in text:  # the job was past its imports: our line alone
+        assert "Traceback" not in text and proc.returncode != 0, text[-2000:]
+    leftovers = [p for top in ("results", "report", "logs") for p in (project / top).rglob("*.tmp")]
+    assert leftovers == []
+    sm(project, config=cfg)  # the same command again: rebuilds what was removed, no unlock needed
+    assert (report / "index.html").read_text().startswith("<!DOCTYPE html>")
