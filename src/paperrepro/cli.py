@@ -7,8 +7,9 @@ paperrepro compare RUN RUN   the claims of two runs side by side, also written a
 paperrepro check [KEY=VALUE ...] [--configfile FILE]
                              validate a configuration as the workflow does, without Snakemake
 
-exit status: 0 done; 1 the run, its report or claims do not exist (the runs are listed) or the
-configuration is invalid; 2 a usage error (unknown flag, missing or malformed argument)
+exit status: 0 done; 1 the run, its report or claims do not exist (the runs are listed), the
+configuration is invalid, or a file cannot be written; 2 a usage error (unknown flag or
+command, missing or malformed argument)
 """
 
 from __future__ import annotations
