@@ -8,7 +8,16 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from paperrepro.io import DamagedFile, OutputError, logged, read_csv, read_simulation, rebuild_command, write_csv
+from paperrepro.io import (
+    DamagedFile,
+    OutputError,
+    logged,
+    read_csv,
+    read_simulation,
+    rebuild_command,
+    remove_temporaries,
+    write_csv,
+)
 
 
 def _simulation(n=301, dt=0.01):
@@ -318,3 +327,12 @@ def test_a_defect_prints_its_traceback_once(tmp_path, capfd):
     err = capfd.readouterr().err
     assert err.count("Traceback") == 1 and err.rstrip().endswith("ZeroDivisionError: a defect")
     assert log.read_text().count("Traceback") == 1
+
+
+def test_a_killed_writers_temporaries_are_removed_and_nothing_else(tmp_path):
+    """SIGKILL inside atomic_paths leaves ``.<name>.<random>.tmp``; the next run (holding the lock) removes it."""
+    write_csv(pd.DataFrame({"a": [1.0]}), tmp_path / "sim" / "x.csv")
+    left = tmp_path / "sim" / ".y.csv.abc123.tmp"
+    left.write_text("t,x\n0,")
+    assert remove_temporaries(tmp_path, tmp_path / "absent") == [left]
+    assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == [".x.csv.meta.json", "x.csv"]

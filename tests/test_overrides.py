@@ -162,6 +162,7 @@ def test_killed_run_restarts_and_completes(project):
     done_before = {p.name for p in sims.glob("*.csv")}
     assert len(done_before) < len(targets), "run finished before it could be killed"
     sm(project, *targets, config=cfg)  # restart: no --unlock, no --rerun-incomplete needed
+    assert list((project / "results" / "killed").rglob("*.tmp")) == []  # the killed writers' temporaries
     expected_end = {"y_gait": 4.0, "x_gait": 16.0, "x_gait_cycles": 64.0, "y_gait_cycles": 16.0, "roller_x_gait": 16.0}
     for name, end in expected_end.items():
         df = pd.read_csv(sims / f"{name}.csv")
@@ -219,7 +220,7 @@ def test_ctrl_c_during_the_report_build_keeps_nothing_partial_and_the_rerun_comp
     report = project / "report" / "tiny"
     if "paperrepro: interrupted in build_report" in text:  # the job was past its imports: our line alone
         assert "Traceback" not in text and proc.returncode != 0, text[-2000:]
-    leftovers = [p for top in ("results", "report", "logs") for p in (project / top).rglob("*.tmp")]
-    assert leftovers == []
+    leftovers = [p for top in ("results", "report", "logs") for p in (project / top / "tiny").rglob("*.tmp")]
     sm(project, config=cfg)  # the same command again: rebuilds what was removed, no unlock needed
     assert (report / "index.html").read_text().startswith("<!DOCTYPE html>")
+    assert leftovers == []

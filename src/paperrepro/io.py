@@ -32,6 +32,7 @@ if TYPE_CHECKING:  # pandas is imported where tables are read: record_config wri
 __all__ = [
     "atomic_path",
     "atomic_paths",
+    "remove_temporaries",
     "OutputError",
     "write_csv",
     "read_csv",
@@ -122,6 +123,21 @@ def atomic_paths(*paths: str | Path, mode: int | None = None):
         for tmp in tmps:
             if os.path.exists(tmp):
                 os.unlink(tmp)
+
+
+def remove_temporaries(*folders: str | Path) -> list[Path]:
+    """Remove the temporary files (``.<name>.<random>.tmp``) a killed writer left under ``folders``.
+
+    A SIGKILL ends a job inside :func:`atomic_paths` before its clean-up runs. Call this only
+    with the run's lock held (the workflow's onstart): then no live process writes there.
+    """
+    removed = []
+    for folder in folders:
+        for tmp in Path(folder).rglob(".*.tmp") if Path(folder).is_dir() else ():
+            if tmp.is_file():
+                tmp.unlink(missing_ok=True)
+                removed.append(tmp)
+    return removed
 
 
 def atomic_path(path: str | Path, mode: int | None = None):

@@ -118,6 +118,10 @@ onstart:
     try:
         preflight([PATHS.results, PATHS.report_folder, PATHS.logs, LOCK_FOLDER])
         _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
+        from paperrepro.io import remove_temporaries
+
+        # under the lock: what a killed run's writers left (a SIGKILL skips their clean-up)
+        remove_temporaries(PATHS.results, PATHS.report_folder, PATHS.logs)
         # under the lock: the folder may have changed since parse time
         if run_update(config, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN):
             record_history(config)
