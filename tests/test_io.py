@@ -1,10 +1,23 @@
 """Atomic, deterministic writing and checked reading: a damaged intermediate stops with one line."""
 
+import errno
+import re
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
 
-from paperrepro.io import DamagedFile, logged, read_csv, read_simulation, rebuild_command, write_csv
+from paperrepro.io import (
+    DamagedFile,
+    OutputError,
+    logged,
+    read_csv,
+    read_simulation,
+    rebuild_command,
+    remove_temporaries,
+    write_csv,
+)
 
 
 def _simulation(n=301, dt=0.01):
@@ -221,3 +234,105 @@ def test_save_figure_draws_a_laid_out_figure_once(tmp_path):
     save_figure(fig, tmp_path / "f.png")
     assert len(draws) == 1
     assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _fail_on(monkeypatch, errno_value, nth: int):
+    """``os.replace`` of paperrepro.io raises ``errno_value`` on its ``nth`` call (0: the first)."""
+    import os as _os
+
+    calls = []
+    real = _os.replace
+
+    def replace(src, dst):
+        calls.append(dst)
+        if len(calls) - 1 == nth:
+            raise OSError(errno_value, _os.strerror(errno_value), str(dst))
+        return real(src, dst)
+
+    monkeypatch.setattr("paperrepro.io.os.replace", replace)
+
+
+@pytest.mark.parametrize("nth", [0, 1])
+@pytest.mark.parametrize("code, name", [(errno.ENOSPC, "ENOSPC"), (errno.EACCES, "EACCES")])
+def test_a_failed_write_keeps_neither_file_and_says_so_in_one_line(tmp_path, monkeypatch, nth, code, name):
+    path = tmp_path / "out.csv"
+    write_csv(pd.DataFrame({"a": [1.0, 2.0], "b": [3, 4]}), path)  # an earlier output, replaced below
+    _fail_on(monkeypatch, code, nth)  # 0: the CSV's rename fails, 1: the sidecar's (after the CSV's)
+    with pytest.raises(OutputError) as info:
+        write_csv(pd.DataFrame({"a": [5.0], "b": [6]}), path)
+    message = str(info.value)
+    assert "\n" not in message and f"({name})" in message and message.startswith("[Errno") is False
+    assert "cannot write" in message and "out.csv" in message
+    assert getattr(info.value, "one_line", False)
+    left = sorted(p.name for p in tmp_path.iterdir())
+    if nth == 0:  # nothing was replaced: the earlier pair is kept, and still reads back
+        assert left == [".out.csv.meta.json", "out.csv"]
+        assert read_csv(path)["a"].tolist() == [1.0, 2.0]
+    else:  # the CSV was replaced but not its sidecar: neither is kept, so a rerun rebuilds both
+        assert left == []
+
+
+def test_a_write_that_fills_the_disk_leaves_no_temporary_file(tmp_path, monkeypatch):
+    def full(self, *args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr("pandas.DataFrame.to_csv", full)
+    with pytest.raises(OutputError, match=r"^cannot write .*t\.csv: No space left on device \(ENOSPC\); nothing"):
+        write_csv(pd.DataFrame({"a": ["x"]}), tmp_path / "t.csv")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_full_disk_inside_a_job_is_one_line_on_stderr_and_in_the_log(tmp_path, capfd):
+    """A write outside atomic_paths (a library's own file) meeting ENOSPC: one line, no traceback, exit 1."""
+    log = tmp_path / "rule.log"
+    with pytest.raises(SystemExit, match="1"), logged(log):
+        raise OSError(errno.ENOSPC, "No space left on device", str(tmp_path / "cache.nbi"))
+    err = capfd.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert re.match(r"paperrepro: cannot write .*cache\.nbi: No space left on device \(ENOSPC\)", err)
+    assert log.read_text() == err
+
+
+def test_a_written_csv_with_a_write_through_sidecar_needs_both(tmp_path, monkeypatch):
+    """The sidecar's own write failing (ENOSPC after the CSV was written): neither file, one OutputError."""
+    real = Path.write_text
+
+    def write_text(self, *args, **kwargs):
+        if ".meta.json" in self.name:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "write_text", write_text)
+    with pytest.raises(
+        OutputError, match=r"cannot write .*s\.csv: No space left on device \(ENOSPC\)"
+    ):  # the output, not its sidecar
+        write_csv(pd.DataFrame({"a": [1.0]}), tmp_path / "s.csv")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_ctrl_c_inside_a_job_is_one_line_and_exit_130(tmp_path, capfd):
+    log = tmp_path / "build_report.log"
+    with pytest.raises(SystemExit, match="130"), logged(log):
+        raise KeyboardInterrupt
+    err = capfd.readouterr().err
+    assert err == "paperrepro: interrupted in build_report; its outputs are not kept; run the same command again\n"
+    assert log.read_text() == err
+
+
+def test_a_defect_prints_its_traceback_once(tmp_path, capfd):
+    """A bug is not a user's fault: the traceback stays, once on stderr and once in the log, and the job exits 1."""
+    log = tmp_path / "rule.log"
+    with pytest.raises(SystemExit, match="1"), logged(log):
+        raise ZeroDivisionError("a defect")
+    err = capfd.readouterr().err
+    assert err.count("Traceback") == 1 and err.rstrip().endswith("ZeroDivisionError: a defect")
+    assert log.read_text().count("Traceback") == 1
+
+
+def test_a_killed_writers_temporaries_are_removed_and_nothing_else(tmp_path):
+    """SIGKILL inside atomic_paths leaves ``.<name>.<random>.tmp``; the next run (holding the lock) removes it."""
+    write_csv(pd.DataFrame({"a": [1.0]}), tmp_path / "sim" / "x.csv")
+    left = tmp_path / "sim" / ".y.csv.abc123.tmp"
+    left.write_text("t,x\n0,")
+    assert remove_temporaries(tmp_path, tmp_path / "absent") == [left]
+    assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == [".x.csv.meta.json", "x.csv"]

@@ -30,14 +30,18 @@ from paperrepro.catalogue.figures import figure_sheets
 from paperrepro.config import (
     ConfigError,
     check_config,
-    check_recorded_run,
+    HISTORY_NAME,
     check_run_paths,
     differences,
+    load_config_file,
     load_schema,
     paper_defaults,
+    record_history,
+    run_update,
 )
 from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
+from paperrepro.preflight import PreflightError, check_interpreter, preflight
 from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
 
 # The schema is package data (workflow/schemas/config.schema.yaml links to it).
@@ -45,20 +49,54 @@ SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
 _SCHEMA = load_schema()
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
+    # Snakemake has read config/config.yaml and every --configfile already, leniently (a repeated
+    # key: the last wins; aliases expanded): read each again strictly before judging the values
+    for _file in dict.fromkeys(
+        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])]
+    ):
+        load_config_file(_file)
     # the run name first, then keys, types, ranges, cross-key rules; then the run's folders
     _checked = check_config(config, _SCHEMA)
     check_run_paths(_checked)
 except ConfigError as err:
     sys.stderr.write(f"paperrepro: invalid configuration: {err}\n")
     sys.exit(1)
+# A run folder built with other values: an explicitly named run (not `paper`) is updated in
+# place, any other is refused here, before Snakemake lists the jobs.
 try:
-    check_recorded_run(_checked, ".", PAPER_DEFAULTS)
-except (
-    ConfigError
-) as err:  # a dry run may show what would change; a real run is refused in onstart
-    sys.stderr.write(f"paperrepro: warning: {err}; a real run is refused\n")
+    _EXPLICIT_RUN = "run" in config
+    _UPDATE = run_update(_checked, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN)
+except ConfigError as err:
+    sys.stderr.write(f"paperrepro: {err}\n")
+    sys.exit(1)
+if _UPDATE:
+    sys.stderr.write(
+        f"paperrepro: run '{_checked['run']}' was built with other values and is updated in place "
+        f"({_UPDATE}): the rules that read a changed value rerun; the earlier values are kept in "
+        f"results/{_checked['run']}/analyse/{HISTORY_NAME}\n"
+    )
 config.clear()
 config.update(_checked)
+
+
+def _uses_conda():
+    """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
+    try:
+        return "conda" in {
+            str(m).lower() for m in workflow.deployment_settings.deployment_method
+        }
+    except AttributeError:
+        return False
+
+
+# Every script job starts as `<interpreter> <script>`, the path unquoted (snakemake issue
+# 2645): an interpreter path with a space would fail every job, so refuse it before planning.
+if not _uses_conda():
+    try:
+        check_interpreter()
+    except PreflightError as err:
+        sys.stderr.write(f"paperrepro: {err}\n")
+        sys.exit(1)
 
 RUN = config["run"]
 
@@ -78,11 +116,16 @@ def _cores():
 
 onstart:
     try:
+        preflight([PATHS.results, PATHS.report_folder, PATHS.logs, LOCK_FOLDER])
         _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
-        check_recorded_run(
-            config, ".", PAPER_DEFAULTS
-        )  # never overwrite a run built with other values
-    except (RunLocked, ConfigError) as err:
+        from paperrepro.io import remove_temporaries
+
+        # under the lock: what a killed run's writers left (a SIGKILL skips their clean-up)
+        remove_temporaries(PATHS.results, PATHS.report_folder, PATHS.logs)
+        # under the lock: the folder may have changed since parse time
+        if run_update(config, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN):
+            record_history(config)
+    except (RunLocked, ConfigError, PreflightError, OSError) as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
     from paperrepro.studies.sweeps import (

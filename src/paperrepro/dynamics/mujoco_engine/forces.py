@@ -73,4 +73,7 @@ def compile_kernels() -> None:
         from numba import njit
     except ImportError:  # pragma: no cover - same code, interpreted
         return
+    from paperrepro.dynamics.numba_cache import check_cache
+
+    check_cache(pad_kernel)  # a damaged cache file would fail every call
     pad_kernel = njit(cache=True)(pad_kernel)
