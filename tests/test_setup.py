@@ -66,10 +66,19 @@ def test_gaits_follow_the_config(paper_cfg):
     assert_allclose(phi, [paper_cfg["phi_from"], paper_cfg["phi_to"]], atol=1e-6)  # logistic tail at s = 5: ~1e-6
 
 
-@pytest.mark.parametrize("name", list(EXPERIMENTS))
+SEARCHED = ("theta_gait", "mujoco_theta_gait")  # inputs found by studies.turning's search, not built from keys
+
+
+@pytest.mark.parametrize("name", [n for n in EXPERIMENTS if n not in SEARCHED])
 def test_every_experiment_builds_from_its_own_keys(name, paper_cfg):
     robot, gait, integrator = build_experiment(name, experiment_params(name, paper_cfg))
     assert robot.n_links == EXPERIMENTS[name].n_links
     assert (integrator is None) == (EXPERIMENTS[name].kind == "roller_exact")
     if EXPERIMENTS[name].kind == "roller":
         assert robot.nu == (paper_cfg["roller_nu"],) * 2
+
+
+@pytest.mark.parametrize("name", SEARCHED)
+def test_a_searched_input_is_not_built_from_keys_and_says_where_it_comes_from(name, paper_cfg):
+    with pytest.raises(ValueError, match="found by a search.*studies.turning"):
+        build_experiment(name, experiment_params(name, paper_cfg))

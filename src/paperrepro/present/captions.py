@@ -249,7 +249,7 @@ FIGURES = [
         "in place (pads d1 = d2 = d), in MuJoCo, frame by frame and over several cycles.",
         "The last frame: the robot back at the start, at rest and turned, which the paper says it cannot do "
         "(Sec. 1.2); over cycles the centre of mass keeps returning to the origin.",
-        (),
+        ("theta_gait_turns",),
         "turning",
     ),
     FigureInfo(
@@ -260,7 +260,7 @@ FIGURES = [
         "displacement.",
         "Zero rotation on the line d1 = -d2 (the y-gait's pads, Eq. 25) and only there nearby; the x-gait's "
         "pads d1 = d2 = d turn the robot.",
-        (),
+        ("orientation_fixed",),
         "turning",
     ),
     FigureInfo(

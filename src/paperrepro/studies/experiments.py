@@ -74,8 +74,18 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait | list, Inte
         integrator ``None`` for the exact roller racer (it has its own, see
         :func:`paperrepro.dynamics.roller.simulate_exact`) and the MuJoCo settings (RK4, step
         ``mujoco_step``) for kind ``mujoco``, whose gait is ``cycles`` repeats of Eq. 27 or 30.
+
+    Raises
+    ------
+    ValueError
+        For the theta-gait's experiments, whose input a search finds (:mod:`paperrepro.studies.turning`).
     """
     kind = EXPERIMENTS[name].kind if name in EXPERIMENTS else None
+    if kind == "theta" or name == "mujoco_theta_gait":
+        raise ValueError(
+            f"experiment {name!r}: its input is found by a search, not built from its keys; "
+            "see paperrepro.studies.turning (theta_gait_experiment, run_mujoco_theta_gait)"
+        )
     if kind == "viscous":
         return *_viscous(name, p), integrator_from(p)
     if kind == "three_link":
