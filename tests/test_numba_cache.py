@@ -52,3 +52,13 @@ def test_truncated_cache_file_is_replaced_with_one_warning(tmp_path, suffix, mon
     assert "was damaged" in lines[0] and "twice is compiled again" in lines[0]
     again = _run(tmp_path, "check")  # rewritten: loads without a warning
     assert again.returncode == 0 and again.stderr == "" and again.stdout.strip() == "42.0"
+
+
+def test_a_numba_without_the_cache_methods_checks_nothing_and_removes_nothing():
+    """numba's cache-file methods are not documented: a release without them must not cost a cache entry."""
+    from paperrepro.dynamics.numba_cache import _damage
+
+    class Renamed:  # a cache file of a numba whose private methods were renamed
+        _index_path = "/nonexistent/kernel.nbi"
+
+    assert _damage(Renamed()) is None

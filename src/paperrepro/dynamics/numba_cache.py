@@ -13,7 +13,7 @@ import glob
 import os
 import sys
 
-__all__ = ["check_cache"]
+__all__ = ["check_cache", "njit_cached"]
 
 
 def _entry_files(cache_file) -> list[str]:
@@ -23,12 +23,21 @@ def _entry_files(cache_file) -> list[str]:
 
 
 def _damage(cache_file) -> str | None:
-    """Why the entry cannot be loaded (exception name), or None if it loads or does not exist."""
+    """Why the entry cannot be loaded (exception name), or None if it loads or does not exist.
+
+    The reading goes through numba's cache-file methods, which numba does not document: where a
+    numba release lacks them, nothing is checked (None), so a change in numba can cost the check,
+    never a cache entry.
+    """
+    load_index = getattr(cache_file, "_load_index", None)
+    load_data = getattr(cache_file, "_load_data", None)
+    if load_index is None or load_data is None:
+        return None
     try:
-        overloads = cache_file._load_index()  # {} when absent, from another numba version or stale
+        overloads = load_index()  # {} when absent, from another numba version or stale
         for name in overloads.values():
             try:
-                cache_file._load_data(name)
+                load_data(name)
             except FileNotFoundError:  # numba recompiles a missing data file itself
                 continue
     except Exception as exc:  # noqa: BLE001 - whatever unpickling a damaged file raises
@@ -73,3 +82,21 @@ def check_cache(*py_funcs) -> list[str]:
             file=sys.stderr,
         )
     return removed
+
+
+def njit_cached(*py_funcs) -> tuple | None:
+    """``numba.njit(cache=True)`` of each of ``py_funcs``, in order, after :func:`check_cache`.
+
+    Returns
+    -------
+    tuple or None
+        The compiled functions; None without numba (the callers keep the interpreted code). A
+        kernel that calls another resolves that global at its first call, so callers rebind
+        every name before calling any.
+    """
+    try:
+        from numba import njit
+    except ImportError:  # pragma: no cover - same code, interpreted
+        return None
+    check_cache(*py_funcs)  # a damaged cache file would fail every call
+    return tuple(njit(cache=True)(f) for f in py_funcs)

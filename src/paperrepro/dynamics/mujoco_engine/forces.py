@@ -69,11 +69,8 @@ def compile_kernels() -> None:
     if _compiled:
         return
     _compiled = True
-    try:
-        from numba import njit
-    except ImportError:  # pragma: no cover - same code, interpreted
-        return
-    from paperrepro.dynamics.numba_cache import check_cache
+    from paperrepro.dynamics.numba_cache import njit_cached
 
-    check_cache(pad_kernel)  # a damaged cache file would fail every call
-    pad_kernel = njit(cache=True)(pad_kernel)
+    compiled = njit_cached(pad_kernel)
+    if compiled is not None:
+        (pad_kernel,) = compiled

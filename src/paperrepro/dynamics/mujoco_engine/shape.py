@@ -140,13 +140,9 @@ def compile_kernels() -> None:
     if _compiled:
         return
     _compiled = True
-    try:
-        from numba import njit
-    except ImportError:  # pragma: no cover - same code, interpreted
-        return
-    from paperrepro.dynamics.numba_cache import check_cache
+    from paperrepro.dynamics.numba_cache import njit_cached
 
-    check_cache(inputs_kernel, inputs_series, torque_kernel, track_kernel)  # a damaged cache file would fail every call
     # inputs_series and track_kernel call the other two: numba resolves those globals at their first call
-    inputs_kernel, torque_kernel = njit(cache=True)(inputs_kernel), njit(cache=True)(torque_kernel)
-    inputs_series, track_kernel = njit(cache=True)(inputs_series), njit(cache=True)(track_kernel)
+    compiled = njit_cached(inputs_kernel, torque_kernel, inputs_series, track_kernel)
+    if compiled is not None:
+        inputs_kernel, torque_kernel, inputs_series, track_kernel = compiled
