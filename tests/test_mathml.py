@@ -126,3 +126,11 @@ def test_plain_symbol_names_become_mathml_and_text_stays_escaped():
     assert "<msub><mi>Γ</mi><mi>d</mi></msub>" in out and "<mi>μ</mi>" in out
     assert "<msup><mi>e</mi><mrow><mo>−</mo><mn>3.7</mn></mrow></msup>" in out
     assert symbols_html("emulate the nucleus") == "emulate the nucleus"  # whole words only
+
+
+def test_delimiter_sizing_is_dropped_not_printed():
+    from paperrepro.present.mathml import tex_to_mathml
+
+    out = tex_to_mathml(r"\left(J + M \right) \dot{\theta}^2")
+    assert "left" not in out and "right" not in out
+    assert out.count("(") == 1 and out.count(")") == 1

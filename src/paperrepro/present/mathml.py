@@ -526,6 +526,7 @@ def _tex_row(tokens: list, i: int, stop: str | None = None) -> tuple[str, int]:
 
 def tex_to_mathml(tex: str) -> str:
     """A ``<math>`` element for an inline LaTeX fragment of the paper's text (``{}_x\\Delta = -0.452``)."""
+    tex = re.sub(r"\\(?:left|right)\b", "", tex)  # delimiter sizing: MathML stretches fences itself
     body, _ = _tex_row(_TEX_TOKEN.findall(tex), 0)
     return _MATH.format(body)
 

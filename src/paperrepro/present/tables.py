@@ -113,11 +113,11 @@ def normalise_claims(claims: pd.DataFrame) -> pd.DataFrame:
     if "cause" not in c:
         c["cause"] = ""
     for col in ("kind", "measure", "cause", "tolerance", "interpretation", "section", "description"):
-        c[col] = c[col].fillna("").astype(str)
+        c[col] = c[col].astype(object).fillna("").astype(str)  # an all-empty column is read as float
     for col in ("quote", "where"):  # older files have neither
         if col not in c:
             c[col] = ""
-        c[col] = c[col].fillna("")
+        c[col] = c[col].astype(object).fillna("")
     return c
 
 
