@@ -134,3 +134,10 @@ def test_delimiter_sizing_is_dropped_not_printed():
     out = tex_to_mathml(r"\left(J + M \right) \dot{\theta}^2")
     assert "left" not in out and "right" not in out
     assert out.count("(") == 1 and out.count(")") == 1
+
+
+def test_a_squared_bracket_is_a_superscript_not_a_caret():
+    from paperrepro.present.mathml import symbols_html
+
+    out = symbols_html("phi'' (b-a)^2, scaled by B - A")
+    assert "^" not in out and "(b-a)\u00b2" in out and "<math" in out

@@ -9,7 +9,6 @@ built here takes its numbers from those tables.
 
 from __future__ import annotations
 
-import html
 import re
 
 import pandas as pd
@@ -199,8 +198,8 @@ def _split_ids(text: str) -> list[str]:
 
 
 def _link_evidence(text: str) -> Markup:
-    """Escape ``text`` and link the report sections it names (erratum, figures, sensitivity, ...)."""
-    out = html.escape(str(text))
+    """``text`` with its symbols typeset (:func:`symbols_html`) and the report sections it names linked."""
+    out = symbols_html(str(text))
     out = re.sub(
         r"\b(?:fig|Fig\. ?)(\d{1,2})\b", lambda m: f'<a href="#fig{int(m.group(1)):02d}">{m.group(0)}</a>', out
     )
@@ -248,7 +247,12 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
     for r in rest.itertuples(index=False):
         first = re.split(r"(?<=\.)\s", r.interpretation, maxsplit=1)[0]
         out.append(
-            {"title": r.description, "cause": "", "evidence": _link_evidence(first), "claims": [by_id[r.claim_id]]}
+            {
+                "title": Markup(symbols_html(r.description)),
+                "cause": "",
+                "evidence": _link_evidence(first),
+                "claims": [by_id[r.claim_id]],
+            }
         )
     # as the top lists them: unexplained first, then by the number of failing claims each explains
     out.sort(

@@ -577,6 +577,7 @@ def symbols_html(text: str) -> str:
     ``<=`` -> arrows and relations.  Everything else is escaped text.
     """
     out, pos, text = [], 0, html.unescape(str(text))
+    text = re.sub(r"(?<=\))\^2", "\u00b2", text)  # (b-a)^2 -> (b-a)²
     for m in _PLAIN_RE.finditer(text):
         out.append(html.escape(text[pos : m.start()]))
         for pattern, make in _PLAIN:
