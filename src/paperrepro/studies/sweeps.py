@@ -114,9 +114,10 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int, method: str = "auto"
     return pts.assign(x=out[0], y=out[1], theta=out[2])
 
 
-# Seconds per point on one core of the development machine (2 shared cores), numba kernels, paper gaits;
-# `python benchmarks/run_benchmarks.py` measures them again (scaling.csv), and that table is preferred.
-PER_POINT_SECONDS = {"x_gait": 9e-4, "y_gait": 4e-5}
+# Seconds per point on one core of a quiet 2-core machine, numba kernels, paper gaits: the benchmark's
+# 1024-point sweeps took 3.4e-4 (x) and 1.1e-5 (y) s a point, rounded up here to leave room for a busier
+# machine; `python benchmarks/run_benchmarks.py` measures them again (scaling.csv), and that table is preferred.
+PER_POINT_SECONDS = {"x_gait": 4e-4, "y_gait": 1.5e-5}
 # one chunk job: process, snakemake job start, imports, derivation load, batch model, numba's start-up
 # (5-10 s on a quiet 2-core machine, up to ~30 s when 8 processes share it)
 JOB_STARTUP_SECONDS = 10.0
