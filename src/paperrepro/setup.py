@@ -34,7 +34,7 @@ __all__ = [
 ]
 
 CONFIG_KEYS = dict(zip(PARAMETERS, ROBOT_KEYS))
-"""Robot parameter -> its config key: M mass, J inertia, L half_length, mu, nu, d pad (DESIGN.md section 3)."""
+"""Robot parameter -> its config key: M mass, J inertia, L half_length, mu, nu, d pad (config/README.md)."""
 
 THREE_LINK_PADS = (-1.0, 0.0, 1.0)
 """Pads of the three-link y-gait robot, in units of ``pad``."""

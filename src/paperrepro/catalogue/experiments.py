@@ -113,7 +113,7 @@ EXPERIMENTS = {
     "theta_gait": Experiment(_Y, "theta", batch="theta_gait"),
     "mujoco_theta_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),
 }
-"""Experiment name -> :class:`Experiment` (names fixed by DESIGN.md section 4)."""
+"""Experiment name -> :class:`Experiment` (names fixed by the output contract: README, "Where outputs land")."""
 
 
 def _experiment(name: str) -> Experiment:

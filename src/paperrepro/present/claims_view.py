@@ -1,6 +1,6 @@
 """The claims as a reader meets them: verdict per group, divergences with causes, rows by paper section.
 
-Input is ``analyse/claims.csv`` (columns of DESIGN.md section 4: ``kind`` is
+Input is ``analyse/claims.csv`` (columns :data:`paperrepro.studies.claims.CLAIM_COLUMNS`, listed in the README: ``kind`` is
 ``paper`` or ``finding``, ``measure`` is ``numeric`` or ``qualitative``,
 ``cause`` an id of ``analyse/causes.csv``), ``causes.csv`` (``cause_id,
 description, evidence, claims``) and ``derive/erratum.csv``.  Every sentence

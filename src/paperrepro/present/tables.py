@@ -99,7 +99,7 @@ def table_html(
 
 
 def normalise_claims(claims: pd.DataFrame) -> pd.DataFrame:
-    """``claims.csv`` with the columns of DESIGN.md section 4, filling ``kind``, ``measure``, ``cause`` if absent.
+    """``claims.csv`` with the columns of :data:`~paperrepro.studies.claims.CLAIM_COLUMNS`, filling ``kind``, ``measure``, ``cause`` if absent.
 
     Older files have no ``kind`` (all treated as ``paper``), ``measure`` (``numeric`` where the paper's
     value is a number) or ``cause``; the report needs all three.
