@@ -76,12 +76,12 @@ def _engine_perturbed(base, **offsets):
     return _ev(base, tables={"engine_check": _engine_table(sims, offsets)})
 
 
-def theta_gait_summary(mujoco_xy=(4e-7, 8e-7), theta=-0.186) -> pd.DataFrame:
+def theta_gait_summary(mujoco_xy=(4e-7, 8e-7), theta=-0.186, ours_xy=(-1e-7, 3e-7)) -> pd.DataFrame:
     """A constructed ``analyse/theta_gait.csv``: a turn in place by ``theta`` (rad), ours and MuJoCo's."""
     row = {"segments": 6, "levels": "0 1 -1 0", "d1": 1.0, "d2": 1.0, "duration": 120.0, "rate": theta / 120}
     return pd.DataFrame(
         [
-            row | {"engine": "ours", "x": -1e-7, "y": 3e-7, "theta": theta},
+            row | {"engine": "ours", "x": ours_xy[0], "y": ours_xy[1], "theta": theta},
             row | {"engine": "MuJoCo", "x": mujoco_xy[0], "y": mujoco_xy[1], "theta": theta},
         ]
     )

@@ -264,3 +264,5 @@ def test_theta_gait_turns_needs_a_turn_of_at_least_a_tenth_of_a_radian(base):
     assert _status(base, "theta_gait_turns")
     small = _ev(base, tables={"theta_gait_summary": theta_gait_summary(theta=-0.05)})
     assert not _status(small, "theta_gait_turns")
+    off = _ev(base, tables={"theta_gait_summary": theta_gait_summary(ours_xy=(2e-3, 0.0))})
+    assert not _status(off, "theta_gait_turns")  # our integration not back at the origin

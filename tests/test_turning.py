@@ -1,4 +1,4 @@
-"""The theta-gait (turning in place with allowable segments): its finding row, its table, the stroke's dependence
+"""The theta-gait (turning in place with allowable segments): when it counts as a turn, its table, the stroke's dependence
 on the pads, and (e2e) its end state against the independent inertial Euler-Lagrange model."""
 
 import numpy as np
@@ -10,26 +10,16 @@ from paperrepro.studies import planning as P
 from paperrepro.studies import turning as T
 
 
-def _summary(x, y, theta):
-    found = {"levels": (0.0, 1.0, -1.0, 0.0), "duration": 75.0, "reached": (x, y, theta), "end_speed": 1e-8}
-    found["meets"] = max(abs(x), abs(y)) <= T.TOL_XY and abs(theta) >= T.MIN_TURN
-    return T.summary_table(
-        found, x_gait_robot({"mass": 1, "inertia": 1 / 12, "half_length": 1, "mu": 0.5, "nu": 1, "pad": 1})
-    )
+def test_turns_in_place_needs_the_origin_and_a_tenth_of_a_radian():
+    assert T.turns_in_place(2e-4, -3e-4, -0.18)
+    assert not T.turns_in_place(2e-3, 0.0, -0.18)  # not back at the origin
+    assert not T.turns_in_place(0.0, 0.0, -0.05)  # too little turn
 
 
-# analyse/claims.csv's columns (the output contract)
-CLAIM_COLUMNS = (
-    "claim_id section description paper_value reproduced_value abs_error rel_error tolerance status "
-    "interpretation kind measure cause quote where"
-).split()
+def test_the_claims_rule_judges_with_the_search_tolerance():
+    from paperrepro.catalogue.claims import rule_tolerance
 
-
-def test_claim_row_has_the_claims_columns_and_judges_the_end_state():
-    row = T.theta_gait_claim(_summary(2e-4, -3e-4, -0.18))
-    assert set(CLAIM_COLUMNS) <= set(row) and row["kind"] == "finding" and row["status"] == "reproduced"
-    assert T.theta_gait_claim(_summary(2e-3, 0.0, -0.18))["status"] == "not_reproduced"  # not back at the origin
-    assert T.theta_gait_claim(_summary(0.0, 0.0, -0.05))["status"] == "not_reproduced"  # too little turn
+    assert rule_tolerance("turn_in_place") == T.TOL_XY
 
 
 def test_levels_read_back_from_a_table(paper_cfg):

@@ -86,7 +86,7 @@ def _read(paths: dict, key: str) -> pd.DataFrame | None:
     return pd.read_csv(paths[key]) if key in paths and Path(paths[key]).exists() else None
 
 
-def _beyond_tables(paths: dict) -> dict:
+def _beyond_tables(paths: dict, claims: pd.DataFrame) -> dict:
     """Tables of the roller, sensitivity, three-link, optimisation and benchmark sections (HTML)."""
     t = {}
     specs = {
@@ -105,7 +105,7 @@ def _beyond_tables(paths: dict) -> dict:
             t[key] = Markup(tables.table_html(df, title=title, collapse_after=collapse, flag_columns=tables.FLAGS))
     from .turning_view import turning_tables
 
-    return t | turning_tables(paths)
+    return t | turning_tables(paths, claims)
 
 
 def engine_sentence(check: pd.DataFrame) -> str:
@@ -211,7 +211,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "prop1_residuals": Markup(tables.prop1_residuals_html(pd.read_csv(paths["symmetry"]))),
         "choices": Markup(tables.choices_html(pd.read_csv(paths["symmetry"]))),
         "terms": Markup(tables.terms_html(pd.read_csv(paths["terms"]))),
-        "beyond": _beyond_tables(paths),
+        "beyond": _beyond_tables(paths, claims),
         "engine": _engine_context(paths),
         "config": _config_context(cfg, defaults),
         "sigmoid": cfg.get("sigmoid", ""),

@@ -138,26 +138,31 @@ def figure_plan_example(inputs: dict, values: dict):
     return plot_plan(path, plan, x_gait_robot(values), target)
 
 
-def turning_tables(paths: dict) -> dict:
-    """HTML tables of the section: the theta-gait (ours, MuJoCo), the planned motion's segments."""
+def turning_tables(paths: dict, claims: pd.DataFrame | None = None) -> dict:
+    """HTML tables of the section: the theta-gait (ours, MuJoCo), the planned motion's segments.
+
+    The theta-gait's table opens with the paper's sentence (claim ``orientation_fixed``) and the
+    verdict and reading of the finding ``theta_gait_turns``, both as ``claims`` (``claims.csv``) has them.
+    """
+    from markupsafe import escape
+
     from . import tables
 
     specs = {
         "theta_gait_summary": "The theta-gait: our integration and MuJoCo",
         "plan_example": "A planned motion: its segments and the pose after each",
     }
+    rows = {} if claims is None else claims.set_index("claim_id").to_dict("index")
     out = {}
     for key, title in specs.items():
         if key in paths and Path(paths[key]).exists():
-            df = pd.read_csv(paths[key])
-            html = tables.table_html(df, title=title, collapse_after=14)
-            if key == "theta_gait_summary":
-                from markupsafe import escape
-
-                from paperrepro.studies.turning import theta_gait_claim
-
-                row = theta_gait_claim(df)
-                verdict = "holds" if row["status"] == "reproduced" else "does not hold"
-                html = f"<p>The paper: \u201c{escape(row['quote'])}\u201d ({row['where']}). Found here ({verdict}): {escape(row['description'])}.</p>\n{html}"
+            html = tables.table_html(pd.read_csv(paths[key]), title=title, collapse_after=14)
+            said, found = rows.get("orientation_fixed"), rows.get("theta_gait_turns")
+            if key == "theta_gait_summary" and said and found:
+                verdict = "holds" if found["status"] == "reproduced" else "does not hold"
+                html = (
+                    f"<p>The paper: \u201c{escape(said['quote'])}\u201d ({escape(said['where'])}). Found here "
+                    f"({verdict}): {escape(found['interpretation'])}</p>\n{html}"
+                )
             out[key] = Markup(html)
     return out

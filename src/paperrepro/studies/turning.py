@@ -45,7 +45,7 @@ __all__ = [
     "MIN_TURN",
     "find_theta_gait",
     "theta_gait_table",
-    "theta_gait_claim",
+    "turns_in_place",
     "stroke_rotation_sweep",
     "theta_gait_from_files",
     "levels_from_table",
@@ -56,6 +56,11 @@ NEAR = 0.2  # m: composed end distance from the origin for a sequence to be refi
 STARTS = 3  # refined sequences per number of segments
 TOL_XY = 1e-3  # m: |x|, |y| at the end (issue 26)
 MIN_TURN = 0.1  # rad: smallest net rotation that counts as turning (issue 26)
+
+
+def turns_in_place(x: float, y: float, theta: float) -> bool:
+    """An end state (m, m, rad) within :data:`TOL_XY` of the origin, turned by at least :data:`MIN_TURN`."""
+    return bool(max(abs(x), abs(y)) <= TOL_XY and abs(theta) >= MIN_TURN)
 
 
 def _enumerate(table: np.ndarray, grid, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -137,7 +142,7 @@ def find_theta_gait(model, robot, cfg: dict, segments=SEGMENTS) -> dict:
                     "theta": s[2],
                     "duration": duration,
                     "rate": abs(s[2]) / duration,
-                    "meets": bool(max(abs(s[0]), abs(s[1])) <= TOL_XY and abs(s[2]) >= MIN_TURN),
+                    "meets": turns_in_place(*s[:3]),
                 }
             )
     cand = pd.DataFrame(rows)
@@ -159,7 +164,7 @@ def find_theta_gait(model, robot, cfg: dict, segments=SEGMENTS) -> dict:
         "simulation": checked["simulation"],
         "candidates": cand,
         "evaluations": ev.calls,
-        "meets": bool(max(abs(x), abs(y)) <= TOL_XY and abs(theta) >= MIN_TURN),
+        "meets": turns_in_place(x, y, theta),
     }
 
 
@@ -207,46 +212,10 @@ def summary_table(found: dict, robot, mujoco: pd.DataFrame | None = None) -> pd.
                 "theta": float(last.theta),
                 "rate": abs(float(last.theta)) / found["duration"],
                 "end_speed": float(math.sqrt(last.dx**2 + last.dy**2 + (robot.L[0] * last.dtheta) ** 2)),
-                "meets": bool(max(abs(last.x), abs(last.y)) <= TOL_XY and abs(last.theta) >= MIN_TURN),
+                "meets": turns_in_place(last.x, last.y, last.theta),
             }
         )
     return pd.DataFrame(rows)
-
-
-def theta_gait_claim(summary: pd.DataFrame) -> dict:
-    """The theta-gait as a claims row (columns of ``analyse/claims.csv``), kind ``finding``.
-
-    Holds when our run (and the MuJoCo run, when in ``summary``) ends within :data:`TOL_XY` m of the
-    origin, at rest, turned by at least :data:`MIN_TURN` rad: the paper's "cannot change its
-    orientation" (Sec. 1.2) is then contradicted by its own model.
-    """
-    ours = summary.iloc[0]
-    holds = bool(summary.meets.all())
-    mj = summary[summary.engine.str.startswith("MuJoCo")]
-    check = (
-        f"; MuJoCo ends at ({mj.x.iloc[0]:.2e}, {mj.y.iloc[0]:.2e}) m, {mj.theta.iloc[0]:.4f} rad" if len(mj) else ""
-    )
-    return {
-        "claim_id": "theta_gait_turns",
-        "section": "Sec. 1.2",
-        "description": (
-            f"a gait of {int(ours.segments)} allowable segments (levels {ours.levels} rad) turns the robot in "
-            f"place by {ours.theta:.4f} rad in {ours.duration:g} s ({ours.rate:.2e} rad/s), ending at rest at "
-            f"({ours.x:.1e}, {ours.y:.1e}) m{check}"
-        ),
-        "paper_value": 0.0,
-        "reproduced_value": float(ours.theta),
-        "abs_error": abs(float(ours.theta)),
-        "rel_error": np.nan,
-        "tolerance": f"|x|, |y| <= {TOL_XY:g} m and |theta| >= {MIN_TURN:g} rad",
-        "status": "reproduced" if holds else "not_reproduced",
-        "interpretation": "the paper's model turns in place with pads d1 = d2 (x-gait pads), which the paper says it cannot",
-        "kind": "finding",
-        "measure": "numeric",
-        "cause": "",
-        "quote": "however, the system cannot change its orientation.",
-        "where": "Sec. 1.2",
-    }
 
 
 PAD_GRID = tuple(np.round(np.linspace(-1.0, 1.0, 9), 10))  # d/L of the pad sweep
@@ -355,7 +324,7 @@ def study_from_files(paths: dict, cfg: dict, target) -> dict[str, pd.DataFrame]:
         "duration": float(last.t),
         "end_speed": float(math.sqrt(last.dx**2 + last.dy**2 + (robot.L[0] * last.dtheta) ** 2)),
     }
-    found["meets"] = bool(max(abs(last.x), abs(last.y)) <= TOL_XY and abs(last.theta) >= MIN_TURN)
+    found["meets"] = turns_in_place(last.x, last.y, last.theta)
     summary = summary_table(found, robot, pd.read_csv(paths["mujoco"]))
     pads = stroke_rotation_sweep(lambda r: compile_model(der, r), cfg)
     model = compile_model(der, robot)

@@ -37,11 +37,13 @@ def orientation_fixed(ev):
 @check("theta_gait_turns")
 def theta_gait_turns(ev):
     """The searched theta-gait (``analyse/theta_gait.csv``, :mod:`paperrepro.studies.turning`) at rest."""
+    from paperrepro.studies.turning import turns_in_place
+
     summary = ev.tables["theta_gait_summary"]
     tol = rule_tolerance("turn_in_place")
     ends = {row.engine: row for row in summary.itertuples()}
     ours = summary.iloc[0]
-    holds = all(max(abs(r.x), abs(r.y)) <= tol and abs(r.theta) >= 0.1 for r in ends.values())
+    holds = all(turns_in_place(r.x, r.y, r.theta) for r in ends.values())
     where = "; ".join(f"{e} ends at ({r.x:+.1e}, {r.y:+.1e}) m turned {r.theta:+.4f} rad" for e, r in ends.items())
     return Outcome(
         0.0,
