@@ -10,7 +10,7 @@ from paperrepro.studies.quantities import printed_drift_averages, y_equation_net
 
 from .evidence import Outcome
 from .judging import exact
-from .sec4_4 import drift_halves, fig4_boundary, tau_max
+from .sec4_4 import drift_halves, fig4_example_boundaries, tau_max
 
 __all__: list[str] = []
 
@@ -39,15 +39,14 @@ def printed_y_gait_time_constant(ev):
 
 @check("printed_fig4_example")
 def printed_fig4_example(ev):
-    ex = PAPER["fig4_example"]
-    derived, printed = (fig4_boundary(ev, ex["dL"], ex["ratio"], k) for k in (0, 1))
+    derived, printed, flipped = fig4_example_boundaries(ev)
     return exact(
         "phi_allowable < pi/2 exists",
         f"printed: {printed:.4f} rad; derived: " + ("none" if math.isnan(derived) else f"{derived:.4f} rad"),
         not math.isnan(printed),
         "the example's boundary exists with the printed Gamma_p (acos(sqrt(2/3)) = 0.6155 rad) and not with the "
         "derived one: the example follows the printed (misprinted) Gamma_p, or the derived one with d -> -d "
-        f"({fig4_boundary(ev, -ex['dL'], ex['ratio'], 0):.4f} rad).",
+        f"({flipped:.4f} rad).",
     )
 
 

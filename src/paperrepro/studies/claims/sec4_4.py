@@ -21,7 +21,7 @@ from paperrepro.studies.quantities import (
 from .evidence import Outcome
 from .judging import DISTANCES, SWAP, TURNS, bound, exact, printed, reading, zero
 
-__all__ = ["tau_max", "drift_halves", "fig4_boundary"]
+__all__ = ["tau_max", "drift_halves", "fig4_boundary", "fig4_example_boundaries"]
 
 
 @check("y_gait_net_x_theta")
@@ -67,16 +67,23 @@ def fig4_boundary(ev, dL: float, ratio: float, which: int) -> float:
     return sign_boundary(lambda ph: gp(ph, dL, ratio), np.pi / 2)
 
 
-@check("fig4_example")
-def fig4_example(ev):
+def fig4_example_boundaries(ev) -> tuple[float, float, float]:
+    """Fig. 4's worked example (d/L = -1/3, nu/mu = 1/2): where Gamma_p changes sign in (0, pi/2] (rad, NaN
+    where it does not), derived, printed, and derived with the pad's sign flipped (d/L = +1/3)."""
     ex = PAPER["fig4_example"]
     derived, printed = (fig4_boundary(ev, ex["dL"], ex["ratio"], k) for k in (0, 1))
+    return derived, printed, fig4_boundary(ev, -ex["dL"], ex["ratio"], 0)
+
+
+@check("fig4_example")
+def fig4_example(ev):
+    derived, printed, flipped = fig4_example_boundaries(ev)
     return exact(
         "phi_allowable < pi/2 exists",
         "no sign change in (0, pi/2]" if math.isnan(derived) else f"phi_allowable = {derived:.4f} rad",
         not math.isnan(derived),
         f"derived Gamma_p at d/L = -1/3, nu/mu = 1/2; the printed Gamma_p gives {printed:.4f} rad. The derived "
-        f"Gamma_p has that boundary at d/L = +1/3 ({fig4_boundary(ev, -ex['dL'], ex['ratio'], 0):.4f} rad): "
+        f"Gamma_p has that boundary at d/L = +1/3 ({flipped:.4f} rad): "
         "with the opposite sign convention for d the example would hold.",
         (SWAP,),
     )
