@@ -37,14 +37,23 @@ def test_export_commit_names_an_unknown_commit(tmp_path):
         _export_commit(repo, "no-such-commit", tmp_path / "out")
 
 
-def test_copy_workflow_copies_what_a_reproduce_needs_and_skips_what_is_missing(tmp_path):
+def test_copy_workflow_copies_what_a_clone_has_and_skips_what_is_missing(tmp_path):
     src = tmp_path / "src"
     (src / "workflow" / "rules").mkdir(parents=True)
     (src / "config").mkdir()
     (src / "Snakefile").write_text("include: x\n")
     (src / "workflow" / "rules" / "r.smk").write_text("rule r\n")
     (src / "config" / "config.yaml").write_text("mu: 1\n")
+    (src / "requirements.lock").write_text("numpy==2.0 --hash=sha256:00\n")
     (src / "results").mkdir()
     _copy_workflow(src, tmp_path / "work")
     copied = sorted(p.relative_to(tmp_path / "work").as_posix() for p in (tmp_path / "work").rglob("*"))
-    assert copied == ["Snakefile", "config", "config/config.yaml", "workflow", "workflow/rules", "workflow/rules/r.smk"]
+    assert copied == [
+        "Snakefile",
+        "config",
+        "config/config.yaml",
+        "requirements.lock",
+        "workflow",
+        "workflow/rules",
+        "workflow/rules/r.smk",
+    ]

@@ -96,9 +96,10 @@ def _timed(fn, *args, repeat: int = 1):
 
 
 def _copy_workflow(src_root: Path, work: Path) -> None:
-    """The files a reproduce needs (Snakefile, workflow/, config/, profiles/) copied into ``work``."""
+    """The files a reproduce needs (Snakefile, workflow/, config/, profiles/, the lock its environment is
+    recorded against) copied into ``work``, as a fresh clone has them."""
     work.mkdir(parents=True)
-    for name in ("Snakefile", "workflow", "config", "profiles"):
+    for name in ("Snakefile", "workflow", "config", "profiles", "requirements.lock"):
         src = src_root / name
         if src.exists():
             (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
