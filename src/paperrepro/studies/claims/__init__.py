@@ -16,7 +16,8 @@ Modules: :mod:`.evidence` and :mod:`.rest` (what the checks read; states at rest
 from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS
 
 from . import findings, sec1_6, sec2_3, sec4_3, sec4_4, sec4_5, sec4_6_5  # noqa: F401  (register the checks)
-from .causes import CAUSE_COLUMNS, CAUSE_DETECTORS
+from .causes import CAUSE_COLUMNS, DESCRIBERS
+from .corrections import CORRECTIONS, Correction
 from .evidence import Evidence, Outcome
 from .table import (
     CLAIM_COLUMNS,
@@ -31,7 +32,9 @@ from .table import (
 __all__ = [
     "CLAIM_COLUMNS",
     "CAUSE_COLUMNS",
-    "CAUSE_DETECTORS",
+    "DESCRIBERS",
+    "CORRECTIONS",
+    "Correction",
     "CLAIM_EXPERIMENTS",
     "Evidence",
     "Outcome",

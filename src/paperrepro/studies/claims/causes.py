@@ -1,29 +1,31 @@
-"""The independent divergences behind the failing claims (``causes.csv``), each found from the evidence.
+"""The rows of ``causes.csv``: for each cause :mod:`.table` attributed rows to, what it is, in words and numbers.
 
-A detector returns a cause only when the evidence shows it: an id, one sentence a reader of the
-paper understands, its size, the evidence, and for the one we cannot explain the hypotheses tried
-with what each gave (computed here, not typed in).  :mod:`.table` assigns every failing claim the
-first of its candidate causes that a detector found; a cause listed explains at least one claim.
-Symbols are written as in the result files (``mu``, ``Gamma_d``, ``s^2``); the report typesets them.
+Which rows a cause explains is decided by running its correction (:mod:`.corrections`); this module
+only describes it: one sentence a reader of the paper understands, its size, the paper's value, ours,
+their difference and the evidence, all computed from the run.  Symbols are written as in the result
+files (``mu``, ``Gamma_d``, ``s^2``); the report typesets them.
 """
 
 from __future__ import annotations
 
 import math
 
-from paperrepro.catalogue.claims import PAPER, printed_tolerance, rule_tolerance, spec
+from paperrepro.catalogue.claims import PAPER, printed_tolerance, rule_tolerance
 from paperrepro.model.derivation import FIBER
 
+from .corrections import DENOMINATOR, FIG4_SIGN, erratum_fix, locked_for_rest
 from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
 from .sec1_6 import turning_text
 from .sec2_3 import interface_jumps
-from .sec4_4 import tau_max
+from .sec4_4 import fig4_example_boundaries
 
-__all__ = ["CAUSE_COLUMNS", "CAUSE_DETECTORS", "unexplained"]
+__all__ = ["CAUSE_COLUMNS", "DESCRIBERS", "unexplained"]
 
 CAUSE_COLUMNS = [
     "cause_id",
+    "kind",
     "title",
+    "correction",
     "description",
     "size",
     "lead_claim",
@@ -33,7 +35,14 @@ CAUSE_COLUMNS = [
     "evidence",
     "hypotheses",
     "claims",
+    "n_rows",
+    "n_sentences",
+    "overlaps",
 ]
+"""``kind``: ``correction`` (applying ``correction`` makes its rows hold), ``misprint`` (printed terms no
+systematic correction explains, counted term by term) or ``unexplained`` (no correction tried makes the
+row hold; ``hypotheses`` lists each tried with what it gave); ``overlaps``: causes whose correction
+changes a row of this one, or whose rows this one's correction changes (empty: independent)."""
 
 
 def _cause(cause_id, description, size, evidence, lead, paper="", ours="", difference="", hypotheses="") -> dict:
@@ -50,85 +59,103 @@ def _cause(cause_id, description, size, evidence, lead, paper="", ours="", diffe
     }
 
 
-def _pct(ours: float, paper: float) -> str:
-    return f"{(ours - paper) / abs(paper):+.1%}"
-
-
-def unexplained(claim_id: str, description: str) -> dict:
-    """The row of a failing claim that no detector explains (none should remain; the report shows it)."""
+def unexplained(claim_id: str, description: str, tried: list[str]) -> dict:
+    """The row of a failing claim that no correction tried makes hold, with what each gave."""
     return {"title": f"unexplained: {description}"} | _cause(
         f"unexplained_{claim_id}",
-        f"not explained: {description}",
+        f"unexplained: {description}; no correction tried makes it hold",
         "",
         "claims.csv",
         claim_id,
-        hypotheses="none tried",
+        hypotheses=" | ".join(tried) or "none tried",
     )
 
 
-def _printed_swap(ev) -> dict | None:
-    """The erratum shows the printed Eq. 26 with mu and nu swapped."""
-    err = ev.tables.get("erratum")
-    if err is None:
-        return None
-    bad = ~err.agrees.astype(str).eq("True") & err.note.fillna("").str.contains("mu and nu")
-    rows = err[(err.location == "Eq. 26") & bad]
-    if rows.empty:
-        return None
-    printed, derived = tau_max(ev, "printed"), tau_max(ev, "derived")
-    changed = [k for k in spec("y_gait_time_constant").depends if k in ev.differing]
-    if changed:  # the paper's 2.0 s is for its parameters: compare the two formulas at this run's instead
-        paper_v, ours_v, diff = f"{printed:.4g} s (printed Eq. 26)", f"{derived:.4g} s", _pct(derived, printed)
-    else:
-        paper_v, ours_v = f"{PAPER['y_gait_tau_max']} s", f"{derived:.4g} s"
-        diff = _pct(derived, float(PAPER["y_gait_tau_max"]))
-    return {"title": "Eq. 26 printed with mu <-> nu swapped"} | _cause(
-        SWAP,
-        "Eq. 26 is printed with mu and nu swapped (Gamma_p also with s^2 and c^2 swapped), and the paper's "
-        "numbers that use it follow the misprint: the 2.0 s time constant of Sec. 4.4.3 and Fig. 4's worked example",
-        f"largest time constant 1/Gamma_d {printed:.3g} s printed, {derived:.4g} s derived ({_pct(derived, printed)})",
-        "derive/erratum.csv rows location='Eq. 26', term=" + ", ".join(rows.term) + "; claims.csv printed_* rows",
-        "printed_terms_eq26",
-        paper_v,
-        ours_v,
-        diff,
+def _terms(ev, cause: str):
+    err = ev.tables["erratum"]
+    bad = err[~err.agrees.astype(str).eq("True")]
+    return err, bad, bad[bad.note.fillna("").map(erratum_fix).eq(cause)]
+
+
+def _by_location(rows, err) -> str:
+    return "; ".join(
+        f"{loc}: {int((rows.location == loc).sum())} of {int(((err.location == loc) & ~err.agrees.astype(str).eq('True')).sum())}"
+        for loc in dict.fromkeys(rows.location)
     )
 
 
-def _printed_garbled(ev) -> dict | None:
-    """Printed expressions that no candidate correction (swaps, signs, pads) maps onto the derivation."""
-    err = ev.tables.get("erratum")
-    if err is None:
-        return None
-    rows = err[~err.agrees.astype(str).eq("True") & err.note.fillna("").str.contains("no single candidate")]
-    if rows.empty:
-        return None
-    return {"title": "misprints beyond the mu <-> nu swap"} | _cause(
+def _formula_cause(ev, cause: str, what: str, lead: str) -> dict:
+    err, bad, rows = _terms(ev, cause)
+    return _cause(
+        cause,
+        f"{what}: {len(rows)} of the {len(bad)} printed formulas that differ from the derivation agree with it after "
+        f"this correction ({_by_location(rows, err)})",
+        f"{len(rows)} of {len(bad)} differing printed formulas ({len(err)} compared)",
+        "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
+        lead,
+        f"{len(bad)} printed formulas differ",
+        f"{len(rows)} agree after the correction",
+        f"{len(rows)} of {len(bad)}",
+    )
+
+
+def _swap(ev) -> dict:
+    return {"title": "printed formulas with mu and nu swapped"} | _formula_cause(
+        ev, SWAP, "the paper prints mu (along the link) where the derivation has nu (across it) and back", "printed_terms_eq26"
+    )
+
+
+def _denominator(ev) -> dict:
+    return {"title": "sin^2 and cos^2 swapped in a printed denominator"} | _formula_cause(
+        ev, DENOMINATOR, "the printed denominator has sin^2 where the derivation has cos^2", "printed_terms_sec4_4_1"
+    )
+
+
+def _garbled(ev) -> dict:
+    err, bad, rows = _terms(ev, GARBLED)
+    return {"title": f"{len(rows)} isolated misprints"} | _cause(
         GARBLED,
-        "printed expressions of Secs. 4.1-4.5 differ from the derivation in ways no single correction or pair of "
-        "them (mu <-> nu, s^2 <-> c^2, a sign, the pads, phi -> -phi) explains: misprints beyond the mu <-> nu swap",
-        f"{len(rows)} of {len(err)} printed expressions",
+        "isolated misprints: printed terms that no systematic correction (mu <-> nu, s^2 <-> c^2, sin^2 <-> cos^2 in "
+        "the denominator, a sign, the pads, phi -> -phi, or a pair of them) maps onto the derivation, counted term by "
+        f"term ({_by_location(rows, err)})",
+        f"{len(rows)} of {len(bad)} differing printed formulas",
         "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
         "printed_terms_eq22",
-        f"{len(err)} formulas",
-        f"{len(rows)} differ",
-        f"{len(rows) / len(err):.0%} of them",
+        f"{len(bad)} printed formulas differ",
+        f"{len(rows)} explained by no correction",
+        f"{len(rows)} terms",
     )
 
 
-def _eq17_reading(ev) -> dict | None:
-    """The reading of the garbled Eq. 17 in force is not C^2 at the interfaces, where a quintic reading is."""
+def _fig4(ev) -> dict:
+    derived, printed, flipped = fig4_example_boundaries(ev)
+    ex = ev.paper["fig4_example"]
+    return {"title": "Fig. 4's example needs the opposite sign of d"} | _cause(
+        FIG4_SIGN,
+        f"Fig. 4's worked example (d/L = {ex['dL']:.3g}, nu/mu = {ex['ratio']:g}) has a phi_allowable < pi/2 only with "
+        f"the opposite sign of d (derived Gamma_p: {flipped:.4f} rad at d/L = {-ex['dL']:.3g}) or with the printed "
+        f"Gamma_p of Eq. 26 ({printed:.4f} rad); the derived Gamma_p at d/L = {ex['dL']:.3g} does not change sign "
+        "in (0, pi/2]",
+        f"phi_allowable {flipped:.4f} rad with d -> -d; none as printed",
+        "claims.csv fig4_example, printed_fig4_example (derived and printed Gamma_p of Eq. 26)",
+        "fig4_example",
+        "phi_allowable < pi/2",
+        "none in (0, pi/2]" if math.isnan(derived) else f"{derived:.4f} rad",
+        f"sign of d: {flipped:.4f} rad at d/L = {-ex['dL']:.3g}",
+    )
+
+
+def _eq17(ev) -> dict:
     from paperrepro.setup import y_gait_from
 
-    sym = rule_tolerance("symmetry")
     jump = interface_jumps(y_gait_from(ev.cfg))
-    if jump <= sym or interface_jumps(y_gait_from(ev.cfg | {"sigmoid": "quintic"})) > sym:
-        return None
-    return {"title": f"our '{ev.cfg['sigmoid']}' reading of the garbled Eq. 17"} | _cause(
+    quintic = interface_jumps(y_gait_from(ev.cfg | {"sigmoid": "quintic"}))
+    return {"title": "the printed Eq. 17 is not smooth at the interfaces"} | _cause(
         EQ17,
-        f"Eq. 17 is garbled in print; the '{ev.cfg['sigmoid']}' reading we use jumps at the active/locked interfaces "
-        "where the paper assumes zero derivatives (a quintic reading is smooth there but moves the robot less)",
-        f"largest jump {jump:.1e} of phi, phi' (b-a), phi'' (b-a)^2, scaled by B - A",
+        "Eq. 17 as printed (a logistic step, whichever way its garbled print is read) cannot have zero derivatives at "
+        f"the active/locked interfaces, as Sec. 3.1 says; a quintic step has them ({quintic:.1e}) but moves the "
+        "robot less",
+        f"largest jump {jump:.1e} of phi, phi' (b - a), phi'' (b - a)^2, scaled by B - A",
         "config sigmoid/slope; claims.csv input_interfaces_smooth (computed from the gait)",
         "input_interfaces_smooth",
         "0",
@@ -137,44 +164,33 @@ def _eq17_reading(ev) -> dict | None:
     )
 
 
-def _locking_too_short(ev) -> dict | None:
-    """Ten seconds of locking do not bring the x-gait to rest: the slow mode of the coupled drift matrix.
-
-    Found when the x-gait's y or theta at rest exceeds the cancellation tolerance and the locked
-    sections are shorter than five time constants of the slowest eigenvalue of ``A_D`` at the shape
-    the last locked section holds (the paper's own criterion, Sec. 4.4.2, with the coupled rate).
-    """
-    if "x_gait" not in ev.sims:
-        return None
+def _lock(ev) -> dict:
     tol, rest = rule_tolerance("cancellation"), ev.at_rest("x_gait")
     sm = ev.slow_mode
-    tau = 1.0 / sm["rate"]
-    if max(abs(rest["y"]), abs(rest["theta"])) <= tol or ev.locked >= 5 * tau:
-        return None
+    tau = 1.0 / sm["slowest"]
     x = ev.sims["x_gait"]
     slowest_avg = min(float(v) for v in PAPER["drift_averages"].values())
     n = ev.locked / tau
-    return {"title": f"{ev.locked:g} s of locking leave {abs(rest['y']):.2g} m in y"} | _cause(
+    return {"title": f"{ev.locked:g} s of locking leave the x-gait moving"} | _cause(
         LOCK,
-        f"the locked sections are too short for the robot to come to rest: the paper sizes them from the diagonal "
-        f"drift terms (largest time constant 1/{slowest_avg:g} = {1 / slowest_avg:.2f} s), but the coupled drift "
-        f"matrix A_D has a slow mode of {tau:.2f} s (rate {sm['rate']:.3f} 1/s); {ev.locked:g} s is {n:.1f} of "
-        f"them, leaving exp(-{n:.1f}) = {math.exp(-n):.1%} of a section's velocity",
+        f"the locked sections are too short for the robot to come to rest: the paper takes the largest time constant "
+        f"from the averages of the diagonal drift terms (1/{slowest_avg:g} = {1 / slowest_avg:.2f} s), but the drift "
+        f"matrix A_D couples x, y and theta, and its slowest mode over the gait's held shapes has a time constant of "
+        f"{tau:.2f} s (rate {sm['slowest']:.4f} 1/s); {ev.locked:g} s is {n:.2f} of them, leaving exp(-{n:.2f}) = "
+        f"{math.exp(-n):.1%} of a section's velocity",
         f"{ev.locked:g} s of locking leaves {rest['y']:.2g} m in y and {rest['theta']:.2g} rad in theta after the "
-        f"x-gait, at rest ({math.exp(-n):.1%} of the slow mode left per locked section)",
+        f"x-gait, at rest (cancellation tolerance {tol:g})",
         f"states continued to rest with the shape locked ({rest['t_rest']:.0f} s more; at {float(x.t.iloc[-1]):g} s "
         f"the robot still moves: y {float(x.y.iloc[-1]):.2g} m, theta {float(x.theta.iloc[-1]):.2g} rad); "
-        f"eigenvalues of A_D at the held shapes ("
-        + ", ".join(f"{r:.3f} 1/s at phi = {ph:g}" for ph, r in sm["rates"].items())
+        f"slowest eigenvalue of A_D at the held shapes ("
+        + ", ".join(f"{r:.4f} 1/s at phi = {ph:g}" for ph, r in sm["rates"].items())
         + "); "
         + _long_rest_text(ev),
         "locked_duration",
         f"{ev.locked:g} s suffice",
-        f"5 tau = {5 * tau:.1f} s",
-        f"{5 * tau / ev.locked - 1:+.0%}",
+        f"5 tau_max = {5 * tau:.1f} s",
+        f"{5 * tau / ev.locked - 1:+.0%} (locked {locked_for_rest(ev):g} s in the correction)",
     )
-
-
 def _long_rest_text(ev) -> str:
     sens = ev.tables.get("sensitivity")
     if sens is None:
@@ -188,16 +204,12 @@ def _long_rest_text(ev) -> str:
     )
 
 
-def _labels_swapped(ev) -> dict | None:
+def _labels_swapped(ev) -> dict:
     """The drift averages match the paper's only as a set: the printed labels are permuted."""
-    paper, avg = PAPER["drift_averages"], ev.drift_avg
+    paper, avg = ev.paper["drift_averages"], ev.drift_avg
     tol = max(printed_tolerance(v) for v in paper.values())
-    ours, theirs = sorted(abs(v) for v in avg.values()), sorted(float(v) for v in paper.values())
-    same_set = all(abs(a - b) <= tol for a, b in zip(ours, theirs))
-    direct = all(abs(abs(avg[k]) - float(paper[k])) <= tol for k in FIBER)
-    if not same_set or direct:
-        return None
     big = max(avg, key=lambda k: abs(avg[k]))
+    moved = [k for k in FIBER if abs(abs(avg[k]) - float(paper[k])) > tol]
     return {"title": "the drift averages' labels are permuted"} | _cause(
         LABELS,
         f"the printed drift averages are ours with the labels swapped: {abs(avg[big]):.3f} is the {big} average, "
@@ -207,26 +219,23 @@ def _labels_swapped(ev) -> dict | None:
         "analyse/sensitivity.csv rows factor='none (robot only)', quantity=drift_average_*; claims.csv "
         "drift_average_* (sorted values agree)",
         "drift_average_x",
-        f"x: {paper['x']}",
-        f"x: {abs(avg['x']):.3f}",
-        _pct(abs(avg["x"]), float(paper["x"])),
+        ", ".join(f"{k}: {paper[k]}" for k in FIBER),
+        ", ".join(f"{k}: {abs(avg[k]):.3f}" for k in FIBER),
+        f"labels {' <-> '.join(moved)} permuted; as a set within {tol:g}",
     )
 
 
-def _roller_keeps_energy(ev) -> dict | None:
+def _roller_keeps_energy(ev) -> dict:
     """The roller racer dissipates nothing along its wheels: no rest, end position ill-conditioned."""
-    t = ev.tables.get("roller_summary")
-    if t is None:
-        return None
+    t = ev.tables["roller_summary"]
     x = t[(t.gait == "x_gait") & (t.model == "exact")]
     shift = t[(t.gait == "x_gait") & t.model.str.contains(r"s \+1%")].shift_from_baseline
-    if x.empty or x.at_rest.astype(str).eq("True").all():
-        return None
     v = float(x.end_speed.iloc[0])
     return {"title": "the roller racer keeps its energy: not driftless"} | _cause(
         ROLLER,
         "the roller racer is not driftless: with mass and no-slip wheels it keeps its kinetic energy while the shape "
-        "is locked, so under the x-gait it never comes to rest and its end position is not a net motion of the gait",
+        "is locked, so under the x-gait it never comes to rest and its end position is not a net motion of the gait "
+        "(the rows comparing end positions are not meaningful)",
         f"end speed {v:.3g} m/s after the x-gait; end position shifts by {float(shift.max()):.3g} m for s + 1 %",
         "analyse/roller_summary.csv rows gait=x_gait (at_rest, end_speed, shift_from_baseline)",
         "roller_driftless",
@@ -247,13 +256,9 @@ def _theta_gait_text(ev) -> str:
     )
 
 
-def _robot_turns(ev) -> dict | None:
+def _robot_turns(ev) -> dict:
     """The robot's orientation changes under a y-gait stroke on the x-gait's pads."""
-    if "turning_stroke" not in ev.sims:
-        return None
     t = ev.turning_stroke
-    if abs(t["theta"]) <= rule_tolerance("cancellation"):
-        return None
     return {"title": "the robot can turn: the y-gait's input on pads d1 = d2"} | _cause(
         TURNS,
         "the robot can change its orientation: the y-gait's input turns it unless the pads sit at d1 = -d2 "
@@ -263,19 +268,21 @@ def _robot_turns(ev) -> dict | None:
         + turning_text(ev)
         + _theta_gait_text(ev),
         "orientation_fixed",
-        "theta Delta = 0 rad",
+        "theta_Delta = 0 rad",
         f"{t['theta']:+.3f} rad",
         f"{math.degrees(t['theta']):+.0f} degrees",
     )
 
 
-CAUSE_DETECTORS = (
-    _printed_swap,
-    _printed_garbled,
-    _eq17_reading,
-    _locking_too_short,
-    _labels_swapped,
-    _roller_keeps_energy,
-    _robot_turns,
-)
-"""Every detector but the distances' (:func:`paperrepro.studies.claims.distances.distances_unexplained`)."""
+DESCRIBERS = {
+    SWAP: _swap,
+    DENOMINATOR: _denominator,
+    GARBLED: _garbled,
+    FIG4_SIGN: _fig4,
+    EQ17: _eq17,
+    LOCK: _lock,
+    LABELS: _labels_swapped,
+    ROLLER: _roller_keeps_energy,
+    TURNS: _robot_turns,
+}
+"""Cause id -> the function describing it (every cause of :data:`.corrections.CORRECTIONS`)."""

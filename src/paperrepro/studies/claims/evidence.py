@@ -8,11 +8,13 @@ zero the paper argues at rest is judged there, :mod:`.rest`) and the turning str
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 
+from paperrepro.catalogue.claims import PAPER
 from paperrepro.studies.quantities import drift_averages, net_motion
 
 from .rest import continue_to_rest, slowest_rate
@@ -30,6 +32,8 @@ class Outcome:
     tolerance: object
     interpretation: str
     causes: tuple = ()
+    meaningful: bool = True
+    """False when a cause makes the measured value meaningless (status ``not_meaningful``)."""
 
 
 class Evidence:
@@ -50,13 +54,39 @@ class Evidence:
         Compiled from ``der`` when not given.
     """
 
-    def __init__(self, der, cfg: dict, sims: dict, tables: dict, model=None):
+    def __init__(self, der, cfg: dict, sims: dict, tables: dict, model=None, paper: dict | None = None):
         self.der, self.cfg, self.sims, self.tables = der, dict(cfg), dict(sims), dict(tables)
         self._model = model
         self._rest: dict = {}
+        # the paper's printed values the checks compare with (a correction may permute or re-sign them)
+        self.paper = copy.deepcopy(PAPER if paper is None else paper)
+        # pads of experiment turning_stroke: the x-gait's ("x", d1 = d2) or the y-gait's ("y", d1 = -d2)
+        self.turning_pads = "x"
         # config key -> (value, paper value) of the run's overrides; set by the claims table, read by
         # the cause detectors whose sizes compare with numbers the paper printed for its parameters
         self.differing: dict = {}
+
+    def corrected(self, cfg: dict | None = None, sims: dict | None = None, tables: dict | None = None) -> Evidence:
+        """A copy with ``cfg`` updated and ``sims``/``tables`` replaced where given (shares the compiled model).
+
+        The copy keeps the shared quantities (drift averages, slow mode, states at rest) only when
+        neither the configuration nor the simulations change.
+        """
+        new = Evidence(
+            self.der,
+            self.cfg | (cfg or {}),
+            self.sims if sims is None else sims,
+            self.tables if tables is None else tables,
+            model=self.model,
+            paper=self.paper,
+        )
+        new.turning_pads, new.differing = self.turning_pads, dict(self.differing)
+        if not cfg and sims is None:
+            new._rest = self._rest
+            for k in ("gammas", "drift_avg", "slow_mode"):
+                if k in self.__dict__:
+                    new.__dict__[k] = self.__dict__[k]
+        return new
 
     def has(self, name: str) -> bool:
         return name == "derivation" or name in self.sims or name in self.tables
@@ -88,7 +118,7 @@ class Evidence:
         """The robot of an experiment: the x-gait's pads d1 = d2 = d (x-gait, turning stroke), else d1 = -d, d2 = d."""
         from paperrepro.setup import x_gait_robot, y_gait_robot
 
-        x_pads = name.startswith("x_gait") or name == "turning_stroke"
+        x_pads = name.startswith("x_gait") or (name == "turning_stroke" and self.turning_pads == "x")
         return x_gait_robot(self.cfg) if x_pads else y_gait_robot(self.cfg)
 
     def x_segments(self) -> list[dict]:

@@ -61,7 +61,7 @@ def printed_y_gait_net_y(ev):
 
 @check("printed_drift_averages")
 def printed_drift_averages_row(ev):
-    paper, pr = PAPER["drift_averages"], printed_drift_averages(ev.cfg)
+    paper, pr = ev.paper["drift_averages"], printed_drift_averages(ev.cfg)
     direct = all(abs(abs(pr[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
     return exact(
         ", ".join(f"{k}: {v}" for k, v in paper.items()),

@@ -101,9 +101,12 @@ def zero_at_rest(value: float, in_flight: float, t_rest: float, interp: str, cau
     from the last samples, ``t_rest`` the seconds of continued locking it took.
     """
     tol = rule_tolerance("cancellation")
+    margin = tol - abs(value)
+    side = "within" if margin >= 0 else "beyond"
     text = (
-        f"at rest (shape locked {t_rest:.1f} s more, velocities below {rule_tolerance('at_rest'):g}): {value:.3g}; "
-        f"at the last sample, still moving: {in_flight:.3g}. {interp}"
+        f"at rest (shape locked {t_rest:.1f} s more, velocities below {rule_tolerance('at_rest'):g}): {value:.3g}, "
+        f"{side} the {tol:g} tolerance by {abs(margin):.2g} ({abs(value) / tol:.0%} of it); at the last sample, "
+        f"still moving: {in_flight:.3g}. {interp}"
     )
     return Outcome(0.0, float(value), abs(value) <= tol, tol, text, tuple(causes))
 

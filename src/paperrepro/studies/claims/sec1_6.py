@@ -21,8 +21,8 @@ def turning_text(ev) -> str:
     """The turning stroke in words, with its numbers (evidence of ``orientation_fixed``)."""
     p, t = ev.cfg, ev.turning_stroke
     return (
-        f"turning stroke: one stroke of the y-gait's input (Eq. 27, phi {p['phi_from']:g} -> {p['phi_to']:g} -> "
-        f"{p['phi_from']:g} rad, {p['active_end'] - p['active_start']:g} s active, {ev.locked:g} s locked) on the "
+        f"turning stroke: one stroke of the y-gait's input (Eq. 27, phi from {p['phi_from']:g} to {p['phi_to']:g} "
+        f"and back to {p['phi_from']:g} rad, {p['active_end'] - p['active_start']:g} s active, {ev.locked:g} s locked) on the "
         f"x-gait's pads d1 = d2 = {p['pad']:g} m ends at rest turned by {t['theta']:+.3f} rad and displaced by "
         f"({t['x']:+.3f}, {t['y']:+.3f}) m"
     )
@@ -31,7 +31,7 @@ def turning_text(ev) -> str:
 @check("orientation_fixed")
 def orientation_fixed(ev):
     t = ev.turning_stroke
-    return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + " (theta, rad).", (TURNS,))
+    return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + "; theta_Delta in rad.", (TURNS,))
 
 
 @check("theta_gait_turns")
@@ -76,14 +76,8 @@ def two_directions(ev):
 
 @check("roller_driftless")
 def roller_driftless(ev):
-    from paperrepro.setup import x_gait_from
-    from paperrepro.studies.quantities import locked_sections
-
     r = ev.sims["roller_exact_x_gait"]
-    t = r.t.to_numpy()
-    held = np.zeros(len(t), dtype=bool)
-    for a, b in locked_sections(x_gait_from(ev.cfg)):
-        held |= (t > a) & (t <= b)
+    held = np.abs(r.dphi.to_numpy()) <= 1e-12  # the shape held: the locked sections of the gait
     v = float(np.max(np.hypot(r.dx.to_numpy()[held], r.dy.to_numpy()[held]))) if held.any() else 0.0
     tol = rule_tolerance("integrator")
     return Outcome(
@@ -91,7 +85,7 @@ def roller_driftless(ev):
         v,
         v <= tol,
         tol,
-        "largest speed (m/s) of the exact no-slip roller racer while the x-gait holds its shape: a driftless "
+        "largest speed (m/s) of the exact no-slip roller racer while the gait holds its shape: a driftless "
         "system does not move with its input at rest; the roller racer with mass keeps its momentum.",
         (ROLLER,),
     )
@@ -99,16 +93,19 @@ def roller_driftless(ev):
 
 @check("only_desired_direction")
 def only_desired_direction(ev):
+    """Sec. 6's summary of both gaits, judged as :func:`two_directions` and Fig. 11 are: by the ``direction`` rule."""
     y, rx = ev.sims["y_gait"], ev.at_rest("x_gait")
-    off_y = max(abs(float(y.x.iloc[-1])), abs(float(y.theta.iloc[-1])))
-    off_x = max(abs(rx["y"]), abs(rx["theta"]))
-    x = ev.sims["x_gait"]
-    flight = max(off_y, abs(float(x.y.iloc[-1])), abs(float(x.theta.iloc[-1])))
-    return zero_at_rest(
-        max(off_y, off_x),
-        flight,
-        rx["t_rest"],
-        f"largest |x|, |theta| after the y-gait ({off_y:.2g}) and |y|, |theta| after the x-gait at rest "
-        f"(y {rx['y']:+.3g} m, theta {rx['theta']:+.3g} rad).",
-        (TURNS, LOCK) if off_y > rule_tolerance("cancellation") else (LOCK,),
+    ny = {k: float(y[k].iloc[-1] - y[k].iloc[0]) for k in ("x", "y")}
+    along_y, along_x = direction(ny["y"], ny["x"], ""), direction(rx["x"], rx["y"], "")
+    worst = max(along_y.reproduced_value, along_x.reproduced_value)
+    return Outcome(
+        0.0,
+        worst,
+        along_y.holds and along_x.holds,
+        rule_tolerance("direction"),
+        f"off-axis net motion as a fraction of the motion along the axis: y-gait {along_y.reproduced_value:.2%} "
+        f"(x {ny['x']:.2g} m, theta {float(y.theta.iloc[-1]):.2g} rad), x-gait at rest {along_x.reproduced_value:.2%} "
+        f"(y {rx['y']:+.3g} m, theta {rx['theta']:+.3g} rad); the same statement as two_directions and "
+        "fig11_x_cycles, judged by the same rule.",
+        (LOCK, TURNS),
     )

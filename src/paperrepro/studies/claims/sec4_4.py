@@ -70,7 +70,7 @@ def fig4_boundary(ev, dL: float, ratio: float, which: int) -> float:
 def fig4_example_boundaries(ev) -> tuple[float, float, float]:
     """Fig. 4's worked example (d/L = -1/3, nu/mu = 1/2): where Gamma_p changes sign in (0, pi/2] (rad, NaN
     where it does not), derived, printed, and derived with the pad's sign flipped (d/L = +1/3)."""
-    ex = PAPER["fig4_example"]
+    ex = ev.paper["fig4_example"]
     derived, printed = (fig4_boundary(ev, ex["dL"], ex["ratio"], k) for k in (0, 1))
     return derived, printed, fig4_boundary(ev, -ex["dL"], ex["ratio"], 0)
 

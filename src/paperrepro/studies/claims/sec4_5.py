@@ -18,7 +18,7 @@ __all__ = ["runs"]
 
 @check("drift_time_constants")
 def drift_time_constants(ev):
-    paper, avg = PAPER["drift_averages"], ev.drift_avg
+    paper, avg = ev.paper["drift_averages"], ev.drift_avg
     ok = all(abs(abs(avg[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
     return exact(
         ", ".join(f"{k}: {v}" for k, v in paper.items()),
@@ -30,7 +30,7 @@ def drift_time_constants(ev):
 
 
 def _drift_average(ev, k: str) -> Outcome:
-    return printed(PAPER["drift_averages"][k], abs(ev.drift_avg[k]), "magnitude, the paper's label.", (LABELS,))
+    return printed(ev.paper["drift_averages"][k], abs(ev.drift_avg[k]), "magnitude, the paper's label.", (LABELS,))
 
 
 @check("drift_average_x")

@@ -30,10 +30,29 @@ def roller_y_gait_no_motion(ev):
     return Outcome(0.0, dist, dist <= tol, tol, f"penalty model; viscous robot's distance {scale:.3f} m.")
 
 
+def roller_moving(df: pd.DataFrame) -> float:
+    """End speed (m/s) of a roller simulation; above the ``integrator`` rule it never came to rest."""
+    return float(np.hypot(df.dx.iloc[-1], df.dy.iloc[-1]))
+
+
+def _meaningful(out: Outcome, *sims: pd.DataFrame) -> Outcome:
+    """``out`` marked not meaningful when a roller end position it compares is that of a roller still moving."""
+    speeds = [roller_moving(s) for s in sims]
+    if max(speeds) > rule_tolerance("integrator"):
+        out.meaningful = False
+        out.causes = (ROLLER,)
+        out.interpretation = (
+            f"not meaningful: the roller racer is still moving at the end ({max(speeds):.3g} m/s), so its end "
+            f"position is not a net motion of the gait. {out.interpretation}"
+        )
+    return out
+
+
 @check("roller_x_gait_larger")
 def roller_x_gait_larger(ev):
     r, v = distance(ev.sims["roller_x_gait"]), distance(ev.sims["x_gait"])
-    return exact("larger", f"{r:.4g} m vs {v:.4g} m", r > v, "net distance at the gait's end.")
+    out = exact("larger", f"{r:.4g} m vs {v:.4g} m", r > v, "net distance at the gait's end.", (ROLLER,))
+    return _meaningful(out, ev.sims["roller_x_gait"])
 
 
 @check("three_link_verified")
@@ -102,7 +121,7 @@ def roller_exact_y_gait_no_motion(ev):
 def roller_penalty_is_roller_racer_x(ev):
     ex, pe = ev.sims["roller_exact_x_gait"], ev.sims["roller_x_gait"]
     gap = math.hypot(ex.x.iloc[-1] - pe.x.iloc[-1], ex.y.iloc[-1] - pe.y.iloc[-1])
-    return zero("model_gap", gap, "end-position gap, penalty vs exact model (m).", (ROLLER,))
+    return _meaningful(zero("model_gap", gap, "end-position gap, penalty vs exact model (m).", (ROLLER,)), ex, pe)
 
 
 @check("roller_x_gait_at_rest")
@@ -125,9 +144,10 @@ def roller_zero_phase_shift(ev):
 @check("roller_x_gait_similar")
 def roller_x_gait_similar(ev):
     n, v = net_motion(ev.sims["roller_exact_x_gait"]), net_motion(ev.sims["x_gait"])
-    return direction(
+    out = direction(
         n["x"],
         n["y"],
         f"net x, y (m) of the exact roller racer under Eq. 30 (the viscous robot: {v['x']:+.4f}, {v['y']:+.4f}).",
         (ROLLER,),
     )
+    return _meaningful(out, ev.sims["roller_exact_x_gait"])

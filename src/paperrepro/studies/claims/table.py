@@ -1,12 +1,17 @@
-"""``claims.csv`` and ``causes.csv``: every check run, each failing claim assigned one cause, the headline.
+"""``claims.csv`` and ``causes.csv``: every check run, each failing row attributed to corrections, the headline.
 
 Order of assembly: run every catalogued check whose inputs are present; mark the rows whose paper
-value assumes parameters the run changed as not judged (status ``qualitative``); then give each
-row still ``not_reproduced`` exactly one cause (the first of its candidates a detector found, or
-an ``unexplained_<claim>`` row); ``causes.csv`` lists each cause once with the claims it explains.
+value assumes parameters the run changed ``not_judged``; run every correction of
+:data:`.corrections.CORRECTIONS` on the rows still failing (or not meaningful) and attribute each to
+the smallest set of corrections under which it holds (single corrections first, then sets of those
+that move it); a ``paper`` row no set makes hold is ``unexplained`` (with what each correction gave).
+``causes.csv`` lists each cause once with its rows, the distinct sentences they quote and the causes
+it overlaps (its correction changes their rows or theirs change its).
 """
 
 from __future__ import annotations
+
+import itertools
 
 import numpy as np
 import pandas as pd
@@ -15,9 +20,11 @@ from paperrepro.catalogue.claims import CHECKS, CLAIM_EXPERIMENTS, CLAIMS, TOLER
 from paperrepro.catalogue.quotes import quote_of
 from paperrepro.io import SIMULATION_COLUMNS, read_csv
 
-from .causes import CAUSE_COLUMNS, CAUSE_DETECTORS, unexplained
+from .causes import CAUSE_COLUMNS, DESCRIBERS, unexplained
+from .corrections import CORRECTIONS
 from .distances import distances_unexplained
 from .evidence import Evidence, Outcome
+from .judging import DISTANCES
 
 __all__ = [
     "CLAIM_COLUMNS",
@@ -48,6 +55,13 @@ CLAIM_COLUMNS = [
 ]
 
 
+def status_of(out: Outcome) -> str:
+    """``not_meaningful``, ``reproduced`` or ``not_reproduced`` (``not_judged`` is set by the run's parameters)."""
+    if not out.meaningful:
+        return "not_meaningful"
+    return "reproduced" if out.holds else "not_reproduced"
+
+
 def _row(sp, out: Outcome) -> dict:
     pv, rv = out.paper_value, out.reproduced_value
     numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (pv, rv))
@@ -62,7 +76,7 @@ def _row(sp, out: Outcome) -> dict:
         "abs_error": abs_err,
         "rel_error": abs_err / abs(pv) if numeric and pv != 0 else np.nan,
         "tolerance": f"{out.tolerance:g} ({sp.rule})" if isinstance(out.tolerance, float) else out.tolerance,
-        "status": "reproduced" if out.holds else "not_reproduced",
+        "status": status_of(out),
         "interpretation": out.interpretation,
         "kind": sp.kind,
         "measure": sp.measure,
@@ -72,13 +86,122 @@ def _row(sp, out: Outcome) -> dict:
     }
 
 
-def _detect(ev: Evidence) -> dict:
-    found = [detect(ev) for detect in CAUSE_DETECTORS] + [distances_unexplained(ev)]
-    return {c["cause_id"]: c for c in found if c}
+def judge(ev: Evidence, ids=None) -> dict[str, Outcome]:
+    """Outcome of every catalogued check (of ``ids`` only, when given) whose inputs ``ev`` has."""
+    return {
+        sp.claim_id: CHECKS[sp.claim_id](ev)
+        for sp in CLAIMS
+        if (ids is None or sp.claim_id in ids) and all(ev.has(r) for r in sp.reads)
+    }
+
+
+def _same(a: Outcome, b: Outcome) -> bool:
+    """Same verdict and value (numbers to 1e-9 relative)."""
+    if status_of(a) != status_of(b):
+        return False
+    x, y = a.reproduced_value, b.reproduced_value
+    if isinstance(x, (int, float)) and isinstance(y, (int, float)):
+        return bool(np.isclose(x, y, rtol=1e-9, atol=0.0, equal_nan=True))
+    return str(x) == str(y)
+
+
+def _value_text(out: Outcome | None) -> str:
+    if out is None:
+        return "not re-run (it would change what the row reads without recomputing it)"
+    v = out.reproduced_value
+    v = f"{v:.4g}" if isinstance(v, float) else str(v)
+    return f"{v}, {status_of(out).replace('_', ' ')}"
+
+
+def _compose(first: Evidence | None, corrections) -> Evidence | None:
+    """``first`` (the first correction applied) with the others applied in turn."""
+    ev = first
+    for c in corrections:
+        ev = c.apply(ev) if ev is not None else None
+    return ev
+
+
+def attribute(ev: Evidence, outcomes: dict[str, Outcome], kinds: dict[str, str]) -> dict:
+    """Every correction run on the rows that fail or are not meaningful; each failing row's smallest set.
+
+    Rows are the ``paper`` rows and the findings whose outcome names the causes it bears on.
+
+    Returns
+    -------
+    dict
+        ``trials``: cause id -> claim id -> Outcome under that correction alone (rows it re-ran);
+        ``causes``: claim id -> list of cause ids (the smallest set under which the row holds; empty
+        when none does); ``tried``: claim id -> text of what each correction gave.
+    """
+    # the paper's rows, and the findings that name a cause they bear on (the others are checks of which
+    # printed expression a number follows: no correction is meant to change them)
+    open_rows = {
+        i
+        for i, o in outcomes.items()
+        if status_of(o) in ("not_reproduced", "not_meaningful") and (kinds[i] == "paper" or o.causes)
+    }
+    trials, applied = {}, {}
+    for c in CORRECTIONS:
+        applied[c.cause_id] = corrected = c.apply(ev)
+        trials[c.cause_id] = {} if corrected is None else judge(corrected, open_rows)
+    causes, tried = {}, {}
+    by_id = {c.cause_id: c for c in CORRECTIONS}
+    for cid in sorted(open_rows, key=list(outcomes).index):
+        base = outcomes[cid]
+        if not base.meaningful:
+            causes[cid] = [c for c in base.causes if c in by_id][:1]
+            continue
+        singles = [c.cause_id for c in CORRECTIONS if cid in trials[c.cause_id] and trials[c.cause_id][cid].holds]
+        tried[cid] = [f"{c.cause_id}: {_value_text(trials[c.cause_id].get(cid))}" for c in CORRECTIONS]
+        if singles:
+            causes[cid] = singles[:1]
+            continue
+        moved = [c for c in CORRECTIONS if cid in trials[c.cause_id] and not _same(trials[c.cause_id][cid], base)]
+        causes[cid] = []
+        for size in range(2, len(moved) + 1):
+            hit = next(
+                (
+                    combo
+                    for combo in itertools.combinations(moved, size)
+                    if (fixed := _compose(applied[combo[0].cause_id], combo[1:])) is not None
+                    and judge(fixed, {cid}).get(cid, base).holds
+                ),
+                None,
+            )
+            if hit:
+                causes[cid] = [c.cause_id for c in hit]
+                break
+    return {"trials": trials, "causes": causes, "tried": tried}
+
+
+def overlaps(attributed: dict[str, list[str]], trials: dict, outcomes: dict[str, Outcome]) -> dict[str, set]:
+    """Cause id -> the causes it is not independent of: X and Y overlap when X's correction changes the
+    verdict or value of a row of Y's (not also X's), or Y's changes one of X's."""
+    rows: dict[str, set] = {}
+    for cid, ids in attributed.items():
+        for c in ids:
+            rows.setdefault(c, set()).add(cid)
+    out = {c: set() for c in rows}
+    for x in rows:
+        for y in rows:
+            if x == y:
+                continue
+            moved = [
+                r for r in rows[y] - rows[x] if r in trials.get(x, {}) and not _same(trials[x][r], outcomes[r])
+            ]
+            if moved:
+                out[x].add(y)
+                out[y].add(x)
+    return out
+
+
+def _distinct_sentences(claims: pd.DataFrame, ids) -> int:
+    rows = claims.set_index("claim_id")
+    return len({str(rows.at[i, "quote"]) or i for i in ids if i in rows.index})
 
 
 def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Every catalogued claim whose inputs are present, judged, with one cause per failing row.
+    """Every catalogued claim whose inputs are present, judged, each failing row attributed to its corrections.
 
     Parameters
     ----------
@@ -92,74 +215,110 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
     claims, causes : pandas.DataFrame
         Columns :data:`CLAIM_COLUMNS` and :data:`~.causes.CAUSE_COLUMNS`.
     """
-    rows, candidates = [], {}
-    for sp in CLAIMS:
-        if not all(ev.has(r) for r in sp.reads):
-            continue
-        out = CHECKS[sp.claim_id](ev)
-        rows.append(_row(sp, out))
-        candidates[sp.claim_id] = out.causes
+    outcomes = judge(ev)
+    rows = [_row(spec(cid), out) for cid, out in outcomes.items()]
     claims = _mark_parameter_dependence(pd.DataFrame(rows, columns=CLAIM_COLUMNS), differing or {})
     ev.differing = dict(differing or {})
-    found = _detect(ev)
-    explained: dict[str, list[str]] = {}
+    judged = dict(zip(claims.claim_id, claims.status))
+    kinds = dict(zip(claims.claim_id, claims.kind))
+    open_outcomes = {i: o for i, o in outcomes.items() if judged[i] != "not_judged"}
+    att = attribute(ev, open_outcomes, kinds)
+    attributed: dict[str, list[str]] = {}
+    found: dict[str, dict] = {}
+    for cid, ids in att["causes"].items():
+        if ids:
+            attributed[cid] = ids
+        elif kinds[cid] == "paper":
+            dist = distances_unexplained(ev) if DISTANCES in outcomes[cid].causes else None
+            key = DISTANCES if dist else f"unexplained_{cid}"
+            if key not in found:
+                found[key] = dist or unexplained(cid, spec(cid).description, att["tried"][cid])
+                if dist:
+                    found[key]["hypotheses"] += " | corrections tried, with what each gave: " + "; ".join(
+                        att["tried"][cid]
+                    )
+            attributed[cid] = [key]
     for i, r in claims.iterrows():
-        if r.status != "not_reproduced":
+        claims.at[i, "cause"] = "; ".join(attributed.get(r.claim_id, []))
+    over = overlaps(attributed, att["trials"], open_outcomes)
+    by_id = {c.cause_id: c for c in CORRECTIONS}
+    out = []
+    for c in [c.cause_id for c in CORRECTIONS] + [k for k in found if k not in by_id]:
+        ids = [cid for cid, cs in attributed.items() if c in cs]
+        if not ids:
             continue
-        hit = next((c for c in candidates[r.claim_id] if c in found), "")
-        if not hit and r.kind == "paper":
-            hit = f"unexplained_{r.claim_id}"
-            found[hit] = unexplained(r.claim_id, r.description)
-        claims.at[i, "cause"] = hit
-        if hit:
-            explained.setdefault(hit, []).append(r.claim_id)
-    causes = pd.DataFrame([found[k] | {"claims": "; ".join(v)} for k, v in explained.items()], columns=CAUSE_COLUMNS)
-    return claims, causes
+        row = found[c] if c in found else DESCRIBERS[c](ev)
+        kind = by_id[c].kind if c in by_id else "unexplained"
+        correction = by_id[c].correction if c in by_id else "none found: " + "; ".join(
+            f"{k.cause_id}" for k in CORRECTIONS
+        ) + " tried (hypotheses)"
+        out.append(
+            row
+            | {
+                "kind": kind,
+                "correction": correction,
+                "claims": "; ".join(ids),
+                "n_rows": len(ids),
+                "n_sentences": _distinct_sentences(claims, ids),
+                "overlaps": "; ".join(sorted(over.get(c, ()))),
+            }
+        )
+    return claims, pd.DataFrame(out, columns=CAUSE_COLUMNS)
 
 
 def _mark_parameter_dependence(df: pd.DataFrame, differing: dict) -> pd.DataFrame:
-    """Claims whose paper value assumes parameters this run changed become ``qualitative`` (not judged)."""
+    """Claims whose paper value assumes parameters this run changed become ``not_judged``."""
     df = df.copy()
     for i, cid in enumerate(df.claim_id):
         keys = [k for k in spec(cid).depends if k in differing]
-        if not keys or df.at[i, "status"] == "qualitative":
+        if not keys or df.at[i, "status"] == "not_judged":
             continue
         changed = ", ".join(f"{k} = {differing[k][0]} (paper {differing[k][1]})" for k in keys)
         df.at[i, "interpretation"] = (
             f"not judged: the paper value assumes the paper's parameters and this run changes {changed}; shown for "
             f"comparison (status without the change: {df.at[i, 'status']}). " + df.at[i, "interpretation"]
         )
-        df.at[i, "status"], df.at[i, "cause"] = "qualitative", ""
+        df.at[i, "status"], df.at[i, "cause"] = "not_judged", ""
     return df
 
 
 def _counts(rows: pd.DataFrame) -> dict:
-    judged = rows[rows.status != "qualitative"]
+    judged = rows[~rows.status.isin(["not_judged", "not_meaningful"])]
     return {
         "total": len(rows),
         "judged": len(judged),
         "reproduced": int((judged.status == "reproduced").sum()),
-        "not_judged": int((rows.status == "qualitative").sum()),
+        "not_judged": int((rows.status == "not_judged").sum()),
+        "not_meaningful": int((rows.status == "not_meaningful").sum()),
     }
 
 
 def headline(claims: pd.DataFrame, causes: pd.DataFrame, differing: dict | None = None) -> dict:
-    """What the report says first: the independent divergences, then the counts.
+    """What the report says first, computed: the causes, the distinct sentences, then the counts.
 
     Returns
     -------
     dict
         ``divergences`` (cause ids explaining paper rows, in ``causes.csv`` order), ``unexplained``
-        (those of them we cannot explain), ``numbers`` / ``statements`` (paper rows with /
-        without a printed number) and ``findings``, each ``total, judged, reproduced,
-        not_judged``; ``not_reproduced`` paper rows; ``text``, one sentence.
+        (those of them no correction explains), ``corrections`` / ``misprints`` (ids by kind),
+        ``independent`` (no two causes overlap), ``overlapping`` (pairs that do), ``sentences``
+        (distinct sentences of the paper among the rows not reproduced), ``numbers`` / ``statements``
+        (paper rows with / without a printed number) and ``findings``, each ``total, judged,
+        reproduced, not_judged, not_meaningful``; ``not_reproduced`` paper rows; ``text``, one sentence.
     """
     paper, found = claims[claims.kind == "paper"], claims[claims.kind == "finding"]
     failed = paper[paper.status == "not_reproduced"]
-    on_paper = set(failed.cause.fillna(""))
-    ids = [c for c in (causes.cause_id if len(causes) else []) if c in on_paper]
-    desc = dict(zip(causes.cause_id, causes.description)) if len(causes) else {}
-    unexp = [c for c in ids if c.startswith("unexplained") or desc.get(c, "").startswith("unexplained")]
+    on_paper = {c for cs in failed.cause.fillna("") for c in str(cs).split("; ") if c}
+    rows = causes[causes.cause_id.isin(on_paper)] if len(causes) else causes
+    ids = list(rows.cause_id) if len(rows) else []
+    kind = dict(zip(rows.cause_id, rows.kind)) if len(rows) else {}
+    unexp = [c for c in ids if kind.get(c) == "unexplained"]
+    pairs = sorted(
+        {tuple(sorted((c, o))) for c, ov in zip(rows.cause_id, rows.overlaps) for o in str(ov).split("; ") if o}
+        if len(rows)
+        else set()
+    )
+    sentences = len({str(q) or i for i, q in zip(failed.claim_id, failed.quote)})
     numbers, statements = (_counts(paper[paper.measure == m]) for m in ("numeric", "qualitative"))
     not_judged = numbers["not_judged"] + statements["not_judged"]
     judged = (
@@ -170,15 +329,21 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame, differing: dict | None 
             "the paper's parameters are not judged; the counts are of the rows judged."
         )
     )
+    independence = "independent" if not pairs else f"not independent ({len(pairs)} overlapping pairs)"
     text = (
-        f"{len(ids)} independent divergences ({len(unexp)} unexplained) account for the {len(failed)} paper rows "
-        f"not reproduced. Reproduced: {numbers['reproduced']} of {numbers['judged']} printed numbers and "
-        f"{statements['reproduced']} of {statements['judged']} statements judged; findings of our own: "
-        f"{_counts(found)['reproduced']} of {len(found)} hold." + judged
+        f"{len(ids)} causes, {independence} ({len(unexp)} unexplained), account for the {len(failed)} paper rows not "
+        f"reproduced, {sentences} distinct sentences of the paper. Reproduced: {numbers['reproduced']} of "
+        f"{numbers['judged']} printed numbers and {statements['reproduced']} of {statements['judged']} statements "
+        f"judged; findings of our own: {_counts(found)['reproduced']} of {len(found)} hold." + judged
     )
     return {
         "divergences": ids,
         "unexplained": unexp,
+        "corrections": [c for c in ids if kind.get(c) == "correction"],
+        "misprints": [c for c in ids if kind.get(c) == "misprint"],
+        "independent": not pairs,
+        "overlapping": pairs,
+        "sentences": sentences,
         "not_reproduced": len(failed),
         "numbers": numbers,
         "statements": statements,
