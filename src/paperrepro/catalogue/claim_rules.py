@@ -18,6 +18,7 @@ __all__ = [
     "DERIVATION",
     "TOLERANCE_RULES",
     "ROBOT",
+    "TABLE1_TERMS",
     "STEP",
     "XGAIT",
     "YGAIT",
@@ -41,7 +42,27 @@ PAPER = {
     "locked_duration": "10",
     "y_gait_tau_max": "2.0",
     "fig4_example": {"dL": -1.0 / 3.0, "ratio": 0.5},
+    "roller_nu": "10000",
+    # Table 1, as printed: per equation, the coefficient ratio of drift_x, drift_y, drift_theta, push_dphi1,
+    # cross_dphi1_theta, the ratio of the variable each multiplies, their products, and the left-hand side
+    "table1": {
+        "x": {"coefficient": (1, -1, -1, -1, 0), "variable": (1, -1, -1, -1, 1), "product": (1, 1, 1, 1, 0), "lhs": 1},
+        "y": {
+            "coefficient": (-1, 1, 1, 1, 0),
+            "variable": (1, -1, -1, -1, 1),
+            "product": (-1, -1, -1, -1, 0),
+            "lhs": -1,
+        },
+        "theta": {
+            "coefficient": (-1, 1, 1, 1, -1),
+            "variable": (1, -1, -1, -1, 1),
+            "product": (-1, -1, -1, -1, -1),
+            "lhs": -1,
+        },
+    },
 }
+TABLE1_TERMS = ("drift_x", "drift_y", "drift_theta", "push_dphi1", "cross_dphi1_theta")
+"""The terms of Table 1's columns, in order (the cross term's variable ratio is that of theta_dot phi_dot)."""
 
 # One statement per tolerance rule; numbers where the rule has one (None: taken from the print).
 TOLERANCE_RULES = {
@@ -67,6 +88,12 @@ TOLERANCE_RULES = {
         0.05,
         "motion along an axis: the net displacement off that axis is below 5 % of the displacement along it "
         "(within 2.9 degrees of the axis)",
+    ),
+    "drift_mechanism": (
+        0.25,
+        "drift is the mechanism: the net motion falls with every slowing of the gait, and slowed 16 times it keeps "
+        "below a quarter of it (a driftless, kinematic motion would keep all of it: net motion depends on the path "
+        "of the shape, not on its speed)",
     ),
     "turn_in_place": (
         1e-3,

@@ -537,6 +537,7 @@ CLAIM_TABLES = {
     "erratum": "derive/erratum.csv",
     "engine_check": "analyse/engine_check.csv",
     "theta_gait_summary": "analyse/theta_gait.csv",
+    "roller_convergence": "analyse/roller_convergence.csv",
 }
 """Other tables it reads (path in the run folder); none of them depends on ``claims.csv``."""
 

@@ -255,6 +255,23 @@ QUOTES: dict[str, tuple[str, str]] = {
         "The gaits were designed to exploit the drift in the system so that a net motion was produced only along "
         "the desired direction.",
     ),
+    "drift_mechanism": (
+        "Sec. 4.6",
+        "This is an important property of our proposed system, specifically how drift in the system produced nonzero "
+        "net motion.",
+    ),
+    "table1_x_entries": ("Sec. 4.3, Table 1", "Table 1 The only valid choice for the two-link example"),
+    "table1_y_entries": ("Sec. 4.3, Table 1", "Table 1 The only valid choice for the two-link example"),
+    "table1_theta_entries": ("Sec. 4.3, Table 1", "Table 1 The only valid choice for the two-link example"),
+    "pads_equal_distance": (
+        "Sec. 4.4.1",
+        "Referring to Fig. 1, this above configuration refers to symmetric robots, that is, the friction pads are "
+        "located at the same distance away from the interlink joint.",
+    ),
+    "roller_penalty_no_slip": (
+        "Sec. 4.6",
+        r"however, to model the nonholonomic constraints, we set $\nu = 10000$ and $\mu = 0$.",
+    ),
 }
 
 

@@ -101,7 +101,10 @@ def _formula_cause(ev, cause: str, what: str, lead: str) -> dict:
 
 def _swap(ev) -> dict:
     return {"title": "printed formulas with mu and nu swapped"} | _formula_cause(
-        ev, SWAP, "the paper prints mu (along the link) where the derivation has nu (across it) and back", "printed_terms_eq26"
+        ev,
+        SWAP,
+        "the paper prints mu (along the link) where the derivation has nu (across it) and back",
+        "printed_terms_eq26",
     )
 
 
@@ -191,6 +194,8 @@ def _lock(ev) -> dict:
         f"5 tau_max = {5 * tau:.1f} s",
         f"{5 * tau / ev.locked - 1:+.0%} (locked {locked_for_rest(ev):g} s in the correction)",
     )
+
+
 def _long_rest_text(ev) -> str:
     sens = ev.tables.get("sensitivity")
     if sens is None:

@@ -109,7 +109,9 @@ def _lock(ev: Evidence) -> Evidence | None:
     sims = {}
     for name in ("y_gait", "x_gait"):
         robot, gait, integrator = build_experiment(name, cfg)
-        sims[name] = simulate(ev.model, gait, robot, name=f"{name}_locked_{lock:g}s", dt=cfg["dt"], integrator=integrator)
+        sims[name] = simulate(
+            ev.model, gait, robot, name=f"{name}_locked_{lock:g}s", dt=cfg["dt"], integrator=integrator
+        )
     keep = {k: v for k, v in ev.tables.items() if k == "erratum"}
     return ev.corrected(cfg=cfg, sims=sims, tables=keep)
 

@@ -109,3 +109,47 @@ def only_desired_direction(ev):
         "fig11_x_cycles, judged by the same rule.",
         (LOCK, TURNS),
     )
+
+
+SLOWING = (1, 2, 4, 8, 16)
+"""Factors by which :func:`drift_mechanism` slows the y-gait (every time of Eq. 27 stretched, the slope divided)."""
+
+
+def slowed_net_y(ev, factors=SLOWING) -> list[float]:
+    """Net y (m) of the y-gait (Eq. 27, pads d1 = -d2) with all its times stretched by each factor."""
+    from paperrepro.dynamics.simulation import final_state
+    from paperrepro.setup import y_gait_from, y_gait_robot
+
+    p = ev.cfg
+    out = []
+    for k in factors:
+        q = p | {
+            "active_start": p["active_start"] * k,
+            "active_end": p["active_end"] * k,
+            "kappa": p["kappa"] * k,
+            "slope": p["slope"] / k,
+        }
+        out.append(float(final_state(ev.model, y_gait_from(q), y_gait_robot(q))[1]))
+    return out
+
+
+def drift_is_mechanism(net: list[float]) -> bool:
+    """Net motion falls with every slowing and the slowest keeps below the ``drift_mechanism`` fraction of it."""
+    a = np.abs(np.asarray(net, float))
+    return bool(np.all(np.diff(a) < 0) and a[-1] <= rule_tolerance("drift_mechanism") * a[0])
+
+
+@check("drift_mechanism")
+def drift_mechanism(ev):
+    net = slowed_net_y(ev)
+    ratio = abs(net[-1]) / abs(net[0]) if net[0] else float("nan")
+    return Outcome(
+        "net motion -> 0 as the gait slows",
+        ratio,
+        drift_is_mechanism(net),
+        rule_tolerance("drift_mechanism"),
+        "net y (m) of the y-gait slowed "
+        + ", ".join(f"{k} times: {abs(v):.3f}" for k, v in zip(SLOWING, net))
+        + f"; slowed {SLOWING[-1]} times it keeps {ratio:.1%} of it. A driftless system's net motion would not "
+        "depend on the speed of the shape.",
+    )

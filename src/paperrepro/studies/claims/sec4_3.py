@@ -101,3 +101,85 @@ def x_conditions_unsatisfiable(ev):
         "y drift_x, y push, theta drift_x, theta push = 0 identically in phi (the theta cross term, never zero, "
         "left out as in Sec. 4.4.1): the cos(3 phi) parts are L (nu - mu), independent of the pads.",
     )
+
+
+def _table1(ev, eq: str) -> Outcome:
+    from paperrepro.catalogue.claim_rules import TABLE1_TERMS
+
+    sym = ev.tables["symmetry"]
+    label = choice_label(PAPER["table1_choice"])
+    rows = sym[(sym.kind == "symbolic") & (sym.pads == "general") & (sym.choice == label) & (sym.equation == eq)]
+    rows = rows[rows.n_links.astype(int) == 2].set_index("term")
+    printed = ev.paper["table1"][eq]
+    parts, bad, free = [], [], []
+    for k, term in enumerate(TABLE1_TERMS):
+        coef = int(rows.at[term, "coefficient_parity"])
+        ours = {
+            "coefficient": coef,
+            "variable": int(rows.at[term, "variable_sign"]),
+            "product": int(rows.at[term, "product"]),
+        }
+        for what in ("coefficient", "variable", "product"):
+            p = printed[what][k]
+            ok = ours[what] == p or (coef == 0 and what != "variable")
+            if coef == 0 and what != "variable" and ours[what] != p:
+                free.append(f"{term} {what}")
+            if not ok:
+                bad.append(f"{term} {what}: printed {p:+d}, ours {ours[what]:+d}")
+        parts.append(f"{term} {printed['coefficient'][k]:+d}/{coef:+d}")
+    lhs = int(rows.lhs_sign.iloc[0])
+    if lhs != printed["lhs"]:
+        bad.append(f"left-hand side: printed {printed['lhs']:+d}, ours {lhs:+d}")
+    n = 3 * len(TABLE1_TERMS) + 1
+    return exact(
+        f"{n} entries as printed",
+        f"{n - len(bad)} of {n} agree",
+        not bad,
+        f"analyse/symmetry.csv, choice {label}, general pads; coefficient ratio printed/ours: {', '.join(parts)}. "
+        + (f"Differing: {'; '.join(bad)}. " if bad else "")
+        + (
+            f"Printed for a coefficient that vanishes identically (even and odd, so any ratio agrees; the paper "
+            f"ignores zeros): {', '.join(free)}."
+            if free
+            else ""
+        ),
+    )
+
+
+@check("table1_x_entries")
+def table1_x_entries(ev):
+    return _table1(ev, "x")
+
+
+@check("table1_y_entries")
+def table1_y_entries(ev):
+    return _table1(ev, "y")
+
+
+@check("table1_theta_entries")
+def table1_theta_entries(ev):
+    return _table1(ev, "theta")
+
+
+def joint_distances(d1: float, d2: float, half_length: float) -> tuple[float, float]:
+    """Distances (m) of pads ``d1``, ``d2`` from the interlink joint: pad ``i`` sits at ``p_i + d_i e_i`` and the
+    joint at ``p_1 + L e_1 = p_2 - L e_2`` (:mod:`paperrepro.model.derivation`), so they are ``|d1 - L|, |d2 + L|``."""
+    return abs(d1 - half_length), abs(d2 + half_length)
+
+
+@check("pads_equal_distance")
+def pads_equal_distance(ev):
+    from paperrepro.setup import x_gait_robot, y_gait_robot
+
+    L = ev.cfg["half_length"]
+    (d1, d2), (e1, e2) = (tuple(r.d) for r in (y_gait_robot(ev.cfg), x_gait_robot(ev.cfg)))
+    a, b = joint_distances(d1, d2, L)
+    xa, xb = joint_distances(e1, e2, L)
+    return exact(
+        "equal distances",
+        f"{a:g} m and {b:g} m",
+        bool(np.isclose(a, b, rtol=1e-12, atol=0.0)),
+        f"y-gait pads d1 = {d1:g}, d2 = {d2:g} m (Eq. 25) from the joint; the x-gait's d1 = d2 = {e1:g} m sit at "
+        f"{xa:g} m and {xb:g} m. With this sign of d, Fig. 4's d/L = -1/3 puts the pads between the link centres "
+        "and the joint.",
+    )

@@ -151,3 +151,26 @@ def roller_x_gait_similar(ev):
         (ROLLER,),
     )
     return _meaningful(out, ev.sims["roller_exact_x_gait"])
+
+
+@check("roller_penalty_no_slip")
+def roller_penalty_no_slip(ev):
+    from paperrepro.catalogue.claim_rules import PAPER
+
+    t = ev.tables["roller_convergence"]
+    y = t[t.gait == "y_gait"].assign(nu=lambda d: d.nu.astype(float)).sort_values("nu")
+    gaps = y.final_distance.astype(float).to_numpy()
+    at = float(y.final_distance[np.isclose(y.nu, float(PAPER["roller_nu"]))].iloc[0])
+    tol = rule_tolerance("model_gap")
+    shrinks = bool(np.all(np.diff(gaps) < 0))
+    return Outcome(
+        0.0,
+        at,
+        shrinks and at <= tol,
+        tol,
+        "end distance (m) of the penalty model from the exact no-slip roller racer (which ends within 1e-9 m of its "
+        "start) after the y-gait: "
+        + ", ".join(f"nu = {n:.0e}: {g:.2e}" for n, g in zip(y.nu, gaps))
+        + ("; it shrinks as nu grows" if shrinks else "; it does not shrink as nu grows")
+        + " (analyse/roller_convergence.csv).",
+    )

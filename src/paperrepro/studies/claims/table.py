@@ -186,9 +186,7 @@ def overlaps(attributed: dict[str, list[str]], trials: dict, outcomes: dict[str,
         for y in rows:
             if x == y:
                 continue
-            moved = [
-                r for r in rows[y] - rows[x] if r in trials.get(x, {}) and not _same(trials[x][r], outcomes[r])
-            ]
+            moved = [r for r in rows[y] - rows[x] if r in trials.get(x, {}) and not _same(trials[x][r], outcomes[r])]
             if moved:
                 out[x].add(y)
                 out[y].add(x)
@@ -249,9 +247,11 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
             continue
         row = found[c] if c in found else DESCRIBERS[c](ev)
         kind = by_id[c].kind if c in by_id else "unexplained"
-        correction = by_id[c].correction if c in by_id else "none found: " + "; ".join(
-            f"{k.cause_id}" for k in CORRECTIONS
-        ) + " tried (hypotheses)"
+        correction = (
+            by_id[c].correction
+            if c in by_id
+            else "none found: " + "; ".join(f"{k.cause_id}" for k in CORRECTIONS) + " tried (hypotheses)"
+        )
         out.append(
             row
             | {
