@@ -34,15 +34,18 @@ def test_headline_counts_divergences_once_and_paper_rows_by_measure():
     )
     h = cl.headline(claims, causes)
     assert h["divergences"] == ["c1"] and h["unexplained"] == [] and h["not_reproduced"] == 2
-    assert h["numbers"] == {"total": 2, "judged": 2, "reproduced": 1, "not_judged": 0}
-    assert h["findings"]["reproduced"] == 1
-    assert h["text"].startswith("1 independent divergences (0 unexplained) account for the 2 paper rows")
+    assert h["numbers"] == {"total": 2, "judged": 2, "reproduced": 1, "not_judged": 0, "not_meaningful": 0}
+    assert h["findings"]["reproduced"] == 1 and h["sentences"] == 2 and h["independent"]
+    assert h["text"].startswith("1 causes, independent (0 unexplained), account for the 2 paper rows")
+    overlapping = causes.assign(cause_id=["c1", "c3"], overlaps=["c3", "c1"], claims=["b", "c"])
+    h = cl.headline(claims.assign(cause=["", "c1", "c3", "", "c2", ""]), overlapping)
+    assert not h["independent"] and h["overlapping"] == [("c1", "c3")] and "not independent" in h["text"]
 
 
 def test_an_override_run_marks_the_rows_it_cannot_judge(base):
     claims, causes = cl.claims_table(base, {"mu": (0.3, 0.5)})
     c = claims.set_index("claim_id")
-    assert c.loc["y_gait_net_y", "status"] == "qualitative" and c.loc["y_gait_net_y", "cause"] == ""
+    assert c.loc["y_gait_net_y", "status"] == "not_judged" and c.loc["y_gait_net_y", "cause"] == ""
     assert c.loc["y_gait_net_y", "interpretation"].startswith(
         "not judged: the paper value assumes the paper's parameters"
     )

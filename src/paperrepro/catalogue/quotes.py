@@ -37,7 +37,9 @@ QUOTES: dict[str, tuple[str, str]] = {
     # Sec. 1
     "orientation_fixed": (
         "Sec. 1.2",
-        "links; however, the system cannot change its orientation.",
+        "In fact, this system can locomote in the plane independently along two perpendicular directions provided "
+        "that one designs the right input, or gait, and also specifies the location of the friction pads along the "
+        "system's links; however, the system cannot change its orientation.",
     ),
     "two_directions": (
         "Sec. 1.2",
@@ -118,7 +120,9 @@ QUOTES: dict[str, tuple[str, str]] = {
     ),
     "printed_terms_eq26": (
         "Sec. 4.4.2, Eq. 26",
-        "Plugging the symmetric configuration parameters from Eq. (25) into the y equation of motion, we get",
+        "Having, identified the location of the friction pads that ensures no motion along x and θ , we focus our "
+        "analysis on the y degree of freedom. Plugging the symmetric configuration parameters from Eq. (25) into the "
+        "y equation of motion, we get",
     ),
     "gamma_d_positive": (
         "Sec. 4.4.2",

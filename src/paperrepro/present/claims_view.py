@@ -29,10 +29,47 @@ __all__ = [
     "top_summary",
 ]
 
-STATUS_LABEL = {"reproduced": "reproduced", "not_reproduced": "not reproduced", "qualitative": "not judged"}
-"""Badge text per status; ``qualitative`` rows are those whose paper value assumes parameters the run changes."""
+STATUS_LABEL = {
+    "reproduced": "reproduced",
+    "not_reproduced": "not reproduced",
+    "not_judged": "not judged",
+    "not_meaningful": "not meaningful",
+}
+"""Badge text per status (the one word for each, as in ``claims.csv`` with ``_`` read as a space);
+``not_judged`` rows are those whose paper value assumes parameters the run changes."""
+
+FINDING_LABEL = {"supports": "supports the paper", "refutes": "refutes the paper", "": "does not hold"}
+"""Badge text of a finding: what it shows about the paper (:func:`finding_badge`)."""
+
+FINDING_BEARING = {
+    "engine_agrees_y_gait": "supports",
+    "engine_agrees_x_gait": "supports",
+    "engine_converges": "supports",
+    "roller_exact_y_gait_no_motion": "supports",
+    "roller_x_gait_at_rest": "supports",
+    "theta_gait_turns": "refutes",
+    "printed_y_gait_time_constant": "refutes",
+    "printed_fig4_example": "refutes",
+    "printed_y_gait_net_y": "refutes",
+    "printed_drift_averages": "refutes",
+    "printed_drift_higher_second": "refutes",
+}
+"""Finding id -> what it shows about the paper when it holds (a failing ``supports`` finding refutes it)."""
+
+
+def finding_badge(claim_id: str, status: str) -> tuple[str, str]:
+    """``(css class, text)`` of a finding's badge: findings are evidence about the paper, not verdicts on it."""
+    if status in ("not_judged", "not_meaningful"):
+        return status, STATUS_LABEL[status]
+    bearing = FINDING_BEARING.get(claim_id, "supports")
+    if status == "reproduced":
+        return ("finding-" + bearing), FINDING_LABEL[bearing]
+    return ("finding-refutes", FINDING_LABEL["refutes"]) if bearing == "supports" else ("none", FINDING_LABEL[""])
+
 
 _SECTION_TITLES = [
+    ("1", "Sec. 1: introduction"),
+    ("2", "Sec. 2: the mechanical system"),
     ("3", "Sec. 3: allowable inputs"),
     ("4.1", "Sec. 4.1–4.2: equations of motion"),
     ("4.3", "Sec. 4.3: Proposition 1 and Table 1"),
@@ -40,6 +77,7 @@ _SECTION_TITLES = [
     ("4.5", "Sec. 4.5: locomotion along x"),
     ("4.6", "Sec. 4.6: the roller racer"),
     ("5", "Sec. 5: more links"),
+    ("6", "Sec. 6: conclusions"),
     ("9", "Other"),
 ]
 _EQ_SECTION = [(17, "3"), (22, "4.1"), (23, "4.3"), (25, "4.4"), (28, "4.5")]
@@ -76,6 +114,11 @@ def paper_section(section: str) -> str:
 
 
 def _claim(row) -> dict:
+    css, label = (
+        finding_badge(row.claim_id, row.status)
+        if row.kind == "finding"
+        else (row.status, STATUS_LABEL.get(row.status, row.status))
+    )
     return {
         "id": row.claim_id,
         "section": row.section,
@@ -85,7 +128,8 @@ def _claim(row) -> dict:
         "paper": Markup(symbols_html(fmt(row.paper_value))),
         "ours": Markup(symbols_html(fmt(row.reproduced_value))),
         "status": row.status,
-        "label": STATUS_LABEL.get(row.status, row.status),
+        "badge": css,
+        "label": label,
         "tolerance": fmt(row.tolerance),
         "interpretation": Markup(symbols_html(row.interpretation)),
         "abs_error": fmt(row.abs_error),
@@ -231,6 +275,7 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
             out.append(
                 {
                     "title": Markup(symbols_html(r.description)),
+                    "correction": Markup(symbols_html(str(getattr(r, "correction", "") or ""))),
                     "cause": r.cause_id,
                     "size": Markup(symbols_html(getattr(r, "size", "") or "")),
                     "evidence": _link_evidence(r.evidence),
@@ -303,7 +348,7 @@ def _quote_of(claims: pd.DataFrame, ids: list[str]) -> tuple[str, str, str]:
 
 
 def _count(rows: pd.DataFrame) -> dict:
-    judged = rows[rows.status != "qualitative"]
+    judged = rows[~rows.status.isin(["not_judged", "not_meaningful"])]
     return {"n": len(judged), "ok": int((judged.status == "reproduced").sum()), "not_judged": len(rows) - len(judged)}
 
 
@@ -352,12 +397,15 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
                     "difference": Markup(symbols_html(getattr(r, "difference", ""))),
                     "description": Markup(symbols_html(r.description)),
                     "description_text": str(r.description),
+                    "title_text": str(getattr(r, "title", "") or r.cause_id),
                     "title": Markup(symbols_html(getattr(r, "title", "") or r.cause_id.replace("_", " "))),
+                    "correction": Markup(symbols_html(str(getattr(r, "correction", "") or ""))),
+                    "kind": str(getattr(r, "kind", "") or ""),
                     "n_claims": len(ids),
-                    "unexplained": r.cause_id.startswith("unexplained") or str(r.description).startswith("unexplained"),
+                    "unexplained": str(getattr(r, "kind", "")) == "unexplained" or r.cause_id.startswith("unexplained"),
                 }
             )
-    rows.sort(key=lambda d: (not d["unexplained"], -d["n_claims"]))
+    rows.sort(key=lambda d: (d["unexplained"], d["kind"] == "misprint", -d["n_claims"]))
     agrees = err.agrees.astype(str) == "True"
     counts = {
         "numbers": _count(paper[paper.measure == "numeric"]),
@@ -365,11 +413,95 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
         "findings": _count(claims[claims.kind != "paper"]),
         "formulas": {"n": len(err), "ok": int(agrees.sum()), "not_judged": 0},
     }
+    from paperrepro.studies.claims import headline
+
+    head = headline(claims, causes if causes is not None else pd.DataFrame(columns=["cause_id"]), differing)
     return {
         "rows": rows,
+        "reproduces": what_reproduces(claims),
+        "headline": head,
         "n_unexplained": sum(d["unexplained"] for d in rows),
         "n_failing": len(failing),
         "counts": counts,
-        "not_judged": int((paper.status == "qualitative").sum()),
+        "not_judged": int((paper.status == "not_judged").sum()),
         "differing": differing,
     }
+
+
+def _value(claims: pd.DataFrame, cid: str):
+    rows = claims.set_index("claim_id")
+    return rows.at[cid, "reproduced_value"] if cid in rows.index else None
+
+
+def _status(claims: pd.DataFrame, cid: str) -> str:
+    rows = claims.set_index("claim_id")
+    return str(rows.at[cid, "status"]) if cid in rows.index else ""
+
+
+def what_reproduces(claims: pd.DataFrame) -> list[dict]:
+    """The sentences of the first paragraph: what reproduces, each with its number from ``claims.csv``.
+
+    Returns
+    -------
+    list of dict
+        ``text`` (with numbers), ``claim`` (anchor id), ``ok`` (the rows it rests on are reproduced);
+        only the sentences whose rows this run has.
+    """
+    by = claims.set_index("claim_id")
+
+    def interp(cid: str) -> str:
+        return str(by.at[cid, "interpretation"]) if cid in by.index else ""
+
+    out = []
+    if {"two_directions", "y_gait_net_x_theta"} <= set(by.index):
+        y = re.search(r"y-gait: along y ([+-][\d.]+) m", interp("two_directions"))
+        x = re.search(r"x-gait at rest: along x ([+-][\d.]+) m, off ([-\d.e+]+) m", interp("two_directions"))
+        off = float(by.at["y_gait_net_x_theta", "reproduced_value"])
+        if y and x:
+            frac = abs(float(x.group(2))) / abs(float(x.group(1)))
+            out.append(
+                {
+                    "text": f"the y-gait moves the robot {abs(float(y.group(1))):.3f} m along y with x and θ "
+                    + ("exactly 0" if off == 0 else f"within {off:.0e} of 0")
+                    + f", and the x-gait {abs(float(x.group(1))):.3f} m along x with {frac:.1%} of it off "
+                    "the axis",
+                    "claim": "two_directions",
+                    "ok": _status(claims, "two_directions") == "reproduced",
+                }
+            )
+    prop = [c for c in ("prop1_x_even", "prop1_y_odd", "prop1_theta_odd") if c in by.index]
+    if prop:
+        worst = max(float(by.at[c, "reproduced_value"]) for c in prop)
+        out.append(
+            {
+                "text": "Proposition 1 holds: x is even, y and θ odd under the reversed input ("
+                + ("residuals exactly 0" if worst == 0 else f"largest residual {worst:.0e}")
+                + ")",
+                "claim": prop[0],
+                "ok": all(_status(claims, c) == "reproduced" for c in prop),
+            }
+        )
+    if "drift_mechanism" in by.index:
+        nets = re.findall(r"(\d+) times: ([\d.]+)", interp("drift_mechanism"))
+        if nets:
+            out.append(
+                {
+                    "text": "drift is what moves the robot: the y-gait slowed "
+                    + ", ".join(f"{k}×" for k, _ in nets)
+                    + " moves it "
+                    + ", ".join(f"{v}" for _, v in nets)
+                    + " m",
+                    "claim": "drift_mechanism",
+                    "ok": _status(claims, "drift_mechanism") == "reproduced",
+                }
+            )
+    if "webots_identical_motion" in by.index:
+        out.append(
+            {
+                "text": f"an independent engine (MuJoCo) ends both gaits within "
+                f"{float(by.at['webots_identical_motion', 'reproduced_value']):.0e} m of our integration of Eq. 16",
+                "claim": "webots_identical_motion",
+                "ok": _status(claims, "webots_identical_motion") == "reproduced",
+            }
+        )
+    return out

@@ -542,9 +542,21 @@ def _mi(name: str) -> str:
 
 
 _PHI1 = f"<msub>{_mi('φ')}<mn>1</mn></msub>"
+_GAMMA_SUB = {"x": "x", "y": "y", "theta": "θ", "dphi1": "φ1", "dphi1_theta": "φ1θ"}
 _PLAIN = [
+    (r"\b(x|y|theta)\(r_bar\)", lambda m: f"{_sym1(m.group(1))}<mo>(</mo><mover>{_mi('r')}<mo>¯</mo></mover><mo>)</mo>"),
+    (r"\b(x|y|theta) ?(?:Delta_|D)([abcd])\b", lambda m: f"<mmultiscripts>{_mi('Δ')}{_mi(m.group(2))}<none/><mprescripts/>"
+     f"{_sym1(m.group(1))}<none/></mmultiscripts>"),
+    (r"\bL\(q, q'\)", lambda m: f"{_mi('ℒ')}<mo>(</mo>{_mi('q')}<mo>,</mo><mover>{_mi('q')}<mo>˙</mo></mover><mo>)</mo>"),
+    (r"\bphi_allowable\b", lambda m: f"<msub>{_mi('φ')}<mtext>allowable</mtext></msub>"),
+    (r"\b(?:(x|y|theta)[: ])?(?:drift|push|cross)_(dphi1_theta|dphi1|x|y|theta)\b", lambda m: (
+        f"<mmultiscripts>{_mi('γ')}{_mi(_GAMMA_SUB[m.group(2)])}<none/><mprescripts/>{_sym1(m.group(1))}<none/>"
+        "</mmultiscripts>" if m.group(1) else f"<msub>{_mi('γ')}{_mi(_GAMMA_SUB[m.group(2)])}</msub>")),
+    (r"\bpi/2\b", lambda m: f"<mfrac>{_mi('π')}<mn>2</mn></mfrac>"),
     (r"\bGamma_([dp])\b", lambda m: f"<msub>{_mi('Γ')}{_mi(m.group(1))}</msub>"),
     (r"\btau_d\b", lambda m: f"<msub>{_mi('τ')}{_mi('d')}</msub>"),
+    (r"\btau_max\b", lambda m: f"<msub>{_mi('τ')}<mtext>max</mtext></msub>"),
+    (r"\bC\^2\b", lambda m: f"<msup>{_mi('C')}<mn>2</mn></msup>"),
     (r"\bA_D\b", lambda m: f"<msub>{_mi('A')}{_mi('D')}</msub>"),
     (r"\bA_P\b", lambda m: f"<msub>{_mi('A')}{_mi('P')}</msub>"),
     (r"\b(x|y|theta) Delta\b", lambda m: f"<mmultiscripts>{_mi('Δ')}<mprescripts/>{_sym1(m.group(1))}<none/>"

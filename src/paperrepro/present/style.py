@@ -13,14 +13,14 @@ a{color:#0b57d0}nav{font-size:.9em;margin:.6em 0 1.2em;display:flex;flex-wrap:wr
 .small{font-size:.85em;color:#57606a}
 .badge{display:inline-block;padding:.05em .55em;border-radius:1em;font-size:.8em;font-weight:600;white-space:nowrap}
 .reproduced{background:var(--okbg);color:var(--ok)}.not_reproduced{background:var(--badbg);color:var(--bad)}
-.qualitative,.partly{background:var(--qbg);color:var(--q)}.none{background:#eee;color:#555}
+.not_judged,.not_meaningful,.partly{background:var(--qbg);color:var(--q)}.none{background:#eee;color:#555}.finding-supports{background:#e6f0fa;color:#1a4d80}.finding-refutes{background:#f3e8fa;color:#5a2a80}.reproduces{font-size:1.05em;line-height:1.45}
 .cards{display:grid;grid-template-columns:repeat(auto-fit,minmax(250px,1fr));gap:.8em;margin:1em 0}
 .card{border:1px solid #e1e4e8;border-radius:8px;padding:.7em .9em;background:#fafbfc}
 .card h3{margin:0 0 .3em;font-size:1em}.card .big{font-size:1.5em;font-weight:700}
 .card ul{margin:.3em 0 0;padding-left:1.1em;font-size:.9em}
 h2.top{margin-top:.6em}
 table.top{table-layout:fixed;font-size:.84em}table.top td{white-space:nowrap;overflow:hidden;text-overflow:ellipsis}
-table.top col.q{width:43%}table.top col.v{width:11%}table.top col.d{width:11%}table.top col.c{width:24%}
+table.top col.q{width:36%}table.top col.v{width:12%}table.top col.d{width:11%}table.top col.c{width:29%}
 table.top a.q{color:inherit;text-decoration:none}
 p.counts{font-size:.85em;color:#57606a;margin:.4em 0}
 .div-list{padding-left:1.2em}.div-list li{margin:.45em 0}

@@ -93,8 +93,8 @@ def _formula_cause(ev, cause: str, what: str, lead: str) -> dict:
         f"{len(rows)} of {len(bad)} differing printed formulas ({len(err)} compared)",
         "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
         lead,
-        f"{len(bad)} printed formulas differ",
-        f"{len(rows)} agree after the correction",
+        f"{len(bad)} formulas differ",
+        f"{len(rows)} agree after it",
         f"{len(rows)} of {len(bad)}",
     )
 
@@ -124,8 +124,8 @@ def _garbled(ev) -> dict:
         f"{len(rows)} of {len(bad)} differing printed formulas",
         "derive/erratum.csv rows " + "; ".join(f"{a} {b}" for a, b in zip(rows.location, rows.term)),
         "printed_terms_eq22",
-        f"{len(bad)} printed formulas differ",
-        f"{len(rows)} explained by no correction",
+        f"{len(bad)} formulas differ",
+        f"{len(rows)} misprints",
         f"{len(rows)} terms",
     )
 
@@ -143,8 +143,8 @@ def _fig4(ev) -> dict:
         "claims.csv fig4_example, printed_fig4_example (derived and printed Gamma_p of Eq. 26)",
         "fig4_example",
         "phi_allowable < pi/2",
-        "none in (0, pi/2]" if math.isnan(derived) else f"{derived:.4f} rad",
-        f"sign of d: {flipped:.4f} rad at d/L = {-ex['dL']:.3g}",
+        "none" if math.isnan(derived) else f"{derived:.4f} rad",
+        f"{flipped:.4f} rad at d -> -d",
     )
 
 
@@ -182,7 +182,7 @@ def _lock(ev) -> dict:
         f"{tau:.2f} s (rate {sm['slowest']:.4f} 1/s); {ev.locked:g} s is {n:.2f} of them, leaving exp(-{n:.2f}) = "
         f"{math.exp(-n):.1%} of a section's velocity",
         f"{ev.locked:g} s of locking leaves {rest['y']:.2g} m in y and {rest['theta']:.2g} rad in theta after the "
-        f"x-gait, at rest (cancellation tolerance {tol:g})",
+        f"x-gait, at rest (cancellation tolerance {tol:g}); the correction locks {locked_for_rest(ev):g} s",
         f"states continued to rest with the shape locked ({rest['t_rest']:.0f} s more; at {float(x.t.iloc[-1]):g} s "
         f"the robot still moves: y {float(x.y.iloc[-1]):.2g} m, theta {float(x.theta.iloc[-1]):.2g} rad); "
         f"slowest eigenvalue of A_D at the held shapes ("
@@ -192,7 +192,7 @@ def _lock(ev) -> dict:
         "locked_duration",
         f"{ev.locked:g} s suffice",
         f"5 tau_max = {5 * tau:.1f} s",
-        f"{5 * tau / ev.locked - 1:+.0%} (locked {locked_for_rest(ev):g} s in the correction)",
+        f"{5 * tau / ev.locked - 1:+.0%}",
     )
 
 
@@ -224,9 +224,9 @@ def _labels_swapped(ev) -> dict:
         "analyse/sensitivity.csv rows factor='none (robot only)', quantity=drift_average_*; claims.csv "
         "drift_average_* (sorted values agree)",
         "drift_average_x",
-        ", ".join(f"{k}: {paper[k]}" for k in FIBER),
-        ", ".join(f"{k}: {abs(avg[k]):.3f}" for k in FIBER),
-        f"labels {' <-> '.join(moved)} permuted; as a set within {tol:g}",
+        ", ".join(f"{k} {paper[k]}" for k in FIBER),
+        ", ".join(f"{k} {abs(avg[k]):.3f}" for k in FIBER),
+        f"labels {' <-> '.join(moved)}",
     )
 
 
@@ -273,7 +273,7 @@ def _robot_turns(ev) -> dict:
         + turning_text(ev)
         + _theta_gait_text(ev),
         "orientation_fixed",
-        "theta_Delta = 0 rad",
+        "theta Delta = 0 rad",
         f"{t['theta']:+.3f} rad",
         f"{math.degrees(t['theta']):+.0f} degrees",
     )

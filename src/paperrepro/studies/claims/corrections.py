@@ -160,33 +160,31 @@ def _misprints(ev: Evidence) -> Evidence | None:
 CORRECTIONS: tuple[Correction, ...] = (
     Correction(
         LOCK,
-        "lock the sections for five time constants of the slowest mode of A_D over the gait's held shapes",
+        "lock the sections for 5 tau_max, the slowest mode of A_D over the gait",
         _lock,
     ),
     Correction(
         SWAP,
-        "swap mu and nu in the printed formula (with, where the erratum's search needs it, one more of its candidate "
-        "corrections: s^2 <-> c^2, sin^2 <-> cos^2 in the denominator, the sign)",
+        "swap mu <-> nu in the printed formula (with s^2 <-> c^2 or a sign where the erratum's search needs one more)",
         _fix_terms(SWAP),
     ),
-    Correction(DENOMINATOR, "swap sin^2 and cos^2 in the printed denominator", _fix_terms(DENOMINATOR)),
-    Correction(FIG4_SIGN, "read Fig. 4's example with the opposite sign of d (d/L = +1/3)", _fig4_sign),
-    Correction(EQ17, "read Eq. 17 as a quintic step (zero first and second derivatives at its ends)", _quintic),
-    Correction(LABELS, "permute the labels of the printed drift averages", _relabel),
+    Correction(DENOMINATOR, "swap sin^2 <-> cos^2 in the printed denominator", _fix_terms(DENOMINATOR)),
+    Correction(FIG4_SIGN, "read Fig. 4's d/L = -1/3 with the opposite sign of d", _fig4_sign),
+    Correction(EQ17, "read Eq. 17 as a quintic step (C^2 at the interfaces)", _quintic),
+    Correction(LABELS, "permute the printed drift averages' labels", _relabel),
     Correction(
         TURNS,
-        "read 'cannot change its orientation' for the y-gait's pads d1 = -d2 (Eq. 25) only",
+        "restrict 'cannot change its orientation' to the pads d1 = -d2 (Eq. 25)",
         _y_pads_turning,
     ),
     Correction(
         ROLLER,
-        "read the roller racer's statements for the single-input y-gait only (Fig. 12(a)), where it comes to rest",
+        "restrict the roller racer's statements to the y-gait (Fig. 12(a)), where it comes to rest",
         _roller_y_gait,
     ),
     Correction(
         GARBLED,
-        "none: each printed term no systematic correction explains is replaced by the derived one (a misprint, "
-        "counted term by term)",
+        "none: isolated misprints, counted term by term",
         _misprints,
         kind="misprint",
     ),

@@ -18,17 +18,21 @@ __all__: list[str] = []
 def _follows(paper: str, printed: float, derived: float, unit: str) -> Outcome:
     tol = printed_tolerance(paper)
     p_ok, d_ok = abs(printed - float(paper)) <= tol, abs(derived - float(paper)) <= tol
-    which = {(True, False): "the printed", (False, True): "the derived", (True, True): "both"}.get((p_ok, d_ok))
+    which = {
+        (True, False): "the printed expression",
+        (False, True): "the derived expression",
+        (True, True): "both expressions",
+    }.get((p_ok, d_ok))
     if which is None:
         near = "printed" if abs(printed - float(paper)) < abs(derived - float(paper)) else "derived"
-        which = f"neither at the printed precision (the {near} one is closer)"
+        which = f"neither expression at the printed precision; the {near} one is closer"
     return Outcome(
         float(paper),
         float(printed),
         p_ok,
         tol,
         f"printed expression gives {printed:.4g} {unit}, derived {derived:.4g} {unit}: the paper's number follows "
-        f"{which} expression (reproduced = the printed expression gives it).",
+        f"{which}. Reproduced means: the printed expression gives it.",
     )
 
 

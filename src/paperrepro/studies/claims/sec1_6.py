@@ -31,7 +31,7 @@ def turning_text(ev) -> str:
 @check("orientation_fixed")
 def orientation_fixed(ev):
     t = ev.turning_stroke
-    return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + "; theta_Delta in rad.", (TURNS,))
+    return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + "; theta Delta in rad.", (TURNS,))
 
 
 @check("theta_gait_turns")

@@ -250,7 +250,7 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
         correction = (
             by_id[c].correction
             if c in by_id
-            else "none found: " + "; ".join(f"{k.cause_id}" for k in CORRECTIONS) + " tried (hypotheses)"
+            else f"none of the {len(CORRECTIONS)} corrections tried (each with what it gave under hypotheses)"
         )
         out.append(
             row
@@ -309,16 +309,23 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame, differing: dict | None 
     paper, found = claims[claims.kind == "paper"], claims[claims.kind == "finding"]
     failed = paper[paper.status == "not_reproduced"]
     on_paper = {c for cs in failed.cause.fillna("") for c in str(cs).split("; ") if c}
-    rows = causes[causes.cause_id.isin(on_paper)] if len(causes) else causes
-    ids = list(rows.cause_id) if len(rows) else []
-    kind = dict(zip(rows.cause_id, rows.kind)) if len(rows) else {}
+    causes = causes.reindex(columns=list(dict.fromkeys([*causes.columns, *CAUSE_COLUMNS]))).fillna("")
+    rows = causes[causes.cause_id.isin(on_paper)]
+    ids = list(rows.cause_id)
+    kind = {
+        c: k or ("unexplained" if c.startswith("unexplained") else "correction") for c, k in zip(rows.cause_id, rows.kind)
+    }
     unexp = [c for c in ids if kind.get(c) == "unexplained"]
     pairs = sorted(
-        {tuple(sorted((c, o))) for c, ov in zip(rows.cause_id, rows.overlaps) for o in str(ov).split("; ") if o}
-        if len(rows)
-        else set()
+        {
+            tuple(sorted((c, o)))
+            for c, ov in zip(rows.cause_id, rows.overlaps)
+            for o in str(ov).split("; ")
+            if o and o in ids
+        }
     )
-    sentences = len({str(q) or i for i, q in zip(failed.claim_id, failed.quote)})
+    quotes = failed["quote"] if "quote" in failed else [""] * len(failed)
+    sentences = len({str(q) or i for i, q in zip(failed.claim_id, quotes)})
     numbers, statements = (_counts(paper[paper.measure == m]) for m in ("numeric", "qualitative"))
     not_judged = numbers["not_judged"] + statements["not_judged"]
     judged = (
