@@ -87,6 +87,12 @@ def theta_gait_summary(mujoco_xy=(4e-7, 8e-7), theta=-0.186, ours_xy=(-1e-7, 3e-
     )
 
 
+def roller_convergence(gaps=(6.2e-2, 6.2e-3, 6.2e-4, 6.2e-5)) -> pd.DataFrame:
+    """A constructed ``analyse/roller_convergence.csv``: the penalty model's y-gait end distance per nu."""
+    nus = (1e2, 1e3, 1e4, 1e5)
+    return pd.DataFrame({"gait": ["y_gait"] * 4, "nu": nus, "final_distance": gaps})
+
+
 def _tables(sym, sims=None) -> dict:
     sens = [
         ("locked_duration", v, q, r)
@@ -105,6 +111,7 @@ def _tables(sym, sims=None) -> dict:
         "three_link_summary": pd.DataFrame({"quantity": ["a", "b"], "holds": [True, True]}),
         "theta_gait_summary": theta_gait_summary(),
         **({"engine_check": _engine_table(sims)} if sims else {}),
+        "roller_convergence": roller_convergence(),
         "roller_summary": pd.DataFrame(
             {
                 "gait": ["x_gait"] * 2,

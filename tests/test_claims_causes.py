@@ -1,51 +1,153 @@
-"""Causes (``causes.csv``): every failing paper row under exactly one cause, causes that come and go with the physics.
+"""Causes (``causes.csv``): each a correction that is run; every failing paper row attributed to the smallest set
+of corrections under which it holds; each correction flips exactly the rows it lists; independence checked.
 
-Claims are built from perturbed runs (30 s of locking, the pads swapped, a run with a changed
-parameter) and the causes are expected to change for the reason each one names.
+The evidence is the paper's run of :mod:`tests.claims_base` with the real erratum (the printed
+formulas against the derivation) and a roller racer that keeps moving, so that every correction
+has rows to flip.
 """
 
+import itertools
 import math
 
 import numpy as np
 import pytest
 
 from paperrepro.studies import claims as cl
-from paperrepro.studies.claims import causes, distances, judging
+from paperrepro.studies.claims import causes, corrections, distances, judging
+from paperrepro.studies.claims.table import _compose, _same, judge, status_of
 from tests.claims_base import _ev
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, long_rest, pads_swapped
 
 
 @pytest.fixture(scope="module")
-def table(base):
-    return cl.claims_table(base)
+def erratum(der2):
+    from paperrepro.model.erratum import erratum_table
+
+    return erratum_table(der2)
 
 
-def _one_cause_each(claims, found):
+@pytest.fixture(scope="module")
+def rich(base, erratum):
+    """The paper's run with the real erratum and a roller racer still moving at the end (1 m/s)."""
+    y, x = base.sims["y_gait"], base.sims["x_gait"]
+    moving = x.assign(x=10 * x.x, y=10 * x.y, dx=x.dx * 0 + 1.0, dy=x.dy * 0)
+    still = y.assign(x=0.0, y=0.0, dx=0.0, dy=0.0)
+    return _ev(
+        base,
+        roller_x_gait=moving,
+        roller_exact_x_gait=moving,
+        roller_exact_y_gait=still,
+        tables={"erratum": erratum},
+    )
+
+
+@pytest.fixture(scope="module")
+def table(rich):
+    return cl.claims_table(rich)
+
+
+def _rows_of(claims, cause: str) -> set:
+    return {cid for cid, c in zip(claims.claim_id, claims.cause) if cause in str(c).split("; ")}
+
+
+def test_every_failing_paper_row_is_attributed_and_each_cause_lists_its_rows(table):
+    claims, found = table
     failed = claims[(claims.status == "not_reproduced") & (claims.kind == "paper")]
     assert (failed.cause != "").all(), list(failed.claim_id[failed.cause == ""])
-    assert set(failed.cause) <= set(found.cause_id)
     for r in found.itertuples():
-        assert set(r.claims.split("; ")) == set(claims.claim_id[claims.cause == r.cause_id])
+        assert set(r.claims.split("; ")) == _rows_of(claims, r.cause_id)
+        assert r.n_rows == len(r.claims.split("; ")) and 1 <= r.n_sentences <= r.n_rows
+        assert r.correction and r.kind in ("correction", "misprint", "unexplained")
     assert (claims.cause[claims.status == "reproduced"] == "").all()
-
-
-def test_every_failing_paper_row_names_exactly_one_cause(table):
-    claims, found = table
-    _one_cause_each(claims, found)
     assert found.cause_id.is_unique
-    assert not any(found.cause_id.str.startswith("unexplained_"))  # every failure explained or the distances row
 
 
-def test_the_paper_run_has_the_locking_turning_and_distance_divergences(table):
+def test_every_correction_flips_exactly_the_rows_it_lists(rich, table):
+    """Applied alone, a correction changes the verdict of no paper row outside its list, and every listed row
+    attributed to it alone holds under it; a row attributed to a set holds under the set applied together."""
     claims, found = table
-    ids = set(found.cause_id)
-    assert {judging.LOCK, judging.TURNS, judging.DISTANCES} <= ids
-    assert "slope_unmatched" not in ids  # a restatement of the two distance rows, not a cause
+    before = judge(rich)
+    by_id = {c.cause_id: c for c in corrections.CORRECTIONS}
+    paper = set(claims.claim_id[claims.kind == "paper"])
+    for r in found[found.cause_id.isin(list(by_id))].itertuples():
+        after = judge(by_id[r.cause_id].apply(rich))
+        changed = {
+            cid
+            for cid, out in after.items()
+            if cid in paper and status_of(before[cid]) != "not_meaningful" and status_of(out) != status_of(before[cid])
+        }
+        listed = set(r.claims.split("; "))
+        assert changed <= listed, (r.cause_id, changed - listed)
+        for cid in listed:
+            ids = claims.set_index("claim_id").at[cid, "cause"].split("; ")
+            if ids == [r.cause_id] and status_of(before[cid]) == "not_reproduced":
+                assert after[cid].holds, (r.cause_id, cid)
+    for cid, ids in zip(claims.claim_id, claims.cause):
+        ids = [i for i in str(ids).split("; ") if i in by_id]
+        if len(ids) > 1:
+            chain = [by_id[i] for i in ids]
+            assert judge(_compose(chain[0].apply(rich), chain[1:]), {cid})[cid].holds, (cid, ids)
+
+
+def test_independence_is_checked_for_every_pair_and_the_headline_says_it_only_when_it_holds(rich, table):
+    claims, found = table
+    by_id = {c.cause_id: c for c in corrections.CORRECTIONS}
+    before = judge(rich)
+    over = dict(zip(found.cause_id, found.overlaps.fillna("")))
+    for x, y in itertools.permutations(found.cause_id, 2):
+        if x not in by_id or y in str(over[x]).split("; "):
+            continue
+        after = judge(by_id[x].apply(rich), _rows_of(claims, y) - _rows_of(claims, x))
+        for cid, out in after.items():
+            assert _same(out, before[cid]), (x, "moves", y, cid)
+    h = cl.headline(claims, found)
+    assert h["independent"] == (not any(over.values()))
+    assert ("independent," in h["text"]) == h["independent"]
+
+
+def test_the_locked_sections_overlap_the_distances(table):
+    """Longer locking moves x at the gait's end, a row of the unexplained distances: the two are not independent."""
+    _, found = table
+    f = found.set_index("cause_id")
+    assert judging.DISTANCES in f.at[judging.LOCK, "overlaps"].split("; ")
+    assert judging.LOCK in f.at[judging.DISTANCES, "overlaps"].split("; ")
+
+
+def test_the_formula_corrections_follow_the_erratum_search(erratum, der2):
+    """A printed term the mu <-> nu correction covers agrees with the derivation once mu and nu are swapped
+    (alone, or with the companion its note names); one the denominator swap covers, once sin^2, cos^2 are
+    swapped in its denominator; no isolated misprint agrees under either."""
+    from paperrepro.model.erratum import _ALT, PRINTED, _numerically_zero, derived_expression
+
+    swap, den = _ALT["mu and nu swapped"], _ALT["sin^2 and cos^2 swapped in the denominator"]
+    for pe, note in zip(PRINTED, erratum.note):
+        fix = corrections.erratum_fix(note)
+        derived = derived_expression(der2, pe.term, pe.pads)
+        if fix == judging.SWAP:
+            companion = [k for k in _ALT if k != "mu and nu swapped" and f"and {k}" in note]
+            e = swap(pe.printed)
+            e = _ALT[companion[0]](e) if companion else e
+            assert _numerically_zero(e - derived), pe.term
+        elif fix == corrections.DENOMINATOR:
+            assert _numerically_zero(den(pe.printed) - derived), pe.term
+        elif fix == judging.GARBLED:
+            assert not _numerically_zero(swap(pe.printed) - derived), pe.term
+            assert not _numerically_zero(den(pe.printed) - derived), pe.term
+
+
+def test_every_formula_row_is_under_the_corrections_of_its_terms(table, erratum):
+    claims, found = table
+    from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
+
     c = claims.set_index("claim_id")
-    assert c.loc["orientation_fixed", "status"] == "not_reproduced"
-    assert c.loc["orientation_fixed", "cause"] == judging.TURNS
-    assert c.loc["fig11_x_cycles", "status"] == "reproduced"  # overall motion along x: y is ~1.5 % of x
+    for cid, loc in ERRATUM_LOCATIONS.items():
+        rows = erratum[erratum.location == loc]
+        fixes = {corrections.erratum_fix(n) for n, a in zip(rows.note, rows.agrees) if not a}
+        assert set(str(c.at[cid, "cause"]).split("; ")) - {""} == fixes - {""}, cid
+    swap = found.set_index("cause_id").loc[judging.SWAP]
+    n = sum(corrections.erratum_fix(v) == judging.SWAP for v in erratum.note)
+    assert swap.ours.startswith(f"{n} agree")
 
 
 def test_thirty_seconds_of_locking_remove_the_locking_cause(base, long_rest):
@@ -55,68 +157,69 @@ def test_thirty_seconds_of_locking_remove_the_locking_cause(base, long_rest):
     for cid in ("x_gait_net_y", "x_gait_net_theta", "x_gait_identity_y", "x_gait_identity_theta"):
         assert c.loc[cid, "status"] == "reproduced", cid
     assert judging.LOCK not in set(found.cause_id)
-    _one_cause_each(claims, found)
 
 
-def test_pads_swapped_fail_the_y_gait_rows_under_one_cause(base, pads_swapped):
+def test_pads_swapped_fail_the_y_gait_rows_and_the_pads_correction_removes_it(base, pads_swapped):
     claims, found = cl.claims_table(_ev(base, y_gait=pads_swapped, y_gait_cycles=pads_swapped))
     c = claims.set_index("claim_id")
-    rows = ["y_gait_net_x_theta", "fig7_y_cycles"]
-    assert (c.loc[rows, "status"] == "not_reproduced").all()
-    assert set(c.loc[rows, "cause"]) == {judging.TURNS}
-    _one_cause_each(claims, found)
+    assert c.loc["y_gait_net_x_theta", "status"] == "not_reproduced"
+    assert c.loc["orientation_fixed", "cause"] == judging.TURNS
 
 
-def test_slow_mode_is_the_decay_of_the_last_locked_section(base):
-    """The slowest eigenvalue of A_D is the rate at which the x-gait's y velocity dies in its last locked section."""
-    sm = base.slow_mode
-    x = base.sims["x_gait"]
-    late = x[(x.t >= x.t.iloc[-1] - 4.0)]
-    slope = np.polyfit(late.t, np.log(np.abs(late.dy)), 1)[0]
-    np.testing.assert_allclose(-slope, sm["rate"], rtol=0.02)
-    lock = causes._locking_too_short(base)
-    tau = 1.0 / sm["rate"]
-    assert f"{tau:.2f} s" in lock["description"]
-    assert f"{math.exp(-base.locked / tau):.1%}" in lock["size"]
+def test_the_slow_mode_is_sized_at_its_maximum_over_the_gait(rich, table):
+    sm = rich.slow_mode
+    assert sm["slowest"] == min(sm["rates"].values()) and sm["slowest"] <= sm["rate"]
+    tau = 1.0 / sm["slowest"]
+    _, found = table
+    lock = found.set_index("cause_id").loc[judging.LOCK]
+    assert f"{tau:.2f} s" in lock.description and lock.ours == f"5 tau_max = {5 * tau:.1f} s"
+    assert f"{math.exp(-rich.locked / tau):.1%}" in lock.description
+    np.testing.assert_allclose(corrections.locked_for_rest(rich), 5 * tau, atol=0.1)
+    assert corrections.locked_for_rest(rich) >= 5 * tau
 
 
-def test_locking_cause_absent_when_the_locked_sections_outlast_five_slow_time_constants(base):
-    assert causes._locking_too_short(base)["cause_id"] == judging.LOCK
+def test_no_passing_row_sizes_a_cause_and_no_label_permutation_has_a_percentage(table):
+    claims, found = table
+    status = dict(zip(claims.claim_id, claims.status))
+    for r in found.itertuples():
+        assert status[r.lead_claim] != "reproduced", (r.cause_id, r.lead_claim)
+    labels = found.set_index("cause_id").loc[judging.LABELS]
+    assert "%" not in labels.difference and "<->" in labels.difference
+
+
+def test_relabelling_is_a_permutation_or_nothing(base):
+    new = corrections.CORRECTIONS[[c.cause_id for c in corrections.CORRECTIONS].index(judging.LABELS)].apply(base)
+    assert sorted(new.paper["drift_averages"].values()) == sorted(base.paper["drift_averages"].values())
     ev = _ev(base)
-    ev.slow_mode = base.slow_mode | {"rate": 1.0}  # tau = 1 s: 10 s of locking are ten of them
-    assert causes._locking_too_short(ev) is None
+    ev.drift_avg = {"x": -1.0, "y": -0.75, "theta": -3.91}  # not a permutation of the printed values
+    assert corrections._relabel(ev) is None
 
 
-def test_label_swap_found_by_sorted_values(base):
-    assert "theta" in causes._labels_swapped(base)["description"]
-    ev = _ev(base)
-    ev.drift_avg = {"x": -3.91, "y": -0.75, "theta": -0.75}
-    assert causes._labels_swapped(ev) is None
-    ev.drift_avg = {"x": -1.0, "y": -0.75, "theta": -3.91}  # not a permutation either
-    assert causes._labels_swapped(ev) is None
+def test_the_roller_rows_comparing_end_positions_are_not_meaningful_while_it_moves(table, base):
+    claims, _ = table
+    c = claims.set_index("claim_id")
+    for cid in ("roller_x_gait_larger", "roller_x_gait_similar", "roller_penalty_is_roller_racer_x"):
+        assert c.loc[cid, "status"] == "not_meaningful" and c.loc[cid, "cause"] == judging.ROLLER
+    still, _ = cl.claims_table(base)  # the base roller stops: judged
+    assert still.set_index("claim_id").loc["roller_x_gait_larger", "status"] == "reproduced"
 
 
-def test_swap_and_roller_causes_follow_their_tables(base):
-    assert causes._printed_swap(base) and causes._roller_keeps_energy(base)
-    agree = base.tables["erratum"].assign(agrees=True)
-    assert causes._printed_swap(_ev(base, tables={"erratum": agree})) is None
-    rest = base.tables["roller_summary"].assign(at_rest=True)
-    assert causes._roller_keeps_energy(_ev(base, tables={"roller_summary": rest})) is None
-
-
-def test_turning_cause_follows_the_stroke(base, sims):
-    assert causes._robot_turns(base)["cause_id"] == judging.TURNS
-    assert causes._robot_turns(_ev(base, turning_stroke=sims["y_gait"])) is None  # y-gait pads: no turn
-
-
-def test_distances_are_unexplained_with_their_hypotheses(base):
-    row = distances.distances_unexplained(base)
-    assert row["description"].startswith("unexplained")
-    hyp = row["hypotheses"].split(" | ")
-    assert any("mu and nu swapped" in h for h in hyp) and any("printed Gamma_d" in h for h in hyp)
-    assert any(h.startswith("slope s") for h in hyp)
+def test_distances_are_unexplained_with_every_correction_tried(table, base):
+    _, found = table
+    row = found.set_index("cause_id").loc[judging.DISTANCES]
+    assert row.kind == "unexplained"
+    for c in corrections.CORRECTIONS:
+        assert f"{c.cause_id}: " in row.hypotheses
+    hyp = distances.distances_unexplained(base)["hypotheses"].split(" | ")
+    assert any("mu and nu swapped" in h for h in hyp) and any(h.startswith("slope s") for h in hyp)
     scaled = {
         "y_gait": base.sims["y_gait"].assign(y=lambda d: d.y * 0.372 / d.y.iloc[-1]),
         "x_gait": base.sims["x_gait"].assign(x=lambda d: d.x * -0.452 / d.x.iloc[-1]),
     }
     assert distances.distances_unexplained(_ev(base, **scaled)) is None
+
+
+def test_every_cause_has_a_describer_and_a_correction():
+    ids = {c.cause_id for c in corrections.CORRECTIONS}
+    assert ids == set(causes.DESCRIBERS)
+    assert {c.kind for c in corrections.CORRECTIONS} == {"correction", "misprint"}

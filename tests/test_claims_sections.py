@@ -1,5 +1,6 @@
 """Claims checks of every section module: the catalogue's metadata, and every check flipping on a perturbed run."""
 
+import functools
 import inspect
 
 import numpy as np
@@ -9,9 +10,9 @@ import sympy as sp
 
 from paperrepro.catalogue import claims as cat
 from paperrepro.studies import claims as cl
-from paperrepro.studies.claims import findings, sec2_3, sec4_3
+from paperrepro.studies.claims import findings, sec1_6, sec2_3, sec4_3
 from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
-from tests.claims_base import _engine_perturbed, _ev, _status, theta_gait_summary
+from tests.claims_base import _engine_perturbed, _ev, _status, roller_convergence, theta_gait_summary
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, base_status, long_rest, pads_swapped
 
@@ -124,6 +125,15 @@ def _entry(m, i, j, value):
     return m
 
 
+def _table1_changed(base, eq: str):
+    ev = _ev(base)
+    entries = dict(ev.paper["table1"][eq])
+    c = entries["coefficient"]
+    entries["coefficient"] = (*c[:2], -c[2], *c[3:])  # drift_theta's ratio flipped
+    ev.paper["table1"] = ev.paper["table1"] | {eq: entries}
+    return ev
+
+
 def _erratum_inverted(base):
     err = base.tables["erratum"]
     return _ev(base, tables={"erratum": err.assign(agrees=~err.agrees.astype(bool), note="no single candidate")})
@@ -190,13 +200,19 @@ PERTURB = {
     "roller_zero_phase_shift": lambda b: _ev(b, roller_exact_y_gait=b.sims["y_gait"]),
     "matrices_symmetric": lambda b: _mass_changed(b, lambda m: _entry(m, 2, 3, m[2, 3] + sp.Symbol("phi1"))),
     "kinetic_energy_sec4_1": lambda b: _mass_changed(b, lambda m: _entry(m, 3, 3, 2 * m[3, 3])),
+    "only_desired_direction": lambda b: _shifted_from(b, "y", 4 * b.cfg["x_period"], 0.1),
+    # Table 1 with one printed entry changed: the row of that equation fails
+    **{f"table1_{eq}_entries": functools.partial(_table1_changed, eq=eq) for eq in ("x", "y", "theta")},
+    # the penalty model no closer to no slip at nu = 1e5 than at 1e4
+    "roller_penalty_no_slip": lambda b: _ev(
+        b, tables={"roller_convergence": roller_convergence((6.2e-2, 6.2e-3, 6.2e-4, 7e-4))}
+    ),
     "roller_x_gait_similar": lambda b: _ev(
         b, roller_exact_x_gait=b.sims["x_gait"].rename(columns={"x": "y", "y": "x"})
     ),
 }
 LONG_REST = (
-    "locked_duration x_gait_identity_y x_gait_identity_theta x_gait_net_y max_time_constant_rest x_gait_rest_at_30 "
-    "only_desired_direction"
+    "locked_duration x_gait_identity_y x_gait_identity_theta x_gait_net_y max_time_constant_rest x_gait_rest_at_30"
 ).split()
 DRIFT = "drift_time_constants drift_average_x drift_average_y drift_average_theta".split()
 PATCHED = {
@@ -205,6 +221,14 @@ PATCHED = {
     "x_conditions_unsatisfiable": (sec4_3, "pad_solutions", lambda der, terms: [{sp.Symbol("d1"): 0}]),
     "printed_y_gait_net_y": (findings, "y_equation_net", lambda g, gd, gp: 0.372),
     "printed_drift_averages": (findings, "printed_drift_averages", lambda p: {"x": 3.91, "y": 0.75, "theta": 0.75}),
+    # a kinematic (driftless) motion: the same net y however slowly the gait runs
+    "drift_mechanism": (sec1_6, "slowed_net_y", lambda ev, factors=sec1_6.SLOWING: [0.38] * len(factors)),
+    # the y-gait on the x-gait's pads d1 = d2: one pad at the joint, the other 2 L from it
+    "pads_equal_distance": (
+        "paperrepro.setup",
+        "y_gait_robot",
+        lambda p: __import__("paperrepro.setup").setup.x_gait_robot(p),
+    ),
 }
 
 
@@ -218,10 +242,11 @@ def test_perturbed_run_flips_the_check(claim_id, base, base_status, pads_swapped
     how = PERTURB[claim_id]
     if isinstance(how, str):  # the worked example of Fig. 4 moved to another d/L
         dL = {"example d/L = +1/3": 1.0 / 3.0, "example d/L = +1": 1.0}[how]
-        monkeypatch.setitem(cat.PAPER, "fig4_example", {"dL": dL, "ratio": 0.5})
-        ev = base
+        ev = _ev(base)
+        ev.paper["fig4_example"] = {"dL": dL, "ratio": 0.5}
     else:
-        ev = how(base, pads_swapped) if how.__code__.co_argcount == 2 else how(base)
+        args = inspect.signature(how).parameters
+        ev = how(base, pads_swapped) if len([a for a in args.values() if a.default is a.empty]) == 2 else how(base)
     assert _status(ev, claim_id) != base_status[claim_id]
 
 
@@ -249,7 +274,7 @@ def test_drift_rows_follow_the_averages(claim_id, base, base_status):
 @pytest.mark.parametrize("claim_id", sorted(PATCHED))
 def test_symbolic_checks_fail_when_the_solver_says_otherwise(claim_id, base, base_status, monkeypatch):
     module, name, fake = PATCHED[claim_id]
-    monkeypatch.setattr(module, name, fake)
+    monkeypatch.setattr(__import__(module, fromlist=["_"]) if isinstance(module, str) else module, name, fake)
     assert _status(base, claim_id) != base_status[claim_id]
 
 
@@ -266,3 +291,19 @@ def test_theta_gait_turns_needs_a_turn_of_at_least_a_tenth_of_a_radian(base):
     assert not _status(small, "theta_gait_turns")
     off = _ev(base, tables={"theta_gait_summary": theta_gait_summary(ours_xy=(2e-3, 0.0))})
     assert not _status(off, "theta_gait_turns")  # our integration not back at the origin
+
+
+def test_drift_mechanism_needs_every_slowing_to_move_less():
+    assert sec1_6.drift_is_mechanism([0.38, 0.30, 0.20, 0.12, 0.06])
+    assert not sec1_6.drift_is_mechanism([0.38, 0.30, 0.31, 0.12, 0.06])  # not monotone
+    assert not sec1_6.drift_is_mechanism([0.38, 0.35, 0.30, 0.25, 0.20])  # keeps over a quarter
+
+
+def test_table1_entries_of_a_vanishing_coefficient_are_free_and_named(base):
+    out = cat.CHECKS["table1_x_entries"](base)
+    assert out.holds and "drift_y coefficient" in out.interpretation  # x gamma_y = 0: printed -1 is free
+
+
+def test_joint_distances_follow_the_pad_convention():
+    assert sec4_3.joint_distances(-1.0, 1.0, 1.0) == (2.0, 2.0)
+    assert sec4_3.joint_distances(1.0, 1.0, 1.0) == (0.0, 2.0)

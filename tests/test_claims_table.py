@@ -54,8 +54,9 @@ def test_an_override_run_marks_the_rows_it_cannot_judge(base):
     h = cl.headline(claims, causes, {"mu": (0.3, 0.5)})
     assert h["not_judged"] > 0 and "This run changes mu" in h["text"] and "not judged" in h["text"]
     assert "distances_unexplained" not in h["divergences"]  # the printed distances are not judged here
-    swap = causes.set_index("cause_id").loc["printed_mu_nu_swap"]
-    assert "printed Eq. 26" in swap.paper_value  # not the paper's 2.0 s, printed for mu = 0.5
+    assert set(causes.cause_id) <= {c.cause_id for c in cl.CORRECTIONS} | {"distances_unexplained"} | {
+        f"unexplained_{c}" for c in claims.claim_id
+    }
 
 
 def test_claims_from_files_writes_both_tables_and_skips_missing_inputs(tmp_path, der2, base):

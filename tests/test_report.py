@@ -251,7 +251,7 @@ def test_the_top_lists_the_divergences_then_the_counts(inputs, tmp_path):
     _, text = _build(inputs, tmp_path)
     top = text[text.index('id="summary"') : text.index('id="divergences"')]
     # one divergence: the failing finding (roller) is not the paper's and its cause is not counted
-    assert "1 independent divergence from the paper" in top and "(1 unexplained)" in top
+    assert "1 cause for the 1 paper row not reproduced (1 distinct sentence)" in top and "1 unexplained" in top
     row = top[top.index("<tbody>") : top.index("</tbody>")]
     assert row.count("<tr>") == 1
     assert "the net motion along the y direction" in row and "<math" in row  # the quote, its LaTeX typeset
@@ -264,6 +264,27 @@ def test_the_top_lists_the_divergences_then_the_counts(inputs, tmp_path):
     assert "mu" not in re.sub(r"<[^>]+>", "", row)  # no ASCII stand-ins
 
 
+def test_every_claim_and_cause_link_resolves_and_every_row_is_on_the_page(inputs, tmp_path):
+    paths, _ = inputs
+    _, text = _build(inputs, tmp_path)
+    ids = set(re.findall(r'id="([^"]+)"', text))
+    links = set(re.findall(r'href="#((?:claim|cause)-[^"]+)"', text))
+    assert links and links <= ids, links - ids
+    claims = pd.read_csv(paths["claims"])
+    assert {f"claim-{c}" for c in claims.claim_id} <= ids  # every row of claims.csv in a table
+
+
+def test_the_top_says_what_reproduces_first(inputs, tmp_path):
+    paths, _ = inputs
+    claims = _claims()
+    claims.loc[claims.claim_id == "prop1_x_even", "reproduced_value"] = "2e-12"
+    claims.to_csv(paths["claims"], index=False)
+    _, text = _build(inputs, tmp_path)
+    top = text[text.index('id="summary"') : text.index('id="divergences"')]
+    assert top.index("What reproduces") < top.index('class="top"')
+    assert "Proposition 1 holds" in top and "largest residual 2e-12" in top
+
+
 def test_the_divergences_show_size_evidence_and_hypotheses(inputs, tmp_path):
     _, text = _build(inputs, tmp_path)
     div = text[text.index('id="divergences"') : text.index('id="claims"')]
@@ -274,11 +295,11 @@ def test_the_divergences_show_size_evidence_and_hypotheses(inputs, tmp_path):
 def test_an_override_run_says_what_was_judged(inputs, tmp_path):
     paths, _ = inputs
     claims = _claims()
-    claims.loc[claims.claim_id == "y_gait_net_y", ["status", "cause"]] = ["qualitative", ""]
+    claims.loc[claims.claim_id == "y_gait_net_y", ["status", "cause"]] = ["not_judged", ""]
     claims.to_csv(paths["claims"], index=False)
     _, text = _build(inputs, tmp_path, cfg=check_config({"mu": 0.3}) | {"run": "mu_03"})
     top = text[text.index('id="summary"') : text.index('id="divergences"')]
-    assert "0 independent divergences" in top and "1 sentence whose value assumes" in top
+    assert "0 causes" in top and "1 sentence whose value assumes" in top
     assert "<code>mu</code> = 0.3 (paper 0.5)" in top and "not judged" in top
     assert "printed numbers 1 of 1 reproduced" in top
     row = text[text.index('id="claim-y_gait_net_y"') : text.index("</tr>", text.index('id="claim-y_gait_net_y"'))]

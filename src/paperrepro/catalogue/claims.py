@@ -281,9 +281,9 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         _P,
         _Q,
         "rest",
-        "a 10 s locked section lets the robot come to rest",
+        "a 10 s locked section lets the robot come to rest (the x-gait)",
         XGAIT,
-        ("y_gait", "x_gait"),
+        ("x_gait",),
     ),
     _c(
         "x_gait_structure",

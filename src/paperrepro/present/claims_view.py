@@ -402,7 +402,9 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
                     "correction": Markup(symbols_html(str(getattr(r, "correction", "") or ""))),
                     "kind": str(getattr(r, "kind", "") or ""),
                     "n_claims": len(ids),
-                    "unexplained": str(getattr(r, "kind", "")) == "unexplained" or r.cause_id.startswith("unexplained"),
+                    "unexplained": str(getattr(r, "kind", "")) == "unexplained"
+                    or r.cause_id.startswith("unexplained")
+                    or str(r.description).startswith("unexplained"),
                 }
             )
     rows.sort(key=lambda d: (d["unexplained"], d["kind"] == "misprint", -d["n_claims"]))

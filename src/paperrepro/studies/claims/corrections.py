@@ -102,18 +102,15 @@ def _lock(ev: Evidence) -> Evidence | None:
     from paperrepro.studies.experiments import build_experiment
 
     lock = locked_for_rest(ev)
-    if ev.locked >= lock or not {"y_gait", "x_gait"} <= set(ev.sims):
+    if ev.locked >= lock or "x_gait" not in ev.sims:
         return None
     grow = lock - ev.locked
     cfg = ev.cfg | {"kappa": ev.cfg["kappa"] + grow, "x_period": ev.cfg["x_period"] + 2 * grow}
-    sims = {}
-    for name in ("y_gait", "x_gait"):
-        robot, gait, integrator = build_experiment(name, cfg)
-        sims[name] = simulate(
-            ev.model, gait, robot, name=f"{name}_locked_{lock:g}s", dt=cfg["dt"], integrator=integrator
-        )
+    robot, gait, integrator = build_experiment("x_gait", cfg)
+    x = simulate(ev.model, gait, robot, name=f"x_gait_locked_{lock:g}s", dt=cfg["dt"], integrator=integrator)
     keep = {k: v for k, v in ev.tables.items() if k == "erratum"}
-    return ev.corrected(cfg=cfg, sims=sims, tables=keep)
+    # the x-gait only (Sec. 4.5.2 sizes its locked sections): the y-gait's 10 s outlast its own 5 tau_d
+    return ev.corrected(cfg=cfg, sims={"x_gait": x}, tables=keep)
 
 
 def _relabel(ev: Evidence) -> Evidence | None:
@@ -160,7 +157,7 @@ def _misprints(ev: Evidence) -> Evidence | None:
 CORRECTIONS: tuple[Correction, ...] = (
     Correction(
         LOCK,
-        "lock the sections for 5 tau_max, the slowest mode of A_D over the gait",
+        "lock the x-gait's sections for 5 tau_max, the slowest mode of A_D over the gait",
         _lock,
     ),
     Correction(

@@ -65,7 +65,9 @@ def input_interfaces_smooth(ev):
 def gait_cyclic(ev):
     y, x, P = ev.sims["y_gait"], ev.sims["x_gait"], ev.cfg["x_period"]
     ends = [float(y.phi.iloc[-1] - y.phi.iloc[0])]
-    ends += [float(x.phi.iloc[int(np.argmin(np.abs(x.t - k * P)))] - x.phi.iloc[0]) for k in range(1, 5)]
+    # the last sample at or before k P: the next subsegment's active section starts at k P
+    at = [int(np.searchsorted(x.t.to_numpy(), k * P + 1e-9 * P, side="right")) - 1 for k in range(1, 5)]
+    ends += [float(x.phi.iloc[i] - x.phi.iloc[0]) for i in at]
     worst = max(abs(v) for v in ends)
     return zero("symmetry", worst, "phi at the end of the y-gait and of each x-gait subsegment minus phi(0) (rad).")
 

@@ -4,7 +4,6 @@ of Eq. 30 and the cancellations of Sec. 4.5.4 (Figs. 9-11), judged at rest."""
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
 
 from paperrepro.catalogue.claims import PAPER, check, printed_tolerance, rule_tolerance
 from paperrepro.model.derivation import FIBER
@@ -50,22 +49,17 @@ def drift_average_theta(ev):
 
 @check("locked_duration")
 def locked_duration(ev):
-    from paperrepro.setup import x_gait_from, y_gait_from
+    from paperrepro.setup import x_gait_from
 
-    lr = pd.concat(
-        [
-            locked_rest_ratios(ev.sims["y_gait"], locked_sections(y_gait_from(ev.cfg))).assign(gait="y"),
-            locked_rest_ratios(ev.sims["x_gait"], locked_sections(x_gait_from(ev.cfg))).assign(gait="x"),
-        ]
-    )
+    lr = locked_rest_ratios(ev.sims["x_gait"], locked_sections(x_gait_from(ev.cfg)))
     worst, tol = float(lr.ratio.max()), rule_tolerance("rest")
     return Outcome(
         f"at rest after {PAPER['locked_duration']} s",
         worst,
         worst <= tol,
         tol,
-        f"worst end/start speed ratio over {len(lr)} locked sections ({ev.locked:g} s; y-gait worst "
-        f"{lr[lr.gait == 'y'].ratio.max():.2e}, x-gait worst {lr[lr.gait == 'x'].ratio.max():.2e}).",
+        f"worst end/start speed ratio over the x-gait's {len(lr)} locked sections of {ev.locked:g} s (Sec. 4.5.2 "
+        "sizes them for the x-gait; the y-gait's are judged by y_gait_rest_after_locked).",
         (LOCK,),
     )
 

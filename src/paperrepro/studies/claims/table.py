@@ -313,7 +313,8 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame, differing: dict | None 
     rows = causes[causes.cause_id.isin(on_paper)]
     ids = list(rows.cause_id)
     kind = {
-        c: k or ("unexplained" if c.startswith("unexplained") else "correction") for c, k in zip(rows.cause_id, rows.kind)
+        c: k or ("unexplained" if c.startswith("unexplained") or str(d).startswith("unexplained") else "correction")
+        for c, k, d in zip(rows.cause_id, rows.kind, rows.description)
     }
     unexp = [c for c in ids if kind.get(c) == "unexplained"]
     pairs = sorted(
