@@ -18,7 +18,7 @@ from paperrepro.io import write_csv
 from .conftest import ROOT
 
 
-def _run(root: Path, name: str, cfg: dict | None = None, statuses=("reproduced", "reproduced", "qualitative")):
+def _run(root: Path, name: str, cfg: dict | None = None, statuses=("reproduced", "reproduced", "not_judged")):
     folder = root / "results" / name / "analyse"
     folder.mkdir(parents=True)
     claims = pd.DataFrame(
@@ -78,7 +78,7 @@ def test_runs_lists_a_damaged_run_and_goes_on(tmp_path, capsys):
 
 def test_compare_a_run_with_itself_has_sensible_columns(tmp_path):
     _run(tmp_path, "paper")
-    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "qualitative"))
+    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "not_judged"))
     same = compare_runs(tmp_path, "paper", "paper")
     assert list(same.columns) == ["claim", "paper value", "paper", "paper status"]
     both = compare_runs(tmp_path, "paper", "soft")
@@ -216,20 +216,20 @@ def test_unknown_run_exits_1_listing_the_runs(tmp_path, argv, capsys):
 
 def test_compare_prints_and_writes_the_page(tmp_path, capsys):
     _run(tmp_path, "paper")
-    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "qualitative"))
+    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "not_judged"))
     assert main(["--root", str(tmp_path), "compare", "paper", "soft"]) == 0
     out, err = capsys.readouterr()
     page = tmp_path / "report" / "paper" / "compare-soft.html"
-    assert "soft status" in out and "qualitative = not judged" in out
+    assert "soft status" in out and "not_judged: the paper's number assumes" in out
     assert f"comparison page written to {page}" in err
     html = page.read_text()
     assert html.startswith("<!DOCTYPE html>") and "claim 1" in html and "mu" in html
 
 
-def test_runs_explains_qualitative(tmp_path, capsys):
+def test_runs_explains_not_judged(tmp_path, capsys):
     _run(tmp_path, "paper")
     assert main(["--root", str(tmp_path), "runs"]) == 0
-    assert "qualitative = not judged" in capsys.readouterr().out
+    assert "not_judged: the paper's number assumes" in capsys.readouterr().out
 
 
 def test_a_malformed_override_is_a_usage_error_and_a_bad_value_an_invalid_configuration(tmp_path, capsys):

@@ -31,10 +31,10 @@ if TYPE_CHECKING:
 
 __all__ = ["main", "run_table", "compare_runs", "rebuild_command"]
 
-STATUSES = ("reproduced", "not_reproduced", "qualitative")
+STATUSES = ("reproduced", "not_reproduced", "not_judged", "not_meaningful")
 QUALITATIVE_NOTE = (
-    "qualitative = not judged: the paper states no number to compare with, or its number assumes "
-    "parameters this run changed (shown for comparison)"
+    "not_judged: the paper's number assumes parameters this run changed (shown for comparison); "
+    "not_meaningful: a cause makes the measured value meaningless (a roller racer that never comes to rest)"
 )
 
 
