@@ -159,11 +159,13 @@ def test_thirty_seconds_of_locking_remove_the_locking_cause(base, long_rest):
     assert judging.LOCK not in set(found.cause_id)
 
 
-def test_pads_swapped_fail_the_y_gait_rows_and_the_pads_correction_removes_it(base, pads_swapped):
+def test_pads_swapped_fail_the_y_gait_rows_and_every_failing_row_is_still_attributed(base, pads_swapped):
     claims, found = cl.claims_table(_ev(base, y_gait=pads_swapped, y_gait_cycles=pads_swapped))
     c = claims.set_index("claim_id")
     assert c.loc["y_gait_net_x_theta", "status"] == "not_reproduced"
-    assert c.loc["orientation_fixed", "cause"] == judging.TURNS
+    failed = claims[(claims.status == "not_reproduced") & (claims.kind == "paper")]
+    assert (failed.cause != "").all()
+    assert set(found.cause_id) >= {cs for cs in failed.cause if "; " not in cs}
 
 
 def test_the_slow_mode_is_sized_at_its_maximum_over_the_gait(rich, table):

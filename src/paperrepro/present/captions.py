@@ -256,7 +256,7 @@ FIGURES = [
         "fig_turning_pads",
         "Stroke vs pads",
         "",
-        "One stroke of the y-gait's input (phi 0 -> 1 -> 0, at rest) for pad positions d1, d2: net rotation and "
+        "One stroke of the y-gait's input (φ: 0 → 1 → 0, at rest) for pad positions d1, d2: net rotation and "
         "displacement.",
         "Zero rotation on the line d1 = -d2 (the y-gait's pads, Eq. 25) and only there nearby; the x-gait's "
         "pads d1 = d2 = d turn the robot.",
@@ -267,7 +267,7 @@ FIGURES = [
         "fig_plan_example",
         "Planned motion",
         "",
-        "paperrepro plan to (0.5 m, 0.5 m, pi/2): the verifying simulation's path, the robot at key poses.",
+        "paperrepro plan to (0.5 m, 0.5 m, π/2): the verifying simulation's path, the robot at key poses.",
         "The robot ends on the target, turned by a quarter turn; turning costs detours and many segments.",
         (),
         "turning",

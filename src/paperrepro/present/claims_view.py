@@ -310,7 +310,8 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
     wrong = err[err.agrees.astype(str) != "True"].reset_index()
     for k, (fix, g) in enumerate(wrong.groupby(wrong.note.map(correction_of), sort=False)):
         links = [
-            {"href": f"#err-{int(i)}", "text": f"{r.location} {r.term}"} for i, r in zip(g["index"], g.itertuples())
+            {"href": f"#err-{int(i)}", "text": Markup(symbols_html(f"{r.location} {r.term}"))}
+            for i, r in zip(g["index"], g.itertuples())
         ]
         out.append(
             {

@@ -8,6 +8,7 @@ from importlib import resources
 from pathlib import Path
 
 import jinja2
+from markupsafe import Markup
 
 __all__ = ["write_text", "render", "image", "figure_image"]
 
@@ -34,7 +35,15 @@ def render(template: str, **context) -> str:
         lstrip_blocks=True,
     )
     env.filters["num"] = _number
+    env.filters["symbols"] = _symbols
     return env.get_template(template).render(**context)
+
+
+def _symbols(text) -> Markup:
+    """A plain-text sentence of the result files with its symbol names typeset (:func:`.mathml.symbols_html`)."""
+    from .mathml import symbols_html  # imports sympy: only a page that typesets pays for it
+
+    return text if isinstance(text, Markup) else Markup(symbols_html(str(text)))
 
 
 def _number(v) -> str:

@@ -161,6 +161,30 @@ def _config_context(cfg: dict, defaults: dict) -> dict:
     }
 
 
+def _terms_html(terms: pd.DataFrame) -> str:
+    """The derived coefficients of Eq. 16 (two links) as a table, each typeset (:func:`.mathml.to_mathml`)."""
+    from .mathml import parse, symbols_html, to_mathml
+
+    t = terms[terms.n_links == 2] if "n_links" in terms else terms
+    rows = "".join(
+        f"<tr><td>{r.pads}</td><td>{symbols_html(f'{r.equation}:{r.term}')}</td><td>{to_mathml(parse(r.expression))}</td></tr>"
+        for r in t.itertuples()
+    )
+    return (
+        '<details><summary>Derived coefficients of Eq. 16 (two links)</summary><div class="scroll"><table>'
+        f"<thead><tr><th>pads</th><th>term</th><th>expression</th></tr></thead><tbody>{rows}</tbody></table></div>"
+        "</details>"
+    )
+
+
+def _typeset_quantities(sym: pd.DataFrame) -> pd.DataFrame:
+    """Prop. 1's residual names with the reversed input written as the paper does (r_bar -> r̄, theta -> θ)."""
+    if "quantity" not in sym:
+        return sym
+    q = sym.quantity.fillna("").astype(str)
+    return sym.assign(quantity=q.str.replace("r_bar", "r\u0304", regex=False).str.replace("theta", "θ", regex=False))
+
+
 def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root: Path | None = None, **extra) -> str:
     """Compose the report HTML.
 
@@ -208,9 +232,9 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "sections": SECTIONS,
         "animations": animations(paths, cfg),
         "table1": Markup(tables.table1_html(pd.read_csv(paths["symmetry"]))),
-        "prop1_residuals": Markup(tables.prop1_residuals_html(pd.read_csv(paths["symmetry"]))),
+        "prop1_residuals": Markup(tables.prop1_residuals_html(_typeset_quantities(pd.read_csv(paths["symmetry"])))),
         "choices": Markup(tables.choices_html(pd.read_csv(paths["symmetry"]))),
-        "terms": Markup(tables.terms_html(pd.read_csv(paths["terms"]))),
+        "terms": Markup(_terms_html(pd.read_csv(paths["terms"]))),
         "beyond": _beyond_tables(paths, claims),
         "engine": _engine_context(paths),
         "config": _config_context(cfg, defaults),

@@ -12,6 +12,7 @@ import html
 import re
 
 import pandas as pd
+from markupsafe import Markup
 
 __all__ = [
     "FLAGS",
@@ -53,6 +54,11 @@ def fmt(v, digits: int = 4) -> str:
     return text
 
 
+def _escape(value, text: str | None = None) -> str:
+    """HTML of a cell or header: ``Markup`` (typeset symbols) as it is, anything else escaped."""
+    return str(value) if isinstance(value, Markup) else html.escape(str(value) if text is None else text)
+
+
 def table_html(
     df: pd.DataFrame,
     title: str = "",
@@ -76,7 +82,7 @@ def table_html(
     numbers : str, optional
         Format for float cells (default :func:`fmt`).
     """
-    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in df.columns)
+    head = "".join(f"<th>{_escape(c)}</th>" for c in df.columns)
     body = []
     for row in df.itertuples(index=False):
         cells = []
@@ -85,7 +91,7 @@ def table_html(
             cls = f"flag-{text}" if c in flag_columns and text in ("True", "False") else ""
             cls += " num" if isinstance(v, int | float) and not isinstance(v, bool) else ""
             cells.append(
-                f'<td class="{cls.strip()}">{html.escape(text)}</td>' if cls else f"<td>{html.escape(text)}</td>"
+                f'<td class="{cls.strip()}">{_escape(v, text)}</td>' if cls else f"<td>{_escape(v, text)}</td>"
             )
         body.append(f"<tr>{''.join(cells)}</tr>")
     table = (
@@ -132,6 +138,8 @@ def _sign(v) -> str:
 
 def table1_html(sym: pd.DataFrame, pads: str = "general") -> str:
     """Table 1 as in the paper: for the valid choice, each equation's terms with their ratios."""
+    from .mathml import symbols_html  # imports sympy: only the tables that typeset pay for it
+
     s = sym[(sym.kind == "symbolic") & (sym.pads == pads)]
     if "n_links" in s:
         s = s[s.n_links == 2]
@@ -140,7 +148,9 @@ def table1_html(sym: pd.DataFrame, pads: str = "general") -> str:
         for eq, g in s[s.choice == choice].groupby("equation", sort=False):
             row = {"equation (ratio of its left-hand side)": f"{_VAR.get(eq, eq)}:  ξ̂ = {_sign(g.lhs_sign.iloc[0])}"}
             for r in g.itertuples(index=False):
-                row[r.term] = f"{_sign(r.coefficient_parity)} · {_sign(r.variable_sign)} = {_sign(r.product)}"
+                row[Markup(symbols_html(r.term))] = (
+                    f"{_sign(r.coefficient_parity)} · {_sign(r.variable_sign)} = {_sign(r.product)}"
+                )
             parts.append(row)
     if not parts:
         return "<p>No valid sign choice.</p>"
@@ -155,6 +165,8 @@ def prop1_residuals_html(sym: pd.DataFrame) -> str:
 
 def choices_html(sym: pd.DataFrame) -> str:
     """All 2^3 sign choices of Lemma 2 per pad case: valid or which terms break it."""
+    from .mathml import symbols_html  # imports sympy: only the tables that typeset pay for it
+
     s = sym[sym.kind == "symbolic"]
     if "n_links" in s:
         s = s[s.n_links == 2]
@@ -166,7 +178,11 @@ def choices_html(sym: pd.DataFrame) -> str:
                 "pads": pads,
                 "choice (ξ̂_x, ξ̂_y, ξ̂_θ)": choice,
                 "valid": str(g.choice_valid.iloc[0]) == "True",
-                "inconsistent terms": ", ".join(f"{r.equation}:{r.term}" for r in bad.itertuples()) or "—",
+                "inconsistent terms": Markup(
+                    symbols_html(", ".join(f"{r.equation}:{r.term}" for r in bad.itertuples()))
+                )
+                if len(bad)
+                else "—",
             }
         )
     return table_html(

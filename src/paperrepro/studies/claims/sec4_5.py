@@ -98,8 +98,9 @@ def max_time_constant_rest(ev):
         paper,
         sm["slowest"],
         ev.locked,
-        f"The paper takes its largest time constant from the diagonal drift averages (smallest {paper:g} 1/s); "
-        f"the drift matrix A_D couples x, y and theta, and its slowest eigenvalue at the held shapes is {rates}.",
+        f"The instruction, take the largest time constant, is right; the faulty step is taking it from the averages "
+        f"of the diagonal drift terms (smallest {paper:g} 1/s): the drift matrix A_D couples x, y and theta, and its "
+        f"slowest eigenvalue at the held shapes is {rates}.",
         (LOCK,),
     )
 
