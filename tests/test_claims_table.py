@@ -85,3 +85,17 @@ def test_a_truncated_simulation_stops_the_claims_with_the_rebuild_command(tmp_pa
     path.write_text("".join(path.read_text().splitlines(keepends=True)[:50]))
     with pytest.raises(DamagedFile, match="y_gait.csv.*snakemake"):
         cl.claims_from_files({"y_gait": str(path)}, {"cfg": {}})
+
+
+def test_one_statement_one_tolerance(base):
+    """Sec. 6's 'only along the desired direction', Fig. 11 and the two directions of Sec. 1.2: one rule."""
+    claims, _ = cl.claims_table(base)
+    c = claims.set_index("claim_id")
+    rows = ["only_desired_direction", "fig11_x_cycles", "two_directions"]
+    assert c.loc[rows, "tolerance"].nunique() == 1 and c.loc[rows[0], "tolerance"].endswith("(direction)")
+
+
+def test_a_cancellation_verdict_states_its_margin(base):
+    claims, _ = cl.claims_table(base)
+    text = claims.set_index("claim_id").at["x_gait_net_theta", "interpretation"]
+    assert "the 0.0005 tolerance by" in text and ("within" in text or "beyond" in text)

@@ -465,3 +465,12 @@ def test_provenance_says_whether_the_environment_matches_the_lock(inputs, tmp_pa
     env = text[text.index('id="environment"') : text.index("</li>", text.index('id="environment"'))]
     assert "environment differs from requirements.lock in 1 of 1 packages: numpy 2.5.0 (locked 2.4.6)" in env
     assert "<td>numpy</td><td>2.5.0</td><td>2.4.6</td>" in env and "rich" not in env.split("<table>")[1]
+
+
+def test_findings_are_badged_by_what_they_show_about_the_paper():
+    from paperrepro.present.claims_view import finding_badge
+
+    assert finding_badge("theta_gait_turns", "reproduced") == ("finding-refutes", "refutes the paper")
+    assert finding_badge("engine_agrees_x_gait", "reproduced") == ("finding-supports", "supports the paper")
+    assert finding_badge("roller_x_gait_at_rest", "not_reproduced") == ("finding-refutes", "refutes the paper")
+    assert finding_badge("printed_y_gait_net_y", "not_reproduced") == ("none", "does not hold")
