@@ -16,7 +16,7 @@ Vocabulary
     "larger", "no solution", "verified"), checked by a computation that can fail.
 ``depends``
     config keys whose paper values the claim's expected outcome assumes: a run that changes one of
-    them shows the claim for comparison (status ``qualitative``) instead of judging it.  Statements
+    them shows the claim for comparison (status ``not_judged``) instead of judging it.  Statements
     that hold for any parameters (symmetries, the sign of Gamma_d, the structure of the inputs)
     depend on none and are judged in every run.
 ``rule``

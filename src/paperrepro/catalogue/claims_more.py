@@ -1,5 +1,7 @@
 """Claims of the introduction, Sec. 2, Sec. 3 and the conclusions, and the rest of Secs. 4.4-4.6
-(standard library only): the sentences a second reading of the paper found checkable (issue 23).
+(standard library only): the sentences a second reading of the paper found checkable, and the
+checks that make drift as the mechanism, Table 1's entries, the pads' distances from the joint and
+the no-slip penalty testable.
 :mod:`paperrepro.catalogue.claims` appends them to :data:`~paperrepro.catalogue.claims.CLAIMS`.
 """
 

@@ -1,5 +1,5 @@
-"""The paper's claims and our findings, one small check per claim, and the independent divergences behind
-the failures.
+"""The paper's claims and our findings, one small check per claim, and the causes of the failures, each a
+correction that is run.
 
 Every claim is catalogued in :mod:`paperrepro.catalogue.claims` (id, section, kind, measure,
 tolerance rule, config keys, inputs) with its words in :mod:`paperrepro.catalogue.quotes`; its
@@ -9,8 +9,11 @@ judged by the rule of its kind (:mod:`.judging`).  Nothing here holds a reproduc
 Modules: :mod:`.evidence` and :mod:`.rest` (what the checks read; states at rest),
 :mod:`.judging` (one rule per kind of sentence), the checks by section of the paper
 (:mod:`.sec1_6`, :mod:`.sec2_3`, :mod:`.sec4_3`, :mod:`.sec4_4`, :mod:`.sec4_5`,
-:mod:`.sec4_6_5`, :mod:`.findings`), :mod:`.causes` and :mod:`.distances` (``causes.csv``) and
-:mod:`.table` (``claims.csv``, the headline).  Importing the package registers every check.
+:mod:`.sec4_6_5`, :mod:`.findings`), :mod:`.corrections` (each cause as a correction of the paper or of
+our reading of it, applied to the evidence), :mod:`.causes` and :mod:`.distances` (the rows of
+``causes.csv``) and :mod:`.table` (``claims.csv``: every check, each failing row attributed to the
+smallest set of corrections under which it holds; the headline).  Importing the package registers
+every check.
 """
 
 from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS

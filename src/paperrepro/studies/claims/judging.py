@@ -15,9 +15,10 @@ motion along an axis      off-axis displacement within the ``direction`` rule (:
 a qualitative sentence    a computed check that can fail: holds or not (:func:`exact`)
 ========================  ==========================================================================
 
-Tolerances come from :data:`paperrepro.catalogue.claims.TOLERANCE_RULES`.  A check also names the
-causes (ids of ``causes.csv``) that could explain its failure; :mod:`.table` keeps the first
-one the evidence shows.
+Tolerances come from :data:`paperrepro.catalogue.claims.TOLERANCE_RULES`.  Which cause explains a
+failing row is decided by running the corrections (:mod:`.corrections`, :func:`.table.attribute`);
+a check names a cause itself only when it marks its value not meaningful (a roller racer still
+moving) or points at the unexplained distances (:mod:`.distances`).
 """
 
 from __future__ import annotations
