@@ -231,10 +231,10 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
             key = DISTANCES if dist else f"unexplained_{cid}"
             if key not in found:
                 found[key] = dist or unexplained(cid, spec(cid).description, att["tried"][cid])
-                if dist:
-                    found[key]["hypotheses"] += " | corrections tried, with what each gave: " + "; ".join(
-                        att["tried"][cid]
-                    )
+            if dist:
+                found[key]["hypotheses"] += f" | corrections tried on {cid}, with what each gave: " + "; ".join(
+                    att["tried"][cid]
+                )
             attributed[cid] = [key]
     for i, r in claims.iterrows():
         claims.at[i, "cause"] = "; ".join(attributed.get(r.claim_id, []))
