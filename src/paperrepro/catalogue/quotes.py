@@ -19,15 +19,18 @@ _FIG3 = (
     r"$\theta(\phi_1) = -\theta(\bar{\phi}_1)$"
 )
 _DRIFT = (
-    r"the estimate of the time constants is given by $x\bar{\gamma}_x = 3.91rd$, and "
-    r"$y\bar{\gamma}_y = \theta\bar{\gamma}_\theta = 0.75rd$"
+    r"For the parameter set given in Eq. (21), the estimate of the time constants is given by "
+    r"$x\bar{\gamma}_x = 3.91rd$, and $y\bar{\gamma}_y = \theta\bar{\gamma}_\theta = 0.75rd$."
 )
 _AT_60 = (
     r"Hence, at $t = 60$ s, the two-link system has a straight configuration, its orientation is restored to the "
     r"initial orientation, and it has translated along both the x and y direction."
 )
 _IDENT = "Since, we are starting from a straight configuration and from a similar orientation, we have the following:"
-_XNET = r"after completing the entire proposed gait in Eq. (30), we have ${}_x\Delta = -0.452$ while ${}_y\Delta = {}_\theta\Delta = 0$"
+_XNET = (
+    r"Hence, after completing the entire proposed gait in Eq. (30), we have ${}_x\Delta = -0.452$ while "
+    r"${}_y\Delta = {}_\theta\Delta = 0$."
+)
 _HALVES = (
     r"This is due to the drift term, dotted line in Fig. 5, being higher in the second section, thus shortening "
     r"the motion along y , that is, $y\Delta_a > y\Delta_b$."
@@ -94,7 +97,8 @@ QUOTES: dict[str, tuple[str, str]] = {
     ),
     "printed_terms_eq22": (
         "Sec. 4.2, Eq. 22",
-        "one can use Eq. (16) to evaluate the drift, push, and cross term to get",
+        r"Thus, solving for the accelerations, $\ddot{\xi}$, one can use Eq. (16) to evaluate the drift, push, and "
+        "cross term to get",
     ),
     "prop1_x_even": ("Sec. 4.3, Prop. 1, Fig. 3", _FIG3),
     "prop1_y_odd": ("Sec. 4.3, Prop. 1, Fig. 3", _FIG3),
@@ -135,8 +139,9 @@ QUOTES: dict[str, tuple[str, str]] = {
     ),
     "fig4_example": (
         "Sec. 4.4.2, Fig. 4",
-        r"if a robot's parameters are such that, $d/L = -1/3$ and the ratio of the coefficients of friction is such "
-        r"that $\nu/\mu = 1/2$, then the maximum allowed value for the input angle is",
+        r"For instance, if a robot's parameters are such that, $d/L = -1/3$ and the ratio of the coefficients of "
+        r"friction is such that $\nu/\mu = 1/2$, then the maximum allowed value for the input angle is "
+        r"$\phi(t) \leq \phi_{\text{allowable}}$, as depicted in Fig. 4.",
     ),
     "push_one_signed_dL1": (
         "Sec. 4.4.3, Fig. 4",
@@ -162,7 +167,8 @@ QUOTES: dict[str, tuple[str, str]] = {
     ),
     "y_gait_net_y": (
         "Sec. 4.4.4, Fig. 5",
-        r"the net motion along the y direction at the end of the gait is $y\Delta = 0.372$",
+        r"This difference is depicted by the dashed line in Fig. 5 where the net motion along the y direction at the "
+        r"end of the gait is $y\Delta = 0.372$.",
     ),
     "y_gait_rest_after_locked": (
         "Sec. 4.4.4, Fig. 6",
