@@ -160,13 +160,14 @@ def roller_penalty_no_slip(ev):
     t = ev.tables["roller_convergence"]
     y = t[t.gait == "y_gait"].assign(nu=lambda d: d.nu.astype(float)).sort_values("nu")
     gaps = y.final_distance.astype(float).to_numpy()
-    at = float(y.final_distance[np.isclose(y.nu, float(PAPER["roller_nu"]))].iloc[0])
+    paper_nu = np.isclose(y.nu, float(PAPER["roller_nu"]))
+    at = float(y.final_distance[paper_nu].iloc[0]) if paper_nu.any() else float("nan")  # nan: not judged at 1e4
     tol = rule_tolerance("model_gap")
     shrinks = bool(np.all(np.diff(gaps) < 0))
     return Outcome(
         0.0,
         at,
-        shrinks and at <= tol,
+        bool(shrinks and at <= tol),
         tol,
         "end distance (m) of the penalty model from the exact no-slip roller racer (which ends within 1e-9 m of its "
         "start) after the y-gait: "
