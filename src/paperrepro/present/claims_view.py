@@ -1,9 +1,9 @@
-"""The claims as a reader meets them: verdict per group, divergences with causes, rows by paper section.
+"""The claims as a reader meets them: what reproduces, the causes with their corrections, rows by paper section.
 
 Input is ``analyse/claims.csv`` (columns :data:`paperrepro.studies.claims.CLAIM_COLUMNS`, listed in the README: ``kind`` is
 ``paper`` or ``finding``, ``measure`` is ``numeric`` or ``qualitative``,
-``cause`` an id of ``analyse/causes.csv``), ``causes.csv`` (``cause_id,
-description, evidence, claims``) and ``derive/erratum.csv``.  Every sentence
+``cause`` the ids of ``analyse/causes.csv`` explaining the row, ``; ``-separated), ``causes.csv`` (``cause_id,
+kind, correction, description, evidence, claims``) and ``derive/erratum.csv``.  Every sentence
 built here takes its numbers from those tables.
 """
 
@@ -354,12 +354,12 @@ def _count(rows: pd.DataFrame) -> dict:
 
 
 def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataFrame, differing: dict) -> dict:
-    """The report's first screen: the independent divergences, one line each, then the counts.
+    """The report's first screen: what reproduces, then the causes, one line each, then the counts.
 
-    Each divergence is a row of ``causes.csv`` that explains at least one failing ``paper`` row of
+    Each line is a row of ``causes.csv`` that explains at least one failing ``paper`` row of
     ``claims.csv``: the paper's words (the quote of its lead claim), the paper's value, ours, the
-    difference and the cause, all as written there.  Unexplained divergences come first, then by
-    the number of paper rows each explains.
+    difference and the correction that removes it, all as written there.  Corrections come first,
+    by the number of paper rows each explains, then the isolated misprints, then the unexplained.
 
     Parameters
     ----------
@@ -372,7 +372,9 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
     -------
     dict
         ``rows`` (dicts: ``cause``, ``quote``, ``where``, ``claim``, ``paper``, ``ours``,
-        ``difference``, ``description``, ``n_claims``, ``unexplained``), ``n_unexplained``,
+        ``difference``, ``description``, ``correction``, ``kind``, ``n_claims``, ``unexplained``),
+        ``reproduces`` (:func:`what_reproduces`), ``headline`` (:func:`paperrepro.studies.claims.headline`),
+        ``n_unexplained``,
         ``counts`` (``numbers``, ``statements``, ``findings``, ``formulas``: ``n``, ``ok``,
         ``not_judged``), ``not_judged`` and ``differing``.
     """
