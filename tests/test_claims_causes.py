@@ -225,3 +225,23 @@ def test_every_cause_has_a_describer_and_a_correction():
     ids = {c.cause_id for c in corrections.CORRECTIONS}
     assert ids == set(causes.DESCRIBERS)
     assert {c.kind for c in corrections.CORRECTIONS} == {"correction", "misprint"}
+
+
+def test_each_failing_row_is_attributed_to_the_correction_of_its_own_cause(table):
+    """The rows the paper's run fails, each under the correction that names what is wrong with it."""
+    claims, _ = table
+    c = dict(zip(claims.claim_id, claims.cause))
+    expected = {
+        "printed_terms_eq26": judging.SWAP,
+        "fig4_example": corrections.FIG4_SIGN,
+        "drift_average_x": judging.LABELS,
+        "drift_time_constants": judging.LABELS,
+        "x_gait_net_y": judging.LOCK,
+        "locked_duration": judging.LOCK,
+        "orientation_fixed": judging.TURNS,
+        "roller_driftless": judging.ROLLER,
+        "x_gait_net_x": judging.DISTANCES,
+    }
+    for cid, cause in expected.items():
+        assert c[cid] == cause, (cid, c[cid])
+    assert set(c["printed_terms_sec4_4_1"].split("; ")) == {judging.SWAP, corrections.DENOMINATOR}
