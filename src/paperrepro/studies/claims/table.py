@@ -126,6 +126,15 @@ def attribute(ev: Evidence, outcomes: dict[str, Outcome], kinds: dict[str, str])
 
     Rows are the ``paper`` rows and the findings whose outcome names the causes it bears on.
 
+    Parameters
+    ----------
+    ev : Evidence
+        The run's outputs.
+    outcomes : dict
+        Claim id -> :class:`Outcome` of the run (the rows judged).
+    kinds : dict
+        Claim id -> ``paper`` or ``finding``.
+
     Returns
     -------
     dict
