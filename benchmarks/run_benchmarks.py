@@ -14,10 +14,12 @@ import argparse
 import time
 from pathlib import Path
 
+from paperrepro.bench.scaling import run_scaling
+from paperrepro.bench.speed import run_benchmarks, target_notes
 from paperrepro.config import check_config
 from paperrepro.io import write_csv
 from paperrepro.model.derivation import derive_upm
-from paperrepro.studies.benchmarking import plot_scaling, run_benchmarks, run_scaling, target_notes
+from paperrepro.present.bench_plots import plot_scaling
 
 ROOT = Path(__file__).resolve().parents[1]
 

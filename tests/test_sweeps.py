@@ -76,18 +76,3 @@ def test_estimate_message_only_for_large_sweeps(paper_cfg):
     assert sweep_estimate_message(paper_cfg) is None  # the default 32 x 32 grid
     msg = sweep_estimate_message(paper_cfg | {"sweep_n_dL": 256, "sweep_n_ratio": 256}, cores=2)
     assert msg.startswith("paperrepro: sweep of 65,536 points") and "x-gait" in msg
-
-
-def test_scaling_figure_has_a_line_per_gait_and_chunking():
-    from paperrepro.studies.benchmarking import plot_scaling
-
-    rows = [("x_gait", "2-D", c, n, n // c, 1e-3 * n, 1e-3, n / 1e3) for c in (1, 2) for n in (256, 1024)]
-    rows += [("y_gait", "2-D", 1, n, n, 1e-5 * n, 1e-5, n / 1e4) for n in (256, 1024)]
-    rows += [("x_gait", "3-D", 1, 4096, 4096, 4.1, 1e-3, 4.0)]
-    table = pd.DataFrame(
-        rows, columns=["gait", "grid", "chunks", "n_points", "points_per_chunk", "wall_s", "per_point_s", "peak_mib"]
-    )
-    fig = plot_scaling(table)
-    cost, memory = fig.axes
-    assert len(cost.lines) == len(memory.lines) == 4  # x one chunk, x chunk jobs, y one chunk, x 3-D
-    np.testing.assert_allclose(cost.lines[0].get_ydata(), [1e-3, 1e-3], rtol=1e-12)

@@ -2,9 +2,10 @@
 
 from pathlib import Path
 
+from paperrepro.bench.scaling import run_scaling
+from paperrepro.bench.speed import run_benchmarks
 from paperrepro.io import logged, write_csv
 from paperrepro.model.derivation import load_derivation
-from paperrepro.studies.benchmarking import run_benchmarks, run_scaling
 
 with logged(snakemake.log[0]):
     der, cfg = load_derivation(snakemake.input[0]), dict(snakemake.params.cfg)

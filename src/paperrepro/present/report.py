@@ -226,12 +226,12 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     }
     bench = _read(paths, "benchmarks")
     if bench is not None and {"case", "speedup", "notes"} <= set(bench.columns) and bench.speedup.notna().any():
-        from .figures import plot_speedups
+        from .bench_plots import plot_speedups
 
         context["speedups"] = figure_image(plot_speedups(bench))
     scaling = _read(paths, "scaling")
     if scaling is not None:
-        from paperrepro.studies.benchmarking import plot_scaling
+        from .bench_plots import plot_scaling
 
         context["scaling"] = figure_image(plot_scaling(scaling))
     context["prov_table"] = Markup(

@@ -27,16 +27,13 @@ random) and scaled linearly (stated in ``notes``).  ``accuracy`` is the largest 
 of our net motion from the tight reference (the careful right-hand side with DOP853,
 ``rtol = 1e-11``) on those points; ``baseline_accuracy`` the same for the baseline.
 
-The scaling benchmark (:func:`run_scaling`) runs the sweep at 256 ... 65,536 points (and a
-3-D grid d/L x nu/mu x slope) in one chunk in this process and in ``sweep_chunks`` chunks
-through the cluster-generic profile (``profiles/cluster-local``): wall time, cost per point
-and peak memory; :func:`plot_scaling` draws it.
+The sweep's scaling with its size is :mod:`paperrepro.bench.scaling`; both tables are drawn by
+:mod:`paperrepro.present.bench_plots`.
 """
 
 from __future__ import annotations
 
 import importlib.util
-import math
 import os
 import resource
 import shutil
@@ -44,31 +41,26 @@ import subprocess
 import sys
 import tempfile
 import time
-import tracemalloc
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
+from paperrepro.catalogue.experiments import PLAN_EXAMPLE
+from paperrepro.dynamics import kernels
+from paperrepro.dynamics.batch import batch_net_motion
+from paperrepro.dynamics.simulation import simulate
 from paperrepro.model.naive import naive_model
+from paperrepro.model.numeric import compile_model
 from paperrepro.model.robot import Robot
+from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
+from paperrepro.studies.planning import plan_motion
+from paperrepro.studies.sweeps import batch_model, sweep_chunk, sweep_grid
 
-__all__ = ["run_benchmarks", "run_scaling", "plot_scaling", "BENCH_COLUMNS", "SCALING_COLUMNS", "SCALING_SIZES"]
+__all__ = ["run_benchmarks", "planning_row", "target_notes", "BENCH_COLUMNS", "TARGETS"]
 
 BENCH_COLUMNS = ["case", "ours_s", "baseline_s", "speedup", "n", "accuracy", "notes", "baseline_accuracy"]
-SCALING_COLUMNS = [
-    "gait",
-    "grid",
-    "chunks",
-    "n_points",
-    "points_per_chunk",
-    "wall_s",
-    "per_point_s",
-    "peak_mib",
-    "notes",
-]
-SCALING_SIZES = (256, 1024, 4096, 16384, 65536)
 TARGETS = {"x_gait sweep": 60.0, "y_gait sweep": 200.0, "x_gait single": 10.0}  # speedups vs the careful loop
 
 
@@ -200,8 +192,6 @@ def _robots(cfg: dict, gait_name: str, mu, nu, d) -> dict:
 
 def _kernel_startup() -> tuple[float, float]:
     """Seconds for a new process to import numba and get the x-gait kernel: empty cache (compile), warm cache."""
-    import os
-
     code = (
         "import time; t = time.perf_counter(); from paperrepro.dynamics import kernels; kernels.warm_up(); "
         "print(time.perf_counter() - t)"
@@ -221,12 +211,6 @@ def _kernel_startup() -> tuple[float, float]:
 
 def _single_rows(der, cfg: dict, careful, naive, naive_derive: float) -> list[dict]:
     """One simulation per gait: ours vs naive (trajectory) and ours (net motion kernel) vs the careful loop."""
-    from paperrepro.dynamics.batch import batch_net_motion
-    from paperrepro.dynamics.simulation import simulate
-    from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-    from paperrepro.studies.sweeps import batch_model
-
     rows = []
     rhs = careful.careful_rhs(cfg["mass"], cfg["inertia"], cfg["half_length"])
     bm = batch_model(der, cfg)
@@ -285,9 +269,6 @@ def _sample(n: int, n_ratio: int, k: int, seed: int = 0) -> list[int]:
 
 def _sweep_rows(der, cfg: dict, careful, naive, naive_points: int, careful_points: int) -> list[dict]:
     """The sweep over the configured grid, one chunk: ours (kernel, adaptive) vs careful and naive loops."""
-    from paperrepro.setup import x_gait_from, y_gait_from
-    from paperrepro.studies.sweeps import batch_model, sweep_chunk, sweep_grid
-
     rows = []
     grid_cfg = cfg | {"sweep_chunks": 1}
     grid = sweep_grid(grid_cfg)
@@ -384,8 +365,6 @@ def run_benchmarks(
     pandas.DataFrame
         Columns :data:`BENCH_COLUMNS`, one row per case and baseline.
     """
-    from paperrepro.dynamics import kernels
-
     careful = _careful_module(Path(root))
     cold, warm = _kernel_startup()
     kernels.warm_up()
@@ -462,11 +441,6 @@ def planning_row(der, cfg: dict) -> dict:
     for the other rows); the LSODA verification is stated in ``notes``; ``accuracy`` is the largest error of
     the verified pose (m or rad).
     """
-    from paperrepro.catalogue.experiments import PLAN_EXAMPLE
-    from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import x_gait_robot
-    from paperrepro.studies.planning import plan_motion
-
     robot = x_gait_robot(cfg)
     plan = plan_motion(compile_model(der, robot), robot, cfg, PLAN_EXAMPLE)
     return _row(
@@ -481,7 +455,7 @@ def planning_row(der, cfg: dict) -> dict:
 
 
 def target_notes(table: pd.DataFrame) -> list[str]:
-    """Closing notes: each speed target of issue 15 against the careful loop, met or not, with the numbers."""
+    """Closing notes: each speed target of :data:`TARGETS` against the careful loop, met or not, with the numbers."""
     out = []
     for key, want in TARGETS.items():
         gait, kind = key.split()
@@ -496,175 +470,3 @@ def target_notes(table: pd.DataFrame) -> list[str]:
             f"ours {r.ours_s:.4f} s vs {r.baseline_s:.3f} s), accuracy {r.accuracy:.1e} (target 1e-6)"
         )
     return out
-
-
-def _in_process_rows(der, cfg: dict, sizes, slope_grid: dict) -> list[dict]:
-    """One chunk in this process: wall time and peak traced memory (numpy and Python allocations) per sweep.
-
-    The x-gait is timed with tracing on (its kernel allocates a few arrays per call, so tracing costs
-    nothing measurable); the y-gait (numpy, many small arrays) is timed untraced and traced separately.
-    """
-    from paperrepro.studies.sweeps import sweep_chunk
-
-    configs = [("2-D", cfg | {"sweep_n_dL": math.isqrt(n), "sweep_n_ratio": math.isqrt(n)}) for n in sizes]
-    configs.append(("3-D", cfg | slope_grid))
-    for gait in ("y_gait", "x_gait"):  # warm: batch model, vectorised coefficients, kernel
-        sweep_chunk(der, cfg | {"sweep_n_dL": 2, "sweep_n_ratio": 2, "sweep_chunks": 1}, gait, 0, method="kernel")
-    rows = []
-    for grid, c in configs:
-        c = c | {"sweep_chunks": 1}
-        n = int(c["sweep_n_dL"]) * int(c["sweep_n_ratio"]) * int(c.get("sweep_n_slope", 1))
-        for gait in ("y_gait", "x_gait"):
-            if gait == "y_gait":
-                t0 = time.perf_counter()
-                sweep_chunk(der, c, gait, 0, method="kernel")
-                wall = time.perf_counter() - t0
-            tracemalloc.start()
-            t0 = time.perf_counter()
-            sweep_chunk(der, c, gait, 0, method="kernel")
-            if gait == "x_gait":
-                wall = time.perf_counter() - t0
-            peak = tracemalloc.get_traced_memory()[1] / 2**20
-            tracemalloc.stop()
-            rows.append(
-                {
-                    "gait": gait,
-                    "grid": grid,
-                    "chunks": 1,
-                    "n_points": n,
-                    "points_per_chunk": n,
-                    "wall_s": wall,
-                    "per_point_s": wall / n,
-                    "peak_mib": peak,
-                    "notes": "in process, warm kernel; peak = traced allocations",
-                }
-            )
-    return rows
-
-
-def _snakemake(cwd: Path, args: list) -> None:
-    """Run snakemake in ``cwd`` (targets and options in ``args``); raise with its stderr's tail on failure."""
-    proc = subprocess.run(
-        [sys.executable, "-m", "snakemake"] + args + ["--quiet", "progress"], cwd=cwd, capture_output=True, text=True
-    )
-    if proc.returncode != 0:
-        raise RuntimeError(f"snakemake {' '.join(args)} failed:\n{proc.stderr[-3000:]}")
-
-
-def _chunked_rows(root: Path, cfg: dict, sizes) -> list[dict]:
-    """``sweep_chunks`` chunk jobs through the cluster-generic profile (each job a new process), per size.
-
-    Wall time of the whole invocation (both gaits, including job start-up); per-chunk time and peak RSS from
-    Snakemake's ``benchmark:`` files of the chunk jobs.
-    """
-    tmp = Path(tempfile.mkdtemp(prefix="paperrepro-scaling-"))
-    rows = []
-    try:
-        for name in ("Snakefile", "workflow", "config", "profiles"):
-            (shutil.copytree if (root / name).is_dir() else shutil.copy)(root / name, tmp / name)
-        _snakemake(tmp, ["results/symbolic/upm_n2.pkl", "--cores", "2"])
-        runs = {n: (f"scaling{n}", math.isqrt(n), max(int(cfg["sweep_chunks"]), n // 16384)) for n in sizes}
-        for run, side, chunks in runs.values():  # one invocation per size; its jobs overlap within it
-            over = {"run": run, "sweep_n_dL": side, "sweep_n_ratio": side, "sweep_chunks": chunks}
-            targets = [f"results/{run}/sweep/{g}.csv" for g in ("y_gait", "x_gait")]
-            t1 = time.perf_counter()
-            _snakemake(
-                tmp,
-                targets + ["--profile", "profiles/cluster-local", "--config"] + [f"{k}={v}" for k, v in over.items()],
-            )
-            wall = time.perf_counter() - t1
-            for gait in ("y_gait", "x_gait"):
-                bench = [
-                    pd.read_csv(tmp / f"logs/{run}/bench/sweep_chunk_{gait}_{k}.tsv", sep="\t") for k in range(chunks)
-                ]
-                n = side * side
-                rows.append(
-                    {
-                        "gait": gait,
-                        "grid": "2-D",
-                        "chunks": chunks,
-                        "n_points": n,
-                        "points_per_chunk": -(-n // chunks),
-                        "wall_s": wall,
-                        "per_point_s": sum(float(b.s.iloc[0]) for b in bench) / n,
-                        "peak_mib": max(float(b.max_rss.iloc[0]) for b in bench),
-                        "notes": "cluster-local profile, every job a new process; wall_s = the invocation "
-                        "(both gaits, job start-up and scheduler latency included); per_point_s = "
-                        "summed chunk-job time / n; peak = max RSS of a chunk job",
-                    }
-                )
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    return rows
-
-
-def run_scaling(der, cfg: dict, root: str | Path, sizes=SCALING_SIZES, chunked: bool = True) -> pd.DataFrame:
-    """The scaling benchmark: the sweep at each size of ``sizes`` (square d/L x nu/mu grids) and a 3-D grid.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns :data:`SCALING_COLUMNS`: one chunk in process (and the 3-D grid d/L x nu/mu x slope,
-        32 x 32 x 4 with ``s`` in [3, 7] 1/s), and, with ``chunked``, ``sweep_chunks`` chunk jobs
-        (at least one per 16,384 points) through ``profiles/cluster-local``.
-    """
-    from paperrepro.dynamics import kernels
-
-    kernels.warm_up()
-    slope_grid = {
-        "sweep_n_dL": 32,
-        "sweep_n_ratio": 32,
-        "sweep_n_slope": 4,
-        "sweep_slope_min": 3.0,
-        "sweep_slope_max": 7.0,
-    }
-    rows = _in_process_rows(der, cfg, sizes, slope_grid)
-    if chunked:
-        rows += _chunked_rows(Path(root), cfg, sizes)
-    return pd.DataFrame(rows, columns=SCALING_COLUMNS)
-
-
-def plot_scaling(table: pd.DataFrame):
-    """Figure of the scaling benchmark: cost per point and peak memory against the sweep size.
-
-    Parameters
-    ----------
-    table : pandas.DataFrame
-        :func:`run_scaling`'s table (``scaling.csv``).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        Left: seconds per point (log-log; flat = linear cost); right: peak memory (MiB) against
-        points per chunk.  One line per gait and chunking; the 3-D grid as separate markers.
-    """
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(9.0, 3.6), layout="constrained")
-    ax_t, ax_m = fig.subplots(1, 2)
-    two = table[table.grid == "2-D"]
-    for (gait, many), part in two.groupby(["gait", two.chunks > 1]):
-        part = part.sort_values("n_points")
-        label = f"{gait}, {'chunk jobs (cluster-local)' if many else 'one chunk'}"
-        style = "--" if many else "-"
-        ax_t.plot(part.n_points, part.per_point_s, style, marker="o", label=label)
-        ax_m.plot(part.points_per_chunk, part.peak_mib, style, marker="o", label=label)
-    for gait, part in table[table.grid == "3-D"].groupby("gait"):
-        ax_t.plot(part.n_points, part.per_point_s, "s", label=f"{gait}, 3-D grid (d/L x nu/mu x s)")
-        ax_m.plot(part.points_per_chunk, part.peak_mib, "s", label=f"{gait}, 3-D grid")
-    ax_t.set(
-        xscale="log",
-        yscale="log",
-        xlabel="grid points N",
-        ylabel="seconds per point",
-        title="cost per point (flat = linear in N)",
-    )
-    ax_m.set(
-        xscale="log",
-        yscale="log",
-        xlabel="points per chunk",
-        ylabel="peak MiB: traced (one chunk), job RSS (jobs)",
-        title="memory per chunk",
-    )
-    ax_t.legend(fontsize=7)
-    return fig

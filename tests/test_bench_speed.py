@@ -1,11 +1,11 @@
-"""Tests of paperrepro.studies.benchmarking's workflow helpers (the timings themselves are benchmarks)."""
+"""Tests of paperrepro.bench.speed's workflow helpers (the timings themselves are benchmarks)."""
 
 import shutil
 import subprocess
 
 import pytest
 
-from paperrepro.studies.benchmarking import _copy_workflow, _export_commit
+from paperrepro.bench.speed import _copy_workflow, _export_commit
 
 pytestmark = pytest.mark.skipif(shutil.which("git") is None, reason="needs git")
 
