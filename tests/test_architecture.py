@@ -1,4 +1,6 @@
-"""The package's structure (ARCHITECTURE.md): no private names cross a module boundary.
+"""The package's structure (ARCHITECTURE.md): no private names cross a module boundary, libraries
+are used through their documented interfaces (the exceptions listed with their reasons), and no
+module grows past :data:`MAX_LINES` unless listed with a reason.
 
 The layer contracts themselves are checked by ``lint-imports`` (pyproject.toml); this test adds
 what import-linter cannot see: ``from paperrepro.x import _name`` makes a private helper part of
@@ -62,3 +64,101 @@ def test_the_check_sees_a_fork_an_address_and_a_cfunc(tmp_path):
     bad = tmp_path / "bad.py"
     bad.write_text("import os, ctypes\nfrom numba import cfunc\nos.fork()\nx = data._address\n")
     assert sorted(undocumented_uses(bad)) == ["_address", "cfunc", "ctypes", "fork"]
+
+
+def _private(name: str) -> bool:
+    return name.startswith("_") and not name.startswith("__")
+
+
+_BY_NAME = {"_index_path"}
+"""Private attributes of library objects that reach a module as arguments (a numba cache file), found by name."""
+
+
+def library_private_uses(path: Path) -> list[str]:
+    """Private names of a library a file uses: imported (``from sympy.x import _y``, ``scipy.integrate._ivp``),
+    reached from an imported name (``sp.Add._from_args``, ``FunctionCache(f)._cache_file``) or by ``getattr``
+    with a private name, plus the private attributes of library objects no import names (:data:`_BY_NAME`)."""
+    tree = ast.parse(path.read_text())
+    libraries, found = set(), []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                if not a.name.startswith("paperrepro"):
+                    libraries.add(a.asname or a.name.split(".")[0])
+                    found += [part for part in a.name.split(".") if _private(part)]
+        elif isinstance(node, ast.ImportFrom) and not node.level and not (node.module or "").startswith("paperrepro"):
+            found += [part for part in (node.module or "").split(".") if _private(part)]
+            found += [a.name for a in node.names if _private(a.name)]
+            libraries.update(a.asname or a.name for a in node.names)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and _private(node.attr):
+            root = node.value
+            while isinstance(root, (ast.Attribute, ast.Call, ast.Subscript)):
+                root = root.func if isinstance(root, ast.Call) else root.value
+            if (isinstance(root, ast.Name) and root.id in libraries) or node.attr in _BY_NAME:
+                found.append(node.attr)
+        elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in ("getattr", "hasattr"):
+            name = node.args[1] if len(node.args) > 1 else None
+            if isinstance(name, ast.Constant) and isinstance(name.value, str) and _private(name.value):
+                if not (isinstance(node.args[0], ast.Name) and node.args[0].id in ("self", "cls")):
+                    found.append(name.value)
+    return sorted(set(found))
+
+
+_PRIVATE_USES = {
+    "src/paperrepro/model/trig.py": {
+        "_keep_coeff": "sympy's coefficient distribution, so factor_terms' memoised copy builds what sympy does",
+        "_from_args": "sympy's Add without re-flattening terms that are already canonical (the polynomial gcd step)",
+    },
+    "src/paperrepro/present/mathml.py": {
+        "_futrig": "sympy's per-node step of trigsimp, memoised across the erratum's expressions",
+        "_eval_trigsimp": "the objects trigsimp would hand to their own method go to trigsimp itself",
+    },
+    "src/paperrepro/dynamics/kernels.py": {
+        "_ivp": "DOP853's Butcher tableau, read from scipy's file without importing scipy.integrate",
+    },
+    "src/paperrepro/dynamics/numba_cache.py": {
+        "_cache_file": "numba's cache entry of a function, to find a damaged one (numba documents no way)",
+        "_index_path": "the entry's index file, removed with its data files when damaged",
+        "_load_index": "reading the index as numba does, to see whether it loads",
+        "_load_data": "reading the data as numba does, to see whether it loads",
+    },
+}
+"""Every use of a library's private names, per file, with why no documented interface does the job.
+
+Private interfaces may change in any release: each entry is a place to look at when a library is
+upgraded, and a new one is a decision to write down here."""
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_library_private_names_only_where_listed(path):
+    allowed = _PRIVATE_USES.get(str(path.relative_to(ROOT)), {})
+    assert set(library_private_uses(path)) <= set(allowed)
+
+
+def test_the_check_sees_private_library_names(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text(
+        "import sympy as sp\nfrom scipy.integrate._ivp import rk\nfrom sympy.core.mul import _keep_coeff\n"
+        "sp.Add._from_args([])\ngetattr(cache, '_load_index')\ngetattr(self, '_own')\n"
+    )
+    assert library_private_uses(bad) == ["_from_args", "_ivp", "_keep_coeff", "_load_index"]
+
+
+MAX_LINES = 600
+"""A module longer than this is split by concept unless :data:`_LONG` says why not (one concept per module)."""
+
+_LONG = {
+    "src/paperrepro/config.py": "a strict YAML loader, schema messages, cross-key rules and run naming: to be split",
+    "src/paperrepro/dynamics/kernels.py": "the compiled right-hand sides and their integrators: to be deduplicated",
+    "src/paperrepro/studies/optimise.py": "the gait optimisation with its own copy of the body-frame rows: to be shared",
+}
+"""Modules over :data:`MAX_LINES` lines, each with the reason."""
+
+PACKAGE = sorted((ROOT / "src" / "paperrepro").rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", PACKAGE, ids=lambda p: str(p.relative_to(ROOT)))
+def test_no_module_longer_than_the_limit_unless_listed(path):
+    lines = len(path.read_text().splitlines())
+    assert lines <= MAX_LINES or str(path.relative_to(ROOT)) in _LONG, f"{lines} lines"

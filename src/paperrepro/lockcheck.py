@@ -15,6 +15,7 @@ any difference exit 1.
 
 from __future__ import annotations
 
+import argparse
 import csv
 import hashlib
 import re
@@ -225,19 +226,24 @@ def main(argv: list[str] | None = None) -> int:
     ``python -m paperrepro.lockcheck LOCK`` compares this interpreter's distributions with
     ``LOCK``; ``python -m paperrepro.lockcheck LOCK OTHER`` compares the pins of ``OTHER`` (the
     newest versions the ranges allow, or ``pip freeze`` output) with ``LOCK``.  Exit status 0
-    either way, the caller deciding what a difference means, unless ``--exact`` comes first:
+    either way, the caller deciding what a difference means, unless ``--exact`` is given:
     then 1 when any package differs, is missing, or is present on one side only (how
     ``.ci/run`` checks that ``pip freeze`` after the README's install equals the lock), or when
     the ``pyproject.toml`` beside the lock declares a dependency the lock does not pin in range
     (:func:`uncovered`).
     """
-    args = sys.argv[1:] if argv is None else list(argv)
-    exact = bool(args) and args[0] == "--exact"
-    if exact:
-        args = args[1:]
-    if len(args) not in (1, 2):
-        print("usage: python -m paperrepro.lockcheck [--exact] LOCK [OTHER]", file=sys.stderr)
-        return 2
+    parser = argparse.ArgumentParser(
+        prog="python -m paperrepro.lockcheck",
+        description="Print where an environment (or a second pin file) differs from a lock.",
+    )
+    parser.add_argument("--exact", action="store_true", help="exit 1 on any difference or a stale lock")
+    parser.add_argument("lock", metavar="LOCK", help="the pins to compare with (requirements.lock)")
+    parser.add_argument("other", metavar="OTHER", nargs="?", help="a second pin file instead of this environment")
+    try:
+        opts = parser.parse_args(argv)
+    except SystemExit as exc:  # a usage error: argparse has printed the usage; the status is returned
+        return int(exc.code or 0)
+    exact, args = opts.exact, [opts.lock] + ([opts.other] if opts.other else [])
     locked = read_pins(args[0])
     project = Path(args[0]).with_name("pyproject.toml")
     stale = uncovered(project, args[0]) if exact and project.exists() else []
