@@ -162,3 +162,66 @@ PACKAGE = sorted((ROOT / "src" / "paperrepro").rglob("*.py"))
 def test_no_module_longer_than_the_limit_unless_listed(path):
     lines = len(path.read_text().splitlines())
     assert lines <= MAX_LINES or str(path.relative_to(ROOT)) in _LONG, f"{lines} lines"
+
+
+def _module_name(path: Path, src: Path) -> str:
+    parts = path.relative_to(src).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def import_graph(paths, src: Path = ROOT / "src") -> dict[str, set[str]]:
+    """Module -> the package's modules it imports anywhere: at the top, in a function, under TYPE_CHECKING."""
+    modules = {_module_name(p, src): p for p in paths}
+    graph = {}
+    for name, path in modules.items():
+        package = name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
+        deps = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    base = ".".join(package[: len(package) - node.level + 1] + ([node.module] if node.module else []))
+                deps.update(f"{base}.{a.name}" if f"{base}.{a.name}" in modules else base for a in node.names)
+            elif isinstance(node, ast.Import):
+                deps.update(a.name for a in node.names)
+        graph[name] = {d for d in deps if d in modules and d != name}
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The groups of modules that import each other, directly or through others (strongly connected)."""
+    out, seen = [], set()
+    reach = {}
+    for start in graph:
+        stack, found = [start], set()
+        while stack:
+            for nxt in graph[stack.pop()]:
+                if nxt not in found:
+                    found.add(nxt)
+                    stack.append(nxt)
+        reach[start] = found
+    for m in graph:
+        if m in seen or m not in reach[m]:
+            continue
+        group = sorted(o for o in graph if o == m or (o in reach[m] and m in reach[o]))
+        seen.update(group)
+        out.append(group)
+    return out
+
+
+_KNOWN_CYCLES = [["paperrepro.studies.experiments", "paperrepro.studies.turning"]]
+"""Import cycles still in the tree (through function-local imports); none may be added."""
+
+
+def test_no_import_cycle_not_even_through_deferred_imports():
+    assert all(group in _KNOWN_CYCLES for group in cycles(import_graph(PACKAGE)))
+
+
+def test_the_cycle_check_sees_a_deferred_cycle(tmp_path):
+    pkg = tmp_path / "src" / "paperrepro"
+    pkg.mkdir(parents=True)
+    (pkg / "a.py").write_text("def f():\n    from paperrepro.b import g\n")
+    (pkg / "b.py").write_text("from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from paperrepro import a\n")
+    (pkg / "c.py").write_text("from paperrepro.a import f\n")
+    graph = import_graph(sorted(pkg.glob("*.py")), src=tmp_path / "src")
+    assert cycles(graph) == [["paperrepro.a", "paperrepro.b"]]

@@ -3,7 +3,7 @@
 __version__ = "0.1.0"
 
 
-def precompile() -> None:
+def compile_bytecode() -> None:
     """Write the package's bytecode (``__pycache__``) once, before the workflow's jobs start.
 
     Every job is a fresh Python process.  Where the environment sets

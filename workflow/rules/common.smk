@@ -11,7 +11,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from paperrepro import precompile
+from paperrepro import compile_bytecode
 from paperrepro.catalogue import (
     CLAIM_EXPERIMENTS,
     CLAIM_TABLES,
@@ -148,7 +148,7 @@ onstart:
             }
         )
     )
-    precompile()  # bytecode once for all jobs (see paperrepro.precompile)
+    compile_bytecode()  # bytecode once for all jobs (see paperrepro.compile_bytecode)
 
 
 onsuccess:

@@ -51,8 +51,10 @@ from pathlib import Path
 
 import sympy as sp
 
+from paperrepro.io import atomic_path
 from paperrepro.model.robot import FIBER as FIBER  # fiber equations in the order of Eq. (16), re-exported
 from paperrepro.model.robot import PARAMETERS
+from paperrepro.model.roller_constraint import constrain
 from paperrepro.model.trig import Trig, TrigVec, derivative, simplify_ratio
 
 
@@ -138,7 +140,7 @@ class UPMDerivation:
 
     def __setstate__(self, state: dict) -> None:
         state = dict(state)
-        if "_roller_pickle" in state:  # else a pickle written before the lazy field: roller in the state
+        if "_roller_pickle" in state:  # else a state that holds roller itself
             self.__dict__["_roller_pickle"] = state.pop("_roller_pickle")
         self.__dict__.update(state)
 
@@ -254,8 +256,6 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
         body_positions=energies["rho"],
     )
     if der.m == 1:  # parameter-free and seconds of sympy: once here, not in every roller-racer job
-        from paperrepro.model.roller_constraint import constrain
-
         der.roller = constrain(der)
     return der
 
@@ -525,8 +525,6 @@ d1, d2 = sp.symbols("d1 d2", real=True)
 
 def save_derivation(der: UPMDerivation, path: str | Path) -> None:
     """Pickle a derivation (sympy objects pickle exactly)."""
-    from paperrepro.io import atomic_path
-
     with atomic_path(path) as tmp, open(tmp, "wb") as fh:  # a full disk: one line, no partial pickle
         pickle.dump(der, fh, protocol=pickle.HIGHEST_PROTOCOL)
 

@@ -6,21 +6,18 @@ constraints are linear in the body velocities, ``C(phi) xi + c(phi) dphi = 0``, 
 ``xi_p`` is the least-norm particular solution). The fiber equation projected on ``N`` gives
 the one remaining rate ``ds/dt``.
 
-Parameter-free and seconds of sympy: :func:`derive_upm` does it once for two links and the
-derivation pickle carries it; every job that simulates the exact roller racer only compiles it.
+Parameter-free and seconds of sympy: :func:`paperrepro.model.derivation.derive_upm` does it once
+for two links and the derivation pickle carries it; every job that simulates the exact roller
+racer only compiles it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from paperrepro.model.trig import canon, derivative
-
-if TYPE_CHECKING:  # the derivation module imports this one
-    from paperrepro.model.derivation import UPMDerivation
 
 __all__ = ["RollerConstraint", "roller_constraint"]
 
@@ -53,8 +50,14 @@ class RollerConstraint:
     ds_expr: sp.Expr
 
 
-def constrain(der: UPMDerivation) -> RollerConstraint:
+def constrain(der) -> RollerConstraint:
     """Build :class:`RollerConstraint` from a two-link derivation (the costly symbolic part).
+
+    Parameters
+    ----------
+    der : paperrepro.model.derivation.UPMDerivation
+        The derivation (its pad velocities, mass matrix and symbols); :func:`derive_upm` calls
+        this module, not the other way round.
 
     Raises
     ------
@@ -96,6 +99,6 @@ def constrain(der: UPMDerivation) -> RollerConstraint:
     return RollerConstraint(s, ds, C, c, N, xi_p, xi_sub, -rest / lin)
 
 
-def roller_constraint(der: UPMDerivation) -> RollerConstraint:
-    """The derivation's :class:`RollerConstraint`: the one it carries, or built now (older pickles)."""
+def roller_constraint(der) -> RollerConstraint:
+    """The derivation's :class:`RollerConstraint`: the one it carries, or built now if it carries none."""
     return der.roller if getattr(der, "roller", None) is not None else constrain(der)
