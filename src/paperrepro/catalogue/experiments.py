@@ -108,7 +108,7 @@ EXPERIMENTS = {
     "mujoco_y_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),
     "mujoco_x_gait": Experiment(_X + ("cycles", "mujoco_step"), "mujoco"),
     # Sec. 1.2 "the system cannot change its orientation": one stroke of the y-gait's input (Eq. 27)
-    # on the x-gait's pads d1 = d2 = d (issue 23); its own batch, no other experiment shares its pair
+    # on the x-gait's pads d1 = d2 = d; its own batch, no other experiment shares its pair
     "turning_stroke": Experiment(_Y, batch="turning_stroke"),
     "theta_gait": Experiment(_Y, "theta", batch="theta_gait"),
     "mujoco_theta_gait": Experiment(_Y + ("cycles", "mujoco_step"), "mujoco"),

@@ -1,4 +1,4 @@
-"""Independent-engine check (issue 17): our integration of Eq. (16) against MuJoCo's own dynamics.
+"""Independent-engine check: our integration of Eq. (16) against MuJoCo's own dynamics.
 
 For each gait the state of our simulation (LSODA on the derived equations) is compared with the MuJoCo
 run (:mod:`paperrepro.dynamics.mujoco_engine`) at two RK4 steps.  The derivation is right if the
