@@ -74,7 +74,9 @@ def test_generic_inputs_run_like_gaits():
 def test_recorded_columns_equal_the_state_methods(n):
     """The table computed for all samples at once equals state(), kinetic(), link_poses() row by row.
 
-    Same operations per sample, so equal to the bit (tolerance 0), also for the n_L = 3 dot products.
+    The same formulas, batched over the samples: numpy's vectorised loops may round differently from
+    the per-sample ones (SIMD, CPU-dependent; 2.2e-16 and 8.9e-16 measured on one x86-64 machine), so
+    a few ulps of the values' size, far below any error of a formula.
     """
 
     rng = np.random.default_rng(10 + n)
@@ -93,7 +95,7 @@ def test_recorded_columns_equal_the_state_methods(n):
         want.append(row)
     cols = rec.columns(np.full(5, 0.5))
     for key in want[0]:
-        assert_allclose(cols[key], [row[key] for row in want], rtol=0, atol=0, err_msg=key)
+        assert_allclose(cols[key], [row[key] for row in want], rtol=1e-14, atol=1e-14, err_msg=key)
 
 
 def test_end_samples_are_the_full_run_s_ends():
