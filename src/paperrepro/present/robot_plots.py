@@ -1,4 +1,4 @@
-"""The robot drawn in the plane: snapshots, frames over a gait, cycles, three links (Figs. 6, 10, 11).
+"""The robot drawn in the plane: snapshots, frames over a gait, cycles, three links (Figs. 6 and 10).
 
 Data in (simulation tables, a :class:`~paperrepro.model.robot.Robot`), a matplotlib
 :class:`~matplotlib.figure.Figure` out, drawn under :data:`paperrepro.present.plots.STYLE`.  The
