@@ -17,6 +17,7 @@ from paperrepro.catalogue import (
     SWEEP_KEYS,
     SYMBOLIC,
     experiment_params,
+    figure_name,
     figure_params,
     n_links,
 )
@@ -87,6 +88,17 @@ def test_params_pick_exactly_the_listed_keys(paper_cfg):
         experiment_params("nope", paper_cfg)
     with pytest.raises(KeyError, match="unknown figure 'fig99'"):
         figure_params("fig99", paper_cfg)
+
+
+@pytest.mark.parametrize("typed", ["fig5", "fig05", "Fig. 5", "fig. 5", "Figure 5", "FIG5", "fig05.png", " fig5 "])
+def test_a_paper_figure_is_named_as_the_paper_prints_it(typed):
+    assert figure_name(typed) == "fig05"
+
+
+def test_figure_names_other_than_the_papers_pass_unchanged():
+    assert figure_name("Fig. 12") == "fig12" and figure_name("fig2") == "fig02"
+    assert all(figure_name(name) == name for name in FIGURES)
+    assert figure_name("theta_gait.png") == "theta_gait" and figure_name("fig5x") == "fig5x"
 
 
 def test_experiment_links_and_claim_inputs():

@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -11,6 +12,7 @@ from numpy.testing import assert_allclose
 import paperrepro
 from paperrepro.io import write_csv, write_yaml
 from paperrepro.paths import run_paths
+from paperrepro.runs import find_project
 
 
 @pytest.fixture
@@ -32,6 +34,9 @@ def project(tmp_path):
     paths.report.parent.mkdir(parents=True)
     paths.report.write_text("<html></html>")
     (tmp_path / "results" / "symbolic").mkdir()  # the shared cache is not a run
+    (tmp_path / "Snakefile").write_text("")  # what marks the project's root (find_project)
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text("")
     return tmp_path
 
 
@@ -43,6 +48,7 @@ def test_open_run_reads_each_table_and_path(project):
     assert_allclose(r.simulation("y_gait").y.iloc[-1], -0.38, rtol=0, atol=1e-12)
     assert r.experiments == ["y_gait"] and r.figures == ["fig05"]
     assert r.figure("fig05") == r.figure("fig05.png") == project / "results/paper/figures/fig05.png"
+    assert r.figure("fig5") == r.figure("Fig. 5") == r.figure("Figure 5") == r.figure("fig05")
     assert r.report == project / "report/paper/index.html"
 
 
@@ -70,6 +76,29 @@ def test_unknown_run_experiment_figure_say_what_exists(project):
     (project / "report/paper/index.html").unlink()
     with pytest.raises(FileNotFoundError, match="no report yet"):
         _ = r.report
+
+
+@pytest.mark.parametrize("sub", [".", "notebooks", "notebooks/deep/er", "results/paper/figures"])
+def test_open_run_finds_the_project_from_a_folder_inside_it(project, sub, monkeypatch):
+    (project / sub).mkdir(parents=True, exist_ok=True)
+    monkeypatch.chdir(project / sub)
+    r = paperrepro.open_run("paper")
+    assert r.folder.resolve() == (project / "results" / "paper").resolve()
+    with pytest.raises(FileNotFoundError, match=r"no run 'soft' under .*results.*; runs there: paper$"):
+        paperrepro.open_run("soft")
+
+
+def test_open_run_outside_a_project_says_where_it_looked(tmp_path, monkeypatch):
+    (tmp_path / "a" / "b").mkdir(parents=True)
+    (tmp_path / "a" / "Snakefile").write_text("")  # a Snakefile without config/config.yaml is not the project
+    monkeypatch.chdir(tmp_path / "a" / "b")
+    with pytest.raises(FileNotFoundError, match="no project folder") as info:
+        paperrepro.open_run("paper")
+    message = str(info.value)
+    assert str(tmp_path / "a" / "b") in message and str(tmp_path / "a") in message and "root=" in message
+    root, looked = find_project(tmp_path / "a" / "b")
+    assert root is None and looked[:2] == [tmp_path.resolve() / "a" / "b", tmp_path.resolve() / "a"]
+    assert looked[-1] == Path("/")
 
 
 def test_run_is_read_only_and_tables_are_copies(project):

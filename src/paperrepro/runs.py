@@ -12,13 +12,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from paperrepro.catalogue import EXPERIMENTS, FIGURES
+from paperrepro.catalogue import EXPERIMENTS, FIGURES, figure_name
 from paperrepro.paths import RESULTS, RunPaths, run_names
 
 if TYPE_CHECKING:
     import pandas as pd
 
-__all__ = ["Run", "open_run"]
+__all__ = ["PROJECT_MARKERS", "Run", "find_project", "open_run"]
 
 
 class Run:
@@ -133,7 +133,13 @@ class Run:
         return sorted(p.stem for p in folder.glob("*.png")) if folder.is_dir() else []
 
     def figure(self, name: str) -> Path:
-        """The path of one figure, ``figures/<name>.png`` (``name`` as ``fig05`` or ``fig05.png``).
+        """The path of one figure, ``figures/<name>.png``.
+
+        Parameters
+        ----------
+        name : str
+            A figure's name: ``fig05``, ``fig5``, ``Fig. 5``, ``fig05.png`` (a paper figure, by
+            :func:`paperrepro.catalogue.figure_name`) or one of ours (``sweep_y_gait``).
 
         Raises
         ------
@@ -142,11 +148,11 @@ class Run:
         FileNotFoundError
             The figure is known but not made in this run (yet).
         """
-        name = name.removesuffix(".png")
+        typed, name = name, figure_name(name)
         path = self._paths.file("figures", f"{name}.png")
         if name not in FIGURES and not path.exists():
             have = ", ".join(self.figures) or "none"
-            raise ValueError(f"unknown figure {name!r}; run {self.name!r} has: {have}")
+            raise ValueError(f"unknown figure {typed!r}; run {self.name!r} has: {have}")
         if not path.exists():
             raise FileNotFoundError(f"run {self.name!r} has no figure {name!r} yet ({path})")
         return path
@@ -166,7 +172,41 @@ class Run:
         return path
 
 
-def open_run(name_or_path: str | Path, root: str | Path = ".") -> Run:
+PROJECT_MARKERS = ("Snakefile", "config/config.yaml")
+"""Files that mark a project folder (its root): :func:`find_project` looks for both."""
+
+
+def find_project(start: str | Path = ".") -> tuple[Path | None, list[Path]]:
+    """The project folder holding ``start``, found as git finds its repository: walking up.
+
+    Parameters
+    ----------
+    start : str or pathlib.Path
+        Any folder inside the project (``notebooks/``, ``results/paper/figures``, the root itself).
+
+    Returns
+    -------
+    root : pathlib.Path or None
+        The nearest of ``start`` and its parents that holds every file of :data:`PROJECT_MARKERS`;
+        None if none does.
+    looked : list of pathlib.Path
+        The folders looked in, ``start`` first (for an error message).
+    """
+    here = Path(start).resolve()
+    looked = []
+    for folder in (here, *here.parents):
+        looked.append(folder)
+        if all((folder / marker).is_file() for marker in PROJECT_MARKERS):
+            return folder, looked
+    return None, looked
+
+
+def _where_looked(looked: list[Path]) -> str:
+    shown = [str(p) for p in looked[:3]] + (["..."] if len(looked) > 4 else []) + [str(p) for p in looked[3:][-1:]]
+    return ", ".join(shown)
+
+
+def open_run(name_or_path: str | Path, root: str | Path | None = None) -> Run:
     """Open a finished run for reading.
 
     Parameters
@@ -174,8 +214,11 @@ def open_run(name_or_path: str | Path, root: str | Path = ".") -> Run:
     name_or_path : str or pathlib.Path
         A run's name (``"paper"``: ``<root>/results/paper``) or the path of a run folder
         (``.../results/<run>``; its project folder is two levels up).
-    root : str or pathlib.Path
-        The project folder names are looked up in (default: the working directory).
+    root : str or pathlib.Path, optional
+        The project folder names are looked up in. Default: the project holding the working
+        directory, found by :func:`find_project` (the nearest folder, the working directory or
+        one of its parents, with a ``Snakefile`` and ``config/config.yaml``), so a notebook in
+        ``notebooks/`` opens ``open_run("paper")`` like one at the project's root.
 
     Returns
     -------
@@ -184,7 +227,8 @@ def open_run(name_or_path: str | Path, root: str | Path = ".") -> Run:
     Raises
     ------
     FileNotFoundError
-        No such run; the message lists the runs under ``<root>/results``.
+        No such run (the message lists the runs under ``<root>/results``), or no project folder
+        holds the working directory (the message names the folders looked in).
 
     Examples
     --------
@@ -200,8 +244,21 @@ def open_run(name_or_path: str | Path, root: str | Path = ".") -> Run:
         if paths.results.resolve() != folder.resolve() or not folder.is_dir():
             raise FileNotFoundError(f"{folder} is not a run folder (results/<run>)")
         return Run(paths)
+    found = ""
+    if root is None:
+        root, looked = find_project(".")
+        if root is None and Path(RESULTS).is_dir():  # a results folder copied out of its project
+            root = Path.cwd()
+        if root is None:
+            raise FileNotFoundError(
+                f"no project folder (with {' and '.join(PROJECT_MARKERS)}) holds {Path.cwd()}: looked in "
+                f"{_where_looked(looked)}; pass root= the project folder, or a results/<run> path"
+            )
+        found = f" (the project holding {Path.cwd()})" if root != Path.cwd().resolve() else ""
     paths = RunPaths(str(name_or_path), root)
     if str(name_or_path) not in run_names(root):
         have = ", ".join(run_names(root)) or "none"
-        raise FileNotFoundError(f"no run {str(name_or_path)!r} under {Path(root) / RESULTS}; runs there: {have}")
+        raise FileNotFoundError(
+            f"no run {str(name_or_path)!r} under {Path(root) / RESULTS}{found}; runs there: {have}"
+        )
     return Run(paths)

@@ -14,7 +14,15 @@ from paperrepro.catalogue.experiments import (
     experiment_params,
     n_links,
 )
-from paperrepro.catalogue.figures import DERIVATION, FIGURES, REPORT_TABLES, SYMBOLIC, Figure, figure_params
+from paperrepro.catalogue.figures import (
+    DERIVATION,
+    FIGURES,
+    REPORT_TABLES,
+    SYMBOLIC,
+    Figure,
+    figure_name,
+    figure_params,
+)
 from paperrepro.catalogue.sweeps import SWEEP_GAITS, SWEEP_KEYS
 
 __all__ = [
@@ -33,6 +41,7 @@ __all__ = [
     "REPORT_TABLES",
     "SYMBOLIC",
     "Figure",
+    "figure_name",
     "figure_params",
     "SWEEP_GAITS",
     "SWEEP_KEYS",

@@ -13,6 +13,7 @@ Inputs are ``(stage, filename)``: ``results/<run>/<stage>/<filename>`` for a run
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -29,6 +30,7 @@ __all__ = [
     "CaptionFile",
     "figure_params",
     "figure_sheets",
+    "figure_name",
 ]
 
 
@@ -245,8 +247,34 @@ def figure_sheets() -> dict:
     return {sheet: tuple(names) for sheet, names in sheets.items()}
 
 
+_PAPER_FIGURE = re.compile(r"(?:fig(?:ure)?)\.?\s*0*(\d+)", re.IGNORECASE)
+
+
+def figure_name(name: str) -> str:
+    """The catalogue name of a figure as a user may type it: the paper's ``Fig. 5`` is ``fig05``.
+
+    ``fig5``, ``fig05``, ``Fig. 5``, ``Figure 5`` and ``fig05.png`` all name ``fig05``; any other
+    name (``sweep_y_gait``, ``theta_gait.png``) is returned without its ``.png``, unchanged otherwise.
+
+    Parameters
+    ----------
+    name : str
+        A figure's name as typed.
+
+    Returns
+    -------
+    str
+        A key of :data:`FIGURES` when ``name`` names one; otherwise ``name`` without ``.png``
+        (the caller reports it as unknown).
+    """
+    name = str(name).strip().removesuffix(".png")
+    paper = _PAPER_FIGURE.fullmatch(name)
+    return f"fig{int(paper.group(1)):02d}" if paper else name
+
+
 def figure_params(name: str, cfg: dict) -> dict:
-    """The config values figure ``name`` reads (its rule's ``params.values``)."""
-    if name not in FIGURES:
+    """The config values figure ``name`` reads (its rule's ``params.values``; ``name`` as :func:`figure_name` takes it)."""
+    key = figure_name(name)
+    if key not in FIGURES:
         raise KeyError(f"unknown figure {name!r}; known: {', '.join(FIGURES)}")
-    return {k: cfg[k] for k in FIGURES[name].keys}
+    return {k: cfg[k] for k in FIGURES[key].keys}
