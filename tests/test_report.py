@@ -444,3 +444,12 @@ def test_provenance_says_whether_the_environment_matches_the_lock(inputs, tmp_pa
     env = text[text.index('id="environment"') : text.index("</li>", text.index('id="environment"'))]
     assert "environment differs from requirements.lock in 1 of 1 packages: numpy 2.5.0 (locked 2.4.6)" in env
     assert "<td>numpy</td><td>2.5.0</td><td>2.4.6</td>" in env and "rich" not in env.split("<table>")[1]
+
+
+def test_the_navigation_indexes_every_figure(inputs, tmp_path):
+    _, text = _build(inputs, tmp_path)
+    index = re.search(r'<nav id="figure-index"[^>]*>(.*?)</nav>', text, re.S).group(1)
+    links = re.findall(r'<a href="#([^"]+)">', index)
+    assert sorted(links) == sorted(info.key for info in FIGURES)
+    assert all(f'<figure id="{key}">' in text for key in links)
+    assert '<a href="#fig05">Fig. 5</a>' in index

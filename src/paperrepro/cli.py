@@ -190,15 +190,51 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
     return out.rename(columns={"claim_id": "claim", "paper_value": "paper value"})
 
 
+def _fit_columns(table: pd.DataFrame, width: int, keep: tuple = (), floor: int = 8) -> str:
+    """``table`` as text no wider than ``width`` where it can be; a cut cell ends in "…".
+
+    The widest columns are cut first, those named in ``keep`` only once the others are down to
+    ``floor`` characters."""
+    rows = table.astype(object).where(table.notna(), "").itertuples(index=False)
+    cells = [[str(c) for c in table.columns]] + [[str(v) for v in row] for row in rows]
+    widths = [max(len(row[j]) for row in cells) for j in range(len(table.columns))]
+    while sum(widths) + 2 * (len(widths) - 1) > width:
+        kept = [table.columns[j] in keep for j in range(len(widths))]
+        rest = [j for j in range(len(widths)) if widths[j] > floor and not kept[j]]
+        rest = rest or [j for j in range(len(widths)) if widths[j] > floor]
+        if not rest:
+            break
+        j = max(rest, key=lambda k: widths[k])
+        widths[j] -= 1
+
+    def cut(text: str, w: int) -> str:
+        return text if len(text) <= w else text[: w - 1] + "…"
+
+    return "\n".join("  ".join(cut(c, w).ljust(w) for c, w in zip(row, widths)).rstrip() for row in cells)
+
+
 def cmd_compare(args) -> int:
-    """Print the side-by-side claims and write them, with parameters and trajectories, as a page."""
-    import pandas as pd
+    """Print the claims that differ between two runs (all with ``--all``) and write the comparison page."""
+    import shutil
+    import textwrap
+
+    from paperrepro.present.tables import fmt
 
     root = _root(args.root)
     table = compare_runs(root, args.a, args.b)
-    with pd.option_context("display.width", 200, "display.max_colwidth", 40):
-        print(table.to_string(index=False))
-    print(QUALITATIVE_NOTE)
+    runs = list(dict.fromkeys((args.a, args.b)))
+    values = ["paper value", *runs]
+    table[values] = table[values].map(fmt)  # 4 significant digits, as on the page
+    shown = table
+    if not args.all:  # a run compared with itself differs nowhere
+        a, b = runs if len(runs) == 2 else runs * 2
+        shown = table[(table[a] != table[b]) | (table[f"{a} status"] != table[f"{b} status"])]
+    width = shutil.get_terminal_size().columns
+    if len(shown):
+        print(_fit_columns(shown, width, keep=("claim", *(f"{r} status" for r in runs))))
+    if not args.all:
+        print(f"{len(shown)} of {len(table)} claims differ in value or status (--all prints every claim)")
+    print(textwrap.fill(QUALITATIVE_NOTE, width))
     sys.stdout.flush()
     from paperrepro.present.compare import write_comparison
 
@@ -345,6 +381,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("a", metavar="RUN_A", help="first run name (a folder under results/)")
     c.add_argument("b", metavar="RUN_B", help="second run name (may be the same as RUN_A)")
     c.add_argument("--out", metavar="FILE", help="the page to write (default: report/RUN_A/compare-RUN_B.html)")
+    c.add_argument("--all", action="store_true", help="print every claim, not only those that differ")
     c.set_defaults(func=cmd_compare)
     k = sub.add_parser("check", help="validate a configuration as the workflow does, without running anything")
     k.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")

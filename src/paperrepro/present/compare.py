@@ -15,6 +15,7 @@ import yaml
 from markupsafe import Markup
 
 from .claims_view import STATUS_LABEL
+from .mathml import symbols_html
 from .page import figure_image, render, write_text
 from .style import CSS
 from .tables import fmt, normalise_claims
@@ -31,6 +32,13 @@ __all__ = [
 
 OVERLAID = ("y_gait", "x_gait")
 """Experiments whose trajectories are overlaid."""
+
+PAGE_CSS = (
+    "table.cmp{table-layout:fixed}table.cmp th:nth-child(1){width:30%}table.cmp th:nth-child(2){width:16%}"
+    "table.cmp td.num{white-space:normal;overflow-wrap:anywhere}"
+)
+"""The comparison page's table within the page's width (1,180 px of text at most): the four columns
+share it, long values wrap instead of running off to the right."""
 
 
 def run_config(run_dir: Path) -> dict:
@@ -54,8 +62,17 @@ def unmatched_keys(a: dict, b: dict) -> list[str]:
     return sorted(set(a) ^ set(b))
 
 
+def _typeset(text: str) -> Markup:
+    """A description or value with its plain symbol names typeset, as in the report (:func:`symbols_html`)."""
+    return Markup(symbols_html(text))
+
+
 def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
-    """Per claim id (``a``'s order, then ``b``'s extra ones): paper value, each run's value and status."""
+    """Per claim id (``a``'s order, then ``b``'s extra ones): paper value, each run's value and status.
+
+    ``description``, ``paper``, ``a`` and ``b`` are HTML (the symbols typeset as in the report);
+    ``changed`` compares the values as written in the two ``claims.csv``.
+    """
     ia, ib = a.set_index("claim_id"), b.set_index("claim_id")
     rows = []
     for cid in dict.fromkeys([*a.claim_id, *b.claim_id]):
@@ -69,10 +86,10 @@ def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
         rows.append(
             {
                 "id": cid,
-                "description": ref.description,
-                "paper": fmt(ref.paper_value),
-                "a": va,
-                "b": vb,
+                "description": _typeset(ref.description),
+                "paper": _typeset(fmt(ref.paper_value)),
+                "a": _typeset(va),
+                "b": _typeset(vb),
                 "sa": sa,
                 "sb": sb,
                 "la": STATUS_LABEL.get(sa, "—"),
@@ -195,6 +212,7 @@ def write_comparison(run_a: str | Path, run_b: str | Path, out: str | Path) -> P
                 f"{r / 'analyse' / 'claims.csv'} not found: is {r} a finished run's results folder?"
             )
     claims_b = normalise_claims(pd.read_csv(run_b / "analyse" / "claims.csv"))
-    ctx = _context(run_b.name, run_config(run_b), claims_b, _simulations(run_b), run_a.name, run_a)
-    write_text(render("compare.html.j2", comparison=ctx, css=Markup(CSS)), out)
+    ctx = _context(f"run {run_b.name}", run_config(run_b), claims_b, _simulations(run_b), f"run {run_a.name}", run_a)
+    ctx["title"] = f"{run_a.name} vs {run_b.name}"  # in the command's order: compare A B
+    write_text(render("compare.html.j2", comparison=ctx, css=Markup(CSS + PAGE_CSS)), out)
     return Path(out)
