@@ -258,7 +258,5 @@ def open_run(name_or_path: str | Path, root: str | Path | None = None) -> Run:
     paths = RunPaths(str(name_or_path), root)
     if str(name_or_path) not in run_names(root):
         have = ", ".join(run_names(root)) or "none"
-        raise FileNotFoundError(
-            f"no run {str(name_or_path)!r} under {Path(root) / RESULTS}{found}; runs there: {have}"
-        )
+        raise FileNotFoundError(f"no run {str(name_or_path)!r} under {Path(root) / RESULTS}{found}; runs there: {have}")
     return Run(paths)
