@@ -71,7 +71,7 @@ def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
     """Per claim id (``a``'s order, then ``b``'s extra ones): paper value, each run's value and status.
 
     ``description``, ``paper``, ``a`` and ``b`` are HTML (the symbols typeset as in the report);
-    ``changed`` compares the values as written in the two ``claims.csv``.
+    ``changed``: the two runs differ in status or in value to 4 significant digits (as shown).
     """
     ia, ib = a.set_index("claim_id"), b.set_index("claim_id")
     rows = []
