@@ -474,3 +474,12 @@ def test_findings_are_badged_by_what_they_show_about_the_paper():
     assert finding_badge("engine_agrees_x_gait", "reproduced") == ("finding-supports", "supports the paper")
     assert finding_badge("roller_x_gait_at_rest", "not_reproduced") == ("finding-refutes", "refutes the paper")
     assert finding_badge("printed_y_gait_net_y", "not_reproduced") == ("none", "does not hold")
+
+
+def test_the_navigation_indexes_every_figure(inputs, tmp_path):
+    _, text = _build(inputs, tmp_path)
+    index = re.search(r'<nav id="figure-index"[^>]*>(.*?)</nav>', text, re.S).group(1)
+    links = re.findall(r'<a href="#([^"]+)">', index)
+    assert sorted(links) == sorted(info.key for info in FIGURES)
+    assert all(f'<figure id="{key}">' in text for key in links)
+    assert '<a href="#fig05">Fig. 5</a>' in index
