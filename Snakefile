@@ -21,6 +21,9 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/targets.smk"
 
 
+_CODE.save()  # each module's imports and digest, for the next parse
+
+
 rule all:
     default_target: True
     input:

@@ -71,7 +71,9 @@ def test_runs_lists_a_damaged_run_and_goes_on(tmp_path, capsys):
     assert sorted(table.index) == ["bad", "good"]
     assert table.loc["good", "reproduced"] == 2 and table.loc["good", "parameters"] == "mu=0.3"
     assert table.loc["good", "state"] == "complete"
-    assert table.loc["bad", "state"].startswith("damaged: analyse/claims.csv unreadable; analyse/run_config.yaml")
+    assert table.loc["bad", "state"].startswith(
+        "damaged: analyse/claims.csv damaged or unrecorded; analyse/run_config.yaml"
+    )
     assert main(["--root", str(tmp_path), "runs"]) == 0
     assert "damaged" in capsys.readouterr().out
 

@@ -309,7 +309,7 @@ def test_config_file_shapes_are_refused_in_one_line(tmp_path, text, message):
 def test_config_file_size_is_bounded(tmp_path):
     path = tmp_path / "big.yaml"
     path.write_text("mu: 0.3\n" + "#" * CONFIG_FILE_MAX)
-    with pytest.raises(ConfigError, match=r"big.yaml is \d+ bytes: a config file is at most"):
+    with pytest.raises(ConfigError, match=r"big.yaml is over \d+ bytes: a config file is at most"):
         load_config_file(path)
     with pytest.raises(ConfigError, match=r"nope.yaml does not exist \(examples: config/examples/\)"):
         load_config_file(tmp_path / "nope.yaml")

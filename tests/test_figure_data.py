@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
+from paperrepro.io import write_csv
 from paperrepro.studies import figure_data
 
 
@@ -32,7 +33,7 @@ def test_fig05_push_one_signed_and_drift_positive(derivation, generated2, paper_
     phi = np.clip(t / 5, 0, 1)
     sim = pd.DataFrame({"t": t, "x": 0 * t, "y": 0 * t, "theta": 0 * t, "phi": phi})
     path = derivation.parent / "y_gait.csv"
-    sim.to_csv(path, index=False)
+    write_csv(sim, path)  # with its sidecar: the figure's reader verifies it
     d = figure_data.fig05_data({"model": generated2.path, "y_gait": path}, paper_cfg)
     assert np.all(d["drift"] > 0)  # Sec. 4.4.2: Gamma_d > 0 for any input
     assert np.all(np.sign(d["push"]) == np.sign(d["push"][0]))  # one-signed for |phi| <= 1 (Sec. 4.4.3)

@@ -13,10 +13,14 @@ from paperrepro.io import (
     OutputError,
     logged,
     read_csv,
+    read_meta,
     read_simulation,
     rebuild_command,
     remove_temporaries,
+    set_provenance,
+    verify,
     write_csv,
+    write_meta,
 )
 
 
@@ -67,13 +71,59 @@ def test_truncated_intermediate_is_caught(tmp_path, name):
 
 
 @pytest.mark.parametrize("name", sorted(KINDS))
-def test_truncated_file_without_sidecar_is_caught_by_its_row_count(tmp_path, name):
+def test_file_without_its_record_is_refused(tmp_path, name):
     df, columns = KINDS[name]
     path = tmp_path / name.replace("/", "_")
-    df.to_csv(path, index=False)  # written by something else: no sidecar
-    _truncate(path)
-    with pytest.raises(DamagedFile, match=rf"(rows, expected {len(df)}|non-finite|missing columns|not a readable CSV)"):
-        read_csv(path, columns=columns, rows=len(df), finite=[c for c in columns if df[c].dtype.kind == "f"])
+    df.to_csv(path, index=False)  # written by something else: no sidecar, so nothing says it is whole
+    with pytest.raises(DamagedFile, match=r"has no record of how it was written .*; rebuild it with") as info:
+        read_csv(path, columns=columns)
+    assert "\n" not in str(info.value)
+
+
+def test_garbled_record_is_refused(tmp_path):
+    path = tmp_path / "results" / "k1" / "simulate" / "y_gait.csv"
+    write_csv(_simulation(), path)
+    meta = path.with_name(".y_gait.csv.meta.json")
+    for garbled in ("{not json", "[]", '{"rows": 3}', "\xff\xfe"):
+        meta.write_text(garbled, encoding="latin-1")
+        with pytest.raises(DamagedFile, match=r"y_gait.csv: its record .y_gait.csv.meta.json is not readable"):
+            read_csv(path)
+
+
+def test_edited_file_is_refused_even_with_the_same_row_count(tmp_path):
+    path = tmp_path / "sim.csv"
+    write_csv(_simulation(), path)
+    text = path.read_text(encoding="utf-8")
+    path.write_text(text.replace("0.01,", "0.02,", 1), encoding="utf-8")
+    with pytest.raises(DamagedFile, match="damaged .its bytes differ from those written, 301 rows"):
+        read_csv(path)
+
+
+def test_folder_and_path_outside_are_refused(tmp_path):
+    run = tmp_path / "results" / "k1"
+    write_csv(_simulation(), run / "analyse" / "claims.csv")
+    (run / "simulate" / "y_gait.csv").mkdir(parents=True)
+    with pytest.raises(DamagedFile, match="y_gait.csv: a folder, not a file"):
+        read_csv(run / "simulate" / "y_gait.csv")
+    with pytest.raises(DamagedFile, match="outside .*simulate; name a file of that folder"):
+        read_csv(run / "simulate" / ".." / "analyse" / "claims.csv", within=run / "simulate")
+    assert len(verify(run / "analyse" / "claims.csv", within=run)["sha256"]) == 64
+
+
+def test_record_names_the_code_and_commit(tmp_path):
+    path = tmp_path / "x.csv"
+    set_provenance({"digest": "0123456789abcdef", "roots": ["workflow/scripts/x.py"]}, "c0ffee")
+    try:
+        write_csv(_simulation(), path)
+    finally:
+        set_provenance()
+    meta = read_meta(path)
+    assert (meta["code"], meta["roots"], meta["commit"], meta["rows"]) == (
+        "0123456789abcdef",
+        ["workflow/scripts/x.py"],
+        "c0ffee",
+        301,
+    )
 
 
 def test_simulation_rows_columns_and_finite_values(tmp_path):
@@ -97,6 +147,7 @@ def test_missing_and_unreadable_files(tmp_path):
         read_csv(tmp_path / "nope.csv")
     path = tmp_path / "empty.csv"
     path.write_text("")
+    write_meta(path)  # recorded as written, and still not a table
     with pytest.raises(DamagedFile, match="not a readable CSV"):
         read_csv(path)
 

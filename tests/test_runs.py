@@ -9,7 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import paperrepro
-from paperrepro.io import write_csv, write_yaml
+from paperrepro.io import DamagedFile, write_csv, write_meta, write_yaml
 from paperrepro.paths import run_paths
 
 
@@ -29,6 +29,7 @@ def project(tmp_path):
     sim = pd.DataFrame({"t": t, "x": 0 * t, "y": -0.38 * t, "theta": 0 * t, "phi": np.sin(t)})
     write_csv(sim, paths.file("simulate", "y_gait.csv"))
     paths.file("figures", "fig05.png").write_bytes(b"\x89PNG")
+    write_meta(paths.file("figures", "fig05.png"))  # as a plot job records it
     paths.report.parent.mkdir(parents=True)
     paths.report.write_text("<html></html>")
     (tmp_path / "results" / "symbolic").mkdir()  # the shared cache is not a run
@@ -101,3 +102,38 @@ def test_open_run_reads_a_real_run(tiny_project):
     assert list(r.claims.claim_id) == list(pd.read_csv(folder / "analyse" / "claims.csv").claim_id)
     assert {"y_gait", "x_gait"} <= set(r.experiments) and "fig05" in r.figures
     assert r.report == tiny_project / "report" / "tiny" / "index.html"
+
+
+def _one_line_refusal(call, match):
+    with pytest.raises(DamagedFile, match=match) as info:
+        call()
+    assert "\n" not in str(info.value) and "rebuild it with: snakemake" in str(info.value)
+
+
+@pytest.mark.parametrize(
+    "damage, match",
+    [
+        (lambda p: p.with_name(".y_gait.csv.meta.json").unlink(), "has no record of how it was written"),
+        (lambda p: p.with_name(".y_gait.csv.meta.json").write_text("{garbled"), "its record .* is not readable"),
+        (lambda p: p.write_bytes(p.read_bytes()[: len(p.read_bytes()) // 3]), "damaged .its bytes differ"),
+        (lambda p: p.write_text(p.read_text().replace("-0.38", "nan")), "damaged .its bytes differ"),
+    ],
+    ids=["sidecar deleted", "sidecar garbled", "truncated", "NaN-filled"],
+)
+def test_open_run_refuses_a_damaged_table_in_one_line(project, damage, match):
+    r = paperrepro.open_run("paper", root=project)
+    damage(run_paths("paper", project).file("simulate", "y_gait.csv"))
+    _one_line_refusal(lambda: r.simulation("y_gait"), match)
+
+
+def test_open_run_refuses_paths_outside_and_folders(project):
+    r = paperrepro.open_run("paper", root=project)
+    with pytest.raises(ValueError, match="unknown experiment '../analyse/claims'"):
+        r.simulation("../analyse/claims")
+    sim = run_paths("paper", project).file("simulate", "y_gait.csv")
+    sim.unlink()
+    sim.mkdir()
+    _one_line_refusal(lambda: r.simulation("y_gait"), "a folder, not a file")
+    figure = run_paths("paper", project).file("figures", "fig05.png")
+    figure.write_bytes(b"\x89PNG edited")
+    _one_line_refusal(lambda: r.figure("fig05"), "damaged")

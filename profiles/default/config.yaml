@@ -3,6 +3,9 @@
 # on the next start instead of stopping with IncompleteFilesException. Outputs are also
 # written atomically (tmp file + rename), so no truncated CSV or PNG can survive a kill.
 rerun-incomplete: true
+# a script reruns when its content or that of a package module it imports changes (its rule's `code`
+# param, workflow/rules/common.smk), not when only its mtime does: every trigger but `code`
+rerun-triggers: [mtime, params, input, software-env]
 printshellcmds: false
 # Snakemake's directory lock survives SIGKILL and blocks the restart; paperrepro takes
 # one PID lock per run instead (src/paperrepro/runlock.py, workflow/rules/common.smk).

@@ -1,4 +1,4 @@
-"""Command line of paperrepro: open a run's report, list the runs, compare two runs, check a configuration.
+"""Command line of paperrepro: open a run's report, list the runs, compare two runs, check a configuration, plan a motion.
 
 paperrepro view [RUN]        print the report's path and open it in the browser
 paperrepro runs              the runs under results/ with their parameters and claim counts
@@ -7,11 +7,12 @@ paperrepro compare RUN RUN   the claims of two runs side by side, also written a
 paperrepro check [KEY=VALUE ...] [--configfile FILE]
                              validate a configuration as the workflow does, without Snakemake
 paperrepro plan X Y THETA [--run RUN] [--max-time S] [--out PREFIX]
-                             plan allowable segments from rest to the pose (m, m, rad), verify by simulation
+                             plan allowable segments from rest to the pose (m, m, rad), verify by simulation;
+                             writes PREFIX.csv, PREFIX_path.csv, PREFIX.png (default results/RUN/plans/plan)
 
 exit status: 0 done; 1 the run, its report or claims do not exist (the runs are listed), the
 configuration is invalid, or a file cannot be written; 2 a usage error (unknown flag or
-command, missing or malformed argument)
+command, missing or malformed argument) or a plan refused; 130 interrupted (Ctrl-C)
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import webbrowser
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from paperrepro.io import OutputError
+from paperrepro.io import DamagedFile, OutputError, read_csv
 from paperrepro.paths import run_names, run_paths
 
 if TYPE_CHECKING:
@@ -100,7 +101,7 @@ def cmd_view(args) -> int:
     root = _root(args.root)
     path = run_paths(run, root).report
     if not path.exists() and not run_paths(run, root).results.is_dir():
-        raise _unknown_run(root, run)
+        raise CliError(f"{_unknown_run(root, run)}; build it with: {rebuild_command(root, run)}")
     if not path.exists():
         print(
             f"paperrepro: no report for run '{run}' yet ({path} does not exist). Build it with:\n"
@@ -116,7 +117,6 @@ def cmd_view(args) -> int:
 
 def _run_row(d: Path, defaults: dict) -> dict:
     """One row of :func:`run_table`; a damaged file marks the run damaged instead of stopping."""
-    import pandas as pd
 
     from paperrepro.config import ConfigError, recorded_config
 
@@ -125,11 +125,11 @@ def _run_row(d: Path, defaults: dict) -> dict:
     claims = d / "analyse" / "claims.csv"
     if claims.exists():
         try:
-            c = pd.read_csv(claims)
+            c = read_csv(claims, columns=["status"], within=d)
             for k in STATUSES:
                 row[k] = int((c["status"] == k).sum())
-        except (KeyError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
-            problems.append("analyse/claims.csv unreadable")
+        except DamagedFile:
+            problems.append("analyse/claims.csv damaged or unrecorded")
     else:
         row["state"] = "incomplete"
     try:
@@ -168,7 +168,6 @@ def cmd_runs(args) -> int:
 
 def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
     """Claims of two runs side by side (value and status of each); a run compared with itself gives one set."""
-    import pandas as pd
 
     frames = []
     for run in dict.fromkeys((a, b)):
@@ -177,12 +176,11 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
             raise _unknown_run(root, run)
         if not path.exists():
             raise CliError(f"run '{run}' has no claims yet ({path}); build it with: {rebuild_command(root, run)}")
+        columns = ["claim_id", "paper_value", "reproduced_value", "status"]
         try:
-            c = pd.read_csv(path)[["claim_id", "paper_value", "reproduced_value", "status"]]
-        except (KeyError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-            raise CliError(
-                f"{path} is damaged ({exc.__class__.__name__}); rebuild it with: {rebuild_command(root, run)}"
-            ) from None
+            c = read_csv(path, columns=columns, within=run_paths(run, root).results)[columns]
+        except DamagedFile as exc:
+            raise CliError(str(exc)) from None
         frames.append(c.rename(columns={"reproduced_value": run, "status": f"{run} status"}))
     out = frames[0]
     for other in frames[1:]:
@@ -190,11 +188,25 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
     return out.rename(columns={"claim_id": "claim", "paper_value": "paper value"})
 
 
+def _check_page_path(out: Path, given: bool) -> None:
+    """Refuse a page path that is not a regular file to replace (a link, FIFO, device, folder) or whose
+    folder does not exist (``--out`` names a file; no folders are made for it)."""
+    if out.is_symlink():
+        raise CliError(f"--out {out} is a symbolic link; name a regular file (a link is not replaced)")
+    if out.exists() and not out.is_file():
+        kind = "a folder" if out.is_dir() else "not a regular file (a FIFO or a device)"
+        raise CliError(f"--out {out} is {kind}; name a regular file")
+    if given and not out.parent.is_dir():
+        raise CliError(f"--out {out}: folder {out.parent} does not exist; create it first or name another file")
+
+
 def cmd_compare(args) -> int:
     """Print the side-by-side claims and write them, with parameters and trajectories, as a page."""
     import pandas as pd
 
     root = _root(args.root)
+    out = Path(args.out) if args.out else run_paths(args.a, root).report_folder / f"compare-{args.b}.html"
+    _check_page_path(out, given=bool(args.out))
     table = compare_runs(root, args.a, args.b)
     with pd.option_context("display.width", 200, "display.max_colwidth", 40):
         print(table.to_string(index=False))
@@ -202,7 +214,6 @@ def cmd_compare(args) -> int:
     sys.stdout.flush()
     from paperrepro.present.compare import write_comparison
 
-    out = Path(args.out) if args.out else run_paths(args.a, root).report_folder / f"compare-{args.b}.html"
     try:
         write_comparison(run_paths(args.a, root).results, run_paths(args.b, root).results, out)
     except OutputError as exc:  # full disk, no permission: io's one line names the file
@@ -234,7 +245,7 @@ def _parse_overrides(items: list[str]) -> dict:
 
 def cmd_check(args) -> int:
     """Validate config/config.yaml, ``--configfile`` files and KEY=VALUE overrides as the workflow does."""
-    from paperrepro.config import ConfigError, check_config, check_run_folder, load_config_file
+    from paperrepro.config import ConfigError, check_config, check_run_paths, load_config_file, run_update
 
     root = _root(args.root)
     cfg = {}
@@ -244,10 +255,14 @@ def cmd_check(args) -> int:
             cfg.update(load_config_file(name))
         cfg.update(_parse_overrides(args.overrides))
         checked = check_config(cfg)
-        check_run_folder(checked, root)
+        check_run_paths(checked, root)
+        # as the workflow judges it: a run named explicitly (here or in a config file) is updated in place
+        update = run_update(checked, root, explicit="run" in cfg)
     except ConfigError as err:
         raise CliError(f"invalid configuration: {err}") from None
     print(f"configuration valid; run name: {checked['run']}")
+    if update:
+        print(f"run '{checked['run']}' exists with other values and would be updated in place: {update}")
     return 0
 
 
@@ -270,6 +285,33 @@ def _plan_config(root: Path, run: str | None) -> dict:
         raise CliError(f"invalid configuration in {path}: {err}") from None
 
 
+def _plan_prefix(out: str | None, root: Path, run: str) -> Path:
+    """The files' prefix: ``--out`` (a folder, given with a trailing ``/`` or existing, gets ``plan``
+    inside it), by default ``results/<run>/plans/plan`` (ignored by git with the rest of results/)."""
+    if out is None:
+        return run_paths(run, root).results / "plans" / "plan"
+    if not out.strip():
+        raise UsageError("--out must name a prefix (e.g. plans/turn), not an empty string")
+    path = Path(out)
+    if out.endswith(("/", os.sep)) or path.is_dir():
+        return path / "plan"
+    return path
+
+
+def _hold_plan_lock(prefix: Path):
+    """One plan per output prefix at a time: a second one with the same prefix is refused, not interleaved."""
+    from paperrepro.runlock import RunLocked, acquire_path
+
+    prefix.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        return acquire_path(
+            prefix.parent / f".{prefix.name}.plan.lock",
+            f"another plan is writing {prefix}.* now; wait for it or give another --out",
+        )
+    except RunLocked as err:
+        raise CliError(str(err)) from None
+
+
 def cmd_plan(args) -> int:
     """Plan allowable segments from rest at the origin to ``X Y THETA`` and verify them by a fresh simulation."""
     import math
@@ -278,32 +320,51 @@ def cmd_plan(args) -> int:
 
     target = (args.x, args.y, args.theta)
     if not all(math.isfinite(v) for v in target):
-        raise CliError(f"target must be finite numbers X Y THETA (m, m, rad), got {target}")
+        raise UsageError(f"target must be finite numbers X Y THETA (m, m, rad), got {target}")
+    if not (math.isfinite(args.max_time) and args.max_time > 0):
+        raise UsageError(f"--max-time must be a finite number of seconds > 0, got {args.max_time}")
     root = _root(args.root)
+    from paperrepro.studies.planning import TOL_ANGLE, TOL_POSITION
+
+    turn = math.remainder(args.theta, 2 * math.pi)
+    if math.hypot(args.x, args.y) <= TOL_POSITION and abs(turn) <= TOL_ANGLE:
+        raise UsageError(
+            f"target ({args.x:g} m, {args.y:g} m, {args.theta:g} rad) is within the plan's tolerance "
+            f"({TOL_POSITION:g} m, {TOL_ANGLE:g} rad) of the start at rest: nothing to plan"
+        )
     cfg = _plan_config(root, args.run)
+    prefix = _plan_prefix(args.out, root, args.run or cfg["run"])
     model_path = root / symbolic_file("upm_n2_model.py")
     if not model_path.is_file():
         raise CliError(
             f"no generated model at {model_path}; build it with: snakemake --cores 1 {symbolic_file('upm_n2_model.py')}"
         )
+    from paperrepro.io import atomic_paths
     from paperrepro.model.numeric import compile_model, load_numeric
     from paperrepro.present.turning_view import plot_plan
+    from paperrepro.runlock import release
     from paperrepro.setup import x_gait_robot
     from paperrepro.studies.planning import PlanError, plan_motion, plan_table
 
-    robot = x_gait_robot(cfg)
-    model = compile_model(load_numeric(model_path), robot)
+    lock = _hold_plan_lock(prefix)
     try:
-        plan = plan_motion(model, robot, cfg, target, max_time=args.max_time)
-    except PlanError as err:
-        raise CliError(f"refused: {err}") from None
-    seg = plan_table(plan)
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    files = [out.parent / f"{out.name}{tail}" for tail in (".csv", "_path.csv", ".png")]  # PREFIX may hold dots
-    seg.to_csv(files[0], index=False)
-    plan.simulation.to_csv(files[1], index=False)
-    plot_plan(plan.simulation, seg, robot, plan.target).savefig(files[2], dpi=120)
+        robot = x_gait_robot(cfg)
+        model = compile_model(load_numeric(model_path), robot)
+        try:
+            plan = plan_motion(model, robot, cfg, target, max_time=args.max_time)
+        except PlanError as err:
+            raise UsageError(f"refused: {err}") from None
+        seg = plan_table(plan)
+        files = [prefix.parent / f"{prefix.name}{tail}" for tail in (".csv", "_path.csv", ".png")]  # may hold dots
+        try:  # all three or none: a full disk leaves no truncated table
+            with atomic_paths(*files) as tmps:
+                seg.to_csv(tmps[0], index=False)
+                plan.simulation.to_csv(tmps[1], index=False)
+                plot_plan(plan.simulation, seg, robot, plan.target).savefig(tmps[2], dpi=120, format="png")
+        except OutputError as exc:
+            raise CliError(str(exc)) from None
+    finally:
+        release(lock)
     print(
         f"plan to ({plan.target[0]:g} m, {plan.target[1]:g} m, {plan.target[2]:g} rad), pads d1 = {robot.d[0]:g} m, d2 = {robot.d[1]:g} m"
     )
@@ -357,8 +418,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("y", type=float, metavar="Y", help="target y of the centre of mass (m)")
     p.add_argument("theta", type=float, metavar="THETA", help="target orientation theta (rad, taken modulo 2 pi)")
     p.add_argument("--run", default=None, help="take the robot (pads d1 = d2 = pad) and timing from this run's config")
-    p.add_argument("--max-time", type=float, default=600.0, help="longest planned input (s, default 600)")
-    p.add_argument("--out", default="plan", help="prefix of the written files PREFIX.csv, PREFIX_path.csv, PREFIX.png")
+    p.add_argument("--max-time", type=float, default=600.0, help="longest planned input (s, > 0, default 600)")
+    p.add_argument(
+        "--out",
+        default=None,
+        help="prefix of the written files PREFIX.csv, PREFIX_path.csv, PREFIX.png; a folder (ending in /) gets "
+        "plan.* inside it (default: results/RUN/plans/plan)",
+    )
     p.set_defaults(func=cmd_plan)
     parser._subparsers_by_name = {"view": v, "runs": r, "compare": c, "check": k, "plan": p}
     return parser
@@ -372,12 +438,18 @@ def main(argv=None) -> int:
         where = parser._subparsers_by_name.get(args.cmd, parser)
         where.error(f"unrecognized arguments: {' '.join(extra)}")  # exits 2
     if args.cmd is None:
-        parser.error("missing COMMAND: one of view, runs, compare, check")
+        parser.error("missing COMMAND: one of view, runs, compare, check, plan")
     try:
         return args.func(args)
     except CliError as err:
         print(f"paperrepro: {err}", file=sys.stderr)
         return err.status
+    except DamagedFile as err:  # a result file that is not the one written: its line names the rebuild
+        print(f"paperrepro: {err}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:  # Ctrl-C: files are written atomically, so nothing half-written is left
+        print(f"paperrepro: interrupted; nothing of `{args.cmd}` was written", file=sys.stderr)
+        return 130  # 128 + SIGINT, the shell's convention
     except BrokenPipeError:  # `paperrepro compare a b | head`: the reader left, nothing more to say
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # so the interpreter's final flush does not raise again

@@ -19,7 +19,9 @@ import functools
 import hashlib
 import json
 import math
+import os
 import re
+import stat
 from importlib import resources
 from pathlib import Path
 
@@ -137,6 +139,33 @@ class _StrictLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
+def _read_regular(path: Path, where: str) -> bytes:
+    """The bytes of a regular file of at most :data:`CONFIG_FILE_MAX` bytes.
+
+    Opened without blocking and judged by ``fstat`` of what was opened, so a FIFO (which would wait
+    for a writer), a device (``/dev/zero`` never ends) or a folder is refused at once, and at most
+    one byte over the limit is ever read.
+    """
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = "a folder" if stat.S_ISDIR(st.st_mode) else "a FIFO" if stat.S_ISFIFO(st.st_mode) else "a device"
+            raise ConfigError(f"{where} is {kind}, not a regular file")
+        chunks, size = [], 0
+        while size <= CONFIG_FILE_MAX:
+            chunk = os.read(fd, CONFIG_FILE_MAX + 1 - size)
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+    finally:
+        os.close(fd)
+    if size > CONFIG_FILE_MAX:
+        raise ConfigError(f"{where} is over {CONFIG_FILE_MAX} bytes: a config file is at most {CONFIG_FILE_MAX} bytes")
+    return b"".join(chunks)
+
+
 def load_config_file(path: str | Path) -> dict:
     """Read a config file strictly: size, YAML syntax, aliases, repeated and unknown keys, shape.
 
@@ -153,10 +182,7 @@ def load_config_file(path: str | Path) -> dict:
     path = Path(path)
     where = f"config file {path}"
     try:
-        size = path.stat().st_size
-        if size > CONFIG_FILE_MAX:
-            raise ConfigError(f"{where} is {size} bytes: a config file is at most {CONFIG_FILE_MAX} bytes")
-        text = path.read_bytes().decode("utf-8")
+        text = _read_regular(path, where).decode("utf-8")
     except FileNotFoundError:
         raise ConfigError(f"{where} does not exist (examples: config/examples/)") from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -199,14 +225,14 @@ def _key_lines(text: str) -> dict:
 
 @functools.lru_cache(maxsize=1)
 def _packaged_schema() -> dict:
-    return safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text())
+    return safe_load(resources.files("paperrepro.data").joinpath("config.schema.yaml").read_text(encoding="utf-8"))
 
 
 def load_schema(path: str | Path | None = None) -> dict:
     """Read the JSON schema (a YAML file); the packaged one when ``path`` is omitted."""
     if path is None:
         return copy.deepcopy(_packaged_schema())
-    with open(path) as fh:
+    with open(path, encoding="utf-8") as fh:
         return safe_load(fh)
 
 
@@ -265,7 +291,7 @@ def _coerce(value, spec: dict):
             return value
         if kind == "integer":
             return int(value) if float(value).is_integer() else value
-        return float(value)
+        return float(value) + 0.0  # -0.0 becomes 0.0: one value, one run folder (pad=-0.0 is pad=0)
     return value
 
 
@@ -567,8 +593,8 @@ def recorded_config(folder: str | Path) -> dict | None:
     if not path.exists():
         return None
     try:
-        data = safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
+        data = safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise ConfigError(f"run folder {folder} is damaged: {path} cannot be read ({exc.__class__.__name__})") from None
     if not isinstance(data, dict):
         raise ConfigError(f"run folder {folder} is damaged: {path} is not a mapping of config keys")
@@ -641,17 +667,32 @@ def run_update(cfg: dict, root: str | Path = ".", defaults: dict | None = None, 
     Raises
     ------
     ConfigError
-        The run is ``paper`` or automatically named and was built with other values, or its
-        record is damaged.
+        The run is ``paper`` or automatically named (by this request, or its folder's name is the
+        automatic name of the values it holds, e.g. ``mu-0.3``) and was built with other values,
+        or its record is damaged.
     """
     run = cfg["run"]
     old = recorded_config(run_paths(run, root).results)
     if old is None:
         return None
-    diff = _diff_text(old, cfg, defaults or paper_defaults())
+    defaults = defaults or paper_defaults()
+    diff = _diff_text(old, cfg, defaults)
+    if diff and explicit and run != PAPER_RUN and _named_by_values(old, run, defaults):
+        raise ConfigError(
+            f"run '{run}' is named after the values it was built with (an automatic name), so it is never "
+            f"updated in place ({diff}); choose another run= name, or omit run= for the automatic one"
+        )
     if diff and (run == PAPER_RUN or not explicit):
         check_recorded_run(cfg, root, defaults)  # raises, with the differences
     return diff or None
+
+
+def _named_by_values(recorded: dict, run: str, defaults: dict) -> bool:
+    """Whether ``run`` is the automatic name of the values ``recorded`` (so the folder says what it holds)."""
+    try:
+        return run_name({**defaults, **{k: v for k, v in recorded.items() if k != "run"}}, defaults) == run
+    except (TypeError, ValueError):
+        return False
 
 
 HISTORY_NAME = "run_config_history.yaml"
@@ -668,13 +709,13 @@ def record_history(cfg: dict, root: str | Path = ".") -> Path | None:
     if old is None or old == cfg:
         return None
     history = paths.file("analyse", HISTORY_NAME)
-    entries = safe_load(history.read_text()) if history.exists() else None
+    entries = safe_load(history.read_text(encoding="utf-8")) if history.exists() else None
     entries = entries if isinstance(entries, list) else []
     if entries and entries[-1] == old:
         return history
     tmp = history.with_name(f".{history.name}.tmp")
     try:  # config sits below io (no atomic_path here): the same rename, and no partial file left
-        tmp.write_text(yaml.safe_dump(entries + [old], sort_keys=False))
+        tmp.write_text(yaml.safe_dump(entries + [old], sort_keys=False), encoding="utf-8")
         tmp.replace(history)
     finally:
         tmp.unlink(missing_ok=True)

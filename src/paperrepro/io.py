@@ -7,10 +7,14 @@ timestamps go into data files, so the same command gives byte-identical
 outputs.
 
 :func:`write_csv` also records a small sidecar ``.<name>.meta.json`` beside the
-CSV (row count, columns, sha256 of the bytes); :func:`read_csv` verifies it and
-the caller's expectations (columns, row count, finite values) and stops with a
-:class:`DamagedFile` error: one line naming the file and the command that
-rebuilds it.
+CSV (row count, columns, sha256 of the bytes, and the code that made it: the
+job's code digest, see :mod:`paperrepro.codehash`, and the git commit); figures,
+YAML files and every other output of a workflow job get one too (:func:`job`).
+:func:`verify` is the one check every reader goes through: the file exists, is a
+file, lies inside the folder the reader expects, and its bytes are those its
+sidecar records.  :func:`read_csv` adds the caller's expectations (columns, row
+count, finite values).  Each refusal is a :class:`DamagedFile` error: one line
+naming the file and the command that rebuilds it.
 """
 
 from __future__ import annotations
@@ -37,6 +41,11 @@ __all__ = [
     "write_csv",
     "read_csv",
     "read_simulation",
+    "read_meta",
+    "verify",
+    "job",
+    "write_meta",
+    "set_provenance",
     "rebuild_command",
     "DamagedFile",
     "SIMULATION_COLUMNS",
@@ -158,6 +167,35 @@ def _meta_path(path: Path) -> Path:
     return path.with_name(f".{path.name}.meta.json")
 
 
+_PROVENANCE: dict = {}
+"""What made the files this process writes: ``code`` (digest), ``roots``, ``commit`` (set by :func:`job`)."""
+
+
+def set_provenance(code: dict | str | None = None, commit: str | None = None) -> None:
+    """Record in every sidecar written from now on the code digest (and its roots) and the commit.
+
+    Parameters
+    ----------
+    code : dict or str, optional
+        The job's ``code`` param: ``{"digest": ..., "roots": [...]}`` (workflow/rules/common.smk) or
+        a bare digest.
+    commit : str, optional
+        The git commit of the project (``None``: not a git checkout).
+    """
+    _PROVENANCE.clear()
+    if isinstance(code, dict):
+        _PROVENANCE.update(code=code.get("digest"), roots=list(code.get("roots", ())))
+    elif code:
+        _PROVENANCE.update(code=code)
+    if commit:
+        _PROVENANCE["commit"] = commit
+
+
+def _meta(tmp: Path, **extra) -> str:
+    meta = {**extra, "sha256": hashlib.sha256(Path(tmp).read_bytes()).hexdigest(), **_PROVENANCE}
+    return json.dumps(meta, separators=(",", ":")) + "\n"
+
+
 def rebuild_command(path: str | Path) -> str:
     """The command that rebuilds ``path``: its run's own recorded parameters when it is under ``results/<run>/``."""
     path = Path(path)
@@ -220,40 +258,92 @@ def write_csv(df: pd.DataFrame, path: str | Path) -> None:
         else:
             with open(tmp, "w", encoding="utf-8", newline="") as fh:
                 fh.write(text)
-        meta = {
-            "rows": len(df),
-            "columns": [str(c) for c in df.columns],
-            "sha256": hashlib.sha256(Path(tmp).read_bytes()).hexdigest(),
-        }
-        Path(mtmp).write_text(json.dumps(meta, separators=(",", ":")) + "\n")
+        meta = _meta(tmp, rows=len(df), columns=[str(c) for c in df.columns])
+        Path(mtmp).write_text(meta, encoding="utf-8")
 
 
-def _verify_sidecar(path: Path) -> dict | None:
+def write_meta(path: str | Path) -> None:
+    """Write the sidecar of a finished output ``path`` that its writer did not record (sha256, code, commit)."""
+    path = Path(path)
+    with atomic_path(_meta_path(path)) as tmp:
+        Path(tmp).write_text(_meta(path), encoding="utf-8")
+
+
+def read_meta(path: str | Path) -> dict:
+    """The sidecar of ``path`` (what :func:`write_csv` and :func:`job` record), refused if missing or garbled."""
+    path = Path(path)
     meta_path = _meta_path(path)
-    if not meta_path.exists():
-        return None
     try:
-        meta = json.loads(meta_path.read_text())
-    except (OSError, ValueError):
-        return None
-    if hashlib.sha256(path.read_bytes()).hexdigest() != meta.get("sha256"):
-        raise _damaged(path, f"damaged (its bytes differ from those written, {meta.get('rows')} rows)")
+        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise _damaged(path, f"has no record of how it was written ({meta_path.name} is missing)") from None
+    except (OSError, ValueError, UnicodeDecodeError):
+        raise _damaged(path, f"its record {meta_path.name} is not readable") from None
+    if not isinstance(meta, dict) or not isinstance(meta.get("sha256"), str):
+        raise _damaged(path, f"its record {meta_path.name} is not readable")
     return meta
 
 
-def _parse(path: Path) -> pd.DataFrame:
-    if not path.exists():
+def verify(path: str | Path, within: str | Path | None = None) -> dict:
+    """Check ``path`` before anything reads it; return its sidecar.
+
+    Parameters
+    ----------
+    path : str or Path
+        A file written by this package (it has a sidecar ``.<name>.meta.json``).
+    within : str or Path, optional
+        The folder the reader expects the file in (a run folder, or one stage of it): a path that
+        leads elsewhere (``..``, a symbolic link out) is refused.
+
+    Raises
+    ------
+    DamagedFile
+        Outside ``within``, missing, a folder, without a readable sidecar, or its bytes not those
+        the sidecar records (truncated, edited): one line naming the file and the command that
+        rebuilds it.
+    """
+    path = Path(path)
+    if within is not None:
+        inside = Path(within).resolve()
+        target = path.resolve()
+        if target != inside and inside not in target.parents:
+            raise DamagedFile(f"{path}: outside {within}; name a file of that folder")
+    if path.is_dir():
+        raise _damaged(path, "a folder, not a file")
+    if not path.is_file():
         raise _damaged(path, "missing")
+    meta = read_meta(path)
+    try:
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    except OSError as exc:
+        raise _damaged(path, f"not readable ({exc.strerror})") from None
+    if digest != meta["sha256"]:
+        rows = f", {meta['rows']} rows" if "rows" in meta else ""
+        raise _damaged(path, f"damaged (its bytes differ from those written{rows})")
+    return meta
+
+
+def _parse(path: Path, within=None) -> pd.DataFrame:
     import pandas as pd
 
-    _verify_sidecar(path)
+    meta = verify(path, within)
     try:
-        return pd.read_csv(path)
+        df = pd.read_csv(path, encoding="utf-8")
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise _damaged(path, f"not a readable CSV ({exc.__class__.__name__})") from None
+    if "rows" in meta and len(df) != meta["rows"]:
+        raise _damaged(path, f"{len(df)} rows, written with {meta['rows']}")
+    return df
 
 
-def read_csv(path: str | Path, columns=None, rows: int | None = None, finite=None, min_rows: int = 0) -> pd.DataFrame:
+def read_csv(
+    path: str | Path,
+    columns=None,
+    rows: int | None = None,
+    finite=None,
+    min_rows: int = 0,
+    within: str | Path | None = None,
+) -> pd.DataFrame:
     """Read a CSV written by :func:`write_csv` and check it.
 
     Parameters
@@ -268,18 +358,20 @@ def read_csv(path: str | Path, columns=None, rows: int | None = None, finite=Non
         Columns whose values must all be finite (True: every numeric column).
     min_rows : int
         Fewest rows accepted.
+    within : str or Path, optional
+        The folder the file must lie in (see :func:`verify`).
 
     Raises
     ------
     DamagedFile
-        Missing, damaged (sidecar sha256), unreadable, or not as expected: one line
-        naming the file and the command that rebuilds it.
+        Outside ``within``, missing, a folder, without its sidecar, damaged (sidecar sha256),
+        unreadable, or not as expected: one line naming the file and the command that rebuilds it.
     """
     import numpy as np
     import pandas as pd
 
     path = Path(path)
-    df = _parse(path)
+    df = _parse(path, within)
     missing = [c for c in (columns or ()) if c not in df.columns]
     if missing:
         raise _damaged(path, f"missing columns {', '.join(missing)} (has {', '.join(map(str, df.columns))})")
@@ -318,8 +410,9 @@ def save_figure(fig, path: str | Path, dpi: int = 110) -> None:
 
     if isinstance(fig.get_layout_engine(), PlaceHolderLayoutEngine):
         fig.set_layout_engine(None)  # laid out already (tight_layout): savefig draws once, not after a dry run
-    with atomic_path(path) as tmp:
+    with atomic_paths(path, _meta_path(Path(path))) as (tmp, mtmp):
         fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None})
+        Path(mtmp).write_text(_meta(tmp), encoding="utf-8")
     plt.close(fig)
 
 
@@ -342,7 +435,7 @@ def logged(path: str | Path):
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w") as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
+    with open(path, "w", encoding="utf-8") as fh, contextlib.redirect_stdout(fh), contextlib.redirect_stderr(fh):
         handler = logging.StreamHandler(fh)
         root = logging.getLogger()
         root.addHandler(handler)
@@ -372,15 +465,94 @@ def logged(path: str | Path):
             root.removeHandler(handler)
 
 
+def _commit() -> str | None:
+    """The git commit of the working directory's checkout, or None (not a checkout, no git)."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout.strip() or None
+
+
+_JOB_LOCK: list = []
+
+
+def _hold_job_lock() -> None:
+    """Hold, for this process's life, a lock that tells the next start of the run this job still runs.
+
+    The folder comes from the environment (``PAPERREPRO_JOB_LOCKS``, set by the workflow's
+    ``onstart``; see :func:`paperrepro.runlock.wait_for_jobs`); outside a run nothing is held.
+    """
+    import fcntl
+
+    folder = os.environ.get("PAPERREPRO_JOB_LOCKS")
+    if not folder or _JOB_LOCK:
+        return
+    try:
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        path = Path(folder) / f"{os.getpid()}.job"
+        fd = os.open(path, os.O_CREAT | os.O_RDWR | os.O_CLOEXEC, 0o644)
+        fcntl.flock(fd, fcntl.LOCK_EX)
+    except OSError:
+        return  # the lock only protects a later start's clean-up; the job itself can go on
+    _JOB_LOCK.append(fd)
+    import atexit
+
+    atexit.register(path.unlink, missing_ok=True)
+
+
+@contextmanager
+def job(smk):
+    """The body of a workflow script: its log, its inputs verified, the code that made its outputs recorded.
+
+    Every input under ``results/`` goes through :func:`verify` before the script reads it, so no
+    truncated, edited or unrecorded file reaches a table or a figure.  Every sidecar the job
+    writes records its rule's ``code`` param (the digest of the script and the package modules
+    it imports) and the commit; outputs written without a sidecar (the derivation's pickle and
+    module, the report) get one when the job ends.
+
+    Parameters
+    ----------
+    smk : snakemake.script.Snakemake
+        The ``snakemake`` object of a script job.
+    """
+    _hold_job_lock()
+    with logged(smk.log[0]) as fh:
+        set_provenance(getattr(smk.params, "code", None), _commit())
+        for f in smk.input:
+            if RESULTS in Path(f).parts:
+                verify(f)
+        yield fh
+        for f in smk.output:
+            path = Path(f)
+            if not path.is_file():
+                continue
+            try:
+                fresh = read_meta(path)["sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
+            except DamagedFile:
+                fresh = False
+            if not fresh:
+                write_meta(path)
+
+
 def write_yaml(data: dict, path: str | Path) -> None:
     """Write ``data`` atomically as YAML, keys in their given order."""
     import yaml
 
-    with atomic_path(path) as tmp:
-        Path(tmp).write_text(yaml.safe_dump(data, sort_keys=False))
+    with atomic_paths(path, _meta_path(Path(path))) as (tmp, mtmp):
+        Path(tmp).write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+        Path(mtmp).write_text(_meta(tmp), encoding="utf-8")
 
 
 def copy_file(src: str | Path, dst: str | Path) -> None:
-    """Copy ``src`` to ``dst`` atomically (byte-identical)."""
+    """Copy ``src`` to ``dst`` atomically (byte-identical), with its sidecar when it has one."""
+    src, dst = Path(src), Path(dst)
+    if _meta_path(src).exists():
+        with atomic_paths(dst, _meta_path(dst)) as (tmp, mtmp):
+            Path(tmp).write_bytes(src.read_bytes())
+            Path(mtmp).write_bytes(_meta_path(src).read_bytes())
+        return
     with atomic_path(dst) as tmp:
-        Path(tmp).write_bytes(Path(src).read_bytes())
+        Path(tmp).write_bytes(src.read_bytes())

@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 __all__ = ["PreflightError", "RUN_BYTES", "check_interpreter", "check_writable", "check_free_space", "preflight"]
@@ -44,15 +45,41 @@ def _existing(path: Path) -> Path:
     return path
 
 
+def _can_create(folder: Path) -> bool:
+    """Whether a file can be made and removed in ``folder`` (permissions, ``chattr +i``, a read-only mount).
+
+    Tried, not judged from the mode bits: root passes ``os.access`` on a folder it still cannot write.
+    """
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".paperrepro-probe.", suffix=".tmp", dir=folder)
+    except OSError:
+        return False
+    os.close(fd)
+    try:
+        os.unlink(probe)
+    except OSError:
+        return False
+    return True
+
+
 def check_writable(folders) -> None:
-    """Refuse a run when one of ``folders`` (or the folder it would be made in) is not writable."""
+    """Refuse a run when one of ``folders`` (or the folder it would be made in) is not writable.
+
+    Every existing folder below each of ``folders`` is tried too: a run replaces files in its
+    stage folders (``results/<run>/figures``), not only in the top ones.
+    """
     for folder in folders:
         where = _existing(Path(folder))
-        if not where.is_dir() or not os.access(where, os.W_OK | os.X_OK):
-            raise PreflightError(
-                f"{where} is not a folder this user can write to, and the run writes {folder}; "
-                "fix its permissions or run from a project folder you own"
-            )
+        below = [where] + (
+            [p for p in where.rglob("*") if p.is_dir()] if where == Path(os.path.abspath(folder)) else []
+        )
+        for place in below:
+            if not place.is_dir() or not os.access(place, os.W_OK | os.X_OK) or not _can_create(place):
+                raise PreflightError(
+                    f"{place} is not a folder this user can write to (permissions, an immutable flag or a "
+                    f"read-only disk), and the run writes there; fix it (chmod u+w, chattr -i) or run from a "
+                    "project folder you own"
+                )
 
 
 def check_free_space(folder, need: int = RUN_BYTES) -> None:

@@ -75,7 +75,8 @@ class Run:
     def _table(self, stage: str, name: str) -> pd.DataFrame:
         from paperrepro.io import read_csv
 
-        return read_csv(self._paths.file(stage, name))
+        # verified against its sidecar, and inside the stage's folder of this run
+        return read_csv(self._paths.file(stage, name), within=self._paths.results / stage)
 
     @property
     def claims(self) -> pd.DataFrame:
@@ -117,9 +118,12 @@ class Run:
             ``experiment`` is not one of the catalogue's (the message lists this run's).
         FileNotFoundError
             The experiment is known but this run has not simulated it (yet).
+        paperrepro.io.DamagedFile
+            The table is not the one written (truncated, edited, its sidecar missing or garbled),
+            or a folder: one line naming the file and the command that rebuilds it.
         """
         path = self._paths.file("simulate", f"{experiment}.csv")
-        if experiment not in EXPERIMENTS and not path.exists():
+        if experiment not in EXPERIMENTS and (not path.is_file() or Path(experiment).name != experiment):
             have = ", ".join(self.experiments) or "none"
             raise ValueError(f"unknown experiment {experiment!r}; run {self.name!r} has: {have}")
         if not path.exists():
@@ -144,11 +148,14 @@ class Run:
         """
         name = name.removesuffix(".png")
         path = self._paths.file("figures", f"{name}.png")
-        if name not in FIGURES and not path.exists():
+        if name not in FIGURES and (not path.exists() or Path(name).name != name):
             have = ", ".join(self.figures) or "none"
             raise ValueError(f"unknown figure {name!r}; run {self.name!r} has: {have}")
         if not path.exists():
             raise FileNotFoundError(f"run {self.name!r} has no figure {name!r} yet ({path})")
+        from paperrepro.io import verify
+
+        verify(path, within=self._paths.results / "figures")  # the PNG its job wrote, not another
         return path
 
     @property

@@ -18,6 +18,8 @@ rule check_symmetry:
         bench("check_symmetry")
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("check_symmetry"),
     script:
         "../scripts/check_symmetry.py"
 
@@ -41,6 +43,7 @@ rule check_engine:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("check_engine"),
         values=lambda wildcards: experiment_params("mujoco_y_gait", config)
         | experiment_params("mujoco_x_gait", config),
     script:
@@ -67,6 +70,7 @@ rule compute_claims:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("compute_claims"),
         values=claim_params(config),
     script:
         "../scripts/compute_claims.py"
@@ -91,6 +95,7 @@ rule study_roller:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("study_roller"),
         values=lambda wildcards: experiment_params("roller_x_gait", config)
         | experiment_params("roller_y_gait", config),
         nus=[1e2, 1e3, 1e4, 1e5],
@@ -106,6 +111,7 @@ rule record_config:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("record_config"),
         cfg=dict(config),
     script:
         "../scripts/record_config.py"
@@ -131,6 +137,7 @@ rule study_sensitivity:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("study_sensitivity"),
         values=lambda wildcards: experiment_params("x_gait", config)
         | experiment_params("roller_x_gait", config),
         n=config["sensitivity_n"],
@@ -159,6 +166,7 @@ rule study_three_link:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("study_three_link"),
         values=lambda wildcards: experiment_params("fig3_forward", config)
         | experiment_params("three_link_y_gait", config),
     script:
@@ -179,6 +187,7 @@ rule optimise_gait:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("optimise_gait"),
         objective="{objective}",
         values=lambda wildcards: experiment_params("x_gait", config),
         maxiter=config["optimise_maxiter"],
@@ -207,6 +216,7 @@ rule check_optimised_gaits:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("check_optimised_gaits"),
         values=lambda wildcards: experiment_params("x_gait", config),
     script:
         "../scripts/check_optimised_gaits.py"
@@ -222,6 +232,7 @@ rule record_environment:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("record_environment"),
         lock=LOCK_FILE,
         # reruns (and so rebuilds the report) when the lock or an installed version changes
         fingerprint=fingerprint(LOCK_FILE),
@@ -249,6 +260,7 @@ rule study_turning:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("study_turning"),
         values=experiment_params("theta_gait", config),
         target=list(PLAN_EXAMPLE),
     script:

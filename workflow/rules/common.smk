@@ -3,6 +3,7 @@
 # rule's inputs and params are read from the catalogue's tables.
 import hashlib
 import json
+import os
 import shlex
 import sys
 import time
@@ -39,10 +40,19 @@ from paperrepro.config import (
     record_history,
     run_update,
 )
+from paperrepro.codehash import CodeIndex
 from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
 from paperrepro.preflight import PreflightError, check_interpreter, preflight
-from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
+from paperrepro.runlock import (
+    JOBS_ENV,
+    LOCK_FOLDER,
+    RunLocked,
+    acquire,
+    job_folder,
+    release,
+    wait_for_jobs,
+)
 
 # The schema is package data (workflow/schemas/config.schema.yaml links to it).
 SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
@@ -120,6 +130,12 @@ onstart:
         _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
         from paperrepro.io import remove_temporaries
 
+        # jobs of a SIGKILLed Snakemake outlive it: wait for them before touching what they write
+        _JOBS = job_folder(LOCK_FOLDER, RUN)
+        wait_for_jobs(
+            _JOBS, say=lambda line: sys.stderr.write(f"paperrepro: {line}\n")
+        )
+        os.environ[JOBS_ENV] = str(Path(_JOBS).resolve())
         # under the lock: what a killed run's writers left (a SIGKILL skips their clean-up)
         remove_temporaries(PATHS.results, PATHS.report_folder, PATHS.logs)
         # under the lock: the folder may have changed since parse time
@@ -171,6 +187,25 @@ DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 MODEL_N2 = str(symbolic_file("upm_n2_model.py"))
 # which numba kernels are compiled (by compile_kernels): an input of the jobs that use them
 KERNELS = str(symbolic_file("compiled_kernels.csv"))
+
+
+# Code is an input: each rule's `code` param is the content digest of its script and of every
+# package module the script imports (paperrepro.codehash), so a change of a module reruns the jobs
+# that import it (Snakemake's params trigger) and their consumers, and restoring its content reruns
+# nothing. Scripts are judged by that digest, not by their mtime: the profiles leave out the `code`
+# rerun trigger. Each file's imports are cached by mtime and size, so parsing stays fast.
+_CODE = CodeIndex(".snakemake/paperrepro-code.json")
+
+
+def code(script, *modules):
+    """The code of a job: workflow/scripts/<script>.py, ``modules`` and the package code they import.
+
+    ``{"digest": ..., "roots": [...]}``; the job records both in its outputs' sidecars, so the
+    report can tell a file made by other code.
+    """
+    roots = [f"workflow/scripts/{script}.py", *modules]
+    digest = _CODE.digest([Path(workflow.basedir) / roots[0], *modules])
+    return {"digest": digest, "roots": roots}
 
 
 wildcard_constraints:

@@ -15,6 +15,7 @@ rule derive_equations:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("derive_equations"),
         n_links=lambda wildcards: int(wildcards.n_links),
         # two links: per-link symbols (the paper's general case); three: identical links, general pads
         identical=lambda wildcards: int(wildcards.n_links) > 2,
@@ -39,6 +40,8 @@ rule tabulate_two_link:
         "logs/symbolic/bench/tabulate_two_link.tsv"
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("tabulate_two_link"),
     script:
         "../scripts/tabulate_two_link.py"
 
@@ -56,11 +59,14 @@ rule tabulate_derivation:
         "logs/symbolic/bench/tabulate_derivation.tsv"
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("tabulate_derivation"),
     script:
         "../scripts/tabulate_derivation.py"
 
 
-# A copy needs no Python: a script job would spend ~1 s of CPU importing pandas for it.
+# A copy, with the sidecar that says which code made the table (paperrepro.io.copy_file); no
+# pandas is imported.
 rule publish_derive_tables:
     input:
         terms=result(SYMBOLIC, "reduced_terms.csv"),
@@ -72,9 +78,10 @@ rule publish_derive_tables:
         f"{LOGS}/publish_derive_tables.log",
     conda:
         "../envs/paperrepro.yaml"
-    shell:
-        "(cp {input.terms} {output.terms}.tmp && mv {output.terms}.tmp {output.terms}"
-        " && cp {input.erratum} {output.erratum}.tmp && mv {output.erratum}.tmp {output.erratum}) 2> {log}"
+    params:
+        code=code("publish_derive_tables"),
+    script:
+        "../scripts/publish_derive_tables.py"
 
 
 # numba compiles a kernel at its first call; on a fresh clone the jobs sharing a kernel would
@@ -88,5 +95,7 @@ rule compile_kernels:
         "logs/symbolic/bench/compile_kernels.tsv"
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("compile_kernels"),
     script:
         "../scripts/compile_kernels.py"

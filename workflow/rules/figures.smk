@@ -27,6 +27,7 @@ for sheet, names in figure_sheets().items():
         conda:
             "../envs/paperrepro.yaml"
         params:
+            code=code("plot_figures", *(FIGURES[name].function for name in names)),
             figures=sheet_params(names, config),
         script:
             "../scripts/plot_figures.py"

@@ -11,6 +11,7 @@ rule build_report:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("build_report"),
         cfg=dict(config),
         defaults=PAPER_DEFAULTS,
         benchmarks=benchmark_files(),

@@ -22,6 +22,7 @@ for batch, names in simulation_batches().items():
         conda:
             "../envs/paperrepro.yaml"
         params:
+            code=code("simulate_experiments"),
             values={name: experiment_params(name, config) for name in names},
         script:
             "../scripts/simulate_experiments.py"
@@ -40,6 +41,7 @@ rule simulate_mujoco:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("simulate_mujoco"),
         experiment="mujoco_{gait}",
         values=lambda wildcards: experiment_params(f"mujoco_{wildcards.gait}", config),
     script:
@@ -59,6 +61,7 @@ rule sweep_chunk:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("sweep_chunk"),
         gait="{gait}",
         chunk=lambda wildcards: int(wildcards.chunk),
         values=lambda wildcards: experiment_params(wildcards.gait, config)
@@ -85,6 +88,8 @@ rule merge_sweep:
         bench("merge_sweep_{gait}")
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("merge_sweep"),
     script:
         "../scripts/merge_sweep.py"
 
@@ -105,6 +110,7 @@ rule simulate_mujoco_theta_gait:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("simulate_mujoco_theta_gait"),
         values=experiment_params("mujoco_theta_gait", config),
     script:
         "../scripts/simulate_mujoco_theta_gait.py"

@@ -45,6 +45,7 @@ rule run_benchmarks:
     conda:
         "../envs/paperrepro.yaml"
     params:
+        code=code("run_benchmarks"),
         cfg=dict(config),
     script:
         "../scripts/run_benchmarks.py"

@@ -3,10 +3,10 @@
 import json
 from pathlib import Path
 
-from paperrepro.io import logged
+from paperrepro.io import job
 from paperrepro.present.report import write_report
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     paths = {k: v for k, v in snakemake.input.items() if k != "bench"}
     paths |= {key: table["path"] for key, table in snakemake.params.benchmarks.items()}
     started = Path(snakemake.params.invocation)

@@ -1,7 +1,7 @@
 """Rule compile_kernels: the package's numba kernels compiled once (or loaded) before the jobs that use them."""
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.studies.precompile import compile_kernels
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     write_csv(compile_kernels(), snakemake.output[0])

@@ -1,10 +1,10 @@
 """Rule derive_equations: sympy derivation of Eq. (16), pickled as the shared cache and written as plain Python."""
 
-from paperrepro.io import logged
+from paperrepro.io import job
 from paperrepro.model.codegen import write_model
 from paperrepro.model.derivation import derive_upm, save_derivation
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     save_derivation(
         derive_upm(snakemake.params.n_links, identical=snakemake.params.identical), snakemake.output.derivation
     )

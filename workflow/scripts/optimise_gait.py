@@ -1,9 +1,9 @@
 """Rule optimise_gait: the x-gait family optimised per unit time or per unit dissipated energy."""
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.studies.optimise import optimise_from_files
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     tables = optimise_from_files(
         snakemake.input[0], dict(snakemake.params.values), snakemake.params.objective, snakemake.params.maxiter
     )

@@ -2,9 +2,9 @@
 
 from importlib import import_module
 
-from paperrepro.io import logged, save_figure
+from paperrepro.io import job, save_figure
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     for name, spec in snakemake.params.figures.items():
         module, _, function = spec["function"].rpartition(".")
         make = getattr(import_module(module), function)

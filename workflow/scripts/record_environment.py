@@ -2,9 +2,9 @@
 
 import pandas as pd
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.lockcheck import COLUMNS, environment_rows
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     rows = environment_rows(snakemake.params.lock)
     write_csv(pd.DataFrame(rows, columns=list(COLUMNS)), snakemake.output[0])

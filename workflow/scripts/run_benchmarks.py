@@ -2,11 +2,11 @@
 
 from pathlib import Path
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.studies.benchmarking import run_benchmarks, run_scaling
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     der, cfg = load_derivation(snakemake.input[0]), dict(snakemake.params.cfg)
     write_csv(run_benchmarks(der, cfg, Path.cwd()), snakemake.output.benchmarks)
     write_csv(run_scaling(der, cfg, Path.cwd()), snakemake.output.scaling)

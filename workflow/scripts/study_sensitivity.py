@@ -1,10 +1,10 @@
 """Rule study_sensitivity: every numeric claim vs the reading of Eq. 17, s and the locked duration."""
 
-from paperrepro.io import logged, read_csv, write_csv
+from paperrepro.io import job, read_csv, write_csv
 from paperrepro.model.numeric import load_numeric
 from paperrepro.studies.sensitivity import sensitivity_study
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     baseline = {name: read_csv(path) for name, path in snakemake.input.items() if name != "model"}
     table = sensitivity_study(
         load_numeric(snakemake.input.model),

@@ -1,9 +1,9 @@
 """Rule study_three_link: Prop. 1 for three links (symbolic and numeric), y-gait pads, summary."""
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.studies.three_link import study_from_files
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     tables = study_from_files(
         snakemake.input.derivation,
         snakemake.input.symmetry,

@@ -4,12 +4,12 @@ One job for the two: they share the coefficient tables computed once per derivat
 case.  Parameter-free: it reruns only when a derivation or this code changes.
 """
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.tables import reduced_terms_table
 from paperrepro.studies.symmetry import symmetry_table
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     der2, der3 = load_derivation(snakemake.input.n2), load_derivation(snakemake.input.n3)
     write_csv(reduced_terms_table([der2, der3]), snakemake.output.terms)
     write_csv(symmetry_table(der3), snakemake.output.symmetry_n3)

@@ -6,13 +6,13 @@ three-link one.  Parameter-free: it reruns only when the derivation or this code
 
 import pandas as pd
 
-from paperrepro.io import logged, write_csv
+from paperrepro.io import job, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.erratum import erratum_table
 from paperrepro.present.erratum_view import typeset_erratum
 from paperrepro.studies.symmetry import symmetry_table
 
-with logged(snakemake.log[0]):
+with job(snakemake):
     der2 = load_derivation(snakemake.input[0])
     write_csv(erratum_table(der2), snakemake.output.erratum)
     write_csv(symmetry_table(der2), snakemake.output.symmetry)

@@ -14,6 +14,8 @@ import pandas as pd
 import yaml
 from markupsafe import Markup
 
+from paperrepro.io import read_csv
+
 from .claims_view import STATUS_LABEL
 from .page import figure_image, render, write_text
 from .style import CSS
@@ -31,6 +33,8 @@ __all__ = [
 
 OVERLAID = ("y_gait", "x_gait")
 """Experiments whose trajectories are overlaid."""
+
+_POSE = ("t", "x", "y", "theta")  # the columns a comparison overlays; read through the verified reader
 
 
 def run_config(run_dir: Path) -> dict:
@@ -132,12 +136,12 @@ def _simulations(run_dir: Path) -> dict:
     for g in OVERLAID:
         p = Path(run_dir) / "simulate" / f"{g}.csv"
         if p.exists():
-            sims[g] = pd.read_csv(p, usecols=["t", "x", "y", "theta"])
+            sims[g] = read_csv(p, columns=_POSE)[list(_POSE)]
     return sims
 
 
 def _context(label_a: str, cfg_a: dict, claims_a: pd.DataFrame, sims_a: dict, label_b: str, run_b: Path) -> dict:
-    claims_b = normalise_claims(pd.read_csv(Path(run_b) / "analyse" / "claims.csv"))
+    claims_b = normalise_claims(read_csv(Path(run_b) / "analyse" / "claims.csv"))
     sims_b = _simulations(run_b)
     rows = claims_side_by_side(claims_b, claims_a)
     overlay = None
@@ -162,7 +166,7 @@ def comparison_context(cfg: dict, claims: pd.DataFrame, paths: dict, paper_run: 
     paper_run = Path(paper_run)
     if not (paper_run / "analyse" / "claims.csv").exists():
         return {"available": False, "where": str(paper_run)}
-    sims = {g: pd.read_csv(paths[g], usecols=["t", "x", "y", "theta"]) for g in OVERLAID if g in paths}
+    sims = {g: read_csv(paths[g], columns=_POSE)[list(_POSE)] for g in OVERLAID if g in paths}
     cfg_clean = {k: v for k, v in cfg.items() if not isinstance(v, dict | list)}
     return _context(f"this run ({cfg['run']})", cfg_clean, claims, sims, "paper run", paper_run)
 
@@ -194,7 +198,7 @@ def write_comparison(run_a: str | Path, run_b: str | Path, out: str | Path) -> P
             raise FileNotFoundError(
                 f"{r / 'analyse' / 'claims.csv'} not found: is {r} a finished run's results folder?"
             )
-    claims_b = normalise_claims(pd.read_csv(run_b / "analyse" / "claims.csv"))
+    claims_b = normalise_claims(read_csv(run_b / "analyse" / "claims.csv"))
     ctx = _context(run_b.name, run_config(run_b), claims_b, _simulations(run_b), run_a.name, run_a)
     write_text(render("compare.html.j2", comparison=ctx, css=Markup(CSS)), out)
     return Path(out)

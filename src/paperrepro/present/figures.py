@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from paperrepro.io import read_csv
 from paperrepro.model.kinematics import pose
 from paperrepro.model.robot import Robot
 
@@ -552,7 +553,7 @@ def plot_sweep(
 
 
 def _read(path) -> pd.DataFrame:
-    return pd.read_csv(path)
+    return read_csv(path)  # verified against its sidecar: a damaged file never reaches a figure
 
 
 def figure_02(inputs: dict, values: dict) -> Figure:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["PACKAGES", "environment_status", "git_state", "job_times", "provenance"]
+__all__ = ["PACKAGES", "code_status", "environment_status", "git_state", "job_times", "provenance"]
 
 PACKAGES = ("paperrepro", "numpy", "scipy", "sympy", "matplotlib", "pandas", "mujoco", "jinja2", "snakemake")
 """Packages whose versions the report lists."""
@@ -56,8 +56,64 @@ def job_times(bench_files: list) -> pd.DataFrame:
     return df.sort_values("wall time (s)", ascending=False, ignore_index=True)
 
 
+def code_status(files, root: Path | None = None) -> dict:
+    """Whether each result file was made by the code now in the project.
+
+    Each file's sidecar records the digest of the code its job ran and where that code starts
+    (``roots``: the workflow script and modules, see :mod:`paperrepro.codehash`); the digest of
+    the same roots is computed again from the current source and compared.
+
+    Parameters
+    ----------
+    files : iterable of str or Path
+        The files the report shows (those under ``results/`` are judged).
+    root : Path, optional
+        Project root (default the working directory).
+
+    Returns
+    -------
+    dict
+        ``current`` (True when every file was made by the current code), ``summary`` (one
+        sentence), ``others`` (``[{"file", "commit"}]`` of the files made by other code).
+    """
+    from paperrepro.codehash import CodeIndex
+    from paperrepro.io import DamagedFile, read_meta
+
+    root = Path(root or Path.cwd())
+    index = CodeIndex(root / ".snakemake" / "paperrepro-code.json")
+    digests: dict[tuple, str | None] = {}
+    others = []
+    judged = 0
+    for f in sorted({str(f) for f in files}):
+        if "results" not in Path(f).parts:
+            continue
+        judged += 1
+        try:
+            meta = read_meta(f)
+        except DamagedFile:
+            meta = {}
+        roots = tuple(meta.get("roots") or ())
+        if roots not in digests:
+            try:
+                digests[roots] = index.digest([root / roots[0], *roots[1:]]) if roots else None
+            except (OSError, ValueError, SyntaxError):
+                digests[roots] = None
+        if meta.get("code") is None or meta.get("code") != digests[roots]:
+            others.append({"file": f, "commit": (meta.get("commit") or "unknown")[:12]})
+    if not others:
+        summary = f"all {judged} result files were made by this commit's code"
+    else:
+        listed = "; ".join(f"{o['file']} (commit {o['commit']})" for o in others)
+        summary = f"{len(others)} of {judged} result files were made by other code than this commit's: {listed}"
+    return {"current": not others, "summary": summary, "others": others}
+
+
 def provenance(
-    bench_files: list, root: Path | None = None, command: str | None = None, cores: int | None = None
+    bench_files: list,
+    root: Path | None = None,
+    command: str | None = None,
+    cores: int | None = None,
+    files=(),
 ) -> dict:
     """Everything the report's provenance section shows.
 
@@ -71,11 +127,14 @@ def provenance(
         The Snakemake command line of the run (passed by the report rule).
     cores : int, optional
         Cores the run was given.
+    files : iterable of str or Path
+        The result files the report shows (judged by :func:`code_status`).
 
     Returns
     -------
     dict
         ``versions, python, platform, commit, dirty, date, command, cores, times`` (DataFrame),
+        ``code`` (:func:`code_status`),
         ``job_seconds`` (sum over jobs) and ``wall_seconds`` (first job's start to the last job's
         end, from the benchmark files; None without them).
     """
@@ -105,6 +164,7 @@ def provenance(
         "times": times.drop(columns="end"),
         "job_seconds": float(times["wall time (s)"].sum()) if len(times) else 0.0,
         "wall_seconds": wall,
+        "code": code_status(files, root),
     }
 
 

@@ -216,7 +216,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "config": _config_context(cfg, defaults),
         "sigmoid": cfg.get("sigmoid", ""),
         "comparison": comparison_context(cfg, claims, paths, paper_run) if cfg["run"] != "paper" else None,
-        "prov": provenance(bench_files, root, extra.get("command"), extra.get("cores")),
+        "prov": provenance(bench_files, root, extra.get("command"), extra.get("cores"), files=paths.values()),
         "environment": environment_status(_read(paths, "environment")),
         "prov_table": None,
         "speedups": None,

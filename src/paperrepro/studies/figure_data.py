@@ -10,8 +10,8 @@ data are simulation CSVs read them directly and need no function here.
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
 
+from paperrepro.io import read_csv
 from paperrepro.studies.quantities import (
     drift_along,
     drift_averages,
@@ -87,7 +87,7 @@ def fig05_data(inputs: dict, values: dict) -> dict:
     """
     from paperrepro.setup import y_gait_robot
 
-    df = pd.read_csv(inputs["y_gait"])
+    df = read_csv(inputs["y_gait"])
     model, robot = _model(inputs), y_gait_robot(values)
     phi = df.phi.to_numpy()
     return {"df": df, "push": push_along(model, robot, phi)[:, 1, 0], "drift": -drift_along(model, robot, phi)[:, 1, 1]}
@@ -117,7 +117,7 @@ def sweep_boundary_data(inputs: dict, values: dict) -> dict:
     dict
         ``df`` (the sweep table) and ``boundary`` = (dL, ratio, phi_allowable grid, amplitude).
     """
-    df = pd.read_csv(inputs["sweep"])
+    df = read_csv(inputs["sweep"])
     derived_fn, _ = gamma_p_functions(_derivation(inputs))
     bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
     bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)

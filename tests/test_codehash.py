@@ -1,0 +1,88 @@
+"""The code digest of a job: which files it covers, and that it follows content, not times."""
+
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from paperrepro import codehash
+from paperrepro.codehash import CodeIndex, code_digest, module_files
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPTS = ROOT / "workflow" / "scripts"
+
+
+def _rel(files):
+    return {str(f.relative_to(codehash.PACKAGE_DIR)) for f in files if codehash.PACKAGE_DIR in f.parents}
+
+
+def test_a_study_covers_its_module_and_not_the_plots():
+    files = _rel(module_files([SCRIPTS / "study_sensitivity.py"]))
+    assert "studies/sensitivity.py" in files
+    assert "io.py" in files and "__init__.py" in files  # what every job imports, and the package root
+    assert not any(f.startswith("present/") for f in files)
+
+
+def test_the_report_covers_its_templates():
+    files = _rel(module_files([SCRIPTS / "build_report.py"]))
+    assert "present/templates/report.html.j2" in files
+    assert "present/report.py" in files
+
+
+def test_a_function_root_is_its_module():
+    files = _rel(module_files(["paperrepro.present.figures.figure_05"]))
+    assert "present/figures.py" in files
+    with pytest.raises(ValueError, match="neither a file nor a module"):
+        module_files(["paperrepro.no_such_room.no_such_function"])
+
+
+def test_relative_imports_resolve(tmp_path):
+    path = codehash.PACKAGE_DIR / "studies" / "x.py"
+    text = b"from . import sensitivity\nfrom ..io import read_csv\ndef f():\n    import paperrepro.paths\n"
+    found = codehash._parse_imports(path, text)
+    assert {"paperrepro.studies.sensitivity", "paperrepro.io.read_csv", "paperrepro.paths"} <= set(found)
+
+
+def _package_copy(tmp_path, monkeypatch):
+    """The package copied under tmp_path, with codehash pointed at it (the real source stays untouched)."""
+    dest = tmp_path / "paperrepro"
+    shutil.copytree(codehash.PACKAGE_DIR, dest, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(codehash, "PACKAGE_DIR", dest)
+    return dest
+
+
+def test_digest_follows_content_not_mtime(tmp_path, monkeypatch):
+    pkg = _package_copy(tmp_path, monkeypatch)
+    roots = ["paperrepro.studies.sensitivity"]
+    cache = tmp_path / "cache.json"
+    before = code_digest(roots, cache)
+    target = pkg / "studies" / "sensitivity.py"
+    original = target.read_bytes()
+    os.utime(target, (1, 1))  # only the time: same digest
+    assert code_digest(roots, cache) == before
+    target.write_bytes(original + b"# a comment\n")
+    changed = code_digest(roots, cache)
+    assert changed != before
+    target.write_bytes(original)  # restored content: the digest of before
+    assert code_digest(roots, cache) == before
+    other = pkg / "present" / "figures.py"  # not imported by the study
+    other.write_bytes(other.read_bytes() + b"# x\n")
+    assert code_digest(roots, cache) == before
+
+
+def test_cache_is_used_by_mtime_and_size(tmp_path, monkeypatch):
+    pkg = _package_copy(tmp_path, monkeypatch)
+    cache = tmp_path / "cache.json"
+    index = CodeIndex(cache)
+    index.digest(["paperrepro.io"])
+    index.save()
+    assert cache.is_file()
+    again = CodeIndex(cache)
+    path = pkg / "io.py"
+    key = str(path)
+    assert key in again._entries
+    again._entries[key][2] = "stale"  # a cached digest is trusted while mtime and size match ...
+    assert again.entry(path)[0] == "stale"
+    os.utime(path, ns=(1, 1))  # ... and recomputed when they do not
+    assert again.entry(path)[0] != "stale"
