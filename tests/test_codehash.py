@@ -44,12 +44,25 @@ def test_relative_imports_resolve(tmp_path):
     assert {"paperrepro.studies.sensitivity", "paperrepro.io.read_csv", "paperrepro.paths"} <= set(found)
 
 
+def _clear():
+    codehash._module_path.cache_clear()
+    codehash._module_name.cache_clear()
+
+
 def _package_copy(tmp_path, monkeypatch):
     """The package copied under tmp_path, with codehash pointed at it (the real source stays untouched)."""
     dest = tmp_path / "paperrepro"
     shutil.copytree(codehash.PACKAGE_DIR, dest, ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setattr(codehash, "PACKAGE_DIR", dest)
+    _clear()
     return dest
+
+
+@pytest.fixture(autouse=True)
+def _fresh_lookups():
+    """Module lookups are cached per process; a test that points codehash at a copy starts and ends clean."""
+    yield
+    _clear()
 
 
 def test_digest_follows_content_not_mtime(tmp_path, monkeypatch):
@@ -78,11 +91,15 @@ def test_cache_is_used_by_mtime_and_size(tmp_path, monkeypatch):
     index.digest(["paperrepro.io"])
     index.save()
     assert cache.is_file()
-    again = CodeIndex(cache)
     path = pkg / "io.py"
     key = str(path)
-    assert key in again._entries
-    again._entries[key][2] = "stale"  # a cached digest is trusted while mtime and size match ...
+    assert key in CodeIndex(cache)._entries
+    import json
+
+    entries = json.loads(cache.read_text(encoding="utf-8"))
+    entries[key][2] = "stale"
+    cache.write_text(json.dumps(entries), encoding="utf-8")
+    again = CodeIndex(cache)  # a cached digest is trusted while mtime and size match ...
     assert again.entry(path)[0] == "stale"
-    os.utime(path, ns=(1, 1))  # ... and recomputed when they do not
-    assert again.entry(path)[0] != "stale"
+    os.utime(path, ns=(1, 1))  # ... and recomputed when they do not (by the next parse's index)
+    assert CodeIndex(cache).entry(path)[0] != "stale"

@@ -17,6 +17,7 @@ given.  Standard library only (the workflow's parse time imports it).
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 import json
 import os
@@ -29,6 +30,7 @@ PACKAGE_DIR = Path(__file__).resolve().parent
 """The package's source folder (``src/paperrepro`` of an editable install)."""
 
 
+@functools.lru_cache(maxsize=None)
 def _module_path(name: str) -> Path | None:
     """The file of module ``name`` (``paperrepro.a.b``): ``a/b.py`` or ``a/b/__init__.py``; None if neither."""
     parts = name.split(".")
@@ -41,6 +43,7 @@ def _module_path(name: str) -> Path | None:
     return None
 
 
+@functools.lru_cache(maxsize=None)
 def _module_name(path: Path) -> str | None:
     """The dotted name of a package file, or None for a file outside the package (a workflow script)."""
     try:
@@ -88,6 +91,7 @@ class CodeIndex:
     def __init__(self, cache: str | Path | None = None):
         self.cache = Path(cache) if cache else None
         self._entries: dict[str, list] = {}
+        self._checked: dict[Path, tuple[str, list[str]]] = {}  # stat-ed once per index: files do not change mid-parse
         self._dirty = False
         if self.cache is not None:
             try:
@@ -97,17 +101,21 @@ class CodeIndex:
 
     def entry(self, path: Path) -> tuple[str, list[str]]:
         """``(sha256 of the bytes, package modules imported)`` of one file (imports only for ``.py``)."""
+        if path in self._checked:
+            return self._checked[path]
         key = str(path)
         st = path.stat()
         stamp = [st.st_mtime_ns, st.st_size]
         cached = self._entries.get(key)
         if cached and cached[:2] == stamp:
-            return cached[2], cached[3]
+            self._checked[path] = cached[2], cached[3]
+            return self._checked[path]
         text = path.read_bytes()
         imports = _parse_imports(path, text) if path.suffix == ".py" else []
         digest = hashlib.sha256(text).hexdigest()
         self._entries[key] = [*stamp, digest, imports]
         self._dirty = True
+        self._checked[path] = digest, imports
         return digest, imports
 
     def save(self) -> None:
