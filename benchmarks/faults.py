@@ -8,14 +8,17 @@ Every case is a dry run or a ``paperrepro`` command in a temporary copy of the w
 ``paperrepro:`` line without a traceback and a non-zero exit status; the two cases where
 Snakemake fails before it reads the workflow (``M=2`` and a missing ``--configfile`` with a
 traceback; a list-shaped or ``!!python`` file with its two-line WorkflowError) are marked
-``upstream``. Faults during a run (a full disk, a damaged numba cache, Ctrl-C) are
-tested in tests/test_io.py, tests/test_numba_cache.py and tests/test_overrides.py.
+``upstream``. A case may also name the exit status it must end with and a text its last
+``paperrepro:`` line (or its output) must hold. Faults during a run (a full disk, a damaged numba
+cache, Ctrl-C, a damaged input, a job outliving a killed Snakemake) are tested in tests/test_io.py,
+tests/test_numba_cache.py, tests/test_overrides.py, tests/test_rerun.py and tests/test_runlock.py.
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import os
 import shutil
 import subprocess
 import sys
@@ -54,8 +57,79 @@ def _cases(work: Path, tmp: Path) -> list[tuple[str, list, str]]:
     from paperrepro.config import check_config
 
     record.write_text(yaml.safe_dump(check_config({"mu": 0.3}) | {"nu": 2.5}, sort_keys=False))
+    for run, cfg in (("mu-0.4", {"mu": 0.4}), ("tiny", {"run": "tiny", "slope": 12.0}), ("paper", {})):
+        folder = work / "results" / run / "analyse"
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / "run_config.yaml").write_text(yaml.safe_dump(check_config(cfg), sort_keys=False))
+    import pandas as pd
+
+    from paperrepro.io import write_csv
+
+    claims = {"claim_id": ["c0"], "paper_value": [1.0], "reproduced_value": [1.0], "status": ["reproduced"]}
+    write_csv(pd.DataFrame(claims), work / "results" / "paper" / "analyse" / "claims.csv")
+    (tmp / "tiny.yaml").write_text("run: tiny\nslope: 12.0\n")
+    (tmp / "zero.yaml").symlink_to("/dev/zero")
+    os.mkfifo(tmp / "fifo.yaml")
+    (tmp / "page_target.html").write_text("keep me")
+    (tmp / "page_link.html").symlink_to(tmp / "page_target.html")
+    os.mkfifo(tmp / "page_fifo.html")
     one_line = "one line"
-    return [
+    c_locale = {"LC_ALL": "C", "LANG": "C", "PYTHONUTF8": "0"}
+    compare = [PAPERREPRO, "compare", "paper", "paper", "--out"]
+    extra = [
+        # (name, command, expectation, exit status it must end with, text its message holds, environment)
+        (
+            "check --configfile -> /dev/zero",
+            [PAPERREPRO, "check", "--configfile", tmp / "zero.yaml"],
+            one_line,
+            1,
+            "a device",
+        ),
+        ("check --configfile FIFO", [PAPERREPRO, "check", "--configfile", tmp / "fifo.yaml"], one_line, 1, "a FIFO"),
+        (
+            "check --configfile tiny.yaml run=tiny slope=13",
+            [PAPERREPRO, "check", "--configfile", tmp / "tiny.yaml", "run=tiny", "slope=13"],
+            "accepted",
+            0,
+            "updated in place",
+        ),
+        (
+            "check run=mu-0.4 nu=2 (automatic run)",
+            [PAPERREPRO, "check", "run=mu-0.4", "nu=2"],
+            one_line,
+            1,
+            "automatic name",
+        ),
+        (
+            "--config run=mu-0.4 nu=2 (automatic run)",
+            _snakemake("--config", "run=mu-0.4", "nu=2"),
+            one_line,
+            1,
+            "automatic name",
+        ),
+        ("check pad=-0.0 (the run of pad=0)", [PAPERREPRO, "check", "pad=-0.0"], "accepted", 0, "run name: pad-0\n"),
+        ("compare --out symlink", [*compare, tmp / "page_link.html"], one_line, 1, "symbolic link"),
+        ("compare --out FIFO", [*compare, tmp / "page_fifo.html"], one_line, 1, "not a regular file"),
+        ("compare --out /dev/full", [*compare, "/dev/full"], one_line, 1, "not a regular file"),
+        ("compare --out missing folder", [*compare, tmp / "nowhere" / "x.html"], one_line, 1, "does not exist"),
+        ("plan --max-time nan", [PAPERREPRO, "plan", "0", "0", "0.3", "--max-time", "nan"], one_line, 2, "--max-time"),
+        ("plan --max-time inf", [PAPERREPRO, "plan", "0", "0", "0.3", "--max-time", "inf"], one_line, 2, "--max-time"),
+        ("plan --max-time 0", [PAPERREPRO, "plan", "0", "0", "0.3", "--max-time", "0"], one_line, 2, "--max-time"),
+        ("plan 0.001 0 0 (within tolerance)", [PAPERREPRO, "plan", "0.001", "0", "0"], one_line, 2, "tolerance"),
+        ("plan nan 0 0", [PAPERREPRO, "plan", "nan", "0", "0"], one_line, 2, "finite"),
+        ("plan --out ''", [PAPERREPRO, "plan", "0", "0", "0.3", "--out", ""], one_line, 2, "--out"),
+        ("LC_ALL=C check mu=0.35", [PAPERREPRO, "check", "mu=0.35"], "accepted", 0, "run name: mu-0.35", c_locale),
+        ("LC_ALL=C snakemake -n", _snakemake(), "accepted", 0, "", c_locale),
+        ("paperrepro (no command)", [PAPERREPRO], "usage, exit 2", 2, "plan"),
+        (
+            "paperrepro view soft (not built)",
+            [PAPERREPRO, "view", "soft", "--no-browser"],
+            one_line,
+            1,
+            "build it with",
+        ),
+    ]
+    return extra + [
         ("--config M=2 (old one-letter key)", _snakemake("--config", "M=2"), "upstream"),
         ("--config mu=abc", _snakemake("--config", "mu=abc"), one_line),
         ("--config mu=-1", _snakemake("--config", "mu=-1"), one_line),
@@ -95,9 +169,17 @@ def run_cases() -> list[dict]:
         for name in ("Snakefile", "workflow", "config", "profiles"):
             src = ROOT / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
-        for name, cmd, expected in _cases(work, tmp):
+        for name, cmd, expected, *want in _cases(work, tmp):
+            status, text, env = (list(want) + [None, None, None])[:3]
             start = time.perf_counter()
-            proc = subprocess.run([str(c) for c in cmd], cwd=work, capture_output=True, text=True, timeout=300)
+            proc = subprocess.run(
+                [str(c) for c in cmd],
+                cwd=work,
+                capture_output=True,
+                text=True,
+                timeout=300,
+                env=None if env is None else os.environ | env,
+            )
             out = proc.stdout + proc.stderr
             ours = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro")]
             rows.append(
@@ -109,9 +191,28 @@ def run_cases() -> list[dict]:
                     "paperrepro_lines": len(ours),
                     "seconds": round(time.perf_counter() - start, 1),
                     "message": (ours[-1] if ours else out.strip().splitlines()[-1] if out.strip() else "")[:160],
+                    "as_documented": (status is None or proc.returncode == status) and (text is None or text in out),
                 }
             )
     return rows
+
+
+def failures(rows: list[dict]) -> list[dict]:
+    """The rows that do not end as their case says: a traceback, a wrong exit status or message."""
+    bad = []
+    for r in rows:
+        if r["expected"] == "upstream":
+            continue
+        if r["traceback"] or not r["as_documented"]:
+            bad.append(r)
+        elif r["expected"] not in ("accepted",) and r["exit"] == 0:
+            bad.append(r)
+        elif r["expected"] == one_line_expected and r["paperrepro_lines"] != 1:
+            bad.append(r)
+    return bad
+
+
+one_line_expected = "one line"
 
 
 if __name__ == "__main__":
@@ -128,5 +229,7 @@ if __name__ == "__main__":
             writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
             writer.writeheader()
             writer.writerows(rows)
-    bad = [r for r in rows if r["expected"] != "upstream" and (r["exit"] == 0 or r["traceback"])]
+    bad = failures(rows)
+    for row in bad:
+        print(f"NOT AS DOCUMENTED: {row['case']}: exit {row['exit']}, {row['message']}")
     sys.exit(1 if bad else 0)

@@ -5,10 +5,11 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import pytest
 
-from paperrepro.runlock import RunLocked, acquire, release
+from paperrepro.runlock import JOBS_ENV, RunLocked, acquire, job_folder, release, wait_for_jobs
 
 HOLDER = textwrap.dedent(
     """
@@ -80,3 +81,42 @@ def test_release_then_acquire_by_name_gets_a_fresh_file(tmp_path):
     finally:
         os.close(old_fd)
         release(second)
+
+
+def _job(folder, seconds):
+    """A process that holds a job lock as a workflow job does (paperrepro.io.job) for ``seconds``."""
+    code = textwrap.dedent(
+        f"""
+        import sys, time
+        from paperrepro.io import _hold_job_lock
+        _hold_job_lock()
+        print("held", flush=True)
+        time.sleep({seconds})
+        """
+    )
+    env = os.environ | {JOBS_ENV: str(folder)}
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "held"
+    return proc
+
+
+def test_a_start_waits_for_the_jobs_of_a_killed_snakemake(tmp_path):
+    folder = job_folder(tmp_path, "k1")
+    orphan = _job(folder, 1.5)
+    (folder / "999999.job").write_text("")  # a SIGKILLed job's file: nobody holds its lock
+    said = []
+    start = time.monotonic()
+    assert wait_for_jobs(folder, say=said.append) == [orphan.pid]
+    assert time.monotonic() - start >= 0.5 and orphan.poll() is not None  # waited for it to end
+    assert len(said) == 1 and f"pid {orphan.pid}" in said[0] and f"kill {orphan.pid}" in said[0]
+    assert list(folder.iterdir()) == []  # both files gone
+    assert wait_for_jobs(folder, say=said.append) == [] and len(said) == 1  # nothing left: no wait, no line
+
+
+def test_a_job_outside_a_run_holds_nothing(tmp_path, monkeypatch):
+    from paperrepro import io
+
+    monkeypatch.delenv(JOBS_ENV, raising=False)
+    monkeypatch.setattr(io, "_JOB_LOCK", [])
+    io._hold_job_lock()
+    assert io._JOB_LOCK == []
