@@ -30,6 +30,8 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPERREPRO = Path(sys.executable).with_name("paperrepro")
+IMMUTABLE: list[Path] = []
+"""Folders a case made immutable (``chattr +i``), made mutable again when the cases end."""
 
 
 def _snakemake(*args: str, python: str | Path = sys.executable) -> list:
@@ -73,6 +75,10 @@ def _cases(work: Path, tmp: Path) -> list[tuple[str, list, str]]:
     (tmp / "page_target.html").write_text("keep me")
     (tmp / "page_link.html").symlink_to(tmp / "page_target.html")
     os.mkfifo(tmp / "page_fifo.html")
+    immutable = work / "results" / "imm" / "figures"
+    immutable.mkdir(parents=True)
+    if shutil.which("chattr") and subprocess.run(["chattr", "+i", immutable], capture_output=True).returncode == 0:
+        IMMUTABLE.append(immutable)  # made mutable again by run_cases, so the copy can be removed
     one_line = "one line"
     c_locale = {"LC_ALL": "C", "LANG": "C", "PYTHONUTF8": "0"}
     compare = [PAPERREPRO, "compare", "paper", "paper", "--out"]
@@ -121,6 +127,29 @@ def _cases(work: Path, tmp: Path) -> list[tuple[str, list, str]]:
         ("LC_ALL=C check mu=0.35", [PAPERREPRO, "check", "mu=0.35"], "accepted", 0, "run name: mu-0.35", c_locale),
         ("LC_ALL=C snakemake -n", _snakemake(), "accepted", 0, "", c_locale),
         ("paperrepro (no command)", [PAPERREPRO], "usage, exit 2", 2, "plan"),
+        *(
+            [
+                (
+                    "immutable results/imm/figures (a real start)",
+                    [
+                        sys.executable,
+                        "-m",
+                        "snakemake",
+                        "--cores",
+                        "1",
+                        "--config",
+                        "run=imm",
+                        "--",
+                        "results/imm/analyse/run_config.yaml",
+                    ],
+                    one_line,
+                    1,
+                    "immutable",
+                )
+            ]
+            if IMMUTABLE
+            else []
+        ),
         (
             "paperrepro view soft (not built)",
             [PAPERREPRO, "view", "soft", "--no-browser"],
@@ -169,32 +198,40 @@ def run_cases() -> list[dict]:
         for name in ("Snakefile", "workflow", "config", "profiles"):
             src = ROOT / name
             (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
-        for name, cmd, expected, *want in _cases(work, tmp):
-            status, text, env = (list(want) + [None, None, None])[:3]
-            start = time.perf_counter()
-            proc = subprocess.run(
-                [str(c) for c in cmd],
-                cwd=work,
-                capture_output=True,
-                text=True,
-                timeout=300,
-                env=None if env is None else os.environ | env,
-            )
-            out = proc.stdout + proc.stderr
-            ours = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro")]
-            rows.append(
-                {
-                    "case": name,
-                    "expected": expected,
-                    "exit": proc.returncode,
-                    "traceback": "Traceback" in out,
-                    "paperrepro_lines": len(ours),
-                    "seconds": round(time.perf_counter() - start, 1),
-                    "message": (ours[-1] if ours else out.strip().splitlines()[-1] if out.strip() else "")[:160],
-                    "as_documented": (status is None or proc.returncode == status) and (text is None or text in out),
-                }
-            )
+        try:
+            cases = _cases(work, tmp)
+            rows = [_run_case(work, *case) for case in cases]
+        finally:
+            for folder in IMMUTABLE:
+                subprocess.run(["chattr", "-i", folder], capture_output=True)
+            IMMUTABLE.clear()
     return rows
+
+
+def _run_case(work: Path, name: str, cmd: list, expected: str, *want) -> dict:
+    """Run one case in ``work``: its row of the table."""
+    status, text, env = (list(want) + [None, None, None])[:3]
+    start = time.perf_counter()
+    proc = subprocess.run(
+        [str(c) for c in cmd],
+        cwd=work,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=None if env is None else os.environ | env,
+    )
+    out = proc.stdout + proc.stderr
+    ours = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro")]
+    return {
+        "case": name,
+        "expected": expected,
+        "exit": proc.returncode,
+        "traceback": "Traceback" in out,
+        "paperrepro_lines": len(ours),
+        "seconds": round(time.perf_counter() - start, 1),
+        "message": (ours[-1] if ours else out.strip().splitlines()[-1] if out.strip() else "")[:160],
+        "as_documented": (status is None or proc.returncode == status) and (text is None or text in out),
+    }
 
 
 def failures(rows: list[dict]) -> list[dict]:
