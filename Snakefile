@@ -6,11 +6,9 @@
 configfile: "config/config.yaml"
 
 
-# common.smk checks every key (one-line message, non-zero exit) before any rule runs
+# common.smk checks every key once (paperrepro.config.check_config: the schema and the rules that
+# relate keys; one-line message, non-zero exit) before any rule runs
 include: "workflow/rules/common.smk"
-
-
-validate(config, SCHEMA_FILE)
 
 
 include: "workflow/rules/derive.smk"

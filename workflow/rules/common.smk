@@ -7,10 +7,7 @@ import os
 import shlex
 import sys
 import time
-from importlib import resources
 from pathlib import Path
-
-from snakemake.utils import validate
 
 from paperrepro import precompile
 from paperrepro.catalogue import (
@@ -54,8 +51,6 @@ from paperrepro.runlock import (
     wait_for_jobs,
 )
 
-# The schema is package data (workflow/schemas/config.schema.yaml links to it).
-SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
 _SCHEMA = load_schema()
 PAPER_DEFAULTS = paper_defaults(_SCHEMA)
 try:
