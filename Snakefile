@@ -9,8 +9,6 @@ configfile: "config/config.yaml"
 # common.smk checks every key once (paperrepro.config.check_config: the schema and the rules that
 # relate keys; one-line message, non-zero exit) before any rule runs
 include: "workflow/rules/common.smk"
-
-
 include: "workflow/rules/derive.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
