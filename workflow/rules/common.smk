@@ -9,6 +9,8 @@ import sys
 import time
 from pathlib import Path
 
+from snakemake.io import strip_wildcard_constraints
+
 from paperrepro import precompile
 from paperrepro.catalogue import (
     CLAIM_EXPERIMENTS,
@@ -262,41 +264,32 @@ def claim_params(cfg):
     }
 
 
-STUDY_JOBS = [
-    "check_symmetry",
-    "compute_claims",
-    "study_roller",
-    "study_sensitivity",
-    "study_three_link",
-    "optimise_gait_time",
-    "optimise_gait_energy",
-    "check_optimised_gaits",
-    "check_engine",
-    "simulate_mujoco_theta_gait",
-    "study_turning",
-]
+# The values each wildcard of a benchmarked rule takes in a run (the report's timing table lists
+# one benchmark file per job).
+def _wildcard_values():
+    return {
+        "gait": list(SWEEP_GAITS),
+        "chunk": [str(k) for k in range(config["sweep_chunks"])],
+        "objective": ["time", "energy"],
+        "n_links": ["2", "3"],
+    }
 
 
 def bench_files():
-    """Benchmark files of every job of the run the report comes from (the timing table)."""
-    jobs = STUDY_JOBS + [f"simulate_{batch}" for batch in simulation_batches()]
-    jobs += [f"simulate_mujoco_{gait}" for gait in SWEEP_GAITS]
-    jobs += [f"plot_{sheet}" for sheet in figure_sheets()]
-    jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
-    jobs += ["record_environment"]
-    jobs += [
-        f"sweep_chunk_{gait}_{k}"
-        for gait in SWEEP_GAITS
-        for k in range(config["sweep_chunks"])
-    ]
-    files = [bench(job) for job in jobs]
-    symbolic = [f"derive_equations_n{n}" for n in (2, 3)]
-    symbolic += [
-        "tabulate_two_link",
-        "tabulate_derivation",
-        "compile_kernels",
-    ]
-    return files + [str(symbolic_bench(job)) for job in symbolic]
+    """Benchmark files of every job of the run the report comes from (the timing table).
+
+    Derived from the workflow: each rule with a ``benchmark:`` file, its wildcards expanded over
+    the values they take in a run.
+    """
+    values = _wildcard_values()
+    files = []
+    for r in workflow.rules:
+        if not r.benchmark:
+            continue
+        names = sorted(r.wildcard_names)
+        pattern = strip_wildcard_constraints(str(r.benchmark))
+        files += expand(pattern, **{name: values[name] for name in names})
+    return sorted(set(files))
 
 
 def benchmark_files():
