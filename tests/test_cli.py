@@ -257,3 +257,129 @@ def test_compare_on_a_full_disk_is_one_line_and_leaves_no_page(tmp_path, capsys,
     err = capsys.readouterr().err.splitlines()[-1]
     assert re.match(r"paperrepro: cannot write .*compare-soft\.html: No space left on device \(ENOSPC\)", err)
     assert [p.name for p in (tmp_path / "report" / "paper").iterdir()] == []
+
+
+def test_plan_prefix_default_folder_and_empty(tmp_path):
+    from paperrepro.cli import UsageError, _plan_prefix
+
+    assert _plan_prefix(None, tmp_path, "soft") == tmp_path / "results" / "soft" / "plans" / "plan"
+    assert _plan_prefix("sub/", tmp_path, "paper") == Path("sub") / "plan"  # a folder: the files go inside it
+    (tmp_path / "there").mkdir()
+    assert _plan_prefix(str(tmp_path / "there"), tmp_path, "paper") == tmp_path / "there" / "plan"
+    assert _plan_prefix("plans/turn.v2", tmp_path, "paper") == Path("plans/turn.v2")
+    for empty in ("", "  "):
+        with pytest.raises(UsageError, match="--out must name a prefix"):
+            _plan_prefix(empty, tmp_path, "paper")
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["plan", "0", "0", "0.3", "--max-time", "nan"], "--max-time must be a finite number of seconds > 0"),
+        (["plan", "0", "0", "0.3", "--max-time", "-5"], "--max-time must be a finite number of seconds > 0"),
+        (["plan", "0.001", "0", "0"], "within the plan's tolerance"),
+        (["plan", "0", "0", "6.2832"], "within the plan's tolerance"),  # a full turn is the start
+        (["plan", "0", "0", "0.3", "--out", ""], "--out must name a prefix"),
+    ],
+)
+def test_plan_refusals_are_one_line_with_exit_2(tmp_path, capsys, argv, message):
+    assert main(["--root", str(tmp_path), *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("paperrepro: ") and "\n" not in err and message in err
+
+
+def test_a_second_plan_with_the_same_prefix_is_refused(tmp_path):
+    from paperrepro.cli import CliError, _hold_plan_lock
+    from paperrepro.runlock import release
+
+    lock = _hold_plan_lock(tmp_path / "plans" / "turn")
+    try:
+        code = (
+            "import sys; from pathlib import Path; from paperrepro.cli import CliError, _hold_plan_lock\n"
+            f"try: _hold_plan_lock(Path({str(tmp_path / 'plans' / 'turn')!r}))\n"
+            "except CliError as e: print(e); sys.exit(3)"
+        )
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+        assert proc.returncode == 3 and "another plan is writing" in proc.stdout
+    finally:
+        release(lock)
+    release(_hold_plan_lock(tmp_path / "plans" / "turn"))  # free again once the first one ends
+    assert not list((tmp_path / "plans").iterdir())  # and no lock file left
+    assert CliError
+
+
+def test_ctrl_c_is_one_line_and_exit_130(tmp_path, capsys, monkeypatch):
+    import paperrepro.cli as cli
+
+    def interrupted(args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "cmd_runs", interrupted)
+    assert main(["--root", str(tmp_path), "runs"]) == 130
+    err = capsys.readouterr().err.strip()
+    assert err == "paperrepro: interrupted; nothing of `runs` was written"
+
+
+def test_missing_command_names_plan(capsys):
+    with pytest.raises(SystemExit) as info:
+        main([])
+    assert info.value.code == 2 and "view, runs, compare, check, plan" in capsys.readouterr().err
+    assert "plan a motion" in build_parser().format_help()
+
+
+def test_view_of_a_run_not_built_says_how_to_build_it(tmp_path, capsys):
+    assert main(["--root", str(tmp_path), "view", "soft", "--no-browser"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert (
+        "\n" not in err
+        and "no run 'soft'" in err
+        and "build it with: snakemake --cores 2 report --config run=soft" in err
+    )
+
+
+@pytest.mark.parametrize("kind", ["symlink", "fifo", "device", "missing folder", "folder"])
+def test_compare_refuses_a_page_path_that_is_not_a_regular_file(tmp_path, capsys, kind):
+    _run(tmp_path, "paper")
+    target = tmp_path / "kept.html"
+    target.write_text("kept")
+    out = {
+        "symlink": tmp_path / "link.html",
+        "fifo": tmp_path / "fifo.html",
+        "device": Path("/dev/null"),
+        "missing folder": tmp_path / "nowhere" / "x.html",
+        "folder": tmp_path / "dir.html",
+    }[kind]
+    if kind == "symlink":
+        out.symlink_to(target)
+    elif kind == "fifo":
+        os.mkfifo(out)
+    elif kind == "folder":
+        out.mkdir()
+    assert main(["--root", str(tmp_path), "compare", "paper", "paper", "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("paperrepro: --out ") and "\n" not in err
+    assert target.read_text() == "kept" and not (tmp_path / "nowhere").exists()
+
+
+def test_check_updates_a_named_run_in_place_as_the_workflow_does(tmp_path, capsys):
+    _run(tmp_path, "tiny", {"slope": 12.0})
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text("run: tiny\nslope: 12.0\n")
+    assert main(["--root", str(tmp_path), "check", "--configfile", str(cfg), "run=tiny", "slope=13"]) == 0
+    out = capsys.readouterr().out
+    assert "run name: tiny" in out and "would be updated in place: slope: recorded 12.0, requested 13.0" in out
+
+
+def test_check_never_updates_an_automatic_run(tmp_path, capsys):
+    _run(tmp_path, "mu-0.3", {"mu": 0.3})
+    assert main(["--root", str(tmp_path), "check", "run=mu-0.3", "nu=2"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "run 'mu-0.3' is named after the values it was built with" in err
+    assert main(["--root", str(tmp_path), "check", "mu=0.3"]) == 0  # the folder still holds its name's values
+
+
+def test_check_reads_files_in_a_c_locale(tmp_path):
+    env = os.environ | {"LC_ALL": "C", "LANG": "C", "PYTHONUTF8": "0", "PYTHONIOENCODING": ""}
+    exe = Path(sys.executable).with_name("paperrepro")
+    proc = subprocess.run([exe, "--root", str(tmp_path), "check", "mu=0.3"], capture_output=True, text=True, env=env)
+    assert proc.returncode == 0 and "run name: mu-0.3" in proc.stdout, proc.stderr

@@ -1,6 +1,7 @@
 """Configuration validation: every bad input gives one message naming key and range; run names never collide."""
 
 import math
+import os
 import re
 
 import pytest
@@ -333,3 +334,35 @@ def test_examples_are_valid_config_files():
     assert examples
     for path in examples:
         check_config(load_config_file(ROOT / "config" / "config.yaml") | load_config_file(path))
+
+
+def test_minus_zero_is_zero_one_run_folder():
+    minus, plus = check_config({"pad": -0.0}), check_config({"pad": 0.0})
+    assert minus["run"] == plus["run"] == "pad-0"
+    assert math.copysign(1.0, minus["pad"]) == 1.0  # the value itself, not only its name
+
+
+@pytest.mark.parametrize("kind", ["fifo", "device", "folder"])
+def test_config_file_that_is_not_a_regular_file_is_refused_at_once(tmp_path, kind):
+    path = tmp_path / "c.yaml"
+    if kind == "fifo":
+        os.mkfifo(path)  # would wait for a writer forever if opened for reading with blocking
+    elif kind == "device":
+        path.symlink_to("/dev/zero")  # never ends
+    else:
+        path.mkdir()
+    expected = {"fifo": "a FIFO", "device": "a device", "folder": "a folder"}[kind]
+    with pytest.raises(ConfigError, match=rf"c.yaml is {expected}, not a regular file"):
+        load_config_file(path)
+
+
+def test_an_automatic_run_is_never_updated_by_naming_it(tmp_path):
+    defaults = paper_defaults()
+    recorded = check_config({"mu": 0.3})
+    folder = tmp_path / "results" / recorded["run"] / "analyse"
+    folder.mkdir(parents=True)
+    (folder / "run_config.yaml").write_text(yaml.safe_dump(recorded, sort_keys=False), encoding="utf-8")
+    request = check_config({"run": "mu-0.3", "mu": 0.3, "nu": 2.0})
+    with pytest.raises(ConfigError, match="run 'mu-0.3' is named after the values it was built with"):
+        run_update(request, tmp_path, defaults, explicit=True)
+    assert run_update(check_config({"mu": 0.3}), tmp_path, defaults) is None  # its own values: a rerun

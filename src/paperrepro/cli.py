@@ -278,7 +278,7 @@ def _plan_config(root: Path, run: str | None) -> dict:
             raise CliError(f"run {run!r} has no recorded configuration ({path}); build it with snakemake first")
     else:
         path = root / "config" / "config.yaml"
-    cfg = yaml.safe_load(path.read_text()) if path.is_file() else {}
+    cfg = yaml.safe_load(path.read_text(encoding="utf-8")) if path.is_file() else {}
     try:
         return check_config(dict(cfg or {}))
     except ConfigError as err:

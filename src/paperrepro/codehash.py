@@ -30,7 +30,7 @@ PACKAGE_DIR = Path(__file__).resolve().parent
 """The package's source folder (``src/paperrepro`` of an editable install)."""
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _module_path(name: str) -> Path | None:
     """The file of module ``name`` (``paperrepro.a.b``): ``a/b.py`` or ``a/b/__init__.py``; None if neither."""
     parts = name.split(".")
@@ -43,7 +43,7 @@ def _module_path(name: str) -> Path | None:
     return None
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _module_name(path: Path) -> str | None:
     """The dotted name of a package file, or None for a file outside the package (a workflow script)."""
     try:

@@ -102,7 +102,7 @@ class RunLock:
 
 def _owner(path: Path) -> str:
     try:
-        pid = path.read_text().strip()
+        pid = path.read_text(encoding="utf-8", errors="replace").strip()
     except OSError:
         pid = ""
     return f"process {pid}" if pid.isdigit() else "another process"

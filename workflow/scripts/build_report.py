@@ -10,7 +10,7 @@ with job(snakemake):
     paths = {k: v for k, v in snakemake.input.items() if k != "bench"}
     paths |= {key: table["path"] for key, table in snakemake.params.benchmarks.items()}
     started = Path(snakemake.params.invocation)
-    invocation = json.loads(started.read_text()) if started.exists() else {}
+    invocation = json.loads(started.read_text(encoding="utf-8")) if started.exists() else {}
     write_report(
         paths,
         dict(snakemake.params.cfg),

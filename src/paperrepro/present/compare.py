@@ -40,7 +40,7 @@ _POSE = ("t", "x", "y", "theta")  # the columns a comparison overlays; read thro
 def run_config(run_dir: Path) -> dict:
     """A run's configuration as it recorded it (``analyse/run_config.yaml``); empty if missing."""
     path = Path(run_dir) / "analyse" / "run_config.yaml"
-    return yaml.safe_load(path.read_text()) or {} if path.exists() else {}
+    return yaml.safe_load(path.read_text(encoding="utf-8")) or {} if path.exists() else {}
 
 
 def parameter_diffs(a: dict, b: dict) -> list[dict]:
