@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from paperrepro.io import write_csv
 from paperrepro.studies import claims as cl
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base
@@ -61,7 +62,7 @@ def test_claims_from_files_writes_both_tables_and_skips_missing_inputs(tmp_path,
     save_derivation(der2, tmp_path / "upm.pkl")
     paths = {"derivation": tmp_path / "upm.pkl"}
     for name in ("y_gait", "x_gait"):
-        base.sims[name].to_csv(tmp_path / f"{name}.csv", index=False)
+        write_csv(base.sims[name], tmp_path / f"{name}.csv")  # with its sidecar: the claims read it verified
         paths[name] = tmp_path / f"{name}.csv"
     out = cl.claims_from_files(paths, cl.claim_params(base.cfg))
     assert set(out) == {"claims", "causes"}

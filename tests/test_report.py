@@ -13,6 +13,7 @@ import pytest  # noqa: E402
 import yaml  # noqa: E402
 
 from paperrepro.config import check_config, paper_defaults  # noqa: E402
+from paperrepro.io import write_csv  # noqa: E402
 from paperrepro.present import browser_check, report  # noqa: E402
 from paperrepro.present.captions import FIGURES  # noqa: E402
 from paperrepro.present.claims_view import figure_verdict, paper_section  # noqa: E402
@@ -207,7 +208,7 @@ def inputs(tmp_path):
         _png(paths[info.key])
     for name, dur in (("y_gait", 30.0), ("x_gait", 120.0)):
         paths[name] = d / f"{name}.csv"
-        _sim(dur).to_csv(paths[name], index=False)
+        write_csv(_sim(dur), paths[name])  # with its sidecar: the comparison reads it verified
     bench = []
     for job, secs in (("derive_equations", 2.5), ("plot_fig05", 1.25)):
         bench.append(d / f"{job}.tsv")
@@ -325,10 +326,10 @@ def _paper_run(root, mu):
     run = root / "results" / "paper"
     (run / "analyse").mkdir(parents=True)
     (run / "simulate").mkdir()
-    _claims(0.372, "reproduced").to_csv(run / "analyse" / "claims.csv", index=False)
+    write_csv(_claims(0.372, "reproduced"), run / "analyse" / "claims.csv")  # read verified by the comparison
     (run / "analyse" / "run_config.yaml").write_text(yaml.safe_dump({**check_config({}), "mu": mu}))
     for name, dur in (("y_gait", 30.0), ("x_gait", 120.0)):
-        _sim(dur, drift=(0.0, -0.012, 0.0)).to_csv(run / "simulate" / f"{name}.csv", index=False)
+        write_csv(_sim(dur, drift=(0.0, -0.012, 0.0)), run / "simulate" / f"{name}.csv")
     return run
 
 
