@@ -383,3 +383,13 @@ def test_check_reads_files_in_a_c_locale(tmp_path):
     exe = Path(sys.executable).with_name("paperrepro")
     proc = subprocess.run([exe, "--root", str(tmp_path), "check", "mu=0.3"], capture_output=True, text=True, env=env)
     assert proc.returncode == 0 and "run name: mu-0.3" in proc.stdout, proc.stderr
+
+
+def test_runs_marks_a_run_with_a_truncated_simulation_damaged(tmp_path):
+    folder = _run(tmp_path, "good")
+    sim = folder.parent / "simulate" / "mujoco_y_gait_cycles.csv"
+    write_csv(pd.DataFrame({"t": [0.0, 1.0, 2.0], "y": [0.0, -0.1, -0.2]}), sim)
+    assert run_table(tmp_path).set_index("run").loc["good", "state"] == "complete"
+    sim.write_bytes(sim.read_bytes()[:12])  # cut short
+    state = run_table(tmp_path).set_index("run").loc["good", "state"]
+    assert state == "damaged: simulate/mujoco_y_gait_cycles.csv damaged"

@@ -116,9 +116,13 @@ def cmd_view(args) -> int:
 
 
 def _run_row(d: Path, defaults: dict) -> dict:
-    """One row of :func:`run_table`; a damaged file marks the run damaged instead of stopping."""
+    """One row of :func:`run_table`; a damaged file marks the run damaged instead of stopping.
 
+    Every file of the run that has a sidecar is verified against it (its bytes), so a truncated
+    or edited simulation marks the run damaged, not only a damaged claims table.
+    """
     from paperrepro.config import ConfigError, recorded_config
+    from paperrepro.io import verify
 
     row = {"run": d.name, **{k: "" for k in STATUSES}, "parameters": "", "state": "complete"}
     problems = []
@@ -139,6 +143,14 @@ def _run_row(d: Path, defaults: dict) -> dict:
     if cfg is not None:
         diff = {k: cfg[k] for k in defaults if k in cfg and cfg[k] != defaults[k]}
         row["parameters"] = ", ".join(f"{k}={v}" for k, v in diff.items()) or "paper's"
+    for meta in sorted(d.glob("*/.*.meta.json")):
+        path = meta.with_name(meta.name[1 : -len(".meta.json")])
+        if path == claims:
+            continue
+        try:
+            verify(path, within=d)
+        except DamagedFile:
+            problems.append(f"{path.relative_to(d)} damaged")
     if problems:
         row["state"] = "damaged: " + "; ".join(problems)
     return row
