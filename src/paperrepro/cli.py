@@ -351,13 +351,14 @@ def cmd_plan(args) -> int:
         raise CliError(
             f"no generated model at {model_path}; build it with: snakemake --cores 1 {symbolic_file('upm_n2_model.py')}"
         )
-    from paperrepro.io import atomic_paths
+    from paperrepro.io import atomic_paths, verify
     from paperrepro.model.numeric import compile_model, load_numeric
     from paperrepro.present.turning_view import plot_plan
     from paperrepro.runlock import release
     from paperrepro.setup import x_gait_robot
     from paperrepro.studies.planning import PlanError, plan_motion, plan_table
 
+    verify(model_path)  # the generated model its job wrote, not an edited or truncated one
     lock = _hold_plan_lock(prefix)
     try:
         robot = x_gait_robot(cfg)
