@@ -278,7 +278,7 @@ def _wildcard_values():
 def bench_files():
     """Benchmark files of every job of the run the report comes from (the timing table).
 
-    Derived from the workflow: each rule with a ``benchmark:`` file, its wildcards expanded over
+    Derived from the workflow: the benchmark file of each of its rules that has one, the wildcards expanded over
     the values they take in a run.
     """
     values = _wildcard_values()
