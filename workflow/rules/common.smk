@@ -1,17 +1,11 @@
-# Parse time: the config check, the run lock, and path helpers. Only the catalogue, config, lockcheck and
-# runlock modules of paperrepro are imported here (standard library, jsonschema, yaml): every
-# rule's inputs and params are read from the catalogue's tables.
+# Helpers and input functions of the rules; the set-up (config check, run folder, run lock) is
+# paperrepro.runstart. Every rule's inputs and params are read from the catalogue's tables.
 import hashlib
-import json
-import os
-import shlex
 import sys
-import time
 from pathlib import Path
 
 from snakemake.io import strip_wildcard_constraints
 
-from paperrepro import precompile
 from paperrepro.catalogue import (
     CLAIM_EXPERIMENTS,
     CLAIM_TABLES,
@@ -27,64 +21,12 @@ from paperrepro.catalogue import (
 )
 from paperrepro.catalogue.experiments import PLAN_EXAMPLE, simulation_batches
 from paperrepro.catalogue.figures import figure_sheets
-from paperrepro.config import (
-    ConfigError,
-    check_config,
-    HISTORY_NAME,
-    check_run_paths,
-    differences,
-    load_config_file,
-    load_schema,
-    paper_defaults,
-    record_history,
-    run_update,
-)
+from paperrepro.config import differences
 from paperrepro.codehash import CodeIndex
 from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
-from paperrepro.preflight import PreflightError, check_interpreter, preflight
-from paperrepro.runlock import (
-    JOBS_ENV,
-    LOCK_FOLDER,
-    RunLocked,
-    acquire,
-    job_folder,
-    release,
-    wait_for_jobs,
-)
-
-_SCHEMA = load_schema()
-PAPER_DEFAULTS = paper_defaults(_SCHEMA)
-try:
-    # Snakemake has read config/config.yaml and every --configfile already, leniently (a repeated
-    # key: the last wins; aliases expanded): read each again strictly before judging the values
-    for _file in dict.fromkeys(
-        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])]
-    ):
-        load_config_file(_file)
-    # the run name first, then keys, types, ranges, cross-key rules; then the run's folders
-    _checked = check_config(config, _SCHEMA)
-    check_run_paths(_checked)
-except ConfigError as err:
-    sys.stderr.write(f"paperrepro: invalid configuration: {err}\n")
-    sys.exit(1)
-# A run folder built with other values: an explicitly named run (not `paper`) is updated in
-# place, any other is refused here, before Snakemake lists the jobs.
-try:
-    _EXPLICIT_RUN = "run" in config
-    _UPDATE = run_update(_checked, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN)
-except ConfigError as err:
-    sys.stderr.write(f"paperrepro: {err}\n")
-    sys.exit(1)
-if _UPDATE:
-    sys.stderr.write(
-        f"paperrepro: run '{_checked['run']}' was built with other values and is updated in place "
-        f"({_UPDATE}): the rules that read a changed value rerun; the earlier values are kept in "
-        f"results/{_checked['run']}/analyse/{HISTORY_NAME}\n"
-    )
-config.clear()
-config.update(_checked)
-
+from paperrepro.runlock import release
+from paperrepro.runstart import SetupError, check_workflow_config, start_run
 
 def _uses_conda():
     """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
@@ -96,23 +38,6 @@ def _uses_conda():
         return False
 
 
-# Every script job starts as `<interpreter> <script>`, the path unquoted (snakemake issue
-# 2645): an interpreter path with a space would fail every job, so refuse it before planning.
-if not _uses_conda():
-    try:
-        check_interpreter()
-    except PreflightError as err:
-        sys.stderr.write(f"paperrepro: {err}\n")
-        sys.exit(1)
-
-RUN = config["run"]
-
-# One kernel-held lock per run (replaces snakemake's directory lock, see profiles/default).
-# Taken in onstart, which only a real run with jobs to do reaches: dry runs, --lint, --list
-# and "nothing to be done" take no lock and leave no file.
-_RUN_LOCK = []
-
-
 def _cores():
     """The run's --cores, or None under a cluster executor (it sets no total, and asking raises)."""
     try:
@@ -121,47 +46,36 @@ def _cores():
         return None
 
 
+# The set-up is one package function (paperrepro.runstart): every config file read strictly, the
+# merged configuration checked once, the run folder judged, before Snakemake lists the jobs.
+try:
+    _SETUP = check_workflow_config(
+        config,
+        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])],
+        jobs_in_conda=_uses_conda(),
+    )
+except SetupError as err:
+    sys.stderr.write(f"paperrepro: {err}\n")
+    sys.exit(1)
+for _notice in _SETUP.notices:
+    sys.stderr.write(f"paperrepro: {_notice}\n")
+config.clear()
+config.update(_SETUP.config)
+PAPER_DEFAULTS = _SETUP.defaults
+RUN = config["run"]
+
+# One kernel-held lock per run (replaces snakemake's directory lock, see profiles/default).
+# Taken in onstart, which only a real run with jobs to do reaches: dry runs, --lint, --list
+# and "nothing to be done" take no lock and leave no file.
+_RUN_LOCK = []
+
+
 onstart:
     try:
-        preflight([PATHS.results, PATHS.report_folder, PATHS.logs, LOCK_FOLDER])
-        _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
-        from paperrepro.io import remove_temporaries
-
-        # jobs of a SIGKILLed Snakemake outlive it: wait for them before touching what they write
-        _JOBS = job_folder(LOCK_FOLDER, RUN)
-        wait_for_jobs(
-            _JOBS, say=lambda line: sys.stderr.write(f"paperrepro: {line}\n")
-        )
-        os.environ[JOBS_ENV] = str(Path(_JOBS).resolve())
-        # under the lock: what a killed run's writers left (a SIGKILL skips their clean-up)
-        remove_temporaries(PATHS.results, PATHS.report_folder, PATHS.logs)
-        # under the lock: the folder may have changed since parse time
-        if run_update(config, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN):
-            record_history(config)
-    except (RunLocked, ConfigError, PreflightError, OSError) as err:
+        _RUN_LOCK.append(start_run(_SETUP, cores=_cores(), argv=sys.argv[1:]))
+    except SetupError as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
-    from paperrepro.studies.sweeps import (
-        sweep_estimate_message,
-    )  # real runs only (loads pandas)
-
-    _estimate = sweep_estimate_message(config, cores=_cores() or 1)
-    # a sweep much larger than the default: say what it will cost before it starts
-    if _estimate:
-        print(_estimate, file=sys.stderr)
-    # how this run was started, for the report's provenance; a file, not a param, so that
-    # another command line (e.g. the `report` target) does not rebuild the report
-    Path(LOGS).mkdir(parents=True, exist_ok=True)
-    Path(INVOCATION).write_text(
-        json.dumps(
-            {
-                "command": shlex.join(["snakemake", *sys.argv[1:]]),
-                "cores": _cores(),
-                "started": time.time(),
-            }
-        )
-    )
-    precompile()  # bytecode once for all jobs (see paperrepro.precompile)
 
 
 onsuccess:
