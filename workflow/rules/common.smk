@@ -1,17 +1,11 @@
-# Parse time: the config check, the run lock, and path helpers. Only the catalogue, config, lockcheck and
-# runlock modules of paperrepro are imported here (standard library, jsonschema, yaml): every
-# rule's inputs and params are read from the catalogue's tables.
+# Helpers and input functions of the rules; the set-up (config check, run folder, run lock) is
+# paperrepro.runstart. Every rule's inputs and params are read from the catalogue's tables.
 import hashlib
-import json
-import shlex
 import sys
-import time
-from importlib import resources
 from pathlib import Path
 
-from snakemake.utils import validate
+from snakemake.io import strip_wildcard_constraints
 
-from paperrepro import compile_bytecode
 from paperrepro.catalogue import (
     CLAIM_EXPERIMENTS,
     CLAIM_TABLES,
@@ -27,57 +21,12 @@ from paperrepro.catalogue import (
 )
 from paperrepro.catalogue.experiments import PLAN_EXAMPLE, simulation_batches
 from paperrepro.catalogue.figures import figure_sheets
-from paperrepro.config import (
-    ConfigError,
-    check_config,
-    HISTORY_NAME,
-    check_run_paths,
-    differences,
-    load_config_file,
-    load_schema,
-    paper_defaults,
-    record_history,
-    run_update,
-)
+from paperrepro.config import differences
+from paperrepro.codehash import CodeIndex
 from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
-from paperrepro.preflight import PreflightError, check_interpreter, preflight
-from paperrepro.runlock import LOCK_FOLDER, RunLocked, acquire, release
-
-# The schema is package data (workflow/schemas/config.schema.yaml links to it).
-SCHEMA_FILE = str(resources.files("paperrepro.data") / "config.schema.yaml")
-_SCHEMA = load_schema()
-PAPER_DEFAULTS = paper_defaults(_SCHEMA)
-try:
-    # Snakemake has read config/config.yaml and every --configfile already, leniently (a repeated
-    # key: the last wins; aliases expanded): read each again strictly before judging the values
-    for _file in dict.fromkeys(
-        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])]
-    ):
-        load_config_file(_file)
-    # the run name first, then keys, types, ranges, cross-key rules; then the run's folders
-    _checked = check_config(config, _SCHEMA)
-    check_run_paths(_checked)
-except ConfigError as err:
-    sys.stderr.write(f"paperrepro: invalid configuration: {err}\n")
-    sys.exit(1)
-# A run folder built with other values: an explicitly named run (not `paper`) is updated in
-# place, any other is refused here, before Snakemake lists the jobs.
-try:
-    _EXPLICIT_RUN = "run" in config
-    _UPDATE = run_update(_checked, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN)
-except ConfigError as err:
-    sys.stderr.write(f"paperrepro: {err}\n")
-    sys.exit(1)
-if _UPDATE:
-    sys.stderr.write(
-        f"paperrepro: run '{_checked['run']}' was built with other values and is updated in place "
-        f"({_UPDATE}): the rules that read a changed value rerun; the earlier values are kept in "
-        f"results/{_checked['run']}/analyse/{HISTORY_NAME}\n"
-    )
-config.clear()
-config.update(_checked)
-
+from paperrepro.runlock import release
+from paperrepro.runstart import SetupError, check_workflow_config, start_run
 
 def _uses_conda():
     """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
@@ -89,23 +38,6 @@ def _uses_conda():
         return False
 
 
-# Every script job starts as `<interpreter> <script>`, the path unquoted (snakemake issue
-# 2645): an interpreter path with a space would fail every job, so refuse it before planning.
-if not _uses_conda():
-    try:
-        check_interpreter()
-    except PreflightError as err:
-        sys.stderr.write(f"paperrepro: {err}\n")
-        sys.exit(1)
-
-RUN = config["run"]
-
-# One kernel-held lock per run (replaces snakemake's directory lock, see profiles/default).
-# Taken in onstart, which only a real run with jobs to do reaches: dry runs, --lint, --list
-# and "nothing to be done" take no lock and leave no file.
-_RUN_LOCK = []
-
-
 def _cores():
     """The run's --cores, or None under a cluster executor (it sets no total, and asking raises)."""
     try:
@@ -114,41 +46,36 @@ def _cores():
         return None
 
 
+# The set-up is one package function (paperrepro.runstart): every config file read strictly, the
+# merged configuration checked once, the run folder judged, before Snakemake lists the jobs.
+try:
+    _SETUP = check_workflow_config(
+        config,
+        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])],
+        jobs_in_conda=_uses_conda(),
+    )
+except SetupError as err:
+    sys.stderr.write(f"paperrepro: {err}\n")
+    sys.exit(1)
+for _notice in _SETUP.notices:
+    sys.stderr.write(f"paperrepro: {_notice}\n")
+config.clear()
+config.update(_SETUP.config)
+PAPER_DEFAULTS = _SETUP.defaults
+RUN = config["run"]
+
+# One kernel-held lock per run (replaces snakemake's directory lock, see profiles/default).
+# Taken in onstart, which only a real run with jobs to do reaches: dry runs, --lint, --list
+# and "nothing to be done" take no lock and leave no file.
+_RUN_LOCK = []
+
+
 onstart:
     try:
-        preflight([PATHS.results, PATHS.report_folder, PATHS.logs, LOCK_FOLDER])
-        _RUN_LOCK.append(acquire(LOCK_FOLDER, RUN))
-        from paperrepro.io import remove_temporaries
-
-        # under the lock: what a killed run's writers left (a SIGKILL skips their clean-up)
-        remove_temporaries(PATHS.results, PATHS.report_folder, PATHS.logs)
-        # under the lock: the folder may have changed since parse time
-        if run_update(config, ".", PAPER_DEFAULTS, explicit=_EXPLICIT_RUN):
-            record_history(config)
-    except (RunLocked, ConfigError, PreflightError, OSError) as err:
+        _RUN_LOCK.append(start_run(_SETUP, cores=_cores(), argv=sys.argv[1:]))
+    except SetupError as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
-    from paperrepro.studies.sweeps import (
-        sweep_estimate_message,
-    )  # real runs only (loads pandas)
-
-    _estimate = sweep_estimate_message(config, cores=_cores() or 1)
-    # a sweep much larger than the default: say what it will cost before it starts
-    if _estimate:
-        print(_estimate, file=sys.stderr)
-    # how this run was started, for the report's provenance; a file, not a param, so that
-    # another command line (e.g. the `report` target) does not rebuild the report
-    Path(LOGS).mkdir(parents=True, exist_ok=True)
-    Path(INVOCATION).write_text(
-        json.dumps(
-            {
-                "command": shlex.join(["snakemake", *sys.argv[1:]]),
-                "cores": _cores(),
-                "started": time.time(),
-            }
-        )
-    )
-    compile_bytecode()  # bytecode once for all jobs (see paperrepro.compile_bytecode)
 
 
 onsuccess:
@@ -171,6 +98,25 @@ DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 MODEL_N2 = str(symbolic_file("upm_n2_model.py"))
 # which numba kernels are compiled (by compile_kernels): an input of the jobs that use them
 KERNELS = str(symbolic_file("compiled_kernels.csv"))
+
+
+# Code is an input: each rule's `code` param is the content digest of its script and of every
+# package module the script imports (paperrepro.codehash), so a change of a module reruns the jobs
+# that import it (Snakemake's params trigger) and their consumers, and restoring its content reruns
+# nothing. Scripts are judged by that digest, not by their mtime: the profiles leave out the `code`
+# rerun trigger. Each file's imports are cached by mtime and size, so parsing stays fast.
+_CODE = CodeIndex(".snakemake/paperrepro-code.json")
+
+
+def code(script, *modules):
+    """The code of a job: workflow/scripts/<script>.py, ``modules`` and the package code they import.
+
+    ``{"digest": ..., "roots": [...]}``; the job records both in its outputs' sidecars, so the
+    report can tell a file made by other code.
+    """
+    roots = [f"workflow/scripts/{script}.py", *modules]
+    digest = _CODE.digest([Path(workflow.basedir) / roots[0], *modules])
+    return {"digest": digest, "roots": roots}
 
 
 wildcard_constraints:
@@ -232,41 +178,32 @@ def claim_params(cfg):
     }
 
 
-STUDY_JOBS = [
-    "check_symmetry",
-    "compute_claims",
-    "study_roller",
-    "study_sensitivity",
-    "study_three_link",
-    "optimise_gait_time",
-    "optimise_gait_energy",
-    "check_optimised_gaits",
-    "check_engine",
-    "simulate_mujoco_theta_gait",
-    "study_turning",
-]
+# The values each wildcard of a benchmarked rule takes in a run (the report's timing table lists
+# one benchmark file per job).
+def _wildcard_values():
+    return {
+        "gait": list(SWEEP_GAITS),
+        "chunk": [str(k) for k in range(config["sweep_chunks"])],
+        "objective": ["time", "energy"],
+        "n_links": ["2", "3"],
+    }
 
 
 def bench_files():
-    """Benchmark files of every job of the run the report comes from (the timing table)."""
-    jobs = STUDY_JOBS + [f"simulate_{batch}" for batch in simulation_batches()]
-    jobs += [f"simulate_mujoco_{gait}" for gait in SWEEP_GAITS]
-    jobs += [f"plot_{sheet}" for sheet in figure_sheets()]
-    jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
-    jobs += ["record_environment"]
-    jobs += [
-        f"sweep_chunk_{gait}_{k}"
-        for gait in SWEEP_GAITS
-        for k in range(config["sweep_chunks"])
-    ]
-    files = [bench(job) for job in jobs]
-    symbolic = [f"derive_equations_n{n}" for n in (2, 3)]
-    symbolic += [
-        "tabulate_two_link",
-        "tabulate_derivation",
-        "compile_kernels",
-    ]
-    return files + [str(symbolic_bench(job)) for job in symbolic]
+    """Benchmark files of every job of the run the report comes from (the timing table).
+
+    Derived from the workflow: the benchmark file of each of its rules that has one, the wildcards expanded over
+    the values they take in a run.
+    """
+    values = _wildcard_values()
+    files = []
+    for r in workflow.rules:
+        if not r.benchmark:
+            continue
+        names = sorted(r.wildcard_names)
+        pattern = strip_wildcard_constraints(str(r.benchmark))
+        files += expand(pattern, **{name: values[name] for name in names})
+    return sorted(set(files))
 
 
 def benchmark_files():

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from paperrepro.io import read_csv
 from paperrepro.present.engine_frames import frame_times_x, frame_times_y, plot_engine_frames
 from paperrepro.present.plots import (
     plot_convergence,
@@ -36,8 +37,8 @@ from paperrepro.studies.figure_data import fig04_data, fig05_data, fig08_data, s
 
 
 def _read(path) -> pd.DataFrame:
-    """One input table of a figure (a CSV the workflow wrote)."""
-    return pd.read_csv(path)
+    """One input table of a figure, verified against its sidecar: a damaged file never reaches a figure."""
+    return read_csv(path)
 
 
 def figure_02(inputs: dict, values: dict) -> Figure:
