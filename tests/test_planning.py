@@ -103,3 +103,16 @@ def test_planner_with_wrong_pads_misses(setup):
     levels = P.search_plan(P.Evaluator(model, wrong, P.timing_from(cfg)), target, 600.0)
     err = P.verify(model, robot, levels, P.timing_from(cfg), cfg, target)["error"]
     assert max(err) > 10 * P.TOL_POSITION
+
+
+def test_sequences_are_every_cycle_in_lexicographic_order():
+    """The numpy enumeration lists what itertools.product does, in its order (ties in a ranking keep it)."""
+    import itertools
+
+    grid = np.array([-1.0, 0.0, 1.0])
+    table = np.arange(27, dtype=float).reshape(3, 3, 3) * 1e-2
+    full, pose = P.sequences(table, grid, 3)
+    want = [(1, i, j, 1) for i, j in itertools.product(range(3), repeat=2) if i != 1 and j != i and j != 1]
+    assert [tuple(r) for r in full.tolist()] == want
+    one = P.compose(P.compose(P.compose(np.zeros(3), table[1, 0]), table[0, 2]), table[2, 1])
+    np.testing.assert_allclose(pose[want.index((1, 0, 2, 1))], one, rtol=1e-15)

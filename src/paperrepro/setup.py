@@ -27,6 +27,8 @@ __all__ = [
     "y_gait_robot",
     "x_gait_robot",
     "three_link_robot",
+    "joint_amplitude",
+    "three_link_y_gait",
     "integrator_from",
     "y_gait_from",
     "x_gait_from",
@@ -102,3 +104,33 @@ def x_gait_from(p: dict) -> gaits.Gait:
 def fig3_from(p: dict) -> gaits.Gait:
     """The Fig. 3 input ``f_{a,b,0,B,s}`` from configuration values."""
     return gaits.fig3_input(p["fig3_a"], p["fig3_b"], 0.0, p["fig3_B"], p["slope"], p["fig3_duration"], p["sigmoid"])
+
+
+def joint_amplitude(B: float, n_links: int = 3) -> float:
+    """Amplitude of each ``phi_j`` giving the joints the two-link gait's relative angle.
+
+    Two links: the joint angle ``alpha_2 - alpha_1 = 2 phi``; ``n`` links:
+    ``alpha_{j+1} - alpha_j = n phi_j`` (Eq. 1).  The three-link y-gait uses
+    ``phi_j = 2 B / 3`` so each joint bends as far as the two-link y-gait's.
+    """
+    return 2.0 * B / n_links
+
+
+def three_link_y_gait(p: dict) -> list[gaits.Gait]:
+    """Two-input y-gait: ``phi1(t) = phi2(t) = F(t)`` of Eq. (27) with amplitude :func:`joint_amplitude`.
+
+    Both joints follow the two-link y-gait's timing (``a, b, s, kappa``,
+    period ``2 kappa``), so the robot folds into an arc and back.
+    """
+    amp = joint_amplitude(p["phi_to"]) - joint_amplitude(p["phi_from"])
+    base = gaits.y_gait(
+        p["active_start"],
+        p["active_end"],
+        joint_amplitude(p["phi_from"]),
+        joint_amplitude(p["phi_from"]) + amp,
+        p["slope"],
+        p["kappa"],
+        2 * p["kappa"],
+        p["sigmoid"],
+    )
+    return [gaits.Gait(base.steps, base.duration, f"three_link_y_gait_phi{j}", base.offset) for j in (1, 2)]

@@ -64,6 +64,7 @@ rule compute_claims:
         f"{LOGS}/compute_claims.log",
     benchmark:
         bench("compute_claims")
+    priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -229,16 +230,13 @@ rule record_environment:
         "../scripts/record_environment.py"
 
 
-# Turning in place (issue 26): the theta-gait's finding beside MuJoCo, the stroke's motion over
-# the pads, and one planned motion verified by a fresh simulation.
+# Turning in place: the stroke's motion over the pads, and one planned motion verified by a fresh
+# simulation (the theta-gait's summary is written beside its MuJoCo run, simulate.smk).
 rule study_turning:
     input:
         model=MODEL_N2,
-        theta_gait=result("simulate", "theta_gait.csv"),
-        mujoco=result("simulate", "mujoco_theta_gait.csv"),
         kernels=KERNELS,
     output:
-        summary=result("analyse", "theta_gait.csv"),
         pads=result("analyse", "turning_pads.csv"),
         plan=result("analyse", "plan_example.csv"),
         plan_path=result("analyse", "plan_example_path.csv"),
@@ -246,6 +244,7 @@ rule study_turning:
         f"{LOGS}/study_turning.log",
     benchmark:
         bench("study_turning")
+    priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
     params:

@@ -148,6 +148,10 @@ onstart:
             }
         )
     )
+    from paperrepro.present.critical_path import write_job_graph
+
+    # which job waits for which, for the report's critical path (logs/<run>/jobs.json)
+    write_job_graph(workflow.dag, LOGS)
     precompile()  # bytecode once for all jobs (see paperrepro.precompile)
 
 
@@ -171,6 +175,9 @@ DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 MODEL_N2 = str(symbolic_file("upm_n2_model.py"))
 # which numba kernels are compiled (by compile_kernels): an input of the jobs that use them
 KERNELS = str(symbolic_file("compiled_kernels.csv"))
+# priority: of the jobs on the longest chain (derivation, kernels, theta-gait search, its MuJoCo
+# run, claims, report): started first when several jobs are ready, they bound the wall time
+CRITICAL = 50
 
 
 wildcard_constraints:
@@ -252,7 +259,8 @@ def bench_files():
     jobs = STUDY_JOBS + [f"simulate_{batch}" for batch in simulation_batches()]
     jobs += [f"simulate_mujoco_{gait}" for gait in SWEEP_GAITS]
     jobs += [f"plot_{sheet}" for sheet in figure_sheets()]
-    jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
+    if config["sweep_chunks"] > 1:
+        jobs += [f"merge_sweep_{gait}" for gait in SWEEP_GAITS]
     jobs += ["record_environment"]
     jobs += [
         f"sweep_chunk_{gait}_{k}"

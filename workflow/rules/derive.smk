@@ -12,6 +12,7 @@ rule derive_equations:
         "logs/symbolic/derive_equations_n{n_links}.log",
     benchmark:
         "logs/symbolic/bench/derive_equations_n{n_links}.tsv"
+    priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -86,6 +87,7 @@ rule compile_kernels:
         "logs/symbolic/compile_kernels.log",
     benchmark:
         "logs/symbolic/bench/compile_kernels.tsv"
+    priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
     script:

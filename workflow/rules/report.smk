@@ -8,6 +8,7 @@ rule build_report:
         REPORT_HTML,
     log:
         f"{LOGS}/build_report.log",
+    priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
     params:

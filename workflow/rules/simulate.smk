@@ -13,12 +13,15 @@ for batch, names in simulation_batches().items():
                 name: result(SYMBOLIC, f"upm_n{n_links(name)}_model.py")
                 for name in names
             },
+            # the theta-gait's search integrates with the compiled final-state kernel
+            **({"kernels": KERNELS} if batch == "theta_gait" else {}),
         output:
             **{name: result("simulate", f"{name}.csv") for name in names},
         log:
             f"{LOGS}/simulate_{batch}.log",
         benchmark:
             bench(f"simulate_{batch}")
+        priority: CRITICAL if batch == "theta_gait" else 0
         conda:
             "../envs/paperrepro.yaml"
         params:
@@ -46,51 +49,67 @@ rule simulate_mujoco:
         "../scripts/simulate_mujoco.py"
 
 
+# One chunk (the default): the chunk job writes the sweep's table itself (a merge would only copy it).
+SWEEP_CHUNKED = config["sweep_chunks"] > 1
+SWEEP_CHUNK = "{chunk}" if SWEEP_CHUNKED else "0"
+
+
 rule sweep_chunk:
     input:
-        DERIVATION_N2,
-        KERNELS,
+        derivation=DERIVATION_N2,
+        # the x-gait's sweep integrates with the compiled kernel; the y-gait's needs none
+        kernels=lambda wildcards: KERNELS if wildcards.gait == "x_gait" else [],
     output:
-        result("sweep", "{gait}_chunk{chunk}.csv"),
+        (
+            result("sweep", "{gait}_chunk{chunk}.csv")
+            if SWEEP_CHUNKED
+            else report(
+                result("sweep", "{gait}.csv"),
+                caption="../report/sweep.rst",
+                category="Sweeps",
+            )
+        ),
     log:
-        f"{LOGS}/sweep_chunk_{{gait}}_{{chunk}}.log",
+        f"{LOGS}/sweep_chunk_{{gait}}_{SWEEP_CHUNK}.log",
     benchmark:
-        bench("sweep_chunk_{gait}_{chunk}")
+        bench(f"sweep_chunk_{{gait}}_{SWEEP_CHUNK}")
     conda:
         "../envs/paperrepro.yaml"
     params:
         gait="{gait}",
-        chunk=lambda wildcards: int(wildcards.chunk),
+        chunk=lambda wildcards: int(wildcards.get("chunk", 0)),
         values=lambda wildcards: experiment_params(wildcards.gait, config)
         | {k: config[k] for k in SWEEP_KEYS},
     script:
         "../scripts/sweep_chunk.py"
 
 
-rule merge_sweep:
-    input:
-        lambda wildcards: [
-            result("sweep", f"{wildcards.gait}_chunk{k}.csv")
-            for k in range(config["sweep_chunks"])
-        ],
-    output:
-        report(
-            result("sweep", "{gait}.csv"),
-            caption="../report/sweep.rst",
-            category="Sweeps",
-        ),
-    log:
-        f"{LOGS}/merge_sweep_{{gait}}.log",
-    benchmark:
-        bench("merge_sweep_{gait}")
-    conda:
-        "../envs/paperrepro.yaml"
-    script:
-        "../scripts/merge_sweep.py"
+if SWEEP_CHUNKED:
+
+    rule merge_sweep:
+        input:
+            lambda wildcards: [
+                result("sweep", f"{wildcards.gait}_chunk{k}.csv")
+                for k in range(config["sweep_chunks"])
+            ],
+        output:
+            report(
+                result("sweep", "{gait}.csv"),
+                caption="../report/sweep.rst",
+                category="Sweeps",
+            ),
+        log:
+            f"{LOGS}/merge_sweep_{{gait}}.log",
+        benchmark:
+            bench("merge_sweep_{gait}")
+        conda:
+            "../envs/paperrepro.yaml"
+        script:
+            "../scripts/merge_sweep.py"
 
 
 # The theta-gait in MuJoCo: the input found by simulate_theta_gait (its levels read back from
-# its table), repeated `cycles` times.
+# its table), repeated `cycles` times; and the finding's summary, ours beside MuJoCo's.
 rule simulate_mujoco_theta_gait:
     input:
         theta_gait=result("simulate", "theta_gait.csv"),
@@ -98,10 +117,12 @@ rule simulate_mujoco_theta_gait:
     output:
         cycle=result("simulate", "mujoco_theta_gait.csv"),
         cycles=result("simulate", "mujoco_theta_gait_cycles.csv"),
+        summary=result("analyse", "theta_gait.csv"),
     log:
         f"{LOGS}/simulate_mujoco_theta_gait.log",
     benchmark:
         bench("simulate_mujoco_theta_gait")
+    priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
     params:

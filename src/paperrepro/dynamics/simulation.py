@@ -35,6 +35,7 @@ from paperrepro.model.numeric import STATE, CompiledModel
 from paperrepro.model.robot import Robot
 
 __all__ = [
+    "first_cycle",
     "SimulationError",
     "Integrator",
     "VISCOUS",
@@ -404,3 +405,12 @@ def simulate_specialised(der, gait: Gait | list, robot: Robot, **kw) -> pd.DataF
     from paperrepro.model.numeric import compile_model
 
     return simulate(compile_model(der, robot), gait, robot, **kw)
+
+
+def first_cycle(df: pd.DataFrame, period: float) -> pd.DataFrame:
+    """The samples ``0 <= t <= period`` (s) of a multi-cycle run, as a table of its own.
+
+    RK4 with a fixed step is deterministic and the repeated input equals the single one on
+    ``[0, period]``, so this is exactly the run of one cycle (checked in ``tests/test_experiments.py``).
+    """
+    return df[df.t <= period + 1e-9].reset_index(drop=True)

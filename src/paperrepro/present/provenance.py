@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from paperrepro.present.critical_path import mark_critical, read_job_graph
+
 __all__ = ["PACKAGES", "environment_status", "git_state", "job_times", "provenance"]
 
 PACKAGES = ("paperrepro", "numpy", "scipy", "sympy", "matplotlib", "pandas", "mujoco", "jinja2", "snakemake")
@@ -77,7 +79,9 @@ def provenance(
     dict
         ``versions, python, platform, commit, dirty, date, command, cores, times`` (DataFrame),
         ``job_seconds`` (sum over jobs) and ``wall_seconds`` (first job's start to the last job's
-        end, from the benchmark files; None without them).
+        end, from the benchmark files; None without them), ``critical_path`` (the jobs of the longest
+        chain, :mod:`paperrepro.present.critical_path`) and ``critical_seconds`` (its length; None
+        without a job graph).
     """
     root = Path(root or Path.cwd())
     versions = {}
@@ -88,6 +92,9 @@ def provenance(
             versions[pkg] = "not installed"
     commit, dirty = git_state(root)
     times = job_times(bench_files)
+    # the job graph written when the run started (logs/<run>/jobs.json, beside the run's bench/ folder)
+    graph = next((g for g in map(read_job_graph, {Path(f).parent.parent for f in bench_files}) if g), None)
+    times, path, critical = mark_critical(times, graph)
     wall = None
     if len(times):
         wall = float(times["end"].max() - (times["end"] - times["wall time (s)"]).min())
@@ -105,6 +112,8 @@ def provenance(
         "times": times.drop(columns="end"),
         "job_seconds": float(times["wall time (s)"].sum()) if len(times) else 0.0,
         "wall_seconds": wall,
+        "critical_path": path,
+        "critical_seconds": critical,
     }
 
 

@@ -16,19 +16,20 @@ import pandas as pd
 from paperrepro.catalogue.experiments import EXPERIMENTS, experiment_params, n_links
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
-from paperrepro.dynamics.simulation import STIFF, Integrator, simulate_specialised
+from paperrepro.dynamics.simulation import STIFF, Integrator, first_cycle, simulate_specialised
 from paperrepro.model.robot import Robot
 from paperrepro.setup import (
     fig3_from,
     integrator_from,
     three_link_robot,
+    three_link_y_gait,
     x_gait_from,
     x_gait_robot,
     y_gait_from,
     y_gait_robot,
 )
 
-# sympy (the derivation, the exact roller racer, the three-link study) and scipy.integrate (the exact
+# sympy (the derivation, the exact roller racer) and scipy.integrate (the exact
 # roller racer) are imported in the functions that use them: the MuJoCo runs need neither (~0.9 s CPU
 # of imports per simulate_mujoco job).
 
@@ -89,8 +90,6 @@ def build_experiment(name: str, p: dict) -> tuple[Robot, gaits.Gait | list, Inte
     if kind == "viscous":
         return *_viscous(name, p), integrator_from(p)
     if kind == "three_link":
-        from paperrepro.studies.three_link import three_link_y_gait
-
         return three_link_robot(p), three_link_y_gait(p), integrator_from(p)
     if kind == "mujoco":
         robot, gait = _viscous(name.removeprefix("mujoco_") + "_cycles", p)
@@ -134,15 +133,6 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
     last = df.iloc[-1]
     logging.info("%s: final x = %.6f, y = %.6f, theta = %.6f", name, last.x, last.y, last.theta)
     return df
-
-
-def first_cycle(df: pd.DataFrame, period: float) -> pd.DataFrame:
-    """The samples ``0 <= t <= period`` (s) of a multi-cycle run, as a table of its own.
-
-    RK4 with a fixed step is deterministic and the repeated input equals the single one on
-    ``[0, period]``, so this is exactly the run of one cycle (checked in ``tests/test_experiments.py``).
-    """
-    return df[df.t <= period + 1e-9].reset_index(drop=True)
 
 
 def run_mujoco_experiment(name: str, p: dict) -> tuple[pd.DataFrame, pd.DataFrame]:

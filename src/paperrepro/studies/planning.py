@@ -48,7 +48,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import least_squares
 
 from paperrepro.model.robot import Robot
 from paperrepro.studies.segments import (
@@ -76,6 +75,7 @@ __all__ = [
     "search_plan",
     "verify",
     "cycles",
+    "sequences",
     "PHI_MAX",
     "GRID",
     "TOL_POSITION",
@@ -113,6 +113,28 @@ class PlanError(ValueError):
     """A target that cannot be planned: not finite, out of reach, or no plan found within the time."""
 
 
+def sequences(table: np.ndarray, grid, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Every level sequence of ``n`` segments from ``phi = 0`` back to ``phi = 0``, composed.
+
+    Returns
+    -------
+    full : ndarray (m, n + 1) of int
+        Level indices into ``grid`` (first and last the index of 0; no level repeated consecutively), in
+        lexicographic order of the interior indices.
+    poses : ndarray (m, 3)
+        The composed SE(2) motion of each (m, m, rad).
+    """
+    g = len(grid)
+    zero = int(np.argmin(np.abs(np.asarray(grid))))
+    inner = np.stack(np.unravel_index(np.arange(g ** (n - 1), dtype=np.int64), (g,) * (n - 1)), axis=1)
+    full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
+    full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
+    pose = np.zeros((len(full), 3))
+    for k in range(n):
+        pose = compose(pose, table[full[:, k], full[:, k + 1]])
+    return full, pose
+
+
 def cycles(
     table: np.ndarray, grid, max_segments: int = CYCLE_SEGMENTS, min_segments: int = 2
 ) -> tuple[list, np.ndarray]:
@@ -125,18 +147,10 @@ def cycles(
     poses : ndarray (n, 3)
         The composed SE(2) motion of each (m, m, rad).
     """
-    import itertools
-
-    zero = int(np.argmin(np.abs(np.asarray(grid))))
     seqs, poses = [], []
     for n in range(min_segments, max_segments + 1):
-        inner = np.array(list(itertools.product(range(len(grid)), repeat=n - 1)), dtype=np.int64).reshape(-1, n - 1)
-        full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
-        full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
-        pose = np.zeros((len(full), 3))
-        for k in range(n):
-            pose = compose(pose, table[full[:, k], full[:, k + 1]])
-        seqs.extend(map(tuple, full))
+        full, pose = sequences(table, grid, n)
+        seqs.extend(map(tuple, full.tolist()))
         poses.append(pose)
     return seqs, np.concatenate(poses)
 
@@ -273,15 +287,33 @@ class Plan:
 
 
 def _refine(ev: Evaluator, levels: tuple, target: np.ndarray, length: float):
-    """Interior levels refined by least squares on the whole input's kernel integration; (levels, residual)."""
+    """Interior levels refined by least squares on the whole input's kernel integration; (levels, residual).
+
+    The refinement stops at the first iterate whose residual is within :data:`REFINE_TOL` (the plan's
+    acceptance), not at least squares' own 1e-12 tolerances, which would about double its integrations
+    for a difference far below what the verification resolves.
+    """
+    from scipy.optimize import least_squares  # ~0.45 s of import that the jobs not planning skip
+
     interior = np.array(levels[1:-1], dtype=float)
 
     def residual(z):
         s = ev.final([0.0, *z, 0.0])
         return np.array([s[0] - target[0], s[1] - target[1], length * wrap(s[2] - target[2])])
 
+    def reached(intermediate_result):
+        if np.abs(intermediate_result.fun).max() <= REFINE_TOL:
+            raise StopIteration  # least_squares returns this iterate as its result
+
     res = least_squares(
-        residual, interior, bounds=(-PHI_MAX, PHI_MAX), xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=60 * len(interior)
+        residual,
+        interior,
+        bounds=(-PHI_MAX, PHI_MAX),
+        xtol=1e-12,
+        ftol=1e-12,
+        gtol=1e-12,
+        max_nfev=60 * len(interior),
+        callback=reached,
     )
     return (0.0, *map(float, res.x), 0.0), float(np.abs(res.fun).max())
 

@@ -39,7 +39,7 @@ from paperrepro.model.derivation import UPMDerivation
 from paperrepro.model.numeric import CompiledModel
 from paperrepro.model.tables import identical_substitution
 from paperrepro.model.trig import Trig
-from paperrepro.setup import integrator_from, three_link_robot
+from paperrepro.setup import integrator_from, joint_amplitude, three_link_robot, three_link_y_gait
 from paperrepro.studies.symmetry import choice_label, reversal_label, reversals
 
 __all__ = [
@@ -58,16 +58,6 @@ PROP1_PADS = {
     "d1=-d3,d2=0": (-1.0, 0.0, 1.0),
 }
 """Pads of the numeric Prop. 1 check, in units of the config's ``d`` (one per symbolic pad case)."""
-
-
-def joint_amplitude(B: float, n_links: int = 3) -> float:
-    """Amplitude of each ``phi_j`` giving the joints the two-link gait's relative angle.
-
-    Two links: the joint angle ``alpha_2 - alpha_1 = 2 phi``; ``n`` links:
-    ``alpha_{j+1} - alpha_j = n phi_j`` (Eq. 1).  The three-link y-gait uses
-    ``phi_j = 2 B / 3`` so each joint bends as far as the two-link y-gait's.
-    """
-    return 2.0 * B / n_links
 
 
 def y_gait_pad_conditions(der: UPMDerivation) -> dict:
@@ -129,26 +119,6 @@ def _coefficient(expr: sp.Expr, var: sp.Expr, allvars) -> sp.Expr:
         return sp.diff(expr, base, 2).xreplace(zero) / 2
     others = {v: sp.Integer(0) for v in allvars if v != var}
     return sp.diff(expr.xreplace(others), var).xreplace(zero)
-
-
-def three_link_y_gait(p: dict) -> list[gaits.Gait]:
-    """Two-input y-gait: ``phi1(t) = phi2(t) = F(t)`` of Eq. (27) with amplitude :func:`joint_amplitude`.
-
-    Both joints follow the two-link y-gait's timing (``a, b, s, kappa``,
-    period ``2 kappa``), so the robot folds into an arc and back.
-    """
-    amp = joint_amplitude(p["phi_to"]) - joint_amplitude(p["phi_from"])
-    base = gaits.y_gait(
-        p["active_start"],
-        p["active_end"],
-        joint_amplitude(p["phi_from"]),
-        joint_amplitude(p["phi_from"]) + amp,
-        p["slope"],
-        p["kappa"],
-        2 * p["kappa"],
-        p["sigmoid"],
-    )
-    return [gaits.Gait(base.steps, base.duration, f"three_link_y_gait_phi{j}", base.offset) for j in (1, 2)]
 
 
 def prop1_inputs(p: dict) -> list[gaits.Gait]:

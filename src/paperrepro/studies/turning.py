@@ -30,7 +30,6 @@ import math
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import minimize
 
 from paperrepro.studies import planning
 
@@ -39,6 +38,7 @@ __all__ = [
     "theta_gait_experiment",
     "run_mujoco_theta_gait",
     "study_from_files",
+    "summary_from_files",
     "summary_table",
     "SEGMENTS",
     "TOL_XY",
@@ -54,6 +54,7 @@ __all__ = [
 SEGMENTS = (3, 4, 5, 6)  # numbers of segments searched (the grid has 15 levels: 15^(n-1) sequences)
 NEAR = 0.2  # m: composed end distance from the origin for a sequence to be refined
 STARTS = 3  # refined sequences per number of segments
+REFINE_ITER = 30  # SLSQP iterations at most: the refinements that succeed need 7-23 (paper's values)
 TOL_XY = 1e-3  # m: |x|, |y| at the end (issue 26)
 MIN_TURN = 0.1  # rad: smallest net rotation that counts as turning (issue 26)
 
@@ -65,12 +66,13 @@ def turns_in_place(x: float, y: float, theta: float) -> bool:
 
 def _enumerate(table: np.ndarray, grid, n: int) -> tuple[np.ndarray, np.ndarray]:
     """All level-index sequences ``0, i_1, ..., i_{n-1}, 0`` (no level repeated consecutively) and their composed poses."""
-    seqs, poses = planning.cycles(table, grid, n, min_segments=n)
-    return np.array(seqs, dtype=np.int64).reshape(-1, n + 1), poses
+    return planning.sequences(table, grid, n)
 
 
 def _refine_turn(ev: planning.Evaluator, levels: tuple, sign: float):
     """SLSQP: maximise ``sign * theta`` subject to ``x = y = 0`` (equality constraints); (levels, final state)."""
+    from scipy.optimize import minimize  # ~0.45 s of import the MuJoCo run and the plots of this module skip
+
     cache: dict = {}
 
     def final(z):
@@ -86,7 +88,7 @@ def _refine_turn(ev: planning.Evaluator, levels: tuple, sign: float):
         method="SLSQP",
         bounds=[(-planning.PHI_MAX, planning.PHI_MAX)] * (len(levels) - 2),
         constraints=cons,
-        options={"maxiter": 100, "ftol": 1e-10, "eps": 1e-6},
+        options={"maxiter": REFINE_ITER, "ftol": 1e-10, "eps": 1e-6},
     )
     z = np.clip(res.x, -planning.PHI_MAX, planning.PHI_MAX)
     return (0.0, *map(float, z), 0.0), final(z)
@@ -284,8 +286,8 @@ def run_mujoco_theta_gait(p: dict, theta_gait_csv) -> tuple[pd.DataFrame, pd.Dat
     """
     from paperrepro.dynamics.gaits import repeat
     from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
+    from paperrepro.dynamics.simulation import first_cycle
     from paperrepro.setup import x_gait_robot
-    from paperrepro.studies.experiments import first_cycle
 
     timing = planning.timing_from(p)
     levels = levels_from_table(pd.read_csv(theta_gait_csv), timing)
@@ -300,32 +302,40 @@ def run_mujoco_theta_gait(p: dict, theta_gait_csv) -> tuple[pd.DataFrame, pd.Dat
     return first_cycle(df, gait.duration), df
 
 
+def summary_from_files(theta_gait_csv, mujoco_csv, cfg: dict) -> pd.DataFrame:
+    """``analyse/theta_gait.csv`` (:func:`summary_table`) from ``simulate/theta_gait.csv`` and ``mujoco_theta_gait.csv``.
+
+    Rule simulate_mujoco_theta_gait writes it beside the MuJoCo run, where both its inputs are.
+    """
+    from paperrepro.setup import x_gait_robot
+
+    robot = x_gait_robot(cfg)
+    ours = pd.read_csv(theta_gait_csv)
+    last = ours.iloc[-1]
+    found = {
+        "levels": levels_from_table(ours, planning.timing_from(cfg)),
+        "reached": (float(last.x), float(last.y), float(last.theta)),
+        "duration": float(last.t),
+        "end_speed": float(math.sqrt(last.dx**2 + last.dy**2 + (robot.L[0] * last.dtheta) ** 2)),
+        "meets": turns_in_place(last.x, last.y, last.theta),
+    }
+    return summary_table(found, robot, pd.read_csv(mujoco_csv))
+
+
 def study_from_files(paths: dict, cfg: dict, target) -> dict[str, pd.DataFrame]:
-    """Rule study_turning: the finding (ours and MuJoCo), the stroke's motion over the pads, one planned motion.
+    """Rule study_turning: the stroke's motion over the pads and one planned motion.
 
     Returns
     -------
     dict
-        ``summary`` (``analyse/theta_gait.csv``), ``pads`` (:func:`stroke_rotation_sweep`), ``plan`` (segments of
-        the plan to ``target``, with its reached pose and times) and ``plan_path`` (its verifying simulation).
+        ``pads`` (:func:`stroke_rotation_sweep`), ``plan`` (segments of the plan to ``target``, with its
+        reached pose and times) and ``plan_path`` (its verifying simulation).
     """
     from paperrepro.model.numeric import compile_model, load_numeric
     from paperrepro.setup import x_gait_robot
 
     der = load_numeric(paths["model"])
     robot = x_gait_robot(cfg)
-    timing = planning.timing_from(cfg)
-    ours = pd.read_csv(paths["theta_gait"])
-    last = ours.iloc[-1]
-    levels = levels_from_table(ours, timing)
-    found = {
-        "levels": levels,
-        "reached": (float(last.x), float(last.y), float(last.theta)),
-        "duration": float(last.t),
-        "end_speed": float(math.sqrt(last.dx**2 + last.dy**2 + (robot.L[0] * last.dtheta) ** 2)),
-    }
-    found["meets"] = turns_in_place(last.x, last.y, last.theta)
-    summary = summary_table(found, robot, pd.read_csv(paths["mujoco"]))
     pads = stroke_rotation_sweep(lambda r: compile_model(der, r), cfg)
     model = compile_model(der, robot)
     try:
@@ -344,4 +354,4 @@ def study_from_files(paths: dict, cfg: dict, target) -> dict[str, pd.DataFrame]:
         )
     for k, v in zip(("target_x", "target_y", "target_theta"), target):
         seg[k] = float(v)
-    return {"summary": summary, "pads": pads, "plan": seg, "plan_path": path}
+    return {"pads": pads, "plan": seg, "plan_path": path}
