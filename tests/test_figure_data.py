@@ -38,8 +38,8 @@ def test_fig05_push_one_signed_and_drift_positive(derivation, generated2, paper_
     assert np.all(np.sign(d["push"]) == np.sign(d["push"][0]))  # one-signed for |phi| <= 1 (Sec. 4.4.3)
 
 
-def test_fig04_printed_and_derived_maps_differ(derivation, paper_cfg):
-    d = figure_data.fig04_data({"derivation": derivation}, paper_cfg, n_dL=9, n_ratio=7)
+def test_fig04_printed_and_derived_maps_differ(generated2, paper_cfg):
+    d = figure_data.fig04_data({"model": generated2.path}, paper_cfg, n_dL=9, n_ratio=7)
     assert d["derived"].shape == (7, 9) == d["printed"].shape
     assert np.all((d["derived"] >= 0) & (d["derived"] <= np.pi / 2 + 1e-12))
     # with nu = mu the printed (mu<->nu and s^2<->c^2 swapped) and the derived Gamma_p coincide on that row
@@ -49,3 +49,12 @@ def test_fig04_printed_and_derived_maps_differ(derivation, paper_cfg):
     assert d["ratio"][row] == pytest.approx(1.0)
     keep = d["dL"] != 0  # at d = 0 and nu = mu, Gamma_p vanishes identically: no sign to keep
     assert_allclose(d["derived"][row, keep], d["printed"][row, keep], atol=0.01)  # phi grid step
+
+
+def test_the_generated_gamma_p_is_the_lambdified_derivation(der2, generated2):
+    """The generated module's Gamma_p (no sympy at use) against lambdify of the same expressions."""
+    from paperrepro.studies.quantities import gamma_p_functions
+
+    phi, dL, ratio = np.meshgrid(np.linspace(-1.5, 1.5, 7), np.linspace(-2, 2, 5), np.logspace(-1, 1, 4))
+    for generated, lambdified in zip(generated2.gamma_p, gamma_p_functions(der2), strict=True):
+        assert_allclose(generated(phi, dL, ratio), lambdified(phi, dL, ratio), rtol=1e-13, atol=1e-15)

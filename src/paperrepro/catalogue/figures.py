@@ -93,7 +93,7 @@ def _paper(number: str, sheet: str, inputs: dict, keys: tuple = ()) -> Figure:
 FIGURES = {
     "fig02": _paper("02", "inputs", {}, STEP_KEYS),
     "fig03": _paper("03", "inputs", _sim("fig3_forward", "fig3_reverse")),
-    "fig04": _paper("04", "inputs", {"derivation": DERIVATION}),
+    "fig04": _paper("04", "inputs", {"model": MODEL}),
     "fig05": _paper("05", "y_gait", _sim("y_gait") | {"model": MODEL}, ROBOT_KEYS),
     "fig06": _paper("06", "y_gait", _sim("y_gait"), _SHAPE),
     "fig07": _paper("07", "y_gait", _sim("mujoco_y_gait", "mujoco_y_gait_cycles"), _SHAPE),
@@ -124,7 +124,7 @@ FIGURES = {
     ),
     "sweep_y_gait": Figure(
         _FIG + "figure_sweep_y_gait",
-        {"sweep": ("sweep", "y_gait.csv"), "derivation": DERIVATION},
+        {"sweep": ("sweep", "y_gait.csv"), "model": MODEL},
         ("phi_from", "phi_to", "pad", "half_length", "mu", "nu", "slope"),
         "sweep.rst",
         "Sweeps",

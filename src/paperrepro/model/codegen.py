@@ -34,6 +34,9 @@ Kernels
     ``A~_D`` (3 x 3) and ``A~_P`` (3 x 2m) of Eq. (16), numpy, nested lists;
 ``roller_ds``, ``roller_xi``, ``roller_vperp``, ``roller_kinetic`` (two links)
     the exact roller racer of :mod:`paperrepro.model.roller_constraint`.
+``gamma_p(phi1, dL, ratio)``, ``gamma_p_printed(phi1, dL, ratio)`` (two links)
+    Eq. 26's push term, derived and as printed (:func:`gamma_p_expressions`), listed in
+    ``GAMMA_P``: Figs. 4 and the y-gait sweep's boundary read them without sympy.
 """
 
 from __future__ import annotations
@@ -44,7 +47,12 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-__all__ = ["Hoister", "Kernel", "model_kernels", "model_source", "write_model"]
+from paperrepro.model.derivation import L, M, d, mu, nu
+from paperrepro.model.erratum import PRINTED
+from paperrepro.model.erratum import phi as phi_p
+from paperrepro.model.tables import coefficient_table
+
+__all__ = ["Hoister", "Kernel", "gamma_p_expressions", "model_kernels", "model_source", "write_model"]
 
 
 class Hoister:
@@ -233,6 +241,37 @@ def _prelude(param_syms, stages: list, uses: dict) -> str:
     return "\n".join(lines)
 
 
+def gamma_p_expressions(der) -> tuple[tuple, tuple]:
+    """Eq. 26's push term ``Gamma_p(phi1, d/L, nu/mu)`` (pads ``d1 = -d2``; ``L = M = mu = 1``), derived and printed.
+
+    Returns
+    -------
+    tuple
+        ``(phi1, dL, ratio)`` (the symbols) and ``(derived, printed)`` (sympy expressions in them).
+    """
+    derived = next(
+        r["expr"] for r in coefficient_table(der, "d1=-d2") if r["equation"] == "y" and r["term"] == "push_dphi1"
+    )
+    derived = derived.subs(der.phi[0], phi_p)
+    printed = next(p.printed for p in PRINTED if p.term == "Gamma_p")
+    x, r = sp.symbols("dL ratio")
+    exprs = tuple(e.subs({L: 1, M: 1, mu: 1}).subs({d: x, nu: r}) for e in (derived, printed))
+    return (phi_p, x, r), exprs
+
+
+def _gamma_p_source(der) -> str:
+    """``gamma_p`` and ``gamma_p_printed`` of :func:`gamma_p_expressions`, numpy, as lambdify prints them."""
+    args, exprs = gamma_p_expressions(der)
+    head = ", ".join(map(str, args))
+    out = []
+    for name, what, e in zip(("gamma_p", "gamma_p_printed"), ("derived", "printed"), exprs):
+        body = NumPyPrinter().doprint(e)
+        out.append(
+            f'def {name}({head}):\n    """Eq. 26\'s Gamma_p ({what}), pads d1 = -d2, L = M = mu = 1."""\n    return {body}'
+        )
+    return "\n\n\n".join(out)
+
+
 def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | None = None) -> str:
     """Python source of the numeric model of ``der`` (see the module docstring).
 
@@ -285,6 +324,9 @@ def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | 
         f"STATE = {tuple(str(s) for s in state)!r}",
         f"KERNELS = {tuple(uses)!r}",
     ]
+    if der.n_links == 2:
+        header.append('GAMMA_P = ("gamma_p", "gamma_p_printed")')
+        bodies.append(_gamma_p_source(der))
     prelude = _prelude(params, [hoist.defs, jac_hoist.defs], uses)
     return "\n".join(header) + "\n\n\n" + "\n\n\n".join([prelude] + bodies) + "\n"
 

@@ -226,6 +226,8 @@ class GeneratedDerivation:
         Parameter names in the order of :data:`paperrepro.model.robot.PARAMETERS` (per link).
     kernels : dict
         The generated functions by name, and ``prelude``.
+    gamma_p : tuple
+        ``(derived, printed)`` Eq. 26's ``Gamma_p(phi1, dL, ratio)`` (two links), else empty.
     """
 
     def __init__(self, namespace: dict, path: str = "<generated>"):
@@ -235,6 +237,8 @@ class GeneratedDerivation:
         self.names = tuple(namespace["PARAMETERS"])
         self.kernels = {name: namespace[name] for name in namespace["KERNELS"]}
         self.prelude = namespace["prelude"]
+        # Eq. 26's Gamma_p, derived and printed (two links; empty for a module without them)
+        self.gamma_p = tuple(namespace[name] for name in namespace.get("GAMMA_P", ()))
         self.model = GeneratedModel(self)
 
     def has(self, kernel: str) -> bool:

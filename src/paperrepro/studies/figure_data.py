@@ -15,7 +15,6 @@ import pandas as pd
 from paperrepro.studies.quantities import (
     drift_along,
     drift_averages,
-    gamma_p_functions,
     push_along,
     push_sign_boundary,
 )
@@ -26,10 +25,11 @@ FIG4_EXAMPLE = {"dL": -1 / 3, "ratio": 0.5}
 """The paper's worked example of Sec. 4.4.2: d/L = -1/3, nu/mu = 1/2."""
 
 
-def _derivation(inputs: dict):
-    from paperrepro.model.derivation import load_derivation
+def _gamma_p(inputs: dict) -> tuple:
+    """Eq. 26's ``Gamma_p(phi1, dL, ratio)``, derived and printed, from the generated model (``model``; no sympy)."""
+    from paperrepro.model.numeric import load_model
 
-    return load_derivation(str(inputs["derivation"]))
+    return load_model(inputs["model"]).gamma_p
 
 
 def _model(inputs: dict):
@@ -45,7 +45,7 @@ def fig04_data(inputs: dict, values: dict, n_dL: int = 161, n_ratio: int = 121) 
     Parameters
     ----------
     inputs : dict
-        ``derivation``: the two-link derivation (``results/symbolic/upm_n2.pkl``).
+        ``model``: the generated two-link model (``results/symbolic/upm_n2_model.py``).
     values : dict
         Unused (the map is over dimensionless d/L and nu/mu).
 
@@ -55,7 +55,7 @@ def fig04_data(inputs: dict, values: dict, n_dL: int = 161, n_ratio: int = 121) 
         ``dL`` (n_dL,), ``ratio`` (n_ratio,), ``derived`` and ``printed`` (n_ratio, n_dL): the largest
         phi_1 <= pi/2 before Gamma_p changes sign; ``example``: the paper's point with both values.
     """
-    derived_fn, printed_fn = gamma_p_functions(_derivation(inputs))
+    derived_fn, printed_fn = _gamma_p(inputs)
     dL = np.linspace(-2, 2, n_dL)
     ratio = np.logspace(-1, 1, n_ratio)
     example = dict(FIG4_EXAMPLE)
@@ -118,7 +118,7 @@ def sweep_boundary_data(inputs: dict, values: dict) -> dict:
         ``df`` (the sweep table) and ``boundary`` = (dL, ratio, phi_allowable grid, amplitude).
     """
     df = pd.read_csv(inputs["sweep"])
-    derived_fn, _ = gamma_p_functions(_derivation(inputs))
+    derived_fn, _ = _gamma_p(inputs)
     bdL = np.linspace(df.dL.min(), df.dL.max(), 161)
     bratio = np.logspace(np.log10(df.ratio.min()), np.log10(df.ratio.max()), 121)
     return {

@@ -119,22 +119,10 @@ def gamma_p_functions(der: UPMDerivation):
     """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26."""
     import sympy as sp
 
-    from paperrepro.model.derivation import L, M, d, mu, nu
-    from paperrepro.model.erratum import PRINTED
-    from paperrepro.model.erratum import phi as phi_p
-    from paperrepro.model.tables import coefficient_table
+    from paperrepro.model.codegen import gamma_p_expressions  # sympy: only the symbolic claims pay it
 
-    derived = next(
-        r["expr"] for r in coefficient_table(der, "d1=-d2") if r["equation"] == "y" and r["term"] == "push_dphi1"
-    )
-    derived = derived.subs(der.phi[0], phi_p)
-    printed = next(p.printed for p in PRINTED if p.term == "Gamma_p")
-    x, r = sp.symbols("dL ratio")
-    out = []
-    for e in (derived, printed):
-        e = e.subs({L: 1, M: 1, mu: 1}).subs({d: x, nu: r})
-        out.append(sp.lambdify((phi_p, x, r), e, "numpy"))
-    return tuple(out)
+    args, exprs = gamma_p_expressions(der)
+    return tuple(sp.lambdify(args, e, "numpy") for e in exprs)
 
 
 def _params(p: dict) -> dict:
