@@ -74,7 +74,11 @@ def test_generic_inputs_run_like_gaits():
 def test_recorded_columns_equal_the_state_methods(n):
     """The table computed for all samples at once equals state(), kinetic(), link_poses() row by row.
 
-    Same operations per sample, so equal to the bit (tolerance 0), also for the n_L = 3 dot products.
+    The same operations per sample, but the table's are numpy's vectorised ones over all samples and
+    the methods' scalar ones: their rounding may differ by an ulp or two, by CPU (SIMD width and FMA
+    contraction differ between x86-64 machines). So equal to a few ulps of the values (rtol 1e-14;
+    atol 1e-15 for entries near zero), far below any mistake in a formula (a wrong sign, term or link
+    is a relative error of order 1).
     """
 
     rng = np.random.default_rng(10 + n)
@@ -93,7 +97,7 @@ def test_recorded_columns_equal_the_state_methods(n):
         want.append(row)
     cols = rec.columns(np.full(5, 0.5))
     for key in want[0]:
-        assert_allclose(cols[key], [row[key] for row in want], rtol=0, atol=0, err_msg=key)
+        assert_allclose(cols[key], [row[key] for row in want], rtol=1e-14, atol=1e-15, err_msg=key)
 
 
 def test_end_samples_are_the_full_run_s_ends():

@@ -35,6 +35,7 @@ def _run(folder, *args):
     )
 
 
+@pytest.mark.slow  # four processes that import numba, and two compiles from an empty cache
 @pytest.mark.parametrize("suffix", ["nbc", "nbi"])
 def test_truncated_cache_file_is_replaced_with_one_warning(tmp_path, suffix, monkeypatch):
     monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)

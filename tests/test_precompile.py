@@ -11,6 +11,7 @@ import pytest
 from paperrepro.studies.precompile import KERNEL_COLUMNS, compile_kernels
 
 
+@pytest.mark.slow  # compiles every kernel from an empty cache, in a process of its own
 def test_an_empty_cache_gets_every_kernel_group(tmp_path):
     env = os.environ | {"NUMBA_CACHE_DIR": str(tmp_path)}
     code = "from paperrepro.studies.precompile import compile_kernels; print(len(compile_kernels()))"
