@@ -88,20 +88,21 @@ def test_without_numba_the_adaptive_integrator_is_used(bm, monkeypatch):
 
 
 def test_tableau_is_scipys_dop853_without_importing_scipy_integrate():
-    """The order-8 tableau is scipy's own coefficient file, run standalone (no scipy.integrate start-up)."""
+    """The order-8 tableau's constants are scipy's DOP853 (its public class attributes) to the bit, and reading
+    them needs no scipy.integrate start-up."""
     import subprocess
     import sys
 
-    from scipy.integrate._ivp import dop853_coefficients as dop
+    from scipy.integrate import DOP853
 
     from paperrepro.dynamics.kernels import tableau
 
     A, b, c = tableau()
-    n = dop.N_STAGES
-    np.testing.assert_array_equal(A, dop.A[:n, :n])
-    np.testing.assert_array_equal(b, dop.B)
-    np.testing.assert_array_equal(c, dop.C[:n])
+    np.testing.assert_array_equal(A, DOP853.A)
+    np.testing.assert_array_equal(b, DOP853.B)
+    np.testing.assert_array_equal(c, DOP853.C)
     np.testing.assert_allclose(A.sum(axis=1), c, atol=1e-15)  # row sums are the nodes: a consistent Runge-Kutta tableau
+    np.testing.assert_allclose(b.sum(), 1.0, rtol=1e-15)  # the weights of a consistent method sum to one
     code = "import sys; from paperrepro.dynamics.kernels import tableau; tableau(); print('scipy.integrate' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "False"

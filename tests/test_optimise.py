@@ -135,8 +135,8 @@ def test_kernel_evaluation_agrees_with_tight_lsoda(which, generated2, der2, pape
 
 def test_numpy_twin_is_the_scalar_rhs_on_arrays(generated2, model2, paper_cfg):
     """The re-bound right-hand side equals the scalar one point by point (1e-13 relative): the same expressions."""
+    from paperrepro.dynamics.kernels import _numpy_twin
     from paperrepro.model.numeric import compile_model
-    from paperrepro.studies.optimise import _numpy_twin
 
     params = design_robot(Design(0.8, 7.0, 3.0, 6.0, 0.5, -0.9), paper_cfg).values()
     rng = np.random.default_rng(0)
@@ -153,7 +153,7 @@ def test_numpy_twin_is_the_scalar_rhs_on_arrays(generated2, model2, paper_cfg):
 
 def test_body_rows_reproduce_the_rhs_at_other_velocities(model2, paper_cfg):
     """D xi + F and the quadratic dissipation rate from the probes give the rhs at unprobed xi (1e-10 relative)."""
-    from paperrepro.studies.optimise import body_rows
+    from paperrepro.dynamics.kernels import body_rows
 
     robot = design_robot(Design(0.8, 7.0, 3.0, 6.0, 0.5, 0.9), paper_cfg)
     rows = body_rows(model2, robot)
@@ -172,7 +172,7 @@ def test_body_rows_reproduce_the_rhs_at_other_velocities(model2, paper_cfg):
 
 def test_body_rows_refuse_a_rhs_that_is_not_affine_in_the_velocities(paper_cfg):
     """A drag quadratic in the velocity cannot be tabulated as D xi + F: the check probe raises."""
-    from paperrepro.studies.optimise import body_rows
+    from paperrepro.dynamics.kernels import body_rows
 
     def quadratic(state, phi, dphi, ddphi, params):
         u = state[3]
@@ -183,9 +183,25 @@ def test_body_rows_refuse_a_rhs_that_is_not_affine_in_the_velocities(paper_cfg):
         def rhs_kernel(params):
             return quadratic, params
 
-    rows = body_rows(Quadratic(), design_robot(paper_design(paper_cfg), paper_cfg))
-    with pytest.raises(ValueError, match="not affine"):
-        rows(np.array([0.1, 0.2]), np.zeros(2), np.zeros(2))
+    for dissipation in (True, False):
+        rows = body_rows(Quadratic(), design_robot(paper_design(paper_cfg), paper_cfg), dissipation=dissipation)
+        with pytest.raises(ValueError, match="not affine"):
+            rows(np.array([0.1, 0.2]), np.zeros(2), np.zeros(2))
+
+
+def test_body_rows_without_the_dissipation_are_the_same_motion(model2, paper_cfg):
+    """The planner's rows (five probes, no energy): the same D and F to the bit, zero dissipation columns."""
+    from paperrepro.dynamics.kernels import body_rows
+
+    robot = design_robot(Design(0.8, 7.0, 3.0, 6.0, 0.5, 0.9), paper_cfg)
+    phi, dphi, ddphi = np.array([0.3, -0.8, 1.1]), np.array([1.2, -0.4, 0.0]), np.array([-2.0, 0.7, 0.3])
+    full, motion = (
+        body_rows(model2, robot)(phi, dphi, ddphi),
+        body_rows(model2, robot, dissipation=False)(phi, dphi, ddphi),
+    )
+    np.testing.assert_array_equal(motion[:, :12], full[:, :12])  # the same expressions on the same probes
+    np.testing.assert_array_equal(motion[:, 12:], 0.0)
+    assert np.abs(full[:, 12:]).max() > 0
 
 
 def test_final_state_kernel_against_a_closed_form():

@@ -20,7 +20,7 @@ def test_an_empty_cache_gets_every_kernel_group(tmp_path):
     assert done.stdout.strip() == "3"
     index = {p.name.split("-")[0] for p in tmp_path.rglob("*.nbi")}
     # the sweep's x-gait kernel, the optimiser's final-state kernel, the kernels of MuJoCo's control callback
-    for kernel in ("kernels._x_kernel", "kernels._x_energy_kernel", "forces.pad_kernel", "shape.track_kernel"):
+    for kernel in ("compiled.x_kernel", "compiled.x_energy_kernel", "forces.pad_kernel", "shape.track_kernel"):
         assert kernel in index, sorted(index)
 
 

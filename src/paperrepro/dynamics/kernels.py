@@ -53,23 +53,27 @@ HAVE_NUMBA = importlib.util.find_spec("numba") is not None  # optional: without 
 _COMPILED: dict = {}
 
 
-def _kernel():
-    """The numba-compiled x-gait kernel (``cache=True``), compiled or loaded from the cache on first use.
+def _compiled(group: str):
+    """The numba kernel of ``group`` (:data:`paperrepro.dynamics.compiled.FUNCTIONS`), compiled or loaded on first use.
 
-    numba is imported here, not with the module, so code that needs only the y-gait
-    reduction (plain numpy) never pays numba's start-up (~1 s).
+    numba is imported here, not with the module, so code that needs only the y-gait reduction (plain
+    numpy) never pays numba's start-up (~1 s).  A damaged cache entry of the kernel or a callee would
+    fail every call: it is removed first (:func:`paperrepro.dynamics.numba_cache.check_cache`).
     """
-    if "x" not in _COMPILED:
-        from numba import njit
+    if group not in _COMPILED:
+        from paperrepro.dynamics import compiled  # numba's import (~1 s): only where a kernel runs
 
         from .numba_cache import check_cache
 
-        g = globals()
-        check_cache(g["_x_rates"], g["_contract"], _x_kernel)  # a damaged cache file would fail every call
-        for name in ("_x_rates", "_contract"):  # callees first: the kernel resolves them as compiled globals
-            g[name] = njit(cache=True)(g[name])
-        _COMPILED["x"] = njit(cache=True)(_x_kernel)
-    return _COMPILED["x"]
+        functions = compiled.FUNCTIONS[group]
+        check_cache(*(f.py_func for f in functions))
+        _COMPILED[group] = functions[-1]
+    return _COMPILED[group]
+
+
+def _kernel():
+    """The compiled sweep kernel (:func:`paperrepro.dynamics.compiled.x_kernel`)."""
+    return _compiled("x")
 
 
 __all__ = [
@@ -79,6 +83,7 @@ __all__ = [
     "LOCKED_STEP",
     "STABLE_HRHO",
     "tableau",
+    "body_rows",
     "sections",
     "weights",
     "x_net_motion",
@@ -97,34 +102,14 @@ LOCKED_STEP = 1.0  # s: largest step in a locked section
 STABLE_HRHO = 3.0  # h * rho bound: well inside DOP853's real stability interval (~6.3), damping like exp(h lambda)
 
 
-def _dop853_coefficients():
-    """scipy's DOP853 coefficient module (it needs numpy only), without importing ``scipy.integrate``.
-
-    Importing it as ``scipy.integrate._ivp.dop853_coefficients`` runs ``scipy.integrate``'s
-    ``__init__`` first (quadrature, BVP, scipy.special, ...): 0.7-0.9 s of CPU in every sweep job,
-    which otherwise never touches scipy.  So the file is run on its own when it is where scipy keeps
-    it; otherwise (another layout) it is imported the usual way.
-    """
-    import importlib.util
-    from pathlib import Path
-
-    spec = importlib.util.find_spec("scipy")  # locates the package without importing it
-    path = Path(spec.origin).parent / "integrate" / "_ivp" / "dop853_coefficients.py" if spec and spec.origin else None
-    if path is not None and path.is_file():
-        module_spec = importlib.util.spec_from_file_location("_paperrepro_dop853_coefficients", path)
-        module = importlib.util.module_from_spec(module_spec)
-        module_spec.loader.exec_module(module)
-        return module
-    from scipy.integrate._ivp import dop853_coefficients
-
-    return dop853_coefficients
-
-
 def tableau():
-    """The 12-stage order-8 Dormand-Prince tableau ``(A, b, c)`` (Hairer, Norsett and Wanner's DOP853)."""
-    dop = _dop853_coefficients()
-    n = dop.N_STAGES
-    return np.ascontiguousarray(dop.A[:n, :n]), np.ascontiguousarray(dop.B), np.ascontiguousarray(dop.C[:n])
+    """The 12-stage order-8 Dormand-Prince tableau ``(A, b, c)`` (Hairer, Norsett and Wanner's DOP853).
+
+    Copies of :mod:`paperrepro.dynamics.dop853`'s constants (no ``scipy.integrate`` import).
+    """
+    from paperrepro.dynamics import dop853
+
+    return np.array(dop853.A), np.array(dop853.B), np.array(dop853.C)
 
 
 def sections(gait) -> list[tuple]:
@@ -147,69 +132,6 @@ def weights(mono: np.ndarray, rtol: float = 1e-13) -> tuple[np.ndarray, np.ndarr
     u, s, vt = np.linalg.svd(mono, full_matrices=False)
     r = max(1, int(np.sum(s > rtol * s[0]))) if s.size and s[0] > 0 else 1
     return np.ascontiguousarray(u[:, :r]), np.ascontiguousarray(s[:r, None] * vt[:r])
-
-
-def _x_rates(y, D, F, out):
-    """Body-frame fiber equations: ``g_dot = R(theta) xi``, ``xi_dot = D xi + F + omega (xi_y, -xi_x, 0)``."""
-    c = math.cos(y[2])
-    s = math.sin(y[2])
-    u, v, w = y[3], y[4], y[5]
-    out[0] = c * u - s * v
-    out[1] = s * u + c * v
-    out[2] = w
-    out[3] = D[0] * u + D[1] * v + D[2] * w + F[0] + w * v
-    out[4] = D[3] * u + D[4] * v + D[5] * w + F[1] - w * u
-    out[5] = D[6] * u + D[7] * v + D[8] * w + F[2]
-
-
-def _contract(tab, w, p, out):
-    """``out[row] = sum_q tab[row, q] w[q, p]``: one point's coefficients from a table row block."""
-    for row in range(tab.shape[0]):
-        acc = 0.0
-        for q in range(tab.shape[1]):
-            acc += tab[row, q] * w[q, p]
-        out[row] = acc
-
-
-def _x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A, b, c, out):
-    """Net motion of every point (fixed-step DOP853 tableau; see the module docstring for the layout).
-
-    ``tab`` (n_active_sections, n_active, n_stages, 12, r), ``lock_tab`` (n_locked, 12, r),
-    ``lock_steps`` (n_locked, n_points), ``w`` (r, n_points), ``out`` (3, n_points).
-    """
-    ns = A.shape[0]
-    y = np.empty(6)
-    yi = np.empty(6)
-    k = np.empty((ns, 6))
-    coef = np.empty(12)
-    for p in range(w.shape[1]):
-        y[:] = 0.0
-        for sec in range(locked.shape[0]):
-            j = index[sec]
-            if locked[sec]:
-                _contract(lock_tab[j], w, p, coef)
-                n = lock_steps[j, p]
-            else:
-                n = n_active
-            h = lengths[sec] / n
-            for step in range(n):
-                for i in range(ns):
-                    for m in range(6):
-                        acc = y[m]
-                        for q in range(i):
-                            acc += h * A[i, q] * k[q, m]
-                        yi[m] = acc
-                    if not locked[sec]:
-                        _contract(tab[j, step, i], w, p, coef)
-                    _x_rates(yi, coef[:9], coef[9:], k[i])
-                for m in range(6):
-                    acc = 0.0
-                    for q in range(ns):
-                        acc += b[q] * k[q, m]
-                    y[m] += h * acc
-        out[0, p] = y[0]
-        out[1, p] = y[1]
-        out[2, p] = y[2]
 
 
 def _y_steps(locked, index, lengths, n_active, tab, lock_tab, w, A, b):
@@ -419,101 +341,21 @@ def warm_up() -> None:
 FINAL_ACTIVE_STEP = 0.6  # x_final_state: active-section step (units of tau)
 FINAL_HRHO = 0.5  # x_final_state: h * rho bound for accuracy, not only stability (decay per step e^{-0.5})
 N_STATE_ROWS = 22  # per stage: D (3x3 row-major), F (3), and the 10 coefficients of the dissipation rate
-_TABLEAU: list = []  # (A, b, c), read once per process (tableau() runs scipy's coefficient file)
-
-
-def _cached_tableau():
-    if not _TABLEAU:
-        _TABLEAU.extend(tableau())
-    return _TABLEAU
-
-
-def _x_energy_rates(y, coef, out):
-    """Eq. 16 in the body frame plus the dissipation rate: ``(g_dot, xi_dot, E_dot)`` from ``coef`` (22).
-
-    ``xi_dot = D xi + F + omega (xi_y, -xi_x, 0)``, ``g_dot = R(theta) xi`` and
-    ``E_dot = 2 P = c + l . xi + Q_xx u^2 + Q_yy v^2 + Q_ww w^2 + Q_xy u v + Q_xw u w + Q_yw v w``
-    with ``xi = (u, v, w)`` and ``coef = (D, F, c, l, Q_xx, Q_yy, Q_ww, Q_xy, Q_xw, Q_yw)``.
-    """
-    c = math.cos(y[2])
-    s = math.sin(y[2])
-    u, v, w = y[3], y[4], y[5]
-    out[0] = c * u - s * v
-    out[1] = s * u + c * v
-    out[2] = w
-    out[3] = coef[0] * u + coef[1] * v + coef[2] * w + coef[9] + w * v
-    out[4] = coef[3] * u + coef[4] * v + coef[5] * w + coef[10] - w * u
-    out[5] = coef[6] * u + coef[7] * v + coef[8] * w + coef[11]
-    out[6] = (
-        coef[12]
-        + coef[13] * u
-        + coef[14] * v
-        + coef[15] * w
-        + coef[16] * u * u
-        + coef[17] * v * v
-        + coef[18] * w * w
-        + coef[19] * u * v
-        + coef[20] * u * w
-        + coef[21] * v * w
-    )
-
-
-def _x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out):
-    """Final ``(x, y, theta, xi_x, xi_y, omega, E_d)`` of one parameter set from rest (fixed-step DOP853 tableau).
-
-    ``tab`` (n_active_sections, n_active, n_stages, 22) stage coefficients, ``lock_tab``
-    (n_locked, 22), ``lock_steps`` (n_locked,), ``out`` (7,).
-    """
-    ns = A.shape[0]
-    y = np.zeros(7)
-    yi = np.empty(7)
-    k = np.empty((ns, 7))
-    for sec in range(locked.shape[0]):
-        j = index[sec]
-        n = lock_steps[j] if locked[sec] else n_active
-        h = lengths[sec] / n
-        for step in range(n):
-            for i in range(ns):
-                for m in range(7):
-                    acc = y[m]
-                    for q in range(i):
-                        acc += h * A[i, q] * k[q, m]
-                    yi[m] = acc
-                if locked[sec]:
-                    _x_energy_rates(yi, lock_tab[j], k[i])
-                else:
-                    _x_energy_rates(yi, tab[j, step, i], k[i])
-            for m in range(7):
-                acc = 0.0
-                for q in range(ns):
-                    acc += b[q] * k[q, m]
-                y[m] += h * acc
-    for m in range(7):  # not out[:] = y: its shape check would compile numba's string formatting (~3 s)
-        out[m] = y[m]
 
 
 def final_state_kernel():
     """The compiled kernel of :func:`x_final_state`, for callers that lay out their own sections.
 
     Signature ``(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out)`` as
-    :func:`_x_energy_kernel`; :class:`paperrepro.studies.segments.Evaluator` keeps its stage tables
-    per segment and calls it directly.
+    :func:`paperrepro.dynamics.compiled.x_energy_kernel`; :class:`paperrepro.studies.segments.Evaluator`
+    keeps its stage tables per segment and calls it directly.
     """
     return _energy_kernel()
 
 
 def _energy_kernel():
-    """The numba-compiled :func:`_x_energy_kernel` (``cache=True``), compiled or loaded on first use."""
-    if "energy" not in _COMPILED:
-        from numba import njit
-
-        from .numba_cache import check_cache
-
-        g = globals()
-        check_cache(g["_x_energy_rates"], _x_energy_kernel)
-        g["_x_energy_rates"] = njit(cache=True)(g["_x_energy_rates"])  # the callee first: resolved as a global
-        _COMPILED["energy"] = njit(cache=True)(_x_energy_kernel)
-    return _COMPILED["energy"]
+    """The compiled :func:`paperrepro.dynamics.compiled.x_energy_kernel`."""
+    return _compiled("energy")
 
 
 _LAYOUTS: dict = {}  # gait -> its sections and layout, and (gait, n_active) -> stage inputs: a few recent ones
@@ -568,7 +410,8 @@ def x_final_state(
         ``rows(phi, dphi, ddphi)`` -> array ``phi.shape + (22,)``: Eq. 16's body-frame coefficients
         ``D`` (3x3 row-major, 1/s; the ``omega dphi`` cross term included) and ``F`` (3) of ``xi_dot =
         D xi + F + omega (xi_y, -xi_x, 0)``, then the dissipation rate ``2P`` (W) as a quadratic in ``xi``:
-        ``c, l_x, l_y, l_w, Q_xx, Q_yy, Q_ww, Q_xy, Q_xw, Q_yw`` (:func:`_x_energy_rates`).
+        ``c, l_x, l_y, l_w, Q_xx, Q_yy, Q_ww, Q_xy, Q_xw, Q_yw`` (:func:`paperrepro.dynamics.compiled.energy_rates`);
+        :func:`body_rows` reads them off a model.
     gait : paperrepro.dynamics.gaits.Gait
     active_step, min_steps, locked_step : float, int, float
         Step controls (see :func:`x_net_motion`; units of the transition time ``tau``, count, s).
@@ -580,7 +423,7 @@ def x_final_state(
     ndarray, shape (7,)
         ``x, y, theta`` (m, m, rad), body velocities ``xi_x, xi_y, omega`` (m/s, m/s, rad/s), ``E_d`` (J).
     """
-    A, b, c = _cached_tableau()
+    A, b, c = tableau()
     secs, (locked, index, lengths), lock_phi, active = _gait_layout(gait)
     longest = max((length for length, _ in active), default=0.0)
     n_active = max([math.ceil(length / (active_step * tau)) for length, tau in active] + [min_steps])
@@ -622,7 +465,7 @@ def x_final_state(
 
 def warm_up_final_state() -> None:
     """Compile (or load from numba's cache) the :func:`x_final_state` kernel on a one-step problem."""
-    A, b, _ = _cached_tableau()
+    A, b, _ = tableau()
     _energy_kernel()(
         np.array([False]),
         np.zeros(1, np.int64),
@@ -635,3 +478,126 @@ def warm_up_final_state() -> None:
         b,
         np.empty(7),
     )
+
+
+# --- Eq. 16's body-frame coefficients, read off a model's right-hand side (both kernels' rows) ---------------
+
+# Body velocities xi = (xi_x, xi_y, omega) at which the right-hand side is probed (:func:`body_rows`): rest, the
+# unit vectors, their negatives and the pairwise sums fix an affine acceleration (the first four) and a quadratic
+# dissipation rate (the first ten) exactly; the last probe checks both.
+_PROBES = np.array(
+    [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1], [1, 1, 0], [1, 0, 1], [0, 1, 1]]
+    + [[0.3, -0.7, 0.45]],
+    dtype=float,
+)
+_AFFINE_PROBES = np.array([0, 1, 2, 3, len(_PROBES) - 1])  # without the dissipation: the affine ones and the check
+
+
+def _monomials(xi, degree: int) -> list:
+    """``1, u, v, w`` (degree 1) and ``u^2, v^2, w^2, u v, u w, v w`` (degree 2) of ``xi = (u, v, w)``."""
+    u, v, w = xi
+    return [1.0, u, v, w] + ([u * u, v * v, w * w, u * v, u * w, v * w] if degree == 2 else [])
+
+
+_AFFINE = np.linalg.inv([_monomials(p, 1) for p in _PROBES[:4]])  # probe values -> (F, dA/du, dA/dv, dA/dw)
+_QUADRATIC = np.linalg.inv([_monomials(p, 2) for p in _PROBES[:10]])  # probe values -> the 10 coefficients
+_STRUCTURE_TOL = 1e-9  # relative: the check probe's reconstruction error (rounding is ~1e-15)
+_TWINS: dict = {}
+
+
+def _numpy_twin(f):
+    """``f`` (scalar code on floats through :mod:`math`) with numpy's ufuncs in place of math's: same code, arrays.
+
+    The right-hand side is generated as scalar code (fastest per call for LSODA); re-binding the globals of a
+    copy of the function (not of any module) evaluates the very same expressions over many ``phi`` at once.
+    """
+    import math
+    import types
+
+    hit = _TWINS.get(id(f))
+    if hit is None or hit[0] is not f:
+        g = dict(f.__globals__)
+        for name in f.__code__.co_names:
+            v = g.get(name)
+            if v is math:
+                g[name] = np
+            elif callable(v) and v is getattr(math, name, None):
+                g[name] = getattr(np, name)  # AttributeError: a math function numpy lacks
+        hit = _TWINS[id(f)] = (f, types.FunctionType(f.__code__, g, f.__name__, f.__defaults__, f.__closure__))
+    return hit[1]
+
+
+def body_rows(model, robot, dissipation: bool = True):
+    """``rows(phi, dphi, ddphi)`` for :func:`x_final_state` and :func:`final_state_kernel`, from the model's rhs.
+
+    Eq. 16 in body velocities ``xi = (xi_x, xi_y, omega)``: the acceleration ``a = R(theta)^T (x_ddot,
+    y_ddot), theta_ddot`` is affine in ``xi`` at given ``(phi, dphi, ddphi)``, ``a = D xi + F`` (friction is
+    viscous, the ``omega dphi`` cross term is linear in ``omega``), and the dissipation rate ``2P`` is a
+    quadratic form in the pad velocities, so quadratic in ``xi``.  Both are read off the model's own
+    right-hand side at ``theta = 0`` and the body velocities :data:`_PROBES` (exact up to rounding), and
+    checked at one more ``xi``: a model without this structure raises instead of being integrated wrongly.
+
+    Parameters
+    ----------
+    model : CompiledModel or GeneratedModel
+        The two-link model (its ``rhs_kernel``).
+    robot : Robot
+        Links and pads.
+    dissipation : bool
+        Read the dissipation rate too; without it (a planner needs no energy) only the four affine probes
+        and the check probe are evaluated and the last 10 columns are zero.
+
+    Returns
+    -------
+    callable
+        ``rows(phi, dphi, ddphi)`` -> array ``phi.shape + (22,)``: ``D`` (3x3 row-major, 1/s), ``F`` (3),
+        then the dissipation rate's ``c, l_x, l_y, l_w, Q_xx, Q_yy, Q_ww, Q_xy, Q_xw, Q_yw``.
+
+    Raises
+    ------
+    ValueError
+        If the check probe disagrees with the affine/quadratic reconstruction (relative 1e-9).
+    """
+    f, last = model.rhs_kernel(robot.values())
+    f = _numpy_twin(f)
+    probes = _PROBES if dissipation else _PROBES[_AFFINE_PROBES]
+    n_probe = len(probes)
+    zero = np.zeros((n_probe, 1))
+    state = [zero, zero, zero, *(probes[:, j : j + 1] for j in range(3)), zero, zero]
+
+    def rows(phi, dphi, ddphi):
+        shape = np.shape(phi)
+        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
+        n = p.shape[1]
+        out = f(state, [p], [dp], [ddp], last)
+        acc = np.empty((n_probe, 3, n))  # body-frame accelerations at theta = 0 (R = 1)
+        for i in range(3):
+            acc[:, i] = out[3 + i]
+        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, n)  # F, then column j of D
+        res = np.zeros((n, N_STATE_ROWS))
+        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(n, 9)  # D[i, j] = d a_i / d xi_j, row-major
+        res[:, 9:12] = lin[0].T
+        if dissipation:
+            diss = np.empty((n_probe, n))
+            diss[:] = out[6]
+            quad = _QUADRATIC @ diss[:10]
+            _check_structure(lin, acc[-1], quad, diss[-1])
+            res[:, 12:] = quad.T
+        else:
+            _check_structure(lin, acc[-1])
+        return res.reshape(shape + (N_STATE_ROWS,))
+
+    return rows
+
+
+def _check_structure(lin: np.ndarray, acc: np.ndarray, quad=None, diss=None) -> None:
+    """Raise unless ``lin`` (4, 3, n) reproduces ``acc`` (3, n), and ``quad`` (10, n) ``diss`` (n), at the check probe."""
+    xi = _PROBES[-1]
+    err = np.abs(np.tensordot(_monomials(xi, 1), lin, 1) - acc).max(axis=0) / (1.0 + np.abs(lin).max(axis=(0, 1)))
+    what = "affine in the body velocities (acceleration)"
+    if quad is not None:
+        err_e = np.abs(np.array(_monomials(xi, 2)) @ quad - diss) / (1.0 + np.abs(quad).max(axis=0))
+        err = np.maximum(err, err_e)
+        what += " and quadratic (dissipation rate)"
+    if err.max(initial=0.0) > _STRUCTURE_TOL:
+        raise ValueError(f"the model's right-hand side is not {what}; the fixed-step kernel does not apply")

@@ -66,6 +66,7 @@ import pandas as pd
 from scipy.optimize import minimize
 
 from paperrepro.dynamics import gaits
+from paperrepro.dynamics.kernels import body_rows
 from paperrepro.model.numeric import CompiledModel
 from paperrepro.model.robot import Robot
 from paperrepro.setup import integrator_from, robot_from
@@ -79,7 +80,6 @@ __all__ = [
     "evaluate",
     "evaluate_kernel",
     "body_rows",
-    "numpy_twin",
     "optimise_x_gait",
     "OBJECTIVES",
     "TOL_Y",
@@ -197,110 +197,6 @@ def _cycle_result(y, x: Design, cfg: dict) -> dict:
         "per_time": float(y[0]) / x.duration,
         "per_energy": float(y[0]) / float(y[6]),
     }
-
-
-# Body velocities xi = (xi_x, xi_y, omega) at which the right-hand side is probed (:func:`body_rows`): rest, the
-# unit vectors, their negatives and the pairwise sums fix an affine acceleration (the first four) and a quadratic
-# dissipation rate (the first ten) exactly; the last probe checks both.
-_PROBES = np.array(
-    [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0], [0, -1, 0], [0, 0, -1], [1, 1, 0], [1, 0, 1], [0, 1, 1]]
-    + [[0.3, -0.7, 0.45]],
-    dtype=float,
-)
-
-
-def _monomials(xi, degree: int) -> list:
-    """``1, u, v, w`` (degree 1) and ``u^2, v^2, w^2, u v, u w, v w`` (degree 2) of ``xi = (u, v, w)``."""
-    u, v, w = xi
-    return [1.0, u, v, w] + ([u * u, v * v, w * w, u * v, u * w, v * w] if degree == 2 else [])
-
-
-_AFFINE = np.linalg.inv([_monomials(p, 1) for p in _PROBES[:4]])  # probe values -> (F, dA/du, dA/dv, dA/dw)
-_QUADRATIC = np.linalg.inv([_monomials(p, 2) for p in _PROBES[:10]])  # probe values -> the 10 coefficients
-_STRUCTURE_TOL = 1e-9  # relative: the check probe's reconstruction error (rounding is ~1e-15)
-_TWINS: dict = {}
-
-
-def _numpy_twin(f):
-    """``f`` (scalar code on floats through :mod:`math`) with numpy's ufuncs in place of math's: same code, arrays.
-
-    The right-hand side is generated as scalar code (fastest per call for LSODA); re-binding its globals
-    evaluates the very same expressions over many ``phi`` at once.
-    """
-    import math
-    import types
-
-    hit = _TWINS.get(id(f))
-    if hit is None or hit[0] is not f:
-        g = dict(f.__globals__)
-        for name in f.__code__.co_names:
-            v = g.get(name)
-            if v is math:
-                g[name] = np
-            elif callable(v) and v is getattr(math, name, None):
-                g[name] = getattr(np, name)  # AttributeError: a math function numpy lacks
-        hit = _TWINS[id(f)] = (f, types.FunctionType(f.__code__, g, f.__name__, f.__defaults__, f.__closure__))
-    return hit[1]
-
-
-def numpy_twin(f):
-    """The model's scalar right-hand side ``f`` evaluated with numpy's ufuncs (same code, arrays); see :func:`body_rows`."""
-    return _numpy_twin(f)
-
-
-def body_rows(model: CompiledModel, robot: Robot):
-    """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state`, from the model's rhs.
-
-    Eq. 16 in body velocities ``xi = (xi_x, xi_y, omega)``: the acceleration ``a = R(theta)^T (x_ddot,
-    y_ddot), theta_ddot`` is affine in ``xi`` at given ``(phi, dphi, ddphi)``, ``a = D xi + F`` (friction is
-    viscous, the ``omega dphi`` cross term is linear in ``omega``), and the dissipation rate ``2P`` is a
-    quadratic form in the pad velocities, so quadratic in ``xi``.  Both are read off the model's own
-    right-hand side at ``theta = 0`` and the body velocities :data:`_PROBES` (exact up to rounding), and
-    checked at one more ``xi``: a model without this structure raises instead of being integrated wrongly.
-
-    Raises
-    ------
-    ValueError
-        If the check probe disagrees with the affine/quadratic reconstruction (relative 1e-9).
-    """
-    f, last = model.rhs_kernel(robot.values())
-    f = _numpy_twin(f)
-    n_probe = len(_PROBES)
-    zero = np.zeros((n_probe, 1))
-    state = [zero, zero, zero, *(_PROBES[:, j : j + 1] for j in range(3)), zero, zero]
-
-    def rows(phi, dphi, ddphi):
-        shape = np.shape(phi)
-        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
-        n = p.shape[1]
-        out = f(state, [p], [dp], [ddp], last)
-        acc = np.empty((n_probe, 3, n))  # body-frame accelerations at theta = 0 (R = 1)
-        for i in range(3):
-            acc[:, i] = out[3 + i]
-        diss = np.empty((n_probe, n))
-        diss[:] = out[6]
-        lin = (_AFFINE @ acc[:4].reshape(4, -1)).reshape(4, 3, n)  # F, then column j of D
-        quad = _QUADRATIC @ diss[:10]
-        _check_structure(lin, quad, acc[-1], diss[-1])
-        res = np.empty((n, 22))
-        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(n, 9)  # D[i, j] = d a_i / d xi_j, row-major
-        res[:, 9:12] = lin[0].T
-        res[:, 12:] = quad.T
-        return res.reshape(shape + (22,))
-
-    return rows
-
-
-def _check_structure(lin: np.ndarray, quad: np.ndarray, acc: np.ndarray, diss: np.ndarray) -> None:
-    """Raise unless ``lin`` (4, 3, n) and ``quad`` (10, n) reproduce ``acc`` (3, n) and ``diss`` (n) at the check probe."""
-    xi = _PROBES[-1]
-    err_a = np.abs(np.tensordot(_monomials(xi, 1), lin, 1) - acc).max(axis=0) / (1.0 + np.abs(lin).max(axis=(0, 1)))
-    err_e = np.abs(np.array(_monomials(xi, 2)) @ quad - diss) / (1.0 + np.abs(quad).max(axis=0))
-    if max(err_a.max(initial=0.0), err_e.max(initial=0.0)) > _STRUCTURE_TOL:
-        raise ValueError(
-            "the model's right-hand side is not affine in the body velocities (acceleration) and quadratic "
-            "(dissipation rate); the fixed-step kernel does not apply"
-        )
 
 
 def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:

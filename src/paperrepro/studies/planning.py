@@ -19,7 +19,7 @@ Method
    (:data:`GRID`) is integrated once from rest (:func:`primitive_table`) with the compiled
    fixed-step order-8 kernel of the optimiser (:class:`Evaluator`: the numba kernel of
    :func:`paperrepro.dynamics.kernels.x_final_state` on Eq. 16's body-frame coefficients read off
-   the model's right-hand side, :func:`affine_rows`).
+   the model's right-hand side, :func:`paperrepro.dynamics.kernels.body_rows`).
 2. **Discrete search.**  Every cycle (``0 -> ... -> 0``) of up to :data:`CYCLE_SEGMENTS` segments
    on the grid is composed in SE(2) (:func:`cycles`); a beam search chains cycles and completes
    each chain with the cycle nearest (k-d tree) to what is left of the target (meet in the
@@ -57,7 +57,6 @@ from paperrepro.studies.segments import (
     SETTLE_LOCKS,
     Evaluator,
     Timing,
-    affine_rows,
     compose,
     levels_gait,
     primitive_table,
@@ -69,7 +68,6 @@ from paperrepro.studies.segments import (
 __all__ = [
     "KERNEL_STEPS",
     "SETTLE_LOCKS",
-    "affine_rows",
     "relative",
     "DEFAULT_MAX_TIME",
     "search_plan",

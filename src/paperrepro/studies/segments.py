@@ -32,7 +32,6 @@ __all__ = [
     "compose",
     "relative",
     "Evaluator",
-    "affine_rows",
     "primitive_table",
 ]
 
@@ -138,7 +137,7 @@ class Evaluator:
         from paperrepro.dynamics import kernels
 
         self.model, self.robot, self.timing = model, robot, timing
-        self.rows = affine_rows(model, robot)
+        self.rows = kernels.body_rows(model, robot, dissipation=False)  # no energy: the dissipation columns are zero
         self.calls = 0
         self._A, self._b, c = kernels.tableau()
         unit = gaits.sigmoid_step(0.0, timing.active, 0.0, 1.0, timing.slope, timing.kind)
@@ -223,43 +222,6 @@ class Evaluator:
 # Step controls of the planner's kernel: coarser than the optimiser's (0.6 tau, h rho <= 0.5), which resolve
 # 1e-9; these err by ~1e-8 against LSODA, far below the 1e-3 tolerance, at half the cost.
 KERNEL_STEPS = {"active_step": 1.0, "min_steps": 32, "locked_step": 1.0, "hrho": 1.0}
-
-
-# body velocities xi = (xi_x, xi_y, omega) probed: rest and the unit vectors fix the affine acceleration, the last checks it
-_PROBES = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0.3, -0.7, 0.45]], dtype=float)
-
-
-def affine_rows(model, robot: Robot):
-    """``rows(phi, dphi, ddphi)`` for :func:`paperrepro.dynamics.kernels.x_final_state` without the dissipation.
-
-    :func:`paperrepro.studies.optimise.body_rows` reads Eq. 16's body-frame ``xi_dot = D xi + F`` off the
-    model's right-hand side at four body velocities and the dissipation rate at ten more; the planner needs
-    no energy, so only the four affine probes are evaluated (the dissipation columns are zero) and one check
-    probe confirms the affine structure.
-    """
-    from paperrepro.studies.optimise import numpy_twin
-
-    f, last = model.rhs_kernel(robot.values())
-    f = numpy_twin(f)
-    probes = _PROBES
-    zero = np.zeros((len(probes), 1))
-    state = [zero, zero, zero, *(probes[:, j : j + 1] for j in range(3)), zero, zero]
-
-    def rows(phi, dphi, ddphi):
-        shape = np.shape(phi)
-        p, dp, ddp = (np.reshape(np.asarray(v, dtype=float), (1, -1)) for v in (phi, dphi, ddphi))
-        out = f(state, [p], [dp], [ddp], last)
-        acc = np.stack([np.broadcast_to(out[3 + i], (len(probes), p.shape[1])) for i in range(3)], axis=1)
-        lin = np.concatenate([acc[:1], acc[1:4] - acc[:1]])  # F (at rest), then column j of D
-        check = lin[0] + np.tensordot(probes[-1], lin[1:], 1)
-        if np.abs(check - acc[-1]).max(initial=0.0) > 1e-9 * (1.0 + np.abs(lin).max(initial=0.0)):
-            raise ValueError("the model's right-hand side is not affine in the body velocities")
-        res = np.zeros((p.shape[1], 22))
-        res[:, :9] = lin[1:].transpose(2, 1, 0).reshape(-1, 9)  # D[i, j] = d a_i / d xi_j, row-major
-        res[:, 9:12] = lin[0].T
-        return res.reshape(shape + (22,))
-
-    return rows
 
 
 def primitive_table(ev: Evaluator, grid=GRID) -> np.ndarray:
