@@ -1,8 +1,7 @@
 """The 12-stage, order-8 Dormand-Prince tableau (DOP853), used as a fixed-step method by the kernels.
 
 Source: E. Hairer, S. P. Norsett and G. Wanner, *Solving Ordinary Differential Equations I*, 2nd ed.,
-Springer 1993, Sec. II.10, and Hairer's Fortran code ``dop853.f`` (the coefficients of its
-``coef853`` block, 30 digits).  The same literals are those of scipy's DOP853
+Springer 1993, and Hairer's Fortran code ``dop853.f`` (its coefficients, to 30 digits).  The same literals are those of scipy's DOP853
 (``scipy.integrate.DOP853.A``, ``.B``, ``.C``; ``tests/test_kernels.py`` checks them equal to the bit).
 They are constants here so that the sweep jobs need not import ``scipy.integrate`` (0.7-0.9 s of
 start-up) for a table of numbers.
