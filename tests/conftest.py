@@ -24,6 +24,24 @@ def pytest_collection_modifyitems(config, items):
                 item.add_marker(pytest.mark.timeout(E2E_TIMEOUT))
 
 
+@pytest.fixture(scope="session", autouse=True)
+def compiled_kernels(tmp_path_factory):
+    """numba's cache filled once per pytest run: the first process compiles every kernel, the others load them.
+
+    With pytest-xdist every worker is a process of its own; without this the workers whose tests use a
+    kernel would each compile it from an empty cache at the same time (seconds of CPU each, the same
+    work twice).  A lock in the run's shared temporary folder orders them: the first compiles (rule
+    compile_kernels' :func:`paperrepro.studies.precompile.compile_kernels`), the later ones load the cache.
+    """
+    import fcntl
+
+    from paperrepro.studies.precompile import compile_kernels
+
+    with open(tmp_path_factory.getbasetemp().parent / "numba-kernels.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # released when the file closes
+        compile_kernels()
+
+
 @pytest.fixture(scope="session")
 def der2():
     from paperrepro.model.derivation import derive_upm
