@@ -11,6 +11,7 @@ import pytest
 from paperrepro.studies.precompile import KERNEL_COLUMNS, compile_kernels
 
 
+@pytest.mark.slow  # compiles every kernel from an empty cache, in a process of its own
 def test_an_empty_cache_gets_every_kernel_group(tmp_path):
     env = os.environ | {"NUMBA_CACHE_DIR": str(tmp_path)}
     code = "from paperrepro.studies.precompile import compile_kernels; print(len(compile_kernels()))"
@@ -19,7 +20,7 @@ def test_an_empty_cache_gets_every_kernel_group(tmp_path):
     assert done.stdout.strip() == "3"
     index = {p.name.split("-")[0] for p in tmp_path.rglob("*.nbi")}
     # the sweep's x-gait kernel, the optimiser's final-state kernel, the kernels of MuJoCo's control callback
-    for kernel in ("kernels._x_kernel", "kernels._x_energy_kernel", "forces.pad_kernel", "shape.track_kernel"):
+    for kernel in ("compiled.x_kernel", "compiled.x_energy_kernel", "forces.pad_kernel", "shape.track_kernel"):
         assert kernel in index, sorted(index)
 
 

@@ -76,6 +76,10 @@ onstart:
     except SetupError as err:
         sys.stderr.write(f"paperrepro: {err}\n")
         sys.exit(1)
+    from paperrepro.present.critical_path import write_job_graph
+
+    # which job waits for which, for the report's critical path (logs/<run>/jobs.json)
+    write_job_graph(workflow.dag, LOGS)
 
 
 onsuccess:
@@ -98,6 +102,9 @@ DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 MODEL_N2 = str(symbolic_file("upm_n2_model.py"))
 # which numba kernels are compiled (by compile_kernels): an input of the jobs that use them
 KERNELS = str(symbolic_file("compiled_kernels.csv"))
+# priority: of the jobs on the longest chain (derivation, kernels, theta-gait search, its MuJoCo
+# run, claims, report): started first when several jobs are ready, they bound the wall time
+CRITICAL = 50
 
 
 # Code is an input: each rule's `code` param is the content digest of its script and of every
