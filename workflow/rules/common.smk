@@ -28,6 +28,7 @@ from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
 from paperrepro.runlock import release
 from paperrepro.runstart import SetupError, check_workflow_config, start_run
 
+
 def _uses_conda():
     """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
     try:
