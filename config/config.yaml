@@ -54,3 +54,18 @@ sweep_slope_max: 7.0
 # Studies
 sensitivity_n: 8  # points per sensitivity grid (2..8), taken evenly from the default grids incl. both ends
 optimise_maxiter: 40  # SLSQP iteration budget of the gait optimisation (1..200)
+
+# Robustness study: worlds not the model (snakemake --cores 2 robustness)
+robustness_seed: 0
+robustness_worlds: 20
+robustness_worlds_other: 5
+robustness_mu: 0.2
+robustness_nu: 0.2
+robustness_pad: 0.05
+robustness_mass: 0.1
+robustness_inertia: 0.1
+robustness_noise_position: 0.001
+robustness_noise_angle: 0.002
+robustness_budget: 60
+robustness_tol_position: 0.005
+robustness_tol_angle: 0.01

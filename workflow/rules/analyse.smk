@@ -253,3 +253,50 @@ rule study_turning:
         target=list(PLAN_EXAMPLE),
     script:
         "../scripts/study_turning.py"
+
+
+# Robustness study (not part of reproduce: snakemake --cores 2 robustness), one job per target
+ROBUSTNESS_TARGETS = range(3)
+
+
+rule study_robustness:
+    input:
+        model=MODEL_N2,
+        kernels=KERNELS,
+    output:
+        summary=result("analyse", "robustness_{k}.csv"),
+        inputs=result("analyse", "robustness_inputs_{k}.csv"),
+        worlds=result("analyse", "robustness_worlds_{k}.csv"),
+    wildcard_constraints:
+        k="[0-9]",
+    log:
+        f"{LOGS}/study_robustness_{{k}}.log",
+    benchmark:
+        bench("study_robustness_{k}")
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        cfg=lambda wildcards: dict(config),
+    script:
+        "../scripts/study_robustness.py"
+
+
+rule merge_robustness:
+    input:
+        summary=[result("analyse", f"robustness_{k}.csv") for k in ROBUSTNESS_TARGETS],
+        inputs=[result("analyse", f"robustness_inputs_{k}.csv") for k in ROBUSTNESS_TARGETS],
+        worlds=[result("analyse", f"robustness_worlds_{k}.csv") for k in ROBUSTNESS_TARGETS],
+    output:
+        summary=result("analyse", "robustness.csv"),
+        inputs=result("analyse", "robustness_inputs.csv"),
+        worlds=result("analyse", "robustness_worlds.csv"),
+        modes=result("analyse", "robustness_modes.csv"),
+        findings=result("analyse", "robustness_findings.csv"),
+    log:
+        f"{LOGS}/merge_robustness.log",
+    benchmark:
+        bench("merge_robustness")
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/merge_robustness.py"

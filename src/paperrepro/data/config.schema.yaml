@@ -438,4 +438,121 @@ properties:
     x-symbol: "—"
     x-unit: "—"
     x-reason: "at least one step; 200 iterations of SLSQP with finite-difference gradients take about an hour."
+  robustness_seed:
+    type: integer
+    minimum: 0
+    maximum: 4294967295
+    default: 0
+    description: "Robustness study: seed of its first mismatched world (worlds use robustness_seed, robustness_seed + 1, ...)."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "numpy's generator takes any non-negative integer; 32 bits are plenty and print in one line."
+  robustness_worlds:
+    type: integer
+    minimum: 1
+    maximum: 1000
+    default: 20
+    description: "Robustness study: mismatched worlds for the first target, (0.5 m, 0.5 m, pi/2)."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "at least one; each world costs about a minute of CPU for its three modes."
+  robustness_worlds_other:
+    type: integer
+    minimum: 0
+    maximum: 1000
+    default: 5
+    description: "Robustness study: mismatched worlds for each of the two other targets (the first ones of the first target's)."
+    x-symbol: "—"
+    x-unit: "—"
+    x-reason: "zero skips them; as robustness_worlds otherwise."
+  robustness_mu:
+    type: number
+    minimum: 0.0
+    maximum: 0.5
+    default: 0.2
+    description: "Mismatched worlds: each link's mu is drawn uniformly within +- this fraction of mu."
+    x-symbol: "Δμ/μ"
+    x-unit: "—"
+    x-reason: "below 1 so mu stays > 0; above 0.5 the worlds leave the range the planner's allowable segments were made for."
+  robustness_nu:
+    type: number
+    minimum: 0.0
+    maximum: 0.5
+    default: 0.2
+    description: "Mismatched worlds: each link's nu is drawn uniformly within +- this fraction of nu."
+    x-symbol: "Δν/ν"
+    x-unit: "—"
+    x-reason: "as robustness_mu."
+  robustness_pad:
+    type: number
+    minimum: 0.0
+    maximum: 0.25
+    default: 0.05
+    description: "Mismatched worlds: each pad position d is drawn uniformly within +- this distance of the planner's."
+    x-symbol: "Δd"
+    x-unit: "m"
+    x-reason: "a quarter of the paper's half-length at most: the pads stay on the links."
+  robustness_mass:
+    type: number
+    minimum: 0.0
+    maximum: 0.5
+    default: 0.1
+    description: "Mismatched worlds: each link's mass M is drawn uniformly within +- this fraction of M."
+    x-symbol: "ΔM/M"
+    x-unit: "—"
+    x-reason: "as robustness_mu (M > 0)."
+  robustness_inertia:
+    type: number
+    minimum: 0.0
+    maximum: 0.5
+    default: 0.1
+    description: "Mismatched worlds: each link's inertia J is drawn uniformly within +- this fraction of J."
+    x-symbol: "ΔJ/J"
+    x-unit: "—"
+    x-reason: "as robustness_mu (J > 0)."
+  robustness_noise_position:
+    type: number
+    minimum: 0.0
+    maximum: 0.01
+    default: 0.001
+    description: "Mismatched worlds: standard deviation of the measured x and y (Gaussian)."
+    x-symbol: "σ_xy"
+    x-unit: "m"
+    x-reason: "at most 1 cm, the study's accepted miss: a noisier sensor cannot tell a reached target."
+  robustness_noise_angle:
+    type: number
+    minimum: 0.0
+    maximum: 0.02
+    default: 0.002
+    description: "Mismatched worlds: standard deviation of the measured theta (Gaussian)."
+    x-symbol: "σ_θ"
+    x-unit: "rad"
+    x-reason: "at most 0.02 rad, the study's accepted heading miss."
+  robustness_budget:
+    type: integer
+    minimum: 1
+    maximum: 200
+    default: 60
+    description: "Closed loop: most segments executed before it stops short of the target."
+    x-symbol: "—"
+    x-unit: "segments"
+    x-reason: "a plan to (0.5 m, 0.5 m, pi/2) takes about 40 segments; 200 rest-to-rest segments are 2.5 h of input."
+  robustness_tol_position:
+    type: number
+    minimum: 0.0001
+    maximum: 0.01
+    default: 0.005
+    description: "Closed loop: it stops when straight and the measured position is within this distance of the target."
+    x-symbol: "—"
+    x-unit: "m"
+    x-reason: "above the sensor's noise, below the study's accepted miss of 1 cm."
+  robustness_tol_angle:
+    type: number
+    minimum: 0.0002
+    maximum: 0.02
+    default: 0.01
+    description: "Closed loop: it stops when straight and the measured heading is within this angle of the target."
+    x-symbol: "—"
+    x-unit: "rad"
+    x-reason: "above the sensor's noise, below the study's accepted miss of 0.02 rad."
 required: []
