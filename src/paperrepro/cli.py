@@ -6,8 +6,9 @@ paperrepro compare RUN RUN   the claims of two runs side by side, also written a
                              report/<RUN_A>/compare-<RUN_B>.html
 paperrepro check [KEY=VALUE ...] [--configfile FILE]
                              validate a configuration as the workflow does, without Snakemake
-paperrepro plan X Y THETA [--run RUN] [--max-time S] [--out PREFIX]
-                             plan allowable segments from rest to the pose (m, m, rad), verify by simulation
+paperrepro plan X Y THETA [--run RUN] [--max-time S] [--out PREFIX] [--world SEED]
+                             plan allowable segments from rest to the pose (m, m, rad), verify by simulation;
+                             --world: replan after every segment in a mismatched MuJoCo world
 
 exit status: 0 done; 1 the run, its report or claims do not exist (the runs are listed), the
 configuration is invalid, or a file cannot be written; 2 a usage error (unknown flag or
@@ -277,8 +278,11 @@ def cmd_plan(args) -> int:
     from paperrepro.paths import symbolic_file
 
     target = (args.x, args.y, args.theta)
+    seed = None if args.world is None else _world_seed(args.world)
     if not all(math.isfinite(v) for v in target):
-        raise CliError(f"target must be finite numbers X Y THETA (m, m, rad), got {target}")
+        raise (CliError if seed is None else UsageError)(
+            f"target must be finite numbers X Y THETA (m, m, rad), got {target}"
+        )
     root = _root(args.root)
     cfg = _plan_config(root, args.run)
     model_path = root / symbolic_file("upm_n2_model.py")
@@ -293,6 +297,8 @@ def cmd_plan(args) -> int:
 
     robot = x_gait_robot(cfg)
     model = compile_model(load_numeric(model_path), robot)
+    if seed is not None:
+        return _plan_world(model, robot, cfg, target, seed)
     try:
         plan = plan_motion(model, robot, cfg, target, max_time=args.max_time)
     except PlanError as err:
@@ -319,6 +325,39 @@ def cmd_plan(args) -> int:
     print(
         f"planning {plan.planning_s:.1f} s, verification (LSODA) {plan.verify_s:.1f} s; wrote "
         + ", ".join(map(str, files))
+    )
+    return 0
+
+
+def _world_seed(text: str) -> int:
+    """``--world`` SEED: an integer 0 .. 2**32 - 1, else a one-line usage error."""
+    from paperrepro.studies.world import SEED_MAX
+
+    if not text.isdigit() or int(text) > SEED_MAX:
+        raise UsageError(f"--world: a world seed is an integer 0..{SEED_MAX}, got {text!r}")
+    return int(text)
+
+
+def _plan_world(model, robot, cfg: dict, target, seed: int) -> int:
+    """``plan --world SEED``: the closed loop with estimation in one mismatched world, segment by segment."""
+    from paperrepro.studies.closed_loop import miss
+    from paperrepro.studies.planning import PlanError
+    from paperrepro.studies.robustness import plan_in_world
+
+    try:
+        res = plan_in_world(model, robot, cfg, target, seed)
+    except PlanError as err:
+        raise UsageError(f"refused: {err}") from None
+    print(f"world {seed}: closed loop with estimation to ({target[0]:g} m, {target[1]:g} m, {target[2]:g} rad)")
+    for k, (lo, hi) in enumerate(zip(res.levels[:-1], res.levels[1:])):
+        x, y, th = res.measured[k + 1]
+        print(
+            f"  {k + 1:3d}  phi {lo:+.4f} -> {hi:+.4f} rad  measured ({x:+.4f} m, {y:+.4f} m, {th:+.4f} rad)  plan {res.planning[k]:.2f} s"
+        )
+    d_pos, d_ang = miss(res.true[-1], target)
+    print(
+        f"{res.status}: {res.segments} segments, {res.input_time:g} s of input; final miss {d_pos:.2e} m, {d_ang:.2e} rad"
+        + (f" ({res.message})" if res.message else "")
     )
     return 0
 
@@ -359,6 +398,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--run", default=None, help="take the robot (pads d1 = d2 = pad) and timing from this run's config")
     p.add_argument("--max-time", type=float, default=600.0, help="longest planned input (s, default 600)")
     p.add_argument("--out", default="plan", help="prefix of the written files PREFIX.csv, PREFIX_path.csv, PREFIX.png")
+    p.add_argument(
+        "--world",
+        metavar="SEED",
+        help="run the closed loop (replanning with estimation) in the mismatched MuJoCo world of SEED instead",
+    )
     p.set_defaults(func=cmd_plan)
     parser._subparsers_by_name = {"view": v, "runs": r, "compare": c, "check": k, "plan": p}
     return parser

@@ -286,3 +286,42 @@ def merge_from_files(paths: dict) -> dict:
         "modes": summarise(summary),
         "findings": findings_table(summary, inputs),
     }
+
+
+def plan_in_world(model, robot, cfg: dict, target, seed: int) -> LoopResult:
+    """``paperrepro plan X Y THETA --world SEED``: replanning with estimation in the world of ``seed``.
+
+    Raises
+    ------
+    ValueError
+        A seed that is not an integer in ``0 .. SEED_MAX``.
+    PlanError
+        A target not finite or that no plan reaches (from the planner's first plan), or a refused loop.
+    """
+    from paperrepro.studies.planning import PlanError, _checked_target
+    from paperrepro.studies.world import check_seed
+
+    seed = check_seed(seed)
+    target = tuple(float(v) for v in _checked_target(target))
+    timing = rest_timing(timing_from(cfg))
+    t0 = time.process_time()
+    first = replan(SegmentModel(model, robot, timing), (0.0, 0.0, 0.0), target, 0.0, None, MAX_SEGMENTS)
+    first_s = time.process_time() - t0
+    world = World(draw_world(robot, cfg, seed), (cfg["robustness_noise_position"], cfg["robustness_noise_angle"]), seed)
+    res = closed_loop(
+        world,
+        model,
+        robot,
+        timing,
+        target,
+        first,
+        int(cfg["robustness_budget"]),
+        (cfg["robustness_tol_position"], cfg["robustness_tol_angle"]),
+        estimate=True,
+        cfg=cfg,
+    )
+    if res.planning:
+        res.planning[0] += first_s
+    if res.status == "refused":
+        raise PlanError(f"world {seed}: {res.message}")
+    return res
