@@ -58,7 +58,7 @@ optimise_maxiter: 40  # SLSQP iteration budget of the gait optimisation (1..200)
 # Robustness study: worlds not the model (snakemake --cores 2 robustness)
 robustness_seed: 0
 robustness_worlds: 20
-robustness_worlds_other: 5
+robustness_worlds_other: 2
 robustness_mu: 0.2
 robustness_nu: 0.2
 robustness_pad: 0.05

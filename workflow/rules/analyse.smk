@@ -255,8 +255,9 @@ rule study_turning:
         "../scripts/study_turning.py"
 
 
-# Robustness study (not part of reproduce: snakemake --cores 2 robustness), one job per target
-ROBUSTNESS_TARGETS = range(3)
+# Robustness study (not part of reproduce: snakemake --cores 2 robustness), each target's worlds in
+# two jobs (every other world)
+ROBUSTNESS_JOBS = [f"{k}_{part}" for k in range(3) for part in range(2)]
 
 
 rule study_robustness:
@@ -264,15 +265,16 @@ rule study_robustness:
         model=MODEL_N2,
         kernels=KERNELS,
     output:
-        summary=result("analyse", "robustness_{k}.csv"),
-        inputs=result("analyse", "robustness_inputs_{k}.csv"),
-        worlds=result("analyse", "robustness_worlds_{k}.csv"),
+        summary=result("analyse", "robustness_{k}_{part}.csv"),
+        inputs=result("analyse", "robustness_inputs_{k}_{part}.csv"),
+        worlds=result("analyse", "robustness_worlds_{k}_{part}.csv"),
+    log:
+        f"{LOGS}/study_robustness_{{k}}_{{part}}.log",
+    benchmark:
+        bench("study_robustness_{k}_{part}")
     wildcard_constraints:
         k="[0-9]",
-    log:
-        f"{LOGS}/study_robustness_{{k}}.log",
-    benchmark:
-        bench("study_robustness_{k}")
+        part="[0-9]",
     conda:
         "../envs/paperrepro.yaml"
     params:
@@ -283,9 +285,13 @@ rule study_robustness:
 
 rule merge_robustness:
     input:
-        summary=[result("analyse", f"robustness_{k}.csv") for k in ROBUSTNESS_TARGETS],
-        inputs=[result("analyse", f"robustness_inputs_{k}.csv") for k in ROBUSTNESS_TARGETS],
-        worlds=[result("analyse", f"robustness_worlds_{k}.csv") for k in ROBUSTNESS_TARGETS],
+        summary=[result("analyse", f"robustness_{j}.csv") for j in ROBUSTNESS_JOBS],
+        inputs=[
+            result("analyse", f"robustness_inputs_{j}.csv") for j in ROBUSTNESS_JOBS
+        ],
+        worlds=[
+            result("analyse", f"robustness_worlds_{j}.csv") for j in ROBUSTNESS_JOBS
+        ],
     output:
         summary=result("analyse", "robustness.csv"),
         inputs=result("analyse", "robustness_inputs.csv"),

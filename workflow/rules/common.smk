@@ -313,4 +313,16 @@ def report_inputs(wildcards):
     }
     inputs |= {name: result("simulate", f"{name}.csv") for name in EXPERIMENTS}
     inputs["bench"] = bench_files()
+    # the robustness study's section, when that study has been run (snakemake robustness)
+    optional = [
+        ("analyse", "robustness_modes.csv"),
+        ("analyse", "robustness_findings.csv"),
+    ]
+    optional += [
+        ("figures", "robustness_paths.png"),
+        ("figures", "robustness_misses.png"),
+    ]
+    for stage, name in optional:
+        if Path(result(stage, name)).exists():
+            inputs[name.rsplit(".", 1)[0]] = result(stage, name)
     return inputs

@@ -1,8 +1,7 @@
 """Rule plot_robustness: the three paths in one world, and the final misses over all worlds (PNG)."""
 
-from paperrepro.present.robustness_view import plot_misses, plot_paths
-
 from paperrepro.io import logged, read_csv
+from paperrepro.present.robustness_view import plot_misses, plot_paths
 
 with logged(snakemake.log[0]):
     summary, inputs = read_csv(snakemake.input.summary), read_csv(snakemake.input.inputs)

@@ -460,7 +460,7 @@ properties:
     type: integer
     minimum: 0
     maximum: 1000
-    default: 5
+    default: 2
     description: "Robustness study: mismatched worlds for each of the two other targets (the first ones of the first target's)."
     x-symbol: "—"
     x-unit: "—"

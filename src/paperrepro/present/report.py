@@ -27,6 +27,7 @@ from .captions import FIGURES, SECTIONS, FigureInfo
 from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, top_summary, verdict_groups
 from .page import figure_image, image, render, write_text
 from .provenance import environment_status, provenance
+from .robustness_view import robustness_context
 from .style import CSS
 
 __all__ = ["CSS", "build_report", "engine_sentence", "write_report"]
@@ -213,6 +214,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "terms": Markup(tables.terms_html(pd.read_csv(paths["terms"]))),
         "beyond": _beyond_tables(paths, claims),
         "engine": _engine_context(paths),
+        "robustness": robustness_context(paths),
         "config": _config_context(cfg, defaults),
         "sigmoid": cfg.get("sigmoid", ""),
         "comparison": comparison_context(cfg, claims, paths, paper_run) if cfg["run"] != "paper" else None,

@@ -7,9 +7,10 @@ Three modes (:data:`MODES`):
 * ``replan`` -- every segment ends at rest (:func:`paperrepro.studies.replan.rest_timing`); after each,
   the pose is measured and the rest of the motion is replanned from there with the planner's model
   (:func:`paperrepro.studies.replan.replan`, warm-started from the previous plan's tail).
-* ``replan+estimate`` -- as ``replan``, but before each replan the world's ``mu/nu`` ratio and pads are
-  estimated from the segments observed so far (:func:`paperrepro.studies.estimate.estimate_robot`) and
-  the plan is made on the estimate.
+* ``replan+estimate`` -- as ``replan``, but the world's parameters are estimated from the segments
+  observed so far (:func:`paperrepro.studies.estimate.estimate_robot`: after each of the first segments,
+  then after every few, :data:`ESTIMATE_EVERY`, once the estimate has settled) and the plan is made on
+  the estimate.
 
 A closed loop stops when the robot is straight (``phi = 0``) and the measured pose is within the
 stopping tolerance of the target (``reached``), after ``budget`` segments (``budget``), or when no plan of
@@ -32,6 +33,7 @@ from paperrepro.studies.world import World
 __all__ = ["MODES", "LoopResult", "miss", "open_loop", "closed_loop"]
 
 MODES = ("open", "replan", "replan+estimate")
+ESTIMATE_EVERY = (8, 4)  # the estimate is updated after each of the first 8 segments, then after every 4th
 
 
 def miss(pose, target) -> tuple[float, float]:
@@ -145,7 +147,8 @@ def closed_loop(
         if len(levels) - 1 >= budget:
             break
         t0 = time.process_time()
-        if estimate and len(levels) > 1:
+        done = len(levels) - 1
+        if estimate and done and (done <= ESTIMATE_EVERY[0] or done % ESTIMATE_EVERY[1] == 0):
             obs = observed_motions(measured, levels)
             est, p = estimate_robot(model, robot, timing, obs, world.noise, widths, start=p)
             seg = SegmentModel(model, est, timing)

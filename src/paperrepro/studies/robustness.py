@@ -248,10 +248,11 @@ def findings_table(summary: pd.DataFrame, inputs: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
-def study_from_files(model_path, cfg: dict, k: int) -> dict:
+def study_from_files(model_path, cfg: dict, k: int, part: int = 0, parts: int = 1) -> dict:
     """Rule study_robustness: :func:`study_target` for target ``k`` with the run's model and robot (x-gait pads).
 
-    The first target takes ``robustness_worlds`` worlds, the others the first ``robustness_worlds_other``.
+    The first target takes ``robustness_worlds`` worlds, the others the first ``robustness_worlds_other``;
+    of these, the job ``part`` of ``parts`` takes every ``parts``-th from its own.
     """
     from paperrepro.config import check_config
     from paperrepro.model.numeric import compile_model, load_numeric
@@ -263,6 +264,7 @@ def study_from_files(model_path, cfg: dict, k: int) -> dict:
     seeds = seeds_from(cfg)
     if k > 0:
         seeds = seeds[: int(cfg["robustness_worlds_other"])]
+    seeds = seeds[part::parts]
     if not seeds:
         empty = pd.DataFrame()
         return {"summary": empty, "inputs": empty, "worlds": empty}
