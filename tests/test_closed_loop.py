@@ -2,12 +2,13 @@
 and a recorded world's input replays on the independent inertial model to the same end pose."""
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from paperrepro.dynamics.inertial_replay import replay
 from paperrepro.studies.closed_loop import closed_loop, miss, open_loop
-from paperrepro.studies.segments import levels_gait
-from paperrepro.studies.world import World, draw_world
+from paperrepro.studies.robustness import record_rows, recorded_input
+from paperrepro.studies.world import World, draw_world, robot_from_parameters, world_parameters
 
 from .robustness_cases import LEVELS, make_planner, target_of
 
@@ -42,11 +43,16 @@ def test_estimation_corrects_a_mismatched_world_that_open_loop_misses(planner):
 
 
 def test_recorded_world_replays_on_the_inertial_model(planner):
-    """The executed levels, the timing and the world's parameters alone give the MuJoCo world's end pose."""
+    """The recorded rows alone (levels and times; the world's parameters) give the MuJoCo world's end pose."""
     model, robot, cfg, timing, seg = planner
     truth = draw_world(robot, cfg, 4)
-    res = closed_loop(World(truth, (1e-3, 2e-3), 4), model, robot, timing, target_of(seg), LEVELS, 4, (1e-3, 2e-3))
+    target = target_of(seg)
+    res = closed_loop(World(truth, (1e-3, 2e-3), 4), model, robot, timing, target, LEVELS, 4, (1e-3, 2e-3))
     assert res.segments == 4
-    end = replay(levels_gait(res.levels, res.timing), truth)
-    np.testing.assert_allclose(end[:2], res.true[-1][:2], atol=1e-3)
-    assert abs(end[2] - res.true[-1][2]) < 1e-3
+    _summary, rows = record_rows(4, 0, target, res)
+    rows = pd.DataFrame(rows)
+    world = robot_from_parameters(world_parameters(truth))
+    end = replay(recorded_input(rows), world)
+    last = rows.iloc[-1]
+    np.testing.assert_allclose(end[:2], [last.x_true, last.y_true], atol=1e-3)
+    assert abs(end[2] - last.theta_true) < 1e-3

@@ -37,6 +37,8 @@ __all__ = [
     "study_target",
     "summarise",
     "findings_table",
+    "record_rows",
+    "recorded_input",
 ]
 
 TARGETS = ((0.5, 0.5, math.pi / 2), (1.0, 0.0, 0.0), (0.0, -0.6, -math.pi / 2))  # (m, m, rad)
@@ -89,7 +91,9 @@ def run_world(model, robot, cfg: dict, target, seed: int, plans: dict, modes=MOD
     return out
 
 
-def _rows(seed: int, k: int, target, res: LoopResult, names) -> tuple[dict, list]:
+def record_rows(seed: int, k: int, target, res: LoopResult, names=None) -> tuple[dict, list]:
+    """One run's summary row and its inputs rows (each executed segment: times, levels, poses, estimate)."""
+    names = names if names is not None else [f"p{i}" for i in range(len(res.estimates[0]) if res.estimates else 0)]
     d_pos, d_ang = miss(res.true[-1], target)
     replans = res.planning[1:] if res.mode != "open" else []
     row = {
@@ -144,6 +148,23 @@ def _rows(seed: int, k: int, target, res: LoopResult, names) -> tuple[dict, list
     return row, seg_rows
 
 
+def recorded_input(rows: pd.DataFrame):
+    """The input ``phi(t)`` of one run rebuilt from its rows of the inputs table (:func:`study_target`).
+
+    Each segment's active section is Eq. 17's step from ``phi_from`` to ``phi_to`` between ``t_start`` and
+    ``t_active_end`` (slope ``slope``, reading ``sigmoid``); the input lasts until the last ``t_end``.
+    """
+    from paperrepro.dynamics import gaits
+
+    rows = rows.sort_values("segment")
+    steps = tuple(
+        gaits.sigmoid_step(r.t_start, r.t_active_end, 0.0, r.phi_to - r.phi_from, r.slope, r.sigmoid)
+        for r in rows.itertuples()
+        if r.phi_to != r.phi_from
+    )
+    return gaits.Gait(steps, float(rows.t_end.iloc[-1]), "recorded", offset=float(rows.phi_from.iloc[0]))
+
+
 def _estimate_names(robot) -> list[str]:
     from paperrepro.studies.estimate import ESTIMATED
 
@@ -159,7 +180,7 @@ def study_target(model, robot, cfg: dict, k: int, target=None, seeds=None) -> di
     rows, inputs, worlds = [], [], []
     for seed in seeds:
         for res in run_world(model, robot, cfg, target, seed, plans):
-            row, seg_rows = _rows(seed, k, target, res, names)
+            row, seg_rows = record_rows(seed, k, target, res, names)
             rows.append(row)
             inputs.extend(seg_rows)
         worlds.append({"seed": seed, **world_parameters(draw_world(robot, cfg, seed))})

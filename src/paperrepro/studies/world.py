@@ -22,7 +22,7 @@ from paperrepro.dynamics import gaits
 from paperrepro.model.robot import PARAMETERS, Robot
 from paperrepro.studies.segments import Timing, compose, levels_gait
 
-__all__ = ["WORLD_STEP", "SEED_MAX", "check_seed", "draw_world", "World", "world_parameters"]
+__all__ = ["WORLD_STEP", "SEED_MAX", "check_seed", "draw_world", "World", "world_parameters", "robot_from_parameters"]
 
 WORLD_STEP = 0.01  # s: MuJoCo RK4 step of the worlds; one segment's motion differs from h = 1e-3 s by ~1e-7 m
 SEED_MAX = 2**32 - 1  # largest seed (numpy's SeedSequence takes any non-negative integer; we keep it to 32 bits)
@@ -67,6 +67,12 @@ def draw_world(robot: Robot, cfg: dict, seed: int) -> Robot:
 def world_parameters(robot: Robot) -> dict:
     """``{M1, M2, J1, ..., d2}``: the robot's per-link parameters as flat columns (order of :data:`PARAMETERS`)."""
     return {f"{key}{i + 1}": float(v) for key in PARAMETERS for i, v in enumerate(getattr(robot, key))}
+
+
+def robot_from_parameters(row) -> Robot:
+    """The robot of a :func:`world_parameters` record (a dict or a table row with columns ``M1, M2, ..., d2``)."""
+    n = sum(1 for key in row.keys() if str(key).startswith("M") and str(key)[1:].isdigit())
+    return Robot(**{key: tuple(float(row[f"{key}{i + 1}"]) for i in range(n)) for key in PARAMETERS})
 
 
 def _divides(step: float, total: float) -> bool:
