@@ -14,7 +14,8 @@ Three modes (:data:`MODES`):
 
 A closed loop stops when the robot is straight (``phi = 0``) and the measured pose is within the
 stopping tolerance of the target (``reached``), after ``budget`` segments (``budget``), or when no plan of
-the remaining budget reaches the target (``refused``, with the planner's reason).
+the remaining budget reaches the target (``refused``, with the planner's reason: before the first
+segment, the target is out of reach; later, what is left of the budget is too short for a new plan).
 """
 
 from __future__ import annotations
