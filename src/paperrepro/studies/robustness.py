@@ -321,11 +321,15 @@ def plan_in_world(model, robot, cfg: dict, target, seed: int) -> LoopResult:
     PlanError
         A target not finite or that no plan reaches (from the planner's first plan), or a refused loop.
     """
-    from paperrepro.studies.planning import PlanError, _checked_target
+    from paperrepro.studies.planning import PlanError
+    from paperrepro.studies.segments import wrap
     from paperrepro.studies.world import check_seed
 
     seed = check_seed(seed)
-    target = tuple(float(v) for v in _checked_target(target))
+    target = np.asarray(target, dtype=float)
+    if target.shape != (3,) or not np.all(np.isfinite(target)):
+        raise PlanError(f"target must be three finite numbers X Y THETA (m, m, rad), got {tuple(target)}")
+    target = (float(target[0]), float(target[1]), float(wrap(target[2])))
     timing = rest_timing(timing_from(cfg))
     t0 = time.process_time()
     first = replan(SegmentModel(model, robot, timing), (0.0, 0.0, 0.0), target, 0.0, None, MAX_SEGMENTS)
