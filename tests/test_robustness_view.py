@@ -31,3 +31,15 @@ def test_figures_are_drawn():
             rows.append({"seed": 0, "target": 0, "mode": mode, "segment": k, "x_true": 0.1 * k, "y_true": 0.2 * k})
     assert plot_paths(pd.DataFrame(rows), s).axes
     assert len(plot_misses(s).axes) == 2
+
+
+def test_report_section_only_when_the_study_exists(tmp_path):
+    from paperrepro.present.robustness_view import robustness_context
+
+    paths = {"robustness_modes": tmp_path / "m.csv", "robustness_findings": tmp_path / "f.csv"}
+    assert robustness_context(paths) is None
+    s = fake_summary(20, 19)
+    summarise(s).to_csv(paths["robustness_modes"], index=False)
+    findings_table(s, fake_inputs([0.5])).to_csv(paths["robustness_findings"], index=False)
+    ctx = robustness_context(paths)
+    assert ctx["sentences"] and "Robustness: findings" in str(ctx["findings"])
