@@ -41,7 +41,9 @@ __all__ = [
     "recorded_input",
 ]
 
-TARGETS = ((0.5, 0.5, math.pi / 2), (1.0, 0.0, 0.0), (0.0, -0.6, -math.pi / 2))  # (m, m, rad)
+# (m, m, rad): the target, a straight move ahead, and the first's mirror image (the planner's robot is
+# symmetric under y -> -y, phi -> -phi; a mismatched world is not)
+TARGETS = ((0.5, 0.5, math.pi / 2), (1.0, 0.0, 0.0), (0.5, -0.5, -math.pi / 2))
 ACCEPT = (0.01, 0.02)  # m, rad: a world's final miss counts as reached within these
 
 
