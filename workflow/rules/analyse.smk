@@ -264,3 +264,56 @@ rule study_turning:
         target=list(PLAN_EXAMPLE),
     script:
         "../scripts/study_turning.py"
+
+
+# Robustness study (not part of reproduce: snakemake --cores 2 robustness), each target's worlds in
+# two jobs (every other world)
+ROBUSTNESS_JOBS = [f"{k}_{part}" for k in range(3) for part in range(2)]
+
+
+rule study_robustness:
+    input:
+        model=MODEL_N2,
+        kernels=KERNELS,
+    output:
+        summary=result("analyse", "robustness_{k}_{part}.csv"),
+        inputs=result("analyse", "robustness_inputs_{k}_{part}.csv"),
+        worlds=result("analyse", "robustness_worlds_{k}_{part}.csv"),
+    log:
+        f"{LOGS}/study_robustness_{{k}}_{{part}}.log",
+    benchmark:
+        bench("study_robustness_{k}_{part}")
+    wildcard_constraints:
+        k="[0-9]",
+        part="[0-9]",
+    conda:
+        "../envs/paperrepro.yaml"
+    params:
+        cfg=lambda wildcards: dict(config),
+    script:
+        "../scripts/study_robustness.py"
+
+
+rule merge_robustness:
+    input:
+        summary=[result("analyse", f"robustness_{j}.csv") for j in ROBUSTNESS_JOBS],
+        inputs=[
+            result("analyse", f"robustness_inputs_{j}.csv") for j in ROBUSTNESS_JOBS
+        ],
+        worlds=[
+            result("analyse", f"robustness_worlds_{j}.csv") for j in ROBUSTNESS_JOBS
+        ],
+    output:
+        summary=result("analyse", "robustness.csv"),
+        inputs=result("analyse", "robustness_inputs.csv"),
+        worlds=result("analyse", "robustness_worlds.csv"),
+        modes=result("analyse", "robustness_modes.csv"),
+        findings=result("analyse", "robustness_findings.csv"),
+    log:
+        f"{LOGS}/merge_robustness.log",
+    benchmark:
+        bench("merge_robustness")
+    conda:
+        "../envs/paperrepro.yaml"
+    script:
+        "../scripts/merge_robustness.py"
