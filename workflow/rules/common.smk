@@ -186,6 +186,11 @@ def claim_params(cfg):
     }
 
 
+# Rules of a target of their own (snakemake robustness): a reproduce does not run them, so their
+# jobs are not in the run's timing table and the report does not wait for them.
+OWN_TARGET_RULES = ("study_robustness", "merge_robustness", "plot_robustness")
+
+
 # The values each wildcard of a benchmarked rule takes in a run (the report's timing table lists
 # one benchmark file per job).
 def _wildcard_values():
@@ -206,7 +211,7 @@ def bench_files():
     values = _wildcard_values()
     files = []
     for r in workflow.rules:
-        if not r.benchmark:
+        if not r.benchmark or r.name in OWN_TARGET_RULES:
             continue
         names = sorted(r.wildcard_names)
         pattern = strip_wildcard_constraints(str(r.benchmark))

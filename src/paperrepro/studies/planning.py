@@ -287,9 +287,9 @@ class Plan:
 def _refine(ev: Evaluator, levels: tuple, target: np.ndarray, length: float):
     """Interior levels refined by least squares on the whole input's kernel integration; (levels, residual).
 
-    The refinement stops at the first iterate whose residual is within :data:`REFINE_TOL` (the plan's
-    acceptance), not at least squares' own 1e-12 tolerances, which would about double its integrations
-    for a difference far below what the verification resolves.
+    Least squares runs to its own 1e-12 tolerances, past the plan's acceptance :data:`REFINE_TOL`:
+    stopping at the first accepted iterate would save about a tenth of the integrations but move the
+    plan's levels by ~1e-9, and the pipeline's results are kept identical to 1e-12.
     """
     from scipy.optimize import least_squares  # ~0.45 s of import that the jobs not planning skip
 
@@ -299,10 +299,6 @@ def _refine(ev: Evaluator, levels: tuple, target: np.ndarray, length: float):
         s = ev.final([0.0, *z, 0.0])
         return np.array([s[0] - target[0], s[1] - target[1], length * wrap(s[2] - target[2])])
 
-    def reached(intermediate_result):
-        if np.abs(intermediate_result.fun).max() <= REFINE_TOL:
-            raise StopIteration  # least_squares returns this iterate as its result
-
     res = least_squares(
         residual,
         interior,
@@ -311,7 +307,6 @@ def _refine(ev: Evaluator, levels: tuple, target: np.ndarray, length: float):
         ftol=1e-12,
         gtol=1e-12,
         max_nfev=60 * len(interior),
-        callback=reached,
     )
     return (0.0, *map(float, res.x), 0.0), float(np.abs(res.fun).max())
 
