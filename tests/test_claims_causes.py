@@ -14,7 +14,7 @@ import pytest
 
 from paperrepro.studies import claims as cl
 from paperrepro.studies.claims import causes, corrections, distances, judging
-from paperrepro.studies.claims.table import _compose, _same, judge, status_of
+from paperrepro.studies.claims.table import _compose, _same, judge, verdict_of
 from tests.claims_base import _ev
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, long_rest, pads_swapped
@@ -53,13 +53,13 @@ def _rows_of(claims, cause: str) -> set:
 
 def test_every_failing_paper_row_is_attributed_and_each_cause_lists_its_rows(table):
     claims, found = table
-    failed = claims[(claims.status == "not_reproduced") & (claims.kind == "paper")]
+    failed = claims[(claims.verdict == "not_reproduced") & (claims.kind == "paper")]
     assert (failed.cause != "").all(), list(failed.claim_id[failed.cause == ""])
     for r in found.itertuples():
         assert set(r.claims.split("; ")) == _rows_of(claims, r.cause_id)
         assert r.n_rows == len(r.claims.split("; ")) and 1 <= r.n_sentences <= r.n_rows
         assert r.correction and r.kind in ("correction", "misprint", "unexplained")
-    assert (claims.cause[claims.status == "reproduced"] == "").all()
+    assert (claims.cause[claims.verdict == "reproduced"] == "").all()
     assert found.cause_id.is_unique
 
 
@@ -75,13 +75,15 @@ def test_every_correction_flips_exactly_the_rows_it_lists(rich, table):
         changed = {
             cid
             for cid, out in after.items()
-            if cid in paper and status_of(before[cid]) != "not_meaningful" and status_of(out) != status_of(before[cid])
+            if cid in paper
+            and verdict_of(before[cid]) != "not_meaningful"
+            and verdict_of(out) != verdict_of(before[cid])
         }
         listed = set(r.claims.split("; "))
         assert changed <= listed, (r.cause_id, changed - listed)
         for cid in listed:
             ids = claims.set_index("claim_id").at[cid, "cause"].split("; ")
-            if ids == [r.cause_id] and status_of(before[cid]) == "not_reproduced":
+            if ids == [r.cause_id] and verdict_of(before[cid]) == "not_reproduced":
                 assert after[cid].holds, (r.cause_id, cid)
     for cid, ids in zip(claims.claim_id, claims.cause):
         ids = [i for i in str(ids).split("; ") if i in by_id]
@@ -155,15 +157,15 @@ def test_thirty_seconds_of_locking_remove_the_locking_cause(base, long_rest):
     claims, found = cl.claims_table(_ev(base, cfg, y_gait=y, x_gait=x, x_gait_cycles=x))
     c = claims.set_index("claim_id")
     for cid in ("x_gait_net_y", "x_gait_net_theta", "x_gait_identity_y", "x_gait_identity_theta"):
-        assert c.loc[cid, "status"] == "reproduced", cid
+        assert c.loc[cid, "verdict"] == "reproduced", cid
     assert judging.LOCK not in set(found.cause_id)
 
 
 def test_pads_swapped_fail_the_y_gait_rows_and_every_failing_row_is_still_attributed(base, pads_swapped):
     claims, found = cl.claims_table(_ev(base, y_gait=pads_swapped, y_gait_cycles=pads_swapped))
     c = claims.set_index("claim_id")
-    assert c.loc["y_gait_net_x_theta", "status"] == "not_reproduced"
-    failed = claims[(claims.status == "not_reproduced") & (claims.kind == "paper")]
+    assert c.loc["y_gait_net_x_theta", "verdict"] == "not_reproduced"
+    failed = claims[(claims.verdict == "not_reproduced") & (claims.kind == "paper")]
     assert (failed.cause != "").all()
     assert set(found.cause_id) >= {cs for cs in failed.cause if "; " not in cs}
 
@@ -182,9 +184,9 @@ def test_the_slow_mode_is_sized_at_its_maximum_over_the_gait(rich, table):
 
 def test_no_passing_row_sizes_a_cause_and_no_label_permutation_has_a_percentage(table):
     claims, found = table
-    status = dict(zip(claims.claim_id, claims.status))
+    verdict = dict(zip(claims.claim_id, claims.verdict))
     for r in found.itertuples():
-        assert status[r.lead_claim] != "reproduced", (r.cause_id, r.lead_claim)
+        assert verdict[r.lead_claim] != "reproduced", (r.cause_id, r.lead_claim)
     labels = found.set_index("cause_id").loc[judging.LABELS]
     assert "%" not in labels.difference and "<->" in labels.difference
 
@@ -201,9 +203,10 @@ def test_the_roller_rows_comparing_end_positions_are_not_meaningful_while_it_mov
     claims, _ = table
     c = claims.set_index("claim_id")
     for cid in ("roller_x_gait_larger", "roller_x_gait_similar", "roller_penalty_is_roller_racer_x"):
-        assert c.loc[cid, "status"] == "not_meaningful" and c.loc[cid, "cause"] == judging.ROLLER
+        assert c.loc[cid, "verdict"] == "not_meaningful" and c.loc[cid, "cause"] == judging.ROLLER
+        assert c.loc[cid, "status"] == "qualitative"  # the output contract's column: not judged
     still, _ = cl.claims_table(base)  # the base roller stops: judged
-    assert still.set_index("claim_id").loc["roller_x_gait_larger", "status"] == "reproduced"
+    assert still.set_index("claim_id").loc["roller_x_gait_larger", "verdict"] == "reproduced"
 
 
 def test_distances_are_unexplained_with_every_correction_tried(table, base):

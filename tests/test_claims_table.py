@@ -45,12 +45,13 @@ def test_headline_counts_divergences_once_and_paper_rows_by_measure():
 def test_an_override_run_marks_the_rows_it_cannot_judge(base):
     claims, causes = cl.claims_table(base, {"mu": (0.3, 0.5)})
     c = claims.set_index("claim_id")
-    assert c.loc["y_gait_net_y", "status"] == "not_judged" and c.loc["y_gait_net_y", "cause"] == ""
+    assert c.loc["y_gait_net_y", "verdict"] == "not_judged" and c.loc["y_gait_net_y", "cause"] == ""
+    assert c.loc["y_gait_net_y", "status"] == "qualitative"  # the output contract's word for not judged
     assert c.loc["y_gait_net_y", "interpretation"].startswith(
         "not judged: the paper value assumes the paper's parameters"
     )
-    assert c.loc["prop1_x_even", "status"] == "reproduced"  # holds for any parameters: judged
-    assert c.loc["orientation_fixed", "status"] == "not_reproduced"  # the paper says it for any robot
+    assert c.loc["prop1_x_even", "verdict"] == "reproduced"  # holds for any parameters: judged
+    assert c.loc["orientation_fixed", "verdict"] == "not_reproduced"  # the paper says it for any robot
     h = cl.headline(claims, causes, {"mu": (0.3, 0.5)})
     assert h["not_judged"] > 0 and "This run changes mu" in h["text"] and "not judged" in h["text"]
     assert "distances_unexplained" not in h["divergences"]  # the printed distances are not judged here

@@ -11,26 +11,28 @@ import pandas as pd
 import pytest
 import yaml
 
-from paperrepro.cli import build_parser, compare_runs, main, rebuild_command, run_table
+from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT
+from paperrepro.cli import VERDICTS, build_parser, compare_runs, main, rebuild_command, run_table
 from paperrepro.config import check_config
 from paperrepro.io import write_csv
 
 from .conftest import ROOT
 
 
-def _run(root: Path, name: str, cfg: dict | None = None, statuses=("reproduced", "reproduced", "not_judged")):
+def _run(root: Path, name: str, cfg: dict | None = None, verdicts=("reproduced", "reproduced", "not_judged")):
     folder = root / "results" / name / "analyse"
     folder.mkdir(parents=True)
     claims = pd.DataFrame(
         {
-            "claim_id": [f"c{i}" for i in range(len(statuses))],
-            "description": [f"claim {i}" for i in range(len(statuses))],
-            "paper_value": [0.1 * i for i in range(len(statuses))],
-            "reproduced_value": [0.1 * i + 0.01 for i in range(len(statuses))],
-            "status": list(statuses),
-            "tolerance": [0.05] * len(statuses),
-            "section": ["4.1"] * len(statuses),
-            "interpretation": [""] * len(statuses),
+            "claim_id": [f"c{i}" for i in range(len(verdicts))],
+            "description": [f"claim {i}" for i in range(len(verdicts))],
+            "paper_value": [0.1 * i for i in range(len(verdicts))],
+            "reproduced_value": [0.1 * i + 0.01 for i in range(len(verdicts))],
+            "status": [STATUS_OF_VERDICT[v] for v in verdicts],
+            "verdict": list(verdicts),
+            "tolerance": [0.05] * len(verdicts),
+            "section": ["4.1"] * len(verdicts),
+            "interpretation": [""] * len(verdicts),
         }
     )
     write_csv(claims, folder / "claims.csv")
@@ -78,17 +80,17 @@ def test_runs_lists_a_damaged_run_and_goes_on(tmp_path, capsys):
 
 def test_compare_a_run_with_itself_has_sensible_columns(tmp_path):
     _run(tmp_path, "paper")
-    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "not_judged"))
+    _run(tmp_path, "soft", {"mu": 0.3}, verdicts=("reproduced", "not_reproduced", "not_judged"))
     same = compare_runs(tmp_path, "paper", "paper")
-    assert list(same.columns) == ["claim", "paper value", "paper", "paper status"]
+    assert list(same.columns) == ["claim", "paper value", "paper", "paper verdict"]
     both = compare_runs(tmp_path, "paper", "soft")
-    assert list(both.columns) == ["claim", "paper value", "paper", "paper status", "soft", "soft status"]
+    assert list(both.columns) == ["claim", "paper value", "paper", "paper verdict", "soft", "soft verdict"]
     assert not any(c.endswith(("_x", "_y")) for c in list(same.columns) + list(both.columns))
 
 
 def test_compare_into_a_closed_pipe_has_no_traceback(tmp_path):
     for i in range(3):
-        _run(tmp_path, f"r{i}", {"mu": 0.3 + i / 10}, statuses=("reproduced",) * 2000)
+        _run(tmp_path, f"r{i}", {"mu": 0.3 + i / 10}, verdicts=("reproduced",) * 2000)
     cmd = f"{sys.executable} -m paperrepro.cli --root {tmp_path} compare r0 r1 | head -n 2"
     proc = subprocess.run(cmd, shell=True, capture_output=True, text=True, env=os.environ.copy())
     assert len(proc.stdout.splitlines()) == 2
@@ -216,11 +218,11 @@ def test_unknown_run_exits_1_listing_the_runs(tmp_path, argv, capsys):
 
 def test_compare_prints_and_writes_the_page(tmp_path, capsys):
     _run(tmp_path, "paper")
-    _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "not_judged"))
+    _run(tmp_path, "soft", {"mu": 0.3}, verdicts=("reproduced", "not_reproduced", "not_judged"))
     assert main(["--root", str(tmp_path), "compare", "paper", "soft"]) == 0
     out, err = capsys.readouterr()
     page = tmp_path / "report" / "paper" / "compare-soft.html"
-    assert "soft status" in out and "not_judged: the paper's number assumes" in out
+    assert "soft verdict" in out and "not_judged: the paper's number assumes" in out
     assert f"comparison page written to {page}" in err
     html = page.read_text()
     assert html.startswith("<!DOCTYPE html>") and "claim 1" in html and "mu" in html
@@ -230,6 +232,19 @@ def test_runs_explains_not_judged(tmp_path, capsys):
     _run(tmp_path, "paper")
     assert main(["--root", str(tmp_path), "runs"]) == 0
     assert "not_judged: the paper's number assumes" in capsys.readouterr().out
+
+
+def test_runs_counts_the_verdicts_not_the_contracts_status(tmp_path):
+    _run(tmp_path, "soft", {"mu": 0.3}, verdicts=("reproduced", "not_meaningful", "not_judged"))
+    row = run_table(tmp_path).set_index("run").loc["soft"]
+    assert [row[k] for k in VERDICTS] == [1, 0, 1, 1]
+
+
+def test_runs_reads_a_claims_file_without_verdict_from_its_status(tmp_path):
+    folder = _run(tmp_path, "old", {"mu": 0.3}, verdicts=("reproduced", "not_reproduced", "not_judged"))
+    pd.read_csv(folder / "claims.csv").drop(columns="verdict").to_csv(folder / "claims.csv", index=False)
+    row = run_table(tmp_path).set_index("run").loc["old"]
+    assert [row[k] for k in VERDICTS] == [1, 1, 1, 0]  # status qualitative: not judged
 
 
 def test_a_malformed_override_is_a_usage_error_and_a_bad_value_an_invalid_configuration(tmp_path, capsys):

@@ -16,7 +16,7 @@ from .test_cli import _run
 @pytest.fixture
 def two_runs(tmp_path):
     _run(tmp_path, "paper")
-    soft = _run(tmp_path, "soft", {"mu": 0.3}, statuses=("reproduced", "not_reproduced", "qualitative"))
+    soft = _run(tmp_path, "soft", {"mu": 0.3}, verdicts=("reproduced", "not_reproduced", "not_judged"))
     claims = pd.read_csv(soft / "claims.csv", dtype={"paper_value": object})
     claims.loc[0, "description"] = "Gamma_d > 0 and |phi_1| <= pi/2"
     claims.loc[0, "paper_value"] = "x Delta = theta Delta = 0"
@@ -77,8 +77,8 @@ def _compare(root, capsys, monkeypatch, columns, *flags):
 def test_the_cli_prints_the_claims_that_differ_and_all_with_a_flag(two_runs, capsys, monkeypatch):
     lines = _compare(two_runs, capsys, monkeypatch, 120)
     rows = [ln.split()[0] for ln in lines[1:] if re.match(r"c\d\b", ln)]
-    assert rows == ["c0", "c1", "c2"][1:]  # c0: same value and status in both runs; c1 status, c2 value
-    assert "2 of 3 claims differ in value or status (--all prints every claim)" in lines
+    assert rows == ["c0", "c1", "c2"][1:]  # c0: same value and verdict in both runs; c1 verdict, c2 value
+    assert "2 of 3 claims differ in value or verdict (--all prints every claim)" in lines
     lines = _compare(two_runs, capsys, monkeypatch, 120, "--all")
     assert [ln.split()[0] for ln in lines if re.match(r"c\d\b", ln)] == ["c0", "c1", "c2"]
 
@@ -88,5 +88,5 @@ def test_the_cli_table_fits_the_terminal(two_runs, capsys, monkeypatch, columns)
     lines = _compare(two_runs, capsys, monkeypatch, columns, "--all")
     assert max(map(len, lines)) <= columns
     header = lines[0].split()
-    assert header[:2] == ["claim", "paper"] and "status" in header
-    assert any("not_reproduced" in ln for ln in lines), "a status word is never cut"
+    assert header[:2] == ["claim", "paper"] and "verdict" in header
+    assert any("not_reproduced" in ln for ln in lines), "a verdict word is never cut"

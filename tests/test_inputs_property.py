@@ -209,7 +209,7 @@ def test_accepted_override_runs_to_its_report_beside_the_tiny_run(tiny_project, 
     bad = claims[values.isin(["nan", "+nan", "-nan", "inf", "+inf", "-inf"]) | values.str.contains(">= nan")]
     assert bad.empty, bad[["claim_id", "reproduced_value"]]
     net_x = claims.set_index("claim_id").loc["x_gait_net_x"]
-    assert net_x.status == "not_judged" and "paper value assumes the paper's parameters" in net_x.interpretation
+    assert net_x.verdict == "not_judged" and "paper value assumes the paper's parameters" in net_x.interpretation
     html = (tiny_project / "report" / run / "index.html").read_text()
     paper = check_config({})
     for key in [k for k in cfg if k != "run" and cfg[k] != paper[k]]:  # listed against the paper's value

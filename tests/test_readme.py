@@ -3,7 +3,7 @@
 `paperrepro` commands run on a project with two recorded runs; `snakemake` commands are dry
 runs of a workflow copy (a real run of each is the tiny run of the e2e tests). The tiny run
 also checks what the README states of a reproduce: the files of its outputs table, the job
-counts, the status words, the Python block (run from a subfolder of a project whose run
+counts, the verdict words, the Python block (run from a subfolder of a project whose run
 ``paper`` is the tiny run) and ``paperrepro plan`` with ``--run``. Commands that install, need a
 cluster plugin or take minutes (pip, pytest, uv, profiles/slurm, benchmarks, ``plan`` with the
 paper's robot) are not run here; nor is a value a comment gives for the paper's own run
@@ -21,7 +21,8 @@ from pathlib import Path
 
 import pytest
 
-from paperrepro.cli import STATUSES
+from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT
+from paperrepro.cli import VERDICTS
 
 from .conftest import ROOT, copy_workflow
 from .test_cli import _run
@@ -118,9 +119,15 @@ def test_nothing_is_used_before_the_readme_builds_it():
     assert {"paper", "soft"} <= built
 
 
-def test_the_status_words_are_the_clis():
-    words = re.search(r"Each claim's status is `(\w+)`, `(\w+)` or `(\w+)`", README).groups()
-    assert words == STATUSES
+def test_the_verdict_words_are_the_clis():
+    words = re.search(r"Each claim's verdict is `(\w+)`, `(\w+)`, `(\w+)` or `(\w+)`", README).groups()
+    assert words == VERDICTS
+
+
+def test_the_readme_names_the_contracts_status_of_each_verdict():
+    said = re.search(r"column `status`, the same word except that both `(\w+)` and\s+`(\w+)` are `(\w+)`", README)
+    assert said, "the README relates status to verdict"
+    assert {v: said.group(3) for v in said.groups()[:2]} == {v: s for v, s in STATUS_OF_VERDICT.items() if s != v}
 
 
 @pytest.fixture(scope="module")

@@ -12,6 +12,7 @@ import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 import yaml  # noqa: E402
 
+from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT  # noqa: E402
 from paperrepro.config import check_config, paper_defaults  # noqa: E402
 from paperrepro.present import browser_check, report  # noqa: E402
 from paperrepro.present.captions import FIGURES  # noqa: E402
@@ -22,7 +23,7 @@ from paperrepro.studies.claims import CLAIM_COLUMNS  # noqa: E402
 COLUMNS = CLAIM_COLUMNS  # the claims.csv contract (DESIGN.md section 4), defined once
 
 
-def _claims(y_value=0.3803, y_status="not_reproduced"):
+def _claims(y_value=0.3803, y_verdict="not_reproduced"):
     rows = [
         [
             "prop1_x_even",
@@ -50,11 +51,11 @@ def _claims(y_value=0.3803, y_status="not_reproduced"):
             0.008,
             0.02,
             "0.0005",
-            y_status,
+            y_verdict,
             "half a unit of the last digit. More text.",
             "paper",
             "numeric",
-            "slope" if y_status != "reproduced" else "",
+            "slope" if y_verdict != "reproduced" else "",
             r"the net motion along the y direction at the end of the gait is $y\Delta = 0.372$",
             "Sec. 4.4.4, Fig. 5",
         ],
@@ -93,7 +94,9 @@ def _claims(y_value=0.3803, y_status="not_reproduced"):
             "",
         ],
     ]
-    return pd.DataFrame(rows, columns=COLUMNS)
+    written = [c for c in COLUMNS if c != "status"]  # each row gives its verdict; status follows from it
+    claims = pd.DataFrame(rows, columns=written)
+    return claims.assign(status=claims.verdict.map(STATUS_OF_VERDICT))[COLUMNS]
 
 
 def _sim(duration, n=61, drift=(0.0, -0.01, 0.0)):
@@ -295,7 +298,7 @@ def test_the_divergences_show_size_evidence_and_hypotheses(inputs, tmp_path):
 def test_an_override_run_says_what_was_judged(inputs, tmp_path):
     paths, _ = inputs
     claims = _claims()
-    claims.loc[claims.claim_id == "y_gait_net_y", ["status", "cause"]] = ["not_judged", ""]
+    claims.loc[claims.claim_id == "y_gait_net_y", ["status", "verdict", "cause"]] = ["qualitative", "not_judged", ""]
     claims.to_csv(paths["claims"], index=False)
     _, text = _build(inputs, tmp_path, cfg=check_config({"mu": 0.3}) | {"run": "mu_03"})
     top = text[text.index('id="summary"') : text.index('id="divergences"')]
@@ -321,7 +324,7 @@ def test_reproduced_only_where_the_claims_are(inputs, tmp_path):
 
 
 def test_figure_verdict_and_sections():
-    by_id = {"a": {"status": "reproduced"}, "b": {"status": "not_reproduced"}}
+    by_id = {"a": {"verdict": "reproduced"}, "b": {"verdict": "not_reproduced"}}
     assert figure_verdict(["a"], by_id)["badge"] == "reproduced"
     assert figure_verdict(["a", "b"], by_id)["text"] == "partly reproduced (1 of 2 claims)"
     assert figure_verdict(["b"], by_id)["badge"] == "not_reproduced"

@@ -82,9 +82,13 @@ def test_tiny_run_analysis_figures_report(tiny_run):
         "roller_x_gait_larger",
     }
     assert design_ids <= set(claims.claim_id)
-    assert set(claims.status) <= {"reproduced", "not_reproduced", "not_judged", "not_meaningful"}
+    assert set(claims.status) <= {"reproduced", "not_reproduced", "qualitative"}  # the output contract's words
+    assert set(claims.verdict) <= {"reproduced", "not_reproduced", "not_judged", "not_meaningful"}
     # tiny gaits change the paper's parameters: their paper values are not judged
-    assert claims.set_index("claim_id").loc["y_gait_net_y", "status"] == "not_judged"
+    assert tuple(claims.set_index("claim_id").loc["y_gait_net_y", ["status", "verdict"]]) == (
+        "qualitative",
+        "not_judged",
+    )
     sym = pd.read_csv(tiny_run / "analyse" / "symmetry.csv")
     assert {"symbolic", "numeric"} == set(sym.kind)
     for n in ("02", "03", "04", "05", "06", "07", "08", "09", "10", "11"):

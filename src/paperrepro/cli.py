@@ -31,8 +31,10 @@ if TYPE_CHECKING:
 
 __all__ = ["main", "run_table", "compare_runs", "rebuild_command"]
 
-STATUSES = ("reproduced", "not_reproduced", "not_judged", "not_meaningful")
-QUALITATIVE_NOTE = (
+VERDICTS = ("reproduced", "not_reproduced", "not_judged", "not_meaningful")
+"""The verdict words of ``claims.csv``'s ``verdict`` column (those of :data:`paperrepro.catalogue.claim_rules.VERDICTS`,
+written out: importing the catalogue would slow every command's start)."""
+VERDICT_NOTE = (
     "not_judged: the paper's number assumes parameters this run changed (shown for comparison); "
     "not_meaningful: a cause makes the measured value meaningless (a roller racer that never comes to rest)"
 )
@@ -118,16 +120,17 @@ def _run_row(d: Path, defaults: dict) -> dict:
     """One row of :func:`run_table`; a damaged file marks the run damaged instead of stopping."""
     import pandas as pd
 
+    from paperrepro.catalogue.claim_rules import verdicts  # the catalogue package: not on every command's start
     from paperrepro.config import ConfigError, recorded_config
 
-    row = {"run": d.name, **{k: "" for k in STATUSES}, "parameters": "", "state": "complete"}
+    row = {"run": d.name, **{k: "" for k in VERDICTS}, "parameters": "", "state": "complete"}
     problems = []
     claims = d / "analyse" / "claims.csv"
     if claims.exists():
         try:
-            c = pd.read_csv(claims)
-            for k in STATUSES:
-                row[k] = int((c["status"] == k).sum())
+            verdict = verdicts(pd.read_csv(claims))
+            for k in VERDICTS:
+                row[k] = int((verdict == k).sum())
         except (KeyError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
             problems.append("analyse/claims.csv unreadable")
     else:
@@ -152,7 +155,7 @@ def run_table(root: Path) -> pd.DataFrame:
 
     defaults = paper_defaults()
     rows = [_run_row(run_paths(run, root).results, defaults) for run in run_names(root)]
-    return pd.DataFrame(rows, columns=["run", *STATUSES, "parameters", "state"])
+    return pd.DataFrame(rows, columns=["run", *VERDICTS, "parameters", "state"])
 
 
 def cmd_runs(args) -> int:
@@ -162,13 +165,15 @@ def cmd_runs(args) -> int:
         print("paperrepro: no runs under results/ yet; make one with: snakemake --cores 2", file=sys.stderr)
         return 1
     print(table.to_string(index=False))
-    print(QUALITATIVE_NOTE)
+    print(VERDICT_NOTE)
     return 0
 
 
 def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
-    """Claims of two runs side by side (value and status of each); a run compared with itself gives one set."""
+    """Claims of two runs side by side (value and verdict of each); a run compared with itself gives one set."""
     import pandas as pd
+
+    from paperrepro.catalogue.claim_rules import verdicts  # the catalogue package: not on every command's start
 
     frames = []
     for run in dict.fromkeys((a, b)):
@@ -178,12 +183,13 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
         if not path.exists():
             raise CliError(f"run '{run}' has no claims yet ({path}); build it with: {rebuild_command(root, run)}")
         try:
-            c = pd.read_csv(path)[["claim_id", "paper_value", "reproduced_value", "status"]]
+            c = pd.read_csv(path)
+            c = c.assign(verdict=verdicts(c))[["claim_id", "paper_value", "reproduced_value", "verdict"]]
         except (KeyError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
             raise CliError(
                 f"{path} is damaged ({exc.__class__.__name__}); rebuild it with: {rebuild_command(root, run)}"
             ) from None
-        frames.append(c.rename(columns={"reproduced_value": run, "status": f"{run} status"}))
+        frames.append(c.rename(columns={"reproduced_value": run, "verdict": f"{run} verdict"}))
     out = frames[0]
     for other in frames[1:]:
         out = out.merge(other.drop(columns="paper_value"), on="claim_id", how="outer")
@@ -228,13 +234,13 @@ def cmd_compare(args) -> int:
     shown = table
     if not args.all:  # a run compared with itself differs nowhere
         a, b = runs if len(runs) == 2 else runs * 2
-        shown = table[(table[a] != table[b]) | (table[f"{a} status"] != table[f"{b} status"])]
+        shown = table[(table[a] != table[b]) | (table[f"{a} verdict"] != table[f"{b} verdict"])]
     width = shutil.get_terminal_size().columns
     if len(shown):
-        print(_fit_columns(shown, width, keep=("claim", *(f"{r} status" for r in runs))))
+        print(_fit_columns(shown, width, keep=("claim", *(f"{r} verdict" for r in runs))))
     if not args.all:
-        print(f"{len(shown)} of {len(table)} claims differ in value or status (--all prints every claim)")
-    print(textwrap.fill(QUALITATIVE_NOTE, width))
+        print(f"{len(shown)} of {len(table)} claims differ in value or verdict (--all prints every claim)")
+    print(textwrap.fill(VERDICT_NOTE, width))
     sys.stdout.flush()
     from paperrepro.present.compare import write_comparison
 

@@ -24,7 +24,33 @@ __all__ = [
     "YGAIT",
     "printed_tolerance",
     "rule_tolerance",
+    "VERDICTS",
+    "STATUS_OF_VERDICT",
+    "verdicts",
 ]
+
+VERDICTS = ("reproduced", "not_reproduced", "not_judged", "not_meaningful")
+"""A row's verdict (``claims.csv`` column ``verdict``): ``not_judged``, the paper's value assumes parameters the
+run changed (shown for comparison); ``not_meaningful``, a cause makes the measured value meaningless."""
+
+STATUS_OF_VERDICT = {
+    "reproduced": "reproduced",
+    "not_reproduced": "not_reproduced",
+    "not_judged": "qualitative",
+    "not_meaningful": "qualitative",
+}
+"""Verdict -> ``status``, the output contract's column (``qualitative``: not judged)."""
+
+
+def verdicts(claims):
+    """The ``verdict`` column of a ``claims.csv`` table; from ``status`` for a table written without it.
+
+    ``status`` ``qualitative`` reads as ``not_judged``; the other values are verdicts already.
+    """
+    if "verdict" in claims.columns:
+        return claims["verdict"]
+    return claims["status"].replace({"qualitative": "not_judged"})
+
 
 ROBOT = ("mass", "inertia", "half_length", "mu", "nu", "pad")
 STEP = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")

@@ -14,11 +14,13 @@ import re
 import pandas as pd
 from markupsafe import Markup
 
+from paperrepro.catalogue.claim_rules import verdicts
+
 from .mathml import quote_html, symbols_html
 from .tables import fmt
 
 __all__ = [
-    "STATUS_LABEL",
+    "VERDICT_LABEL",
     "paper_section",
     "claims_by_id",
     "claim_groups",
@@ -29,14 +31,14 @@ __all__ = [
     "top_summary",
 ]
 
-STATUS_LABEL = {
+VERDICT_LABEL = {
     "reproduced": "reproduced",
     "not_reproduced": "not reproduced",
     "not_judged": "not judged",
     "not_meaningful": "not meaningful",
 }
-"""Badge text per status (the one word for each, as in ``claims.csv`` with ``_`` read as a space);
-``not_judged`` rows are those whose paper value assumes parameters the run changes."""
+"""Badge text per verdict (the one word for each, as in ``claims.csv``'s ``verdict`` with ``_`` read as a
+space); ``not_judged`` rows are those whose paper value assumes parameters the run changes."""
 
 FINDING_LABEL = {"supports": "supports the paper", "refutes": "refutes the paper", "": "does not hold"}
 """Badge text of a finding: what it shows about the paper (:func:`finding_badge`)."""
@@ -57,12 +59,12 @@ FINDING_BEARING = {
 """Finding id -> what it shows about the paper when it holds (a failing ``supports`` finding refutes it)."""
 
 
-def finding_badge(claim_id: str, status: str) -> tuple[str, str]:
+def finding_badge(claim_id: str, verdict: str) -> tuple[str, str]:
     """``(css class, text)`` of a finding's badge: findings are evidence about the paper, not verdicts on it."""
-    if status in ("not_judged", "not_meaningful"):
-        return status, STATUS_LABEL[status]
+    if verdict in ("not_judged", "not_meaningful"):
+        return verdict, VERDICT_LABEL[verdict]
     bearing = FINDING_BEARING.get(claim_id, "supports")
-    if status == "reproduced":
+    if verdict == "reproduced":
         return ("finding-" + bearing), FINDING_LABEL[bearing]
     return ("finding-refutes", FINDING_LABEL["refutes"]) if bearing == "supports" else ("none", FINDING_LABEL[""])
 
@@ -113,11 +115,11 @@ def paper_section(section: str) -> str:
     return "9"
 
 
-def _claim(row) -> dict:
+def _claim(row, verdict: str) -> dict:
     css, label = (
-        finding_badge(row.claim_id, row.status)
+        finding_badge(row.claim_id, verdict)
         if row.kind == "finding"
-        else (row.status, STATUS_LABEL.get(row.status, row.status))
+        else (verdict, VERDICT_LABEL.get(verdict, verdict))
     )
     return {
         "id": row.claim_id,
@@ -127,7 +129,7 @@ def _claim(row) -> dict:
         "where": getattr(row, "where", "") or "",
         "paper": Markup(symbols_html(fmt(row.paper_value))),
         "ours": Markup(symbols_html(fmt(row.reproduced_value))),
-        "status": row.status,
+        "verdict": verdict,
         "badge": css,
         "label": label,
         "tolerance": fmt(row.tolerance),
@@ -141,17 +143,19 @@ def _claim(row) -> dict:
 
 
 def claims_by_id(claims: pd.DataFrame) -> dict:
-    return {r.claim_id: _claim(r) for r in claims.itertuples(index=False)}
+    return {r.claim_id: _claim(r, v) for r, v in zip(claims.itertuples(index=False), verdicts(claims))}
 
 
 def claim_groups(claims: pd.DataFrame) -> list[dict]:
     """Claims grouped by paper section (paper's order), each group with its counts."""
-    keyed = [(paper_section(str(r.section)), _claim(r)) for r in claims.itertuples(index=False)]
+    keyed = [
+        (paper_section(str(r.section)), _claim(r, v)) for r, v in zip(claims.itertuples(index=False), verdicts(claims))
+    ]
     groups = []
     for key, title in _SECTION_TITLES:
         rows = [c for k, c in keyed if k == key]
         if rows:
-            n_ok = sum(c["status"] == "reproduced" for c in rows)
+            n_ok = sum(c["verdict"] == "reproduced" for c in rows)
             groups.append({"key": key, "title": title, "claims": rows, "n": len(rows), "n_ok": n_ok})
     return groups
 
@@ -193,11 +197,12 @@ def correction_of(note: str) -> str:
 
 
 def _claim_card(title: str, rows: pd.DataFrame, what: str) -> dict:
-    n, n_ok = len(rows), int((rows.status == "reproduced").sum())
+    verdict = verdicts(rows)
+    n, n_ok = len(rows), int((verdict == "reproduced").sum())
     bad = [
-        {"href": f"#claim-{r.claim_id}", "text": r.description, "status": r.status}
-        for r in rows.itertuples(index=False)
-        if r.status != "reproduced"
+        {"href": f"#claim-{r.claim_id}", "text": r.description, "verdict": v}
+        for r, v in zip(rows.itertuples(index=False), verdict)
+        if v != "reproduced"
     ]
     return {
         "title": title,
@@ -230,7 +235,7 @@ def verdict_groups(claims: pd.DataFrame, err: pd.DataFrame) -> list[dict]:
         "badge": _badge(int(agrees.sum()), len(err)),
         "unit": "expressions",
         "failures": [
-            {"href": "#erratum", "text": f"{k}: {v} expression{'s' if v > 1 else ''}", "status": "not_reproduced"}
+            {"href": "#erratum", "text": f"{k}: {v} expression{'s' if v > 1 else ''}", "verdict": "not_reproduced"}
             for k, v in fixes.items()
         ],
     }
@@ -265,7 +270,7 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
     Without it: failing claims grouped by their ``cause`` column, or one entry per failing claim.
     The printed formulas that disagree are summarised per correction, linked to the erratum.
     """
-    failing = claims[claims.status == "not_reproduced"]
+    failing = claims[verdicts(claims) == "not_reproduced"]
     by_id = claims_by_id(claims)
     out = []
     if causes is not None and len(causes):
@@ -302,9 +307,9 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
     # as the top lists them: unexplained first, then by the number of failing claims each explains
     out.sort(
         key=lambda d: (
-            not any(c["status"] == "not_reproduced" for c in d["claims"]),
+            not any(c["verdict"] == "not_reproduced" for c in d["claims"]),
             not str(d["title"]).startswith("unexplained"),
-            -sum(c["status"] == "not_reproduced" for c in d["claims"]),
+            -sum(c["verdict"] == "not_reproduced" for c in d["claims"]),
         )
     )
     wrong = err[err.agrees.astype(str) != "True"].reset_index()
@@ -327,8 +332,8 @@ def divergences(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
 
 def figure_verdict(claim_ids: list[str], by_id: dict) -> dict:
     """``reproduced`` only if every claim the figure supports is; else partly / not; ``none`` without claims."""
-    statuses = [by_id[c]["status"] for c in claim_ids if c in by_id]
-    n, n_ok = len(statuses), sum(s == "reproduced" for s in statuses)
+    found = [by_id[c]["verdict"] for c in claim_ids if c in by_id]
+    n, n_ok = len(found), sum(v == "reproduced" for v in found)
     badge = _badge(n_ok, n)
     text = {
         "reproduced": "reproduced",
@@ -349,8 +354,9 @@ def _quote_of(claims: pd.DataFrame, ids: list[str]) -> tuple[str, str, str]:
 
 
 def _count(rows: pd.DataFrame) -> dict:
-    judged = rows[~rows.status.isin(["not_judged", "not_meaningful"])]
-    return {"n": len(judged), "ok": int((judged.status == "reproduced").sum()), "not_judged": len(rows) - len(judged)}
+    verdict = verdicts(rows)
+    judged = verdict[~verdict.isin(["not_judged", "not_meaningful"])]
+    return {"n": len(judged), "ok": int((judged == "reproduced").sum()), "not_judged": len(rows) - len(judged)}
 
 
 def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataFrame, differing: dict) -> dict:
@@ -379,7 +385,7 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
         ``not_judged``), ``not_judged`` and ``differing``.
     """
     paper = claims[claims.kind == "paper"]
-    failing = paper[paper.status == "not_reproduced"]
+    failing = paper[verdicts(paper) == "not_reproduced"]
     rows = []
     if causes is not None and len(causes):
         for r in causes.fillna("").itertuples(index=False):
@@ -428,7 +434,7 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
         "n_unexplained": sum(d["unexplained"] for d in rows),
         "n_failing": len(failing),
         "counts": counts,
-        "not_judged": int((paper.status == "not_judged").sum()),
+        "not_judged": int((verdicts(paper) == "not_judged").sum()),
         "differing": differing,
     }
 
@@ -438,9 +444,9 @@ def _value(claims: pd.DataFrame, cid: str):
     return rows.at[cid, "reproduced_value"] if cid in rows.index else None
 
 
-def _status(claims: pd.DataFrame, cid: str) -> str:
-    rows = claims.set_index("claim_id")
-    return str(rows.at[cid, "status"]) if cid in rows.index else ""
+def _verdict(claims: pd.DataFrame, cid: str) -> str:
+    rows = claims.assign(verdict=verdicts(claims)).set_index("claim_id")
+    return str(rows.at[cid, "verdict"]) if cid in rows.index else ""
 
 
 def what_reproduces(claims: pd.DataFrame) -> list[dict]:
@@ -471,7 +477,7 @@ def what_reproduces(claims: pd.DataFrame) -> list[dict]:
                     + f", and the x-gait {abs(float(x.group(1))):.3f} m along x with {frac:.1%} of it off "
                     "the axis",
                     "claim": "two_directions",
-                    "ok": _status(claims, "two_directions") == "reproduced",
+                    "ok": _verdict(claims, "two_directions") == "reproduced",
                 }
             )
     prop = [c for c in ("prop1_x_even", "prop1_y_odd", "prop1_theta_odd") if c in by.index]
@@ -483,7 +489,7 @@ def what_reproduces(claims: pd.DataFrame) -> list[dict]:
                 + ("residuals exactly 0" if worst == 0 else f"largest residual {worst:.0e}")
                 + ")",
                 "claim": prop[0],
-                "ok": all(_status(claims, c) == "reproduced" for c in prop),
+                "ok": all(_verdict(claims, c) == "reproduced" for c in prop),
             }
         )
     if "drift_mechanism" in by.index:
@@ -497,7 +503,7 @@ def what_reproduces(claims: pd.DataFrame) -> list[dict]:
                     + ", ".join(f"{v}" for _, v in nets)
                     + " m",
                     "claim": "drift_mechanism",
-                    "ok": _status(claims, "drift_mechanism") == "reproduced",
+                    "ok": _verdict(claims, "drift_mechanism") == "reproduced",
                 }
             )
     if "webots_identical_motion" in by.index:
@@ -506,7 +512,7 @@ def what_reproduces(claims: pd.DataFrame) -> list[dict]:
                 "text": f"an independent engine (MuJoCo) ends both gaits within "
                 f"{float(by.at['webots_identical_motion', 'reproduced_value']):.0e} m of our integration of Eq. 16",
                 "claim": "webots_identical_motion",
-                "ok": _status(claims, "webots_identical_motion") == "reproduced",
+                "ok": _verdict(claims, "webots_identical_motion") == "reproduced",
             }
         )
     return out

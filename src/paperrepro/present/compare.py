@@ -14,7 +14,9 @@ import pandas as pd
 import yaml
 from markupsafe import Markup
 
-from .claims_view import STATUS_LABEL
+from paperrepro.catalogue.claim_rules import verdicts
+
+from .claims_view import VERDICT_LABEL
 from .mathml import symbols_html
 from .page import figure_image, render, write_text
 from .style import CSS
@@ -68,12 +70,12 @@ def _typeset(text: str) -> Markup:
 
 
 def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
-    """Per claim id (``a``'s order, then ``b``'s extra ones): paper value, each run's value and status.
+    """Per claim id (``a``'s order, then ``b``'s extra ones): paper value, each run's value and verdict.
 
     ``description``, ``paper``, ``a`` and ``b`` are HTML (the symbols typeset as in the report);
-    ``changed``: the two runs differ in status or in value to 4 significant digits (as shown).
+    ``changed``: the two runs differ in verdict or in value to 4 significant digits (as shown).
     """
-    ia, ib = a.set_index("claim_id"), b.set_index("claim_id")
+    ia, ib = (c.assign(verdict=verdicts(c)).set_index("claim_id") for c in (a, b))
     rows = []
     for cid in dict.fromkeys([*a.claim_id, *b.claim_id]):
         ra = ia.loc[cid] if cid in ia.index else None
@@ -81,8 +83,8 @@ def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
         ref = ra if ra is not None else rb
         va = fmt(ra.reproduced_value) if ra is not None else "—"
         vb = fmt(rb.reproduced_value) if rb is not None else "—"
-        sa = ra.status if ra is not None else "none"
-        sb = rb.status if rb is not None else "none"
+        sa = ra.verdict if ra is not None else "none"
+        sb = rb.verdict if rb is not None else "none"
         rows.append(
             {
                 "id": cid,
@@ -92,8 +94,8 @@ def claims_side_by_side(a: pd.DataFrame, b: pd.DataFrame) -> list[dict]:
                 "b": _typeset(vb),
                 "sa": sa,
                 "sb": sb,
-                "la": STATUS_LABEL.get(sa, "—"),
-                "lb": STATUS_LABEL.get(sb, "—"),
+                "la": VERDICT_LABEL.get(sa, "—"),
+                "lb": VERDICT_LABEL.get(sb, "—"),
                 "changed": va != vb or sa != sb,
             }
         )

@@ -5,6 +5,8 @@ value assumes parameters the run changed ``not_judged``; run every correction of
 :data:`.corrections.CORRECTIONS` on the rows still failing (or not meaningful) and attribute each to
 the smallest set of corrections under which it holds (single corrections first, then sets of those
 that move it); a ``paper`` row no set makes hold is ``unexplained`` (with what each correction gave).
+Each row's ``verdict`` (:data:`~paperrepro.catalogue.claim_rules.VERDICTS`) is written with the output
+contract's ``status`` beside it (:data:`~paperrepro.catalogue.claim_rules.STATUS_OF_VERDICT`).
 ``causes.csv`` lists each cause once with its rows, the distinct sentences they quote and the causes
 it overlaps (its correction changes their rows or theirs change its).
 """
@@ -16,6 +18,7 @@ import itertools
 import numpy as np
 import pandas as pd
 
+from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT, verdicts
 from paperrepro.catalogue.claims import CHECKS, CLAIM_EXPERIMENTS, CLAIMS, TOLERANCE_RULES, spec
 from paperrepro.catalogue.quotes import quote_of
 from paperrepro.io import SIMULATION_COLUMNS, read_csv
@@ -46,6 +49,7 @@ CLAIM_COLUMNS = [
     "rel_error",
     "tolerance",
     "status",
+    "verdict",
     "interpretation",
     "kind",
     "measure",
@@ -55,7 +59,7 @@ CLAIM_COLUMNS = [
 ]
 
 
-def status_of(out: Outcome) -> str:
+def verdict_of(out: Outcome) -> str:
     """``not_meaningful``, ``reproduced`` or ``not_reproduced`` (``not_judged`` is set by the run's parameters)."""
     if not out.meaningful:
         return "not_meaningful"
@@ -76,7 +80,8 @@ def _row(sp, out: Outcome) -> dict:
         "abs_error": abs_err,
         "rel_error": abs_err / abs(pv) if numeric and pv != 0 else np.nan,
         "tolerance": f"{out.tolerance:g} ({sp.rule})" if isinstance(out.tolerance, float) else out.tolerance,
-        "status": status_of(out),
+        "status": "",
+        "verdict": verdict_of(out),
         "interpretation": out.interpretation,
         "kind": sp.kind,
         "measure": sp.measure,
@@ -97,7 +102,7 @@ def judge(ev: Evidence, ids=None) -> dict[str, Outcome]:
 
 def _same(a: Outcome, b: Outcome) -> bool:
     """Same verdict and value (numbers to 1e-9 relative)."""
-    if status_of(a) != status_of(b):
+    if verdict_of(a) != verdict_of(b):
         return False
     x, y = a.reproduced_value, b.reproduced_value
     if isinstance(x, (int, float)) and isinstance(y, (int, float)):
@@ -110,7 +115,7 @@ def _value_text(out: Outcome | None) -> str:
         return "not re-run (it would change what the row reads without recomputing it)"
     v = out.reproduced_value
     v = f"{v:.4g}" if isinstance(v, float) else str(v)
-    return f"{v}, {status_of(out).replace('_', ' ')}"
+    return f"{v}, {verdict_of(out).replace('_', ' ')}"
 
 
 def _compose(first: Evidence | None, corrections) -> Evidence | None:
@@ -147,7 +152,7 @@ def attribute(ev: Evidence, outcomes: dict[str, Outcome], kinds: dict[str, str])
     open_rows = {
         i
         for i, o in outcomes.items()
-        if status_of(o) in ("not_reproduced", "not_meaningful") and (kinds[i] == "paper" or o.causes)
+        if verdict_of(o) in ("not_reproduced", "not_meaningful") and (kinds[i] == "paper" or o.causes)
     }
     trials, applied = {}, {}
     for c in CORRECTIONS:
@@ -226,7 +231,7 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
     rows = [_row(spec(cid), out) for cid, out in outcomes.items()]
     claims = _mark_parameter_dependence(pd.DataFrame(rows, columns=CLAIM_COLUMNS), differing or {})
     ev.differing = dict(differing or {})
-    judged = dict(zip(claims.claim_id, claims.status))
+    judged = dict(zip(claims.claim_id, claims.verdict))
     kinds = dict(zip(claims.claim_id, claims.kind))
     open_outcomes = {i: o for i, o in outcomes.items() if judged[i] != "not_judged"}
     att = attribute(ev, open_outcomes, kinds)
@@ -247,6 +252,7 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
             attributed[cid] = [key]
     for i, r in claims.iterrows():
         claims.at[i, "cause"] = "; ".join(attributed.get(r.claim_id, []))
+    claims["status"] = claims.verdict.map(STATUS_OF_VERDICT)
     over = overlaps(attributed, att["trials"], open_outcomes)
     by_id = {c.cause_id: c for c in CORRECTIONS}
     out = []
@@ -280,25 +286,25 @@ def _mark_parameter_dependence(df: pd.DataFrame, differing: dict) -> pd.DataFram
     df = df.copy()
     for i, cid in enumerate(df.claim_id):
         keys = [k for k in spec(cid).depends if k in differing]
-        if not keys or df.at[i, "status"] == "not_judged":
+        if not keys or df.at[i, "verdict"] == "not_judged":
             continue
         changed = ", ".join(f"{k} = {differing[k][0]} (paper {differing[k][1]})" for k in keys)
         df.at[i, "interpretation"] = (
             f"not judged: the paper value assumes the paper's parameters and this run changes {changed}; shown for "
-            f"comparison (status without the change: {df.at[i, 'status']}). " + df.at[i, "interpretation"]
+            f"comparison (verdict without the change: {df.at[i, 'verdict']}). " + df.at[i, "interpretation"]
         )
-        df.at[i, "status"], df.at[i, "cause"] = "not_judged", ""
+        df.at[i, "verdict"], df.at[i, "cause"] = "not_judged", ""
     return df
 
 
 def _counts(rows: pd.DataFrame) -> dict:
-    judged = rows[~rows.status.isin(["not_judged", "not_meaningful"])]
+    verdict = verdicts(rows)
     return {
         "total": len(rows),
-        "judged": len(judged),
-        "reproduced": int((judged.status == "reproduced").sum()),
-        "not_judged": int((rows.status == "not_judged").sum()),
-        "not_meaningful": int((rows.status == "not_meaningful").sum()),
+        "judged": int((~verdict.isin(["not_judged", "not_meaningful"])).sum()),
+        "reproduced": int((verdict == "reproduced").sum()),
+        "not_judged": int((verdict == "not_judged").sum()),
+        "not_meaningful": int((verdict == "not_meaningful").sum()),
     }
 
 
@@ -316,7 +322,7 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame, differing: dict | None 
         reproduced, not_judged, not_meaningful``; ``not_reproduced`` paper rows; ``text``, one sentence.
     """
     paper, found = claims[claims.kind == "paper"], claims[claims.kind == "finding"]
-    failed = paper[paper.status == "not_reproduced"]
+    failed = paper[verdicts(paper) == "not_reproduced"]
     on_paper = {c for cs in failed.cause.fillna("") for c in str(cs).split("; ") if c}
     causes = causes.reindex(columns=list(dict.fromkeys([*causes.columns, *CAUSE_COLUMNS]))).fillna("")
     rows = causes[causes.cause_id.isin(on_paper)]
