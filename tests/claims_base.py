@@ -13,7 +13,7 @@ import pytest
 
 from paperrepro.catalogue import claims as cat
 from paperrepro.studies import claims as cl
-from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
+from paperrepro.studies.claims.sec2_and_3 import ERRATUM_LOCATIONS
 from paperrepro.studies.symmetry import prop1_residuals, symmetry_table, symmetry_with_residuals
 
 # --- base evidence: the paper's run ------------------------------------------------------------------

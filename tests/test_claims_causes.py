@@ -14,7 +14,7 @@ import pytest
 
 from paperrepro.studies import claims as cl
 from paperrepro.studies.claims import causes, corrections, distances, judging
-from paperrepro.studies.claims.table import _compose, _same, judge, verdict_of
+from paperrepro.studies.claims.claims_csv import _compose, _same, judge, verdict_of
 from tests.claims_base import _ev
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, long_rest, pads_swapped
@@ -140,7 +140,7 @@ def test_the_formula_corrections_follow_the_erratum_search(erratum, der2):
 
 def test_every_formula_row_is_under_the_corrections_of_its_terms(table, erratum):
     claims, found = table
-    from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
+    from paperrepro.studies.claims.sec2_and_3 import ERRATUM_LOCATIONS
 
     c = claims.set_index("claim_id")
     for cid, loc in ERRATUM_LOCATIONS.items():

@@ -10,8 +10,8 @@ import sympy as sp
 
 from paperrepro.catalogue import claims as cat
 from paperrepro.studies import claims as cl
-from paperrepro.studies.claims import findings, sec1_6, sec2_3, sec4_3
-from paperrepro.studies.claims.sec2_3 import ERRATUM_LOCATIONS
+from paperrepro.studies.claims import findings, sec1_and_6, sec2_and_3, sec4_3
+from paperrepro.studies.claims.sec2_and_3 import ERRATUM_LOCATIONS
 from tests.claims_base import _engine_perturbed, _ev, _status, roller_convergence, theta_gait_summary
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, base_status, long_rest, pads_swapped
@@ -39,10 +39,17 @@ def test_design_ids_are_kept():
 
 
 def test_check_decorator_refuses_unknown_and_duplicate_claims():
+    def no_such_claim(ev):
+        return None
+
+    def y_gait_net_y(ev):
+        return None
+
     with pytest.raises(KeyError, match="not in the catalogue"):
-        cat.check("no_such_claim")
+        cat.check(no_such_claim)
     with pytest.raises(ValueError, match="already has a check"):
-        cat.check("y_gait_net_y")(lambda ev: None)
+        cat.check(y_gait_net_y)
+    assert "y_gait_net_y" in cat.CHECKS and cat.CHECKS["y_gait_net_y"] is not y_gait_net_y
 
 
 def test_printed_tolerance_is_half_a_unit_of_the_last_digit():
@@ -57,8 +64,8 @@ def test_printed_tolerance_is_half_a_unit_of_the_last_digit():
 def test_functions_are_short():
     import paperrepro.studies.claims as pkg
 
-    mods = [cat] + [getattr(pkg, m) for m in ("evidence", "judging", "rest", "causes", "distances", "table")]
-    for mod in mods + [findings, sec2_3, sec4_3]:
+    mods = [cat] + [getattr(pkg, m) for m in ("evidence", "judging", "at_rest", "causes", "distances", "claims_csv")]
+    for mod in mods + [findings, sec2_and_3, sec4_3]:
         for name, fn in inspect.getmembers(mod, inspect.isfunction):
             if fn.__module__ == mod.__name__:
                 assert len(inspect.getsource(fn).splitlines()) < 80, name
@@ -216,13 +223,13 @@ LONG_REST = (
 ).split()
 DRIFT = "drift_time_constants drift_average_x drift_average_y drift_average_theta".split()
 PATCHED = {
-    "terms_shape_only": (sec2_3, "_coefficient_symbols", lambda der: {"theta", "phi1"}),
+    "terms_shape_only": (sec2_and_3, "_coefficient_symbols", lambda der: {"theta", "phi1"}),
     "pads_y_gait": (sec4_3, "pad_solutions", lambda der, terms: [{sp.Symbol("d1"): sp.Symbol("d2")}]),
     "x_conditions_unsatisfiable": (sec4_3, "pad_solutions", lambda der, terms: [{sp.Symbol("d1"): 0}]),
     "printed_y_gait_net_y": (findings, "y_equation_net", lambda g, gd, gp: 0.372),
-    "printed_drift_averages": (findings, "printed_drift_averages", lambda p: {"x": 3.91, "y": 0.75, "theta": 0.75}),
+    "printed_drift_averages": (findings, "drift_averages_printed", lambda p: {"x": 3.91, "y": 0.75, "theta": 0.75}),
     # a kinematic (driftless) motion: the same net y however slowly the gait runs
-    "drift_mechanism": (sec1_6, "slowed_net_y", lambda ev, factors=sec1_6.SLOWING: [0.38] * len(factors)),
+    "drift_mechanism": (sec1_and_6, "slowed_net_y", lambda ev, factors=sec1_and_6.SLOWING: [0.38] * len(factors)),
     # the y-gait on the x-gait's pads d1 = d2: one pad at the joint, the other 2 L from it
     "pads_equal_distance": (
         "paperrepro.setup",
@@ -294,9 +301,9 @@ def test_theta_gait_turns_needs_a_turn_of_at_least_a_tenth_of_a_radian(base):
 
 
 def test_drift_mechanism_needs_every_slowing_to_move_less():
-    assert sec1_6.drift_is_mechanism([0.38, 0.30, 0.20, 0.12, 0.06])
-    assert not sec1_6.drift_is_mechanism([0.38, 0.30, 0.31, 0.12, 0.06])  # not monotone
-    assert not sec1_6.drift_is_mechanism([0.38, 0.35, 0.30, 0.25, 0.20])  # keeps over a quarter
+    assert sec1_and_6.drift_is_mechanism([0.38, 0.30, 0.20, 0.12, 0.06])
+    assert not sec1_and_6.drift_is_mechanism([0.38, 0.30, 0.31, 0.12, 0.06])  # not monotone
+    assert not sec1_and_6.drift_is_mechanism([0.38, 0.35, 0.30, 0.25, 0.20])  # keeps over a quarter
 
 
 def test_table1_entries_of_a_vanishing_coefficient_are_free_and_named(base):

@@ -2,7 +2,7 @@
 captions, and our own findings, with the inputs and configuration keys each one reads.
 
 The checks themselves live in :mod:`paperrepro.studies.claims`, one small function per claim,
-attached here with :func:`check`.  The workflow reads :data:`CLAIM_EXPERIMENTS` and
+attached here with :func:`check` by their names (a check is named as its claim).  The workflow reads :data:`CLAIM_EXPERIMENTS` and
 :data:`CLAIM_TABLES` at parse time for the inputs of rule ``compute_claims``.
 
 Vocabulary
@@ -550,14 +550,11 @@ def spec(claim_id: str) -> ClaimSpec:
         raise KeyError(f"claim {claim_id!r} is not in the catalogue") from None
 
 
-def check(claim_id: str) -> Callable:
-    """Decorator: attach the check function of a catalogued claim (each claim has exactly one)."""
+def check(fn: Callable) -> Callable:
+    """Decorator: attach ``fn`` as the check of the catalogued claim its name is (each claim has exactly one)."""
+    claim_id = fn.__name__
     spec(claim_id)
-
-    def register(fn: Callable) -> Callable:
-        if claim_id in CHECKS and CHECKS[claim_id] is not fn:
-            raise ValueError(f"claim {claim_id!r} already has a check ({CHECKS[claim_id].__name__})")
-        CHECKS[claim_id] = fn
-        return fn
-
-    return register
+    if claim_id in CHECKS and CHECKS[claim_id] is not fn:
+        raise ValueError(f"claim {claim_id!r} already has a check ({CHECKS[claim_id].__module__})")
+    CHECKS[claim_id] = fn
+    return fn

@@ -6,23 +6,21 @@ tolerance rule, config keys, inputs) with its words in :mod:`paperrepro.catalogu
 check is a function of an :class:`Evidence` (pipeline outputs) returning an :class:`Outcome`,
 judged by the rule of its kind (:mod:`.judging`).  Nothing here holds a reproduced number.
 
-Modules: :mod:`.evidence` and :mod:`.rest` (what the checks read; states at rest),
+Modules: :mod:`.evidence` and :mod:`.at_rest` (what the checks read; states at rest),
 :mod:`.judging` (one rule per kind of sentence), the checks by section of the paper
-(:mod:`.sec1_6`, :mod:`.sec2_3`, :mod:`.sec4_3`, :mod:`.sec4_4`, :mod:`.sec4_5`,
-:mod:`.sec4_6_5`, :mod:`.findings`), :mod:`.corrections` (each cause as a correction of the paper or of
+(:mod:`.sec1_and_6`, :mod:`.sec2_and_3`, :mod:`.sec4_3`, :mod:`.sec4_4`, :mod:`.sec4_5`,
+:mod:`.sec4_6_and_5`, :mod:`.findings`), :mod:`.corrections` (each cause as a correction of the paper or of
 our reading of it, applied to the evidence), :mod:`.causes` and :mod:`.distances` (the rows of
-``causes.csv``) and :mod:`.table` (``claims.csv``: every check, each failing row attributed to the
+``causes.csv``) and :mod:`.claims_csv` (``claims.csv``: every check, each failing row attributed to the
 smallest set of corrections under which it holds; the headline).  Importing the package registers
 every check.
 """
 
 from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS
 
-from . import findings, sec1_6, sec2_3, sec4_3, sec4_4, sec4_5, sec4_6_5  # noqa: F401  (register the checks)
+from . import findings, sec1_and_6, sec2_and_3, sec4_3, sec4_4, sec4_5, sec4_6_and_5  # noqa: F401  (register the checks)
 from .causes import CAUSE_COLUMNS, DESCRIBERS
-from .corrections import CORRECTIONS, Correction
-from .evidence import Evidence, Outcome
-from .table import (
+from .claims_csv import (
     CLAIM_COLUMNS,
     claim_params,
     claims_from_files,
@@ -31,6 +29,8 @@ from .table import (
     headline_from_files,
     tolerance_rules,
 )
+from .corrections import CORRECTIONS, Correction
+from .evidence import Evidence, Outcome
 
 __all__ = [
     "CLAIM_COLUMNS",

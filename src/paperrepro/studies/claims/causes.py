@@ -1,4 +1,4 @@
-"""The rows of ``causes.csv``: for each cause :mod:`.table` attributed rows to, what it is, in words and numbers.
+"""The rows of ``causes.csv``: for each cause :mod:`.claims_csv` attributed rows to, what it is, in words and numbers.
 
 Which rows a cause explains is decided by running its correction (:mod:`.corrections`); this module
 only describes it: one sentence a reader of the paper understands, its size, the paper's value, ours,
@@ -15,8 +15,8 @@ from paperrepro.model.derivation import FIBER
 
 from .corrections import DENOMINATOR, FIG4_SIGN, erratum_fix, locked_for_rest
 from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
-from .sec1_6 import turning_text
-from .sec2_3 import interface_jumps
+from .sec1_and_6 import turning_text
+from .sec2_and_3 import interface_jumps
 from .sec4_4 import fig4_example_boundaries
 
 __all__ = ["CAUSE_COLUMNS", "DESCRIBERS", "unexplained"]

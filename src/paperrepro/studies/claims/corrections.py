@@ -3,7 +3,7 @@ in one stated way, and the rows are judged again under it.
 
 A :class:`Correction` maps the run's :class:`~.evidence.Evidence` to corrected evidence (the printed
 values relabelled, a printed formula with mu and nu swapped, the locked sections lengthened and the
-gaits simulated again, ...).  :mod:`.table` re-runs the checks of the failing rows on it: a row is
+gaits simulated again, ...).  :mod:`.claims_csv` re-runs the checks of the failing rows on it: a row is
 attributed to the smallest set of corrections under which it holds.  Evidence a correction would
 change but does not recompute (a simulation it does not repeat) is dropped from the corrected
 evidence, so the checks that read it are not re-run and keep their verdict.

@@ -3,7 +3,7 @@
 Besides the pipeline's tables, :class:`Evidence` computes, once each, the few quantities several
 checks share and that no simulation file holds: the drift averages (Sec. 4.5.2), the slow mode of
 the drift matrix at the gait's held shapes, states continued to rest with the shape locked (a
-zero the paper argues at rest is judged there, :mod:`.rest`) and the turning stroke (Sec. 1.2).
+zero the paper argues at rest is judged there, :mod:`.at_rest`) and the turning stroke (Sec. 1.2).
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 from paperrepro.catalogue.claims import PAPER
 from paperrepro.studies.quantities import drift_averages, net_motion
 
-from .rest import continue_to_rest, slowest_rate
+from .at_rest import continue_to_rest, slowest_rate
 
 __all__ = ["Evidence", "Outcome"]
 
@@ -133,7 +133,7 @@ class Evidence:
         -------
         dict
             ``x, y, theta`` at rest (m, rad), ``t_rest`` (s of continued locking it took) and
-            ``speed`` (largest velocity at ``t``, m/s or rad/s); see :func:`.rest.continue_to_rest`.
+            ``speed`` (largest velocity at ``t``, m/s or rad/s); see :func:`.at_rest.continue_to_rest`.
         """
         df = self.sims[name]
         i = len(df) - 1 if t is None else int(np.argmin(np.abs(df.t.to_numpy() - t)))

@@ -6,7 +6,8 @@ import math
 
 from paperrepro.catalogue.claims import PAPER, check, printed_tolerance
 from paperrepro.model.derivation import FIBER
-from paperrepro.studies.quantities import printed_drift_averages, y_equation_net
+from paperrepro.studies.quantities import printed_drift_averages as drift_averages_printed
+from paperrepro.studies.quantities import y_equation_net
 
 from .evidence import Outcome
 from .judging import exact
@@ -36,12 +37,12 @@ def _follows(paper: str, printed: float, derived: float, unit: str) -> Outcome:
     )
 
 
-@check("printed_y_gait_time_constant")
+@check
 def printed_y_gait_time_constant(ev):
     return _follows(PAPER["y_gait_tau_max"], tau_max(ev, "printed"), tau_max(ev, "derived"), "s")
 
 
-@check("printed_fig4_example")
+@check
 def printed_fig4_example(ev):
     derived, printed, flipped = fig4_example_boundaries(ev)
     return exact(
@@ -54,7 +55,7 @@ def printed_fig4_example(ev):
     )
 
 
-@check("printed_y_gait_net_y")
+@check
 def printed_y_gait_net_y(ev):
     from paperrepro.setup import y_gait_from
 
@@ -63,9 +64,9 @@ def printed_y_gait_net_y(ev):
     return _follows(PAPER["y_gait_net_y"], printed, derived, "m")
 
 
-@check("printed_drift_averages")
-def printed_drift_averages_row(ev):
-    paper, pr = ev.paper["drift_averages"], printed_drift_averages(ev.cfg)
+@check
+def printed_drift_averages(ev):
+    paper, pr = ev.paper["drift_averages"], drift_averages_printed(ev.cfg)
     direct = all(abs(abs(pr[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
     return exact(
         ", ".join(f"{k}: {v}" for k, v in paper.items()),
@@ -76,7 +77,7 @@ def printed_drift_averages_row(ev):
     )
 
 
-@check("printed_drift_higher_second")
+@check
 def printed_drift_higher_second(ev):
     a, b = drift_halves(ev, "printed")
     return exact(

@@ -6,7 +6,7 @@ kind of sentence          how it is judged
 a printed number          at its printed precision (half a unit of the last digit), with its
                           relative difference (:func:`printed`)
 a bound                   as a bound: ours on the stated side of the printed number (:func:`bound`)
-a zero, a cancellation    at rest (the state continued with the shape locked, :mod:`.rest`), with
+a zero, a cancellation    at rest (the state continued with the shape locked, :mod:`.at_rest`), with
                           the residual as its size (:func:`zero_at_rest`; :func:`zero` for a
                           quantity that is not a position, e.g. a symmetry residual)
 a design argument         in the limit the paper argues: its own criterion applied with our
@@ -16,7 +16,7 @@ a qualitative sentence    a computed check that can fail: holds or not (:func:`e
 ========================  ==========================================================================
 
 Tolerances come from :data:`paperrepro.catalogue.claims.TOLERANCE_RULES`.  Which cause explains a
-failing row is decided by running the corrections (:mod:`.corrections`, :func:`.table.attribute`);
+failing row is decided by running the corrections (:mod:`.corrections`, :func:`.claims_csv.attribute`);
 a check names a cause itself only when it marks its value not meaningful (a roller racer still
 moving) or points at the unexplained distances (:mod:`.distances`).
 """

@@ -23,22 +23,22 @@ def _prop1(ev: Evidence, key: str, var: str) -> Outcome:
     )
 
 
-@check("prop1_x_even")
+@check
 def prop1_x_even(ev):
     return _prop1(ev, "max|x(r) - x(r_bar)|", "x")
 
 
-@check("prop1_y_odd")
+@check
 def prop1_y_odd(ev):
     return _prop1(ev, "max|y(r) + y(r_bar)|", "y")
 
 
-@check("prop1_theta_odd")
+@check
 def prop1_theta_odd(ev):
     return _prop1(ev, "max|theta(r) + theta(r_bar)|", "theta")
 
 
-@check("table1_unique_choice")
+@check
 def table1_unique_choice(ev):
     sym = ev.tables["symmetry"]
     valid, paper = valid_choices(sym, "general"), choice_label(PAPER["table1_choice"])
@@ -56,7 +56,7 @@ def _solutions_text(sols: list) -> str:
     return "; ".join(", ".join(f"{k} = {v}" for k, v in s.items()) for s in sols) or "no solution"
 
 
-@check("pads_y_gait")
+@check
 def pads_y_gait(ev):
     sols = pad_solutions(ev.der, [("x", "push_dphi1"), ("theta", "drift_y"), ("theta", "push_dphi1")])
     ok = any(s and all(str(k) == "d1" and str(v) == "-d2" for k, v in s.items()) for s in sols)
@@ -69,7 +69,7 @@ def pads_y_gait(ev):
     )
 
 
-@check("pads_x_gait")
+@check
 def pads_x_gait(ev):
     p, box = ev.cfg, np.linspace(-ev.cfg["pad"], ev.cfg["pad"], 21)
     best = max(
@@ -91,7 +91,7 @@ def _robot(p: dict, d1: float, d2: float):
     return Robot.two_link(M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p["mu"], nu=p["nu"], d1=d1, d2=d2)
 
 
-@check("x_conditions_unsatisfiable")
+@check
 def x_conditions_unsatisfiable(ev):
     sols = pad_solutions(ev.der, [("y", "drift_x"), ("y", "push_dphi1"), ("theta", "drift_x"), ("theta", "push_dphi1")])
     return exact(
@@ -146,17 +146,17 @@ def _table1(ev, eq: str) -> Outcome:
     )
 
 
-@check("table1_x_entries")
+@check
 def table1_x_entries(ev):
     return _table1(ev, "x")
 
 
-@check("table1_y_entries")
+@check
 def table1_y_entries(ev):
     return _table1(ev, "y")
 
 
-@check("table1_theta_entries")
+@check
 def table1_theta_entries(ev):
     return _table1(ev, "theta")
 
@@ -167,7 +167,7 @@ def joint_distances(d1: float, d2: float, half_length: float) -> tuple[float, fl
     return abs(d1 - half_length), abs(d2 + half_length)
 
 
-@check("pads_equal_distance")
+@check
 def pads_equal_distance(ev):
     from paperrepro.setup import x_gait_robot, y_gait_robot
 

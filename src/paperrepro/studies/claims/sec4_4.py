@@ -24,14 +24,14 @@ from .judging import DISTANCES, SWAP, TURNS, bound, exact, printed, reading, zer
 __all__ = ["tau_max", "drift_halves", "fig4_boundary", "fig4_example_boundaries"]
 
 
-@check("y_gait_net_x_theta")
+@check
 def y_gait_net_x_theta(ev):
     y = ev.sims["y_gait"]
     worst = max(float(np.max(np.abs(y.x))), float(np.max(np.abs(y.theta))))
     return zero("symmetry", worst, "max |x|, |theta| over the y-gait, pads d1 = -d, d2 = d", (TURNS,))
 
 
-@check("gamma_d_positive")
+@check
 def gamma_d_positive(ev):
     gd = ev.gammas["derived"][0](np.linspace(-np.pi, np.pi, 4097))
     low = min(ev.cfg["mu"], ev.cfg["nu"]) / ev.cfg["mass"]
@@ -43,7 +43,7 @@ def gamma_d_positive(ev):
     )
 
 
-@check("locked_exponential_decay")
+@check
 def locked_exponential_decay(ev):
     from paperrepro.setup import y_gait_from
 
@@ -75,7 +75,7 @@ def fig4_example_boundaries(ev) -> tuple[float, float, float]:
     return derived, printed, fig4_boundary(ev, -ex["dL"], ex["ratio"], 0)
 
 
-@check("fig4_example")
+@check
 def fig4_example(ev):
     derived, printed, flipped = fig4_example_boundaries(ev)
     return exact(
@@ -89,7 +89,7 @@ def fig4_example(ev):
     )
 
 
-@check("push_one_signed_dL1")
+@check
 def push_one_signed_dL1(ev):
     p = ev.cfg
     gp = ev.gammas["derived"][1]
@@ -111,7 +111,7 @@ def tau_max(ev, which: str) -> float:
     return float(1.0 / ev.gammas[which][0](np.linspace(lo, hi, 2001)).min())
 
 
-@check("y_gait_time_constant")
+@check
 def y_gait_time_constant(ev):
     return bound(
         PAPER["y_gait_tau_max"],
@@ -124,7 +124,7 @@ def y_gait_time_constant(ev):
     )
 
 
-@check("y_gait_locked_sufficient")
+@check
 def y_gait_locked_sufficient(ev):
     need = 5 * tau_max(ev, "derived")
     return exact(
@@ -135,7 +135,7 @@ def y_gait_locked_sufficient(ev):
     )
 
 
-@check("y_gait_push_sign")
+@check
 def y_gait_push_sign(ev):
     from paperrepro.setup import y_gait_robot
 
@@ -154,7 +154,7 @@ def y_gait_push_sign(ev):
     )
 
 
-@check("y_gait_net_y")
+@check
 def y_gait_net_y(ev):
     ny = net_motion(ev.sims["y_gait"])["y"]
     return printed(
@@ -165,7 +165,7 @@ def y_gait_net_y(ev):
     )
 
 
-@check("y_gait_structure")
+@check
 def y_gait_structure(ev):
     from paperrepro.setup import y_gait_from
 
@@ -181,7 +181,7 @@ def y_gait_structure(ev):
     )
 
 
-@check("y_gait_first_half_larger")
+@check
 def y_gait_first_half_larger(ev):
     y, k = ev.sims["y_gait"], ev.cfg["kappa"]
     a, b = abs(net_motion(y, 0, k)["y"]), abs(net_motion(y, k, 2 * k)["y"])
@@ -194,13 +194,13 @@ def drift_halves(ev, which: str) -> tuple[float, float]:
     return float(np.mean(gd(y.phi[y.t < k]))), float(np.mean(gd(y.phi[y.t >= k])))
 
 
-@check("y_gait_drift_higher_second")
+@check
 def y_gait_drift_higher_second(ev):
     a, b = drift_halves(ev, "derived")
     return exact("higher in the 2nd", f"mean Gamma_d {a:.3f} (1st), {b:.3f} (2nd) 1/s", b > a, "derived Gamma_d.")
 
 
-@check("y_gait_rest_after_locked")
+@check
 def y_gait_rest_after_locked(ev):
     from paperrepro.setup import y_gait_from
 
@@ -209,7 +209,7 @@ def y_gait_rest_after_locked(ev):
     return Outcome("at rest", worst, worst <= tol, tol, "worst end/start speed ratio of the y-gait's locked sections.")
 
 
-@check("fig7_y_cycles")
+@check
 def fig7_y_cycles(ev):
     c = ev.sims["y_gait_cycles"]
     worst = max(float(np.max(np.abs(c.x))), float(np.max(np.abs(c.theta))))

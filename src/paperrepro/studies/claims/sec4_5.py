@@ -15,7 +15,7 @@ from .judging import DISTANCES, LABELS, LOCK, design, direction, exact, printed,
 __all__ = ["runs"]
 
 
-@check("drift_time_constants")
+@check
 def drift_time_constants(ev):
     paper, avg = ev.paper["drift_averages"], ev.drift_avg
     ok = all(abs(abs(avg[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
@@ -32,22 +32,22 @@ def _drift_average(ev, k: str) -> Outcome:
     return printed(ev.paper["drift_averages"][k], abs(ev.drift_avg[k]), "magnitude, the paper's label.", (LABELS,))
 
 
-@check("drift_average_x")
+@check
 def drift_average_x(ev):
     return _drift_average(ev, "x")
 
 
-@check("drift_average_y")
+@check
 def drift_average_y(ev):
     return _drift_average(ev, "y")
 
 
-@check("drift_average_theta")
+@check
 def drift_average_theta(ev):
     return _drift_average(ev, "theta")
 
 
-@check("locked_duration")
+@check
 def locked_duration(ev):
     from paperrepro.setup import x_gait_from
 
@@ -73,7 +73,7 @@ def runs(mask: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]))
 
 
-@check("x_gait_structure")
+@check
 def x_gait_structure(ev):
     x = ev.sims["x_gait"]
     moving = np.abs(x.dphi.to_numpy()) > 1e-6
@@ -89,7 +89,7 @@ def x_gait_structure(ev):
     )
 
 
-@check("max_time_constant_rest")
+@check
 def max_time_constant_rest(ev):
     paper = min(float(v) for v in PAPER["drift_averages"].values())
     sm = ev.slow_mode
@@ -105,7 +105,7 @@ def max_time_constant_rest(ev):
     )
 
 
-@check("x_gait_rest_at_30")
+@check
 def x_gait_rest_at_30(ev):
     from paperrepro.setup import x_gait_from
 
@@ -128,7 +128,7 @@ def _at_60(ev, rest: bool) -> dict:
     return {k: a[k] + b[k] for k in FIBER}
 
 
-@check("x_gait_theta_restored_60")
+@check
 def x_gait_theta_restored_60(ev):
     P = ev.cfg["x_period"]
     return zero_at_rest(
@@ -140,7 +140,7 @@ def x_gait_theta_restored_60(ev):
     )
 
 
-@check("x_gait_translated_at_60")
+@check
 def x_gait_translated_at_60(ev):
     ab = _at_60(ev, True)
     x, P = ev.sims["x_gait"], ev.cfg["x_period"]
@@ -167,22 +167,22 @@ def _identity(ev, residual, what: str) -> Outcome:
     )
 
 
-@check("x_gait_identity_x")
+@check
 def x_gait_identity_x(ev):
     return _identity(ev, lambda a, b, c, d: a["x"] + b["x"] - c["x"] - d["x"], "x Da + x Db = x Dc + x Dd")
 
 
-@check("x_gait_identity_y")
+@check
 def x_gait_identity_y(ev):
     return _identity(ev, lambda a, b, c, d: a["y"] + b["y"] + c["y"] + d["y"], "y Da + y Db = -(y Dc + y Dd)")
 
 
-@check("x_gait_identity_theta")
+@check
 def x_gait_identity_theta(ev):
     return _identity(ev, lambda a, b, c, d: c["theta"] + d["theta"], "theta Dc + theta Dd = 0")
 
 
-@check("x_gait_net_x")
+@check
 def x_gait_net_x(ev):
     rest = ev.at_rest("x_gait")["x"]
     return printed(
@@ -201,17 +201,17 @@ def _net_at_rest(ev, k: str) -> Outcome:
     )
 
 
-@check("x_gait_net_y")
+@check
 def x_gait_net_y(ev):
     return _net_at_rest(ev, "y")
 
 
-@check("x_gait_net_theta")
+@check
 def x_gait_net_theta(ev):
     return _net_at_rest(ev, "theta")
 
 
-@check("fig11_x_cycles")
+@check
 def fig11_x_cycles(ev):
     n = net_motion(ev.sims["x_gait_cycles"])
     return direction(

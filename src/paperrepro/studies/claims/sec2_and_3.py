@@ -14,7 +14,7 @@ from .judging import EQ17, GARBLED, SWAP, exact, reading, zero
 __all__ = ["interface_jumps", "mirror_residual", "ERRATUM_LOCATIONS"]
 
 
-@check("lemma1_mass_nonsingular")
+@check
 def lemma1_mass_nonsingular(ev):
     import sympy as sp
 
@@ -49,7 +49,7 @@ def interface_jumps(gait) -> float:
     return worst
 
 
-@check("input_interfaces_smooth")
+@check
 def input_interfaces_smooth(ev):
     from paperrepro.setup import y_gait_from
 
@@ -61,7 +61,7 @@ def input_interfaces_smooth(ev):
     )
 
 
-@check("gait_cyclic")
+@check
 def gait_cyclic(ev):
     y, x, P = ev.sims["y_gait"], ev.sims["x_gait"], ev.cfg["x_period"]
     ends = [float(y.phi.iloc[-1] - y.phi.iloc[0])]
@@ -78,7 +78,7 @@ def _coefficient_symbols(der) -> set:
     return {str(v) for r in coefficient_table(der, "general") for v in r["expr"].free_symbols}
 
 
-@check("terms_shape_only")
+@check
 def terms_shape_only(ev):
     found = sorted(_coefficient_symbols(ev.der) & set(FIBER))
     return exact(
@@ -113,27 +113,27 @@ def _printed_terms(ev, claim_id: str) -> Outcome:
     )
 
 
-@check("printed_terms_sec4_1")
+@check
 def printed_terms_sec4_1(ev):
     return _printed_terms(ev, "printed_terms_sec4_1")
 
 
-@check("printed_terms_eq22")
+@check
 def printed_terms_eq22(ev):
     return _printed_terms(ev, "printed_terms_eq22")
 
 
-@check("printed_terms_sec4_4_1")
+@check
 def printed_terms_sec4_4_1(ev):
     return _printed_terms(ev, "printed_terms_sec4_4_1")
 
 
-@check("printed_terms_eq26")
+@check
 def printed_terms_eq26(ev):
     return _printed_terms(ev, "printed_terms_eq26")
 
 
-@check("printed_terms_a_d")
+@check
 def printed_terms_a_d(ev):
     return _printed_terms(ev, "printed_terms_a_d")
 
@@ -150,7 +150,7 @@ def mirror_residual(df, a: float, b: float, kappa: float) -> float:
     return float(np.max(np.abs(np.interp(c + u, t, phi) - np.interp(c - u, t, phi))))
 
 
-@check("gait_mirrored")
+@check
 def gait_mirrored(ev):
     p = ev.cfg
     res = mirror_residual(ev.sims["y_gait"], p["active_start"], p["active_end"], p["kappa"])
@@ -170,7 +170,7 @@ def _equal_links(der) -> dict:
     return {s: sp.Symbol(k, positive=True) for k in ("M", "J", "L") for s in der.params[k]}
 
 
-@check("matrices_symmetric")
+@check
 def matrices_symmetric(ev):
     import sympy as sp
 
@@ -184,7 +184,7 @@ def matrices_symmetric(ev):
     )
 
 
-@check("kinetic_energy_sec4_1")
+@check
 def kinetic_energy_sec4_1(ev):
     import sympy as sp
 

@@ -22,7 +22,7 @@ def distance(df: pd.DataFrame) -> float:
     return math.hypot(n["x"], n["y"])
 
 
-@check("roller_y_gait_no_motion")
+@check
 def roller_y_gait_no_motion(ev):
     scale = distance(ev.sims["y_gait"])
     tol = rule_tolerance("no_motion") * scale
@@ -48,14 +48,14 @@ def _meaningful(out: Outcome, *sims: pd.DataFrame) -> Outcome:
     return out
 
 
-@check("roller_x_gait_larger")
+@check
 def roller_x_gait_larger(ev):
     r, v = distance(ev.sims["roller_x_gait"]), distance(ev.sims["x_gait"])
     out = exact("larger", f"{r:.4g} m vs {v:.4g} m", r > v, "net distance at the gait's end.", (ROLLER,))
     return _meaningful(out, ev.sims["roller_x_gait"])
 
 
-@check("three_link_verified")
+@check
 def three_link_verified(ev):
     t = ev.tables["three_link_summary"]
     holds = t.holds.astype(str).eq("True")
@@ -76,17 +76,17 @@ def _engine_agrees(ev, gait: str) -> Outcome:
     return Outcome(0.0, r["value"], r["status"] == "reproduced", r["tolerance"], r["description"] + " (m, rad).")
 
 
-@check("engine_agrees_y_gait")
+@check
 def engine_agrees_y_gait(ev):
     return _engine_agrees(ev, "y_gait")
 
 
-@check("engine_agrees_x_gait")
+@check
 def engine_agrees_x_gait(ev):
     return _engine_agrees(ev, "x_gait")
 
 
-@check("engine_converges")
+@check
 def engine_converges(ev):
     r = _engine(ev)["engine_converges"]
     return exact(
@@ -97,7 +97,7 @@ def engine_converges(ev):
     )
 
 
-@check("webots_identical_motion")
+@check
 def webots_identical_motion(ev):
     by = _engine(ev)
     agree = [by[f"engine_agrees_{g}"] for g in ("y_gait", "x_gait")]
@@ -112,26 +112,26 @@ def webots_identical_motion(ev):
     )
 
 
-@check("roller_exact_y_gait_no_motion")
+@check
 def roller_exact_y_gait_no_motion(ev):
     return zero("integrator", distance(ev.sims["roller_exact_y_gait"]), "exact no-slip model, net distance (m).")
 
 
-@check("roller_penalty_is_roller_racer_x")
+@check
 def roller_penalty_is_roller_racer_x(ev):
     ex, pe = ev.sims["roller_exact_x_gait"], ev.sims["roller_x_gait"]
     gap = math.hypot(ex.x.iloc[-1] - pe.x.iloc[-1], ex.y.iloc[-1] - pe.y.iloc[-1])
     return _meaningful(zero("model_gap", gap, "end-position gap, penalty vs exact model (m).", (ROLLER,)), ex, pe)
 
 
-@check("roller_x_gait_at_rest")
+@check
 def roller_x_gait_at_rest(ev):
     ex = ev.sims["roller_exact_x_gait"]
     speed = float(np.hypot(ex.dx.iloc[-1], ex.dy.iloc[-1]))
     return zero("integrator", speed, "exact model end speed (m/s).", (ROLLER,))
 
 
-@check("roller_zero_phase_shift")
+@check
 def roller_zero_phase_shift(ev):
     return zero(
         "integrator",
@@ -141,7 +141,7 @@ def roller_zero_phase_shift(ev):
     )
 
 
-@check("roller_x_gait_similar")
+@check
 def roller_x_gait_similar(ev):
     n, v = net_motion(ev.sims["roller_exact_x_gait"]), net_motion(ev.sims["x_gait"])
     out = direction(
@@ -153,7 +153,7 @@ def roller_x_gait_similar(ev):
     return _meaningful(out, ev.sims["roller_exact_x_gait"])
 
 
-@check("roller_penalty_no_slip")
+@check
 def roller_penalty_no_slip(ev):
     from paperrepro.catalogue.claim_rules import PAPER
 

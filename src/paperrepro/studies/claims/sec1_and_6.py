@@ -28,13 +28,13 @@ def turning_text(ev) -> str:
     )
 
 
-@check("orientation_fixed")
+@check
 def orientation_fixed(ev):
     t = ev.turning_stroke
     return zero_at_rest(t["theta"], t["theta_end"], t["t_rest"], turning_text(ev) + "; theta Delta in rad.", (TURNS,))
 
 
-@check("theta_gait_turns")
+@check
 def theta_gait_turns(ev):
     """The searched theta-gait (``analyse/theta_gait.csv``, :mod:`paperrepro.studies.turning`) at rest."""
     from paperrepro.studies.turning import turns_in_place
@@ -55,7 +55,7 @@ def theta_gait_turns(ev):
     )
 
 
-@check("two_directions")
+@check
 def two_directions(ev):
     y = ev.sims["y_gait"]
     ny = {k: float(y[k].iloc[-1] - y[k].iloc[0]) for k in ("x", "y")}
@@ -74,7 +74,7 @@ def two_directions(ev):
     )
 
 
-@check("roller_driftless")
+@check
 def roller_driftless(ev):
     r = ev.sims["roller_exact_x_gait"]
     held = np.abs(r.dphi.to_numpy()) <= 1e-12  # the shape held: the locked sections of the gait
@@ -91,7 +91,7 @@ def roller_driftless(ev):
     )
 
 
-@check("only_desired_direction")
+@check
 def only_desired_direction(ev):
     """Sec. 6's summary of both gaits, judged as :func:`two_directions` and Fig. 11 are: by the ``direction`` rule."""
     y, rx = ev.sims["y_gait"], ev.at_rest("x_gait")
@@ -139,7 +139,7 @@ def drift_is_mechanism(net: list[float]) -> bool:
     return bool(np.all(np.diff(a) < 0) and a[-1] <= rule_tolerance("drift_mechanism") * a[0])
 
 
-@check("drift_mechanism")
+@check
 def drift_mechanism(ev):
     net = slowed_net_y(ev)
     ratio = abs(net[-1]) / abs(net[0]) if net[0] else float("nan")
