@@ -149,6 +149,7 @@ MAX_LINES = 600
 """A module longer than this is split by concept unless :data:`_LONG` says why not (one concept per module)."""
 
 _LONG = {
+    "src/paperrepro/catalogue/claims.py": "the claims catalogue, one named field a line: entries of one concept",
     "src/paperrepro/config.py": "a strict YAML loader, schema messages, cross-key rules and run naming: to be split",
     "src/paperrepro/dynamics/kernels.py": "the compiled right-hand sides and their integrators: to be deduplicated",
     "src/paperrepro/studies/optimise.py": "the gait optimisation with its own copy of the body-frame rows: to be shared",

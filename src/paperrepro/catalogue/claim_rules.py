@@ -169,7 +169,8 @@ class ClaimSpec:
     reads: tuple = ()
 
 
-def claim(claim_id, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
+def claim(claim_id, *, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
+    """A catalogue entry, every field but the id named (``depends``, ``reads``: any iterable of names)."""
     return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads))
 
 
