@@ -157,7 +157,13 @@ def printed_tolerance(text: str) -> float:
 
 @dataclass(frozen=True)
 class ClaimSpec:
-    """One claim: where the paper makes it, what it is, what it reads."""
+    """One claim: where the paper makes it, what it is, what it reads, and (a ``paper`` claim) the paper's words.
+
+    ``where`` names the section, equation or figure of ``quote``, a sentence (or the clause that makes the
+    claim) copied verbatim from the paper's text, whitespace normalised only, its inline mathematics kept as
+    printed (LaTeX source), long enough to be found there (a test searches ``paper.txt`` for each); findings
+    have neither.
+    """
 
     claim_id: str
     section: str
@@ -167,11 +173,15 @@ class ClaimSpec:
     description: str
     depends: tuple = ()
     reads: tuple = ()
+    where: str = ""
+    quote: str = ""
 
 
-def claim(claim_id, *, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
+def claim(
+    claim_id, *, section, kind, measure, rule, description, where="", quote="", depends=(), reads=()
+) -> ClaimSpec:
     """A catalogue entry, every field but the id named (``depends``, ``reads``: any iterable of names)."""
-    return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads))
+    return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads), where, quote)
 
 
 PAPER_KIND, FINDING_KIND, NUMERIC, QUALITATIVE = "paper", "finding", "numeric", "qualitative"

@@ -1,9 +1,11 @@
 """The claims catalogue (standard library only): every claim of the paper's Secs. 3-5 and figure
 captions, and our own findings, with the inputs and configuration keys each one reads.
 
-The checks themselves live in :mod:`paperrepro.studies.claims`, one small function per claim,
-attached here with :func:`check` by their names (a check is named as its claim).  The workflow reads :data:`CLAIM_EXPERIMENTS` and
-:data:`CLAIM_TABLES` at parse time for the inputs of rule ``compute_claims``.
+Each entry names its fields (:class:`~.claim_rules.ClaimSpec`): ``section``, ``kind``, ``measure``, ``rule``,
+``description``, for a ``paper`` claim ``where`` and ``quote`` (the paper's words, verbatim), ``depends`` and
+``reads``.  The checks themselves live in :mod:`paperrepro.studies.claims`, one small function per claim,
+attached here with :func:`check` by their names (a check is named as its claim).  The workflow reads
+:data:`CLAIM_EXPERIMENTS` and :data:`CLAIM_TABLES` at parse time for the inputs of rule ``compute_claims``.
 
 Vocabulary
 ----------
@@ -16,11 +18,14 @@ Vocabulary
     "larger", "no solution", "verified"), checked by a computation that can fail.
 ``depends``
     config keys whose paper values the claim's expected outcome assumes: a run that changes one of
-    them shows the claim for comparison (status ``not_judged``) instead of judging it.  Statements
+    them shows the claim for comparison (verdict ``not_judged``) instead of judging it.  Statements
     that hold for any parameters (symmetries, the sign of Gamma_d, the structure of the inputs)
     depend on none and are judged in every run.
 ``rule``
     the tolerance rule applied by code, stated once in :data:`TOLERANCE_RULES`.
+``where``, ``quote``
+    the section, equation or figure, and the paper's sentence there that makes the claim (verbatim,
+    whitespace normalised only, inline mathematics as printed); findings have neither.
 """
 
 from __future__ import annotations
@@ -59,6 +64,29 @@ from .claim_rules import (
 )
 from .claims_more import MORE_CLAIMS
 
+# the paper's sentences that several claims quote
+_FIG3 = (
+    r"it is clear from Fig. 3 that $x(\phi_1) = x(\bar{\phi}_1)$ while $y(\phi_1) = -y(\bar{\phi}_1)$ and "
+    r"$\theta(\phi_1) = -\theta(\bar{\phi}_1)$"
+)
+_DRIFT = (
+    r"For the parameter set given in Eq. (21), the estimate of the time constants is given by "
+    r"$x\bar{\gamma}_x = 3.91rd$, and $y\bar{\gamma}_y = \theta\bar{\gamma}_\theta = 0.75rd$."
+)
+_AT_60 = (
+    r"Hence, at $t = 60$ s, the two-link system has a straight configuration, its orientation is restored to the "
+    r"initial orientation, and it has translated along both the x and y direction."
+)
+_IDENT = "Since, we are starting from a straight configuration and from a similar orientation, we have the following:"
+_XNET = (
+    r"Hence, after completing the entire proposed gait in Eq. (30), we have ${}_x\Delta = -0.452$ while "
+    r"${}_y\Delta = {}_\theta\Delta = 0$."
+)
+_HALVES = (
+    r"This is due to the drift term, dotted line in Fig. 5, being higher in the second section, thus shortening "
+    r"the motion along y , that is, $y\Delta_a > y\Delta_b$."
+)
+
 CLAIMS: tuple[ClaimSpec, ...] = (
     claim(
         "input_interfaces_smooth",
@@ -67,6 +95,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="derivatives up to second order vanish at the active/locked interfaces",
+        where="Sec. 3.1, Eq. 17, Fig. 2",
+        quote=(
+            "At the interface between the active and locked segments, it is assumed that the time derivatives, up to "
+            "second order, of all the base variable trajectories are zero."
+        ),
     ),
     claim(
         "gait_cyclic",
@@ -75,6 +108,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="each subsegment and the entire input are cyclic",
+        where="Sec. 3.1, Eq. 18",
+        quote="following conditions are deduced: each subsegment is cyclic, the entire input is cyclic",
         reads=("y_gait", "x_gait"),
     ),
     claim(
@@ -84,6 +119,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="drift, push and cross terms depend on the base variable phi only",
+        where="Sec. 2.6, Eq. 16",
+        quote=(
+            "It is worth noting that in the above reduced equations of motion, the drift, push, and cross terms are only "
+            "a function of the base variables"
+        ),
         reads=DERIVATION,
     ),
     claim(
@@ -93,6 +133,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="kinetic energy and pad velocities as printed",
+        where="Sec. 4.1",
+        quote=(
+            "For evaluating the frictional forces, we start by computing the velocity components parallel and "
+            "perpendicular to the links at the friction pads."
+        ),
         reads=("erratum",),
     ),
     claim(
@@ -102,6 +147,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="drift, push and cross terms as printed",
+        where="Sec. 4.2, Eq. 22",
+        quote=(
+            r"Thus, solving for the accelerations, $\ddot{\xi}$, one can use Eq. (16) to evaluate the drift, push, and "
+            "cross term to get"
+        ),
         reads=("erratum",),
     ),
     claim(
@@ -111,6 +161,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the y-gait pad conditions as printed",
+        where="Sec. 4.4.1",
+        quote="Utilizing the above conditions and equating the relevant terms to zero, we get",
         reads=("erratum",),
     ),
     claim(
@@ -120,6 +172,12 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Gamma_d and Gamma_p as printed",
+        where="Sec. 4.4.2, Eq. 26",
+        quote=(
+            "Having, identified the location of the friction pads that ensures no motion along x and θ , we focus our "
+            "analysis on the y degree of freedom. Plugging the symmetric configuration parameters from Eq. (25) into the "
+            "y equation of motion, we get"
+        ),
         reads=("erratum",),
     ),
     claim(
@@ -129,6 +187,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the drift matrix for d1 = d2 as printed",
+        where="Sec. 4.5.2, A_D",
+        quote=(
+            "For the condition given in Eq. (29), the drift terms are denoted by the diagonal terms of the following "
+            "matrix:"
+        ),
         reads=("erratum",),
     ),
     claim(
@@ -138,6 +201,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="x(r_bar) = x(r)",
+        where="Sec. 4.3, Prop. 1, Fig. 3",
+        quote=_FIG3,
         reads=("symmetry",),
     ),
     claim(
@@ -147,6 +212,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="y(r_bar) = -y(r)",
+        where="Sec. 4.3, Prop. 1, Fig. 3",
+        quote=_FIG3,
         reads=("symmetry",),
     ),
     claim(
@@ -156,6 +223,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="theta(r_bar) = -theta(r)",
+        where="Sec. 4.3, Prop. 1, Fig. 3",
+        quote=_FIG3,
         reads=("symmetry",),
     ),
     claim(
@@ -165,6 +234,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="only valid sign choice (+1, -1, -1)",
+        where="Sec. 4.3, Table 1",
+        quote=(
+            r"Indeed we were able to verify that the *only* valid choice is $\hat{\gamma}_x = \hat{\xi}_x = 1$, "
+            r"$\hat{\gamma}_y = \hat{\xi}_y = -1$, and $\hat{\gamma}_\theta = \hat{\xi}_\theta = -1$"
+        ),
         reads=("symmetry",),
     ),
     claim(
@@ -174,6 +248,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="d1 = -d2 nulls the x, theta push and coupling terms",
+        where="Sec. 4.4.1, Eq. 25",
+        quote="The solution that ensures the first three conditions are satisfied is given by",
         reads=DERIVATION,
     ),
     claim(
@@ -183,6 +259,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="d1 = d2 maximises the x push term",
+        where="Sec. 4.5.1, Eq. 29",
+        quote=r"Inspecting the push term, $x\gamma_{\phi_1}$, in Sec. 4.2, it is maximized by setting",
         reads=DERIVATION,
     ),
     claim(
@@ -192,6 +270,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="no pad placement nulls the y and theta push/coupling terms simultaneously",
+        where="Sec. 4.5",
+        quote="Unfortunately, there exists no solution that will simultaneously satisfy the above conditions.",
         reads=DERIVATION,
     ),
     claim(
@@ -201,6 +281,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="symmetry",
         description="x Delta = theta Delta = 0 (x, theta stay 0)",
+        where="Sec. 4.4.4",
+        quote=(
+            r"In Secs. 4.4.1 and 4.4.2, we proved that the system does not translate along x nor does it rotate. Thus, "
+            r"we have $x\Delta = \theta\Delta = 0$."
+        ),
         reads=("y_gait",),
     ),
     claim(
@@ -210,6 +295,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Gamma_d > 0 for any input",
+        where="Sec. 4.4.2",
+        quote="Given that friction coefficients are positive, then the drift term, Γ_d , is positive for any input.",
         reads=DERIVATION,
     ),
     claim(
@@ -219,6 +306,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="rate",
         description="in locked sections y velocity decays exponentially with time constant 1/Gamma_d",
+        where="Sec. 4.4.2",
+        quote=(
+            "if the system has any initial velocity along y , this velocity will decay exponentially with a time "
+            "constant equivalent to the reciprocal of the drift term"
+        ),
         reads=DERIVATION + ("y_gait",),
     ),
     claim(
@@ -228,6 +320,12 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="d/L = -1/3, nu/mu = 1/2: a phi_allowable < pi/2 bounds the input (Gamma_p changes sign)",
+        where="Sec. 4.4.2, Fig. 4",
+        quote=(
+            r"For instance, if a robot's parameters are such that, $d/L = -1/3$ and the ratio of the coefficients of "
+            r"friction is such that $\nu/\mu = 1/2$, then the maximum allowed value for the input angle is "
+            r"$\phi(t) \leq \phi_{\text{allowable}}$, as depicted in Fig. 4."
+        ),
         reads=DERIVATION,
     ),
     claim(
@@ -237,6 +335,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="for d/L = 1 (Eq. 21) |phi_1| <= pi/2 keeps Gamma_p one-signed, and the y-gait stays below pi/2",
+        where="Sec. 4.4.3, Fig. 4",
+        quote=r"that the input angle $|\phi_1| \leq \pi/2$ so that the push term maintains the same sign.",
         depends=ROBOT + ("phi_to",),
         reads=DERIVATION + ("y_gait",),
     ),
@@ -247,6 +347,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="bound",
         description="largest time constant 1/Gamma_d over the y-gait's range is 2.0 s, hence T >= 10 s",
+        where="Sec. 4.4.3",
+        quote=(
+            r"For the range of input, the maximum value for the drift term is $\Gamma_p \leq 2.0$; hence, for the "
+            r"duration of the locked sections should be $T \geq 10.0$ s."
+        ),
         depends=("mass", "mu", "nu", "phi_from", "phi_to"),
         reads=DERIVATION + ("y_gait",),
     ),
@@ -257,6 +362,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the 10 s locked sections satisfy T >= 5 tau_d",
+        where="Sec. 4.4.3",
+        quote="The proposed gait in Eq. (27) satisfies this condition since the length of the locked sections is 10 s.",
         depends=YGAIT,
         reads=DERIVATION + ("y_gait",),
     ),
@@ -267,6 +374,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Gamma_d > 0 and Gamma_p one-signed along the y-gait",
+        where="Sec. 4.4.3",
+        quote=(
+            "one can verify that the drift term, Γ_d , is always positive while the push term, Γ_p , remains negative "
+            "for the entire gait."
+        ),
         depends=YGAIT,
         reads=DERIVATION + ("y_gait",),
     ),
@@ -277,6 +389,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="printed",
         description="y Delta = 0.372",
+        where="Sec. 4.4.4, Fig. 5",
+        quote=(
+            r"This difference is depicted by the dashed line in Fig. 5 where the net motion along the y direction at the "
+            r"end of the gait is $y\Delta = 0.372$."
+        ),
         depends=YGAIT,
         reads=("y_gait",),
     ),
@@ -287,6 +404,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="y Delta_a > y Delta_b",
+        where="Sec. 4.4.4, Fig. 6",
+        quote=_HALVES,
         depends=YGAIT,
         reads=("y_gait",),
     ),
@@ -297,6 +416,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the drift term Gamma_d is higher in the second section",
+        where="Sec. 4.4.4, Fig. 5",
+        quote=_HALVES,
         depends=YGAIT,
         reads=DERIVATION + ("y_gait",),
     ),
@@ -307,6 +428,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="rest",
         description="the robot reaches rest again at the end of each locked section (t15, t30)",
+        where="Sec. 4.4.4, Fig. 6",
+        quote="then drifts through the locked section till t_{15} , it reaches rest again but at the folded configuration",
         depends=YGAIT,
         reads=("y_gait",),
     ),
@@ -317,6 +440,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="over several cycles the robot moves along y without motion along x and theta",
+        where="Sec. 4.4.4, Fig. 7",
+        quote=(
+            "Note that as expected, the robot locomotes along the y direction without any motion along the other fiber "
+            "variables, x and θ ."
+        ),
         reads=("y_gait_cycles",),
     ),
     claim(
@@ -326,6 +454,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="printed",
         description="averages of the drift terms over |phi| <= pi: x 3.91, y = theta 0.75",
+        where="Sec. 4.5.2, Fig. 8",
+        quote=_DRIFT,
         depends=ROBOT,
         reads=DERIVATION,
     ),
@@ -336,6 +466,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="printed",
         description="x drift average 3.91",
+        where="Sec. 4.5.2",
+        quote=_DRIFT,
         depends=ROBOT,
         reads=DERIVATION,
     ),
@@ -346,6 +478,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="printed",
         description="y drift average 0.75",
+        where="Sec. 4.5.2",
+        quote=_DRIFT,
         depends=ROBOT,
         reads=DERIVATION,
     ),
@@ -356,6 +490,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="printed",
         description="theta drift average 0.75",
+        where="Sec. 4.5.2",
+        quote=_DRIFT,
         depends=ROBOT,
         reads=DERIVATION,
     ),
@@ -366,6 +502,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="rest",
         description="a 10 s locked section lets the robot come to rest (the x-gait)",
+        where="Sec. 4.5.2",
+        quote="Thus, the locked portion of a proposed gait of a duration of 10 s should be adequate.",
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -376,6 +514,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Eq. 30 has 8 active and 8 locked sections and equal |phi| at its nonzero values",
+        where="Sec. 4.5.3, Eq. 30",
+        quote="The proposed gait will have at least 16 sections, eight locked sections, and eight active sections.",
         reads=("x_gait",),
     ),
     claim(
@@ -385,6 +525,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="cancellation",
         description="theta Delta_a + theta Delta_b = 0 (orientation restored at 60 s)",
+        where="Sec. 4.5.4, Fig. 10",
+        quote=_AT_60,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -395,6 +537,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="cancellation",
         description="at 60 s straight, translated along x and y",
+        where="Sec. 4.5.4, Fig. 10",
+        quote=_AT_60,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -405,6 +549,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="cancellation",
         description="x Delta_a + x Delta_b = x Delta_c + x Delta_d",
+        where="Sec. 4.5.4",
+        quote=_IDENT,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -415,6 +561,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="cancellation",
         description="y Delta_a + y Delta_b = -(y Delta_c + y Delta_d)",
+        where="Sec. 4.5.4",
+        quote=_IDENT,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -425,6 +573,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="cancellation",
         description="theta Delta_c + theta Delta_d = 0",
+        where="Sec. 4.5.4",
+        quote=_IDENT,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -435,6 +585,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="printed",
         description="x Delta = -0.452",
+        where="Sec. 4.5.4, Fig. 9",
+        quote=_XNET,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -445,6 +597,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="cancellation",
         description="y Delta = 0 (at rest)",
+        where="Sec. 4.5.4, Fig. 9",
+        quote=_XNET,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -455,6 +609,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="cancellation",
         description="theta Delta = 0 (at rest)",
+        where="Sec. 4.5.4, Fig. 9",
+        quote=_XNET,
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -465,6 +621,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="direction",
         description="over several cycles the overall motion is along x",
+        where="Sec. 4.5.4, Fig. 11",
+        quote=(
+            "It is clear that the overall motion is along the x direction even though, as expected, there is "
+            "intermediate motion along the other fiber variables, y and θ ."
+        ),
         depends=XGAIT + ("cycles",),
         reads=("x_gait_cycles",),
     ),
@@ -475,6 +636,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="no_motion",
         description="roller racer: no net motion (y-gait)",
+        where="Sec. 4.6, Fig. 12(a)",
+        quote=(
+            "the gait given in Eq. (27), which produced motion along the y direction when implemented on our system, "
+            "produced *no* net motion when implemented on the roller racer."
+        ),
         reads=("y_gait", "roller_y_gait"),
     ),
     claim(
@@ -484,6 +650,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="roller racer: larger net motion than the viscous robot (x-gait)",
+        where="Sec. 4.6, Fig. 12(b)",
+        quote=(
+            "the roller racer, as expected produces a larger net motion since it does not have any frictional, i.e., "
+            "dissipative forces in the system."
+        ),
         reads=("x_gait", "roller_x_gait"),
     ),
     claim(
@@ -493,6 +664,11 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the motion planning analysis is verified for three links (both interlink angles used)",
+        where="Sec. 5",
+        quote=(
+            "the authors have verified the above that the motion planning analysis presented in this paper is adequate "
+            "for also planar systems with three links."
+        ),
         reads=("three_link_summary",),
     ),
     claim(
@@ -503,6 +679,8 @@ CLAIMS: tuple[ClaimSpec, ...] = (
         rule="engine",
         description="an independent physics engine (the paper: WEBOTS, viscous interaction) running the gaits yields identical "
         "motion (here: MuJoCo against our integration of Eq. 16)",
+        where="Sec. 4.4.4, Fig. 7",
+        quote="Inputting the above gait into the system yields identical motion similar to the motion explained above.",
         reads=("engine_check",),
     ),
     claim(

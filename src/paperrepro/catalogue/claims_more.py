@@ -28,6 +28,12 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="cancellation",
         description="the robot cannot change its orientation",
+        where="Sec. 1.2",
+        quote=(
+            "In fact, this system can locomote in the plane independently along two perpendicular directions provided "
+            "that one designs the right input, or gait, and also specifies the location of the friction pads along the "
+            "system's links; however, the system cannot change its orientation."
+        ),
         reads=("turning_stroke",),
     ),
     claim(
@@ -47,6 +53,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="direction",
         description="the robot locomotes along two perpendicular directions (y-gait along y, x-gait along x)",
+        where="Sec. 1.2",
+        quote=(
+            "In fact, this system can locomote in the plane independently along two perpendicular directions provided "
+            "that one designs the right input, or gait"
+        ),
         depends=XGAIT,
         reads=("y_gait", "x_gait"),
     ),
@@ -57,6 +68,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="integrator",
         description="the roller racer is driftless: with the shape locked it does not move",
+        where="Sec. 1.1",
+        quote=(
+            "Whereas the roller racer is a driftless mechanical system, a key ingredient for our proposed motion "
+            "planning is the existence of drift in the dynamics of the system"
+        ),
         reads=("roller_exact_x_gait",),
     ),
     claim(
@@ -66,6 +82,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="every top-left square submatrix of the mass matrix is nonsingular",
+        where="Sec. 2.5, Lemma 1",
+        quote="Any top left square submatrix of the mass matrix is nonsingular.",
         reads=DERIVATION,
     ),
     claim(
@@ -75,6 +93,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="symmetry",
         description="the active sections mirror each other about the middle of the middle locked section",
+        where="Sec. 3.1, Definition 3",
+        quote=(
+            "Moreover, the graphs of the active sections are mirrored about a vertical line located at the midpoint of "
+            "the middle locked section."
+        ),
         reads=("y_gait",),
     ),
     claim(
@@ -84,6 +107,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="active sections 5 s long, locked sections 10 s long",
+        where="Sec. 4.4.3, Eq. 27",
+        quote="Using Eq. (18), the active sections are 5 s long and the locked sections are 10 s long.",
         depends=("active_start", "active_end", "kappa"),
         reads=("y_gait",),
     ),
@@ -94,6 +119,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=NUMERIC,
         rule="design",
         description="the largest time constant of the drift terms (1/0.75 s) sizes the locked sections for rest",
+        where="Sec. 4.5.2",
+        quote=(
+            "Since each of the degrees of freedom has its own time constant, we should take the maximum time constant "
+            "for all degrees of freedom to ensure that the system has come to rest at the end of each locked section."
+        ),
         depends=XGAIT,
         reads=DERIVATION,
     ),
@@ -104,6 +134,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="rest",
         description="at 30 s the robot comes to rest",
+        where="Sec. 4.5.4",
+        quote="At the end of this portion of the gait, at 30 s, the system comes to rest.",
         depends=XGAIT,
         reads=("x_gait",),
     ),
@@ -114,6 +146,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="integrator",
         description="the single-input roller racer has zero geometric phase shift for cyclic motion",
+        where="Sec. 4.6, Fig. 12(a)",
+        quote=(
+            "this result is anticipated since the roller racer is a single-input system and thus produces zero "
+            "“geometric phase-shift” for cyclic motion"
+        ),
         reads=("roller_exact_y_gait",),
     ),
     claim(
@@ -123,6 +160,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="direction",
         description="under the x-gait the roller racer behaves similarly: net motion along x",
+        where="Sec. 4.6, Fig. 12(b)",
+        quote=(
+            "As for the gait given in Eq. (30) that produced a net motion along the x axis, when implemented on the "
+            "roller racer, a similar behavior is seen in the simulation."
+        ),
         reads=("x_gait", "roller_exact_x_gait"),
     ),
     claim(
@@ -132,6 +174,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="direction",
         description="net motion only along the desired direction (off-axis motion within the direction rule, as Fig. 11's)",
+        where="Sec. 6",
+        quote=(
+            "The gaits were designed to exploit the drift in the system so that a net motion was produced only along "
+            "the desired direction."
+        ),
         depends=XGAIT,
         reads=("y_gait", "x_gait"),
     ),
@@ -142,6 +189,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the Rayleigh and mass matrices are symmetric",
+        where="Sec. 2.5, Eqs. 5-6",
+        quote=(
+            r"Note that both the Rayleigh power function matrix, $\mathcal{D}(q)$, and the mass matrix, $\mathcal{M}(q)$, "
+            "that were, respectively, defined in Eqs. (5) and (6) are symmetric matrices."
+        ),
         reads=DERIVATION,
     ),
     claim(
@@ -151,6 +203,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="drift_mechanism",
         description="drift produces the net motion: the y-gait slowed 1, 2, 4, 8, 16 times moves less each time, towards 0",
+        where="Sec. 4.6",
+        quote=(
+            "This is an important property of our proposed system, specifically how drift in the system produced nonzero "
+            "net motion."
+        ),
         reads=DERIVATION,
     ),
     claim(
@@ -160,6 +217,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Table 1's printed entries of the x equation, one by one",
+        where="Sec. 4.3, Table 1",
+        quote="Table 1 The only valid choice for the two-link example",
         reads=("symmetry",),
     ),
     claim(
@@ -169,6 +228,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Table 1's printed entries of the y equation, one by one",
+        where="Sec. 4.3, Table 1",
+        quote="Table 1 The only valid choice for the two-link example",
         reads=("symmetry",),
     ),
     claim(
@@ -178,6 +239,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="Table 1's printed entries of the theta equation, one by one",
+        where="Sec. 4.3, Table 1",
+        quote="Table 1 The only valid choice for the two-link example",
         reads=("symmetry",),
     ),
     claim(
@@ -187,6 +250,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="d1 = -d2 puts the two pads at the same distance from the interlink joint",
+        where="Sec. 4.4.1",
+        quote=(
+            "Referring to Fig. 1, this above configuration refers to symmetric robots, that is, the friction pads are "
+            "located at the same distance away from the interlink joint."
+        ),
     ),
     claim(
         "roller_penalty_no_slip",
@@ -196,6 +264,8 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         rule="model_gap",
         description="the penalty nu = 1e4, mu = 0 models the no-slip constraints: the gap to the exact roller racer shrinks as "
         "nu grows and is within the model_gap rule at nu = 1e4 (y-gait)",
+        where="Sec. 4.6",
+        quote=r"however, to model the nonholonomic constraints, we set $\nu = 10000$ and $\mu = 0$.",
         reads=("roller_convergence",),
     ),
     claim(
@@ -205,6 +275,11 @@ MORE_CLAIMS: tuple[ClaimSpec, ...] = (
         measure=QUALITATIVE,
         rule="exact",
         description="the two-link kinetic energy as printed equals the derived one",
+        where="Sec. 4.1",
+        quote=(
+            r"one can determine the kinetic energy as $\mathcal{L}(q, \dot{q}) = M(\dot{x}^2 + \dot{y}^2) + \left(J + "
+            r"M(L \cos \phi_1)^2 \right) \dot{\theta}^2 + \left(J + M(L \sin \phi_1)^2 \right) \dot{\phi}_1^2$"
+        ),
         reads=DERIVATION,
     ),
 )

@@ -2,8 +2,7 @@
 correction that is run.
 
 Every claim is catalogued in :mod:`paperrepro.catalogue.claims` (id, section, kind, measure,
-tolerance rule, config keys, inputs) with its words in :mod:`paperrepro.catalogue.quotes`; its
-check is a function of an :class:`Evidence` (pipeline outputs) returning an :class:`Outcome`,
+tolerance rule, the paper's words, config keys, inputs); its check, named as the claim, is a function of an :class:`Evidence` (pipeline outputs) returning an :class:`Outcome`,
 judged by the rule of its kind (:mod:`.judging`).  Nothing here holds a reproduced number.
 
 Modules: :mod:`.evidence` and :mod:`.at_rest` (what the checks read; states at rest),
