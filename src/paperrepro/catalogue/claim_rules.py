@@ -24,7 +24,33 @@ __all__ = [
     "YGAIT",
     "printed_tolerance",
     "rule_tolerance",
+    "VERDICTS",
+    "STATUS_OF_VERDICT",
+    "verdicts",
 ]
+
+VERDICTS = ("reproduced", "not_reproduced", "not_judged", "not_meaningful")
+"""A row's verdict (``claims.csv`` column ``verdict``): ``not_judged``, the paper's value assumes parameters the
+run changed (shown for comparison); ``not_meaningful``, a cause makes the measured value meaningless."""
+
+STATUS_OF_VERDICT = {
+    "reproduced": "reproduced",
+    "not_reproduced": "not_reproduced",
+    "not_judged": "qualitative",
+    "not_meaningful": "qualitative",
+}
+"""Verdict -> ``status``, the output contract's column (``qualitative``: not judged)."""
+
+
+def verdicts(claims):
+    """The ``verdict`` column of a ``claims.csv`` table; from ``status`` for a table written without it.
+
+    ``status`` ``qualitative`` reads as ``not_judged``; the other values are verdicts already.
+    """
+    if "verdict" in claims.columns:
+        return claims["verdict"]
+    return claims["status"].replace({"qualitative": "not_judged"})
+
 
 ROBOT = ("mass", "inertia", "half_length", "mu", "nu", "pad")
 STEP = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")
@@ -131,7 +157,13 @@ def printed_tolerance(text: str) -> float:
 
 @dataclass(frozen=True)
 class ClaimSpec:
-    """One claim: where the paper makes it, what it is, what it reads."""
+    """One claim: where the paper makes it, what it is, what it reads, and (a ``paper`` claim) the paper's words.
+
+    ``where`` names the section, equation or figure of ``quote``, a sentence (or the clause that makes the
+    claim) copied verbatim from the paper's text, whitespace normalised only, its inline mathematics kept as
+    printed (LaTeX source), long enough to be found there (a test searches ``paper.txt`` for each); findings
+    have neither.
+    """
 
     claim_id: str
     section: str
@@ -141,10 +173,15 @@ class ClaimSpec:
     description: str
     depends: tuple = ()
     reads: tuple = ()
+    where: str = ""
+    quote: str = ""
 
 
-def claim(claim_id, section, kind, measure, rule, description, depends=(), reads=()) -> ClaimSpec:
-    return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads))
+def claim(
+    claim_id, *, section, kind, measure, rule, description, where="", quote="", depends=(), reads=()
+) -> ClaimSpec:
+    """A catalogue entry, every field but the id named (``depends``, ``reads``: any iterable of names)."""
+    return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads), where, quote)
 
 
 PAPER_KIND, FINDING_KIND, NUMERIC, QUALITATIVE = "paper", "finding", "numeric", "qualitative"
