@@ -16,7 +16,7 @@ from markupsafe import Markup
 
 from paperrepro.catalogue.claim_rules import verdicts
 
-from .mathml import quote_html, symbols_html
+from .inline_math import quote_html, symbols_html
 from .tables import fmt
 
 __all__ = [

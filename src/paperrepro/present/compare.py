@@ -18,7 +18,7 @@ from paperrepro.catalogue.claim_rules import verdicts
 from paperrepro.io import read_csv
 
 from .claims_view import VERDICT_LABEL
-from .mathml import symbols_html
+from .inline_math import symbols_html
 from .page import figure_image, render, write_text
 from .style import CSS
 from .tables import fmt, normalise_claims

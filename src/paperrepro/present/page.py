@@ -10,6 +10,8 @@ from pathlib import Path
 import jinja2
 from markupsafe import Markup
 
+from .inline_math import symbols_html
+
 __all__ = ["write_text", "render", "image", "figure_image"]
 
 
@@ -40,9 +42,7 @@ def render(template: str, **context) -> str:
 
 
 def _symbols(text) -> Markup:
-    """A plain-text sentence of the result files with its symbol names typeset (:func:`.mathml.symbols_html`)."""
-    from .mathml import symbols_html  # imports sympy: only a page that typesets pays for it
-
+    """A plain-text sentence of the result files with its symbol names typeset (:func:`.inline_math.symbols_html`)."""
     return text if isinstance(text, Markup) else Markup(symbols_html(str(text)))
 
 

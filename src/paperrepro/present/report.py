@@ -164,7 +164,8 @@ def _config_context(cfg: dict, defaults: dict) -> dict:
 
 def _terms_html(terms: pd.DataFrame) -> str:
     """The derived coefficients of Eq. 16 (two links) as a table, each typeset (:func:`.mathml.to_mathml`)."""
-    from .mathml import parse, symbols_html, to_mathml
+    from .inline_math import symbols_html
+    from .mathml import parse, to_mathml
 
     t = terms[terms.n_links == 2] if "n_links" in terms else terms
     rows = "".join(

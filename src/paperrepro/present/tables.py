@@ -14,6 +14,8 @@ import re
 import pandas as pd
 from markupsafe import Markup
 
+from .inline_math import symbols_html
+
 __all__ = [
     "FLAGS",
     "fmt",
@@ -138,8 +140,6 @@ def _sign(v) -> str:
 
 def table1_html(sym: pd.DataFrame, pads: str = "general") -> str:
     """Table 1 as in the paper: for the valid choice, each equation's terms with their ratios."""
-    from .mathml import symbols_html  # imports sympy: only the tables that typeset pay for it
-
     s = sym[(sym.kind == "symbolic") & (sym.pads == pads)]
     if "n_links" in s:
         s = s[s.n_links == 2]
@@ -165,8 +165,6 @@ def prop1_residuals_html(sym: pd.DataFrame) -> str:
 
 def choices_html(sym: pd.DataFrame) -> str:
     """All 2^3 sign choices of Lemma 2 per pad case: valid or which terms break it."""
-    from .mathml import symbols_html  # imports sympy: only the tables that typeset pay for it
-
     s = sym[sym.kind == "symbolic"]
     if "n_links" in s:
         s = s[s.n_links == 2]
