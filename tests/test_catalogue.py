@@ -14,6 +14,7 @@ from paperrepro.catalogue import (
     EXPERIMENTS,
     FIGURES,
     REPORT_TABLES,
+    ROBUSTNESS_KEYS,
     SWEEP_KEYS,
     SYMBOLIC,
     experiment_params,
@@ -73,10 +74,15 @@ def test_every_schema_key_reaches_a_rule():
     import re
 
     used = {k for e in EXPERIMENTS.values() for k in e.keys} | {k for f in FIGURES.values() for k in f.keys}
-    used |= set(SWEEP_KEYS)
+    used |= set(SWEEP_KEYS) | set(ROBUSTNESS_KEYS)
     rules = "\n".join(p.read_text() for p in [ROOT / "Snakefile", *sorted((ROOT / "workflow" / "rules").glob("*.smk"))])
     used |= set(re.findall(r'config(?:\["|\.get\(")(\w+)"', rules))
     assert SCHEMA_KEYS - used == set()
+
+
+def test_the_robustness_keys_are_the_schemas():
+    """The study's keys are exactly the schema's ``robustness_*`` keys: one added to the schema reaches it."""
+    assert set(ROBUSTNESS_KEYS) == {k for k in SCHEMA_KEYS if k.startswith("robustness_")}
 
 
 def test_params_pick_exactly_the_listed_keys(paper_cfg):

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 from numpy.testing import assert_allclose
 
+from paperrepro.io import read_csv, write_csv
 from paperrepro.present import figures, plots
 
 
@@ -16,8 +17,8 @@ def _table(path, seed):
     t = np.linspace(0.0, 10.0, 51)
     df = pd.DataFrame({"t": t, "x": rng.normal(size=t.size), "y": rng.normal(size=t.size)})
     df = df.assign(theta=0.1 * df.x, phi=np.sin(t))
-    df.to_csv(path, index=False)
-    return df
+    write_csv(df, path)  # with its sidecar: the figures read through the verified reader
+    return read_csv(path)
 
 
 def test_figure_03_draws_the_two_files_it_is_given(tmp_path):

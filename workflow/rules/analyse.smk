@@ -289,7 +289,9 @@ rule study_robustness:
     conda:
         "../envs/paperrepro.yaml"
     params:
-        cfg=lambda wildcards: dict(config),
+        code=code("study_robustness"),
+        cfg=experiment_params(ROBUSTNESS_PLANNER, config)
+        | {k: config[k] for k in ROBUSTNESS_KEYS},
     script:
         "../scripts/study_robustness.py"
 
@@ -315,5 +317,7 @@ rule merge_robustness:
         bench("merge_robustness")
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("merge_robustness"),
     script:
         "../scripts/merge_robustness.py"

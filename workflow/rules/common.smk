@@ -14,6 +14,8 @@ from paperrepro.catalogue import (
     REPORT_TABLES,
     SWEEP_GAITS,
     SWEEP_KEYS,
+    ROBUSTNESS_KEYS,
+    ROBUSTNESS_PLANNER,
     SYMBOLIC,
     experiment_params,
     figure_params,

@@ -46,5 +46,7 @@ rule plot_robustness:
         bench("plot_robustness")
     conda:
         "../envs/paperrepro.yaml"
+    params:
+        code=code("plot_robustness"),
     script:
         "../scripts/plot_robustness.py"

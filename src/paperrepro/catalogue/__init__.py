@@ -23,6 +23,7 @@ from paperrepro.catalogue.figures import (
     figure_name,
     figure_params,
 )
+from paperrepro.catalogue.robustness import ROBUSTNESS_KEYS, ROBUSTNESS_PLANNER
 from paperrepro.catalogue.sweeps import SWEEP_GAITS, SWEEP_KEYS
 
 __all__ = [
@@ -45,4 +46,6 @@ __all__ = [
     "figure_params",
     "SWEEP_GAITS",
     "SWEEP_KEYS",
+    "ROBUSTNESS_KEYS",
+    "ROBUSTNESS_PLANNER",
 ]
