@@ -16,6 +16,7 @@ from markupsafe import Markup
 
 from paperrepro.catalogue.claim_rules import verdicts
 
+from .erratum_notes import correction_of
 from .inline_math import quote_html, symbols_html
 from .tables import fmt
 
@@ -27,7 +28,6 @@ __all__ = [
     "verdict_groups",
     "divergences",
     "figure_verdict",
-    "correction_of",
     "top_summary",
 ]
 
@@ -164,36 +164,6 @@ def _badge(n_ok: int, n: int) -> str:
     if n == 0:
         return "none"
     return "reproduced" if n_ok == n else ("not_reproduced" if n_ok == 0 else "partly")
-
-
-_PRETTY = [
-    (r"\bmu\b", "μ"),
-    (r"\bnu\b", "ν"),
-    (r"\bsin\^2\b", "sin²"),
-    (r"\bcos\^2\b", "cos²"),
-    (r"\bs\^2\b", "sin²"),
-    (r"\bc\^2\b", "cos²"),
-    (r"\bphi\b", "φ"),
-    (r"<->", "↔"),
-    (r"->", "→"),
-]
-
-
-def pretty(text: str) -> str:
-    """Plain-text symbol names of the result files in the paper's letters (mu -> μ, sin^2 -> sin²)."""
-    for pattern, repl in _PRETTY:
-        text = re.sub(pattern, repl, text)
-    return text
-
-
-def correction_of(note: str) -> str:
-    """The correction an erratum note names ("μ and ν swapped"), or a short reason it has none."""
-    m = re.search(r"agrees with the derivation after (.+)$", str(note))
-    if m:
-        return pretty(m.group(1).strip())
-    if "no single candidate" in str(note):
-        return "no simple correction explains it"
-    return "differs"
 
 
 def _claim_card(title: str, rows: pd.DataFrame, what: str) -> dict:

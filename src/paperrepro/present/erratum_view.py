@@ -9,7 +9,7 @@ from markupsafe import Markup
 
 from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
 
-from .claims_view import correction_of
+from .erratum_notes import correction_of
 from .mathml import erratum_formula, paper_form, parse, to_mathml
 
 __all__ = ["term_label", "typeset_erratum", "erratum_context", "TYPESET_COLUMNS"]
