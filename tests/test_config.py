@@ -95,7 +95,7 @@ def test_new_study_keys():
         ({"run": ".."}, "config key 'run' = '..' is not allowed"),
         ({"run": "x..y"}, "config key 'run' = 'x..y' is not allowed"),
         ({"run": "paper", "mu": 0.3}, "'paper' is reserved for the paper's parameters"),
-        # issue 16: accepted before, crashed partway
+        # a phi_from equal to phi_to is no input: refused before any rule, not partway through a run
         ({"phi_to": 0}, r"config key 'phi_to' = 0.0: must differ from phi_from = 0.0 by >= 0.01 rad"),
         ({"slope": 1e-6}, r"config key 'slope' = 1e-06 is out of range: must be >= 2 ln 99"),
         ({"mass": 1e-300}, r"config key 'mass' = 1e-300 is out of range: must be a number >= 0.001 and <= 1000"),
@@ -164,7 +164,7 @@ def test_run_names():
 
 
 def test_run_names_are_exact():
-    # issue 16: mu=0.3000001 wrote into mu-0.3's folder
+    # a value that rounds to another run's name gets a name of its own, not that run's folder
     assert check_config({"mu": 0.3000001})["run"] == "mu-0.3000001"
     assert check_config({"mu": 0.3000001})["run"] != check_config({"mu": 0.3})["run"]
 

@@ -163,14 +163,14 @@ def test_report_zip_offline(project):
 
 
 def test_an_interpreter_path_with_a_space_is_refused_before_planning(fresh, tmp_path):
-    """Snakemake starts script jobs with the interpreter's path unquoted (snakemake issue 2645)."""
+    """Snakemake starts script jobs with the interpreter's path unquoted (snakemake#2645)."""
     spaced = tmp_path / "my venv"
     spaced.symlink_to(sys.prefix, target_is_directory=True)  # the same environment, reached through a space
     python = spaced / "bin" / Path(sys.executable).name
     proc = subprocess.run([python, "-m", "snakemake", "-n", "--cores", "1"], cwd=fresh, capture_output=True, text=True)
     assert proc.returncode == 1
     lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("paperrepro:")]
-    assert len(lines) == 1 and "contains a space" in lines[0] and "snakemake issue 2645" in lines[0], proc.stderr
+    assert len(lines) == 1 and "contains a space" in lines[0] and "snakemake#2645" in lines[0], proc.stderr
     assert "Traceback" not in proc.stderr and "Job stats" not in proc.stdout + proc.stderr
 
 

@@ -26,13 +26,13 @@ def check_interpreter(executable: str | None = None) -> None:
     """Refuse an interpreter whose path contains whitespace.
 
     Snakemake's ``script:`` jobs start ``<python> <script>`` with the path unquoted
-    (snakemake issue 2645), so every job of such an environment fails.
+    (snakemake#2645), so every job of such an environment fails.
     """
     exe = executable or sys.executable
     if any(ch.isspace() for ch in exe):
         raise PreflightError(
             f"the Python interpreter's path {exe!r} contains a space, and Snakemake starts every script job "
-            "with that path unquoted (snakemake issue 2645), so each job would fail; create the virtual "
+            "with that path unquoted (snakemake#2645), so each job would fail; create the virtual "
             "environment in a folder whose path has no spaces (e.g. python3 -m venv ~/venvs/paperrepro)"
         )
 

@@ -1,4 +1,4 @@
-"""Parameter sweeps over pad position d/L and friction ratio nu/mu (issue: design space).
+"""Parameter sweeps over pad position d/L and friction ratio nu/mu (the design space around the paper's robot).
 
 The grid: ``d/L`` linear in ``[sweep_dL_min, sweep_dL_max]`` (``sweep_n_dL`` values),
 ``nu/mu`` logarithmic in ``[sweep_ratio_min, sweep_ratio_max]`` (``sweep_n_ratio``),

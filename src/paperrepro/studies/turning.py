@@ -56,8 +56,8 @@ SEGMENTS = (3, 4, 5, 6)  # numbers of segments searched (the grid has 15 levels:
 NEAR = 0.2  # m: composed end distance from the origin for a sequence to be refined
 STARTS = 3  # refined sequences per number of segments
 REFINE_ITER = 30  # SLSQP iterations at most: the refinements that succeed need 7-23 (paper's values)
-TOL_XY = 1e-3  # m: |x|, |y| at the end (issue 26)
-MIN_TURN = 0.1  # rad: smallest net rotation that counts as turning (issue 26)
+TOL_XY = 1e-3  # m: |x|, |y| at the end
+MIN_TURN = 0.1  # rad: smallest net rotation that counts as turning
 
 
 def turns_in_place(x: float, y: float, theta: float) -> bool:
