@@ -170,7 +170,7 @@ def test_run_names_are_exact():
 
 
 def test_long_run_names_differ_in_late_keys():
-    # issue 16: two configs differing only in a late key got the same 80-character name
+    # two configs differing only in a late key must not get the same truncated name
     a = check_config(TINY | {"sweep_rtol": 1e-9})["run"]
     b = check_config(TINY | {"sweep_rtol": 2e-9})["run"]
     assert a != b and len(a) <= 60 and len(b) <= 60

@@ -1,4 +1,4 @@
-"""Engine-check table and claims (issue 17)."""
+"""Engine-check table and claims."""
 
 import numpy as np
 import pandas as pd

@@ -1,4 +1,4 @@
-"""Figs. 7 and 11 from the MuJoCo runs: both drawing paths (issue 17)."""
+"""Figs. 7 and 11 from the MuJoCo runs: both drawing paths."""
 
 import json
 import time

@@ -9,7 +9,7 @@ from paperrepro.preflight import PreflightError, check_free_space, check_interpr
 
 
 def test_an_interpreter_path_with_a_space_is_refused_with_the_remedy():
-    with pytest.raises(PreflightError, match=r"'/home/a user/venv/bin/python' contains a space.*snakemake issue 2645"):
+    with pytest.raises(PreflightError, match=r"'/home/a user/venv/bin/python' contains a space.*snakemake#2645"):
         check_interpreter("/home/a user/venv/bin/python")
     check_interpreter("/home/user/venv/bin/python")  # no space: accepted
 
