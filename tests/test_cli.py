@@ -14,7 +14,7 @@ import yaml
 from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT
 from paperrepro.cli import VERDICTS, build_parser, compare_runs, main, rebuild_command, run_table
 from paperrepro.config import check_config
-from paperrepro.io import write_csv
+from paperrepro.io import read_csv, write_csv
 
 from .conftest import ROOT
 
@@ -244,7 +244,7 @@ def test_runs_counts_the_verdicts_not_the_contracts_status(tmp_path):
 
 def test_runs_reads_a_claims_file_without_verdict_from_its_status(tmp_path):
     folder = _run(tmp_path, "old", {"mu": 0.3}, verdicts=("reproduced", "not_reproduced", "not_judged"))
-    pd.read_csv(folder / "claims.csv").drop(columns="verdict").to_csv(folder / "claims.csv", index=False)
+    write_csv(read_csv(folder / "claims.csv").drop(columns="verdict"), folder / "claims.csv")  # an older layout
     row = run_table(tmp_path).set_index("run").loc["old"]
     assert [row[k] for k in VERDICTS] == [1, 1, 1, 0]  # status qualitative: not judged
 

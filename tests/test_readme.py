@@ -232,8 +232,10 @@ def test_the_outputs_table_lists_what_a_reproduce_writes(tiny_project):
     unlisted = [f for f in written if not any(p.fullmatch(f) for p in patterns)]
     assert not unlisted, f"written but not in the README's table: {unlisted}"
     missing = [p.pattern for p in patterns if not any(p.fullmatch(f) for f in written)]
-    assert all("run_config_history" in m for m in missing), f"in the README's table but not written: {missing}"
+    conditional = ("run_config_history", "_chunk")  # written by a named run updated in place, a chunked sweep
+    assert all(any(c in m for c in conditional) for m in missing), f"in the README's table but not written: {missing}"
     assert "`run_config_history.yaml` (earlier values of a run updated in place) only once" in README
+    assert "with `sweep_chunks` > 1 merged from `y_gait_chunk<i>.csv`" in README
 
 
 @pytest.fixture(scope="module")
