@@ -78,7 +78,7 @@ def test_claims_from_files_writes_both_tables_and_skips_missing_inputs(tmp_path,
 
 
 def test_a_truncated_simulation_stops_the_claims_with_the_rebuild_command(tmp_path):
-    """Issue 16: a damaged intermediate is refused when read, never judged (no nan in claims.csv)."""
+    """A damaged intermediate is refused when read, never judged: no nan reaches claims.csv."""
     from paperrepro.io import DamagedFile, write_csv
 
     t = np.linspace(0.0, 1.0, 101)

@@ -64,8 +64,9 @@ def test_seeds_follow_the_config():
     assert seeds_from({"robustness_seed": 7, "robustness_worlds": 3}) == [7, 8, 9]
 
 
-def test_the_first_target_is_the_issues():
-    np.testing.assert_allclose(TARGETS[0], (0.5, 0.5, math.pi / 2))
+def test_the_first_target_is_the_reports_planned_example():
+    """The study's main target is the pose the report plans to, (0.5 m, 0.5 m, pi/2)."""
+    np.testing.assert_allclose(TARGETS[0], (0.5, 0.5, math.pi / 2), rtol=0, atol=1e-15)
 
 
 @pytest.mark.parametrize(

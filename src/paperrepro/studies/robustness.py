@@ -22,6 +22,7 @@ import time
 import numpy as np
 import pandas as pd
 
+from paperrepro.catalogue.experiments import PLAN_EXAMPLE
 from paperrepro.studies.closed_loop import MODES, LoopResult, closed_loop, miss, open_loop
 from paperrepro.studies.planning import DEFAULT_MAX_TIME, MAX_SEGMENTS, Evaluator, search_plan
 from paperrepro.studies.replan import SegmentModel, replan, rest_timing
@@ -41,9 +42,9 @@ __all__ = [
     "recorded_input",
 ]
 
-# (m, m, rad): the target, a straight move ahead, and the first's mirror image (the planner's robot is
-# symmetric under y -> -y, phi -> -phi; a mismatched world is not)
-TARGETS = ((0.5, 0.5, math.pi / 2), (1.0, 0.0, 0.0), (0.5, -0.5, -math.pi / 2))
+# (m, m, rad): the report's planned example, a straight move ahead, and the first's mirror image (the
+# planner's robot is symmetric under y -> -y, phi -> -phi; a mismatched world is not)
+TARGETS = (PLAN_EXAMPLE, (1.0, 0.0, 0.0), (0.5, -0.5, -math.pi / 2))
 ACCEPT = (0.01, 0.02)  # m, rad: a world's final miss counts as reached within these
 
 
