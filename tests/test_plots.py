@@ -6,23 +6,11 @@ from numpy.testing import assert_allclose
 
 from paperrepro.present import plots
 
-
-def _sim(n=301, duration=30.0, seed=0):
-    rng = np.random.default_rng(seed)
-    t = np.linspace(0, duration, n)
-    return pd.DataFrame(
-        {
-            "t": t,
-            "x": np.cumsum(rng.normal(size=n)) * 1e-3,
-            "y": np.sin(t / 5),
-            "theta": 0.1 * np.cos(t / 3),
-            "phi": np.clip(t / 5, 0, 1),
-        }
-    )
+from .plot_cases import synthetic_simulation
 
 
 def test_forward_reverse_lines_are_the_data():
-    fwd = _sim()
+    fwd = synthetic_simulation()
     rev = fwd.assign(y=-fwd.y, theta=-fwd.theta, phi=-fwd.phi)
     fig = plots.plot_forward_reverse(fwd, rev)
     axes = fig.axes
@@ -36,7 +24,7 @@ def test_forward_reverse_lines_are_the_data():
 
 
 def test_states_plot_has_legend_and_data():
-    df = _sim()
+    df = synthetic_simulation()
     fig = plots.plot_states(df, "x-gait")
     ax = fig.axes[0]
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
@@ -45,7 +33,7 @@ def test_states_plot_has_legend_and_data():
 
 
 def _roller_panels(scale_b=100.0):
-    vis = _sim()
+    vis = synthetic_simulation()
     t = vis.t
     exact = vis.assign(x=scale_b * np.sin(t / 10), y=-scale_b * t / 30)
     return {
@@ -60,7 +48,9 @@ def test_roller_figure_keeps_the_viscous_robot_visible():
     assert a.get_xlabel() == "t (s)" and a.get_ylabel() == "y (m)"
     vis = [ln for ln in a.get_lines() if ln.get_label() == "viscous robot"][0]
     assert vis.get_zorder() > max(ln.get_zorder() for ln in a.get_lines() if ln.get_label().startswith("roller"))
-    assert_allclose(zoom.get_lines()[0].get_xdata(), _sim().x)  # its own panel, no inset over the others
+    assert_allclose(
+        zoom.get_lines()[0].get_xdata(), synthetic_simulation().x
+    )  # its own panel, no inset over the others
     assert b.child_axes == [] and fig.legends  # one legend, below the panels
     small = plots.plot_roller_comparison(_roller_panels(scale_b=0.01))
     assert len(small.axes) == 2  # comparable scales: no zoom panel
@@ -136,7 +126,7 @@ def test_engine_difference_shows_the_gap_between_the_engines():
 
 
 def test_plots_are_drawn_in_the_style():
-    fig = plots.plot_states(_sim(), "x-gait")
+    fig = plots.plot_states(synthetic_simulation(), "x-gait")
     assert fig.dpi == plots.STYLE["figure.dpi"]
     ax = fig.axes[0]
     assert ax.xaxis.get_major_ticks()[0].gridline.get_visible()

@@ -1,29 +1,16 @@
 """The robot drawn in the plane by structure: one pose per time, the path, the net shift."""
 
-import numpy as np
 import pandas as pd
 from numpy.testing import assert_allclose
 
 from paperrepro.model.robot import Robot
 from paperrepro.present import robot_plots
 
-
-def _sim(n=301, duration=30.0, seed=0):
-    rng = np.random.default_rng(seed)
-    t = np.linspace(0, duration, n)
-    return pd.DataFrame(
-        {
-            "t": t,
-            "x": np.cumsum(rng.normal(size=n)) * 1e-3,
-            "y": np.sin(t / 5),
-            "theta": 0.1 * np.cos(t / 3),
-            "phi": np.clip(t / 5, 0, 1),
-        }
-    )
+from .plot_cases import synthetic_simulation
 
 
 def test_snapshots_draw_every_pose():
-    df = _sim()
+    df = synthetic_simulation()
     robot = Robot.two_link()
     fig = robot_plots.plot_snapshots(df, [0.0, 10.0, 30.0], robot, "test")
     ax = fig.axes[0]
@@ -34,7 +21,7 @@ def test_snapshots_draw_every_pose():
 
 
 def test_frames_and_cycles():
-    df = _sim()
+    df = synthetic_simulation()
     cyc = pd.concat([df, df.assign(t=df.t + 30, y=df.y + df.y.iloc[-1])], ignore_index=True)
     fig = robot_plots.plot_frames_and_trace(df, cyc, Robot.two_link(), [0, 5, 10, 15, 20], "grid")
     frames, path, over_time = fig.axes[:5], fig.axes[5], fig.axes[6]
@@ -49,7 +36,7 @@ def test_frames_and_cycles():
 
 
 def test_frames_mark_the_net_shift():
-    df = _sim()
+    df = synthetic_simulation()
     fig = robot_plots.plot_frames_and_trace(df, None, Robot.two_link(), [0, 10, 20, 30], "grid")
     shift = fig.axes[-1]
     assert len(fig.axes) == 5 and all(ax.get_xlabel() == "x (m)" for ax in fig.axes[-2:])
