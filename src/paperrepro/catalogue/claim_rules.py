@@ -1,27 +1,23 @@
-"""Vocabulary of the claims catalogue (standard library only): the paper's printed values, the
-tolerance rules stated once, and :class:`ClaimSpec` (see :mod:`paperrepro.catalogue.claims`).
+"""Vocabulary of the claims catalogue (standard library only): the tolerance rules stated once, the verdicts,
+the values of ``kind`` and ``measure``, and :class:`ClaimSpec`, one entry of the catalogue (loaded by
+:mod:`paperrepro.catalogue.claims` from ``catalogue/data/claims.toml``).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 __all__ = [
     "ClaimSpec",
-    "claim",
-    "PAPER",
     "PAPER_KIND",
     "FINDING_KIND",
     "NUMERIC",
     "QUALITATIVE",
-    "DERIVATION",
+    "KINDS",
+    "MEASURES",
     "TOLERANCE_RULES",
-    "ROBOT",
     "TABLE1_TERMS",
-    "STEP",
-    "XGAIT",
-    "YGAIT",
     "printed_tolerance",
     "rule_tolerance",
     "VERDICTS",
@@ -52,43 +48,9 @@ def verdicts(claims):
     return claims["status"].replace({"qualitative": "not_judged"})
 
 
-ROBOT = ("mass", "inertia", "half_length", "mu", "nu", "pad")
-STEP = ("sigmoid", "slope", "active_start", "active_end", "phi_from", "phi_to", "kappa")
-XGAIT = ROBOT + STEP + ("x_period",)
-YGAIT = ROBOT + STEP
-
-# The paper's printed values as printed (text keeps the printed precision), compared against only.
-PAPER = {
-    "table1_choice": (1, -1, -1),
-    "y_gait_net_y": "0.372",
-    "x_gait_net_x": "-0.452",
-    "x_gait_net_y": "0",
-    "x_gait_net_theta": "0",
-    "drift_averages": {"x": "3.91", "y": "0.75", "theta": "0.75"},
-    "locked_duration": "10",
-    "y_gait_tau_max": "2.0",
-    "fig4_example": {"dL": -1.0 / 3.0, "ratio": 0.5},
-    "roller_nu": "10000",
-    # Table 1, as printed: per equation, the coefficient ratio of drift_x, drift_y, drift_theta, push_dphi1,
-    # cross_dphi1_theta, the ratio of the variable each multiplies, their products, and the left-hand side
-    "table1": {
-        "x": {"coefficient": (1, -1, -1, -1, 0), "variable": (1, -1, -1, -1, 1), "product": (1, 1, 1, 1, 0), "lhs": 1},
-        "y": {
-            "coefficient": (-1, 1, 1, 1, 0),
-            "variable": (1, -1, -1, -1, 1),
-            "product": (-1, -1, -1, -1, 0),
-            "lhs": -1,
-        },
-        "theta": {
-            "coefficient": (-1, 1, 1, 1, -1),
-            "variable": (1, -1, -1, -1, 1),
-            "product": (-1, -1, -1, -1, -1),
-            "lhs": -1,
-        },
-    },
-}
 TABLE1_TERMS = ("drift_x", "drift_y", "drift_theta", "push_dphi1", "cross_dphi1_theta")
-"""The terms of Table 1's columns, in order (the cross term's variable ratio is that of theta_dot phi_dot)."""
+"""The terms of Table 1's columns, in the order of the printed entries' tuples (the cross term's variable ratio is
+that of theta_dot phi_dot); the entries themselves are the ``value`` of claims ``table1_<eq>_entries``."""
 
 # One statement per tolerance rule; numbers where the rule has one (None: taken from the print).
 TOLERANCE_RULES = {
@@ -157,34 +119,33 @@ def printed_tolerance(text: str) -> float:
 
 @dataclass(frozen=True)
 class ClaimSpec:
-    """One claim: where the paper makes it, what it is, what it reads, and (a ``paper`` claim) the paper's words.
+    """One claim of the catalogue (``catalogue/data/claims.toml``), its fields as named there (``id`` is ``claim_id``).
 
     ``where`` names the section, equation or figure of ``quote``, a sentence (or the clause that makes the
     claim) copied verbatim from the paper's text, whitespace normalised only, its inline mathematics kept as
     printed (LaTeX source), long enough to be found there (a test searches ``paper.txt`` for each); findings
-    have neither.
+    have neither.  ``value`` is the paper's printed value as printed (``"0.372"``) or the printed data a
+    check compares with (Table 1's entries), None where the claim states none; ``check`` the name of its
+    check function; ``perturbation`` the named change of its inputs that flips its verdict; ``group`` the
+    number of the paper's section it is listed under.
     """
 
     claim_id: str
     section: str
     kind: str
     measure: str
-    rule: str
+    tolerance: str
     description: str
     depends: tuple = ()
     reads: tuple = ()
     where: str = ""
     quote: str = ""
-
-
-def claim(
-    claim_id, *, section, kind, measure, rule, description, where="", quote="", depends=(), reads=()
-) -> ClaimSpec:
-    """A catalogue entry, every field but the id named (``depends``, ``reads``: any iterable of names)."""
-    return ClaimSpec(claim_id, section, kind, measure, rule, description, tuple(depends), tuple(reads), where, quote)
+    value: object = field(default=None, compare=False)
+    check: str = ""
+    perturbation: str = ""
+    group: str = ""
 
 
 PAPER_KIND, FINDING_KIND, NUMERIC, QUALITATIVE = "paper", "finding", "numeric", "qualitative"
 """The values of ``kind`` and ``measure``."""
-DERIVATION = ("derivation",)
-"""``reads`` of a claim that needs only the symbolic derivation."""
+KINDS, MEASURES = (PAPER_KIND, FINDING_KIND), (NUMERIC, QUALITATIVE)

@@ -1,5 +1,5 @@
 """Where the paper makes each claim, in its own words (standard library only): the ``where`` and ``quote``
-fields of the entries of :data:`paperrepro.catalogue.claims.CLAIMS`, by claim id.
+fields of the entries of :data:`paperrepro.catalogue.claims.CLAIMS` (``catalogue/data/claims.toml``), by claim id.
 
 Every ``paper`` claim has a quote; findings (checks of our own) have none.
 """

@@ -15,6 +15,7 @@ import pandas as pd
 from markupsafe import Markup
 
 from paperrepro.catalogue.claim_rules import verdicts
+from paperrepro.catalogue.claims import GROUPS
 
 from .erratum_notes import correction_of
 from .inline_math import quote_html, symbols_html
@@ -69,19 +70,8 @@ def finding_badge(claim_id: str, verdict: str) -> tuple[str, str]:
     return ("finding-refutes", FINDING_LABEL["refutes"]) if bearing == "supports" else ("none", FINDING_LABEL[""])
 
 
-_SECTION_TITLES = [
-    ("1", "Sec. 1: introduction"),
-    ("2", "Sec. 2: the mechanical system"),
-    ("3", "Sec. 3: allowable inputs"),
-    ("4.1", "Sec. 4.1–4.2: equations of motion"),
-    ("4.3", "Sec. 4.3: Proposition 1 and Table 1"),
-    ("4.4", "Sec. 4.4: locomotion along y"),
-    ("4.5", "Sec. 4.5: locomotion along x"),
-    ("4.6", "Sec. 4.6: the roller racer"),
-    ("5", "Sec. 5: more links"),
-    ("6", "Sec. 6: conclusions"),
-    ("9", "Other"),
-]
+_SECTION_TITLES = [(g.number, g.title) for g in GROUPS] + [("9", "Other")]
+"""Report group -> title: the paper's sections the catalogue groups its claims by, in order, then rows of none."""
 _EQ_SECTION = [(17, "3"), (22, "4.1"), (23, "4.3"), (25, "4.4"), (28, "4.5")]
 _FIG_SECTION = {
     2: "3",
@@ -106,7 +96,7 @@ def paper_section(section: str) -> str:
         return {"4.2": "4.1", "3.1": "3", "3.2": "3"}.get(top, top if top in dict(_SECTION_TITLES) else m.group(1))
     if re.search(r"Prop\. 1|Table 1|Lemma", section):
         return "4.3"
-    m = re.search(r"Fig\. (\d+)", section)
+    m = re.search(r"Figs?\. (\d+)", section)
     if m and int(m.group(1)) in _FIG_SECTION:
         return _FIG_SECTION[int(m.group(1))]
     m = re.search(r"Eq\. (\d+)", section)

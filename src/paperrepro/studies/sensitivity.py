@@ -226,7 +226,7 @@ def _drift_rows(der, cfg: dict) -> list[dict]:
             "value": "any",
             "quantity": f"drift_average_{k}",
             "result": abs(v),
-            "paper_value": float(PAPER["drift_averages"][k]),
+            "paper_value": float(PAPER[f"drift_average_{k}"]),
             "baseline": True,
         }
         for k, v in avg.items()

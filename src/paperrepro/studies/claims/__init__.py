@@ -1,8 +1,10 @@
 """The paper's claims and our findings, one small check per claim, and the causes of the failures, each a
 correction that is run.
 
-Every claim is catalogued in :mod:`paperrepro.catalogue.claims` (id, section, kind, measure,
-tolerance rule, the paper's words, config keys, inputs); its check, named as the claim, is a function of an :class:`Evidence` (pipeline outputs) returning an :class:`Outcome`,
+Every claim is an entry of the catalogue (``catalogue/data/claims.toml``, loaded by
+:mod:`paperrepro.catalogue.claims`: id, section, kind, measure, tolerance rule, printed value, the paper's
+words, config keys, inputs, perturbation); its check, named as the claim (or as its ``check`` field), is a
+function of an :class:`Evidence` (pipeline outputs) returning an :class:`Outcome`,
 judged by the rule of its kind (:mod:`.judging`).  Nothing here holds a reproduced number.
 
 Modules: :mod:`.evidence` and :mod:`.at_rest` (what the checks read; states at rest),
@@ -15,7 +17,7 @@ smallest set of corrections under which it holds; the headline).  Importing the 
 every check.
 """
 
-from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS
+from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS, verify_checks
 
 from . import findings, sec1_and_6, sec2_and_3, sec4_3, sec4_4, sec4_5, sec4_6_and_5  # noqa: F401  (register the checks)
 from .causes import CAUSE_COLUMNS, DESCRIBERS
@@ -30,6 +32,8 @@ from .claims_csv import (
 )
 from .corrections import CORRECTIONS, Correction
 from .evidence import Evidence, Outcome
+
+verify_checks()  # every catalogued claim has its check, now that the modules above registered theirs
 
 __all__ = [
     "CLAIM_COLUMNS",

@@ -10,14 +10,15 @@ from __future__ import annotations
 
 import math
 
-from paperrepro.catalogue.claims import PAPER, printed_tolerance, rule_tolerance
+from paperrepro.catalogue.claims import printed_tolerance, rule_tolerance
 from paperrepro.model.derivation import FIBER
 
 from .corrections import DENOMINATOR, FIG4_SIGN, erratum_fix, locked_for_rest
+from .evidence import printed_drift
 from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
 from .sec1_and_6 import turning_text
 from .sec2_and_3 import interface_jumps
-from .sec4_4 import fig4_example_boundaries
+from .sec4_4 import fig4_example_boundaries, fig4_example_values
 
 __all__ = ["CAUSE_COLUMNS", "DESCRIBERS", "unexplained"]
 
@@ -132,7 +133,7 @@ def _garbled(ev) -> dict:
 
 def _fig4(ev) -> dict:
     derived, printed, flipped = fig4_example_boundaries(ev)
-    ex = ev.paper["fig4_example"]
+    ex = fig4_example_values(ev)
     return {"title": "Fig. 4's example needs the opposite sign of d"} | _cause(
         FIG4_SIGN,
         f"Fig. 4's worked example (d/L = {ex['dL']:.3g}, nu/mu = {ex['ratio']:g}) has a phi_allowable < pi/2 only with "
@@ -172,7 +173,7 @@ def _lock(ev) -> dict:
     sm = ev.slow_mode
     tau = 1.0 / sm["slowest"]
     x = ev.sims["x_gait"]
-    slowest_avg = min(float(v) for v in PAPER["drift_averages"].values())
+    slowest_avg = min(float(v) for v in printed_drift(ev.paper).values())
     n = ev.locked / tau
     return {"title": f"{ev.locked:g} s of locking leave the x-gait moving"} | _cause(
         LOCK,
@@ -211,7 +212,7 @@ def _long_rest_text(ev) -> str:
 
 def _labels_swapped(ev) -> dict:
     """The drift averages match the paper's only as a set: the printed labels are permuted."""
-    paper, avg = ev.paper["drift_averages"], ev.drift_avg
+    paper, avg = printed_drift(ev.paper), ev.drift_avg
     tol = max(printed_tolerance(v) for v in paper.values())
     big = max(avg, key=lambda k: abs(avg[k]))
     moved = [k for k in FIBER if abs(abs(avg[k]) - float(paper[k])) > tol]

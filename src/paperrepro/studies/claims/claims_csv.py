@@ -79,7 +79,7 @@ def _row(sp, out: Outcome) -> dict:
         "reproduced_value": rv,
         "abs_error": abs_err,
         "rel_error": abs_err / abs(pv) if numeric and pv != 0 else np.nan,
-        "tolerance": f"{out.tolerance:g} ({sp.rule})" if isinstance(out.tolerance, float) else out.tolerance,
+        "tolerance": f"{out.tolerance:g} ({sp.tolerance})" if isinstance(out.tolerance, float) else out.tolerance,
         "status": "",
         "verdict": verdict_of(out),
         "interpretation": out.interpretation,

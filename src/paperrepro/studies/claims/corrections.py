@@ -20,11 +20,12 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
+from fractions import Fraction
 
 from paperrepro.catalogue.claims import printed_tolerance
 from paperrepro.model.derivation import FIBER
 
-from .evidence import Evidence
+from .evidence import DRIFT_AVERAGES, Evidence, printed_drift
 from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
 
 __all__ = [
@@ -81,7 +82,8 @@ def _fix_terms(cause: str) -> Callable[[Evidence], Evidence | None]:
 
 def _fig4_sign(ev: Evidence) -> Evidence:
     new = ev.corrected()
-    new.paper["fig4_example"] = dict(new.paper["fig4_example"]) | {"dL": -ev.paper["fig4_example"]["dL"]}
+    dL = -Fraction(ev.paper["fig4_example"]["dL"])
+    new.paper["fig4_example"] = dict(new.paper["fig4_example"]) | {"dL": str(dL)}
     return new
 
 
@@ -115,7 +117,7 @@ def _lock(ev: Evidence) -> Evidence | None:
 
 def _relabel(ev: Evidence) -> Evidence | None:
     """The paper's drift averages with the labels permuted (fewest labels moved) so that each is ours."""
-    paper = ev.paper["drift_averages"]
+    paper = printed_drift(ev.paper)
     tol = max(printed_tolerance(v) for v in paper.values())
     keys = list(FIBER)
     fits = [
@@ -129,7 +131,7 @@ def _relabel(ev: Evidence) -> Evidence | None:
     if list(perm) == keys:
         return None
     new = ev.corrected()
-    new.paper["drift_averages"] = {k: paper[p] for k, p in zip(keys, perm)}
+    new.paper |= {DRIFT_AVERAGES[k]: paper[p] for k, p in zip(keys, perm)}
     return new
 
 

@@ -19,7 +19,15 @@ from paperrepro.studies.quantities import drift_averages, net_motion
 
 from .at_rest import continue_to_rest, slowest_rate
 
-__all__ = ["Evidence", "Outcome"]
+__all__ = ["Evidence", "Outcome", "DRIFT_AVERAGES", "printed_drift"]
+
+DRIFT_AVERAGES = {"x": "drift_average_x", "y": "drift_average_y", "theta": "drift_average_theta"}
+"""Fiber variable -> the claim whose ``value`` is the paper's average of its drift term (Sec. 4.5.2)."""
+
+
+def printed_drift(paper: dict) -> dict[str, str]:
+    """The paper's drift averages by fiber variable, as printed (``x: "3.91"``), from claim id -> printed value."""
+    return {k: paper[claim_id] for k, claim_id in DRIFT_AVERAGES.items()}
 
 
 @dataclass
@@ -58,7 +66,7 @@ class Evidence:
         self.der, self.cfg, self.sims, self.tables = der, dict(cfg), dict(sims), dict(tables)
         self._model = model
         self._rest: dict = {}
-        # the paper's printed values the checks compare with (a correction may permute or re-sign them)
+        # claim id -> the paper's printed value the checks compare with (a correction may permute or re-sign them)
         self.paper = copy.deepcopy(PAPER if paper is None else paper)
         # pads of experiment turning_stroke: the x-gait's ("x", d1 = d2) or the y-gait's ("y", d1 = -d2)
         self.turning_pads = "x"

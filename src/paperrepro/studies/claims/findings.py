@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import math
 
-from paperrepro.catalogue.claims import PAPER, check, printed_tolerance
+from paperrepro.catalogue.claims import check, printed_tolerance
 from paperrepro.model.derivation import FIBER
 from paperrepro.studies.quantities import printed_drift_averages as drift_averages_printed
 from paperrepro.studies.quantities import y_equation_net
 
-from .evidence import Outcome
+from .evidence import Outcome, printed_drift
 from .judging import exact
 from .sec4_4 import drift_halves, fig4_example_boundaries, tau_max
 
@@ -39,7 +39,7 @@ def _follows(paper: str, printed: float, derived: float, unit: str) -> Outcome:
 
 @check
 def printed_y_gait_time_constant(ev):
-    return _follows(PAPER["y_gait_tau_max"], tau_max(ev, "printed"), tau_max(ev, "derived"), "s")
+    return _follows(ev.paper["y_gait_time_constant"], tau_max(ev, "printed"), tau_max(ev, "derived"), "s")
 
 
 @check
@@ -61,12 +61,12 @@ def printed_y_gait_net_y(ev):
 
     g = y_gait_from(ev.cfg)
     printed, derived = (abs(y_equation_net(g, *ev.gammas[k])) for k in ("printed", "derived"))
-    return _follows(PAPER["y_gait_net_y"], printed, derived, "m")
+    return _follows(ev.paper["y_gait_net_y"], printed, derived, "m")
 
 
 @check
 def printed_drift_averages(ev):
-    paper, pr = ev.paper["drift_averages"], drift_averages_printed(ev.cfg)
+    paper, pr = printed_drift(ev.paper), drift_averages_printed(ev.cfg)
     direct = all(abs(abs(pr[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
     return exact(
         ", ".join(f"{k}: {v}" for k, v in paper.items()),

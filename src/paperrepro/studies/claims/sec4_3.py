@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from paperrepro.catalogue.claims import PAPER, check
+from paperrepro.catalogue.claim_rules import TABLE1_TERMS
+from paperrepro.catalogue.claims import check
 from paperrepro.studies.quantities import pad_solutions
 from paperrepro.studies.symmetry import choice_label, valid_choices
 
@@ -41,7 +42,7 @@ def prop1_theta_odd(ev):
 @check
 def table1_unique_choice(ev):
     sym = ev.tables["symmetry"]
-    valid, paper = valid_choices(sym, "general"), choice_label(PAPER["table1_choice"])
+    valid, paper = valid_choices(sym, "general"), choice_label(ev.paper["table1_unique_choice"])
     others = {p: ", ".join(valid_choices(sym, p)) for p in ("d1=-d2", "d1=d2")}
     return exact(
         paper,
@@ -104,13 +105,11 @@ def x_conditions_unsatisfiable(ev):
 
 
 def _table1(ev, eq: str) -> Outcome:
-    from paperrepro.catalogue.claim_rules import TABLE1_TERMS
-
     sym = ev.tables["symmetry"]
-    label = choice_label(PAPER["table1_choice"])
+    label = choice_label(ev.paper["table1_unique_choice"])
     rows = sym[(sym.kind == "symbolic") & (sym.pads == "general") & (sym.choice == label) & (sym.equation == eq)]
     rows = rows[rows.n_links.astype(int) == 2].set_index("term")
-    printed = ev.paper["table1"][eq]
+    printed = ev.paper[f"table1_{eq}_entries"]
     parts, bad, free = [], [], []
     for k, term in enumerate(TABLE1_TERMS):
         coef = int(rows.at[term, "coefficient_parity"])

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import numpy as np
 
-from paperrepro.catalogue.claims import PAPER, check, rule_tolerance
+from paperrepro.catalogue.claims import check, rule_tolerance
 from paperrepro.studies.quantities import (
     drift_along,
     exponential_rate,
@@ -21,7 +22,7 @@ from paperrepro.studies.quantities import (
 from .evidence import Outcome
 from .judging import DISTANCES, SWAP, TURNS, bound, exact, printed, reading, zero
 
-__all__ = ["tau_max", "drift_halves", "fig4_boundary", "fig4_example_boundaries"]
+__all__ = ["tau_max", "drift_halves", "fig4_boundary", "fig4_example_boundaries", "fig4_example_values"]
 
 
 @check
@@ -70,9 +71,14 @@ def fig4_boundary(ev, dL: float, ratio: float, which: int) -> float:
 def fig4_example_boundaries(ev) -> tuple[float, float, float]:
     """Fig. 4's worked example (d/L = -1/3, nu/mu = 1/2): where Gamma_p changes sign in (0, pi/2] (rad, NaN
     where it does not), derived, printed, and derived with the pad's sign flipped (d/L = +1/3)."""
-    ex = ev.paper["fig4_example"]
+    ex = fig4_example_values(ev)
     derived, printed = (fig4_boundary(ev, ex["dL"], ex["ratio"], k) for k in (0, 1))
     return derived, printed, fig4_boundary(ev, -ex["dL"], ex["ratio"], 0)
+
+
+def fig4_example_values(ev) -> dict[str, float]:
+    """Fig. 4's worked example as numbers: ``dL`` (d/L) and ``ratio`` (nu/mu), printed as fractions (``"-1/3"``)."""
+    return {k: float(Fraction(v)) for k, v in ev.paper["fig4_example"].items()}
 
 
 @check
@@ -114,7 +120,7 @@ def tau_max(ev, which: str) -> float:
 @check
 def y_gait_time_constant(ev):
     return bound(
-        PAPER["y_gait_tau_max"],
+        ev.paper["y_gait_time_constant"],
         tau_max(ev, "derived"),
         True,
         "max of 1/Gamma_d over the y-gait's range of phi, derived Gamma_d = (nu c^2 + mu s^2)/M; the paper prints "
@@ -158,7 +164,7 @@ def y_gait_push_sign(ev):
 def y_gait_net_y(ev):
     ny = net_motion(ev.sims["y_gait"])["y"]
     return printed(
-        PAPER["y_gait_net_y"],
+        ev.paper["y_gait_net_y"],
         abs(ny),
         f"{reading(ev)}; our y is {ny:+.4f} (orientation of Fig. 1 unstated: magnitudes compared).",
         (DISTANCES,),

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from paperrepro.catalogue.claims import PAPER, check, printed_tolerance, rule_tolerance
+from paperrepro.catalogue.claims import check, printed_tolerance, rule_tolerance
 from paperrepro.model.derivation import FIBER
 from paperrepro.studies.quantities import locked_rest_ratios, locked_sections, net_motion
 
-from .evidence import Outcome
+from .evidence import Outcome, printed_drift
 from .judging import DISTANCES, LABELS, LOCK, design, direction, exact, printed, reading, zero_at_rest
 
 __all__ = ["runs"]
@@ -17,7 +17,7 @@ __all__ = ["runs"]
 
 @check
 def drift_time_constants(ev):
-    paper, avg = ev.paper["drift_averages"], ev.drift_avg
+    paper, avg = printed_drift(ev.paper), ev.drift_avg
     ok = all(abs(abs(avg[k]) - float(paper[k])) <= printed_tolerance(paper[k]) for k in FIBER)
     return exact(
         ", ".join(f"{k}: {v}" for k, v in paper.items()),
@@ -29,7 +29,7 @@ def drift_time_constants(ev):
 
 
 def _drift_average(ev, k: str) -> Outcome:
-    return printed(ev.paper["drift_averages"][k], abs(ev.drift_avg[k]), "magnitude, the paper's label.", (LABELS,))
+    return printed(ev.paper[f"drift_average_{k}"], abs(ev.drift_avg[k]), "magnitude, the paper's label.", (LABELS,))
 
 
 @check
@@ -54,7 +54,7 @@ def locked_duration(ev):
     lr = locked_rest_ratios(ev.sims["x_gait"], locked_sections(x_gait_from(ev.cfg)))
     worst, tol = float(lr.ratio.max()), rule_tolerance("rest")
     return Outcome(
-        f"at rest after {PAPER['locked_duration']} s",
+        f"at rest after {ev.paper['locked_duration']} s",
         worst,
         worst <= tol,
         tol,
@@ -91,7 +91,7 @@ def x_gait_structure(ev):
 
 @check
 def max_time_constant_rest(ev):
-    paper = min(float(v) for v in PAPER["drift_averages"].values())
+    paper = min(float(v) for v in printed_drift(ev.paper).values())
     sm = ev.slow_mode
     rates = ", ".join(f"{r:.4g} 1/s at phi = {ph:g}" for ph, r in sm["rates"].items())
     return design(
@@ -186,7 +186,7 @@ def x_gait_identity_theta(ev):
 def x_gait_net_x(ev):
     rest = ev.at_rest("x_gait")["x"]
     return printed(
-        PAPER["x_gait_net_x"],
+        ev.paper["x_gait_net_x"],
         net_motion(ev.sims["x_gait"])["x"],
         f"at the gait's end (120 s), as printed; at rest {rest:.4f}. {reading(ev)}.",
         (DISTANCES,),

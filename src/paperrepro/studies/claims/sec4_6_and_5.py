@@ -155,12 +155,10 @@ def roller_x_gait_similar(ev):
 
 @check
 def roller_penalty_no_slip(ev):
-    from paperrepro.catalogue.claim_rules import PAPER
-
     t = ev.tables["roller_convergence"]
     y = t[t.gait == "y_gait"].assign(nu=lambda d: d.nu.astype(float)).sort_values("nu")
     gaps = y.final_distance.astype(float).to_numpy()
-    paper_nu = np.isclose(y.nu, float(PAPER["roller_nu"]))
+    paper_nu = np.isclose(y.nu, float(ev.paper["roller_penalty_no_slip"]))
     at = float(y.final_distance[paper_nu].iloc[0]) if paper_nu.any() else float("nan")  # nan: not judged at 1e4
     tol = rule_tolerance("model_gap")
     shrinks = bool(np.all(np.diff(gaps) < 0))
