@@ -186,3 +186,113 @@ def test_every_figure_is_on_one_sheet():
     sheets = figure_sheets()
     assert sorted(n for names in sheets.values() for n in names) == sorted(FIGURES)
     assert not set(sheets) & {"figure", "figures"}  # rule names plot_<sheet> stay distinct from the script's
+
+
+# --- the claims catalogue's data file ------------------------------------------------------------------
+
+_ENTRY = """
+[inputs]
+experiments = ["y_gait"]
+
+[key_sets]
+PADS = ["pad"]
+
+[[group]]
+number = "4.4"
+title = "Sec. 4.4"
+
+[[group.claim]]
+id = "y_gait_net_y"
+section = "Sec. 4.4.4"
+kind = "paper"
+measure = "numeric"
+tolerance = "printed"
+value = "0.372"
+description = "y Delta = 0.372"
+where = "Sec. 4.4.4"
+quote = '''
+net motion along the y direction at the
+end of the gait is $y\\Delta = 0.372$.'''
+depends = ["PADS", "mu"]
+reads = ["y_gait"]
+perturbation = "y_gait_scaled_to_paper"
+"""
+
+
+def test_a_catalogue_entry_is_read_with_its_named_fields():
+    from paperrepro.catalogue.claims import parse_catalogue
+
+    cat = parse_catalogue(_ENTRY)
+    (c,) = cat.claims
+    assert (c.claim_id, c.check, c.tolerance, c.value, c.group) == (
+        "y_gait_net_y",
+        "y_gait_net_y",
+        "printed",
+        "0.372",
+        "4.4",
+    )
+    assert c.quote == "net motion along the y direction at the end of the gait is $y\\Delta = 0.372$."  # wrap collapsed
+    assert c.depends == ("pad", "mu") and c.reads == ("y_gait",)
+    assert [(g.number, g.claims) for g in cat.groups] == [("4.4", ("y_gait_net_y",))]
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (('tolerance = "printed"', 'tolerance = "printed"\ntolerence = "printed"'), r"unknown field 'tolerence'"),
+        (('tolerance = "printed"', 'tolerance = "half a digit"'), r"tolerance 'half a digit' is not one of .*printed"),
+        (('perturbation = "y_gait_scaled_to_paper"\n', ""), r"claim 'y_gait_net_y': missing field 'perturbation'"),
+        (("quote = '''", "nquote = '''"), r"unknown field 'nquote'"),
+        (('reads = ["y_gait"]', 'reads = ["x_gait"]'), r"reads x_gait, which rule compute_claims does not read"),
+        (('depends = ["PADS", "mu"]', 'depends = ["GAIT"]'), r"unknown key set 'GAIT'"),
+        (('kind = "paper"', 'kind = "papers"'), r"kind 'papers' is not one of paper, finding"),
+        (("[inputs]", "[input]"), r"unknown table 'input'"),
+        (('id = "y_gait_net_y"', 'id = "y_gait_net_y"\nid = "x"'), r"claims.toml: Cannot overwrite a value \(at line 14"),
+    ],
+)
+def test_a_faulty_catalogue_entry_is_refused_with_the_entry_named(change, message):
+    from paperrepro.catalogue.claims import CatalogueError, parse_catalogue
+
+    old, new = change
+    assert old in _ENTRY
+    with pytest.raises(CatalogueError, match=message):
+        parse_catalogue(_ENTRY.replace(old, new, 1))
+
+
+def test_a_claim_listed_twice_is_refused():
+    from paperrepro.catalogue.claims import CatalogueError, parse_catalogue
+
+    twice = _ENTRY + _ENTRY[_ENTRY.index("[[group.claim]]") :]
+    with pytest.raises(CatalogueError, match=r"group 4.4, claim 'y_gait_net_y': duplicate id"):
+        parse_catalogue(twice)
+
+
+def test_a_claim_without_its_check_function_is_named(monkeypatch):
+    import paperrepro.studies.claims  # noqa: F401  (registers every check)
+    from paperrepro.catalogue import claims
+
+    claims.verify_checks()
+    monkeypatch.delitem(claims.CHECKS, "y_gait_net_y")
+    with pytest.raises(claims.CatalogueError, match=r"no @check function for y_gait_net_y \(check 'y_gait_net_y'\)"):
+        claims.verify_checks()
+
+
+def test_the_catalogue_groups_are_the_reports_in_the_papers_order():
+    """Each entry sits in the group the report shows its row in, and the groups follow the paper."""
+    from paperrepro.catalogue.claims import CLAIMS, GROUPS
+    from paperrepro.present.claims_view import paper_section
+
+    assert [(c.claim_id, c.group) for c in CLAIMS] == [(c.claim_id, paper_section(c.section)) for c in CLAIMS]
+    numbers = [tuple(int(p) for p in g.number.split(".")) for g in GROUPS]
+    assert numbers == sorted(numbers) and len(set(numbers)) == len(numbers)
+    assert [cid for g in GROUPS for cid in g.claims] == [c.claim_id for c in CLAIMS]
+
+
+def test_every_printed_value_is_stated_as_printed():
+    """A printed number keeps its printed text (its precision is the tolerance of the rule ``printed``)."""
+    from paperrepro.catalogue.claims import CLAIMS, PAPER, printed_tolerance
+
+    for c in CLAIMS:
+        if c.measure == "numeric" and c.tolerance == "printed" and c.claim_id in PAPER:
+            assert isinstance(PAPER[c.claim_id], str) and printed_tolerance(PAPER[c.claim_id]) > 0
+    assert PAPER["y_gait_net_y"] == "0.372" and PAPER["fig4_example"] == {"dL": "-1/3", "ratio": "1/2"}
