@@ -1,10 +1,12 @@
 """The catalogue: experiments, figures, claims and sweep keys, standard library only.
 
 Together with :mod:`paperrepro.config` and :mod:`paperrepro.runlock` it is all the workflow
-imports at parse time: each rule's inputs and params are read from these tables.
+imports at parse time: each rule's inputs and params are read from these tables.  The claims
+(:data:`CLAIMS`, :data:`CLAIM_EXPERIMENTS`, :data:`CLAIM_TABLES`) are read from their data file
+(:mod:`paperrepro.catalogue.claims`) when first asked for, so that a job that needs only the
+experiments or figures does not parse it.
 """
 
-from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS, CLAIM_TABLES, CLAIMS
 from paperrepro.catalogue.experiments import (
     EXPERIMENTS,
     ROBOT_KEYS,
@@ -49,3 +51,14 @@ __all__ = [
     "ROBUSTNESS_KEYS",
     "ROBUSTNESS_PLANNER",
 ]
+
+_CLAIM_NAMES = ("CLAIM_EXPERIMENTS", "CLAIM_TABLES", "CLAIMS")
+
+
+def __getattr__(name: str):
+    """The claims' names of :mod:`paperrepro.catalogue.claims`, loaded on first use (PEP 562)."""
+    if name in _CLAIM_NAMES:
+        from paperrepro.catalogue import claims  # reason: parses the claims' TOML file (~20 ms), only for its readers
+
+        return getattr(claims, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
