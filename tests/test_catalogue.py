@@ -247,7 +247,10 @@ def test_a_catalogue_entry_is_read_with_its_named_fields():
         (('depends = ["PADS", "mu"]', 'depends = ["GAIT"]'), r"unknown key set 'GAIT'"),
         (('kind = "paper"', 'kind = "papers"'), r"kind 'papers' is not one of paper, finding"),
         (("[inputs]", "[input]"), r"unknown table 'input'"),
-        (('id = "y_gait_net_y"', 'id = "y_gait_net_y"\nid = "x"'), r"claims.toml: Cannot overwrite a value \(at line 14"),
+        (
+            ('id = "y_gait_net_y"', 'id = "y_gait_net_y"\nid = "x"'),
+            r"claims.toml: Cannot overwrite a value \(at line 14",
+        ),
     ],
 )
 def test_a_faulty_catalogue_entry_is_refused_with_the_entry_named(change, message):

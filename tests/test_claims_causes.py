@@ -15,6 +15,7 @@ import pytest
 from paperrepro.studies import claims as cl
 from paperrepro.studies.claims import causes, corrections, distances, judging
 from paperrepro.studies.claims.claims_csv import _compose, _same, judge, verdict_of
+from paperrepro.studies.claims.evidence import printed_drift
 from tests.claims_base import _ev
 
 pytest_plugins = ("tests.claims_base",)  # the fixtures: base, long_rest, pads_swapped
@@ -193,7 +194,8 @@ def test_no_passing_row_sizes_a_cause_and_no_label_permutation_has_a_percentage(
 
 def test_relabelling_is_a_permutation_or_nothing(base):
     new = corrections.CORRECTIONS[[c.cause_id for c in corrections.CORRECTIONS].index(judging.LABELS)].apply(base)
-    assert sorted(new.paper["drift_averages"].values()) == sorted(base.paper["drift_averages"].values())
+    relabelled, printed = printed_drift(new.paper), printed_drift(base.paper)
+    assert relabelled != printed and sorted(relabelled.values()) == sorted(printed.values())
     ev = _ev(base)
     ev.drift_avg = {"x": -1.0, "y": -0.75, "theta": -3.91}  # not a permutation of the printed values
     assert corrections._relabel(ev) is None

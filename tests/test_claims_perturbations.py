@@ -139,8 +139,7 @@ def _patched(module, name, fake):
     """The paper's run with ``module.name`` (a solver or a computed quantity) replaced by ``fake``."""
 
     def perturb(i):
-        target = __import__(module, fromlist=["_"]) if isinstance(module, str) else module
-        i.monkeypatch.setattr(target, name, fake)
+        i.monkeypatch.setattr(module, name, fake)
         return i.base
 
     return perturb
@@ -238,7 +237,7 @@ PERTURBATIONS = {
         sec1_and_6, "slowed_net_y", lambda ev, factors=sec1_and_6.SLOWING: [0.38] * len(factors)
     ),
     # the y-gait on the x-gait's pads d1 = d2: one pad at the joint, the other 2 L from it
-    "y_gait_pads_as_x_gait": _patched("paperrepro.setup", "y_gait_robot", x_gait_robot),
+    "y_gait_pads_as_x_gait": _patched(sec4_3, "y_gait_robot", x_gait_robot),
     "push_odd_in_pads": _push_odd_in_pads,
 }
 """Perturbation name (the entries' ``perturbation`` field) -> the perturbed evidence of the paper's run."""

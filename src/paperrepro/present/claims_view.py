@@ -384,7 +384,7 @@ def top_summary(claims: pd.DataFrame, causes: pd.DataFrame | None, err: pd.DataF
         "findings": _count(claims[claims.kind != "paper"]),
         "formulas": {"n": len(err), "ok": int(agrees.sum()), "not_judged": 0},
     }
-    from paperrepro.studies.claims import headline
+    from paperrepro.studies.claims import headline  # reason: the package registers every check and its models
 
     head = headline(claims, causes if causes is not None else pd.DataFrame(columns=["cause_id"]), differing)
     return {

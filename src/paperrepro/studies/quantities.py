@@ -119,7 +119,7 @@ def gamma_p_functions(der: UPMDerivation):
     """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26."""
     import sympy as sp
 
-    from paperrepro.model.codegen import gamma_p_expressions  # sympy: only the symbolic claims pay it
+    from paperrepro.model.codegen import gamma_p_expressions  # reason: sympy, only the symbolic claims pay it
 
     args, exprs = gamma_p_expressions(der)
     return tuple(sp.lambdify(args, e, "numpy") for e in exprs)
@@ -127,7 +127,7 @@ def gamma_p_functions(der: UPMDerivation):
 
 def _params(p: dict) -> dict:
     """The derivation's link symbols -> the run's values (Eq. 21 keys of the config)."""
-    from paperrepro.model.derivation import J, L, M, d, mu, nu
+    from paperrepro.model.derivation import J, L, M, d, mu, nu  # reason: sympy, never loaded by plot jobs
 
     return {M: p["mass"], J: p["inertia"], L: p["half_length"], mu: p["mu"], nu: p["nu"], d: p["pad"]}
 
@@ -144,7 +144,7 @@ def gamma_functions(der: UPMDerivation, p: dict) -> dict:
     """
     import sympy as sp
 
-    from paperrepro.model.erratum import PRINTED, derived_expression
+    from paperrepro.model.erratum import PRINTED, derived_expression  # reason: sympy, never loaded by plot jobs
     from paperrepro.model.erratum import phi as phi_p
 
     sub = _params(p)
@@ -163,7 +163,7 @@ def printed_drift_averages(p: dict, n: int = 4096) -> dict[str, float]:
     """Averages over ``|phi| <= pi`` of the diagonal of the *printed* A_D of Sec. 4.5.2 (1/s)."""
     import sympy as sp
 
-    from paperrepro.model.erratum import PRINTED
+    from paperrepro.model.erratum import PRINTED  # reason: sympy, never loaded by plot jobs
     from paperrepro.model.erratum import phi as phi_p
 
     phis = np.linspace(-np.pi, np.pi, n, endpoint=False)
@@ -209,8 +209,8 @@ def pad_solutions(der: UPMDerivation, terms) -> list[dict]:
     import sympy as sp
     from sympy.simplify.fu import TR8
 
-    from paperrepro.model.derivation import d1, d2
-    from paperrepro.model.tables import coefficient_table
+    from paperrepro.model.derivation import d1, d2  # reason: sympy, never loaded by plot jobs
+    from paperrepro.model.tables import coefficient_table  # reason: sympy, never loaded by plot jobs
 
     gen = {(r["equation"], r["term"]): r["expr"] for r in coefficient_table(der, "general")}
     eqs = []

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 
 from paperrepro.catalogue.claims import rule_tolerance
+from paperrepro.dynamics.gaits import Gait
+from paperrepro.dynamics.simulation import simulate
 
 __all__ = ["continue_to_rest", "slowest_rate", "speed"]
 
@@ -45,9 +47,6 @@ def continue_to_rest(model, robot, row, name: str = "at_rest", tol: float | None
         ``x, y, theta`` at rest (m, rad); ``t_rest``: seconds of locking it took (``inf`` if the
         robot keeps moving for ``_LIMIT`` s, with the last state); ``speed``: velocity at the start.
     """
-    from paperrepro.dynamics.gaits import Gait
-    from paperrepro.dynamics.simulation import simulate
-
     tol = rule_tolerance("at_rest") if tol is None else tol
     state = np.array([row[k] for k in ("x", "y", "theta", "dx", "dy", "dtheta")], dtype=float)
     start, waited = speed(row), 0.0

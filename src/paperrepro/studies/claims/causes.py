@@ -12,6 +12,7 @@ import math
 
 from paperrepro.catalogue.claims import printed_tolerance, rule_tolerance
 from paperrepro.model.derivation import FIBER
+from paperrepro.setup import y_gait_from
 
 from .corrections import DENOMINATOR, FIG4_SIGN, erratum_fix, locked_for_rest
 from .evidence import printed_drift
@@ -150,8 +151,6 @@ def _fig4(ev) -> dict:
 
 
 def _eq17(ev) -> dict:
-    from paperrepro.setup import y_gait_from
-
     jump = interface_jumps(y_gait_from(ev.cfg))
     quintic = interface_jumps(y_gait_from(ev.cfg | {"sigmoid": "quintic"}))
     return {"title": "the printed Eq. 17 is not smooth at the interfaces"} | _cause(

@@ -19,9 +19,11 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT, verdicts
-from paperrepro.catalogue.claims import CHECKS, CLAIM_EXPERIMENTS, CLAIMS, TOLERANCE_RULES, spec
+from paperrepro.catalogue.claims import CHECKS, CLAIM_EXPERIMENTS, CLAIM_TABLES, CLAIMS, TOLERANCE_RULES, spec
 from paperrepro.catalogue.quotes import quote_of
 from paperrepro.io import SIMULATION_COLUMNS, read_csv
+from paperrepro.model.derivation import load_derivation
+from paperrepro.model.numeric import load_model
 
 from .causes import CAUSE_COLUMNS, DESCRIBERS, unexplained
 from .corrections import CORRECTIONS
@@ -391,7 +393,7 @@ def tolerance_rules() -> pd.DataFrame:
 
 def claim_params(cfg: dict) -> dict:
     """The configuration (and how it differs from the paper's) that the claims depend on."""
-    from paperrepro.config import differences
+    from paperrepro.config import differences  # reason: config's YAML and schema loaders, not needed by the job
 
     diff = differences(cfg)
     return {"cfg": {k: v for k, v in cfg.items() if k != "run"}, "differing": {k: list(v) for k, v in diff.items()}}
@@ -405,9 +407,6 @@ def claims_from_files(paths: dict, values: dict) -> dict:
     by name (any missing one drops the claims that read it); ``values``: :func:`claim_params` of
     the run.
     """
-    from paperrepro.catalogue.claims import CLAIM_TABLES
-    from paperrepro.model.derivation import load_derivation
-
     # checked reads: a truncated or edited intermediate stops here with the command that rebuilds it
     sims = {
         n: read_csv(paths[n], columns=SIMULATION_COLUMNS, finite=SIMULATION_COLUMNS)
@@ -418,8 +417,6 @@ def claims_from_files(paths: dict, values: dict) -> dict:
     # the numbers (drift averages, push terms) from the generated model when given: no lambdify here
     model = None
     if "model" in paths:
-        from paperrepro.model.numeric import load_model
-
         model = load_model(paths["model"]).model
     ev = Evidence(load_derivation(str(paths["derivation"])), dict(values["cfg"]), sims, tables, model=model)
     differing = {k: tuple(v) for k, v in dict(values.get("differing", {})).items()}

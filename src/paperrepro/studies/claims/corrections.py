@@ -23,7 +23,9 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from paperrepro.catalogue.claims import printed_tolerance
+from paperrepro.dynamics.simulation import simulate
 from paperrepro.model.derivation import FIBER
+from paperrepro.studies.experiments import build_experiment
 
 from .evidence import DRIFT_AVERAGES, Evidence, printed_drift
 from .judging import EQ17, GARBLED, LABELS, LOCK, ROLLER, SWAP, TURNS
@@ -100,9 +102,6 @@ def locked_for_rest(ev: Evidence) -> float:
 
 
 def _lock(ev: Evidence) -> Evidence | None:
-    from paperrepro.dynamics.simulation import simulate
-    from paperrepro.studies.experiments import build_experiment
-
     lock = locked_for_rest(ev)
     if ev.locked >= lock or "x_gait" not in ev.sims:
         return None

@@ -12,6 +12,8 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.catalogue.claims import PAPER, printed_tolerance
+from paperrepro.dynamics.simulation import final_state
+from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 from paperrepro.studies.quantities import net_motion, y_equation_net
 
 from .judging import DISTANCES
@@ -76,9 +78,6 @@ def _sensitivity_hypotheses(sens: pd.DataFrame | None) -> list[str]:
 
 
 def _model_hypotheses(ev) -> list[str]:
-    from paperrepro.dynamics.simulation import final_state
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-
     p = ev.cfg
     yg, xg = y_gait_from(p), x_gait_from(p)
 
@@ -103,9 +102,6 @@ _PAD_SCALES = (0.8, 0.9, 1.0, 1.1, 1.2)  # pad distance d as a multiple of the r
 
 def _pad_offsets(ev, both) -> str:
     """The pad distance d (m) at which each printed distance is met, by interpolation over :data:`_PAD_SCALES`."""
-    from paperrepro.dynamics.simulation import final_state
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-
     p = ev.cfg
     d = [k * p["pad"] for k in _PAD_SCALES]
     y = [abs(final_state(ev.model, y_gait_from(p), y_gait_robot(p | {"pad": v}))[1]) for v in d]

@@ -15,7 +15,9 @@ from functools import cached_property
 import numpy as np
 
 from paperrepro.catalogue.claims import PAPER
-from paperrepro.studies.quantities import drift_averages, net_motion
+from paperrepro.model.numeric import compile_model
+from paperrepro.setup import x_gait_robot, y_gait_robot
+from paperrepro.studies.quantities import drift_averages, gamma_functions, net_motion
 
 from .at_rest import continue_to_rest, slowest_rate
 
@@ -101,20 +103,14 @@ class Evidence:
 
     @cached_property
     def model(self):
-        from paperrepro.model.numeric import compile_model
-
         return self._model if self._model is not None else compile_model(self.der)
 
     @cached_property
     def gammas(self) -> dict:
-        from paperrepro.studies.quantities import gamma_functions
-
         return gamma_functions(self.der, self.cfg)
 
     @cached_property
     def drift_avg(self) -> dict:
-        from paperrepro.setup import x_gait_robot
-
         return drift_averages(self.model, x_gait_robot(self.cfg))
 
     @property
@@ -124,8 +120,6 @@ class Evidence:
 
     def robot(self, name: str):
         """The robot of an experiment: the x-gait's pads d1 = d2 = d (x-gait, turning stroke), else d1 = -d, d2 = d."""
-        from paperrepro.setup import x_gait_robot, y_gait_robot
-
         x_pads = name.startswith("x_gait") or (name == "turning_stroke" and self.turning_pads == "x")
         return x_gait_robot(self.cfg) if x_pads else y_gait_robot(self.cfg)
 
@@ -172,8 +166,6 @@ class Evidence:
             last locked section (the gait ends straight, ``phi = phi_from``), the one whose residual
             the gait's end shows; ``slowest``: the smallest rate over all held shapes.
         """
-        from paperrepro.setup import x_gait_robot
-
         held = sorted({abs(self.cfg["phi_from"]), abs(self.cfg["phi_to"] - self.cfg["phi_from"])})
         rates = {ph: slowest_rate(self.model, x_gait_robot(self.cfg), ph) for ph in held}
         phi = abs(self.cfg["phi_from"])

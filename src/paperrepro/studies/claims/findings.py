@@ -6,6 +6,7 @@ import math
 
 from paperrepro.catalogue.claims import check, printed_tolerance
 from paperrepro.model.derivation import FIBER
+from paperrepro.setup import y_gait_from
 from paperrepro.studies.quantities import printed_drift_averages as drift_averages_printed
 from paperrepro.studies.quantities import y_equation_net
 
@@ -57,8 +58,6 @@ def printed_fig4_example(ev):
 
 @check
 def printed_y_gait_net_y(ev):
-    from paperrepro.setup import y_gait_from
-
     g = y_gait_from(ev.cfg)
     printed, derived = (abs(y_equation_net(g, *ev.gammas[k])) for k in ("printed", "derived"))
     return _follows(ev.paper["y_gait_net_y"], printed, derived, "m")

@@ -10,6 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from paperrepro.catalogue.claims import check, rule_tolerance
+from paperrepro.dynamics.simulation import final_state
+from paperrepro.setup import y_gait_from, y_gait_robot
+from paperrepro.studies.turning import turns_in_place
 
 from .evidence import Outcome
 from .judging import LOCK, ROLLER, TURNS, direction, zero_at_rest
@@ -37,8 +40,6 @@ def orientation_fixed(ev):
 @check
 def theta_gait_turns(ev):
     """The searched theta-gait (``analyse/theta_gait.csv``, :mod:`paperrepro.studies.turning`) at rest."""
-    from paperrepro.studies.turning import turns_in_place
-
     summary = ev.tables["theta_gait_summary"]
     tol = rule_tolerance("turn_in_place")
     ends = {row.engine: row for row in summary.itertuples()}
@@ -117,9 +118,6 @@ SLOWING = (1, 2, 4, 8, 16)
 
 def slowed_net_y(ev, factors=SLOWING) -> list[float]:
     """Net y (m) of the y-gait (Eq. 27, pads d1 = -d2) with all its times stretched by each factor."""
-    from paperrepro.dynamics.simulation import final_state
-    from paperrepro.setup import y_gait_from, y_gait_robot
-
     p = ev.cfg
     out = []
     for k in factors:

@@ -7,6 +7,8 @@ import numpy as np
 
 from paperrepro.catalogue.claims import check
 from paperrepro.model.derivation import FIBER
+from paperrepro.model.tables import coefficient_table
+from paperrepro.setup import y_gait_from
 
 from .evidence import Outcome
 from .judging import EQ17, GARBLED, SWAP, exact, reading, zero
@@ -51,8 +53,6 @@ def interface_jumps(gait) -> float:
 
 @check
 def input_interfaces_smooth(ev):
-    from paperrepro.setup import y_gait_from
-
     return zero(
         "symmetry",
         interface_jumps(y_gait_from(ev.cfg)),
@@ -73,8 +73,6 @@ def gait_cyclic(ev):
 
 
 def _coefficient_symbols(der) -> set:
-    from paperrepro.model.tables import coefficient_table
-
     return {str(v) for r in coefficient_table(der, "general") for v in r["expr"].free_symbols}
 
 

@@ -6,6 +6,8 @@ import numpy as np
 
 from paperrepro.catalogue.claim_rules import TABLE1_TERMS
 from paperrepro.catalogue.claims import check
+from paperrepro.model.robot import Robot
+from paperrepro.setup import x_gait_robot, y_gait_robot
 from paperrepro.studies.quantities import pad_solutions
 from paperrepro.studies.symmetry import choice_label, valid_choices
 
@@ -87,8 +89,6 @@ def pads_x_gait(ev):
 
 
 def _robot(p: dict, d1: float, d2: float):
-    from paperrepro.model.robot import Robot
-
     return Robot.two_link(M=p["mass"], J=p["inertia"], L=p["half_length"], mu=p["mu"], nu=p["nu"], d1=d1, d2=d2)
 
 
@@ -168,8 +168,6 @@ def joint_distances(d1: float, d2: float, half_length: float) -> tuple[float, fl
 
 @check
 def pads_equal_distance(ev):
-    from paperrepro.setup import x_gait_robot, y_gait_robot
-
     L = ev.cfg["half_length"]
     (d1, d2), (e1, e2) = (tuple(r.d) for r in (y_gait_robot(ev.cfg), x_gait_robot(ev.cfg)))
     a, b = joint_distances(d1, d2, L)

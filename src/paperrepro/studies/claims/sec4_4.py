@@ -8,6 +8,7 @@ from fractions import Fraction
 import numpy as np
 
 from paperrepro.catalogue.claims import check, rule_tolerance
+from paperrepro.setup import y_gait_from, y_gait_robot
 from paperrepro.studies.quantities import (
     drift_along,
     exponential_rate,
@@ -46,8 +47,6 @@ def gamma_d_positive(ev):
 
 @check
 def locked_exponential_decay(ev):
-    from paperrepro.setup import y_gait_from
-
     y, gd = ev.sims["y_gait"], ev.gammas["derived"][0]
     worst, parts = 0.0, []
     for a, b in locked_sections(y_gait_from(ev.cfg)):
@@ -143,8 +142,6 @@ def y_gait_locked_sufficient(ev):
 
 @check
 def y_gait_push_sign(ev):
-    from paperrepro.setup import y_gait_robot
-
     y = ev.sims["y_gait"]
     robot = y_gait_robot(ev.cfg)
     act = np.abs(y.dphi.to_numpy()) > 1e-6
@@ -173,8 +170,6 @@ def y_gait_net_y(ev):
 
 @check
 def y_gait_structure(ev):
-    from paperrepro.setup import y_gait_from
-
     g = y_gait_from(ev.cfg)
     active = [b - a for a, b in g.active_intervals()]
     locked = [b - a for a, b in locked_sections(g)[:-1]]  # the last one runs to the gait's end
@@ -208,8 +203,6 @@ def y_gait_drift_higher_second(ev):
 
 @check
 def y_gait_rest_after_locked(ev):
-    from paperrepro.setup import y_gait_from
-
     worst = float(locked_rest_ratios(ev.sims["y_gait"], locked_sections(y_gait_from(ev.cfg))).ratio.max())
     tol = rule_tolerance("rest")
     return Outcome("at rest", worst, worst <= tol, tol, "worst end/start speed ratio of the y-gait's locked sections.")

@@ -7,6 +7,7 @@ import numpy as np
 
 from paperrepro.catalogue.claims import check, printed_tolerance, rule_tolerance
 from paperrepro.model.derivation import FIBER
+from paperrepro.setup import x_gait_from
 from paperrepro.studies.quantities import locked_rest_ratios, locked_sections, net_motion
 
 from .evidence import Outcome, printed_drift
@@ -49,8 +50,6 @@ def drift_average_theta(ev):
 
 @check
 def locked_duration(ev):
-    from paperrepro.setup import x_gait_from
-
     lr = locked_rest_ratios(ev.sims["x_gait"], locked_sections(x_gait_from(ev.cfg)))
     worst, tol = float(lr.ratio.max()), rule_tolerance("rest")
     return Outcome(
@@ -107,8 +106,6 @@ def max_time_constant_rest(ev):
 
 @check
 def x_gait_rest_at_30(ev):
-    from paperrepro.setup import x_gait_from
-
     P = ev.cfg["x_period"]
     sections = [s for s in locked_sections(x_gait_from(ev.cfg)) if abs(s[1] - P) < 1e-9]
     ratio = float(locked_rest_ratios(ev.sims["x_gait"], sections).ratio.max())

@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.catalogue.claims import check, rule_tolerance
+from paperrepro.studies.engine_check import engine_claims
 from paperrepro.studies.quantities import net_motion
 
 from .evidence import Outcome
@@ -65,8 +66,6 @@ def three_link_verified(ev):
 
 def _engine(ev) -> dict:
     """The engine claims of :func:`paperrepro.studies.engine_check.engine_claims`, by id."""
-    from paperrepro.studies.engine_check import engine_claims
-
     rows = engine_claims(ev.tables["engine_check"], tolerance=rule_tolerance("engine"))
     return {r["claim_id"]: r for r in rows}
 
