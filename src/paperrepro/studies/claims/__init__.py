@@ -33,7 +33,7 @@ from .claims_csv import (
 from .corrections import CORRECTIONS, Correction
 from .evidence import Evidence, Outcome
 
-verify_checks()  # every catalogued claim has its check, now that the modules above registered theirs
+verify_checks()  # every catalogued claim has its check: the modules above register them
 
 __all__ = [
     "CLAIM_COLUMNS",
