@@ -110,13 +110,6 @@ _PRIVATE_USES = {
         "_keep_coeff": "sympy's coefficient distribution, so factor_terms' memoised copy builds what sympy does",
         "_from_args": "sympy's Add without re-flattening terms that are already canonical (the polynomial gcd step)",
     },
-    "src/paperrepro/present/mathml.py": {
-        "_futrig": "sympy's per-node step of trigsimp, memoised across the erratum's expressions",
-        "_eval_trigsimp": "the objects trigsimp would hand to their own method go to trigsimp itself",
-    },
-    "src/paperrepro/dynamics/kernels.py": {
-        "_ivp": "DOP853's Butcher tableau, read from scipy's file without importing scipy.integrate",
-    },
     "src/paperrepro/dynamics/numba_cache.py": {
         "_cache_file": "numba's cache entry of a function, to find a damaged one (numba documents no way)",
         "_index_path": "the entry's index file, removed with its data files when damaged",
@@ -134,6 +127,12 @@ upgraded, and a new one is a decision to write down here."""
 def test_library_private_names_only_where_listed(path):
     allowed = _PRIVATE_USES.get(str(path.relative_to(ROOT)), {})
     assert set(library_private_uses(path)) <= set(allowed)
+
+
+@pytest.mark.parametrize("name", sorted(_PRIVATE_USES))
+def test_every_listed_private_use_exists(name):
+    """The list is the tree's: an entry whose use is gone is removed with it."""
+    assert set(library_private_uses(ROOT / name)) == set(_PRIVATE_USES[name])
 
 
 def test_the_check_sees_private_library_names(tmp_path):

@@ -6,8 +6,18 @@ def test_quotes_typeset_the_papers_latex():
 
     out = quote_html(r"we have ${}_x\Delta = -0.452$ while $x\bar{\gamma}_x = 3.91rd$ & more")
     assert out.count("<math") == 2 and "&amp; more" in out
-    assert "<mi>Δ</mi>" in out and "<mo>−</mo><mn>0.452</mn>" in out and '<mover accent="true">' in out
+    assert "<mi>Δ</mi>" in out and "<mo>−</mo><mn>0.452</mn>" in out
+    assert "<mover><mrow><mi>γ</mi></mrow><mo stretchy=\"true\">¯</mo></mover>" in out  # the bar over gamma
     assert "\\" not in out and "$" not in out
+
+
+def test_phi_is_the_reports_phi_and_script_letters_keep_their_style():
+    from paperrepro.present.inline_math import tex_to_mathml
+
+    out = tex_to_mathml(r"\mathcal{L}(q, \dot{q}) = \phi_1 + \cos \phi_1")
+    assert "φ" in out and "ϕ" not in out  # U+03C6, as the rest of the report, not TeX's U+03D5
+    assert "<mi>ℒ</mi>" in out and "<mi>cos</mi>" in out
+    assert "&#x" not in out  # characters, not numeric entities
 
 
 def test_plain_symbol_names_become_mathml_and_text_stays_escaped():
@@ -30,7 +40,7 @@ def test_delimiter_sizing_is_dropped_not_printed():
 
     out = tex_to_mathml(r"\left(J + M \right) \dot{\theta}^2")
     assert "left" not in out and "right" not in out
-    assert out.count("(") == 1 and out.count(")") == 1
+    assert out.count("(") == 1 and out.count(")") == 1 and 'stretchy="true" fence="true"' in out
 
 
 def test_a_squared_bracket_is_a_superscript_not_a_caret():

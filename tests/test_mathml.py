@@ -78,24 +78,6 @@ def test_dotted_velocities_and_unknown_symbols():
         mathml.parse("mu*q")
 
 
-@pytest.mark.parametrize(
-    "text",
-    [
-        "-sin(phi1)*cos(theta) + sin(theta)*cos(phi1)",  # a pad velocity's coefficient: a difference of angles
-        "M*sin(theta)**2 + M*cos(theta)**2",
-        "J + L**2*M*cos(2*phi1)/2 + L**2*M/2",
-        "(mu*cos(2*phi1) - mu - nu*cos(2*phi1) - nu)/(2*M)",  # a rational leading coefficient redistributed
-        "2*L**2*M*sin(2*phi1)/(2*J + L**2*M*cos(2*phi1) + L**2*M)",
-        "tan(phi1)*cos(phi1) + sinh(theta)/cosh(theta)",  # hyperbolic: trigsimp itself
-    ],
-)
-def test_memoised_trigsimp_is_trigsimp(text):
-    """The per-node memo of futrig gives sympy's trigsimp exactly, twice in a row (the second from the memo)."""
-    expr = mathml.parse(text) if "sinh" not in text else sp.sympify(text, locals=dict(S))
-    assert mathml._trigsimp(expr) == sp.trigsimp(expr)
-    assert mathml._trigsimp(expr) == sp.trigsimp(expr)
-
-
 def test_closest_form_is_the_first_of_least_cost():
     """Ties on marked size and operation count fall to srepr; among equal costs the first form stands."""
     printed = sp.factor_terms(-(nu * c**2 + mu * s**2) / M)

@@ -1,10 +1,9 @@
 """The paper's LaTeX in quotes and the result files' plain symbol names, as inline MathML.
 
-A quote of the paper keeps its ``$...$`` fragments; :func:`quote_html` typesets them with a small
-TeX reader (the few macros the quotes use: Greek letters, sub- and superscripts, ``\\dot``,
-``\\bar``, fractions).  A sentence written from the result files names symbols in plain text
-(``theta``, ``x Delta_a``, ``Gamma_d``); :func:`symbols_html` typesets those.  Standard library
-only: a page that shows text pays no sympy import.  Derived expressions are typeset by
+A quote of the paper keeps its ``$...$`` fragments; :func:`quote_html` typesets them with
+``latex2mathml``.  A sentence written from the result files names symbols in plain text
+(``theta``, ``x Delta_a``, ``Gamma_d``); :func:`symbols_html` typesets those.  No sympy: a page that
+shows text pays no sympy import.  Derived expressions are typeset by
 :mod:`paperrepro.present.mathml` (sympy's printer).
 """
 
@@ -12,6 +11,8 @@ from __future__ import annotations
 
 import html
 import re
+
+import latex2mathml.converter
 
 __all__ = ["tex_to_mathml", "quote_html", "symbols_html"]
 
@@ -22,65 +23,21 @@ _TEX_SYMBOLS = {
     "theta": "θ", "phi": "φ", "mu": "μ", "nu": "ν", "kappa": "κ", "tau": "τ", "xi": "ξ", "pi": "π",
     "Gamma": "Γ", "Delta": "Δ", "Phi": "Φ", "ell": "ℓ",
 }  # fmt: skip
-_TEX_OPERATORS = {
-    "leq": "≤", "geq": "≥", "neq": "≠", "pm": "±", "dots": "…", "Leftrightarrow": "⇔", "times": "×",
-    "cdot": "·", "in": "∈", "to": "→", "approx": "≈",
-}  # fmt: skip
-_TEX_TOKEN = re.compile(r"\\[A-Za-z]+|\\.|\d+(?:\.\d+)?|[A-Za-z]|[{}^_]|\S")
+_ENTITY = re.compile(r"&#x([0-9A-Fa-f]+);")
+_MARKUP = {"<", ">", "&", '"'}
 
 
-def _tex_atom(tokens: list, i: int) -> tuple[str, int]:
-    """One atom (a symbol, a number, a group, a command with its argument) of a LaTeX fragment."""
-    tok = tokens[i]
-    if tok == "{":
-        body, i = _tex_row(tokens, i + 1, "}")
-        return f"<mrow>{body}</mrow>", i + 1
-    if tok.startswith("\\"):
-        name = tok[1:]
-        if name in ("bar", "hat", "dot", "ddot", "tilde"):
-            base, i = _tex_atom(tokens, i + 1)
-            accent = {"bar": "‾", "hat": "^", "dot": "˙", "ddot": "¨", "tilde": "~"}[name]
-            return f'<mover accent="true">{base}<mo>{accent}</mo></mover>', i
-        if name == "frac":
-            num, i = _tex_atom(tokens, i + 1)
-            den, i = _tex_atom(tokens, i)
-            return f"<mfrac>{num}{den}</mfrac>", i
-        if name in ("text", "mathrm", "mathbb", "mathcal"):
-            body, i = _tex_atom(tokens, i + 1)
-            return body, i
-        if name in _TEX_SYMBOLS:
-            return f"<mi>{_TEX_SYMBOLS[name]}</mi>", i + 1
-        return f"<mo>{html.escape(_TEX_OPERATORS.get(name, name.strip(',;! ') or ' '))}</mo>", i + 1
-    if tok[0].isdigit():
-        return f"<mn>{tok}</mn>", i + 1
-    if tok.isalpha():
-        return f"<mi>{tok}</mi>", i + 1
-    return f"<mo>{html.escape('−' if tok == '-' else tok)}</mo>", i + 1
-
-
-def _tex_row(tokens: list, i: int, stop: str | None = None) -> tuple[str, int]:
-    """Atoms with their sub- and superscripts up to ``stop`` (a closing brace) or the end."""
-    out = []
-    while i < len(tokens) and tokens[i] != stop:
-        base, i = _tex_atom(tokens, i)
-        sub = sup = None
-        while i < len(tokens) and tokens[i] in "_^" and i + 1 < len(tokens):
-            arg, j = _tex_atom(tokens, i + 1)
-            sub, sup = (arg, sup) if tokens[i] == "_" else (sub, arg)
-            i = j
-        if sub and sup:
-            base = f"<msubsup>{base}{sub}{sup}</msubsup>"
-        elif sub or sup:
-            base = f"<m{'sub' if sub else 'sup'}>{base}{sub or sup}</m{'sub' if sub else 'sup'}>"
-        out.append(base)
-    return "".join(out), i
+def _character(m: re.Match) -> str:
+    """A numeric entity of ``latex2mathml`` as its character (markup characters stay entities);
+    ``\\phi`` as φ (U+03C6) as everywhere else in the report, not TeX's ϕ (U+03D5)."""
+    char = chr(int(m.group(1), 16))
+    return m.group(0) if char in _MARKUP else "φ" if char == "ϕ" else char
 
 
 def tex_to_mathml(tex: str) -> str:
-    """A ``<math>`` element for an inline LaTeX fragment of the paper's text (``{}_x\\Delta = -0.452``)."""
-    tex = re.sub(r"\\(?:left|right)\b", "", tex)  # delimiter sizing: MathML stretches fences itself
-    body, _ = _tex_row(_TEX_TOKEN.findall(tex), 0)
-    return _MATH.format(body)
+    """A ``<math>`` element for an inline LaTeX fragment of the paper's text (``{}_x\\Delta = -0.452``),
+    converted by ``latex2mathml``."""
+    return _ENTITY.sub(_character, latex2mathml.converter.convert(tex))
 
 
 def quote_html(text: str) -> str:

@@ -22,10 +22,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
-from sympy.core.traversal import bottom_up
-from sympy.functions.elementary.hyperbolic import HyperbolicFunction
 from sympy.printing.mathml import MathMLPresentationPrinter
-from sympy.simplify.trigsimp import _futrig
 
 from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
 
@@ -98,33 +95,10 @@ def _from_sc(expr: sp.Expr) -> sp.Expr:
     return factor_terms(sp.factor(expr)).xreplace({_S: sp.sin(PHI), _C: sp.cos(PHI)})
 
 
-@lru_cache(maxsize=4096)
-def _futrig_node(e: sp.Expr) -> sp.Expr:
-    """sympy's per-node step of ``futrig`` (the default ``trigsimp``), once per sub-expression."""
-    return _futrig(e)
-
-
-def _trigsimp(expr: sp.Expr) -> sp.Expr:
-    """``sympy.trigsimp(expr)``, the same result, with each distinct sub-expression simplified once.
-
-    ``trigsimp``'s default method is ``futrig``: its step applied bottom-up to every node, then a
-    leading rational redistributed.  The step is a function of the node alone, so it is memoised
-    across the expressions typeset (pad velocities and the kinetic energy share coefficients and
-    sub-terms).  Anything with hyperbolic functions (which ``futrig`` also rewrites) goes to ``trigsimp``.
-    """
-    expr = sp.sympify(expr)
-    if not expr.args or expr.has(HyperbolicFunction) or getattr(expr, "_eval_trigsimp", None) is not None:
-        return sp.trigsimp(expr)
-    e = bottom_up(expr, _futrig_node)
-    if e != expr and e.is_Mul and e.args[0].is_Rational:
-        e = sp.Mul(*e.as_coeff_Mul())
-    return e
-
-
 @lru_cache(maxsize=1024)
 def _trig_form(expr: sp.Expr) -> sp.Expr:
     """``factor_terms(trigsimp(expr))``, once per expression."""
-    return factor_terms(_trigsimp(expr))
+    return factor_terms(sp.trigsimp(expr))
 
 
 def _forms(expr: sp.Expr, trigsimp: bool = True) -> list[sp.Expr]:
