@@ -215,7 +215,8 @@ def test_fast_csv_writer_writes_what_pandas_writes():
     """The list-based writer of numeric tables is pandas' ``to_csv`` byte for byte (NaN, inf, -0, ints, bools)."""
     from hypothesis import given, settings
 
-    from paperrepro.io import FLOAT_FORMAT, _numeric_csv
+    from paperrepro.io import FLOAT_FORMAT
+    from paperrepro.io.csv_tables import _numeric_csv
 
     @settings(max_examples=200, deadline=None)
     @given(_frames())
@@ -231,7 +232,8 @@ def test_fast_csv_writer_on_narrow_tables():
     from hypothesis import strategies as st
     from hypothesis.extra.pandas import column, data_frames
 
-    from paperrepro.io import FLOAT_FORMAT, _numeric_csv
+    from paperrepro.io import FLOAT_FORMAT
+    from paperrepro.io.csv_tables import _numeric_csv
 
     nan_or = st.sampled_from([float("nan"), 1.0, -0.0])
     frames = st.integers(1, 2).flatmap(
@@ -261,7 +263,8 @@ def test_fast_csv_writer_on_narrow_tables():
     ],
 )
 def test_other_tables_go_through_pandas(tmp_path, df):
-    from paperrepro.io import FLOAT_FORMAT, _numeric_csv, write_csv
+    from paperrepro.io import FLOAT_FORMAT, write_csv
+    from paperrepro.io.csv_tables import _numeric_csv
 
     assert _numeric_csv(df) is None
     write_csv(df, tmp_path / "t.csv")
@@ -300,7 +303,7 @@ def _fail_on(monkeypatch, errno_value, nth: int):
             raise OSError(errno_value, _os.strerror(errno_value), str(dst))
         return real(src, dst)
 
-    monkeypatch.setattr("paperrepro.io.os.replace", replace)
+    monkeypatch.setattr("paperrepro.io.atomic.os.replace", replace)
 
 
 @pytest.mark.parametrize("nth", [0, 1])

@@ -88,7 +88,7 @@ def _job(folder, seconds):
     code = textwrap.dedent(
         f"""
         import sys, time
-        from paperrepro.io import _hold_job_lock
+        from paperrepro.io.script_job import _hold_job_lock
         _hold_job_lock()
         print("held", flush=True)
         time.sleep({seconds})
@@ -115,7 +115,7 @@ def test_a_start_waits_for_the_jobs_of_a_killed_snakemake(tmp_path):
 
 
 def test_a_job_outside_a_run_holds_nothing(tmp_path, monkeypatch):
-    from paperrepro import io
+    from paperrepro.io import script_job as io
 
     monkeypatch.delenv(JOBS_ENV, raising=False)
     monkeypatch.setattr(io, "_JOB_LOCK", [])
