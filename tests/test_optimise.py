@@ -135,7 +135,7 @@ def test_kernel_evaluation_agrees_with_tight_lsoda(which, generated2, der2, pape
 
 def test_numpy_twin_is_the_scalar_rhs_on_arrays(generated2, model2, paper_cfg):
     """The re-bound right-hand side equals the scalar one point by point (1e-13 relative): the same expressions."""
-    from paperrepro.dynamics.kernels import _numpy_twin
+    from paperrepro.dynamics.body_frame import numpy_twin
     from paperrepro.model.numeric import compile_model
 
     params = design_robot(Design(0.8, 7.0, 3.0, 6.0, 0.5, -0.9), paper_cfg).values()
@@ -143,7 +143,7 @@ def test_numpy_twin_is_the_scalar_rhs_on_arrays(generated2, model2, paper_cfg):
     pts = rng.uniform(-1.5, 1.5, size=(8, 6))  # theta, three velocities, phi, dphi (ddphi = 2 dphi)
     for model in (compile_model(generated2), model2):
         f, last = model.rhs_kernel(params)
-        twin = _numpy_twin(f)
+        twin = numpy_twin(f)
         state = [np.zeros(8), np.zeros(8), pts[:, 0], pts[:, 1], pts[:, 2], pts[:, 3], np.zeros(8), np.zeros(8)]
         vec = twin(state, [pts[:, 4]], [pts[:, 5]], [2 * pts[:, 5]], last)
         for i, p in enumerate(pts):
