@@ -275,16 +275,17 @@ def test_compare_on_a_full_disk_is_one_line_and_leaves_no_page(tmp_path, capsys,
 
 
 def test_plan_prefix_default_folder_and_empty(tmp_path):
-    from paperrepro.cli import UsageError, _plan_prefix
+    from paperrepro.cli import UsageError
+    from paperrepro.cli.plan_command import plan_prefix
 
-    assert _plan_prefix(None, tmp_path, "soft") == tmp_path / "results" / "soft" / "plans" / "plan"
-    assert _plan_prefix("sub/", tmp_path, "paper") == Path("sub") / "plan"  # a folder: the files go inside it
+    assert plan_prefix(None, tmp_path, "soft") == tmp_path / "results" / "soft" / "plans" / "plan"
+    assert plan_prefix("sub/", tmp_path, "paper") == Path("sub") / "plan"  # a folder: the files go inside it
     (tmp_path / "there").mkdir()
-    assert _plan_prefix(str(tmp_path / "there"), tmp_path, "paper") == tmp_path / "there" / "plan"
-    assert _plan_prefix("plans/turn.v2", tmp_path, "paper") == Path("plans/turn.v2")
+    assert plan_prefix(str(tmp_path / "there"), tmp_path, "paper") == tmp_path / "there" / "plan"
+    assert plan_prefix("plans/turn.v2", tmp_path, "paper") == Path("plans/turn.v2")
     for empty in ("", "  "):
         with pytest.raises(UsageError, match="--out must name a prefix"):
-            _plan_prefix(empty, tmp_path, "paper")
+            plan_prefix(empty, tmp_path, "paper")
 
 
 @pytest.mark.parametrize(
@@ -304,21 +305,22 @@ def test_plan_refusals_are_one_line_with_exit_2(tmp_path, capsys, argv, message)
 
 
 def test_a_second_plan_with_the_same_prefix_is_refused(tmp_path):
-    from paperrepro.cli import CliError, _hold_plan_lock
+    from paperrepro.cli import CliError
+    from paperrepro.cli.plan_command import hold_plan_lock
     from paperrepro.runlock import release
 
-    lock = _hold_plan_lock(tmp_path / "plans" / "turn")
+    lock = hold_plan_lock(tmp_path / "plans" / "turn")
     try:
         code = (
-            "import sys; from pathlib import Path; from paperrepro.cli import CliError, _hold_plan_lock\n"
-            f"try: _hold_plan_lock(Path({str(tmp_path / 'plans' / 'turn')!r}))\n"
+            "import sys; from pathlib import Path; from paperrepro.cli import CliError; from paperrepro.cli.plan_command import hold_plan_lock\n"
+            f"try: hold_plan_lock(Path({str(tmp_path / 'plans' / 'turn')!r}))\n"
             "except CliError as e: print(e); sys.exit(3)"
         )
         proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
         assert proc.returncode == 3 and "another plan is writing" in proc.stdout
     finally:
         release(lock)
-    release(_hold_plan_lock(tmp_path / "plans" / "turn"))  # free again once the first one ends
+    release(hold_plan_lock(tmp_path / "plans" / "turn"))  # free again once the first one ends
     assert not list((tmp_path / "plans").iterdir())  # and no lock file left
     assert CliError
 
