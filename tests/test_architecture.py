@@ -106,7 +106,7 @@ def library_private_uses(path: Path) -> list[str]:
 
 
 _PRIVATE_USES = {
-    "src/paperrepro/model/trig.py": {
+    "src/paperrepro/model/normal_forms.py": {
         "_keep_coeff": "sympy's coefficient distribution, so factor_terms' memoised copy builds what sympy does",
         "_from_args": "sympy's Add without re-flattening terms that are already canonical (the polynomial gcd step)",
     },

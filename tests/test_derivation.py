@@ -120,10 +120,10 @@ def test_n_links_validated():
 
 def test_hessian_equals_second_derivatives():
     """The matrices read off the quadratic forms are the second derivatives (Eqs. 13, 15), exactly."""
-    from paperrepro.model.derivation import _Context, _energies
+    from paperrepro.model.body_kinematics import BodyKinematics, energies
 
-    ctx = _Context.build(2, False)
-    energies = _energies(ctx)
+    ctx = BodyKinematics.build(2, False)
+    energies = energies(ctx)
     vel = [*ctx.xi, *ctx.dphi]
     for form in ("kinetic_t", "rayleigh_t"):
         fast = ctx.hessian(energies[form], vel)
@@ -134,10 +134,10 @@ def test_hessian_equals_second_derivatives():
 
 def test_link_masses_restored_as_cancel_of_the_substitution():
     """Mass fractions back to link masses: the same reduced form as ``cancel(c.subs(...))``, tree for tree."""
-    from paperrepro.model.derivation import _Context, _energies
+    from paperrepro.model.body_kinematics import BodyKinematics, energies
 
-    ctx = _Context.build(2, False)
-    energies = _energies(ctx)
+    ctx = BodyKinematics.build(2, False)
+    energies = energies(ctx)
     coefficients = [c for form in ("kinetic_t", "rayleigh_t") for pair in energies[form].terms.values() for c in pair]
     checked = 0
     for c in coefficients:

@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from paperrepro.model.trig import Trig, TrigVec, canon, derivative, evaluate_float, ratio_parity, simplify_ratio
+from paperrepro.model.normal_forms import canon, simplify_ratio
+from paperrepro.model.parity import ratio_parity
+from paperrepro.model.trig import Trig, TrigVec, derivative, evaluate_float
 
 P1, P2 = sp.symbols("phi1 phi2", real=True)
 PHI = [P1, P2]
@@ -148,7 +150,7 @@ FACTOR_CASES = [
 @pytest.mark.parametrize("expr", FACTOR_CASES + _random_sums(120))
 def test_factor_terms_is_sympys(expr):
     """The memoised factor_terms builds exactly sympy's expression (same tree, not only equal)."""
-    from paperrepro.model.trig import factor_terms
+    from paperrepro.model.normal_forms import factor_terms
 
     assert sp.srepr(factor_terms(expr)) == sp.srepr(sp.factor_terms(expr))
     num, den = sp.fraction(expr / (sp.Symbol("M") * 3 + sp.Symbol("J")))

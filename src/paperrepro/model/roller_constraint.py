@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from paperrepro.model.trig import canon, derivative
+from paperrepro.model.normal_forms import canon
+from paperrepro.model.trig import derivative
 
 __all__ = ["RollerConstraint", "roller_constraint"]
 

@@ -6,7 +6,7 @@ import sympy as sp
 from sympy.printing.str import StrPrinter
 
 from paperrepro.model.derivation import FIBER, J, L, M, UPMDerivation, d, mu, nu
-from paperrepro.model.trig import simplify_ratio
+from paperrepro.model.normal_forms import simplify_ratio
 
 PAD_CASES = {
     "general": {},

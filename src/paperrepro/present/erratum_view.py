@@ -7,7 +7,7 @@ import re
 import pandas as pd
 from markupsafe import Markup
 
-from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
+from paperrepro.model.normal_forms import factor_terms  # sympy's factor_terms, memoised per node
 
 from .erratum_notes import correction_of
 from .mathml import erratum_formula, paper_form, parse, to_mathml

@@ -24,7 +24,7 @@ from functools import lru_cache
 import sympy as sp
 from sympy.printing.mathml import MathMLPresentationPrinter
 
-from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
+from paperrepro.model.normal_forms import factor_terms  # sympy's factor_terms, memoised per node
 
 __all__ = ["SYMBOLS", "parse", "paper_form", "mark_differences", "to_mathml", "ErratumFormula", "erratum_formula"]
 

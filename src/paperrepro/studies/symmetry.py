@@ -47,7 +47,7 @@ def parity(expr: sp.Expr, phi, all_phi=None) -> int | None:
     """
     import sympy as sp
 
-    from paperrepro.model.trig import ratio_parity
+    from paperrepro.model.parity import ratio_parity
 
     phis = [phi] if isinstance(phi, sp.Symbol) else list(phi)
     if all_phi is not None:
