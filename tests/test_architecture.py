@@ -1,6 +1,7 @@
 """The package's structure (ARCHITECTURE.md): no private names cross a module boundary, libraries
-are used through their documented interfaces (the exceptions listed with their reasons), and no
-module grows past :data:`MAX_LINES` unless listed with a reason.
+are used through their documented interfaces (the exceptions listed with their reasons), no module
+grows past :data:`MAX_LINES`, no import cycle exists (not even through deferred imports), and an
+import of the package's own modules inside a function says why it is there.
 
 The layer contracts themselves are checked by ``lint-imports`` (pyproject.toml); this test adds
 what import-linter cannot see: ``from paperrepro.x import _name`` makes a private helper part of
@@ -8,6 +9,8 @@ another module's interface.
 """
 
 import ast
+import io
+import tokenize
 from pathlib import Path
 
 import pytest
@@ -144,24 +147,66 @@ def test_the_check_sees_private_library_names(tmp_path):
     assert library_private_uses(bad) == ["_from_args", "_ivp", "_keep_coeff", "_load_index"]
 
 
-MAX_LINES = 600
-"""A module longer than this is split by concept unless :data:`_LONG` says why not (one concept per module)."""
+def _own(node: ast.Import | ast.ImportFrom) -> bool:
+    if isinstance(node, ast.ImportFrom):
+        return bool(node.level) or (node.module or "").split(".")[0] == "paperrepro"
+    return any(a.name.split(".")[0] == "paperrepro" for a in node.names)
 
-_LONG = {
-    "src/paperrepro/catalogue/claims.py": "the claims catalogue, one named field a line: entries of one concept",
-    "src/paperrepro/config.py": "a strict YAML loader, schema messages, cross-key rules and run naming: to be split",
-    "src/paperrepro/dynamics/kernels.py": "the compiled right-hand sides and their integrators: to be deduplicated",
-    "src/paperrepro/studies/optimise.py": "the gait optimisation with its own copy of the body-frame rows: to be shared",
-}
-"""Modules over :data:`MAX_LINES` lines, each with the reason."""
+
+def unexplained_local_imports(path: Path) -> list[int]:
+    """Lines of imports of the package's own modules inside a function body that carry no ``# reason``.
+
+    A reason is a comment on the import's own lines, or a comment line directly above it or above the
+    block of imports it belongs to (one reason for a group imported together)."""
+    text = path.read_text()
+    lines = text.splitlines()
+    comments = {t.start[0] for t in tokenize.generate_tokens(io.StringIO(text).readline) if t.type == tokenize.COMMENT}
+    found = set()
+    for fn in ast.walk(ast.parse(text)):
+        if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        imports = [n for n in ast.walk(fn) if isinstance(n, (ast.Import, ast.ImportFrom))]
+        covered = {k for n in imports for k in range(n.lineno, n.end_lineno + 1)}
+        for node in imports:
+            if not _own(node) or any(k in comments for k in range(node.lineno, node.end_lineno + 1)):
+                continue
+            above = node.lineno - 1
+            while above in covered and above not in comments:
+                above -= 1
+            if not (above in comments and lines[above - 1].lstrip().startswith("#")) and above not in covered:
+                found.add(node.lineno)
+    return sorted(found)
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_function_local_imports_of_the_package_say_why(path):
+    """An import of the package's own modules inside a function hides a dependency: it is at the top of the
+    module unless it defers a real start-up cost or breaks a cycle, and then it says which."""
+    assert unexplained_local_imports(path) == []
+
+
+def test_the_check_sees_an_unexplained_local_import(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text(
+        "import os\n\n\ndef f():\n    import json\n    from paperrepro import io\n\n\n"
+        "def g():\n    from .x import y  # the plots (~0.6 s): only here\n\n\n"
+        "def h():\n    # sympy (~1 s): only for a derivation\n    from paperrepro.model import a\n"
+        "    from paperrepro.model import (\n        b,\n    )\n\n\n"
+        "def k():\n    x = 1\n    from paperrepro.model import c\n"
+    )
+    assert unexplained_local_imports(bad) == [6, 23]
+
+
+MAX_LINES = 500
+"""No module is longer than this: one concept per module."""
 
 PACKAGE = sorted((ROOT / "src" / "paperrepro").rglob("*.py"))
 
 
 @pytest.mark.parametrize("path", PACKAGE, ids=lambda p: str(p.relative_to(ROOT)))
-def test_no_module_longer_than_the_limit_unless_listed(path):
+def test_no_module_longer_than_the_limit(path):
     lines = len(path.read_text().splitlines())
-    assert lines <= MAX_LINES or str(path.relative_to(ROOT)) in _LONG, f"{lines} lines"
+    assert lines <= MAX_LINES, f"{lines} lines"
 
 
 def _module_name(path: Path, src: Path) -> str:

@@ -59,15 +59,17 @@ a change of BLAS threads).
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
 from scipy.optimize import minimize
 
-from paperrepro.dynamics import gaits
-from paperrepro.dynamics.kernels import body_rows
-from paperrepro.model.numeric import CompiledModel
+from paperrepro.dynamics import gaits, kernels
+from paperrepro.dynamics.kernels import body_rows, x_final_state
+from paperrepro.dynamics.simulation import Integrator, final_state, simulate
+from paperrepro.model.numeric import CompiledModel, compile_model, load_numeric
 from paperrepro.model.robot import Robot
 from paperrepro.setup import integrator_from, robot_from
 
@@ -168,8 +170,6 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
         ``x, y, theta`` (m, m, rad), ``duration`` (s), ``dissipated`` (J),
         ``end_speed`` (m/s), ``per_time`` (m/s), ``per_energy`` (m/J).
     """
-    from paperrepro.dynamics.simulation import Integrator, final_state
-
     y = final_state(
         model,
         design_gait(x, cfg["sigmoid"]),
@@ -208,16 +208,12 @@ def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
     (``tests/test_optimise.py``).  Between changes of the step counts the result varies smoothly with the
     design, which the finite-difference gradients need.
     """
-    from paperrepro.dynamics.kernels import x_final_state
-
     s = x_final_state(body_rows(model, design_robot(x, cfg)), design_gait(x, cfg["sigmoid"]), **KERNEL_STEPS)
     return _cycle_result(s, x, cfg)
 
 
 def _have_numba() -> bool:
-    from paperrepro.dynamics.kernels import HAVE_NUMBA
-
-    return HAVE_NUMBA
+    return kernels.HAVE_NUMBA
 
 
 def meets_constraints(x: Design, e: dict) -> bool:
@@ -251,8 +247,6 @@ def _search_integrator(method: str, trial=None):
         try:
             trial(evaluate_kernel)
         except (ValueError, AttributeError, TypeError) as exc:
-            import warnings
-
             warnings.warn(f"optimiser: the compiled kernel does not apply ({exc}); searching with LSODA", stacklevel=3)
             return evaluate
     return evaluate_kernel
@@ -406,8 +400,6 @@ def design_from_row(row) -> Design:
 
 def resimulate(model: CompiledModel, x: Design, cfg: dict):
     """Independent re-simulation of a design with the reference integrator (dense, every ``dt``)."""
-    from paperrepro.dynamics.simulation import simulate
-
     return simulate(
         model,
         design_gait(x, cfg["sigmoid"]),
@@ -475,8 +467,6 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int
 
     ``maxiter`` is the SLSQP iteration budget (config ``optimise_maxiter``, default 40).
     """
-    from paperrepro.model.numeric import compile_model, load_numeric
-
     der = load_numeric(derivation_path)
     # a generated model takes any parameters; a pickled derivation is specialised to the run's links,
     # with the pads d1, d2 (design variables) left free
@@ -487,8 +477,6 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int
 
 def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
     """Rule check_optimised_gaits: re-simulate each optimum independently and compare with the paper's gait."""
-    from paperrepro.model.numeric import compile_model, load_numeric
-
     der = load_numeric(paths["model"])
     optimised, sims = {}, {}
     for objective in OBJECTIVES:
