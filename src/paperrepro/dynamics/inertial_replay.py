@@ -24,7 +24,7 @@ def inertial_rhs():
     """``(A, b)`` lambdified: ``A(q, dq, phi, dphi, ddphi, params)`` (3, 3) and ``b(...)`` (3,), ``params`` per link."""
     import sympy as sp
 
-    from paperrepro.model.naive import inertial_lagrangian
+    from paperrepro.model.naive import inertial_lagrangian  # sympy (~1 s): only where the replay is built
 
     lag = inertial_lagrangian()
     eqs = sp.Matrix(lag.equations)

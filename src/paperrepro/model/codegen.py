@@ -47,9 +47,12 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from paperrepro.model.derivation import L, M, d, mu, nu
+from paperrepro.io import atomic_path
+from paperrepro.model.derivation import L, M, d, load_derivation, mu, nu
 from paperrepro.model.erratum import PRINTED
 from paperrepro.model.erratum import phi as phi_p
+from paperrepro.model.numeric import CompiledModel
+from paperrepro.model.roller_constraint import roller_constraint
 from paperrepro.model.tables import coefficient_table
 
 __all__ = ["Hoister", "Kernel", "gamma_p_expressions", "model_kernels", "model_source", "write_model"]
@@ -164,8 +167,6 @@ class Kernel:
 
 def _system(der):
     """State symbols and the inertial-frame first-order system of Eq. (16) (as CompiledModel)."""
-    from paperrepro.model.numeric import CompiledModel
-
     _, rhs, state, body = CompiledModel(der)._source
     kinetic = der.kinetic.xreplace(body)
     return state, rhs, kinetic
@@ -182,8 +183,6 @@ def model_kernels(der) -> list[Kernel]:
         Kernel("push", [("phi", list(der.phi))], list(der.push), (3, 2 * der.m), numpy=True),
     ]
     if der.m == 1:
-        from paperrepro.model.roller_constraint import roller_constraint
-
         rc = roller_constraint(der)
         phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
         scalar = [("phi", phi), ("dphi", dphi)]
@@ -335,10 +334,7 @@ def write_model(derivation_path, path) -> None:
     """Write :func:`model_source` of the pickled derivation at ``derivation_path`` to ``path``."""
     from pathlib import Path
 
-    from paperrepro.model.derivation import load_derivation
-
     source = model_source(load_derivation(derivation_path), origin=Path(derivation_path).name)
-    from paperrepro.io import atomic_path
 
     with atomic_path(path) as tmp:  # a full disk: one line, no partial module
         tmp.write_text(source)

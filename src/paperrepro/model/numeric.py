@@ -354,6 +354,8 @@ def load_numeric(path):
     through :func:`load_model`, or a pickled derivation (compiled with sympy on use)."""
     if str(path).endswith(".py"):
         return load_model(path)
-    from paperrepro.model.derivation import load_derivation
+    from paperrepro.model.derivation import (
+        load_derivation,
+    )  # sympy (~1 s): a job reading the generated module pays none
 
     return load_derivation(str(path))

@@ -7,6 +7,7 @@ from pathlib import Path
 import pandas as pd
 from markupsafe import Markup
 
+from ..setup import x_gait_robot, y_gait_robot
 from .animation import animation_html, robot_frames
 
 __all__ = ["ANIMATED", "gait_robots", "animations"]
@@ -20,8 +21,6 @@ ANIMATED = {
 
 def gait_robots(cfg: dict) -> dict:
     """The y-gait and x-gait robots of a run (the setup layer's, from the configuration)."""
-    from ..setup import x_gait_robot, y_gait_robot
-
     return {"y": y_gait_robot(cfg), "x": x_gait_robot(cfg)}
 
 

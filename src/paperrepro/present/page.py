@@ -10,6 +10,8 @@ from pathlib import Path
 import jinja2
 from markupsafe import Markup
 
+from paperrepro.io import atomic_path
+
 from .inline_math import symbols_html
 
 __all__ = ["write_text", "render", "image", "figure_image"]
@@ -17,8 +19,6 @@ __all__ = ["write_text", "render", "image", "figure_image"]
 
 def write_text(text: str, out: str | Path, mode: int = 0o644) -> None:
     """Write ``text`` atomically to ``out`` with permissions ``mode`` (readable by all, to share or serve)."""
-    from paperrepro.io import atomic_path
-
     with atomic_path(out, mode=mode) as tmp:  # a full disk or no permission: one line naming the file
         tmp.write_text(text, encoding="utf-8")
 

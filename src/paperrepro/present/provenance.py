@@ -11,6 +11,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from paperrepro.codehash import CodeIndex
+from paperrepro.io import DamagedFile, read_meta
+from paperrepro.lockcheck import summary
 from paperrepro.present.critical_path import mark_critical, read_job_graph
 
 __all__ = ["PACKAGES", "code_status", "environment_status", "git_state", "job_times", "provenance"]
@@ -78,9 +81,6 @@ def code_status(files, root: Path | None = None) -> dict:
         ``current`` (True when every file was made by the current code), ``summary`` (one
         sentence), ``others`` (``[{"file", "commit"}]`` of the files made by other code).
     """
-    from paperrepro.codehash import CodeIndex
-    from paperrepro.io import DamagedFile, read_meta
-
     root = Path(root or Path.cwd())
     index = CodeIndex(root / ".snakemake" / "paperrepro-code.json")
     digests: dict[tuple, str | None] = {}
@@ -193,8 +193,6 @@ def environment_status(table: pd.DataFrame | None) -> dict:
         differ, installed vs locked), ``matches`` (bool, None when not compared) and ``differs``
         (rows of the locked packages whose installed version is another or missing).
     """
-    from paperrepro.lockcheck import summary
-
     if table is None:
         return {"summary": "environment not recorded for this run", "matches": None, "differs": []}
     rows = table.fillna("").astype(str).to_dict("records")

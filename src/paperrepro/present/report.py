@@ -19,16 +19,24 @@ from pathlib import Path
 import pandas as pd
 from markupsafe import Markup
 
+from paperrepro.catalogue.figures import FIGURES as CATALOGUE
 from paperrepro.paths import run_paths
 
 from . import tables
 from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
+from .bench_plots import plot_scaling, plot_speedups
 from .captions import FIGURES, SECTIONS, FigureInfo
 from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, top_summary, verdict_groups
+from .compare import comparison_context
+from .erratum_view import erratum_context
+from .gait_animations import animations
+from .inline_math import symbols_html
+from .mathml import parse, to_mathml
 from .page import figure_image, image, render, write_text
 from .provenance import environment_status, provenance
 from .robustness_view import robustness_context
 from .style import CSS
+from .turning_view import turning_tables
 
 __all__ = ["CSS", "build_report", "engine_sentence", "write_report"]
 
@@ -62,8 +70,6 @@ def _catalogued_only(paths: dict, root: Path | None = None) -> list[FigureInfo]:
     So adding a figure takes a plot function, a catalogue entry and a caption; an entry in
     ``captions`` (the paper's caption, what to look for, its claims) is optional.
     """
-    from paperrepro.catalogue.figures import FIGURES as CATALOGUE
-
     known = {info.key for info in FIGURES}
     out = []
     for name, fig in CATALOGUE.items():
@@ -104,7 +110,6 @@ def _beyond_tables(paths: dict, claims: pd.DataFrame) -> dict:
         df = _read(paths, key)
         if df is not None:
             t[key] = Markup(tables.table_html(df, title=title, collapse_after=collapse, flag_columns=tables.FLAGS))
-    from .turning_view import turning_tables
 
     return t | turning_tables(paths, claims)
 
@@ -164,9 +169,6 @@ def _config_context(cfg: dict, defaults: dict) -> dict:
 
 def _terms_html(terms: pd.DataFrame) -> str:
     """The derived coefficients of Eq. 16 (two links) as a table, each typeset (:func:`.mathml.to_mathml`)."""
-    from .inline_math import symbols_html
-    from .mathml import parse, to_mathml
-
     t = terms[terms.n_links == 2] if "n_links" in terms else terms
     rows = "".join(
         f"<tr><td>{r.pads}</td><td>{symbols_html(f'{r.equation}:{r.term}')}</td><td>{to_mathml(parse(r.expression))}</td></tr>"
@@ -213,10 +215,6 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     str
         The complete HTML document.
     """
-    from .compare import comparison_context
-    from .erratum_view import erratum_context
-    from .gait_animations import animations
-
     root = Path(root or Path.cwd())
     claims = tables.normalise_claims(pd.read_csv(paths["claims"]))
     causes = _read(paths, "causes")
@@ -253,13 +251,9 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
     }
     bench = _read(paths, "benchmarks")
     if bench is not None and {"case", "speedup", "notes"} <= set(bench.columns) and bench.speedup.notna().any():
-        from .bench_plots import plot_speedups
-
         context["speedups"] = figure_image(plot_speedups(bench))
     scaling = _read(paths, "scaling")
     if scaling is not None:
-        from .bench_plots import plot_scaling
-
         context["scaling"] = figure_image(plot_scaling(scaling))
     context["prov_table"] = Markup(
         tables.table_html(context["prov"]["times"], title="Time per job", collapse_after=0, numbers="{:.2f}")

@@ -11,6 +11,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from . import tables
+from .page import image
+
 __all__ = ["MODE_STYLE", "plot_paths", "plot_misses", "robustness_sentences", "robustness_context"]
 
 MODE_STYLE = {
@@ -53,7 +56,7 @@ def plot_misses(summary: pd.DataFrame):
     """Final position and heading misses of every world, per target and mode (log scale), with the 1 cm / 0.02 rad bounds."""
     import matplotlib.pyplot as plt
 
-    from paperrepro.studies.robustness import ACCEPT
+    from paperrepro.studies.robustness import ACCEPT  # the study and scipy.optimize (~0.3 s): only for its figure
 
     fig, axes = plt.subplots(1, 2, figsize=(9.6, 4.0))
     targets = sorted(summary.target.unique())
@@ -119,9 +122,6 @@ def robustness_sentences(modes: pd.DataFrame, findings: pd.DataFrame) -> list[st
 def robustness_context(paths: dict) -> dict | None:
     """The report's robustness section (sentences, tables, figures), or ``None`` when the study has not been run."""
     from markupsafe import Markup
-
-    from . import tables
-    from .page import image
 
     need = ("robustness_modes", "robustness_findings")
     if not all(k in paths and Path(paths[k]).is_file() for k in need):

@@ -19,7 +19,11 @@ import pandas as pd  # noqa: E402
 from markupsafe import Markup  # noqa: E402
 
 from paperrepro.model.kinematics import pose  # noqa: E402
+from paperrepro.present.engine_frames import plot_engine_frames
 from paperrepro.setup import x_gait_robot  # noqa: E402
+from paperrepro.studies.planning import timing_from
+
+from . import tables
 
 __all__ = ["figure_theta_gait", "figure_turning_pads", "figure_plan_example", "plot_plan", "turning_tables"]
 
@@ -31,9 +35,6 @@ def _segment_times(df: pd.DataFrame, period: float, settle: float) -> list[float
 
 def figure_theta_gait(inputs: dict, values: dict):
     """MuJoCo frames of the theta-gait at the start of every segment and at its end, then the CoM over its cycles."""
-    from paperrepro.present.engine_frames import plot_engine_frames
-    from paperrepro.studies.planning import timing_from
-
     cycle = pd.read_csv(inputs["mujoco_theta_gait"])
     cycles = pd.read_csv(inputs["mujoco_theta_gait_cycles"])
     ours = pd.read_csv(inputs["theta_gait"])
@@ -145,8 +146,6 @@ def turning_tables(paths: dict, claims: pd.DataFrame | None = None) -> dict:
     verdict and reading of the finding ``theta_gait_turns``, both as ``claims`` (``claims.csv``) has them.
     """
     from markupsafe import escape
-
-    from . import tables
 
     specs = {
         "theta_gait_summary": "The theta-gait: our integration and MuJoCo",

@@ -12,6 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from paperrepro.io import read_csv
+from paperrepro.model.numeric import compile_model, load_model, load_numeric
+from paperrepro.setup import x_gait_robot, y_gait_robot
 from paperrepro.studies.quantities import (
     drift_along,
     drift_averages,
@@ -27,15 +29,11 @@ FIG4_EXAMPLE = {"dL": -1 / 3, "ratio": 0.5}
 
 def _gamma_p(inputs: dict) -> tuple:
     """Eq. 26's ``Gamma_p(phi1, dL, ratio)``, derived and printed, from the generated model (``model``; no sympy)."""
-    from paperrepro.model.numeric import load_model
-
     return load_model(inputs["model"]).gamma_p
 
 
 def _model(inputs: dict):
     """The generated numeric model (``model``: ``results/symbolic/upm_n2_model.py``; no sympy)."""
-    from paperrepro.model.numeric import compile_model, load_numeric
-
     return compile_model(load_numeric(inputs["model"]))
 
 
@@ -85,8 +83,6 @@ def fig05_data(inputs: dict, values: dict) -> dict:
     dict
         ``df`` (the simulation), ``push`` = y-row push coefficient, ``drift`` = -(y-row drift_y).
     """
-    from paperrepro.setup import y_gait_robot
-
     df = read_csv(inputs["y_gait"])
     model, robot = _model(inputs), y_gait_robot(values)
     phi = df.phi.to_numpy()
@@ -101,8 +97,6 @@ def fig08_data(inputs: dict, values: dict, n: int = 721) -> dict:
     dict
         ``phis`` (n,), ``diag`` (n, 3) for x, y, theta, ``averages`` {x, y, theta} (Sec. 4.5.2).
     """
-    from paperrepro.setup import x_gait_robot
-
     model, robot = _model(inputs), x_gait_robot(values)
     phis = np.linspace(-np.pi, np.pi, n)
     diag = np.array([np.diag(m) for m in drift_along(model, robot, phis)])

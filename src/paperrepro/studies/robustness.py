@@ -23,11 +23,17 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.catalogue.experiments import PLAN_EXAMPLE
+from paperrepro.config import check_config
+from paperrepro.dynamics import gaits
+from paperrepro.io import read_csv
+from paperrepro.model.numeric import compile_model, load_numeric
+from paperrepro.setup import x_gait_robot
 from paperrepro.studies.closed_loop import MODES, LoopResult, closed_loop, miss, open_loop
-from paperrepro.studies.planning import DEFAULT_MAX_TIME, MAX_SEGMENTS, Evaluator, search_plan
+from paperrepro.studies.estimate import ESTIMATED
+from paperrepro.studies.planning import DEFAULT_MAX_TIME, MAX_SEGMENTS, Evaluator, PlanError, search_plan
 from paperrepro.studies.replan import SegmentModel, replan, rest_timing
-from paperrepro.studies.segments import timing_from
-from paperrepro.studies.world import World, draw_world, world_parameters
+from paperrepro.studies.segments import timing_from, wrap
+from paperrepro.studies.world import World, check_seed, draw_world, world_parameters
 
 __all__ = [
     "TARGETS",
@@ -157,8 +163,6 @@ def recorded_input(rows: pd.DataFrame):
     Each segment's active section is Eq. 17's step from ``phi_from`` to ``phi_to`` between ``t_start`` and
     ``t_active_end`` (slope ``slope``, reading ``sigmoid``); the input lasts until the last ``t_end``.
     """
-    from paperrepro.dynamics import gaits
-
     rows = rows.sort_values("segment")
     steps = tuple(
         gaits.sigmoid_step(r.t_start, r.t_active_end, 0.0, r.phi_to - r.phi_from, r.slope, r.sigmoid)
@@ -169,8 +173,6 @@ def recorded_input(rows: pd.DataFrame):
 
 
 def _estimate_names(robot) -> list[str]:
-    from paperrepro.studies.estimate import ESTIMATED
-
     return [f"{key}{i + 1}" for key in ESTIMATED for i in range(robot.n_links)]
 
 
@@ -278,10 +280,6 @@ def study_from_files(model_path, cfg: dict, k: int, part: int = 0, parts: int = 
     The first target takes ``robustness_worlds`` worlds, the others the first ``robustness_worlds_other``;
     of these, the job ``part`` of ``parts`` takes every ``parts``-th from its own.
     """
-    from paperrepro.config import check_config
-    from paperrepro.model.numeric import compile_model, load_numeric
-    from paperrepro.setup import x_gait_robot
-
     cfg = check_config(dict(cfg))
     robot = x_gait_robot(cfg)
     model = compile_model(load_numeric(model_path), robot)
@@ -297,7 +295,6 @@ def study_from_files(model_path, cfg: dict, k: int, part: int = 0, parts: int = 
 
 def merge_from_files(paths: dict) -> dict:
     """Rule merge_robustness: the targets' tables concatenated, :func:`summarise` and :func:`findings_table`."""
-    from paperrepro.io import read_csv
 
     def joined(key):
         parts = [read_csv(p) for p in paths[key]]
@@ -324,10 +321,6 @@ def plan_in_world(model, robot, cfg: dict, target, seed: int) -> LoopResult:
     PlanError
         A target not finite or that no plan reaches (from the planner's first plan), or a refused loop.
     """
-    from paperrepro.studies.planning import PlanError
-    from paperrepro.studies.segments import wrap
-    from paperrepro.studies.world import check_seed
-
     seed = check_seed(seed)
     target = np.asarray(target, dtype=float)
     if target.shape != (3,) or not np.all(np.isfinite(target)):

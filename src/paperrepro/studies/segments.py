@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from paperrepro.dynamics import gaits
+from paperrepro.dynamics import gaits, kernels
+from paperrepro.dynamics.kernels import final_state_kernel
 from paperrepro.model.robot import Robot
 
 __all__ = [
@@ -134,8 +135,6 @@ class Evaluator:
     """
 
     def __init__(self, model, robot: Robot, timing: Timing):
-        from paperrepro.dynamics import kernels
-
         self.model, self.robot, self.timing = model, robot, timing
         self.rows = kernels.body_rows(model, robot, dissipation=False)  # no energy: the dissipation columns are zero
         self.calls = 0
@@ -183,8 +182,6 @@ class Evaluator:
 
     def final(self, levels) -> np.ndarray:
         """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s)."""
-        from paperrepro.dynamics.kernels import final_state_kernel
-
         self.calls += 1
         levels = [float(v) for v in levels]
         n = len(levels) - 1

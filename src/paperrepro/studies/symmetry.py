@@ -47,7 +47,7 @@ def parity(expr: sp.Expr, phi, all_phi=None) -> int | None:
     """
     import sympy as sp
 
-    from paperrepro.model.parity import ratio_parity
+    from paperrepro.model.parity import ratio_parity  # sympy (~1 s): check_symmetry reads tables only
 
     phis = [phi] if isinstance(phi, sp.Symbol) else list(phi)
     if all_phi is not None:
@@ -125,7 +125,7 @@ def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
         choice_valid, quantity, residual`` (``kind = "symbolic"``; numeric
         rows are added by :func:`prop1_residuals`).
     """
-    from paperrepro.model.tables import coefficient_table, pad_cases
+    from paperrepro.model.tables import coefficient_table, pad_cases  # sympy (~1 s): as in parity
 
     rows = []
     for pads in pad_cases(der.n_links):

@@ -35,8 +35,8 @@ import sympy as sp
 
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.simulation import Integrator, simulate
-from paperrepro.model.derivation import UPMDerivation
-from paperrepro.model.numeric import CompiledModel
+from paperrepro.model.derivation import UPMDerivation, load_derivation
+from paperrepro.model.numeric import CompiledModel, compile_model, load_numeric
 from paperrepro.model.tables import identical_substitution
 from paperrepro.model.trig import Trig
 from paperrepro.setup import integrator_from, joint_amplitude, three_link_robot, three_link_y_gait
@@ -311,9 +311,6 @@ def study_from_files(derivation_path, symmetry_path, sim_path, p: dict, model_pa
         derivation compiled here with sympy (about 1 s of lambdify; the same equations, so
         the residuals agree to rounding and the integrator's tolerance).
     """
-    from paperrepro.model.derivation import load_derivation
-    from paperrepro.model.numeric import compile_model, load_numeric
-
     der = load_derivation(str(derivation_path))
     model = compile_model(der if model_path is None else load_numeric(model_path))
     check = symmetry_check(pd.read_csv(symmetry_path), prop1_numeric(model, p, integrator_from(p)))

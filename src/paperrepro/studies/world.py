@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from paperrepro.dynamics import gaits
+from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
 from paperrepro.model.robot import PARAMETERS, Robot
 from paperrepro.studies.segments import Timing, compose, levels_gait
 
@@ -108,8 +109,6 @@ class World:
 
     def _run(self, gait: gaits.Gait, every: float | None = None) -> np.ndarray:
         """Poses ``(x, y, theta)`` of ``gait`` from rest at the origin in MuJoCo: the end, or every ``every`` s (rows)."""
-        from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
-
         dt, samples = (WORLD_STEP, "ends") if every is None else (every, "all")
         df = simulate_mujoco(self.robot, gait, dt=dt, settings=EngineSettings(h=WORLD_STEP), samples=samples)
         return df[["x", "y", "theta"]].to_numpy(dtype=float)
