@@ -44,43 +44,45 @@ def build_parser() -> argparse.ArgumentParser:
     )
     # not required=True: argparse would report a missing COMMAND before naming an unknown flag
     sub = parser.add_subparsers(dest="cmd", metavar="COMMAND")
-    v = sub.add_parser("view", help="print a run's report path and open it in the browser")
-    v.add_argument("run", nargs="?", default="paper", help="run name, a folder under report/ (default: paper)")
-    v.add_argument("--no-browser", action="store_true", help="only print the path")
-    v.set_defaults(func=cmd_view)
-    r = sub.add_parser("runs", help="list the runs under results/ with their parameters, claim counts and state")
-    r.set_defaults(func=cmd_runs)
-    c = sub.add_parser("compare", help="claims of two runs side by side")
-    c.add_argument("a", metavar="RUN_A", help="first run name (a folder under results/)")
-    c.add_argument("b", metavar="RUN_B", help="second run name (may be the same as RUN_A)")
-    c.add_argument("--out", metavar="FILE", help="the page to write (default: report/RUN_A/compare-RUN_B.html)")
-    c.add_argument("--all", action="store_true", help="print every claim, not only those that differ")
-    c.set_defaults(func=cmd_compare)
-    k = sub.add_parser("check", help="validate a configuration as the workflow does, without running anything")
-    k.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")
-    k.add_argument("--configfile", action="append", metavar="FILE", help="YAML file merged over config/config.yaml")
-    k.set_defaults(func=cmd_check)
-    p = sub.add_parser(
+    view = sub.add_parser("view", help="print a run's report path and open it in the browser")
+    view.add_argument("run", nargs="?", default="paper", help="run name, a folder under report/ (default: paper)")
+    view.add_argument("--no-browser", action="store_true", help="only print the path")
+    view.set_defaults(func=cmd_view)
+    runs = sub.add_parser("runs", help="list the runs under results/ with their parameters, claim counts and state")
+    runs.set_defaults(func=cmd_runs)
+    compare = sub.add_parser("compare", help="claims of two runs side by side")
+    compare.add_argument("a", metavar="RUN_A", help="first run name (a folder under results/)")
+    compare.add_argument("b", metavar="RUN_B", help="second run name (may be the same as RUN_A)")
+    compare.add_argument("--out", metavar="FILE", help="the page to write (default: report/RUN_A/compare-RUN_B.html)")
+    compare.add_argument("--all", action="store_true", help="print every claim, not only those that differ")
+    compare.set_defaults(func=cmd_compare)
+    check = sub.add_parser("check", help="validate a configuration as the workflow does, without running anything")
+    check.add_argument("overrides", nargs="*", metavar="KEY=VALUE", help="overrides, as for snakemake --config")
+    check.add_argument("--configfile", action="append", metavar="FILE", help="YAML file merged over config/config.yaml")
+    check.set_defaults(func=cmd_check)
+    plan = sub.add_parser(
         "plan", help="plan allowable segments from rest to a pose X Y THETA and verify them by simulation"
     )
-    p.add_argument("x", type=float, metavar="X", help="target x of the centre of mass (m)")
-    p.add_argument("y", type=float, metavar="Y", help="target y of the centre of mass (m)")
-    p.add_argument("theta", type=float, metavar="THETA", help="target orientation theta (rad, taken modulo 2 pi)")
-    p.add_argument("--run", default=None, help="take the robot (pads d1 = d2 = pad) and timing from this run's config")
-    p.add_argument("--max-time", type=float, default=600.0, help="longest planned input (s, > 0, default 600)")
-    p.add_argument(
+    plan.add_argument("x", type=float, metavar="X", help="target x of the centre of mass (m)")
+    plan.add_argument("y", type=float, metavar="Y", help="target y of the centre of mass (m)")
+    plan.add_argument("theta", type=float, metavar="THETA", help="target orientation theta (rad, taken modulo 2 pi)")
+    plan.add_argument(
+        "--run", default=None, help="take the robot (pads d1 = d2 = pad) and timing from this run's config"
+    )
+    plan.add_argument("--max-time", type=float, default=600.0, help="longest planned input (s, > 0, default 600)")
+    plan.add_argument(
         "--out",
         default=None,
         help="prefix of the written files PREFIX.csv, PREFIX_path.csv, PREFIX.png; a folder (ending in /) gets "
         "plan.* inside it (default: results/RUN/plans/plan)",
     )
-    p.add_argument(
+    plan.add_argument(
         "--world",
         metavar="SEED",
         help="run the closed loop (replanning with estimation) in the mismatched MuJoCo world of SEED instead",
     )
-    p.set_defaults(func=cmd_plan)
-    parser.set_defaults(commands={"view": v, "runs": r, "compare": c, "check": k, "plan": p})
+    plan.set_defaults(func=cmd_plan)
+    parser.set_defaults(commands={"view": view, "runs": runs, "compare": compare, "check": check, "plan": plan})
     return parser
 
 

@@ -118,11 +118,11 @@ def compare_runs(root: Path, a: str, b: str) -> pd.DataFrame:
             raise CliError(f"run '{run}' has no claims yet ({path}); build it with: {rebuild_command(root, run)}")
         columns = ["claim_id", "paper_value", "reproduced_value", "status"]
         try:
-            c = read_csv(path, columns=columns, within=run_paths(run, root).results)
+            claims = read_csv(path, columns=columns, within=run_paths(run, root).results)
         except DamagedFile as exc:
             raise CliError(str(exc)) from None
-        c = c.assign(verdict=verdicts(c))[["claim_id", "paper_value", "reproduced_value", "verdict"]]
-        frames.append(c.rename(columns={"reproduced_value": run, "verdict": f"{run} verdict"}))
+        claims = claims.assign(verdict=verdicts(claims))[["claim_id", "paper_value", "reproduced_value", "verdict"]]
+        frames.append(claims.rename(columns={"reproduced_value": run, "verdict": f"{run} verdict"}))
     out = frames[0]
     for other in frames[1:]:
         out = out.merge(other.drop(columns="paper_value"), on="claim_id", how="outer")

@@ -165,32 +165,38 @@ class Kernel:
     numpy: bool = False
 
 
-def _system(der):
+def _system(derivation):
     """State symbols and the inertial-frame first-order system of Eq. (16) (as CompiledModel)."""
-    _, rhs, state, body = CompiledModel(der)._source
-    kinetic = der.kinetic.xreplace(body)
+    _, rhs, state, body = CompiledModel(derivation)._source
+    kinetic = derivation.kinetic.xreplace(body)
     return state, rhs, kinetic
 
 
-def model_kernels(der) -> list[Kernel]:
+def model_kernels(derivation) -> list[Kernel]:
     """The kernels of a derivation (roller-racer kernels for two links only)."""
-    state, rhs, kinetic = _system(der)
-    shape_args = [("phi", list(der.phi)), ("dphi", list(der.dphi)), ("ddphi", list(der.ddphi))]
+    state, rhs, kinetic = _system(derivation)
+    shape_args = [("phi", list(derivation.phi)), ("dphi", list(derivation.dphi)), ("ddphi", list(derivation.ddphi))]
     kernels = [
         Kernel("rhs", [("state", state)] + shape_args, rhs, (8,)),
         Kernel("kinetic", [("state", state)] + shape_args[:2], [kinetic], (), numpy=True),
-        Kernel("drift", [("phi", list(der.phi))], list(der.drift), (3, 3), numpy=True),
-        Kernel("push", [("phi", list(der.phi))], list(der.push), (3, 2 * der.m), numpy=True),
+        Kernel("drift", [("phi", list(derivation.phi))], list(derivation.drift), (3, 3), numpy=True),
+        Kernel("push", [("phi", list(derivation.phi))], list(derivation.push), (3, 2 * derivation.m), numpy=True),
     ]
-    if der.m == 1:
-        rc = roller_constraint(der)
-        phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
+    if derivation.m == 1:
+        rc = roller_constraint(derivation)
+        phi, dphi, ddphi = derivation.phi[0], derivation.dphi[0], derivation.ddphi[0]
         scalar = [("phi", phi), ("dphi", dphi)]
         kernels += [
             Kernel("roller_ds", [("s", rc.s)] + scalar + [("ddphi", ddphi)], [rc.ds_expr], ()),
             Kernel("roller_xi", [("s", rc.s)] + scalar, list(rc.xi), (3,)),
-            Kernel("roller_vperp", [("xi", list(der.xi))] + scalar, list(der.pad_velocity["perp"]), (2,), numpy=True),
-            Kernel("roller_kinetic", [("xi", list(der.xi))] + scalar, [der.kinetic], (), numpy=True),
+            Kernel(
+                "roller_vperp",
+                [("xi", list(derivation.xi))] + scalar,
+                list(derivation.pad_velocity["perp"]),
+                (2,),
+                numpy=True,
+            ),
+            Kernel("roller_kinetic", [("xi", list(derivation.xi))] + scalar, [derivation.kinetic], (), numpy=True),
         ]
     return kernels
 
@@ -240,7 +246,7 @@ def _prelude(param_syms, stages: list, uses: dict) -> str:
     return "\n".join(lines)
 
 
-def gamma_p_expressions(der) -> tuple[tuple, tuple]:
+def gamma_p_expressions(derivation) -> tuple[tuple, tuple]:
     """Eq. 26's push term ``Gamma_p(phi1, d/L, nu/mu)`` (pads ``d1 = -d2``; ``L = M = mu = 1``), derived and printed.
 
     Returns
@@ -249,18 +255,18 @@ def gamma_p_expressions(der) -> tuple[tuple, tuple]:
         ``(phi1, dL, ratio)`` (the symbols) and ``(derived, printed)`` (sympy expressions in them).
     """
     derived = next(
-        r["expr"] for r in coefficient_table(der, "d1=-d2") if r["equation"] == "y" and r["term"] == "push_dphi1"
+        r["expr"] for r in coefficient_table(derivation, "d1=-d2") if r["equation"] == "y" and r["term"] == "push_dphi1"
     )
-    derived = derived.subs(der.phi[0], phi_p)
+    derived = derived.subs(derivation.phi[0], phi_p)
     printed = next(p.printed for p in PRINTED if p.term == "Gamma_p")
     x, r = sp.symbols("dL ratio")
     exprs = tuple(e.subs({L: 1, M: 1, mu: 1}).subs({d: x, nu: r}) for e in (derived, printed))
     return (phi_p, x, r), exprs
 
 
-def _gamma_p_source(der) -> str:
+def _gamma_p_source(derivation) -> str:
     """``gamma_p`` and ``gamma_p_printed`` of :func:`gamma_p_expressions`, numpy, as lambdify prints them."""
-    args, exprs = gamma_p_expressions(der)
+    args, exprs = gamma_p_expressions(derivation)
     head = ", ".join(map(str, args))
     out = []
     for name, what, e in zip(("gamma_p", "gamma_p_printed"), ("derived", "printed"), exprs):
@@ -271,12 +277,12 @@ def _gamma_p_source(der) -> str:
     return "\n\n\n".join(out)
 
 
-def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | None = None) -> str:
-    """Python source of the numeric model of ``der`` (see the module docstring).
+def model_source(derivation, origin: str = "the symbolic derivation", jacobian: bool | None = None) -> str:
+    """Python source of the numeric model of ``derivation`` (see the module docstring).
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
     origin : str
         Where the derivation came from, for the generated module's docstring.
     jacobian : bool, optional
@@ -289,15 +295,15 @@ def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | 
     str
         A module defining ``N_LINKS``, ``PARAMETERS``, ``STATE``, ``KERNELS``, ``prelude`` and the kernels.
     """
-    params = der.param_symbols()
+    params = derivation.param_symbols()
     hoist = Hoister(params, "_k")
-    kernels = model_kernels(der)
+    kernels = model_kernels(derivation)
     hoisted = {kn.name: hoist(kn.exprs) for kn in kernels}
     consts = {k for k, _ in hoist.defs}
     # the Jacobian of the hoisted right-hand side (its constants are constants), hoisted again
     state = kernels[0].args[0][1]
     jac_hoist = Hoister(sorted(consts, key=str), "_j")
-    if (der.m == 1) if jacobian is None else jacobian:
+    if (derivation.m == 1) if jacobian is None else jacobian:
         hoisted["jac"] = jac_hoist(list(sp.Matrix(hoisted["rhs"]).jacobian(sp.Matrix(state))))
         kernels.append(Kernel("jac", kernels[0].args, hoisted["jac"], (8, 8)))
     all_consts = consts | {k for k, _ in jac_hoist.defs}
@@ -309,7 +315,7 @@ def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | 
         bodies.append(_function(kn, exprs, uses[kn.name], printer))
     names = tuple(str(p) for p in params)
     header = [
-        f'"""Numeric model of the {der.n_links}-link robot, generated by paperrepro.model.codegen from {origin}.',
+        f'"""Numeric model of the {derivation.n_links}-link robot, generated by paperrepro.model.codegen from {origin}.',
         "",
         "Do not edit: the pipeline writes this file from the derivation (rule derive_equations).",
         '"""',
@@ -318,14 +324,14 @@ def model_source(der, origin: str = "the symbolic derivation", jacobian: bool | 
         "",
         "import numpy",
         "",
-        f"N_LINKS = {der.n_links}",
+        f"N_LINKS = {derivation.n_links}",
         f"PARAMETERS = {names!r}",
         f"STATE = {tuple(str(s) for s in state)!r}",
         f"KERNELS = {tuple(uses)!r}",
     ]
-    if der.n_links == 2:
+    if derivation.n_links == 2:
         header.append('GAMMA_P = ("gamma_p", "gamma_p_printed")')
-        bodies.append(_gamma_p_source(der))
+        bodies.append(_gamma_p_source(derivation))
     prelude = _prelude(params, [hoist.defs, jac_hoist.defs], uses)
     return "\n".join(header) + "\n\n\n" + "\n\n\n".join([prelude] + bodies) + "\n"
 

@@ -208,7 +208,7 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
     drift, push, cross = _coefficients(ctx, Mred, Dred)
     accel = _accelerations(ctx, drift, push, cross)
     torque = _torques(ctx, Mred, accel[2], energy["kinetic"], energy["rayleigh"])
-    der = UPMDerivation(
+    derivation = UPMDerivation(
         n_links=ctx.n,
         params=ctx.P,
         phi=ctx.phi,
@@ -228,9 +228,9 @@ def derive_upm(n_links: int = 2, identical: bool = False) -> UPMDerivation:
         pad_velocity={"par": energy["v_par"], "perp": energy["v_perp"]},
         body_positions=energy["rho"],
     )
-    if der.m == 1:  # parameter-free and seconds of sympy: once here, not in every roller-racer job
-        der.roller = constrain(der)
-    return der
+    if derivation.m == 1:  # parameter-free and seconds of sympy: once here, not in every roller-racer job
+        derivation.roller = constrain(derivation)
+    return derivation
 
 
 def _check_block_structure(Mred: sp.Matrix, Mtot) -> None:
@@ -306,17 +306,17 @@ def _torques(ctx: BodyKinematics, Mred: sp.Matrix, theta_dd, kinetic, rayleigh) 
     return torque
 
 
-def save_derivation(der: UPMDerivation, path: str | Path) -> None:
+def save_derivation(derivation: UPMDerivation, path: str | Path) -> None:
     """Pickle a derivation (sympy objects pickle exactly)."""
     with atomic_path(path) as tmp, open(tmp, "wb") as fh:  # a full disk: one line, no partial pickle
-        pickle.dump(der, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        pickle.dump(derivation, fh, protocol=pickle.HIGHEST_PROTOCOL)
 
 
 @lru_cache(maxsize=8)
 def load_derivation(path: str | Path) -> UPMDerivation:
     """Load a pickled derivation written by :func:`save_derivation`."""
     with open(path, "rb") as fh:
-        der = pickle.load(fh)
-    if not isinstance(der, UPMDerivation):
+        derivation = pickle.load(fh)
+    if not isinstance(derivation, UPMDerivation):
         raise TypeError(f"{path} does not hold a UPMDerivation")
-    return der
+    return derivation

@@ -173,12 +173,12 @@ PRINTED: list[PrintedExpression] = [
 ]
 
 
-def derived_expression(der: UPMDerivation, term: str, pads: str) -> sp.Expr:
+def derived_expression(derivation: UPMDerivation, term: str, pads: str) -> sp.Expr:
     """The derived counterpart of a printed term, in the paper's two-link symbols.
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
         Two-link derivation.
     term : str
         ``"equation:coefficient"`` (a row of ``reduced_terms.csv``),
@@ -187,32 +187,32 @@ def derived_expression(der: UPMDerivation, term: str, pads: str) -> sp.Expr:
     pads : str
         Pad case.
     """
-    sub = identical_substitution(der, pads)
-    sub[der.phi[0]] = phi
+    sub = identical_substitution(derivation, pads)
+    sub[derivation.phi[0]] = phi
     if ":" in term:
         eq, coef = term.split(":")
-        for row in coefficient_table(der, pads):
+        for row in coefficient_table(derivation, pads):
             if row["equation"] == eq and row["term"] == coef:
-                return row["expr"].subs(der.phi[0], phi)
+                return row["expr"].subs(derivation.phi[0], phi)
         raise KeyError(term)
     if term == "Gamma_d":
-        return -derived_expression(der, "y:drift_y", pads)
+        return -derived_expression(derivation, "y:drift_y", pads)
     if term == "Gamma_p":
-        return derived_expression(der, "y:push_dphi1", pads)
-    xi_x, xi_y, omega = der.xi
+        return derived_expression(derivation, "y:push_dphi1", pads)
+    xi_x, xi_y, omega = derivation.xi
     inertial = {
         xi_x: sp.cos(th) * xd + sp.sin(th) * yd,
         xi_y: -sp.sin(th) * xd + sp.cos(th) * yd,
         omega: thd,
-        der.dphi[0]: phid,
+        derivation.dphi[0]: phid,
     }
     if term == "kinetic_energy":
-        expr = der.kinetic
+        expr = derivation.kinetic
     elif term.startswith("v") and term[1].isdigit():
         i = int(term[1]) - 1
         kind = term.split("_")[1]
         # body-frame projection is rotation invariant: pad velocity along e_i
-        expr = der.pad_velocity[kind][i]
+        expr = derivation.pad_velocity[kind][i]
     else:
         raise KeyError(term)
     return expr.xreplace(inertial).xreplace(sub)  # symbols for expressions in neither: what subs gives, faster
@@ -329,12 +329,12 @@ def _explain(printed: sp.Expr, derived: sp.Expr) -> str:
     return "no single candidate correction or pair of them (mu<->nu, s^2<->c^2, sin<->cos in the denominator, sign, pads, phi->-phi) explains it"
 
 
-def erratum_table(der: UPMDerivation) -> pd.DataFrame:
+def erratum_table(derivation: UPMDerivation) -> pd.DataFrame:
     """Compare every printed expression with the derivation.
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
         Two-link derivation.
 
     Returns
@@ -342,12 +342,12 @@ def erratum_table(der: UPMDerivation) -> pd.DataFrame:
     pandas.DataFrame
         Columns ``location, term, printed, derived, agrees, note``.
     """
-    if der.n_links != 2:
+    if derivation.n_links != 2:
         raise ValueError("the paper prints two-link expressions only; pass the n_L = 2 derivation")
     rows = []
     text = ExpressionText()
     for pe in PRINTED:
-        derived = derived_expression(der, pe.term, pe.pads)
+        derived = derived_expression(derivation, pe.term, pe.pads)
         agrees = _is_zero(pe.printed - derived)
         note = pe.note
         if not agrees:

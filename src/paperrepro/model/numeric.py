@@ -45,7 +45,7 @@ class CompiledModel:
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
         The symbolic derivation.
 
     Notes
@@ -56,19 +56,21 @@ class CompiledModel:
     ``phi, dphi, ddphi`` are length-m sequences.
     """
 
-    def __init__(self, der: UPMDerivation, fixed: dict | None = None):
+    def __init__(self, derivation: UPMDerivation, fixed: dict | None = None):
         import sympy as sp
 
-        self.der = der
-        self.n_links = der.n_links
-        m = der.m
-        names = [str(p) for p in der.param_symbols()]
+        self.der = derivation
+        self.n_links = derivation.n_links
+        m = derivation.m
+        names = [str(p) for p in derivation.param_symbols()]
         self.fixed = {str(k): float(v) for k, v in (fixed or {}).items()}
         unknown = sorted(set(self.fixed) - set(names))
         if unknown:
             raise ValueError(f"unknown parameters to fix: {', '.join(unknown)}; known: {', '.join(names)}")
         self._fixed_index = [(names.index(k), v) for k, v in self.fixed.items()]
-        self._numbers = {p: sp.Float(self.fixed[str(p)], 17) for p in der.param_symbols() if str(p) in self.fixed}
+        self._numbers = {
+            p: sp.Float(self.fixed[str(p)], 17) for p in derivation.param_symbols() if str(p) in self.fixed
+        }
         self._jac = None  # compiled on first use: only the stiff (roller racer) runs need it
         self._drift = self._push = None  # body-frame coefficients for plots (Figs. 5, 8), compiled on first use
         self.m = m
@@ -78,21 +80,21 @@ class CompiledModel:
         """Symbolic first-order system: ``(args, rhs, state, body)`` (built on first use)."""
         import sympy as sp
 
-        der, numbers = self.der, self._numbers
+        derivation, numbers = self.der, self._numbers
         xs = sp.symbols("x y theta dx dy dtheta E_d W_a", real=True)
         X, Y, TH, VX, VY, W = xs[:6]
-        xi_x, xi_y, omega = der.xi
+        xi_x, xi_y, omega = derivation.xi
         c, s = sp.cos(TH), sp.sin(TH)
         body = {xi_x: c * VX + s * VY, xi_y: -s * VX + c * VY, omega: W}
-        a = [e.xreplace(numbers).xreplace(body) for e in der.accel]
+        a = [e.xreplace(numbers).xreplace(body) for e in derivation.accel]
         ax = c * a[0] - s * a[1]
         ay = s * a[0] + c * a[1]
-        diss = (2 * der.rayleigh).xreplace(numbers).xreplace(body)
-        # der.torque already has theta_ddot replaced by the fiber equation
-        power = sum(tq * dp for tq, dp in zip(der.torque, der.dphi)).xreplace(numbers).xreplace(body)
+        diss = (2 * derivation.rayleigh).xreplace(numbers).xreplace(body)
+        # derivation.torque already has theta_ddot replaced by the fiber equation
+        power = sum(tq * dp for tq, dp in zip(derivation.torque, derivation.dphi)).xreplace(numbers).xreplace(body)
         rhs = [VX, VY, W, ax, ay, a[2], diss, power]
         state = list(xs)
-        args = [state, der.phi, der.dphi, der.ddphi, der.param_symbols()]
+        args = [state, derivation.phi, derivation.dphi, derivation.ddphi, derivation.param_symbols()]
         return args, rhs, state, body
 
     @cached_property
@@ -174,22 +176,22 @@ def _floats(v) -> list:
 _COMPILED: dict[tuple, tuple[UPMDerivation, object]] = {}
 
 
-def compiled(cls, der: UPMDerivation, **kw):
-    """``cls(der, **kw)``, built once per process, derivation object and keywords (lambdify is the costly part)."""
-    key = (cls, id(der), repr(sorted(kw.items())))
+def compiled(cls, derivation: UPMDerivation, **kw):
+    """``cls(derivation, **kw)``, built once per process, derivation object and keywords (lambdify is the costly part)."""
+    key = (cls, id(derivation), repr(sorted(kw.items())))
     hit = _COMPILED.get(key)
-    if hit is None or hit[0] is not der:
-        hit = (der, cls(der, **kw))
+    if hit is None or hit[0] is not derivation:
+        hit = (derivation, cls(derivation, **kw))
         _COMPILED[key] = hit
     return hit[1]
 
 
-def compile_model(der, robot: Robot | None = None, free=()):
+def compile_model(derivation, robot: Robot | None = None, free=()):
     """Compile (once per process, derivation object and specialisation) the numeric model.
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
     robot : Robot, optional
         Specialise to this robot's parameter values ...
     free : sequence of str
@@ -202,13 +204,13 @@ def compile_model(der, robot: Robot | None = None, free=()):
         For a :class:`GeneratedDerivation` (from :func:`load_model`) its one
         :class:`GeneratedModel`, which takes any parameters (``robot`` and ``free`` do not apply).
     """
-    if isinstance(der, GeneratedDerivation):
-        return der.model
+    if isinstance(derivation, GeneratedDerivation):
+        return derivation.model
     if robot is None:
-        return compiled(CompiledModel, der)
-    names = [str(p) for p in der.param_symbols()]
+        return compiled(CompiledModel, derivation)
+    names = [str(p) for p in derivation.param_symbols()]
     fixed = {k: v for k, v in zip(names, robot.values()) if k not in set(free)}
-    return compiled(CompiledModel, der, fixed=fixed)
+    return compiled(CompiledModel, derivation, fixed=fixed)
 
 
 class GeneratedDerivation:

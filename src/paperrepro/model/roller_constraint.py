@@ -51,12 +51,12 @@ class RollerConstraint:
     ds_expr: sp.Expr
 
 
-def constrain(der) -> RollerConstraint:
+def constrain(derivation) -> RollerConstraint:
     """Build :class:`RollerConstraint` from a two-link derivation (the costly symbolic part).
 
     Parameters
     ----------
-    der : paperrepro.model.derivation.UPMDerivation
+    derivation : paperrepro.model.derivation.UPMDerivation
         The derivation (its pad velocities, mass matrix and symbols); :func:`derive_upm` calls
         this module, not the other way round.
 
@@ -65,11 +65,11 @@ def constrain(der) -> RollerConstraint:
     ValueError
         For more than two links (one shape variable).
     """
-    if der.m != 1:
+    if derivation.m != 1:
         raise ValueError("the exact roller racer is implemented for two links (one shape variable)")
-    phi, dphi, ddphi = der.phi[0], der.dphi[0], der.ddphi[0]
-    vperp = der.pad_velocity["perp"]
-    C = sp.Matrix([[canon(sp.diff(v, q)) for q in der.xi] for v in vperp])
+    phi, dphi, ddphi = derivation.phi[0], derivation.dphi[0], derivation.ddphi[0]
+    vperp = derivation.pad_velocity["perp"]
+    C = sp.Matrix([[canon(sp.diff(v, q)) for q in derivation.xi] for v in vperp])
     c = sp.Matrix([canon(sp.diff(v, dphi)) for v in vperp])
     N = C[0, :].T.cross(C[1, :].T).applyfunc(canon)
     G = C * C.T
@@ -83,9 +83,9 @@ def constrain(der) -> RollerConstraint:
     # derivative() builds what sp.diff does, without its per-node dispatch (0.3 s on xi_p)
     d_N, d_xi_p = N.applyfunc(lambda e: derivative(e, phi)), xi_p.applyfunc(lambda e: derivative(e, phi))
     xi_dot = N * ds + d_N * dphi * s + d_xi_p * dphi**2 + xi_p * ddphi
-    Mtot = der.mass_matrix[0, 0]
-    m_tt = der.mass_matrix[2, 2]
-    m_tp = der.mass_matrix[2, 3]
+    Mtot = derivation.mass_matrix[0, 0]
+    m_tt = derivation.mass_matrix[2, 2]
+    m_tp = derivation.mass_matrix[2, 3]
     om = xi_sub[2]
     E = sp.Matrix(
         [
@@ -100,6 +100,6 @@ def constrain(der) -> RollerConstraint:
     return RollerConstraint(s, ds, C, c, N, xi_p, xi_sub, -rest / lin)
 
 
-def roller_constraint(der) -> RollerConstraint:
+def roller_constraint(derivation) -> RollerConstraint:
     """The derivation's :class:`RollerConstraint`: the one it carries, or built now if it carries none."""
-    return der.roller if getattr(der, "roller", None) is not None else constrain(der)
+    return derivation.roller if getattr(derivation, "roller", None) is not None else constrain(derivation)

@@ -33,12 +33,12 @@ def pad_cases(n_links: int) -> dict:
     return {"general": {}}
 
 
-def identical_substitution(der: UPMDerivation, pads: str = "general") -> dict:
+def identical_substitution(derivation: UPMDerivation, pads: str = "general") -> dict:
     """Substitution dict making all links identical (M, J, L, mu, nu) with pads.
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
         A derivation (any n_L).
     pads : str
         A key of :func:`pad_cases`.  Two links: general ``d_i``, symmetric
@@ -51,10 +51,10 @@ def identical_substitution(der: UPMDerivation, pads: str = "general") -> dict:
     dict
         Mapping from per-link symbols to the paper's symbols.
     """
-    cases = pad_cases(der.n_links)
+    cases = pad_cases(derivation.n_links)
     if pads not in cases:
-        raise ValueError(f"pads must be one of {sorted(cases)} for {der.n_links} links, got {pads!r}")
-    P = der.params
+        raise ValueError(f"pads must be one of {sorted(cases)} for {derivation.n_links} links, got {pads!r}")
+    P = derivation.params
     sub = {}
     for key, sym in (("M", M), ("J", J), ("L", L), ("mu", mu), ("nu", nu)):
         for s in P[key]:
@@ -71,12 +71,12 @@ def _cross_order(name: str) -> tuple:
     return (name == "omega", name)
 
 
-def coefficient_table(der: UPMDerivation, pads: str = "general") -> list[dict]:
+def coefficient_table(derivation: UPMDerivation, pads: str = "general") -> list[dict]:
     """Drift, push and cross coefficients of Eq. (16) as rows.
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
         The derivation.
     pads : str
         Pad case of :func:`pad_cases`.
@@ -87,10 +87,10 @@ def coefficient_table(der: UPMDerivation, pads: str = "general") -> list[dict]:
         Keys ``equation, term, expr`` (sympy expression, identical links).
         Computed once per derivation object and pad case (a fresh list each call).
     """
-    key = (id(der), pads)
+    key = (id(derivation), pads)
     hit = _COEFFICIENT_TABLES.get(key)
-    if hit is None or hit[0] is not der:
-        hit = (der, _coefficient_rows(der, pads))
+    if hit is None or hit[0] is not derivation:
+        hit = (derivation, _coefficient_rows(derivation, pads))
         _COEFFICIENT_TABLES[key] = hit
     return [dict(row) for row in hit[1]]
 
@@ -98,22 +98,22 @@ def coefficient_table(der: UPMDerivation, pads: str = "general") -> list[dict]:
 _COEFFICIENT_TABLES: dict = {}
 
 
-def _coefficient_rows(der: UPMDerivation, pads: str) -> list[dict]:
-    sub = identical_substitution(der, pads)
-    m = der.m
+def _coefficient_rows(derivation: UPMDerivation, pads: str) -> list[dict]:
+    sub = identical_substitution(derivation, pads)
+    m = derivation.m
     cols = ["x", "y", "theta"]
     rows = []
     for r, eq in enumerate(FIBER):
         for c in range(3):
-            rows.append({"equation": eq, "term": f"drift_{cols[c]}", "expr": der.drift[r, c]})
+            rows.append({"equation": eq, "term": f"drift_{cols[c]}", "expr": derivation.drift[r, c]})
         for j in range(m):
-            rows.append({"equation": eq, "term": f"push_dphi{j + 1}", "expr": der.push[r, j]})
-            rows.append({"equation": eq, "term": f"push_ddphi{j + 1}", "expr": der.push[r, m + j]})
+            rows.append({"equation": eq, "term": f"push_dphi{j + 1}", "expr": derivation.push[r, j]})
+            rows.append({"equation": eq, "term": f"push_ddphi{j + 1}", "expr": derivation.push[r, m + j]})
         names = [("omega", f"dphi{j + 1}") for j in range(m)]
         names += [(f"dphi{i + 1}", f"dphi{j + 1}") for i in range(m) for j in range(i, m)]
         for a, b in names:
             key = (r, *sorted((a, b)))
-            expr = der.cross.get(key, sp.Integer(0))
+            expr = derivation.cross.get(key, sp.Integer(0))
             label = "cross_" + "_".join("theta" if v == "omega" else v for v in sorted((a, b), key=_cross_order))
             rows.append({"equation": eq, "term": label, "expr": expr})
     for row in rows:
@@ -137,12 +137,12 @@ def reduced_terms_table(ders: list[UPMDerivation]):
 
     out = []
     text = ExpressionText()  # str of each distinct expression and sub-expression once
-    for der in ders:
-        for pads in pad_cases(der.n_links):
-            for row in coefficient_table(der, pads):
+    for derivation in ders:
+        for pads in pad_cases(derivation.n_links):
+            for row in coefficient_table(derivation, pads):
                 out.append(
                     {
-                        "n_links": der.n_links,
+                        "n_links": derivation.n_links,
                         "pads": pads,
                         "equation": row["equation"],
                         "term": row["term"],

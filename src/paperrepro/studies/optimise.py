@@ -252,16 +252,16 @@ def _search_integrator(method: str, trial=None):
     return evaluate_kernel
 
 
-def _constraints(ev, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
+def _constraints(evaluation, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
     """SLSQP's inequality constraints (module docstring) at ``margin`` of each tolerance, on scaled variables."""
     cons = [
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
+        {"type": "ineq", "fun": lambda z: 1.0 - (evaluation(z)["y"] / (margin * TOL_Y)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - (evaluation(z)["theta"] / (margin * TOL_THETA)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - evaluation(z)["end_speed"] / (margin * TOL_REST)},
         {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
     ]
     if objective == "energy":
-        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+        cons.append({"type": "ineq", "fun": lambda z: evaluation(z)["x"] / start_eval["x"] - 1.0})
     return cons
 
 
@@ -327,7 +327,7 @@ def optimise_x_gait(
     def design(z) -> Design:
         return Design(*(lo + np.clip(z, 0, 1) * (hi - lo)))
 
-    def ev(z) -> dict:
+    def evaluation(z) -> dict:
         key = np.asarray(z, float).tobytes()
         if key not in cache:
             d = design(z)
@@ -337,10 +337,10 @@ def optimise_x_gait(
 
     key = "per_time" if objective == "time" else "per_energy"
     start_eval = evaluate(model, x0, cfg)
-    cons = _constraints(ev, design, objective, start_eval)
+    cons = _constraints(evaluation, design, objective, start_eval)
     base = abs(start_eval[key]) or 1.0
     res = minimize(
-        lambda z: ev(z)[key] / base,
+        lambda z: evaluation(z)[key] / base,
         z0,
         method="SLSQP",
         bounds=[(0, 1)] * len(names),
@@ -467,24 +467,24 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int
 
     ``maxiter`` is the SLSQP iteration budget (config ``optimise_maxiter``, default 40).
     """
-    der = load_numeric(derivation_path)
+    derivation = load_numeric(derivation_path)
     # a generated model takes any parameters; a pickled derivation is specialised to the run's links,
     # with the pads d1, d2 (design variables) left free
-    model = compile_model(der, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
+    model = compile_model(derivation, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
     res = optimise_x_gait(model, cfg, objective, maxiter=maxiter)
     return {"result": result_table(res, objective), "history": res["history"]}
 
 
 def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
     """Rule check_optimised_gaits: re-simulate each optimum independently and compare with the paper's gait."""
-    der = load_numeric(paths["model"])
+    derivation = load_numeric(paths["model"])
     optimised, sims = {}, {}
     for objective in OBJECTIVES:
         table = pd.read_csv(paths[f"result_{objective}"])
         row = table.iloc[-1]
         design = design_from_row(row)
         # the optimum's own robot (a pickled derivation: a model specialised to it, nothing shared)
-        sims[objective] = resimulate(compile_model(der, design_robot(design, cfg)), design, cfg)
+        sims[objective] = resimulate(compile_model(derivation, design_robot(design, cfg)), design, cfg)
         optimised[objective] = (row, sims[objective])
     comp = comparison_table(pd.read_csv(paths["x_gait"]), optimised, cfg)
     return {"time": sims["time"], "energy": sims["energy"], "comparison": comp}

@@ -106,7 +106,7 @@ def reversal_label(rev: tuple[str, ...]) -> str:
     return "+".join(f"phi{j}" for j in rev)
 
 
-def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
+def symmetry_table(derivation: UPMDerivation) -> pd.DataFrame:
     """Lemma 2's 2^3 sign choices checked symbolically against every term of Eq. (16).
 
     For each pad case, set of reversed inputs (two links: only ``phi1``),
@@ -128,11 +128,11 @@ def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
     from paperrepro.model.tables import coefficient_table, pad_cases  # sympy (~1 s): as in parity
 
     rows = []
-    for pads in pad_cases(der.n_links):
-        coefs = coefficient_table(der, pads)
-        for rev in reversals(der.m):
-            flip = [der.phi[int(j) - 1] for j in rev]
-            par = {(c["equation"], c["term"]): parity(c["expr"], flip, der.phi) for c in coefs}
+    for pads in pad_cases(derivation.n_links):
+        coefs = coefficient_table(derivation, pads)
+        for rev in reversals(derivation.m):
+            flip = [derivation.phi[int(j) - 1] for j in rev]
+            par = {(c["equation"], c["term"]): parity(c["expr"], flip, derivation.phi) for c in coefs}
             for choice in itertools.product((1, -1), repeat=3):
                 block = []
                 for k, eq in enumerate(FIBER):
@@ -147,7 +147,7 @@ def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
                         block.append(
                             {
                                 "kind": "symbolic",
-                                "n_links": der.n_links,
+                                "n_links": derivation.n_links,
                                 "pads": pads,
                                 "reversed": reversal_label(rev),
                                 "choice": choice_label(choice),

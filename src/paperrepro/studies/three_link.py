@@ -60,12 +60,12 @@ PROP1_PADS = {
 """Pads of the numeric Prop. 1 check, in units of the config's ``d`` (one per symbolic pad case)."""
 
 
-def y_gait_pad_conditions(der: UPMDerivation) -> dict:
+def y_gait_pad_conditions(derivation: UPMDerivation) -> dict:
     """Solve for the pads that keep x and theta at rest on the symmetric shape ``phi1 = phi2``.
 
     Parameters
     ----------
-    der : UPMDerivation
+    derivation : UPMDerivation
         Three-link derivation.
 
     Returns
@@ -78,24 +78,24 @@ def y_gait_pad_conditions(der: UPMDerivation) -> dict:
     Raises
     ------
     ValueError
-        If ``der`` is not a three-link derivation.
+        If ``derivation`` is not a three-link derivation.
     """
-    if der.n_links != 3:
-        raise ValueError(f"needs a three-link derivation, got n_links = {der.n_links}")
-    sub = identical_substitution(der, "general")
-    pads = [sub[s] for s in der.params["d"]]
+    if derivation.n_links != 3:
+        raise ValueError(f"needs a three-link derivation, got n_links = {derivation.n_links}")
+    sub = identical_substitution(derivation, "general")
+    pads = [sub[s] for s in derivation.params["d"]]
     ph = sp.Symbol("phi", real=True)
-    p1, p2 = der.phi
-    dp1, dp2 = der.dphi
-    ddp1, ddp2 = der.ddphi
-    xi_x, xi_y, omega = der.xi
+    p1, p2 = derivation.phi
+    dp1, dp2 = derivation.dphi
+    ddp1, ddp2 = derivation.ddphi
+    xi_x, xi_y, omega = derivation.xi
     dph, ddph = sp.symbols("dphi ddphi", real=True)
     shape = {p1: ph, p2: ph, dp1: dph, dp2: dph, ddp1: ddph, ddp2: ddph, xi_x: 0, omega: 0}
-    link_syms = sorted({v for k, v in sub.items() if k not in der.params["d"]}, key=str)
+    link_syms = sorted({v for k, v in sub.items() if k not in derivation.params["d"]}, key=str)
     equations, terms = [], {}
     for row, eq in ((0, "x"), (2, "theta")):
         # every key is a symbol: xreplace gives what subs(sub).subs(shape, simultaneous=True) gives, ~30x faster
-        expr = der.accel[row].xreplace(sub).xreplace(shape)
+        expr = derivation.accel[row].xreplace(sub).xreplace(shape)
         # Group by the independent velocity monomials xi_y, dphi, ddphi, dphi^2.
         for name, var in (("xi_y", xi_y), ("dphi", dph), ("ddphi", ddph), ("dphi^2", dph**2)):
             coef = _coefficient(expr, var, (xi_y, dph, ddph))
@@ -224,9 +224,9 @@ def symmetry_check(sym: pd.DataFrame, numeric: pd.DataFrame) -> pd.DataFrame:
     return out[cols]
 
 
-def pad_table(der: UPMDerivation) -> pd.DataFrame:
+def pad_table(derivation: UPMDerivation) -> pd.DataFrame:
     """``three_link_pads.csv``: the conditions of :func:`y_gait_pad_conditions` and their solutions."""
-    res = y_gait_pad_conditions(der)
+    res = y_gait_pad_conditions(derivation)
     rows = [{"kind": "condition", "expression": f"{e} = 0"} for e in res["equations"]]
     rows += [
         {"kind": "solution", "expression": ", ".join(f"{k} = {v}" for k, v in sol.items())} for sol in res["solutions"]
@@ -311,8 +311,8 @@ def study_from_files(derivation_path, symmetry_path, sim_path, p: dict, model_pa
         derivation compiled here with sympy (about 1 s of lambdify; the same equations, so
         the residuals agree to rounding and the integrator's tolerance).
     """
-    der = load_derivation(str(derivation_path))
-    model = compile_model(der if model_path is None else load_numeric(model_path))
+    derivation = load_derivation(str(derivation_path))
+    model = compile_model(derivation if model_path is None else load_numeric(model_path))
     check = symmetry_check(pd.read_csv(symmetry_path), prop1_numeric(model, p, integrator_from(p)))
-    pads = pad_table(der)
+    pads = pad_table(derivation)
     return {"symmetry": check, "pads": pads, "summary": summary(pd.read_csv(sim_path), check, pads)}
