@@ -4,7 +4,7 @@ Importing this module imports numba (about 1 s): :mod:`paperrepro.dynamics.kerne
 kernel is called, after :func:`paperrepro.dynamics.numba_cache.check_cache` has removed any damaged cache
 entry of :data:`FUNCTIONS` (``cache=True``: compiled once per machine, then loaded by every process).
 
-Both kernels take the body-frame coefficients of :func:`paperrepro.dynamics.kernels.body_rows` (the
+Both kernels take the body-frame coefficients of :func:`paperrepro.dynamics.body_frame.body_rows` (the
 first 12 of each row: ``D`` row-major, ``F``) and share one right-hand side, :func:`body_rates`;
 :func:`x_energy_kernel` also integrates the dissipation rate (:func:`energy_rates`).
 """

@@ -2,9 +2,9 @@
 
 Why
 ---
-Every numeric job used to import sympy, unpickle the derivation and ``lambdify`` the
-right-hand side for its robot: about 1.5 s of a 2 s simulation job, paid by ~25 jobs of
-a run.  Here the derivation is turned into one Python module (``results/symbolic/
+Importing sympy, unpickling the derivation and ``lambdify``-ing the right-hand side for a
+robot would cost about 1.5 s of a 2 s simulation job, paid by ~25 jobs of a run.  So the
+derivation is turned into one Python module (``results/symbolic/
 upm_n2_model.py``) that needs only :mod:`math` and :mod:`numpy`;
 :func:`paperrepro.model.numeric.load_model` reads it in milliseconds.
 

@@ -175,7 +175,7 @@ def paper_form(expr: sp.Expr, like: sp.Expr | None = None) -> sp.Expr:
         return _by_velocity(expr, like)
     # A coefficient of Eq. 16 (a ratio of polynomials in sin, cos of phi_1): only the powers-of-sin/cos
     # forms, as the paper prints Eq. 22, Eq. 26 and A_D.  trigsimp's form keeps the multiple angles of the
-    # derivation (cos(4 phi_1) over a simplified denominator); it never was the closest and cost ~2.7 s.
+    # derivation (cos(4 phi_1) over a simplified denominator); it is not the closest and costs ~2.7 s.
     return _closest(_forms(expr, trigsimp=False), like)
 
 

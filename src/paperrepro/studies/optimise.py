@@ -37,7 +37,7 @@ Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
 finite-difference gradients, started from the paper's x-gait.  Each of the
 search's evaluations integrates one cycle (final state and dissipated energy
 only) with the compiled fixed-step order-8 kernel
-:func:`paperrepro.dynamics.kernels.x_final_state` (:func:`evaluate_kernel`;
+:func:`paperrepro.dynamics.final_state.x_final_state` (:func:`evaluate_kernel`;
 numba, about 3 ms against 50 ms for LSODA at rtol 1e-8, and more accurate:
 within 2e-9 of LSODA at rtol 1e-12 over the bounds, where LSODA at rtol 1e-8
 errs by up to 5e-8).  Eq. 16's body-frame coefficients at every stage of the
@@ -102,7 +102,7 @@ TOL_THETA = 1e-3
 TOL_REST = 1e-3
 EDGE = 10.0
 OBJECTIVES = ("time", "energy")
-# step controls of the search's kernel (:func:`paperrepro.dynamics.kernels.x_final_state`): active steps of 0.6 tau
+# step controls of the search's kernel (:func:`paperrepro.dynamics.final_state.x_final_state`): active steps of 0.6 tau
 # (at least 32), locked steps of at most 1 s, and h rho <= 0.5 everywhere (the decay across a locked section is
 # resolved, not only stable: h rho = 3 errs by 1e-5 after a fast stroke)
 KERNEL_STEPS = {"active_step": 0.6, "min_steps": 32, "locked_step": 1.0, "hrho": 0.5}
@@ -200,7 +200,7 @@ def _cycle_result(y, x: Design, cfg: dict) -> dict:
 
 
 def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
-    """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.kernels.x_final_state`).
+    """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.final_state.x_final_state`).
 
     Same quantities from the same model (:func:`body_rows`); the kernel's fixed order-8 steps are aligned
     with the gait's breakpoints (:data:`KERNEL_STEPS`).  Against LSODA at rtol 1e-12 over the bounds: within

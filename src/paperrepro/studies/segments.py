@@ -4,7 +4,7 @@ A level sequence ``phi_0, ..., phi_n`` (rad) is the input of Eqs. 17-18 with one
 segment, in which ``phi`` goes monotonically from one level to the next (``phi_dot`` keeps its sign,
 Sec. 3.1), followed by a locked section (``phi_dot = 0``); the last lock is longer by a settling time
 so the input ends at rest (:func:`levels_gait`).  :class:`Evaluator` integrates such an input from rest
-with the numba kernel of :func:`paperrepro.dynamics.kernels.x_final_state`; :func:`primitive_table`
+with the numba kernel of :func:`paperrepro.dynamics.final_state.x_final_state`; :func:`primitive_table`
 gives every single segment's SE(2) motion, :func:`compose` and :func:`relative` the group's product
 and quotient.  Used by :mod:`paperrepro.studies.planning` and :mod:`paperrepro.studies.turning`.
 """
@@ -120,7 +120,7 @@ class Evaluator:
     """Final state of a level sequence from rest with the compiled kernel (Eq. 16 of ``model`` for ``robot``).
 
     The input of :func:`levels_gait` is integrated with the fixed-step order-8 kernel of
-    :func:`paperrepro.dynamics.kernels.x_final_state` (the same numba kernel, called on a layout built
+    :func:`paperrepro.dynamics.final_state.x_final_state` (the same numba kernel, called on a layout built
     here): every segment is an active section of ``n_active`` steps and a locked section.  Eq. 16's
     coefficients at a segment's stage times depend only on its two levels, so they are computed once per
     pair of levels and kept (an optimiser's finite differences change one level, so two segments).

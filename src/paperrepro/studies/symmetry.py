@@ -37,7 +37,7 @@ def parity(expr: sp.Expr, phi, all_phi=None) -> int | None:
         The shape angle(s) reversed together.
     all_phi : sequence of sympy.Symbol, optional
         All shape angles; if given, the exact trigonometric-polynomial route
-        of :func:`paperrepro.model.trig.ratio_parity` is tried first.
+        of :func:`paperrepro.model.parity.ratio_parity` is tried first.
 
     Returns
     -------
