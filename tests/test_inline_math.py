@@ -7,7 +7,7 @@ def test_quotes_typeset_the_papers_latex():
     out = quote_html(r"we have ${}_x\Delta = -0.452$ while $x\bar{\gamma}_x = 3.91rd$ & more")
     assert out.count("<math") == 2 and "&amp; more" in out
     assert "<mi>Δ</mi>" in out and "<mo>−</mo><mn>0.452</mn>" in out
-    assert "<mover><mrow><mi>γ</mi></mrow><mo stretchy=\"true\">¯</mo></mover>" in out  # the bar over gamma
+    assert '<mover><mrow><mi>γ</mi></mrow><mo stretchy="true">¯</mo></mover>' in out  # the bar over gamma
     assert "\\" not in out and "$" not in out
 
 
