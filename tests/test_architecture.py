@@ -254,12 +254,8 @@ def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     return out
 
 
-_KNOWN_CYCLES = [["paperrepro.studies.experiments", "paperrepro.studies.turning"]]
-"""Import cycles still in the tree (through function-local imports); none may be added."""
-
-
 def test_no_import_cycle_not_even_through_deferred_imports():
-    assert all(group in _KNOWN_CYCLES for group in cycles(import_graph(PACKAGE)))
+    assert cycles(import_graph(PACKAGE)) == []
 
 
 def test_the_cycle_check_sees_a_deferred_cycle(tmp_path):
