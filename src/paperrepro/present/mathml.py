@@ -22,12 +22,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
-from sympy.core.traversal import bottom_up
-from sympy.functions.elementary.hyperbolic import HyperbolicFunction
 from sympy.printing.mathml import MathMLPresentationPrinter
-from sympy.simplify.trigsimp import _futrig
 
-from paperrepro.model.trig import factor_terms  # sympy's factor_terms, memoised per node
+from paperrepro.model.normal_forms import factor_terms  # sympy's factor_terms, memoised per node
 
 __all__ = ["SYMBOLS", "parse", "paper_form", "mark_differences", "to_mathml", "ErratumFormula", "erratum_formula"]
 
@@ -98,33 +95,10 @@ def _from_sc(expr: sp.Expr) -> sp.Expr:
     return factor_terms(sp.factor(expr)).xreplace({_S: sp.sin(PHI), _C: sp.cos(PHI)})
 
 
-@lru_cache(maxsize=4096)
-def _futrig_node(e: sp.Expr) -> sp.Expr:
-    """sympy's per-node step of ``futrig`` (the default ``trigsimp``), once per sub-expression."""
-    return _futrig(e)
-
-
-def _trigsimp(expr: sp.Expr) -> sp.Expr:
-    """``sympy.trigsimp(expr)``, the same result, with each distinct sub-expression simplified once.
-
-    ``trigsimp``'s default method is ``futrig``: its step applied bottom-up to every node, then a
-    leading rational redistributed.  The step is a function of the node alone, so it is memoised
-    across the expressions typeset (pad velocities and the kinetic energy share coefficients and
-    sub-terms).  Anything with hyperbolic functions (which ``futrig`` also rewrites) goes to ``trigsimp``.
-    """
-    expr = sp.sympify(expr)
-    if not expr.args or expr.has(HyperbolicFunction) or getattr(expr, "_eval_trigsimp", None) is not None:
-        return sp.trigsimp(expr)
-    e = bottom_up(expr, _futrig_node)
-    if e != expr and e.is_Mul and e.args[0].is_Rational:
-        e = sp.Mul(*e.as_coeff_Mul())
-    return e
-
-
 @lru_cache(maxsize=1024)
 def _trig_form(expr: sp.Expr) -> sp.Expr:
     """``factor_terms(trigsimp(expr))``, once per expression."""
-    return factor_terms(_trigsimp(expr))
+    return factor_terms(sp.trigsimp(expr))
 
 
 def _forms(expr: sp.Expr, trigsimp: bool = True) -> list[sp.Expr]:
@@ -201,7 +175,7 @@ def paper_form(expr: sp.Expr, like: sp.Expr | None = None) -> sp.Expr:
         return _by_velocity(expr, like)
     # A coefficient of Eq. 16 (a ratio of polynomials in sin, cos of phi_1): only the powers-of-sin/cos
     # forms, as the paper prints Eq. 22, Eq. 26 and A_D.  trigsimp's form keeps the multiple angles of the
-    # derivation (cos(4 phi_1) over a simplified denominator); it never was the closest and cost ~2.7 s.
+    # derivation (cos(4 phi_1) over a simplified denominator); it is not the closest and costs ~2.7 s.
     return _closest(_forms(expr, trigsimp=False), like)
 
 

@@ -37,7 +37,7 @@ Method: SLSQP (``scipy.optimize.minimize``) on variables scaled to [0, 1],
 finite-difference gradients, started from the paper's x-gait.  Each of the
 search's evaluations integrates one cycle (final state and dissipated energy
 only) with the compiled fixed-step order-8 kernel
-:func:`paperrepro.dynamics.kernels.x_final_state` (:func:`evaluate_kernel`;
+:func:`paperrepro.dynamics.final_state.x_final_state` (:func:`evaluate_kernel`;
 numba, about 3 ms against 50 ms for LSODA at rtol 1e-8, and more accurate:
 within 2e-9 of LSODA at rtol 1e-12 over the bounds, where LSODA at rtol 1e-8
 errs by up to 5e-8).  Eq. 16's body-frame coefficients at every stage of the
@@ -59,15 +59,17 @@ a change of BLAS threads).
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
 from scipy.optimize import minimize
 
-from paperrepro.dynamics import gaits
-from paperrepro.dynamics.kernels import body_rows
-from paperrepro.model.numeric import CompiledModel
+from paperrepro.dynamics import gaits, kernels
+from paperrepro.dynamics.kernels import body_rows, x_final_state
+from paperrepro.dynamics.simulation import Integrator, final_state, simulate
+from paperrepro.model.numeric import CompiledModel, compile_model, load_numeric
 from paperrepro.model.robot import Robot
 from paperrepro.setup import integrator_from, robot_from
 
@@ -100,7 +102,7 @@ TOL_THETA = 1e-3
 TOL_REST = 1e-3
 EDGE = 10.0
 OBJECTIVES = ("time", "energy")
-# step controls of the search's kernel (:func:`paperrepro.dynamics.kernels.x_final_state`): active steps of 0.6 tau
+# step controls of the search's kernel (:func:`paperrepro.dynamics.final_state.x_final_state`): active steps of 0.6 tau
 # (at least 32), locked steps of at most 1 s, and h rho <= 0.5 everywhere (the decay across a locked section is
 # resolved, not only stable: h rho = 3 errs by 1e-5 after a fast stroke)
 KERNEL_STEPS = {"active_step": 0.6, "min_steps": 32, "locked_step": 1.0, "hrho": 0.5}
@@ -168,8 +170,6 @@ def evaluate(model: CompiledModel, x: Design, cfg: dict, rtol: float = 1e-8, ato
         ``x, y, theta`` (m, m, rad), ``duration`` (s), ``dissipated`` (J),
         ``end_speed`` (m/s), ``per_time`` (m/s), ``per_energy`` (m/J).
     """
-    from paperrepro.dynamics.simulation import Integrator, final_state
-
     y = final_state(
         model,
         design_gait(x, cfg["sigmoid"]),
@@ -200,7 +200,7 @@ def _cycle_result(y, x: Design, cfg: dict) -> dict:
 
 
 def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
-    """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.kernels.x_final_state`).
+    """:func:`evaluate` with the compiled fixed-step kernel (:func:`paperrepro.dynamics.final_state.x_final_state`).
 
     Same quantities from the same model (:func:`body_rows`); the kernel's fixed order-8 steps are aligned
     with the gait's breakpoints (:data:`KERNEL_STEPS`).  Against LSODA at rtol 1e-12 over the bounds: within
@@ -208,16 +208,12 @@ def evaluate_kernel(model: CompiledModel, x: Design, cfg: dict) -> dict:
     (``tests/test_optimise.py``).  Between changes of the step counts the result varies smoothly with the
     design, which the finite-difference gradients need.
     """
-    from paperrepro.dynamics.kernels import x_final_state
-
     s = x_final_state(body_rows(model, design_robot(x, cfg)), design_gait(x, cfg["sigmoid"]), **KERNEL_STEPS)
     return _cycle_result(s, x, cfg)
 
 
 def _have_numba() -> bool:
-    from paperrepro.dynamics.kernels import HAVE_NUMBA
-
-    return HAVE_NUMBA
+    return kernels.HAVE_NUMBA
 
 
 def meets_constraints(x: Design, e: dict) -> bool:
@@ -251,23 +247,21 @@ def _search_integrator(method: str, trial=None):
         try:
             trial(evaluate_kernel)
         except (ValueError, AttributeError, TypeError) as exc:
-            import warnings
-
             warnings.warn(f"optimiser: the compiled kernel does not apply ({exc}); searching with LSODA", stacklevel=3)
             return evaluate
     return evaluate_kernel
 
 
-def _constraints(ev, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
+def _constraints(evaluation, design, objective: str, start_eval: dict, margin: float = 0.99) -> list:
     """SLSQP's inequality constraints (module docstring) at ``margin`` of each tolerance, on scaled variables."""
     cons = [
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["y"] / (margin * TOL_Y)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - (ev(z)["theta"] / (margin * TOL_THETA)) ** 2},
-        {"type": "ineq", "fun": lambda z: 1.0 - ev(z)["end_speed"] / (margin * TOL_REST)},
+        {"type": "ineq", "fun": lambda z: 1.0 - (evaluation(z)["y"] / (margin * TOL_Y)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - (evaluation(z)["theta"] / (margin * TOL_THETA)) ** 2},
+        {"type": "ineq", "fun": lambda z: 1.0 - evaluation(z)["end_speed"] / (margin * TOL_REST)},
         {"type": "ineq", "fun": lambda z: design(z).s * design(z).active / 2 / EDGE - 1.0},
     ]
     if objective == "energy":
-        cons.append({"type": "ineq", "fun": lambda z: ev(z)["x"] / start_eval["x"] - 1.0})
+        cons.append({"type": "ineq", "fun": lambda z: evaluation(z)["x"] / start_eval["x"] - 1.0})
     return cons
 
 
@@ -333,7 +327,7 @@ def optimise_x_gait(
     def design(z) -> Design:
         return Design(*(lo + np.clip(z, 0, 1) * (hi - lo)))
 
-    def ev(z) -> dict:
+    def evaluation(z) -> dict:
         key = np.asarray(z, float).tobytes()
         if key not in cache:
             d = design(z)
@@ -343,10 +337,10 @@ def optimise_x_gait(
 
     key = "per_time" if objective == "time" else "per_energy"
     start_eval = evaluate(model, x0, cfg)
-    cons = _constraints(ev, design, objective, start_eval)
+    cons = _constraints(evaluation, design, objective, start_eval)
     base = abs(start_eval[key]) or 1.0
     res = minimize(
-        lambda z: ev(z)[key] / base,
+        lambda z: evaluation(z)[key] / base,
         z0,
         method="SLSQP",
         bounds=[(0, 1)] * len(names),
@@ -406,8 +400,6 @@ def design_from_row(row) -> Design:
 
 def resimulate(model: CompiledModel, x: Design, cfg: dict):
     """Independent re-simulation of a design with the reference integrator (dense, every ``dt``)."""
-    from paperrepro.dynamics.simulation import simulate
-
     return simulate(
         model,
         design_gait(x, cfg["sigmoid"]),
@@ -475,28 +467,24 @@ def optimise_from_files(derivation_path, cfg: dict, objective: str, maxiter: int
 
     ``maxiter`` is the SLSQP iteration budget (config ``optimise_maxiter``, default 40).
     """
-    from paperrepro.model.numeric import compile_model, load_numeric
-
-    der = load_numeric(derivation_path)
+    derivation = load_numeric(derivation_path)
     # a generated model takes any parameters; a pickled derivation is specialised to the run's links,
     # with the pads d1, d2 (design variables) left free
-    model = compile_model(der, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
+    model = compile_model(derivation, design_robot(paper_design(cfg), cfg), free=("d1", "d2"))
     res = optimise_x_gait(model, cfg, objective, maxiter=maxiter)
     return {"result": result_table(res, objective), "history": res["history"]}
 
 
 def check_from_files(paths: dict, cfg: dict) -> dict[str, pd.DataFrame]:
     """Rule check_optimised_gaits: re-simulate each optimum independently and compare with the paper's gait."""
-    from paperrepro.model.numeric import compile_model, load_numeric
-
-    der = load_numeric(paths["model"])
+    derivation = load_numeric(paths["model"])
     optimised, sims = {}, {}
     for objective in OBJECTIVES:
         table = pd.read_csv(paths[f"result_{objective}"])
         row = table.iloc[-1]
         design = design_from_row(row)
         # the optimum's own robot (a pickled derivation: a model specialised to it, nothing shared)
-        sims[objective] = resimulate(compile_model(der, design_robot(design, cfg)), design, cfg)
+        sims[objective] = resimulate(compile_model(derivation, design_robot(design, cfg)), design, cfg)
         optimised[objective] = (row, sims[objective])
     comp = comparison_table(pd.read_csv(paths["x_gait"]), optimised, cfg)
     return {"time": sims["time"], "energy": sims["energy"], "comparison": comp}

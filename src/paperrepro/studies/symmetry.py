@@ -37,7 +37,7 @@ def parity(expr: sp.Expr, phi, all_phi=None) -> int | None:
         The shape angle(s) reversed together.
     all_phi : sequence of sympy.Symbol, optional
         All shape angles; if given, the exact trigonometric-polynomial route
-        of :func:`paperrepro.model.trig.ratio_parity` is tried first.
+        of :func:`paperrepro.model.parity.ratio_parity` is tried first.
 
     Returns
     -------
@@ -47,7 +47,7 @@ def parity(expr: sp.Expr, phi, all_phi=None) -> int | None:
     """
     import sympy as sp
 
-    from paperrepro.model.trig import ratio_parity
+    from paperrepro.model.parity import ratio_parity  # sympy (~1 s): check_symmetry reads tables only
 
     phis = [phi] if isinstance(phi, sp.Symbol) else list(phi)
     if all_phi is not None:
@@ -106,7 +106,7 @@ def reversal_label(rev: tuple[str, ...]) -> str:
     return "+".join(f"phi{j}" for j in rev)
 
 
-def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
+def symmetry_table(derivation: UPMDerivation) -> pd.DataFrame:
     """Lemma 2's 2^3 sign choices checked symbolically against every term of Eq. (16).
 
     For each pad case, set of reversed inputs (two links: only ``phi1``),
@@ -125,14 +125,14 @@ def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
         choice_valid, quantity, residual`` (``kind = "symbolic"``; numeric
         rows are added by :func:`prop1_residuals`).
     """
-    from paperrepro.model.tables import coefficient_table, pad_cases
+    from paperrepro.model.tables import coefficient_table, pad_cases  # sympy (~1 s): as in parity
 
     rows = []
-    for pads in pad_cases(der.n_links):
-        coefs = coefficient_table(der, pads)
-        for rev in reversals(der.m):
-            flip = [der.phi[int(j) - 1] for j in rev]
-            par = {(c["equation"], c["term"]): parity(c["expr"], flip, der.phi) for c in coefs}
+    for pads in pad_cases(derivation.n_links):
+        coefs = coefficient_table(derivation, pads)
+        for rev in reversals(derivation.m):
+            flip = [derivation.phi[int(j) - 1] for j in rev]
+            par = {(c["equation"], c["term"]): parity(c["expr"], flip, derivation.phi) for c in coefs}
             for choice in itertools.product((1, -1), repeat=3):
                 block = []
                 for k, eq in enumerate(FIBER):
@@ -147,7 +147,7 @@ def symmetry_table(der: UPMDerivation) -> pd.DataFrame:
                         block.append(
                             {
                                 "kind": "symbolic",
-                                "n_links": der.n_links,
+                                "n_links": derivation.n_links,
                                 "pads": pads,
                                 "reversed": reversal_label(rev),
                                 "choice": choice_label(choice),
