@@ -161,7 +161,12 @@ def test_killed_run_restarts_and_completes(project):
     proc.wait()
     done_before = {p.name for p in sims.glob("*.csv")}
     assert len(done_before) < len(targets), "run finished before it could be killed"
-    sm(project, *targets, config=cfg)  # restart: no --unlock, no --rerun-incomplete needed
+    # Snakemake's lock outlives a SIGKILL: the restart is refused with the command that frees it
+    refused = sm(project, *targets, config=cfg, check=False)
+    assert refused.returncode != 0, refused.stderr[-2000:]
+    assert "remove the lock with `snakemake --unlock`" in refused.stderr, refused.stderr[-2000:]
+    sm(project, "--unlock", config=cfg)
+    sm(project, *targets, config=cfg)  # restart: no --rerun-incomplete needed
     assert list((project / "results" / "killed").rglob("*.tmp")) == []  # the killed writers' temporaries
     expected_end = {"y_gait": 4.0, "x_gait": 16.0, "x_gait_cycles": 64.0, "y_gait_cycles": 16.0, "roller_x_gait": 16.0}
     for name, end in expected_end.items():

@@ -10,6 +10,8 @@ import pytest
 
 from paperrepro.studies.precompile import KERNEL_COLUMNS, compile_kernels
 
+from .conftest import TINY, copy_workflow, run_snakemake
+
 
 @pytest.mark.slow  # compiles every kernel from an empty cache, in a process of its own
 def test_an_empty_cache_gets_every_kernel_group(tmp_path):
@@ -37,12 +39,17 @@ def test_without_numba_there_is_nothing_to_compile(monkeypatch):
     assert table.empty and list(table.columns) == KERNEL_COLUMNS
 
 
-@pytest.mark.parametrize("rule", ["simulate_mujoco", "check_engine", "optimise_gait", "sweep_chunk"])
-def test_every_job_using_a_kernel_waits_for_the_compiled_table(rule):
+@pytest.fixture(scope="module")
+def rule_graph(tmp_path_factory):
+    """The workflow's rule graph (Snakemake's ``--rulegraph``): which rule's jobs read which rule's outputs."""
     import re
-    from pathlib import Path
 
-    rules = "\n".join(p.read_text() for p in (Path(__file__).parents[1] / "workflow" / "rules").glob("*.smk"))
-    body = re.search(rf"\nrule {rule}:\n(.*?)(?=\nrule |\Z)", rules, re.S).group(1)
-    inputs = body.split("output:")[0]
-    assert "KERNELS" in inputs, rule
+    root = copy_workflow(tmp_path_factory.mktemp("graph"))
+    dot = run_snakemake(root, "--rulegraph", "--forceall", config=TINY | {"run": "graph"}).stdout
+    names = dict(re.findall(r"^\s*(\d+)\[label = \"(\w+)\"", dot, re.M))
+    return {(names[a], names[b]) for a, b in re.findall(r"^\s*(\d+) -> (\d+)", dot, re.M)}
+
+
+@pytest.mark.parametrize("rule", ["simulate_mujoco", "check_engine", "optimise_gait", "sweep_chunk"])
+def test_every_job_using_a_kernel_waits_for_the_compiled_table(rule_graph, rule):
+    assert ("compile_kernels", rule) in rule_graph, sorted(rule_graph)

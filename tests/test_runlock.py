@@ -1,4 +1,4 @@
-"""Per-run lock held by the kernel: a live owner blocks, a killed owner frees it at once, no pid race."""
+"""The locks Snakemake's own does not give: per run, per job, and the presence that tells a stale Snakemake lock."""
 
 import os
 import signal
@@ -9,7 +9,17 @@ import time
 
 import pytest
 
-from paperrepro.runlock import JOBS_ENV, RunLocked, acquire, job_folder, release, wait_for_jobs
+from paperrepro import runlock
+from paperrepro.runlock import (
+    JOBS_ENV,
+    RunLocked,
+    acquire,
+    hold_presence,
+    job_folder,
+    release,
+    stale_lock_message,
+    wait_for_jobs,
+)
 
 HOLDER = textwrap.dedent(
     """
@@ -37,7 +47,7 @@ def test_live_owner_blocks_and_other_runs_do_not(tmp_path):
             acquire(tmp_path, "a")
         other = acquire(tmp_path, "b")  # another run is never blocked
         release(other)
-        assert not other.path.exists()
+        release(acquire(tmp_path, "b"))  # released: free again
     finally:
         holder.kill()
         holder.wait()
@@ -50,8 +60,8 @@ def test_killed_owner_frees_the_lock(tmp_path):
     lock = acquire(tmp_path, "a")  # no stale lock, no --unlock
     assert lock.path.read_text() == str(os.getpid())
     release(lock)
-    assert not lock.path.exists()
     release(lock)  # twice is harmless
+    release(None)
 
 
 def test_second_acquire_in_one_process_is_refused(tmp_path):
@@ -71,16 +81,15 @@ def test_empty_or_foreign_lock_file_is_not_a_lock(tmp_path):
     release(acquire(tmp_path, "a"))
 
 
-def test_release_then_acquire_by_name_gets_a_fresh_file(tmp_path):
-    first = acquire(tmp_path, "a")
-    old_fd = os.open(first.path, os.O_RDWR)  # a racing start that opened the file before the release
-    release(first)
-    second = acquire(tmp_path, "a")
+def test_a_released_lock_is_taken_by_the_next_process_with_its_pid(tmp_path):
+    release(acquire(tmp_path, "a"))
+    holder = _holder(tmp_path)  # the file of the released lock stays; the next owner takes it
     try:
-        assert os.fstat(old_fd).st_ino != os.stat(second.path).st_ino  # the racer's file is not the lock any more
+        with pytest.raises(RunLocked, match=rf"by process {holder.pid};"):
+            acquire(tmp_path, "a")
     finally:
-        os.close(old_fd)
-        release(second)
+        holder.kill()
+        holder.wait()
 
 
 def _job(folder, seconds):
@@ -121,3 +130,57 @@ def test_a_job_outside_a_run_holds_nothing(tmp_path, monkeypatch):
     monkeypatch.setattr(io, "_JOB_LOCK", [])
     io._hold_job_lock()
     assert io._JOB_LOCK == []
+
+
+PRESENT = textwrap.dedent(
+    """
+    import sys, time
+    from paperrepro.runlock import hold_presence
+    hold_presence(sys.argv[1])
+    print("present", flush=True)
+    time.sleep(60)
+    """
+)
+
+
+@pytest.fixture
+def own_presence(monkeypatch):
+    """This test process's presence lock, as the workflow's parse takes it (one per process)."""
+    monkeypatch.setattr(runlock, "_PRESENCE", [])
+    yield
+    for fd in runlock._PRESENCE:
+        os.close(fd)
+
+
+def _snakemake_lock(root):
+    locks = root / "locks"
+    locks.mkdir()
+    (locks / "0.output.lock").write_text("results/a/simulate/y_gait.csv\n")
+    return locks
+
+
+def test_no_snakemake_lock_no_notice(tmp_path, own_presence):
+    hold_presence(tmp_path / "ours")
+    assert stale_lock_message(tmp_path / "locks", tmp_path / "ours") is None
+    (tmp_path / "locks").mkdir()
+    assert stale_lock_message(tmp_path / "locks", tmp_path / "ours") is None
+
+
+def test_a_live_snakemake_owns_its_lock_and_a_killed_one_leaves_a_stale_lock(tmp_path, own_presence):
+    locks = _snakemake_lock(tmp_path)
+    folder = tmp_path / "ours"
+    hold_presence(folder)  # this process parses too: its own presence does not count
+    live = subprocess.Popen([sys.executable, "-c", PRESENT, str(folder)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert live.stdout.readline().strip() == "present"
+        assert stale_lock_message(locks, folder) is None  # another Snakemake of this folder is alive
+    finally:
+        live.send_signal(signal.SIGKILL)
+        live.wait()
+    message = stale_lock_message(locks, folder)
+    assert message is not None and "`snakemake --unlock`" in message and str(locks) in message
+    assert "\n" not in message
+    # the probe left this process's presence held: another process sees this one alive
+    probe = f"from paperrepro.runlock import stale_lock_message as m; print(m({str(locks)!r}, {str(folder)!r}))"
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=60)
+    assert done.stdout.strip() == "None", done.stderr

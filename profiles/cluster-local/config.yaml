@@ -9,6 +9,5 @@ rerun-incomplete: true
 # a script reruns when its content or that of a package module it imports changes (its rule's `code`
 # param, workflow/rules/common.smk), not when only its mtime does: every trigger but `code`
 rerun-triggers: [mtime, params, input, software-env]
-nolock: true
 # jobs are local processes: poll each second, not every 10 s (snakemake's default for a real queue)
 seconds-between-status-checks: 1

@@ -7,8 +7,5 @@ rerun-incomplete: true
 # param, workflow/rules/common.smk), not when only its mtime does: every trigger but `code`
 rerun-triggers: [mtime, params, input, software-env]
 printshellcmds: false
-# Snakemake's directory lock survives SIGKILL and blocks the restart; paperrepro takes
-# one PID lock per run instead (src/paperrepro/runlock.py, workflow/rules/common.smk).
-nolock: true
 # The ILP scheduler costs time per decision and gains nothing on a DAG of independent jobs.
 scheduler: greedy

@@ -5,4 +5,3 @@ rerun-incomplete: true
 # a script reruns when its content or that of a package module it imports changes (its rule's `code`
 # param, workflow/rules/common.smk), not when only its mtime does: every trigger but `code`
 rerun-triggers: [mtime, params, input, software-env]
-nolock: true

@@ -1,16 +1,24 @@
-"""One lock per run, held by the kernel, so a killed run can simply be started again.
+"""What Snakemake's own lock does not cover: one Snakemake per run, the jobs a killed one left, stale locks.
 
-Snakemake's own directory lock survives a SIGKILL and then blocks every later
-start until ``--unlock``; it also serialises unrelated runs. The workflow
-profile turns it off (``nolock: true``) and this lock takes its place: an
-``fcntl.flock`` on one file per run name. The kernel drops the lock when its
-process ends, however it ends, so there is no stale lock and no pid race: the
-pid written into the file is only for the message a second start prints.
-Different runs never block each other; they share only the symbolic cache,
-which is written atomically.
+Snakemake locks the files of its DAG (``.snakemake/locks``: the inputs of every job, the outputs of
+the jobs it runs) and refuses a second invocation whose files overlap: two runs of different names
+share only the symbolic derivation's files, so they build at once when those exist, and the
+second waits until the first has built them otherwise. That lock survives a SIGKILL; the next
+start is then refused until ``snakemake --unlock``. Three locks here complete it, each an
+``flock`` the kernel drops when its process ends, however it ends:
 
-Only real runs take the lock (Snakemake's ``onstart`` hook, which dry runs,
-``--lint`` and the other listing commands never reach), so those leave no file.
+- the run's lock (:func:`acquire`, one ``filelock`` per run name, taken in ``onstart``): one
+  Snakemake per run folder, even for targets whose files do not overlap, because ``onstart``
+  removes the run's temporaries and writes its history, invocation and job graph;
+- the job locks (:func:`wait_for_jobs`): the jobs of a killed Snakemake outlive it, and the next
+  start waits for them before it removes temporaries they may still write;
+- the folder's presence lock (:func:`hold_presence`, shared by every Snakemake that parses this
+  workflow in the folder): when nobody holds it, the locks Snakemake left in ``.snakemake/locks``
+  belong to no live process, and :func:`stale_lock_message` says so with the command that
+  removes them.
+
+Only real runs take the run's lock (Snakemake's ``onstart`` hook, which dry runs, ``--lint`` and
+the other listing commands never reach), so those leave no run lock.
 """
 
 from __future__ import annotations
@@ -18,6 +26,8 @@ from __future__ import annotations
 import fcntl
 import os
 from pathlib import Path
+
+import filelock
 
 __all__ = [
     "RunLocked",
@@ -29,9 +39,16 @@ __all__ = [
     "JOBS_ENV",
     "job_folder",
     "wait_for_jobs",
+    "hold_presence",
+    "stale_lock_message",
 ]
 
 LOCK_FOLDER = ".snakemake/paperrepro-locks"
+
+SNAKEMAKE_LOCKS = ".snakemake/locks"
+"""Where Snakemake writes its lock files (``<n>.input.lock``, ``<n>.output.lock``)."""
+
+PRESENCE_FILE = "snakemake.present"
 
 JOBS_ENV = "PAPERREPRO_JOB_LOCKS"
 """Environment variable naming the folder where each job of the running Snakemake holds a lock.
@@ -90,11 +107,11 @@ class RunLocked(RuntimeError):
 
 
 class RunLock:
-    """A held run lock: an open file descriptor with an exclusive ``flock`` on ``path``."""
+    """A held lock: the ``filelock.FileLock`` on ``path``."""
 
-    def __init__(self, path: Path, fd: int):
+    def __init__(self, path: Path, lock: filelock.FileLock):
         self.path = path
-        self.fd = fd
+        self.lock = lock
 
     def __repr__(self) -> str:
         return f"RunLock({str(self.path)!r})"
@@ -118,20 +135,24 @@ def acquire(folder: str | Path, run: str) -> RunLock:
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    path = folder / f"{run}.lock"
     return acquire_path(
-        path,
+        folder / f"{run}.lock",
         f"run '{run}' is already being built by {{owner}}; wait for it or stop it "
         "(the lock is freed as soon as that process ends)",
     )
 
 
+def _write_pid(fd: int) -> None:
+    """Record the holder's pid in the lock file (read only for the message of a refused start)."""
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, str(os.getpid()).encode(), 0)
+
+
 def acquire_path(path: str | Path, busy: str) -> RunLock:
     """Take an exclusive lock on the file ``path`` without waiting (created if needed).
 
-    The file is opened and locked with ``LOCK_EX | LOCK_NB``; if it was unlinked by a
-    releasing owner between the open and the lock, the attempt is repeated on the new file
-    (compared by inode), so two processes can never both hold it.
+    The file stays in place when the lock is released (``filelock`` keeps one inode for every
+    waiter); it holds the pid of its last holder, which only the message of a refused start reads.
 
     Parameters
     ----------
@@ -143,35 +164,77 @@ def acquire_path(path: str | Path, busy: str) -> RunLock:
     Raises
     ------
     RunLocked
-        If another live process holds the lock.
+        If another live process (or another lock of this process) holds it.
     """
     path = Path(path)
-    for _ in range(10):
-        fd = os.open(path, os.O_CREAT | os.O_RDWR | os.O_CLOEXEC, 0o644)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            os.close(fd)
-            raise RunLocked(busy.replace("{owner}", _owner(path))) from None
-        try:
-            same = os.fstat(fd).st_ino == os.stat(path).st_ino
-        except FileNotFoundError:
-            same = False
-        if same:
-            os.ftruncate(fd, 0)
-            os.write(fd, str(os.getpid()).encode())
-            return RunLock(path, fd)
-        os.close(fd)  # the file we locked was removed by its releasing owner: lock the new one
-    raise RunLocked(f"could not take the lock {path}")  # pragma: no cover
+    lock = filelock.FileLock(path, timeout=0, on_acquired=_write_pid)
+    try:
+        lock.acquire()
+    except filelock.Timeout:
+        raise RunLocked(busy.replace("{owner}", _owner(path))) from None
+    return RunLock(path, lock)
 
 
 def release(lock: RunLock | None) -> None:
-    """Drop a lock taken by :func:`acquire` and remove its file (safe to call twice)."""
-    if lock is None or lock.fd < 0:
+    """Drop a lock taken by :func:`acquire` (safe to call twice, or with None)."""
+    if lock is not None and lock.lock.is_locked:
+        lock.lock.release(force=True)
+
+
+_PRESENCE: list[int] = []
+
+
+def hold_presence(folder: str | Path = LOCK_FOLDER) -> None:
+    """Hold, for this process's life, a shared lock saying a Snakemake of this folder is alive.
+
+    Called while the workflow is parsed (every invocation, before Snakemake writes its own lock);
+    any number of processes hold it at once. Held once per process; an unwritable folder holds nothing.
+    """
+    if _PRESENCE:
         return
     try:
-        os.unlink(lock.path)  # while still locked: a waiting start re-opens by name and sees a new inode
-    except FileNotFoundError:
-        pass
-    os.close(lock.fd)
-    lock.fd = -1
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        fd = os.open(Path(folder) / PRESENCE_FILE, os.O_CREAT | os.O_RDWR | os.O_CLOEXEC, 0o644)
+        fcntl.flock(fd, fcntl.LOCK_SH)
+    except OSError:
+        return
+    _PRESENCE.append(fd)
+
+
+def _nobody_present(folder: Path) -> bool:
+    """Whether no other process holds the presence lock (probed with an exclusive lock, then shared again)."""
+    try:
+        fd = os.open(folder / PRESENCE_FILE, os.O_CREAT | os.O_RDWR | os.O_CLOEXEC, 0o644)
+    except OSError:
+        return False
+    try:
+        if _PRESENCE:  # our own shared lock would conflict with the probe
+            fcntl.flock(_PRESENCE[0], fcntl.LOCK_UN)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return False
+        fcntl.flock(fd, fcntl.LOCK_UN)
+        return True
+    finally:
+        os.close(fd)
+        if _PRESENCE:
+            fcntl.flock(_PRESENCE[0], fcntl.LOCK_SH)
+
+
+def stale_lock_message(locks: str | Path = SNAKEMAKE_LOCKS, folder: str | Path = LOCK_FOLDER) -> str | None:
+    """A one-line notice when Snakemake's lock files belong to no live Snakemake, else None.
+
+    Snakemake refuses to start while ``.snakemake/locks`` names files of its DAG; after a SIGKILL
+    they stay. When no other process holds the presence lock (:func:`hold_presence`), no
+    Snakemake of this folder is alive, so the files are stale and ``snakemake --unlock`` is safe.
+    """
+    locks = Path(locks)
+    if not locks.is_dir() or not any(locks.glob("*.lock")):
+        return None
+    if not _nobody_present(Path(folder)):
+        return None
+    return (
+        f"a Snakemake of this folder was stopped without releasing its lock ({locks}/); no Snakemake "
+        "runs here now, so remove the lock with `snakemake --unlock`, then start again"
+    )

@@ -1,12 +1,14 @@
 """The workflow's set-up: what the Snakefile checks at parse time and does when a real run starts.
 
-:func:`check_workflow_config` runs while Snakemake parses the workflow (every invocation, dry runs
-too): each config file read again strictly, the merged configuration checked once, the run's
-folders judged (a run named explicitly is updated in place), the interpreter path checked.
-:func:`start_run` runs in ``onstart`` (only a real run with jobs to do): pre-flight checks, the
-run's lock, the jobs a killed Snakemake left running, temporaries, the history of an update in
-place, the cost of a large sweep, the invocation record and the bytecode. Each refusal is one
-:class:`SetupError` line; the workflow prints it and exits with status 1.
+:func:`setup_workflow` runs while Snakemake parses the workflow (every invocation, dry runs too):
+the folder's presence lock and a stale Snakemake lock named, each config file read again
+strictly, the merged configuration checked once, the run's folders judged (a run named explicitly
+is updated in place), the interpreter path checked. :func:`start_run` runs in ``onstart`` (only
+a real run with jobs to do): pre-flight checks, the run's lock, the jobs a killed Snakemake left
+running, temporaries, the history of an update in place, the cost of a large sweep, the
+invocation record, the bytecode and the job graph; :func:`end_run` (``onsuccess``, ``onerror``)
+releases the run's lock. Each refusal is one line, ``paperrepro: <what is wrong and what to
+do>``, and exit status 1.
 """
 
 from __future__ import annotations
@@ -40,12 +42,14 @@ from paperrepro.runlock import (
     RunLock,
     RunLocked,
     acquire,
+    hold_presence,
     job_folder,
     release,
+    stale_lock_message,
     wait_for_jobs,
 )
 
-__all__ = ["SetupError", "Setup", "check_workflow_config", "start_run"]
+__all__ = ["SetupError", "Setup", "check_workflow_config", "setup_workflow", "start_run", "end_run", "prepare_run"]
 
 
 class SetupError(RuntimeError):
@@ -66,6 +70,10 @@ class Setup:
         Whether the run was named (``run=``), so it may be updated in place.
     update : str or None
         How the configuration differs from the run folder's record, when it is updated in place.
+    notices : list of str
+        One-line notices for the user (printed at parse time).
+    lock : RunLock or None
+        The run's lock, once :func:`start_run` holds it.
     """
 
     config: dict
@@ -73,6 +81,68 @@ class Setup:
     explicit: bool
     update: str | None = None
     notices: list[str] = field(default_factory=list)
+    lock: RunLock | None = None
+
+
+def _fail(err: Exception):
+    """The workflow's refusal: one line on stderr, exit status 1 (no traceback)."""
+    sys.stderr.write(f"paperrepro: {err}\n")
+    raise SystemExit(1)
+
+
+def _uses_conda(workflow) -> bool:
+    """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
+    try:
+        methods = workflow.deployment_settings.deployment_method
+    except AttributeError:
+        return False
+    return "conda" in {str(m).lower() for m in methods}
+
+
+def _cores(workflow) -> int | None:
+    """The run's --cores, or None under a cluster executor (it sets no total, and asking raises)."""
+    try:
+        return workflow.cores
+    except Exception:
+        return None
+
+
+def setup_workflow(workflow, config: dict, argv: list[str] | None = None) -> Setup:
+    """Parse time, from the Snakefile: check everything, replace ``config`` by the checked configuration.
+
+    Holds the folder's presence lock and names a stale Snakemake lock
+    (:mod:`paperrepro.runlock`), then :func:`check_workflow_config` on every config file
+    Snakemake read. ``config`` is updated in place (every schema key, values coerced, ``run``
+    resolved), so the rules read checked values only. A refusal prints one line and exits
+    with status 1, before Snakemake lists any job and so before any file is written.
+
+    Parameters
+    ----------
+    workflow : snakemake.workflow.Workflow
+        The Snakefile's ``workflow`` object.
+    config : dict
+        The Snakefile's ``config`` (Snakemake's merge of the config files and ``--config``).
+    argv : list of str, optional
+        The command line (default ``sys.argv[1:]``); ``--unlock`` gets no stale-lock notice.
+    """
+    argv = sys.argv[1:] if argv is None else argv
+    hold_presence()
+    stale = None if "--unlock" in argv else stale_lock_message()
+    try:
+        setup = check_workflow_config(
+            config,
+            [*workflow.configfiles, *(workflow.overwrite_configfiles or [])],
+            jobs_in_conda=_uses_conda(workflow),
+        )
+    except SetupError as err:
+        _fail(err)
+    if stale:
+        setup.notices.insert(0, stale)
+    for notice in setup.notices:
+        sys.stderr.write(f"paperrepro: {notice}\n")
+    config.clear()
+    config.update(setup.config)
+    return setup
 
 
 def check_workflow_config(config: dict, configfiles, jobs_in_conda: bool = False) -> Setup:
@@ -123,8 +193,30 @@ def check_workflow_config(config: dict, configfiles, jobs_in_conda: bool = False
     return setup
 
 
-def start_run(setup: Setup, cores: int | None, argv: list[str], say=None) -> RunLock:
-    """``onstart``: everything a real run does before its first job; return the run's lock (held).
+def start_run(setup: Setup, workflow, argv: list[str] | None = None) -> None:
+    """``onstart``: :func:`prepare_run`, then the job graph the report's critical path reads.
+
+    Holds the run's lock in ``setup.lock`` until :func:`end_run`. A refusal prints one line and
+    exits with status 1 before any job starts.
+    """
+    try:
+        setup.lock = prepare_run(setup, _cores(workflow), sys.argv[1:] if argv is None else argv)
+    except SetupError as err:
+        _fail(err)
+    # pandas: imported by real runs only, not at every parse
+    from paperrepro.present.critical_path import write_job_graph
+
+    write_job_graph(workflow.dag, str(run_paths(setup.config["run"]).logs))
+
+
+def end_run(setup: Setup) -> None:
+    """``onsuccess`` and ``onerror``: release the run's lock (nothing if none is held)."""
+    release(setup.lock)
+    setup.lock = None
+
+
+def prepare_run(setup: Setup, cores: int | None, argv: list[str], say=None) -> RunLock:
+    """Everything a real run does before its first job; return the run's lock (held).
 
     Parameters
     ----------

@@ -1,7 +1,7 @@
 # Helpers and input functions of the rules; the set-up (config check, run folder, run lock) is
-# paperrepro.runstart. Every rule's inputs and params are read from the catalogue's tables.
+# paperrepro.runstart, called from the Snakefile. Every rule's inputs and params are read from the
+# catalogue's tables.
 import hashlib
-import sys
 from pathlib import Path
 
 from snakemake.io import strip_wildcard_constraints
@@ -27,72 +27,9 @@ from paperrepro.config import differences
 from paperrepro.codehash import CodeIndex
 from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
-from paperrepro.runlock import release
-from paperrepro.runstart import SetupError, check_workflow_config, start_run
 
-
-def _uses_conda():
-    """Whether jobs run in conda environments (then Snakemake starts them as plain `python`)."""
-    try:
-        return "conda" in {
-            str(m).lower() for m in workflow.deployment_settings.deployment_method
-        }
-    except AttributeError:
-        return False
-
-
-def _cores():
-    """The run's --cores, or None under a cluster executor (it sets no total, and asking raises)."""
-    try:
-        return workflow.cores
-    except Exception:
-        return None
-
-
-# The set-up is one package function (paperrepro.runstart): every config file read strictly, the
-# merged configuration checked once, the run folder judged, before Snakemake lists the jobs.
-try:
-    _SETUP = check_workflow_config(
-        config,
-        [*workflow.configfiles, *(workflow.overwrite_configfiles or [])],
-        jobs_in_conda=_uses_conda(),
-    )
-except SetupError as err:
-    sys.stderr.write(f"paperrepro: {err}\n")
-    sys.exit(1)
-for _notice in _SETUP.notices:
-    sys.stderr.write(f"paperrepro: {_notice}\n")
-config.clear()
-config.update(_SETUP.config)
-PAPER_DEFAULTS = _SETUP.defaults
+PAPER_DEFAULTS = SETUP.defaults
 RUN = config["run"]
-
-# One kernel-held lock per run (replaces snakemake's directory lock, see profiles/default).
-# Taken in onstart, which only a real run with jobs to do reaches: dry runs, --lint, --list
-# and "nothing to be done" take no lock and leave no file.
-_RUN_LOCK = []
-
-
-onstart:
-    try:
-        _RUN_LOCK.append(start_run(_SETUP, cores=_cores(), argv=sys.argv[1:]))
-    except SetupError as err:
-        sys.stderr.write(f"paperrepro: {err}\n")
-        sys.exit(1)
-    from paperrepro.present.critical_path import write_job_graph
-
-    # which job waits for which, for the report's critical path (logs/<run>/jobs.json)
-    write_job_graph(workflow.dag, LOGS)
-
-
-onsuccess:
-    release(_RUN_LOCK[0] if _RUN_LOCK else None)
-
-
-onerror:
-    release(_RUN_LOCK[0] if _RUN_LOCK else None)
-
-
 PATHS = run_paths(RUN)
 LOGS = str(PATHS.logs)
 INVOCATION = f"{LOGS}/invocation.json"
@@ -129,11 +66,15 @@ def code(script, *modules):
     return {"digest": digest, "roots": roots}
 
 
+# the objectives of the gait optimisation (rule optimise_gait), each a job
+OBJECTIVES = ("time", "energy")
+
+
 wildcard_constraints:
     n_links=r"[2-9]",
     gait="|".join(SWEEP_GAITS),
     chunk=r"[0-9]{1,4}",
-    objective="time|energy",
+    objective="|".join(OBJECTIVES),
 
 
 def result(stage, name):
@@ -188,9 +129,11 @@ def claim_params(cfg):
     }
 
 
-# Rules of a target of their own (snakemake robustness): a reproduce does not run them, so their
-# jobs are not in the run's timing table and the report does not wait for them.
-OWN_TARGET_RULES = ("study_robustness", "merge_robustness", "plot_robustness")
+# Rules of a target of their own (snakemake robustness): the rules of robustness.smk. A reproduce
+# does not run them, so their jobs are not in the run's timing table and the report does not wait
+# for them.
+def own_target(rule):
+    return Path(rule.snakefile).name == "robustness.smk"
 
 
 # The values each wildcard of a benchmarked rule takes in a run (the report's timing table lists
@@ -199,21 +142,21 @@ def _wildcard_values():
     return {
         "gait": list(SWEEP_GAITS),
         "chunk": [str(k) for k in range(config["sweep_chunks"])],
-        "objective": ["time", "energy"],
-        "n_links": ["2", "3"],
+        "objective": list(OBJECTIVES),
+        "n_links": sorted({str(n_links(name)) for name in EXPERIMENTS}),
     }
 
 
 def bench_files():
     """Benchmark files of every job of the run the report comes from (the timing table).
 
-    Derived from the workflow: the benchmark file of each of its rules that has one, the wildcards expanded over
-    the values they take in a run.
+    Derived from the workflow: the benchmark file of each of its rules that has one (but those of
+    a target of their own), the wildcards expanded over the values they take in a run.
     """
     values = _wildcard_values()
     files = []
     for r in workflow.rules:
-        if not r.benchmark or r.name in OWN_TARGET_RULES:
+        if not r.benchmark or own_target(r):
             continue
         names = sorted(r.wildcard_names)
         pattern = strip_wildcard_constraints(str(r.benchmark))

@@ -31,22 +31,3 @@ for sheet, names in figure_sheets().items():
             figures=sheet_params(names, config),
         script:
             "../scripts/plot_figures.py"
-
-
-rule plot_robustness:
-    input:
-        summary=result("analyse", "robustness.csv"),
-        inputs=result("analyse", "robustness_inputs.csv"),
-    output:
-        paths=result("figures", "robustness_paths.png"),
-        misses=result("figures", "robustness_misses.png"),
-    log:
-        f"{LOGS}/plot_robustness.log",
-    benchmark:
-        bench("plot_robustness")
-    conda:
-        "../envs/paperrepro.yaml"
-    params:
-        code=code("plot_robustness"),
-    script:
-        "../scripts/plot_robustness.py"

@@ -28,14 +28,6 @@ rule sweeps:
         figure_files(f"sweep_{gait}" for gait in SWEEP_GAITS),
 
 
-rule robustness:
-    input:
-        result("analyse", "robustness.csv"),
-        result("analyse", "robustness_findings.csv"),
-        result("figures", "robustness_paths.png"),
-        result("figures", "robustness_misses.png"),
-
-
 rule benchmarks:
     input:
         result("benchmarks", "benchmarks.csv"),
