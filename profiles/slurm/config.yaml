@@ -9,12 +9,11 @@ rerun-incomplete: true
 # a script reruns when its content or that of a package module it imports changes (its rule's `code`
 # param, workflow/rules/common.smk), not when only its mtime does: every trigger but `code`
 rerun-triggers: [mtime, params, input, software-env]
+# every rule declares its mem_mb (measured; workflow/rules/common.smk) and runs one thread
 default-resources:
   slurm_partition: "main"
   runtime: 30
-  mem_mb: 2000
   cpus_per_task: 1
 set-resources:
   sweep_chunk:
     runtime: 20
-    mem_mb: 1500

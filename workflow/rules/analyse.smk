@@ -18,6 +18,8 @@ rule check_symmetry:
         bench("check_symmetry")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("check_symmetry"),
     script:
@@ -42,6 +44,8 @@ rule check_engine:
         bench("check_engine")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("check_engine"),
         values=lambda wildcards: experiment_params("mujoco_y_gait", config)
@@ -70,6 +74,8 @@ rule compute_claims:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("compute_claims"),
         values=claim_params(config),
@@ -95,6 +101,8 @@ rule study_roller:
         bench("study_roller")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("study_roller"),
         values=lambda wildcards: experiment_params("roller_x_gait", config)
@@ -111,6 +119,8 @@ rule record_config:
         f"{LOGS}/record_config.log",
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("record_config"),
         cfg=dict(config),
@@ -137,6 +147,8 @@ rule study_sensitivity:
         bench("study_sensitivity")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("study_sensitivity"),
         values=lambda wildcards: experiment_params("x_gait", config)
@@ -166,6 +178,8 @@ rule study_three_link:
         bench("study_three_link")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("study_three_link"),
         values=lambda wildcards: experiment_params("fig3_forward", config)
@@ -187,6 +201,8 @@ rule optimise_gait:
         bench("optimise_gait_{objective}")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("optimise_gait"),
         objective="{objective}",
@@ -216,6 +232,8 @@ rule check_optimised_gaits:
         bench("check_optimised_gaits")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("check_optimised_gaits"),
         values=lambda wildcards: experiment_params("x_gait", config),
@@ -232,6 +250,8 @@ rule record_environment:
         bench("record_environment")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("record_environment"),
         lock=LOCK_FILE,
@@ -258,6 +278,8 @@ rule study_turning:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=1000,
     params:
         code=code("study_turning"),
         values=experiment_params("theta_gait", config),

@@ -45,6 +45,11 @@ KERNELS = str(symbolic_file("compiled_kernels.csv"))
 # priority: of the jobs on the longest chain (derivation, kernels, theta-gait search, its MuJoCo
 # run, claims, report): started first when several jobs are ready, they bound the wall time
 CRITICAL = 50
+# resources: mem_mb of each rule is its jobs' peak resident memory measured on the paper run
+# (max_rss in logs/paper/bench/*.tsv; build_report, not benchmarked, under /usr/bin/time) rounded
+# up to 250, 500 or 1000 MB with at least 25 % headroom (study_turning: 585 MB, 1000). A cluster
+# executor requests it; a local run is limited by it only with --resources mem_mb=N. Every job is
+# single-threaded (numpy, scipy and numba without parallel loops): no `threads` directive.
 
 
 # Code is an input: each rule's `code` param is the content digest of its script and of every

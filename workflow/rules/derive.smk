@@ -15,6 +15,8 @@ rule derive_equations:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("derive_equations"),
         n_links=lambda wildcards: int(wildcards.n_links),
@@ -41,6 +43,8 @@ rule tabulate_two_link:
         "logs/symbolic/bench/tabulate_two_link.tsv"
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("tabulate_two_link"),
     script:
@@ -60,6 +64,8 @@ rule tabulate_derivation:
         "logs/symbolic/bench/tabulate_derivation.tsv"
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("tabulate_derivation"),
     script:
@@ -79,6 +85,8 @@ rule publish_derive_tables:
         f"{LOGS}/publish_derive_tables.log",
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("publish_derive_tables"),
     script:
@@ -97,6 +105,8 @@ rule compile_kernels:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("compile_kernels"),
     script:

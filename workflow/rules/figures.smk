@@ -26,6 +26,8 @@ for sheet, names in figure_sheets().items():
             bench(f"plot_{sheet}")
         conda:
             "../envs/paperrepro.yaml"
+        resources:
+            mem_mb=500 if sheet in ("x_gait", "y_gait", "turning") else 250,
         params:
             code=code("plot_figures", *(FIGURES[name].function for name in names)),
             figures=sheet_params(names, config),

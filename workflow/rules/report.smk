@@ -11,6 +11,8 @@ rule build_report:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("build_report"),
         cfg=dict(config),

@@ -32,6 +32,8 @@ rule study_robustness:
         part="[0-9]",
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=1000,
     params:
         code=code("study_robustness"),
         cfg=experiment_params(ROBUSTNESS_PLANNER, config)
@@ -61,6 +63,8 @@ rule merge_robustness:
         bench("merge_robustness")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("merge_robustness"),
     script:
@@ -80,6 +84,8 @@ rule plot_robustness:
         bench("plot_robustness")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("plot_robustness"),
     script:

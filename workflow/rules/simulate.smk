@@ -24,6 +24,8 @@ for batch, names in simulation_batches().items():
         priority: CRITICAL if batch == "theta_gait" else 0
         conda:
             "../envs/paperrepro.yaml"
+        resources:
+            mem_mb=1000 if batch == "theta_gait" else 250,
         params:
             code=code("simulate_experiments"),
             values={name: experiment_params(name, config) for name in names},
@@ -43,6 +45,8 @@ rule simulate_mujoco:
         bench("simulate_mujoco_{gait}")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("simulate_mujoco"),
         experiment="mujoco_{gait}",
@@ -77,6 +81,8 @@ rule sweep_chunk:
         bench(f"sweep_chunk_{{gait}}_{SWEEP_CHUNK}")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("sweep_chunk"),
         gait="{gait}",
@@ -107,6 +113,8 @@ if SWEEP_CHUNKED:
             bench("merge_sweep_{gait}")
         conda:
             "../envs/paperrepro.yaml"
+        resources:
+            mem_mb=250,
         params:
             code=code("merge_sweep"),
         script:
@@ -130,6 +138,8 @@ rule simulate_mujoco_theta_gait:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("simulate_mujoco_theta_gait"),
         values=experiment_params("mujoco_theta_gait", config),

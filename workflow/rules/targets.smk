@@ -44,6 +44,8 @@ rule run_benchmarks:
         f"{LOGS}/run_benchmarks.log",
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=1000,
     params:
         code=code("run_benchmarks"),
         cfg=dict(config),
