@@ -82,6 +82,9 @@ class _StrictLoader(yaml.SafeLoader):
 
     The pure-Python loader, because the checks hook into its composer and constructor.
     Refusing aliases bounds the work: nine levels of nine aliases expand to 9^9 values.
+    PyYAML is what Snakemake reads the config with, so it costs no import; ``ruamel.yaml``
+    refuses repeated keys by itself but expands aliases (the composer hook would stay), and
+    its import adds about 45 ms to every parse of the workflow.
     """
 
     def compose_node(self, parent, index):
