@@ -103,3 +103,29 @@ def test_cache_is_used_by_mtime_and_size(tmp_path, monkeypatch):
     assert again.entry(path)[0] == "stale"
     os.utime(path, ns=(1, 1))  # ... and recomputed when they do not (by the next parse's index)
     assert CodeIndex(cache).entry(path)[0] != "stale"
+
+
+def test_memo_computes_once_until_a_path_changes(tmp_path):
+    from paperrepro.codehash import memo
+
+    source, folder, cache = tmp_path / "lock.txt", tmp_path / "site", tmp_path / "cache" / "memo.json"
+    source.write_text("a")
+    folder.mkdir()
+    calls = []
+
+    def compute():
+        calls.append(1)
+        return f"value {len(calls)}"
+
+    assert memo(cache, "v", [source, folder], compute) == "value 1"
+    assert memo(cache, "v", [source, folder], compute) == "value 1" and len(calls) == 1  # kept
+    (folder / "pkg-1.0.dist-info").mkdir()  # a package installed: the folder's modification time moves
+    before = folder.stat().st_mtime_ns
+    os.utime(folder, ns=(before, before + 10**9))  # (a second on: the file system's clock ticks coarsely)
+    assert memo(cache, "v", [source, folder], compute) == "value 2"
+    source.write_text("ab")  # the file's size and time change
+    assert memo(cache, "v", [source, folder], compute) == "value 3"
+    assert memo(cache, "w", [source, folder], compute) == "value 4"  # another name, its own entry
+    assert memo(cache, "v", [source, folder], compute) == "value 3"
+    cache.write_text("{not json")  # a damaged cache is computed again
+    assert memo(cache, "v", [source, folder], compute) == "value 5"

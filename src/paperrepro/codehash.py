@@ -23,7 +23,7 @@ import json
 import os
 from pathlib import Path
 
-__all__ = ["PACKAGE", "PACKAGE_DIR", "CodeIndex", "code_digest", "module_files"]
+__all__ = ["PACKAGE", "PACKAGE_DIR", "CodeIndex", "code_digest", "memo", "module_files"]
 
 PACKAGE = "paperrepro"
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -205,3 +205,56 @@ def code_digest(roots, cache: str | Path | None = None) -> str:
         return index.digest(roots)
     finally:
         index.save()
+
+
+def _stamp(paths) -> list:
+    """``[path, size, mtime_ns]`` of each path (``None`` for one that does not exist)."""
+    out = []
+    for path in paths:
+        try:
+            st = os.stat(path)
+        except OSError:
+            out.append([str(path), None, None])
+            continue
+        out.append([str(path), st.st_size, st.st_mtime_ns])
+    return out
+
+
+def memo(cache: str | Path, name: str, paths, compute) -> str:
+    """``compute()``, kept in the JSON file ``cache`` under ``name`` until one of ``paths`` changes.
+
+    A path changes when its size or modification time does (a folder's when an entry in it is
+    added, removed or renamed). For values the workflow computes at every parse from files that
+    rarely change, such as the installed distributions' versions.
+
+    Parameters
+    ----------
+    cache : str or Path
+        The JSON file (written atomically; an unreadable one is recomputed).
+    name : str
+        The value's key in it.
+    paths : iterable of str or Path
+        The files and folders the value is derived from.
+    compute : callable
+        Returns the value (a JSON-serialisable string).
+    """
+    cache = Path(cache)
+    stamp = _stamp(paths)
+    try:
+        stored = json.loads(cache.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        stored = {}
+    entry = stored.get(name) if isinstance(stored, dict) else None
+    if isinstance(entry, dict) and entry.get("stamp") == stamp:
+        return entry["value"]
+    value = compute()
+    stored = stored if isinstance(stored, dict) else {}
+    stored[name] = {"stamp": stamp, "value": value}
+    try:
+        cache.parent.mkdir(parents=True, exist_ok=True)
+        tmp = cache.with_name(f".{cache.name}.{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(stored), encoding="utf-8")
+        os.replace(tmp, cache)
+    except OSError:
+        pass  # a read-only folder: computed again next time
+    return value

@@ -256,7 +256,7 @@ rule record_environment:
         code=code("record_environment"),
         lock=LOCK_FILE,
         # reruns (and so rebuilds the report) when the lock or an installed version changes
-        fingerprint=fingerprint(LOCK_FILE),
+        fingerprint=ENVIRONMENT,
     script:
         "../scripts/record_environment.py"
 

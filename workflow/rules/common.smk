@@ -2,6 +2,7 @@
 # paperrepro.runstart, called from the Snakefile. Every rule's inputs and params are read from the
 # catalogue's tables.
 import hashlib
+import sys
 from pathlib import Path
 
 from snakemake.io import strip_wildcard_constraints
@@ -24,7 +25,7 @@ from paperrepro.catalogue import (
 from paperrepro.catalogue.experiments import PLAN_EXAMPLE, simulation_batches
 from paperrepro.catalogue.figures import figure_sheets
 from paperrepro.config import differences
-from paperrepro.codehash import CodeIndex
+from paperrepro.codehash import CodeIndex, memo
 from paperrepro.lockcheck import LOCK_FILE as _LOCK_NAME, fingerprint
 from paperrepro.paths import run_paths, symbolic_bench, symbolic_file
 
@@ -37,6 +38,15 @@ REPORT_HTML = str(PATHS.report)
 # the tested set of packages at the project root (README, "Set up"), which the run's environment
 # is compared with (rule record_environment)
 LOCK_FILE = str(Path(workflow.basedir) / _LOCK_NAME)
+# the lock's bytes and every installed distribution's version (rule record_environment reruns when
+# it changes); reading the versions takes ~0.1 s, so it is kept until the lock or a folder of the
+# interpreter's search path (where installing or removing a package adds or removes an entry) changes
+ENVIRONMENT = memo(
+    ".snakemake/paperrepro-env.json",
+    "fingerprint",
+    [LOCK_FILE, *(p for p in sys.path if p and Path(p).is_dir())],
+    lambda: fingerprint(LOCK_FILE),
+)
 DERIVATION_N2 = str(symbolic_file("upm_n2.pkl"))
 # the numeric model generated from it (plain Python, no sympy): what simulations load
 MODEL_N2 = str(symbolic_file("upm_n2_model.py"))
