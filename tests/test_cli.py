@@ -319,7 +319,8 @@ def test_a_second_plan_with_the_same_prefix_is_refused(tmp_path):
     finally:
         release(lock)
     release(_hold_plan_lock(tmp_path / "plans" / "turn"))  # free again once the first one ends
-    assert not list((tmp_path / "plans").iterdir())  # and no lock file left
+    # nothing but the lock's own file, which filelock keeps (unlocked) so that every waiter locks one inode
+    assert [p.name for p in (tmp_path / "plans").iterdir()] == [".turn.plan.lock"]
     assert CliError
 
 
