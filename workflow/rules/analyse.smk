@@ -18,6 +18,8 @@ rule check_symmetry:
         bench("check_symmetry")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("check_symmetry"),
     script:
@@ -42,6 +44,8 @@ rule check_engine:
         bench("check_engine")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("check_engine"),
         values=lambda wildcards: experiment_params("mujoco_y_gait", config)
@@ -70,6 +74,8 @@ rule compute_claims:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("compute_claims"),
         values=claim_params(config),
@@ -95,6 +101,8 @@ rule study_roller:
         bench("study_roller")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("study_roller"),
         values=lambda wildcards: experiment_params("roller_x_gait", config)
@@ -111,6 +119,8 @@ rule record_config:
         f"{LOGS}/record_config.log",
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("record_config"),
         cfg=dict(config),
@@ -137,6 +147,8 @@ rule study_sensitivity:
         bench("study_sensitivity")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("study_sensitivity"),
         values=lambda wildcards: experiment_params("x_gait", config)
@@ -166,6 +178,8 @@ rule study_three_link:
         bench("study_three_link")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("study_three_link"),
         values=lambda wildcards: experiment_params("fig3_forward", config)
@@ -187,6 +201,8 @@ rule optimise_gait:
         bench("optimise_gait_{objective}")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=500,
     params:
         code=code("optimise_gait"),
         objective="{objective}",
@@ -216,6 +232,8 @@ rule check_optimised_gaits:
         bench("check_optimised_gaits")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("check_optimised_gaits"),
         values=lambda wildcards: experiment_params("x_gait", config),
@@ -232,11 +250,13 @@ rule record_environment:
         bench("record_environment")
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=250,
     params:
         code=code("record_environment"),
         lock=LOCK_FILE,
         # reruns (and so rebuilds the report) when the lock or an installed version changes
-        fingerprint=fingerprint(LOCK_FILE),
+        fingerprint=ENVIRONMENT,
     script:
         "../scripts/record_environment.py"
 
@@ -258,66 +278,11 @@ rule study_turning:
     priority: CRITICAL
     conda:
         "../envs/paperrepro.yaml"
+    resources:
+        mem_mb=1000,
     params:
         code=code("study_turning"),
         values=experiment_params("theta_gait", config),
         target=list(PLAN_EXAMPLE),
     script:
         "../scripts/study_turning.py"
-
-
-# Robustness study (not part of reproduce: snakemake --cores 2 robustness), each target's worlds in
-# two jobs (every other world)
-ROBUSTNESS_JOBS = [f"{k}_{part}" for k in range(3) for part in range(2)]
-
-
-rule study_robustness:
-    input:
-        model=MODEL_N2,
-        kernels=KERNELS,
-    output:
-        summary=result("analyse", "robustness_{k}_{part}.csv"),
-        inputs=result("analyse", "robustness_inputs_{k}_{part}.csv"),
-        worlds=result("analyse", "robustness_worlds_{k}_{part}.csv"),
-    log:
-        f"{LOGS}/study_robustness_{{k}}_{{part}}.log",
-    benchmark:
-        bench("study_robustness_{k}_{part}")
-    wildcard_constraints:
-        k="[0-9]",
-        part="[0-9]",
-    conda:
-        "../envs/paperrepro.yaml"
-    params:
-        code=code("study_robustness"),
-        cfg=experiment_params(ROBUSTNESS_PLANNER, config)
-        | {k: config[k] for k in ROBUSTNESS_KEYS},
-    script:
-        "../scripts/study_robustness.py"
-
-
-rule merge_robustness:
-    input:
-        summary=[result("analyse", f"robustness_{j}.csv") for j in ROBUSTNESS_JOBS],
-        inputs=[
-            result("analyse", f"robustness_inputs_{j}.csv") for j in ROBUSTNESS_JOBS
-        ],
-        worlds=[
-            result("analyse", f"robustness_worlds_{j}.csv") for j in ROBUSTNESS_JOBS
-        ],
-    output:
-        summary=result("analyse", "robustness.csv"),
-        inputs=result("analyse", "robustness_inputs.csv"),
-        worlds=result("analyse", "robustness_worlds.csv"),
-        modes=result("analyse", "robustness_modes.csv"),
-        findings=result("analyse", "robustness_findings.csv"),
-    log:
-        f"{LOGS}/merge_robustness.log",
-    benchmark:
-        bench("merge_robustness")
-    conda:
-        "../envs/paperrepro.yaml"
-    params:
-        code=code("merge_robustness"),
-    script:
-        "../scripts/merge_robustness.py"

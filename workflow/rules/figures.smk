@@ -26,27 +26,10 @@ for sheet, names in figure_sheets().items():
             bench(f"plot_{sheet}")
         conda:
             "../envs/paperrepro.yaml"
+        resources:
+            mem_mb=500 if sheet in ("x_gait", "y_gait", "turning") else 250,
         params:
             code=code("plot_figures", *(FIGURES[name].function for name in names)),
             figures=sheet_params(names, config),
         script:
             "../scripts/plot_figures.py"
-
-
-rule plot_robustness:
-    input:
-        summary=result("analyse", "robustness.csv"),
-        inputs=result("analyse", "robustness_inputs.csv"),
-    output:
-        paths=result("figures", "robustness_paths.png"),
-        misses=result("figures", "robustness_misses.png"),
-    log:
-        f"{LOGS}/plot_robustness.log",
-    benchmark:
-        bench("plot_robustness")
-    conda:
-        "../envs/paperrepro.yaml"
-    params:
-        code=code("plot_robustness"),
-    script:
-        "../scripts/plot_robustness.py"
