@@ -20,7 +20,7 @@ def _rel(files):
 def test_a_study_covers_its_module_and_not_the_plots():
     files = _rel(module_files([SCRIPTS / "study_sensitivity.py"]))
     assert "studies/sensitivity.py" in files
-    assert "io.py" in files and "__init__.py" in files  # what every job imports, and the package root
+    assert "io/script_job.py" in files and "__init__.py" in files  # what every job imports, and the package root
     assert not any(f.startswith("present/") for f in files)
 
 
@@ -91,7 +91,7 @@ def test_cache_is_used_by_mtime_and_size(tmp_path, monkeypatch):
     index.digest(["paperrepro.io"])
     index.save()
     assert cache.is_file()
-    path = pkg / "io.py"
+    path = pkg / "io" / "__init__.py"
     key = str(path)
     assert key in CodeIndex(cache)._entries
     import json
