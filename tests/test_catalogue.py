@@ -64,20 +64,79 @@ def test_every_config_key_exists_in_the_schema(group):
     assert keys and keys <= SCHEMA_KEYS, sorted(keys - SCHEMA_KEYS)
 
 
-def test_every_schema_key_reaches_a_rule():
-    """Every key a user can set is read by some rule's params, not only validated and recorded.
+# the rules whose params carry a copy of the whole config: recorded, shown, or judged against the paper's
+# values (the claims), not what a computation reads
+_WHOLE_CONFIG_RULES = {"record_config", "build_report", "compute_claims"}
 
-    Through the catalogue (experiment, figure and sweep keys) or a ``config["key"]`` in the rules;
-    the claims' and the recorded config's copy of the whole config does not count. Found
-    ``sensitivity_n``, ``optimise_maxiter`` and the sweep's slope axis validated but read by no rule.
+
+def _job_params(project, cfg, api):
+    """``{(rule, wildcards): params}`` of every job Snakemake plans for ``all`` and ``robustness``.
+
+    Snakemake's public API prints the DAG only as text; the jobs' evaluated ``params`` (what decides
+    a rerun) are read from the workflow object it builds, the same object ``--dry-run`` walks.
     """
-    import re
+    from snakemake.settings.enums import Quietness
+    from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, ResourceSettings
 
-    used = {k for e in EXPERIMENTS.values() for k in e.keys} | {k for f in FIGURES.values() for k in f.keys}
-    used |= set(SWEEP_KEYS) | set(ROBUSTNESS_KEYS)
-    rules = "\n".join(p.read_text() for p in [ROOT / "Snakefile", *sorted((ROOT / "workflow" / "rules").glob("*.smk"))])
-    used |= set(re.findall(r'config(?:\["|\.get\(")(\w+)"', rules))
-    assert SCHEMA_KEYS - used == set()
+    with api.SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as sm:
+        wapi = sm.workflow(
+            resource_settings=ResourceSettings(cores=1),
+            config_settings=ConfigSettings(config=cfg),
+            snakefile=project / "Snakefile",
+            workdir=project,
+        )
+        wapi.dag(DAGSettings(targets={"all", "robustness"}, forceall=True))
+        workflow = wapi._workflow
+        workflow._prepare_dag(forceall=True, ignore_incomplete=True, lock_warn_only=True)
+        workflow._build_dag()
+        return {
+            (job.rule.name, str(sorted(job.wildcards.items()))): dict(job.params)
+            for job in workflow.dag.jobs
+            if job.rule.name not in _WHOLE_CONFIG_RULES
+        }
+
+
+def _other_value(key, value, prop):
+    """Values of ``key`` other than ``value`` inside the schema's range (candidates, nearest first)."""
+    if "enum" in prop:
+        return [v for v in prop["enum"] if v != value]
+    if prop["type"] == "integer":
+        return [value + 1, value - 1]
+    return [v for v in (value * 1.01, value * 0.99, value + 0.01, value - 0.01, value / 2, value * 2) if v != value]
+
+
+def test_every_schema_key_reaches_a_rule(tmp_path):
+    """Every key a user can set changes some job's params (so a change reruns it), not only validated.
+
+    Each key is moved, alone, to another valid value; Snakemake's jobs for the reproduce and the
+    robustness targets are planned for both configs; some job's params must differ. The whole-config
+    copies of the recorded config, the claims and the report do not count. Found ``sensitivity_n``,
+    ``optimise_maxiter`` and the sweep's slope axis validated but read by no rule.
+    """
+    from snakemake import api
+
+    from paperrepro.config import ConfigError, check_config
+
+    from .conftest import TINY
+
+    project = copy_workflow(tmp_path)
+    schema = load_schema()["properties"]
+    base_cfg = TINY | {"run": "keys"}
+    base = _job_params(project, base_cfg, api)
+    full = check_config(base_cfg)
+    unread = []
+    for key in sorted(SCHEMA_KEYS - {"run"}):
+        for value in _other_value(key, full[key], schema[key]):
+            try:
+                check_config(base_cfg | {key: value})
+            except ConfigError:
+                continue
+            break
+        else:
+            pytest.fail(f"no other valid value of {key!r} found to try")
+        if _job_params(project, base_cfg | {key: value}, api) == base:
+            unread.append(key)
+    assert unread == []
 
 
 def test_the_robustness_keys_are_the_schemas():
