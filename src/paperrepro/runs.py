@@ -13,6 +13,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from paperrepro.catalogue import EXPERIMENTS, FIGURES, figure_name
+from paperrepro.config import recorded_config
+from paperrepro.io import read_csv, verify
 from paperrepro.paths import RESULTS, RunPaths, run_names
 
 if TYPE_CHECKING:
@@ -65,16 +67,12 @@ class Run:
         Keys are the config keys of ``config/README.md`` (e.g. ``mu``, ``nu`` in N s/m, ``d`` and
         ``L`` in m, ``sigmoid``).
         """
-        from paperrepro.config import recorded_config
-
         cfg = recorded_config(self.folder)
         if cfg is None:
             raise FileNotFoundError(f"run {self.name!r} has no recorded configuration ({self._paths.run_config})")
         return cfg
 
     def _table(self, stage: str, name: str) -> pd.DataFrame:
-        from paperrepro.io import read_csv
-
         # verified against its sidecar, and inside the stage's folder of this run
         return read_csv(self._paths.file(stage, name), within=self._paths.results / stage)
 
@@ -159,8 +157,6 @@ class Run:
             raise ValueError(f"unknown figure {typed!r}; run {self.name!r} has: {have}")
         if not path.exists():
             raise FileNotFoundError(f"run {self.name!r} has no figure {name!r} yet ({path})")
-        from paperrepro.io import verify
-
         verify(path, within=self._paths.results / "figures")  # the PNG its job wrote, not another
         return path
 
