@@ -116,3 +116,36 @@ def test_sequences_are_every_cycle_in_lexicographic_order():
     assert [tuple(r) for r in full.tolist()] == want
     one = P.compose(P.compose(P.compose(np.zeros(3), table[1, 0]), table[0, 2]), table[2, 1])
     np.testing.assert_allclose(pose[want.index((1, 0, 2, 1))], one, rtol=1e-15)
+
+
+def test_evaluator_continues_from_a_traced_state_to_the_bit(setup):
+    """An input integrated from segment i in the state another input with the same first i segments reached
+    there ends where the whole integration ends, exactly (the segments are integrated one after another)."""
+    model, robot, cfg = setup
+    ev = P.Evaluator(model, robot, P.timing_from(cfg))
+    levels = [0.0, 0.7, -1.2, 0.3, 1.1, 0.0]
+    trace = np.empty((len(levels) - 1, 7))
+    whole = ev.final(levels, trace=trace)
+    np.testing.assert_array_equal(trace[-1], whole, strict=True)
+    for i in range(1, len(levels) - 1):
+        changed = list(levels)
+        changed[i] += 0.01 * i  # moves segments i - 1 and i: integration may start at segment i - 1
+        np.testing.assert_array_equal(
+            ev.final(changed, start=i - 1, state=trace[i - 2] if i > 1 else None), ev.final(changed), strict=True
+        )
+
+
+@pytest.mark.parametrize("at_bound", [False, True])
+def test_refinement_jacobian_is_least_squares_own_difference(setup, at_bound):
+    """The refinement's Jacobian is, to the bit, the 2-point difference least_squares takes of the residual
+    (its steps; at the upper bound a step backwards)."""
+    from scipy.optimize._numdiff import approx_derivative
+
+    model, robot, cfg = setup
+    ev = P.Evaluator(model, robot, P.timing_from(cfg))
+    target = np.array([0.05, -0.02, 0.3])
+    residual, jacobian = P._residuals(ev, target, float(np.mean(robot.L)))
+    z = np.array([0.7, -1.2, P.PHI_MAX if at_bound else 0.3, 1.1])
+    expected = approx_derivative(residual, z, method="2-point", f0=residual(z), bounds=(-P.PHI_MAX, P.PHI_MAX))
+    np.testing.assert_array_equal(jacobian(z), expected, strict=True)
+    assert np.all(expected != 0.0)  # every level moves the end pose: a wrong prefix state would show

@@ -113,14 +113,19 @@ def x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A, 
 
 
 @njit(cache=True)
-def x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out):
-    """Final ``(x, y, theta, xi_x, xi_y, omega, E_d)`` of one parameter set from rest (fixed-step DOP853 tableau).
+def x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out, y0, trace):
+    """Final ``(x, y, theta, xi_x, xi_y, omega, E_d)`` of one parameter set from ``y0`` (fixed-step DOP853 tableau).
 
     ``tab`` (n_active_sections, n_active, n_stages, 22) stage coefficients, ``lock_tab``
-    (n_locked, 22), ``lock_steps`` (n_locked,), ``out`` (7,).
+    (n_locked, 22), ``lock_steps`` (n_locked,), ``out`` (7,), ``y0`` (7,) the state at the start (zeros:
+    from rest).  ``trace`` (n_sections, 7) receives the state at the end of every section, or is
+    ``(0, 7)`` for none: a later call from one of those states continues with the same numbers.
     """
     ns = A.shape[0]
-    y = np.zeros(7)
+    y = np.empty(7)
+    for m in range(7):
+        y[m] = y0[m]
+    keep = trace.shape[0] > 0
     yi = np.empty(7)
     k = np.empty((ns, 7))
     for sec in range(locked.shape[0]):
@@ -143,6 +148,9 @@ def x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps,
                 for q in range(ns):
                     acc += b[q] * k[q, m]
                 y[m] += h * acc
+        if keep:
+            for m in range(7):
+                trace[sec, m] = y[m]
     for m in range(7):  # not out[:] = y: its shape check would compile numba's string formatting (~3 s)
         out[m] = y[m]
 

@@ -346,7 +346,7 @@ N_STATE_ROWS = 22  # per stage: D (3x3 row-major), F (3), and the 10 coefficient
 def final_state_kernel():
     """The compiled kernel of :func:`x_final_state`, for callers that lay out their own sections.
 
-    Signature ``(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out)`` as
+    Signature ``(locked, index, lengths, n_active, tab, lock_tab, lock_steps, A, b, out, y0, trace)`` as
     :func:`paperrepro.dynamics.compiled.x_energy_kernel`; :class:`paperrepro.studies.segments.Evaluator`
     keeps its stage tables per segment and calls it directly.
     """
@@ -459,6 +459,8 @@ def x_final_state(
         A,
         b,
         out,
+        np.zeros(7),
+        np.zeros((0, 7)),
     )
     return out
 
@@ -477,6 +479,8 @@ def warm_up_final_state() -> None:
         A,
         b,
         np.empty(7),
+        np.zeros(7),
+        np.zeros((0, 7)),
     )
 
 

@@ -219,12 +219,15 @@ def beam_search(table: np.ndarray, grid, target, n_max: int, length: float = 1.0
         d, _ = tree.query(_embed(relative(new, target), length), k=1)
         sel = np.argsort(d)[:beam]
         chains = [((*chains[src[i]][0], int(nxt[i])), new[i], int(seg[i])) for i in sel]
+    tail: dict = {}  # cycle index -> its levels after the first (rad): chains share cycles, each is looked up once
     out = []
     for d, _n, key in sorted(found, key=lambda r: (r[1], r[0])):
         levels = [0.0]
         for j in key:
-            levels.extend(grid[list(seqs[j][1:])])
-        out.append((d, tuple(float(v) for v in levels)))
+            if j not in tail:
+                tail[j] = tuple(float(v) for v in grid[list(seqs[j][1:])])
+            levels.extend(tail[j])
+        out.append((d, tuple(levels)))
     return out
 
 
@@ -284,29 +287,72 @@ class Plan:
         return bool(self.error) and max(self.error[:2]) <= TOL_POSITION and self.error[2] <= TOL_ANGLE
 
 
+def _residuals(ev: Evaluator, target: np.ndarray, length: float):
+    """``(residual, jacobian)`` of the refinement in the interior levels ``z`` (rad): end pose minus ``target``.
+
+    ``residual(z)`` is ``(x - X, y - Y, L wrap(theta - Theta))`` (m) at the end of the whole input
+    integrated from rest.  ``jacobian(z)`` is least_squares' own 2-point differences of it
+    (:func:`scipy.optimize._numdiff.approx_derivative`: its steps, its handling of the bounds
+    ``+-PHI_MAX``), but a step in interior level ``i`` changes segments ``i`` and ``i + 1`` only, so each
+    stepped input is integrated from segment ``i`` on, starting in the state ``residual(z)`` reached
+    there (:meth:`Evaluator.final`'s ``trace``): the same numbers as the whole integration, to the bit,
+    for about half its cost.
+    """
+    from scipy.optimize._numdiff import approx_derivative  # scipy.optimize: ~0.45 s the jobs not planning skip
+
+    bounds = (-PHI_MAX, PHI_MAX)
+    seen: dict = {}  # the last few points: their residual and the state at the end of each segment
+
+    def error(s):
+        return np.array([s[0] - target[0], s[1] - target[1], length * wrap(s[2] - target[2])])
+
+    def residual(z):
+        trace = np.empty((len(z) + 1, 7))
+        f = error(ev.final([0.0, *z, 0.0], trace=trace))
+        if len(seen) > 8:
+            seen.clear()
+        seen[np.asarray(z, dtype=float).tobytes()] = (f, trace)
+        return f
+
+    def jacobian(z):
+        z = np.asarray(z, dtype=float)
+        if z.tobytes() not in seen:
+            residual(z)
+        f0, trace = seen[z.tobytes()]
+
+        def stepped(z1):
+            moved = np.flatnonzero(z1 != z)
+            if len(moved) != 1:
+                return residual(z1)
+            i = int(moved[0])
+            return error(ev.final([0.0, *z1, 0.0], start=i, state=trace[i - 1] if i else None))
+
+        return approx_derivative(stepped, z, method="2-point", f0=f0, bounds=bounds)
+
+    return residual, jacobian
+
+
 def _refine(ev: Evaluator, levels: tuple, target: np.ndarray, length: float):
     """Interior levels refined by least squares on the whole input's kernel integration; (levels, residual).
 
     Least squares runs to its own 1e-12 tolerances, past the plan's acceptance :data:`REFINE_TOL`:
     stopping at the first accepted iterate would save about a tenth of the integrations but move the
-    plan's levels by ~1e-9, and the pipeline's results are kept identical to 1e-12.
+    plan's levels by ~1e-9, and the pipeline's results are kept identical to 1e-12.  Its Jacobian is
+    :func:`_residuals`' (the finite differences it takes itself, each integrated from the first
+    segment the step changes).
     """
     from scipy.optimize import least_squares  # ~0.45 s of import that the jobs not planning skip
 
-    interior = np.array(levels[1:-1], dtype=float)
-
-    def residual(z):
-        s = ev.final([0.0, *z, 0.0])
-        return np.array([s[0] - target[0], s[1] - target[1], length * wrap(s[2] - target[2])])
-
+    residual, jacobian = _residuals(ev, target, length)
     res = least_squares(
         residual,
-        interior,
+        np.array(levels[1:-1], dtype=float),
+        jac=jacobian,
         bounds=(-PHI_MAX, PHI_MAX),
         xtol=1e-12,
         ftol=1e-12,
         gtol=1e-12,
-        max_nfev=60 * len(interior),
+        max_nfev=60 * (len(levels) - 2),
     )
     return (0.0, *map(float, res.x), 0.0), float(np.abs(res.fun).max())
 

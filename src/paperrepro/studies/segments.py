@@ -181,8 +181,22 @@ class Evaluator:
             self._locked[key] = (row, steps)
         return self._locked[key]
 
-    def final(self, levels) -> np.ndarray:
-        """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s)."""
+    def final(self, levels, start: int = 0, state=None, trace=None) -> np.ndarray:
+        """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s).
+
+        Parameters
+        ----------
+        levels : sequence of float
+            ``phi_0, ..., phi_n`` (rad).
+        start : int
+            First segment integrated; the segments before it are not.
+        state : (7,) array, optional
+            The state at the start of segment ``start``: row ``start - 1`` of the ``trace`` of an
+            earlier call whose first ``start`` segments had these levels (the segments are integrated
+            one after another, so the result is the same to the bit).  Rest (zeros) by default.
+        trace : ndarray (n, 7), optional
+            Filled with the state at the end of each segment ``start .. n - 1`` (rows ``start`` on).
+        """
         from paperrepro.dynamics.kernels import final_state_kernel
 
         self.calls += 1
@@ -197,12 +211,14 @@ class Evaluator:
                 if k != self._keys[i]:
                     self._tab[i] = self._segment(*k)
             self._keys = keys
-        tab = self._tab
-        lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
-        locks = [self._lock(phi, length) for phi, length in zip(levels[1:], lock_len)]
-        locked = np.tile(np.array([False, True]), n)
-        index = np.repeat(np.arange(n, dtype=np.int64), 2)
-        lengths = np.ravel(np.column_stack([np.full(n, tm.active), lock_len]))
+        tab = self._tab[start:]
+        lock_len = ([tm.locked] * (n - 1) + [tm.locked + tm.settle])[start:]
+        locks = [self._lock(phi, length) for phi, length in zip(levels[1 + start :], lock_len)]
+        m = n - start
+        locked = np.tile(np.array([False, True]), m)
+        index = np.repeat(np.arange(m, dtype=np.int64), 2)
+        lengths = np.ravel(np.column_stack([np.full(m, tm.active), lock_len]))
+        sections = np.zeros((2 * m if trace is not None else 0, 7))
         out = np.empty(7)
         final_state_kernel()(
             locked,
@@ -215,7 +231,11 @@ class Evaluator:
             self._A,
             self._b,
             out,
+            np.zeros(7) if state is None else np.ascontiguousarray(state, dtype=float),
+            sections,
         )
+        if trace is not None:
+            trace[start:] = sections[1::2]
         return out
 
 
