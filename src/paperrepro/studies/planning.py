@@ -124,12 +124,18 @@ def sequences(table: np.ndarray, grid, n: int) -> tuple[np.ndarray, np.ndarray]:
     """
     g = len(grid)
     zero = int(np.argmin(np.abs(np.asarray(grid))))
-    inner = np.stack(np.unravel_index(np.arange(g ** (n - 1), dtype=np.int64), (g,) * (n - 1)), axis=1)
-    full = np.concatenate([np.full((len(inner), 1), zero), inner, np.full((len(inner), 1), zero)], axis=1)
-    full = full[np.all(full[:, 1:] != full[:, :-1], axis=1)]
-    pose = np.zeros((len(full), 3))
+    # level by level: every prefix is composed once and then extended by every next level (lexicographic
+    # order kept), each sequence's poses the same left-to-right products as composing it alone
+    full = np.full((1, 1), zero, dtype=np.int64)
+    pose = np.zeros((1, 3))
     for k in range(n):
-        pose = compose(pose, table[full[:, k], full[:, k + 1]])
+        nxt = np.arange(g, dtype=np.int64) if k < n - 1 else np.array([zero], dtype=np.int64)
+        src = np.repeat(np.arange(len(full)), len(nxt))
+        step = np.tile(nxt, len(full))
+        keep = step != full[src, -1]
+        src, step = src[keep], step[keep]
+        pose = compose(pose[src], table[full[src, -1], step])
+        full = np.concatenate([full[src], step[:, None]], axis=1)
     return full, pose
 
 
