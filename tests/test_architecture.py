@@ -117,6 +117,10 @@ _PRIVATE_USES = {
     "src/paperrepro/dynamics/kernels.py": {
         "_ivp": "DOP853's Butcher tableau, read from scipy's file without importing scipy.integrate",
     },
+    "src/paperrepro/studies/planning.py": {
+        "_numdiff": "least_squares' own 2-point differences (its steps, its bounds handling) of a function that "
+        "integrates each stepped input from the segment the step changes (scipy documents no such hook)",
+    },
     "src/paperrepro/dynamics/numba_cache.py": {
         "_cache_file": "numba's cache entry of a function, to find a damaged one (numba documents no way)",
         "_index_path": "the entry's index file, removed with its data files when damaged",
