@@ -149,3 +149,23 @@ def test_refinement_jacobian_is_least_squares_own_difference(setup, at_bound):
     expected = approx_derivative(residual, z, method="2-point", f0=residual(z), bounds=(-P.PHI_MAX, P.PHI_MAX))
     np.testing.assert_array_equal(jacobian(z), expected, strict=True)
     assert np.all(expected != 0.0)  # every level moves the end pose: a wrong prefix state would show
+
+
+def test_segments_tabulated_together_equal_those_tabulated_alone(setup, monkeypatch):
+    """A few new segments and locks tabulated in one call of the model's rows give each the numbers of a call
+    of its own, so the end state is the same to the bit."""
+    from paperrepro.studies import segments
+
+    model, robot, cfg = setup
+    levels = [0.0, 0.7, -1.2, 0.0]
+    together = P.Evaluator(model, robot, P.timing_from(cfg))
+    end = together.final(levels)
+    monkeypatch.setattr(segments, "_FILL_SEGMENTS", 0)  # every segment and lock by its own call
+    alone = P.Evaluator(model, robot, P.timing_from(cfg))
+    np.testing.assert_array_equal(alone.final(levels), end, strict=True)
+    assert together._active.keys() == alone._active.keys() and together._locked.keys() == alone._locked.keys()
+    for key, table in alone._active.items():
+        np.testing.assert_array_equal(together._active[key], table, strict=True)
+    for key, (row, steps) in alone._locked.items():
+        np.testing.assert_array_equal(together._locked[key][0], row, strict=True)
+        assert together._locked[key][1] == steps

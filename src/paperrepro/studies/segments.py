@@ -181,6 +181,39 @@ class Evaluator:
             self._locked[key] = (row, steps)
         return self._locked[key]
 
+    def _fill(self, keys, lock_keys) -> None:
+        """Stage tables of the few new segments ``keys`` and rows of the new locks ``lock_keys``, in one call of ``rows``.
+
+        ``rows`` works point by point (elementwise), so one call over the new points gives each segment the
+        numbers a call of its own gives (:meth:`_segment`, :meth:`_lock`); its fixed cost (the model's
+        right-hand side is a long sequence of small array operations) is then paid once for the two
+        segments and the lock a change of one level makes.  Many new segments (a new input) are left to
+        :meth:`_segment` one by one: larger arrays no longer fit the processor's caches.
+        """
+        new = [k for k in dict.fromkeys(keys) if k not in self._active]
+        new_locks = [k for k in dict.fromkeys(lock_keys) if k not in self._locked]
+        if len(new) + len(new_locks) < 2 or len(new) > _FILL_SEGMENTS:
+            return
+        if len(self._active) + len(new) > 4096:
+            self._active.clear()
+        if len(self._locked) + len(new_locks) > 4096:
+            self._locked.clear()
+        g, dg, ddg = self._g
+        size = len(new) * g.size
+        phi, dphi, ddphi = np.zeros((3, size + len(new_locks)))
+        for i, (lo, hi) in enumerate(new):
+            d = hi - lo
+            part = slice(i * g.size, (i + 1) * g.size)
+            phi[part], dphi[part], ddphi[part] = (lo + d * g).ravel(), (d * dg).ravel(), (d * ddg).ravel()
+        phi[size:] = [k[0] for k in new_locks]
+        out = self.rows(phi, dphi, ddphi)
+        for i, k in enumerate(new):
+            self._active[k] = out[i * g.size : (i + 1) * g.size].reshape(g.shape + out.shape[-1:])
+        for row, (phi_k, length) in zip(out[size:], new_locks):
+            rho = float(np.sqrt((row[:9] ** 2).sum()))
+            steps = max(math.ceil(length / KERNEL_STEPS["locked_step"]), math.ceil(length * rho / KERNEL_STEPS["hrho"]))
+            self._locked[(phi_k, length)] = (row, steps)
+
     def final(self, levels, start: int = 0, state=None, trace=None) -> np.ndarray:
         """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s).
 
@@ -204,6 +237,8 @@ class Evaluator:
         n = len(levels) - 1
         tm = self.timing
         keys = list(zip(levels[:-1], levels[1:]))
+        lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
+        self._fill(keys, list(zip(levels[1:], lock_len)))
         if self._tab is None or len(keys) != len(self._keys):
             self._tab, self._keys = np.stack([self._segment(*k) for k in keys]), keys
         else:
@@ -212,7 +247,7 @@ class Evaluator:
                     self._tab[i] = self._segment(*k)
             self._keys = keys
         tab = self._tab[start:]
-        lock_len = ([tm.locked] * (n - 1) + [tm.locked + tm.settle])[start:]
+        lock_len = lock_len[start:]
         locks = [self._lock(phi, length) for phi, length in zip(levels[1 + start :], lock_len)]
         m = n - start
         locked = np.tile(np.array([False, True]), m)
@@ -238,6 +273,8 @@ class Evaluator:
             trace[start:] = sections[1::2]
         return out
 
+
+_FILL_SEGMENTS = 4  # most new segments whose stage tables are computed in one call (Evaluator._fill)
 
 # Step controls of the planner's kernel: coarser than the optimiser's (0.6 tau, h rho <= 0.5), which resolve
 # 1e-9; these err by ~1e-8 against LSODA, far below the 1e-3 tolerance, at half the cost.
