@@ -154,13 +154,11 @@ def test_refinement_jacobian_is_least_squares_own_difference(setup, at_bound):
 def test_segments_tabulated_together_equal_those_tabulated_alone(setup, monkeypatch):
     """A few new segments and locks tabulated in one call of the model's rows give each the numbers of a call
     of its own, so the end state is the same to the bit."""
-    from paperrepro.studies import segments
-
     model, robot, cfg = setup
-    levels = [0.0, 0.7, -1.2, 0.0]
+    levels = [0.0, 0.7, -1.2, 0.3, 1.1, -0.4, 0.9, 0.0]  # more segments than one call takes
     together = P.Evaluator(model, robot, P.timing_from(cfg))
     end = together.final(levels)
-    monkeypatch.setattr(segments, "_FILL_SEGMENTS", 0)  # every segment and lock by its own call
+    monkeypatch.setattr(P.Evaluator, "_fill", lambda self, keys, lock_keys: None)  # each segment, lock by itself
     alone = P.Evaluator(model, robot, P.timing_from(cfg))
     np.testing.assert_array_equal(alone.final(levels), end, strict=True)
     assert together._active.keys() == alone._active.keys() and together._locked.keys() == alone._locked.keys()

@@ -182,37 +182,41 @@ class Evaluator:
         return self._locked[key]
 
     def _fill(self, keys, lock_keys) -> None:
-        """Stage tables of the few new segments ``keys`` and rows of the new locks ``lock_keys``, in one call of ``rows``.
+        """Stage tables of the new segments ``keys`` and rows of the new locks ``lock_keys``, a few per call of ``rows``.
 
-        ``rows`` works point by point (elementwise), so one call over the new points gives each segment the
-        numbers a call of its own gives (:meth:`_segment`, :meth:`_lock`); its fixed cost (the model's
-        right-hand side is a long sequence of small array operations) is then paid once for the two
-        segments and the lock a change of one level makes.  Many new segments (a new input) are left to
-        :meth:`_segment` one by one: larger arrays no longer fit the processor's caches.
+        ``rows`` works point by point (elementwise), so one call over several segments' points gives each
+        the numbers a call of its own gives (:meth:`_segment`, :meth:`_lock`); its fixed cost (the model's
+        right-hand side is a long sequence of small array operations) is then paid once for up to
+        :data:`_FILL_SEGMENTS` segments and as many locks (the two segments and the lock a change of one
+        level makes: once).  More per call would be slower: the arrays no longer fit the processor's caches.
         """
         new = [k for k in dict.fromkeys(keys) if k not in self._active]
         new_locks = [k for k in dict.fromkeys(lock_keys) if k not in self._locked]
-        if len(new) + len(new_locks) < 2 or len(new) > _FILL_SEGMENTS:
+        if len(new) + len(new_locks) < 2:
             return
         if len(self._active) + len(new) > 4096:
             self._active.clear()
         if len(self._locked) + len(new_locks) > 4096:
             self._locked.clear()
         g, dg, ddg = self._g
-        size = len(new) * g.size
-        phi, dphi, ddphi = np.zeros((3, size + len(new_locks)))
-        for i, (lo, hi) in enumerate(new):
-            d = hi - lo
-            part = slice(i * g.size, (i + 1) * g.size)
-            phi[part], dphi[part], ddphi[part] = (lo + d * g).ravel(), (d * dg).ravel(), (d * ddg).ravel()
-        phi[size:] = [k[0] for k in new_locks]
-        out = self.rows(phi, dphi, ddphi)
-        for i, k in enumerate(new):
-            self._active[k] = out[i * g.size : (i + 1) * g.size].reshape(g.shape + out.shape[-1:])
-        for row, (phi_k, length) in zip(out[size:], new_locks):
-            rho = float(np.sqrt((row[:9] ** 2).sum()))
-            steps = max(math.ceil(length / KERNEL_STEPS["locked_step"]), math.ceil(length * rho / KERNEL_STEPS["hrho"]))
-            self._locked[(phi_k, length)] = (row, steps)
+        for first in range(0, max(len(new), len(new_locks)), _FILL_SEGMENTS):
+            segs, locks = new[first : first + _FILL_SEGMENTS], new_locks[first : first + _FILL_SEGMENTS]
+            size = len(segs) * g.size
+            phi, dphi, ddphi = np.zeros((3, size + len(locks)))
+            for i, (lo, hi) in enumerate(segs):
+                d = hi - lo
+                part = slice(i * g.size, (i + 1) * g.size)
+                phi[part], dphi[part], ddphi[part] = (lo + d * g).ravel(), (d * dg).ravel(), (d * ddg).ravel()
+            phi[size:] = [k[0] for k in locks]
+            out = self.rows(phi, dphi, ddphi)
+            for i, k in enumerate(segs):
+                self._active[k] = out[i * g.size : (i + 1) * g.size].reshape(g.shape + out.shape[-1:])
+            for row, (phi_k, length) in zip(out[size:], locks):
+                rho = float(np.sqrt((row[:9] ** 2).sum()))
+                steps = max(
+                    math.ceil(length / KERNEL_STEPS["locked_step"]), math.ceil(length * rho / KERNEL_STEPS["hrho"])
+                )
+                self._locked[(phi_k, length)] = (row, steps)
 
     def final(self, levels, start: int = 0, state=None, trace=None) -> np.ndarray:
         """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s).
