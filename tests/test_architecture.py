@@ -113,6 +113,10 @@ _PRIVATE_USES = {
         "_keep_coeff": "sympy's coefficient distribution, so factor_terms' memoised copy builds what sympy does",
         "_from_args": "sympy's Add without re-flattening terms that are already canonical (the polynomial gcd step)",
     },
+    "src/paperrepro/studies/planning.py": {
+        "_numdiff": "least_squares' own 2-point differences (its steps, its bounds handling) of a function that "
+        "integrates each stepped input from the segment the step changes (scipy documents no such hook)",
+    },
     "src/paperrepro/dynamics/numba_cache.py": {
         "_cache_file": "numba's cache entry of a function, to find a damaged one (numba documents no way)",
         "_index_path": "the entry's index file, removed with its data files when damaged",

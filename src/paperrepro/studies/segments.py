@@ -180,13 +180,66 @@ class Evaluator:
             self._locked[key] = (row, steps)
         return self._locked[key]
 
-    def final(self, levels) -> np.ndarray:
-        """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s)."""
+    def _fill(self, keys, lock_keys) -> None:
+        """Stage tables of the new segments ``keys`` and rows of the new locks ``lock_keys``, a few per call of ``rows``.
+
+        ``rows`` works point by point (elementwise), so one call over several segments' points gives each
+        the numbers a call of its own gives (:meth:`_segment`, :meth:`_lock`); its fixed cost (the model's
+        right-hand side is a long sequence of small array operations) is then paid once for up to
+        :data:`_FILL_SEGMENTS` segments and as many locks (the two segments and the lock a change of one
+        level makes: once).  More per call would be slower: the arrays no longer fit the processor's caches.
+        """
+        new = [k for k in dict.fromkeys(keys) if k not in self._active]
+        new_locks = [k for k in dict.fromkeys(lock_keys) if k not in self._locked]
+        if len(new) + len(new_locks) < 2:
+            return
+        if len(self._active) + len(new) > 4096:
+            self._active.clear()
+        if len(self._locked) + len(new_locks) > 4096:
+            self._locked.clear()
+        g, dg, ddg = self._g
+        for first in range(0, max(len(new), len(new_locks)), _FILL_SEGMENTS):
+            segs, locks = new[first : first + _FILL_SEGMENTS], new_locks[first : first + _FILL_SEGMENTS]
+            size = len(segs) * g.size
+            phi, dphi, ddphi = np.zeros((3, size + len(locks)))
+            for i, (lo, hi) in enumerate(segs):
+                d = hi - lo
+                part = slice(i * g.size, (i + 1) * g.size)
+                phi[part], dphi[part], ddphi[part] = (lo + d * g).ravel(), (d * dg).ravel(), (d * ddg).ravel()
+            phi[size:] = [k[0] for k in locks]
+            out = self.rows(phi, dphi, ddphi)
+            for i, k in enumerate(segs):
+                self._active[k] = out[i * g.size : (i + 1) * g.size].reshape(g.shape + out.shape[-1:])
+            for row, (phi_k, length) in zip(out[size:], locks):
+                rho = float(np.sqrt((row[:9] ** 2).sum()))
+                steps = max(
+                    math.ceil(length / KERNEL_STEPS["locked_step"]), math.ceil(length * rho / KERNEL_STEPS["hrho"])
+                )
+                self._locked[(phi_k, length)] = (row, steps)
+
+    def final(self, levels, start: int = 0, state=None, trace=None) -> np.ndarray:
+        """``(x, y, theta, xi_x, xi_y, omega, 0)`` at the end of :func:`levels_gait` of ``levels`` (m, rad, m/s, rad/s).
+
+        Parameters
+        ----------
+        levels : sequence of float
+            ``phi_0, ..., phi_n`` (rad).
+        start : int
+            First segment integrated; the segments before it are not.
+        state : (7,) array, optional
+            The state at the start of segment ``start``: row ``start - 1`` of the ``trace`` of an
+            earlier call whose first ``start`` segments had these levels (the segments are integrated
+            one after another, so the result is the same to the bit).  Rest (zeros) by default.
+        trace : ndarray (n, 7), optional
+            Filled with the state at the end of each segment ``start .. n - 1`` (rows ``start`` on).
+        """
         self.calls += 1
         levels = [float(v) for v in levels]
         n = len(levels) - 1
         tm = self.timing
         keys = list(zip(levels[:-1], levels[1:]))
+        lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
+        self._fill(keys, list(zip(levels[1:], lock_len)))
         if self._tab is None or len(keys) != len(self._keys):
             self._tab, self._keys = np.stack([self._segment(*k) for k in keys]), keys
         else:
@@ -194,12 +247,14 @@ class Evaluator:
                 if k != self._keys[i]:
                     self._tab[i] = self._segment(*k)
             self._keys = keys
-        tab = self._tab
-        lock_len = [tm.locked] * (n - 1) + [tm.locked + tm.settle]
-        locks = [self._lock(phi, length) for phi, length in zip(levels[1:], lock_len)]
-        locked = np.tile(np.array([False, True]), n)
-        index = np.repeat(np.arange(n, dtype=np.int64), 2)
-        lengths = np.ravel(np.column_stack([np.full(n, tm.active), lock_len]))
+        tab = self._tab[start:]
+        lock_len = lock_len[start:]
+        locks = [self._lock(phi, length) for phi, length in zip(levels[1 + start :], lock_len)]
+        m = n - start
+        locked = np.tile(np.array([False, True]), m)
+        index = np.repeat(np.arange(m, dtype=np.int64), 2)
+        lengths = np.ravel(np.column_stack([np.full(m, tm.active), lock_len]))
+        sections = np.zeros((2 * m if trace is not None else 0, 7))
         out = np.empty(7)
         final_state_kernel()(
             locked,
@@ -212,9 +267,15 @@ class Evaluator:
             self._A,
             self._b,
             out,
+            np.zeros(7) if state is None else np.ascontiguousarray(state, dtype=float),
+            sections,
         )
+        if trace is not None:
+            trace[start:] = sections[1::2]
         return out
 
+
+_FILL_SEGMENTS = 4  # most new segments whose stage tables are computed in one call (Evaluator._fill)
 
 # Step controls of the planner's kernel: coarser than the optimiser's (0.6 tau, h rho <= 0.5), which resolve
 # 1e-9; these err by ~1e-8 against LSODA, far below the 1e-3 tolerance, at half the cost.
