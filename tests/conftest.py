@@ -16,12 +16,17 @@ a whole reproduce on a tiny config. A unit test gets pyproject's ``timeout``."""
 
 
 def pytest_collection_modifyitems(config, items):
-    """With pytest-xdist (``-n``), every e2e test runs on one worker: they share the session's tiny run."""
+    """With pytest-xdist (``-n``), the tests using the session's tiny run all go to one worker.
+
+    They share :func:`tiny_project` (a whole reproduce): grouped (``--dist=loadgroup``), it is made
+    once per pytest run, and the group, the largest work unit, starts first. The other e2e tests (dry
+    runs on a workflow copy, an installed wheel) are spread over the workers like unit tests.
+    """
     for item in items:
-        if item.get_closest_marker("e2e"):
-            item.add_marker(pytest.mark.xdist_group("e2e"))
-            if not item.get_closest_marker("timeout"):
-                item.add_marker(pytest.mark.timeout(E2E_TIMEOUT))
+        if "tiny_project" in item.fixturenames:
+            item.add_marker(pytest.mark.xdist_group("tiny_run"))
+        if item.get_closest_marker("e2e") and not item.get_closest_marker("timeout"):
+            item.add_marker(pytest.mark.timeout(E2E_TIMEOUT))
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -8,7 +8,7 @@ import pytest
 
 from .conftest import TINY
 
-pytestmark = pytest.mark.e2e
+pytestmark = [pytest.mark.e2e, pytest.mark.slow]  # a sweep through the cluster executor: in CI (pytest -m slow)
 
 # the tiny run's 3 x 2 grid in 3 chunks (the tiny run made it in 2 on one machine)
 SWEEP = {"sweep_chunks": 3}

@@ -6,7 +6,7 @@ import pytest
 
 from .conftest import ROOT
 
-pytestmark = pytest.mark.e2e
+pytestmark = [pytest.mark.e2e, pytest.mark.slow]  # about 45 dry runs one after another: in CI (pytest -m slow)
 
 
 def test_every_fault_ends_as_documented():

@@ -177,8 +177,10 @@ def _changes_the_run(over):
     return any(cfg[k] != tiny[k] for k in over if k in tiny)
 
 
-# one whole pipeline per example, so one example and no shrinking (a failure prints its example)
+# one whole pipeline per example, so one example and no shrinking (a failure prints its example);
+# a second pipeline beside the tiny run: in CI (pytest -m slow)
 @pytest.mark.e2e
+@pytest.mark.slow
 @settings(
     max_examples=1,
     deadline=None,

@@ -121,6 +121,7 @@ def test_bad_input_stops_before_any_rule(project, over, message):
     assert sorted(p.name for p in (project / "report").iterdir()) == reports
 
 
+@pytest.mark.slow  # runs jobs (simulations, the report) again: in CI (pytest -m slow)
 def test_outputs_are_deterministic(project):
     """Re-running simulations gives the same bytes (fixed tolerances, no random state, fixed float format)."""
     files = ["simulate/y_gait.csv", "simulate/x_gait.csv", "simulate/roller_x_gait.csv"]
@@ -140,6 +141,7 @@ def test_outputs_are_deterministic(project):
     assert {f: (base / f).read_bytes() for f in files} == before
 
 
+@pytest.mark.slow  # runs jobs (simulations, the report) again: in CI (pytest -m slow)
 def test_killed_run_restarts_and_completes(project):
     cfg = TINY | {"run": "killed", "mu": 0.4}
     targets = [
@@ -169,6 +171,7 @@ def test_killed_run_restarts_and_completes(project):
         assert len(df) == round(end / 0.01) + 1 and df.t.iloc[0] == 0 and abs(df.t.iloc[-1] - end) < 1e-9
 
 
+@pytest.mark.slow  # runs jobs (simulations, the report) again: in CI (pytest -m slow)
 def test_two_runs_at_once(project):
     """Two override runs started together both finish, and each holds the simulation of its own nu."""
     from numpy.testing import assert_allclose
@@ -193,6 +196,7 @@ def test_two_runs_at_once(project):
     assert abs(finals[1] - finals[2]) > 1e-3 * abs(finals[1])  # nu matters: the runs did not share a result
 
 
+@pytest.mark.slow  # runs jobs (simulations, the report) again: in CI (pytest -m slow)
 def test_ctrl_c_during_the_report_build_keeps_nothing_partial_and_the_rerun_completes(project):
     """SIGINT to the whole foreground group (what Ctrl-C sends) while build_report runs."""
     cfg = TINY | {"run": "tiny"}

@@ -268,6 +268,7 @@ def test_the_python_block_runs_from_a_notebooks_folder(tiny_as_paper, monkeypatc
 
 
 @pytest.mark.e2e
+@pytest.mark.slow  # plans a path and simulates it (about 10 s): in CI (pytest -m slow)
 def test_plan_with_a_run_writes_the_files_the_readme_names(tiny_project, tmp_path):
     (command,) = [c for block in _blocks() for c, _ in _lines(block) if "plan" in c and "--run" in c]
     args = shlex.split(command.replace("--run soft", "--run tiny"))[1:]  # the tiny run in place of soft

@@ -71,6 +71,8 @@ SIMULATIONS = {"simulate_y_gait", "simulate_x_gait", "simulate_fig3", "sweep_chu
 SYMBOLIC = {"derive_equations", "tabulate_two_link", "tabulate_derivation"}
 
 
+# a workflow copy recorded as done, then two dry runs per edit (about 30 s together): in CI (pytest -m slow)
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "module, expect",
     [
@@ -121,6 +123,7 @@ def test_a_code_change_reruns_its_jobs_and_restoring_it_none(recorded, module, e
     assert _planned(recorded) == set()  # same content, newer mtime: nothing to do
 
 
+@pytest.mark.slow  # shares the recorded copy of the code-change reruns
 def test_a_module_no_job_imports_reruns_nothing(recorded):
     path = recorded / "src" / "paperrepro" / "present" / "browser_check.py"  # a developer tool, no rule's
     original = path.read_bytes()
