@@ -143,6 +143,15 @@ def base(der2, model2, paper_cfg, sims, sym, pads_swapped):
     return cl.Evidence(der2, paper_cfg, s, _tables(sym, sims), model=model2)
 
 
+@pytest.fixture(scope="session")
+def base_table(base):
+    """``claims_table(base)``, judged once per pytest process: (claims, causes) of the paper's run.
+
+    Judging runs every correction on the evidence (seconds each time); the tests only read the tables.
+    """
+    return cl.claims_table(base)
+
+
 def _ev(base, cfg=None, **sims):
     tables = sims.pop("tables", {})
     return cl.Evidence(base.der, cfg or base.cfg, base.sims | sims, base.tables | tables, model=base.model)

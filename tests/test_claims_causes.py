@@ -17,7 +17,7 @@ from paperrepro.studies.claims import causes, corrections, distances, judging
 from paperrepro.studies.claims.claims_csv import _compose, _same, judge, verdict_of
 from tests.claims_base import _ev
 
-pytest_plugins = ("tests.claims_base",)  # the fixtures: base, long_rest, pads_swapped
+pytest_plugins = ("tests.claims_base",)  # the fixtures: base, base_table, long_rest, pads_swapped
 
 
 @pytest.fixture(scope="module")
@@ -199,13 +199,13 @@ def test_relabelling_is_a_permutation_or_nothing(base):
     assert corrections._relabel(ev) is None
 
 
-def test_the_roller_rows_comparing_end_positions_are_not_meaningful_while_it_moves(table, base):
+def test_the_roller_rows_comparing_end_positions_are_not_meaningful_while_it_moves(table, base_table):
     claims, _ = table
     c = claims.set_index("claim_id")
     for cid in ("roller_x_gait_larger", "roller_x_gait_similar", "roller_penalty_is_roller_racer_x"):
         assert c.loc[cid, "verdict"] == "not_meaningful" and c.loc[cid, "cause"] == judging.ROLLER
         assert c.loc[cid, "status"] == "qualitative"  # the output contract's column: not judged
-    still, _ = cl.claims_table(base)  # the base roller stops: judged
+    still, _ = base_table  # the base roller stops: judged
     assert still.set_index("claim_id").loc["roller_x_gait_larger", "verdict"] == "reproduced"
 
 

@@ -9,11 +9,11 @@ import pytest
 from paperrepro.io import write_csv
 from paperrepro.studies import claims as cl
 
-pytest_plugins = ("tests.claims_base",)  # the fixtures: base
+pytest_plugins = ("tests.claims_base",)  # the fixtures: base, base_table
 
 
-def test_every_paper_row_carries_its_quote_and_place(base):
-    claims, _ = cl.claims_table(base)
+def test_every_paper_row_carries_its_quote_and_place(base_table):
+    claims, _ = base_table
     assert list(claims.columns) == cl.CLAIM_COLUMNS
     paper = claims[claims.kind == "paper"]
     assert (paper.quote.str.len() > 20).all() and (paper["where"] != "").all()
@@ -89,15 +89,15 @@ def test_a_truncated_simulation_stops_the_claims_with_the_rebuild_command(tmp_pa
         cl.claims_from_files({"y_gait": str(path)}, {"cfg": {}})
 
 
-def test_one_statement_one_tolerance(base):
+def test_one_statement_one_tolerance(base_table):
     """Sec. 6's 'only along the desired direction', Fig. 11 and the two directions of Sec. 1.2: one rule."""
-    claims, _ = cl.claims_table(base)
+    claims, _ = base_table
     c = claims.set_index("claim_id")
     rows = ["only_desired_direction", "fig11_x_cycles", "two_directions"]
     assert c.loc[rows, "tolerance"].nunique() == 1 and c.loc[rows[0], "tolerance"].endswith("(direction)")
 
 
-def test_a_cancellation_verdict_states_its_margin(base):
-    claims, _ = cl.claims_table(base)
+def test_a_cancellation_verdict_states_its_margin(base_table):
+    claims, _ = base_table
     text = claims.set_index("claim_id").at["x_gait_net_theta", "interpretation"]
     assert "the 0.0005 tolerance by" in text and ("within" in text or "beyond" in text)

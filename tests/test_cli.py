@@ -127,6 +127,7 @@ def test_bad_run_name_is_one_line(tmp_path, capsys):
 
 
 @pytest.mark.e2e
+@pytest.mark.slow  # builds a wheel and a virtual environment (about 10 s): in CI (pytest -m slow)
 def test_wheel_installs_and_runs_outside_the_source_tree(tmp_path):
     import shutil
 
