@@ -4,8 +4,8 @@ Values are drawn across and at the edges of every key's schema range (the bound
 itself, the next float beyond it, far outside, and log-uniform inside), a few keys
 at a time on top of the tiny config. Many examples go through :func:`check_config`
 alone; fewer also build the robot and gait (the one setup layer) and simulate the
-y-gait in-process; one (marker e2e) runs the tiny pipeline to its report beside the tiny run
-(a whole pipeline run of ~1 minute on 2 cores; the in-process tiers carry the breadth).
+y-gait in-process; one (markers e2e and slow: CI) runs the tiny pipeline to its report beside the
+tiny run (a whole pipeline run of ~1 minute on 2 cores; the in-process tiers carry the breadth).
 """
 
 import math
