@@ -44,6 +44,7 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
+from paperrepro.dynamics import kernels
 from paperrepro.dynamics.gaits import Gait
 from paperrepro.model.derivation import UPMDerivation
 from paperrepro.model.robot import Robot
@@ -361,8 +362,6 @@ def batch_net_motion(
     -------
     ndarray, shape (3, n_batch)
     """
-    from paperrepro.dynamics import kernels
-
     if method not in ("auto", "kernel", "adaptive"):
         raise ValueError(f"method must be auto, kernel or adaptive, got {method!r}")
     bm.check_links(robots)

@@ -51,6 +51,7 @@ class ExactRoller:
     def __init__(self, der: UPMDerivation):
         import sympy as sp
 
+        # sympy (~0.4 s CPU): the symbolic model only; a generated model (GeneratedRoller) needs none
         from paperrepro.model.roller_constraint import roller_constraint
 
         rc = roller_constraint(der)  # raises for more than two links

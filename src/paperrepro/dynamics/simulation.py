@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 
 from paperrepro.dynamics.gaits import Gait
-from paperrepro.model.numeric import STATE, CompiledModel
+from paperrepro.model.numeric import STATE, CompiledModel, compile_model
 from paperrepro.model.robot import Robot
 
 __all__ = [
@@ -402,8 +402,6 @@ def simulate_specialised(der, gait: Gait | list, robot: Robot, **kw) -> pd.DataF
     cheaper (the fixed numbers are folded into the generated code); use
     :func:`simulate` with a shared model when many robots each run only briefly.
     """
-    from paperrepro.model.numeric import compile_model
-
     return simulate(compile_model(der, robot), gait, robot, **kw)
 
 

@@ -26,7 +26,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .. import setup
 from ..dynamics.mujoco_engine import EngineSettings, simulate_mujoco
+from ..dynamics.simulation import Integrator, simulate_specialised
 
 __all__ = [
     "QUANTITIES",
@@ -79,8 +81,6 @@ def cases_from(cfg: dict) -> dict:
     Same robots and inputs as the experiments ``y_gait`` (pads ``d1 = -d, d2 = d``, Eq. 27) and ``x_gait``
     (pads ``d1 = d2 = d``, Eq. 30), built by :mod:`paperrepro.setup`.
     """
-    from .. import setup
-
     return {
         "y_gait": (setup.y_gait_robot(cfg), setup.y_gait_from(cfg)),
         "x_gait": (setup.x_gait_robot(cfg), setup.x_gait_from(cfg)),
@@ -102,8 +102,6 @@ def our_runs(der, cases: dict, dt: float = 0.01, rtol: float = REFERENCE_RTOL) -
     dict
         ``gait name -> simulation table`` (:func:`paperrepro.dynamics.simulation.simulate`).
     """
-    from ..dynamics.simulation import Integrator, simulate_specialised
-
     integ = Integrator(rtol=rtol, atol=rtol / 100)
     return {
         name: simulate_specialised(der, inputs, robot, name=name, dt=dt, integrator=integ)

@@ -16,7 +16,9 @@ import pandas as pd
 from paperrepro.catalogue.experiments import EXPERIMENTS, experiment_params, n_links
 from paperrepro.dynamics import gaits
 from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
+from paperrepro.dynamics.roller import exact_roller, simulate_exact
 from paperrepro.dynamics.simulation import STIFF, Integrator, first_cycle, simulate_specialised
+from paperrepro.model.numeric import load_numeric
 from paperrepro.model.robot import Robot
 from paperrepro.setup import (
     fig3_from,
@@ -28,6 +30,7 @@ from paperrepro.setup import (
     y_gait_from,
     y_gait_robot,
 )
+from paperrepro.studies.turning import theta_gait_experiment
 
 # sympy (the derivation, the exact roller racer) and scipy.integrate (the exact
 # roller racer) are imported in the functions that use them: the MuJoCo runs need neither (~0.9 s CPU
@@ -112,19 +115,13 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
         The simulation table of :func:`paperrepro.dynamics.simulation.simulate` (``t, x, y, theta,
         phi, ...`` every ``dt`` s).
     """
-    from paperrepro.model.numeric import load_numeric
-
     if EXPERIMENTS.get(name) is not None and EXPERIMENTS[name].kind == "theta":
-        from paperrepro.studies.turning import theta_gait_experiment
-
         return theta_gait_experiment(p, derivation_path)
     robot, gait, integrator = build_experiment(name, p)
     der = load_numeric(derivation_path)
     if der.n_links != n_links(name):
         raise ValueError(f"{name} needs the {n_links(name)}-link derivation, got {derivation_path}")
     if EXPERIMENTS[name].kind == "roller_exact":
-        from paperrepro.dynamics.roller import exact_roller, simulate_exact
-
         logging.info("simulating %s (exact nonholonomic roller racer) for %.1f s", name, gait.duration)
         return simulate_exact(exact_roller(der), gait, robot, name=name, dt=p["dt"])
     duration = gait[0].duration if isinstance(gait, list) else gait.duration

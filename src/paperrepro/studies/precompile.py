@@ -18,6 +18,11 @@ import time
 
 import pandas as pd
 
+from paperrepro.config import check_config, paper_defaults
+from paperrepro.dynamics import kernels
+from paperrepro.dynamics.mujoco_engine import simulate_mujoco
+from paperrepro.studies.experiments import build_experiment, experiment_params
+
 __all__ = ["compile_kernels", "KERNEL_COLUMNS"]
 
 KERNEL_COLUMNS = ["kernel", "used_by", "cpu_s", "wall_s"]
@@ -25,10 +30,6 @@ KERNEL_COLUMNS = ["kernel", "used_by", "cpu_s", "wall_s"]
 
 def _mujoco_control() -> None:
     """Two samples of the MuJoCo y-gait at the paper's values: compiles the kernels its control callback calls."""
-    from paperrepro.config import check_config, paper_defaults
-    from paperrepro.dynamics.mujoco_engine import simulate_mujoco
-    from paperrepro.studies.experiments import build_experiment, experiment_params
-
     p = experiment_params("mujoco_y_gait", check_config(paper_defaults()))
     robot, gait, settings = build_experiment("mujoco_y_gait", p)
     simulate_mujoco(robot, gait, t_end=2 * p["dt"], dt=p["dt"], name="compile_kernels", settings=settings)
@@ -48,8 +49,6 @@ def compile_kernels() -> pd.DataFrame:
         import numba  # noqa: F401
     except ImportError:
         return pd.DataFrame(columns=KERNEL_COLUMNS)
-    from paperrepro.dynamics import kernels
-
     groups = (
         ("x-gait sweep (fixed-step DOP853)", "sweep_chunk", kernels.warm_up),
         ("x-gait final state and energy", "optimise_gait", kernels.warm_up_final_state),

@@ -15,6 +15,8 @@ from paperrepro.dynamics.roller import (
     simulate_exact,
     trajectory_distance,
 )
+from paperrepro.dynamics.simulation import STIFF, simulate_specialised
+from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
 
 def convergence_study(
@@ -43,8 +45,6 @@ def convergence_study(
     curves : pandas.DataFrame
         ``t``, then one column ``{gait}_nu{nu:g}`` of the distance per run.
     """
-    from paperrepro.dynamics.simulation import STIFF, simulate_specialised
-
     exact = exact_roller(der)
     rows, curves = [], {}
     for gname, gait in gaits_.items():
@@ -99,8 +99,6 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
         end position against the baseline; ``convergence`` and ``curves`` from
         :func:`convergence_study`.
     """
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-
     gaits_ = {"y_gait": y_gait_from(cfg), "x_gait": x_gait_from(cfg)}
     roller = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     robots = {"y_gait": y_gait_robot(cfg, **roller), "x_gait": x_gait_robot(cfg, **roller)}
@@ -125,8 +123,6 @@ def roller_study(der, cfg: dict, nus=(1e2, 1e3, 1e4, 1e5), baseline: dict | None
 
 def _variants(der, cfg: dict, g: str, gait, perturbed, robot, baseline: dict) -> dict:
     """Model variants of one gait: label -> callable returning its simulation (the baselines reused)."""
-    from paperrepro.dynamics.simulation import STIFF, simulate_specialised
-
     dt, exact = cfg["dt"], exact_roller(der)
     pen, free = robot.replace(mu=cfg["roller_mu"], nu=cfg["roller_nu"]), robot.replace(mu=0.0)
     label = f"penalty nu={cfg['roller_nu']:g}"

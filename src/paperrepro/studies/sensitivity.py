@@ -23,6 +23,10 @@ import pandas as pd
 
 from paperrepro.catalogue.claims import PAPER
 from paperrepro.dynamics.gaits import SIGMOIDS
+from paperrepro.dynamics.roller import exact_ends, exact_roller
+from paperrepro.dynamics.simulation import STIFF, final_state, simulate_specialised
+from paperrepro.model.numeric import compile_model
+from paperrepro.setup import integrator_from, x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 from paperrepro.studies.quantities import drift_averages, net_motion
 
 __all__ = ["sensitivity_study", "S_GRID", "LOCKED_GRID", "grid_subset", "residual_decay_rate"]
@@ -71,10 +75,6 @@ def _roller_from(g: str, penalty: dict, exact: dict) -> dict:
 
 def _gait_quantities(der, cfg: dict) -> dict:
     """Net motion of the y- and x-gait from rest (final state only: same integration as the experiments)."""
-    from paperrepro.dynamics.simulation import final_state
-    from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import integrator_from, x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-
     integ = integrator_from(cfg)
     net = {}
     for name, gait, robot in (("y", y_gait_from(cfg), y_gait_robot(cfg)), ("x", x_gait_from(cfg), x_gait_robot(cfg))):
@@ -84,10 +84,6 @@ def _gait_quantities(der, cfg: dict) -> dict:
 
 
 def _roller_quantities(der, cfg: dict) -> dict:
-    from paperrepro.dynamics.roller import exact_ends, exact_roller
-    from paperrepro.dynamics.simulation import STIFF, simulate_specialised
-    from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
-
     exact = exact_roller(der)
     pen = dict(mu=cfg["roller_mu"], nu=cfg["roller_nu"])
     out = {}
@@ -216,9 +212,6 @@ def _reading_rows(der, cfg: dict, gait_q, roller: bool, baseline: dict) -> list[
 
 def _drift_rows(der, cfg: dict) -> list[dict]:
     """The drift averages (robot only: no factor moves them)."""
-    from paperrepro.model.numeric import compile_model
-    from paperrepro.setup import x_gait_robot
-
     avg = drift_averages(compile_model(der, x_gait_robot(cfg)), x_gait_robot(cfg))
     return [
         {

@@ -22,7 +22,7 @@ import pandas as pd
 
 from paperrepro.catalogue.sweeps import SWEEP_KEYS
 from paperrepro.model.numeric import compiled
-from paperrepro.setup import y_gait_robot
+from paperrepro.setup import x_gait_from, y_gait_from, y_gait_robot
 
 if TYPE_CHECKING:  # the batch model (sympy) is imported where a sweep is integrated
     from paperrepro.dynamics.batch import BatchModel
@@ -68,7 +68,7 @@ def sweep_grid(cfg: dict) -> pd.DataFrame:
 
 def batch_model(der, cfg: dict) -> BatchModel:
     """The run's :class:`BatchModel` (its links ``M, J, L``), compiled once per process (chunks and benchmarks)."""
-    from paperrepro.dynamics.batch import BatchModel
+    from paperrepro.dynamics.batch import BatchModel  # sympy (~0.4 s CPU): merge_sweep and the run's estimate skip it
 
     return compiled(BatchModel, der, links=y_gait_robot(cfg))
 
@@ -84,8 +84,7 @@ def sweep_chunk(der, cfg: dict, gait_name: str, chunk: int, method: str = "auto"
     pandas.DataFrame
         ``point, dL, ratio, [slope,] mu, nu, d, x, y, theta`` (net motion, m, m, rad).
     """
-    from paperrepro.dynamics.batch import batch_net_motion
-    from paperrepro.setup import x_gait_from, y_gait_from
+    from paperrepro.dynamics.batch import batch_net_motion  # sympy (~0.4 s CPU): only where a chunk is integrated
 
     if gait_name not in ("y_gait", "x_gait"):
         raise ValueError(f"unknown sweep gait {gait_name!r}; use y_gait or x_gait")

@@ -31,7 +31,12 @@ import math
 import numpy as np
 import pandas as pd
 
+from paperrepro.dynamics.gaits import repeat
+from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
+from paperrepro.dynamics.simulation import first_cycle
 from paperrepro.io import read_csv
+from paperrepro.model.numeric import compile_model, load_numeric
+from paperrepro.setup import robot_from, x_gait_robot
 from paperrepro.studies import planning
 
 __all__ = [
@@ -241,8 +246,6 @@ def stroke_rotation_sweep(model_for, cfg: dict, pads_over_L=PAD_GRID, amplitude:
     DataFrame
         ``d1, d2`` (m), ``x, y, theta`` (m, m, rad) at rest after the stroke.
     """
-    from paperrepro.setup import robot_from
-
     timing = planning.timing_from(cfg)
     L = float(cfg["half_length"])
     rows = []
@@ -256,9 +259,6 @@ def stroke_rotation_sweep(model_for, cfg: dict, pads_over_L=PAD_GRID, amplitude:
 
 def theta_gait_from_files(model_path, cfg: dict) -> dict:
     """Find the theta-gait for the x-gait's pads (``d1 = d2 = d``) from the generated model at ``model_path``."""
-    from paperrepro.model.numeric import compile_model, load_numeric
-    from paperrepro.setup import x_gait_robot
-
     robot = x_gait_robot(cfg)
     model = compile_model(load_numeric(model_path), robot)
     found = find_theta_gait(model, robot, cfg)
@@ -285,11 +285,6 @@ def run_mujoco_theta_gait(p: dict, theta_gait_csv) -> tuple[pd.DataFrame, pd.Dat
     ``cycles`` repeats, RK4 with step ``mujoco_step``; returns ``(first cycle, all cycles)`` as
     :func:`paperrepro.studies.experiments.run_mujoco_experiment`.
     """
-    from paperrepro.dynamics.gaits import repeat
-    from paperrepro.dynamics.mujoco_engine import EngineSettings, simulate_mujoco
-    from paperrepro.dynamics.simulation import first_cycle
-    from paperrepro.setup import x_gait_robot
-
     timing = planning.timing_from(p)
     levels = levels_from_table(pd.read_csv(theta_gait_csv), timing)
     gait = planning.levels_gait(levels, timing, "theta_gait")
@@ -308,8 +303,6 @@ def summary_from_files(theta_gait_csv, mujoco_csv, cfg: dict) -> pd.DataFrame:
 
     Rule simulate_mujoco_theta_gait writes it beside the MuJoCo run, where both its inputs are.
     """
-    from paperrepro.setup import x_gait_robot
-
     robot = x_gait_robot(cfg)
     ours = read_csv(theta_gait_csv)
     last = ours.iloc[-1]
@@ -332,9 +325,6 @@ def study_from_files(paths: dict, cfg: dict, target) -> dict[str, pd.DataFrame]:
         ``pads`` (:func:`stroke_rotation_sweep`), ``plan`` (segments of the plan to ``target``, with its
         reached pose and times) and ``plan_path`` (its verifying simulation).
     """
-    from paperrepro.model.numeric import compile_model, load_numeric
-    from paperrepro.setup import x_gait_robot
-
     der = load_numeric(paths["model"])
     robot = x_gait_robot(cfg)
     pads = stroke_rotation_sweep(lambda r: compile_model(der, r), cfg)

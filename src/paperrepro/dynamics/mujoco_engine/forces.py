@@ -9,6 +9,8 @@ of the dynamics (every RK4 stage), by the control callback (:meth:`MujocoRobot.c
 
 from __future__ import annotations
 
+from paperrepro.dynamics.numba_cache import njit_cached
+
 __all__ = ["pad_kernel", "compile_kernels"]
 
 
@@ -69,8 +71,6 @@ def compile_kernels() -> None:
     if _compiled:
         return
     _compiled = True
-    from paperrepro.dynamics.numba_cache import njit_cached
-
     compiled = njit_cached(pad_kernel)
     if compiled is not None:
         (pad_kernel,) = compiled

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from paperrepro.dynamics.numba_cache import njit_cached
+
 __all__ = ["step_table", "inputs_kernel", "inputs_series", "torque_kernel", "track_kernel", "compile_kernels"]
 
 _KINDS = {"logistic": 0, "logistic_normalised": 1, "quintic": 2}
@@ -140,8 +142,6 @@ def compile_kernels() -> None:
     if _compiled:
         return
     _compiled = True
-    from paperrepro.dynamics.numba_cache import njit_cached
-
     # inputs_series and track_kernel call the other two: numba resolves those globals at their first call
     compiled = njit_cached(inputs_kernel, torque_kernel, inputs_series, track_kernel)
     if compiled is not None:
