@@ -30,7 +30,6 @@ from paperrepro.setup import (
     y_gait_from,
     y_gait_robot,
 )
-from paperrepro.studies.turning import theta_gait_experiment
 
 # sympy (the derivation, the exact roller racer) and scipy.integrate (the exact
 # roller racer) are imported in the functions that use them: the MuJoCo runs need neither (~0.9 s CPU
@@ -116,6 +115,9 @@ def run_experiment(name: str, p: dict, derivation_path: str) -> pd.DataFrame:
         phi, ...`` every ``dt`` s).
     """
     if EXPERIMENTS.get(name) is not None and EXPERIMENTS[name].kind == "theta":
+        # the planner and its kernels (~40 ms CPU in each of the 13 jobs importing this): only the theta-gait
+        from paperrepro.studies.turning import theta_gait_experiment
+
         return theta_gait_experiment(p, derivation_path)
     robot, gait, integrator = build_experiment(name, p)
     der = load_numeric(derivation_path)

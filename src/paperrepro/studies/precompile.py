@@ -9,7 +9,7 @@ work two or three times over.  Rule ``compile_kernels`` runs this first; those j
 table and load the kernels.  With a warm cache it only loads them (well under a second).
 
 Nothing depends on the table's numbers: a job whose kernel is not in the cache (a cleared cache,
-another ``NUMBA_CACHE_DIR``) compiles it itself, as before.
+another ``NUMBA_CACHE_DIR``) compiles it itself, on first call (numba's own behaviour).
 """
 
 from __future__ import annotations
