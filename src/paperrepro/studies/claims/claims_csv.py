@@ -239,11 +239,14 @@ def claims_table(ev: Evidence, differing: dict | None = None) -> tuple[pd.DataFr
     att = attribute(ev, open_outcomes, kinds)
     attributed: dict[str, list[str]] = {}
     found: dict[str, dict] = {}
+    distances: list = []  # distances_unexplained(ev), computed once (it simulates both gaits under each hypothesis)
     for cid, ids in att["causes"].items():
         if ids:
             attributed[cid] = ids
         elif kinds[cid] == "paper":
-            dist = distances_unexplained(ev) if DISTANCES in outcomes[cid].causes else None
+            if DISTANCES in outcomes[cid].causes and not distances:
+                distances.append(distances_unexplained(ev))
+            dist = distances[0] if DISTANCES in outcomes[cid].causes else None
             key = DISTANCES if dist else f"unexplained_{cid}"
             if key not in found:
                 found[key] = dist or unexplained(cid, spec(cid).description, att["tried"][cid])
