@@ -8,9 +8,6 @@ import sys
 import pytest
 
 from paperrepro.catalogue import (
-    CLAIM_EXPERIMENTS,
-    CLAIM_TABLES,
-    CLAIMS,
     EXPERIMENTS,
     FIGURES,
     REPORT_TABLES,
@@ -22,6 +19,7 @@ from paperrepro.catalogue import (
     figure_params,
     n_links,
 )
+from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS, CLAIM_TABLES, CLAIMS
 from paperrepro.catalogue.experiments import simulation_batches
 from paperrepro.catalogue.figures import STAGES, figure_sheets
 from paperrepro.config import load_schema

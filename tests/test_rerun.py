@@ -104,6 +104,15 @@ SYMBOLIC = {"derive_equations", "tabulate_two_link", "tabulate_derivation"}
                 {"derive_equations", "simulate_y_gait", "build_report"} <= jobs and "record_config" not in jobs
             ),
         ),
+        # the claims' data file: the jobs that read claims (the claims, the sensitivity study's printed
+        # drift averages, the report) and what reads their outputs; no simulation, no other study
+        (
+            "src/paperrepro/catalogue/data/claims.toml",
+            lambda jobs: (
+                {"compute_claims", "build_report"} <= jobs
+                and not jobs & (SIMULATIONS | SYMBOLIC | {"study_turning", "study_roller", "optimise_gait"})
+            ),
+        ),
         # a workflow script: its job and what reads its output
         (
             "workflow/scripts/study_sensitivity.py",

@@ -8,8 +8,6 @@ from pathlib import Path
 from snakemake.io import strip_wildcard_constraints
 
 from paperrepro.catalogue import (
-    CLAIM_EXPERIMENTS,
-    CLAIM_TABLES,
     EXPERIMENTS,
     FIGURES,
     REPORT_TABLES,
@@ -22,6 +20,7 @@ from paperrepro.catalogue import (
     figure_params,
     n_links,
 )
+from paperrepro.catalogue.claims import CLAIM_EXPERIMENTS, CLAIM_TABLES
 from paperrepro.catalogue.experiments import PLAN_EXAMPLE, simulation_batches
 from paperrepro.catalogue.figures import figure_sheets
 from paperrepro.config import differences
