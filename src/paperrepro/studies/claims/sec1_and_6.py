@@ -56,17 +56,20 @@ def theta_gait_turns(ev):
     )
 
 
-@check
-def two_directions(ev):
+def _both_gaits_directions(ev):
+    """The y-gait's net ``x, y`` (m), the x-gait's state at rest, and each gait's ``direction`` outcome."""
     y = ev.sims["y_gait"]
     ny = {k: float(y[k].iloc[-1] - y[k].iloc[0]) for k in ("x", "y")}
     rx = ev.at_rest("x_gait")
-    along_y = direction(ny["y"], ny["x"], "")
-    along_x = direction(rx["x"], rx["y"], "")
-    worst = max(along_y.reproduced_value, along_x.reproduced_value)
+    return ny, rx, direction(ny["y"], ny["x"], ""), direction(rx["x"], rx["y"], "")
+
+
+@check
+def two_directions(ev):
+    ny, rx, along_y, along_x = _both_gaits_directions(ev)
     return Outcome(
         0.0,
-        worst,
+        max(along_y.reproduced_value, along_x.reproduced_value),
         along_y.holds and along_x.holds,
         rule_tolerance("direction"),
         f"y-gait: along y {ny['y']:+.4f} m, off {ny['x']:.2g} m; x-gait at rest: along x {rx['x']:+.4f} m, off "
@@ -95,13 +98,11 @@ def roller_driftless(ev):
 @check
 def only_desired_direction(ev):
     """Sec. 6's summary of both gaits, judged as :func:`two_directions` and Fig. 11 are: by the ``direction`` rule."""
-    y, rx = ev.sims["y_gait"], ev.at_rest("x_gait")
-    ny = {k: float(y[k].iloc[-1] - y[k].iloc[0]) for k in ("x", "y")}
-    along_y, along_x = direction(ny["y"], ny["x"], ""), direction(rx["x"], rx["y"], "")
-    worst = max(along_y.reproduced_value, along_x.reproduced_value)
+    y = ev.sims["y_gait"]
+    ny, rx, along_y, along_x = _both_gaits_directions(ev)
     return Outcome(
         0.0,
-        worst,
+        max(along_y.reproduced_value, along_x.reproduced_value),
         along_y.holds and along_x.holds,
         rule_tolerance("direction"),
         f"off-axis net motion as a fraction of the motion along the axis: y-gait {along_y.reproduced_value:.2%} "
