@@ -5,7 +5,8 @@ kernel is called, after :func:`paperrepro.dynamics.numba_cache.check_cache` has 
 entry of :data:`FUNCTIONS` (``cache=True``: compiled once per machine, then loaded by every process).
 
 Both kernels take the body-frame coefficients of :func:`paperrepro.dynamics.body_frame.body_rows` (the
-first 12 of each row: ``D`` row-major, ``F``) and share one right-hand side, :func:`body_rates`;
+first 12 of each row: ``D`` row-major, ``F``) and share one right-hand side, :func:`body_rates`, and one Runge-Kutta stage and step (:func:`stage_state`,
+:func:`advance`);
 :func:`x_energy_kernel` also integrates the dissipation rate (:func:`energy_rates`).
 """
 
@@ -16,7 +17,16 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["FUNCTIONS", "body_rates", "energy_rates", "contract", "x_kernel", "x_energy_kernel"]
+__all__ = [
+    "FUNCTIONS",
+    "body_rates",
+    "energy_rates",
+    "contract",
+    "stage_state",
+    "advance",
+    "x_kernel",
+    "x_energy_kernel",
+]
 
 
 @njit(cache=True)
@@ -71,6 +81,26 @@ def contract(tab, w, p, out):
 
 
 @njit(cache=True)
+def stage_state(y, k, A, i, h, out):
+    """``out = y + h sum_{q < i} A[i, q] k[q]``: the state at stage ``i`` of an explicit Runge-Kutta step."""
+    for m in range(y.shape[0]):
+        acc = y[m]
+        for q in range(i):
+            acc += h * A[i, q] * k[q, m]
+        out[m] = acc
+
+
+@njit(cache=True)
+def advance(y, k, b, h):
+    """``y += h sum_q b[q] k[q]``: the Runge-Kutta step from its stage rates ``k`` (in place)."""
+    for m in range(y.shape[0]):
+        acc = 0.0
+        for q in range(k.shape[0]):
+            acc += b[q] * k[q, m]
+        y[m] += h * acc
+
+
+@njit(cache=True)
 def x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A, b, c, out):
     """Net motion of every point of a sweep (fixed-step DOP853 tableau; :mod:`paperrepro.dynamics.kernels`).
 
@@ -94,19 +124,11 @@ def x_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps, w, A, 
             h = lengths[sec] / n
             for step in range(n):
                 for i in range(ns):
-                    for m in range(6):
-                        acc = y[m]
-                        for q in range(i):
-                            acc += h * A[i, q] * k[q, m]
-                        yi[m] = acc
+                    stage_state(y, k, A, i, h, yi)
                     if not locked[sec]:
                         contract(tab[j, step, i], w, p, coef)
                     body_rates(yi, coef, k[i])
-                for m in range(6):
-                    acc = 0.0
-                    for q in range(ns):
-                        acc += b[q] * k[q, m]
-                    y[m] += h * acc
+                advance(y, k, b, h)
         out[0, p] = y[0]
         out[1, p] = y[1]
         out[2, p] = y[2]
@@ -134,20 +156,12 @@ def x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps,
         h = lengths[sec] / n
         for step in range(n):
             for i in range(ns):
-                for m in range(7):
-                    acc = y[m]
-                    for q in range(i):
-                        acc += h * A[i, q] * k[q, m]
-                    yi[m] = acc
+                stage_state(y, k, A, i, h, yi)
                 if locked[sec]:
                     energy_rates(yi, lock_tab[j], k[i])
                 else:
                     energy_rates(yi, tab[j, step, i], k[i])
-            for m in range(7):
-                acc = 0.0
-                for q in range(ns):
-                    acc += b[q] * k[q, m]
-                y[m] += h * acc
+            advance(y, k, b, h)
         if keep:
             for m in range(7):
                 trace[sec, m] = y[m]
@@ -156,7 +170,7 @@ def x_energy_kernel(locked, index, lengths, n_active, tab, lock_tab, lock_steps,
 
 
 FUNCTIONS = {
-    "x": (body_rates, contract, x_kernel),
-    "energy": (body_rates, energy_rates, x_energy_kernel),
+    "x": (body_rates, contract, stage_state, advance, x_kernel),
+    "energy": (body_rates, energy_rates, stage_state, advance, x_energy_kernel),
 }
 """Kernel group -> the compiled functions it calls (callees first), whose cache entries are checked before use."""
