@@ -84,6 +84,19 @@ def test_digest_follows_content_not_mtime(tmp_path, monkeypatch):
     assert code_digest(roots, cache) == before
 
 
+def test_a_workflow_copied_anywhere_keeps_its_digest(tmp_path, monkeypatch):
+    # the package lives in "m/"; the workflow script is copied to a folder that sorts before it ("a/")
+    # and to one that sorts after it ("z/"): the same files, so the same digest
+    _package_copy(tmp_path / "m", monkeypatch)
+    digests = set()
+    for where in ("a", "z"):
+        script = tmp_path / where / "workflow" / "scripts" / "study_sensitivity.py"
+        script.parent.mkdir(parents=True)
+        shutil.copy(SCRIPTS / "study_sensitivity.py", script)
+        digests.add(code_digest([script]))
+    assert len(digests) == 1, digests
+
+
 def test_cache_is_used_by_mtime_and_size(tmp_path, monkeypatch):
     pkg = _package_copy(tmp_path, monkeypatch)
     cache = tmp_path / "cache.json"

@@ -165,17 +165,26 @@ class CodeIndex:
         return sorted(seen)
 
     def digest(self, roots) -> str:
-        """One sha256 (hex, 16 digits) of the names and contents of :meth:`files` of ``roots``."""
+        """One sha256 (hex, 16 digits) of the names and contents of :meth:`files` of ``roots``.
+
+        Files are hashed in the order of their names, not of their paths: a workflow copied to a
+        folder that sorts before or after the package's (a test's temporary project) keeps its digest.
+        """
         h = hashlib.sha256()
-        for path in self.files(roots):
-            name = _module_name(path) if path.suffix == ".py" else None
-            if name is None:
-                try:
-                    name = str(path.resolve().relative_to(PACKAGE_DIR))
-                except ValueError:
-                    name = path.name  # a workflow script: its name, not where the clone lives
+        for name, path in sorted((_digest_name(path), path) for path in self.files(roots)):
             h.update(f"{name}\0{self.entry(path)[0]}\n".encode())
         return h.hexdigest()[:16]
+
+
+def _digest_name(path: Path) -> str:
+    """The name a file is hashed under: its module name, its path in the package, or a script's file name."""
+    name = _module_name(path) if path.suffix == ".py" else None
+    if name is None:
+        try:
+            name = str(path.resolve().relative_to(PACKAGE_DIR))
+        except ValueError:
+            name = path.name  # a workflow script: its name, not where the clone lives
+    return name
 
 
 def module_files(roots) -> list[Path]:
