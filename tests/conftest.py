@@ -15,15 +15,19 @@ E2E_TIMEOUT = 1200
 a whole reproduce on a tiny config. A unit test gets pyproject's ``timeout``."""
 
 
+@pytest.hookimpl(tryfirst=True)  # before pytest's own -m selection, which reads the marks added here
 def pytest_collection_modifyitems(config, items):
-    """With pytest-xdist (``-n``), the tests using the session's tiny run all go to one worker.
+    """The tests using the session's tiny run are ``slow`` and, with pytest-xdist (``-n``), on one worker.
 
-    They share :func:`tiny_project` (a whole reproduce): grouped (``--dist=loadgroup``), it is made
-    once per pytest run, and the group, the largest work unit, starts first. The other e2e tests (dry
-    runs on a workflow copy, an installed wheel) are spread over the workers like unit tests.
+    They share :func:`tiny_project`, a whole reproduce on a tiny config (about 40 s on 2 cores): that
+    makes them slow end-to-end runs, which CI runs (``pytest -m slow``) and the README's quick
+    ``pytest`` leaves out. Grouped (``--dist=loadgroup``), the run is made once per pytest run, and the
+    group, the largest work unit, starts first. The other e2e tests (dry runs on a workflow copy) are
+    spread over the workers like unit tests.
     """
     for item in items:
         if "tiny_project" in item.fixturenames:
+            item.add_marker(pytest.mark.slow)
             item.add_marker(pytest.mark.xdist_group("tiny_run"))
         if item.get_closest_marker("e2e") and not item.get_closest_marker("timeout"):
             item.add_marker(pytest.mark.timeout(E2E_TIMEOUT))
