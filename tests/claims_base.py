@@ -1,7 +1,8 @@
 """Shared evidence for the claims tests: the paper's run computed in-process, perturbed copies.
 
-The base evidence is the paper's run computed here (y- and x-gait integrated in-process, the
-symbolic Table 1) with small constructed study tables.  Each claim is judged on a perturbed copy
+The base evidence is the paper's run computed here (y- and x-gait integrated in-process with the
+model module the pipeline generates and compute_claims loads, the symbolic Table 1) with small
+constructed study tables.  Each claim is judged on a perturbed copy
 built to flip it (a check that cannot fail is a defect): the perturbation is physical where one is
 cheap (pads swapped, 30 s locking, a friction coefficient, a time shift of the shape) and otherwise
 a constructed input (a scaled trajectory, a study table with one row changed).  Test modules
@@ -26,29 +27,36 @@ def _sim(model, gait, robot):
 
 
 @pytest.fixture(scope="session")
-def sims(model2, paper_cfg):
+def pipeline_model2(generated2):
+    """The two-link model the pipeline's jobs integrate (rule derive_equations' module, as compute_claims loads it)."""
+    return generated2.model
+
+
+@pytest.fixture(scope="session")
+def sims(pipeline_model2, paper_cfg):
     from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
-    y = _sim(model2, y_gait_from(paper_cfg), y_gait_robot(paper_cfg))
-    x = _sim(model2, x_gait_from(paper_cfg), x_gait_robot(paper_cfg))
+    y = _sim(pipeline_model2, y_gait_from(paper_cfg), y_gait_robot(paper_cfg))
+    x = _sim(pipeline_model2, x_gait_from(paper_cfg), x_gait_robot(paper_cfg))
     return {"y_gait": y, "x_gait": x}
 
 
 @pytest.fixture(scope="session")
-def long_rest(model2, paper_cfg):
+def long_rest(pipeline_model2, paper_cfg):
     """The paper's gaits with 30 s locked sections (kappa = 35 s)."""
     from paperrepro.setup import x_gait_from, x_gait_robot, y_gait_from, y_gait_robot
 
     cfg = paper_cfg | {"kappa": 35.0, "x_period": 70.0}
-    return cfg, _sim(model2, y_gait_from(cfg), y_gait_robot(cfg)), _sim(model2, x_gait_from(cfg), x_gait_robot(cfg))
+    model = pipeline_model2
+    return cfg, _sim(model, y_gait_from(cfg), y_gait_robot(cfg)), _sim(model, x_gait_from(cfg), x_gait_robot(cfg))
 
 
 @pytest.fixture(scope="session")
-def pads_swapped(model2, paper_cfg):
+def pads_swapped(pipeline_model2, paper_cfg):
     """The y-gait on the x-gait's pads d1 = d2 = d (experiment ``turning_stroke``)."""
     from paperrepro.setup import x_gait_robot, y_gait_from
 
-    return _sim(model2, y_gait_from(paper_cfg), x_gait_robot(paper_cfg))
+    return _sim(pipeline_model2, y_gait_from(paper_cfg), x_gait_robot(paper_cfg))
 
 
 @pytest.fixture(scope="session")
@@ -137,10 +145,10 @@ def _roller(y, x) -> dict:
 
 
 @pytest.fixture(scope="session")
-def base(der2, model2, paper_cfg, sims, sym, pads_swapped):
+def base(der2, pipeline_model2, paper_cfg, sims, sym, pads_swapped):
     s = dict(sims) | {"y_gait_cycles": sims["y_gait"], "x_gait_cycles": sims["x_gait"], "turning_stroke": pads_swapped}
     s |= _roller(sims["y_gait"], sims["x_gait"])
-    return cl.Evidence(der2, paper_cfg, s, _tables(sym, sims), model=model2)
+    return cl.Evidence(der2, paper_cfg, s, _tables(sym, sims), model=pipeline_model2)
 
 
 @pytest.fixture(scope="session")
