@@ -1,7 +1,10 @@
 """The HTML report: a reader's document, self-contained, every verdict from the result files, fits 1,280 px."""
 
+import functools
+import io
 import re
 import stat
+from pathlib import Path
 
 import matplotlib
 
@@ -113,11 +116,19 @@ def _sim(duration, n=61, drift=(0.0, -0.01, 0.0)):
     )
 
 
-def _png(path, w=3, h=2):
+@functools.cache
+def _png_bytes(w=3, h=2) -> bytes:
+    """A small real PNG, drawn once per process (the report embeds and sizes it; its content is not read)."""
+    buf = io.BytesIO()
     fig, ax = plt.subplots(figsize=(w, h))
     ax.plot([0, 1], [0, 1])
-    fig.savefig(path)
+    fig.savefig(buf, format="png")
     plt.close(fig)
+    return buf.getvalue()
+
+
+def _png(path, w=3, h=2):
+    Path(path).write_bytes(_png_bytes(w, h))
 
 
 @pytest.fixture
