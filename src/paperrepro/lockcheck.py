@@ -83,9 +83,11 @@ def installed_versions() -> dict[str, str]:
     """``{name: version}`` of every distribution the running interpreter sees (names normalised)."""
     out = {}
     for dist in metadata.distributions():
-        name = dist.metadata["Name"]
+        # dist.metadata parses the METADATA file on each access: read once for both fields
+        meta = dist.metadata
+        name = meta["Name"]
         if name:
-            out.setdefault(normalise(name), dist.version)
+            out.setdefault(normalise(name), meta["Version"])
     return out
 
 
