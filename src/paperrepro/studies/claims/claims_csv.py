@@ -329,7 +329,8 @@ def headline(claims: pd.DataFrame, causes: pd.DataFrame, differing: dict | None 
     paper, found = claims[claims.kind == "paper"], claims[claims.kind == "finding"]
     failed = paper[verdicts(paper) == "not_reproduced"]
     on_paper = {c for cs in failed.cause.fillna("") for c in str(cs).split("; ") if c}
-    causes = causes.reindex(columns=list(dict.fromkeys([*causes.columns, *CAUSE_COLUMNS]))).fillna("")
+    # object columns first: an empty column read back from causes.csv is float64, and "" is no float
+    causes = causes.reindex(columns=list(dict.fromkeys([*causes.columns, *CAUSE_COLUMNS]))).astype(object).fillna("")
     rows = causes[causes.cause_id.isin(on_paper)]
     ids = list(rows.cause_id)
     kind = {
