@@ -11,8 +11,12 @@ rule robustness:
         result("figures", "robustness_misses.png"),
 
 
-# each target's worlds in two jobs (every other world)
-ROBUSTNESS_JOBS = [f"{k}_{part}" for k in range(3) for part in range(2)]
+# each target's worlds in ROBUSTNESS_PARTS jobs (job `part` takes every ROBUSTNESS_PARTS-th world)
+ROBUSTNESS_JOBS = [
+    f"{k}_{part}"
+    for k in range(len(ROBUSTNESS_TARGETS))
+    for part in range(ROBUSTNESS_PARTS)
+]
 
 
 rule study_robustness:
@@ -38,6 +42,7 @@ rule study_robustness:
         code=code("study_robustness"),
         cfg=experiment_params(ROBUSTNESS_PLANNER, config)
         | {k: config[k] for k in ROBUSTNESS_KEYS},
+        parts=ROBUSTNESS_PARTS,
     script:
         "../scripts/study_robustness.py"
 

@@ -5,6 +5,8 @@ from paperrepro.studies.robustness import study_from_files
 
 with job(snakemake):
     w = snakemake.wildcards
-    out = study_from_files(snakemake.input.model, dict(snakemake.params.cfg), int(w.k), int(w.part), 2)
+    out = study_from_files(
+        snakemake.input.model, dict(snakemake.params.cfg), int(w.k), int(w.part), snakemake.params.parts
+    )
     for key, df in out.items():
         write_csv(df, snakemake.output[key])

@@ -25,7 +25,7 @@ from paperrepro.catalogue.figures import (
     figure_name,
     figure_params,
 )
-from paperrepro.catalogue.robustness import ROBUSTNESS_KEYS, ROBUSTNESS_PLANNER
+from paperrepro.catalogue.robustness import ROBUSTNESS_KEYS, ROBUSTNESS_PARTS, ROBUSTNESS_PLANNER, ROBUSTNESS_TARGETS
 from paperrepro.catalogue.sweeps import SWEEP_GAITS, SWEEP_KEYS
 
 __all__ = [
@@ -46,5 +46,7 @@ __all__ = [
     "SWEEP_GAITS",
     "SWEEP_KEYS",
     "ROBUSTNESS_KEYS",
+    "ROBUSTNESS_PARTS",
     "ROBUSTNESS_PLANNER",
+    "ROBUSTNESS_TARGETS",
 ]

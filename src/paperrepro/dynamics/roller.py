@@ -70,6 +70,10 @@ class ExactRoller:
         xi = self._xi(s, phi, dphi, params)
         return xi, self._ds(s, phi, dphi, ddphi, params)
 
+    def body_velocity(self, s, phi, dphi, params) -> list:
+        """``(xi_x, xi_y, omega)`` of the constrained state (the first part of :meth:`rates`)."""
+        return self._xi(s, phi, dphi, params)
+
     def side_velocity(self, xi, phi, dphi, params) -> np.ndarray:
         """Sideways pad velocities ``v_perp_i`` (m/s), Eq. 4: zero on the exact model."""
         return np.asarray(self._vperp(xi, phi, dphi, params), dtype=float)
@@ -188,7 +192,7 @@ def _motion_columns(model, gait: Gait, params, t_out: np.ndarray, out: np.ndarra
     Also returns the body velocities ``xi`` (n, 3), recovered from ``s`` by the model's constraint.
     """
     phi, dphi, _ = gait(t_out)
-    xi = np.array([model._xi(s, p, dp, params) for s, p, dp in zip(out[:, 3], phi, dphi)])
+    xi = np.array([model.body_velocity(s, p, dp, params) for s, p, dp in zip(out[:, 3], phi, dphi)])
     th = out[:, 2]
     columns = {
         "t": t_out,

@@ -16,13 +16,12 @@ in every world's first plan.
 
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
 import pandas as pd
 
-from paperrepro.catalogue.experiments import PLAN_EXAMPLE
+from paperrepro.catalogue.robustness import ROBUSTNESS_TARGETS
 from paperrepro.config import check_config
 from paperrepro.dynamics import gaits
 from paperrepro.io import read_csv
@@ -48,9 +47,7 @@ __all__ = [
     "recorded_input",
 ]
 
-# (m, m, rad): the report's planned example, a straight move ahead, and the first's mirror image (the
-# planner's robot is symmetric under y -> -y, phi -> -phi; a mismatched world is not)
-TARGETS = (PLAN_EXAMPLE, (1.0, 0.0, 0.0), (0.5, -0.5, -math.pi / 2))
+TARGETS = ROBUSTNESS_TARGETS  # (m, m, rad): the catalogue's, where the workflow reads how many jobs to plan
 ACCEPT = (0.01, 0.02)  # m, rad: a world's final miss counts as reached within these
 
 

@@ -119,6 +119,19 @@ class MujocoRobot:
         # read by the closure of :meth:`callback` at every stage; without a table it hands over to control()
         self._piece[:] = [None] * 4 if self._table is None else [*window, *self._table]
 
+    @property
+    def inputs_state(self) -> tuple:
+        """``(active, window, table)``: the inputs followed now (:meth:`set_active`), as a recorder keeps them."""
+        return self.active, self.window, self._table
+
+    def follow_recorded(self, state: tuple) -> None:
+        """Make :meth:`desired` follow recorded inputs ``state`` (an :attr:`inputs_state`).
+
+        The step table is the recorded one, not rebuilt; the control callback's copy is left as it is
+        (this is for reading the inputs back after a run, not for stepping).
+        """
+        self.active, self.window, self._table = state
+
     def desired(self, t):
         """``(beta, beta_dot, beta_ddot)`` demanded at ``t``: ``n_L`` times each input (Eq. 1), shape (3, k)."""
         buf = self._desired_buf

@@ -114,7 +114,7 @@ class _Recorder:
         self.qpos[i], self.qvel[i], self.act[i], self.com[i], self.xpos[i] = qpos, qvel, act, com, xpos
         self.filled = i + 1
         if not self.pieces or self.pieces[-1][0] is not eng.active:
-            self.pieces.append((eng.active, eng.window, eng._table))
+            self.pieces.append(eng.inputs_state)
         self.piece[i] = len(self.pieces) - 1
 
     def first_bad_row(self, upto: int) -> int | None:
@@ -144,7 +144,7 @@ class _Recorder:
         """
         eng = self.eng
         want = np.empty_like(beta)
-        last = eng.active, eng.window, eng._table
+        last = eng.inputs_state
         for p, (active, window, table) in enumerate(self.pieces):
             rows = np.flatnonzero(self.piece == p)
             if table is not None:
@@ -152,10 +152,10 @@ class _Recorder:
                 shape.inputs_series(np.maximum(times[rows] - 1e-12, 0.0), *window, *table, float(eng.n), out)
                 want[rows] = out[:, 0] / eng.n
                 continue
-            eng.active, eng.window, eng._table = active, window, table
+            eng.follow_recorded((active, window, table))
             for i in rows:
                 want[i] = eng.desired(max(times[i] - 1e-12, 0.0))[0] / eng.n
-        eng.active, eng.window, eng._table = last
+        eng.follow_recorded(last)
         return np.max(np.abs(beta / eng.n - want), axis=1)
 
     def columns(self, times: np.ndarray) -> dict:
