@@ -173,9 +173,14 @@ def y_gait_structure(ev):
     g = y_gait_from(ev.cfg)
     active = [b - a for a, b in g.active_intervals()]
     locked = [b - a for a, b in locked_sections(g)[:-1]]  # the last one runs to the gait's end
-    ok = np.allclose(active, 5.0, atol=1e-12) and np.allclose(locked, 10.0, atol=1e-12) and len(active) == 2
+    paper = ev.paper["y_gait_structure"]  # s: the printed lengths of the active and the locked sections
+    ok = (
+        np.allclose(active, paper["active"], atol=1e-12)
+        and np.allclose(locked, paper["locked"], atol=1e-12)
+        and len(active) == 2
+    )
     return exact(
-        "active 5 s, locked 10 s",
+        f"active {paper['active']:g} s, locked {paper['locked']:g} s",
         f"active {', '.join(f'{v:g}' for v in active)} s; locked {', '.join(f'{v:g}' for v in locked)} s",
         ok,
         "sections of the y-gait of Eq. 27 as built from the config (a, b, kappa).",

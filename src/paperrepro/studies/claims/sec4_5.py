@@ -79,9 +79,10 @@ def x_gait_structure(ev):
     active, locked = runs(moving), [r for r in runs(~moving) if r[0] > 0]
     held = [float(x.phi.iloc[(i + j) // 2]) for i, j in locked]
     nonzero = [abs(v) for v in held if abs(v) > 1e-6]
-    ok = len(active) == 8 and len(locked) == 8 and bool(nonzero) and np.ptp(nonzero) <= 1e-6
+    paper = ev.paper["x_gait_structure"]  # the printed numbers of active and locked sections
+    ok = len(active) == paper["active"] and len(locked) == paper["locked"] and bool(nonzero) and np.ptp(nonzero) <= 1e-6
     return exact(
-        "8 active, 8 locked, equal |phi|",
+        f"{paper['active']} active, {paper['locked']} locked, equal |phi|",
         f"{len(active)} active, {len(locked)} locked, held phi {', '.join(f'{v:.3g}' for v in held)}",
         ok,
         "sections of the simulated x-gait (|dphi| > 1e-6 active); held phi at each locked section's midpoint.",
