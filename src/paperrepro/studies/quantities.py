@@ -116,13 +116,24 @@ def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 
 
 
 def gamma_p_functions(der: UPMDerivation):
-    """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26."""
-    import sympy as sp
+    """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26.
 
-    from paperrepro.model.codegen import gamma_p_expressions  # reason: sympy, only the symbolic claims pay it
+    Compiled once per derivation object and process: the claims read them for every worked example
+    and every correction tried (36 lambdifications of the same two expressions otherwise).
+    """
+    hit = _GAMMA_P.get(id(der))
+    if hit is None or hit[0] is not der:
+        import sympy as sp
 
-    args, exprs = gamma_p_expressions(der)
-    return tuple(sp.lambdify(args, e, "numpy") for e in exprs)
+        from paperrepro.model.codegen import gamma_p_expressions  # reason: sympy, only the symbolic claims pay it
+
+        args, exprs = gamma_p_expressions(der)
+        hit = _GAMMA_P[id(der)] = (der, tuple(sp.lambdify(args, e, "numpy") for e in exprs))
+    return hit[1]
+
+
+_GAMMA_P: dict[int, tuple] = {}
+"""``id(derivation)`` -> ``(derivation, functions)`` of :func:`gamma_p_functions` (the derivation kept, so its id is not reused)."""
 
 
 def _params(p: dict) -> dict:

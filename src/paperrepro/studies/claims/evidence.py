@@ -26,6 +26,9 @@ __all__ = ["Evidence", "Outcome", "DRIFT_AVERAGES", "printed_drift"]
 DRIFT_AVERAGES = {"x": "drift_average_x", "y": "drift_average_y", "theta": "drift_average_theta"}
 """Fiber variable -> the claim whose ``value`` is the paper's average of its drift term (Sec. 4.5.2)."""
 
+_DRIFT_AVERAGES: dict[tuple, tuple] = {}
+"""``(id(model), robot)`` -> ``(model, drift averages)``: :attr:`Evidence.drift_avg` per model and robot (the model kept)."""
+
 
 def printed_drift(paper: dict) -> dict[str, str]:
     """The paper's drift averages by fiber variable, as printed (``x: "3.91"``), from claim id -> printed value."""
@@ -111,7 +114,13 @@ class Evidence:
 
     @cached_property
     def drift_avg(self) -> dict:
-        return drift_averages(self.model, x_gait_robot(self.cfg))
+        # the averages depend on the model and the robot only: a correction that changes the gait's
+        # timing (kappa, x_period) reads the ones already computed
+        robot = x_gait_robot(self.cfg)
+        hit = _DRIFT_AVERAGES.get((id(self.model), robot))
+        if hit is None or hit[0] is not self.model:
+            hit = _DRIFT_AVERAGES[(id(self.model), robot)] = (self.model, drift_averages(self.model, robot))
+        return dict(hit[1])
 
     @property
     def locked(self) -> float:
