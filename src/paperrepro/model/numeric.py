@@ -177,7 +177,11 @@ _COMPILED: dict[tuple, tuple[UPMDerivation, object]] = {}
 
 
 def compiled(cls, derivation: UPMDerivation, **kw):
-    """``cls(derivation, **kw)``, built once per process, derivation object and keywords (lambdify is the costly part)."""
+    """``cls(derivation, **kw)``, built once per process, derivation object and keywords (lambdify is the costly part).
+
+    ``cls`` is any callable (a model class, or a function of a derivation or a model); the first
+    argument is kept with the result, so its ``id`` is not reused while the entry stands.
+    """
     key = (cls, id(derivation), repr(sorted(kw.items())))
     hit = _COMPILED.get(key)
     if hit is None or hit[0] is not derivation:

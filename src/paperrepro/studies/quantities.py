@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pandas as pd
 
+from paperrepro.model.numeric import compiled
 from paperrepro.model.robot import FIBER, Robot
 
 if TYPE_CHECKING:  # sympy and the derivation are imported where used: plot jobs never load them
@@ -118,22 +119,19 @@ def push_sign_boundary(gamma_p, dL: np.ndarray, ratio: np.ndarray, n_phi: int = 
 def gamma_p_functions(der: UPMDerivation):
     """Vectorised ``Gamma_p(phi, d/L, nu/mu)`` for the derived and the printed Eq. 26.
 
-    Compiled once per derivation object and process: the claims read them for every worked example
-    and every correction tried (36 lambdifications of the same two expressions otherwise).
+    Compiled once per derivation object and process (:func:`paperrepro.model.numeric.compiled`): the
+    claims read them for every worked example and every correction tried.
     """
-    hit = _GAMMA_P.get(id(der))
-    if hit is None or hit[0] is not der:
-        import sympy as sp
-
-        from paperrepro.model.codegen import gamma_p_expressions  # reason: sympy, only the symbolic claims pay it
-
-        args, exprs = gamma_p_expressions(der)
-        hit = _GAMMA_P[id(der)] = (der, tuple(sp.lambdify(args, e, "numpy") for e in exprs))
-    return hit[1]
+    return compiled(_lambdify_gamma_p, der)
 
 
-_GAMMA_P: dict[int, tuple] = {}
-"""``id(derivation)`` -> ``(derivation, functions)`` of :func:`gamma_p_functions` (the derivation kept, so its id is not reused)."""
+def _lambdify_gamma_p(der: UPMDerivation) -> tuple:
+    import sympy as sp
+
+    from paperrepro.model.codegen import gamma_p_expressions  # reason: sympy, only the symbolic claims pay it
+
+    args, exprs = gamma_p_expressions(der)
+    return tuple(sp.lambdify(args, e, "numpy") for e in exprs)
 
 
 def _params(p: dict) -> dict:

@@ -15,7 +15,7 @@ from functools import cached_property
 import numpy as np
 
 from paperrepro.catalogue.claims import PAPER
-from paperrepro.model.numeric import compile_model
+from paperrepro.model.numeric import compile_model, compiled
 from paperrepro.setup import x_gait_robot, y_gait_robot
 from paperrepro.studies.quantities import drift_averages, gamma_functions, net_motion
 
@@ -25,9 +25,6 @@ __all__ = ["Evidence", "Outcome", "DRIFT_AVERAGES", "printed_drift"]
 
 DRIFT_AVERAGES = {"x": "drift_average_x", "y": "drift_average_y", "theta": "drift_average_theta"}
 """Fiber variable -> the claim whose ``value`` is the paper's average of its drift term (Sec. 4.5.2)."""
-
-_DRIFT_AVERAGES: dict[tuple, tuple] = {}
-"""``(id(model), robot)`` -> ``(model, drift averages)``: :attr:`Evidence.drift_avg` per model and robot (the model kept)."""
 
 
 def printed_drift(paper: dict) -> dict[str, str]:
@@ -116,11 +113,7 @@ class Evidence:
     def drift_avg(self) -> dict:
         # the averages depend on the model and the robot only: a correction that changes the gait's
         # timing (kappa, x_period) reads the ones already computed
-        robot = x_gait_robot(self.cfg)
-        hit = _DRIFT_AVERAGES.get((id(self.model), robot))
-        if hit is None or hit[0] is not self.model:
-            hit = _DRIFT_AVERAGES[(id(self.model), robot)] = (self.model, drift_averages(self.model, robot))
-        return dict(hit[1])
+        return dict(compiled(drift_averages, self.model, robot=x_gait_robot(self.cfg)))
 
     @property
     def locked(self) -> float:
