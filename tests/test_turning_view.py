@@ -1,4 +1,4 @@
-"""The turning section's figures and tables, from small synthetic tables."""
+"""The turning section's figures, from small synthetic tables."""
 
 import numpy as np
 import pandas as pd
@@ -27,35 +27,3 @@ def test_plan_figure_draws_start_end_and_at_most_six_poses_between():
     ax = fig.axes[0]
     drawn = [line for line in ax.get_lines() if line.get_marker() == "s"]  # the pads of each drawn robot
     assert len(drawn) == 2 + V.KEY_POSES
-
-
-def test_tables_only_for_files_that_exist(tmp_path):
-    from paperrepro.studies.turning import summary_table
-
-    path = tmp_path / "theta_gait.csv"
-    found = {"levels": (0.0, 1.0, -1.0, 0.0), "duration": 75.0, "reached": (1e-7, -2e-7, -0.18), "end_speed": 1e-8}
-    summary_table(found | {"meets": True}, x_gait_robot(CFG)).to_csv(path, index=False)
-    out = V.turning_tables({"theta_gait_summary": path, "plan_example": tmp_path / "missing.csv"})
-    assert set(out) == {"theta_gait_summary"} and "<table" in out["theta_gait_summary"]
-
-
-def test_the_sentence_above_the_table_is_what_claims_csv_says(tmp_path):
-    """Quote, verdict and reading come from the claims table, not judged again here (it says 'does not hold'
-    although the summary's own 'meets' column is True)."""
-    from paperrepro.studies.turning import summary_table
-
-    path = tmp_path / "theta_gait.csv"
-    found = {"levels": (0.0, 1.0, -1.0, 0.0), "duration": 75.0, "reached": (1e-7, -2e-7, -0.18), "end_speed": 1e-8}
-    summary_table(found | {"meets": True}, x_gait_robot(CFG)).to_csv(path, index=False)
-    claims = pd.DataFrame(
-        [
-            {"claim_id": "orientation_fixed", "quote": "cannot change its orientation.", "where": "Sec. 1.2",
-             "status": "not_reproduced", "interpretation": ""},
-            {"claim_id": "theta_gait_turns", "quote": "", "where": "", "status": "not_reproduced",
-             "interpretation": "MuJoCo ends 1 cm off."},
-        ]
-    )  # fmt: skip
-    html = V.turning_tables({"theta_gait_summary": path}, claims)["theta_gait_summary"]
-    assert "cannot change its orientation." in html and "(Sec. 1.2)" in html
-    assert "Found here (does not hold): MuJoCo ends 1 cm off." in html
-    assert "Found here" not in V.turning_tables({"theta_gait_summary": path})["theta_gait_summary"]

@@ -57,6 +57,9 @@ rule tabulate_derivation:
         n3=result(SYMBOLIC, "upm_n3.pkl"),
     output:
         terms=result(SYMBOLIC, "reduced_terms.csv"),
+        # MathML of the two-link terms for the report: sympy, parameter-free, so once here
+        # instead of in every run's build_report
+        terms_typeset=result(SYMBOLIC, "reduced_terms_typeset.csv"),
         symmetry_n3=result(SYMBOLIC, "symmetry_table_n3.csv"),
     log:
         "logs/symbolic/tabulate_derivation.log",

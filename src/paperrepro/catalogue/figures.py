@@ -211,6 +211,7 @@ REPORT_TABLES = {
     "erratum": ("derive", "erratum.csv"),
     "erratum_typeset": (SYMBOLIC, "erratum_typeset.csv"),
     "terms": ("derive", "reduced_terms.csv"),
+    "terms_typeset": (SYMBOLIC, "reduced_terms_typeset.csv"),
     "roller_summary": ("analyse", "roller_summary.csv"),
     "convergence": ("analyse", "roller_convergence.csv"),
     "sensitivity": ("analyse", "sensitivity.csv"),

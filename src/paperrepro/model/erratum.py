@@ -19,15 +19,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 import sympy as sp
 from sympy.simplify.fu import TR8
 
 from paperrepro.model.derivation import J, L, M, UPMDerivation, d, d1, d2, mu, nu
 from paperrepro.model.tables import ExpressionText, coefficient_table, identical_substitution
 from paperrepro.model.trig import evaluate_float
+
+if TYPE_CHECKING:  # pandas only where the table is built: derive_equations reads PRINTED (~0.3 s CPU)
+    import pandas as pd
 
 __all__ = ["PRINTED", "PrintedExpression", "erratum_table", "derived_expression"]
 
@@ -344,6 +347,8 @@ def erratum_table(derivation: UPMDerivation) -> pd.DataFrame:
     """
     if derivation.n_links != 2:
         raise ValueError("the paper prints two-link expressions only; pass the n_L = 2 derivation")
+    import pandas as pd  # the table's one user of pandas (see the module's imports)
+
     rows = []
     text = ExpressionText()
     for pe in PRINTED:

@@ -7,10 +7,7 @@ import re
 import pandas as pd
 from markupsafe import Markup
 
-from paperrepro.model.normal_forms import factor_terms  # sympy's factor_terms, memoised per node
-
 from .erratum_notes import correction_of
-from .mathml import erratum_formula, paper_form, parse, to_mathml
 
 __all__ = ["term_label", "typeset_erratum", "erratum_context", "TYPESET_COLUMNS"]
 
@@ -40,6 +37,11 @@ def term_label(term: str) -> Markup:
 
 def _typeset(r) -> tuple[str, str, bool]:
     """MathML of one erratum row: printed as printed, derived in the form closest to it, differences marked."""
+    # sympy (~0.4 s CPU of imports): only where rows are typeset (tabulate_two_link), not in the report
+    from paperrepro.model.normal_forms import factor_terms  # sympy's factor_terms, memoised per node
+
+    from .mathml import erratum_formula, paper_form, parse, to_mathml
+
     if str(r.agrees) == "True":
         p = factor_terms(parse(r.printed))
         return to_mathml(p), to_mathml(paper_form(parse(r.derived), like=p)), False

@@ -24,19 +24,17 @@ from paperrepro.paths import run_paths
 
 from . import tables
 from .animation import ANIMATION_CSS, ANIMATION_SCRIPT
-from .bench_plots import plot_scaling, plot_speedups
 from .captions import FIGURES, SECTIONS, FigureInfo
 from .claims_view import claim_groups, claims_by_id, divergences, figure_verdict, top_summary, verdict_groups
 from .compare import comparison_context
 from .erratum_view import erratum_context
 from .gait_animations import animations
-from .inline_math import symbols_html
-from .mathml import parse, to_mathml
 from .page import figure_image, image, render, write_text
 from .provenance import environment_status, provenance
 from .robustness_view import robustness_context
 from .style import CSS
-from .turning_view import turning_tables
+from .terms_view import terms_html
+from .turning_tables import turning_tables
 
 __all__ = ["CSS", "build_report", "engine_sentence", "write_report"]
 
@@ -167,20 +165,6 @@ def _config_context(cfg: dict, defaults: dict) -> dict:
     }
 
 
-def _terms_html(terms: pd.DataFrame) -> str:
-    """The derived coefficients of Eq. 16 (two links) as a table, each typeset (:func:`.mathml.to_mathml`)."""
-    t = terms[terms.n_links == 2] if "n_links" in terms else terms
-    rows = "".join(
-        f"<tr><td>{r.pads}</td><td>{symbols_html(f'{r.equation}:{r.term}')}</td><td>{to_mathml(parse(r.expression))}</td></tr>"
-        for r in t.itertuples()
-    )
-    return (
-        '<details><summary>Derived coefficients of Eq. 16 (two links)</summary><div class="scroll"><table>'
-        f"<thead><tr><th>pads</th><th>term</th><th>expression</th></tr></thead><tbody>{rows}</tbody></table></div>"
-        "</details>"
-    )
-
-
 def _typeset_quantities(sym: pd.DataFrame) -> pd.DataFrame:
     """Prop. 1's residual names with the reversed input written as the paper does (r_bar -> r̄, theta -> θ)."""
     if "quantity" not in sym:
@@ -234,7 +218,7 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "table1": Markup(tables.table1_html(pd.read_csv(paths["symmetry"]))),
         "prop1_residuals": Markup(tables.prop1_residuals_html(_typeset_quantities(pd.read_csv(paths["symmetry"])))),
         "choices": Markup(tables.choices_html(pd.read_csv(paths["symmetry"]))),
-        "terms": Markup(_terms_html(pd.read_csv(paths["terms"]))),
+        "terms": Markup(terms_html(pd.read_csv(paths["terms"]), _read(paths, "terms_typeset"))),
         "beyond": _beyond_tables(paths, claims),
         "engine": _engine_context(paths),
         "robustness": robustness_context(paths),
@@ -249,10 +233,12 @@ def build_report(paths: dict, cfg: dict, defaults: dict, bench_files: list, root
         "css": Markup(CSS + ANIMATION_CSS),
         "script": Markup(ANIMATION_SCRIPT),
     }
-    bench = _read(paths, "benchmarks")
+    bench, scaling = _read(paths, "benchmarks"), _read(paths, "scaling")
+    if bench is not None or scaling is not None:
+        # matplotlib (~0.4 s CPU) only for a run with benchmark tables: a reproduce has none
+        from .bench_plots import plot_scaling, plot_speedups
     if bench is not None and {"case", "speedup", "notes"} <= set(bench.columns) and bench.speedup.notna().any():
         context["speedups"] = figure_image(plot_speedups(bench))
-    scaling = _read(paths, "scaling")
     if scaling is not None:
         context["scaling"] = figure_image(plot_scaling(scaling))
     context["prov_table"] = Markup(

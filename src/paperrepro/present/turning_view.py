@@ -1,14 +1,13 @@
-"""The report's section "Turning, which the paper says cannot be done": figures and tables.
+"""The figures of the report's section "Turning, which the paper says cannot be done".
 
 Figures (sheet ``turning`` of :mod:`paperrepro.catalogue.figures`): the theta-gait in MuJoCo
 (:func:`figure_theta_gait`), one stroke's net motion over the pad positions
 (:func:`figure_turning_pads`) and a planned motion (:func:`figure_plan_example`, drawn by
-:func:`plot_plan`, which ``paperrepro plan`` uses too).  Tables: :func:`turning_tables`.
+:func:`plot_plan`, which ``paperrepro plan`` uses too).  The section's tables are
+:mod:`paperrepro.present.turning_tables` (no matplotlib: the report imports them).
 """
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import matplotlib
 
@@ -16,16 +15,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from markupsafe import Markup  # noqa: E402
 
 from paperrepro.model.kinematics import pose  # noqa: E402
 from paperrepro.present.engine_frames import plot_engine_frames
 from paperrepro.setup import x_gait_robot  # noqa: E402
 from paperrepro.studies.planning import timing_from
 
-from . import tables
-
-__all__ = ["figure_theta_gait", "figure_turning_pads", "figure_plan_example", "plot_plan", "turning_tables"]
+__all__ = ["figure_theta_gait", "figure_turning_pads", "figure_plan_example", "plot_plan"]
 
 
 def _segment_times(df: pd.DataFrame, period: float, settle: float) -> list[float]:
@@ -137,31 +133,3 @@ def figure_plan_example(inputs: dict, values: dict):
         )
         return fig
     return plot_plan(path, plan, x_gait_robot(values), target)
-
-
-def turning_tables(paths: dict, claims: pd.DataFrame | None = None) -> dict:
-    """HTML tables of the section: the theta-gait (ours, MuJoCo), the planned motion's segments.
-
-    The theta-gait's table opens with the paper's sentence (claim ``orientation_fixed``) and the
-    verdict and reading of the finding ``theta_gait_turns``, both as ``claims`` (``claims.csv``) has them.
-    """
-    from markupsafe import escape
-
-    specs = {
-        "theta_gait_summary": "The theta-gait: our integration and MuJoCo",
-        "plan_example": "A planned motion: its segments and the pose after each",
-    }
-    rows = {} if claims is None else claims.set_index("claim_id").to_dict("index")
-    out = {}
-    for key, title in specs.items():
-        if key in paths and Path(paths[key]).exists():
-            html = tables.table_html(pd.read_csv(paths[key]), title=title, collapse_after=14)
-            said, found = rows.get("orientation_fixed"), rows.get("theta_gait_turns")
-            if key == "theta_gait_summary" and said and found:
-                verdict = "holds" if found["status"] == "reproduced" else "does not hold"
-                html = (
-                    f"<p>The paper: \u201c{escape(said['quote'])}\u201d ({escape(said['where'])}). Found here "
-                    f"({verdict}): {escape(found['interpretation'])}</p>\n{html}"
-                )
-            out[key] = Markup(html)
-    return out
