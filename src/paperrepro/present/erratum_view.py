@@ -40,7 +40,7 @@ def _typeset(r) -> tuple[str, str, bool]:
     # sympy (~0.4 s CPU of imports): only where rows are typeset (tabulate_two_link), not in the report
     from paperrepro.model.normal_forms import factor_terms  # sympy's factor_terms, memoised per node
 
-    from .mathml import erratum_formula, paper_form, parse, to_mathml
+    from .mathml import erratum_formula, paper_form, parse, to_mathml  # sympy too
 
     if str(r.agrees) == "True":
         p = factor_terms(parse(r.printed))
