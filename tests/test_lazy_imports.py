@@ -26,6 +26,11 @@ CASES = {
     "paperrepro.studies.quantities": ("sympy",),
     # record_config writes YAML only
     "paperrepro.io": ("pandas", "numpy"),
+    # derive_equations: sympy, and the erratum's printed expressions without its pandas table
+    "paperrepro.model.codegen": ("pandas", "scipy", "numba"),
+    # build_report reads the typeset MathML and the claims' headline (paper run: no figure drawn)
+    "paperrepro.present.report": ("sympy", "matplotlib", "scipy", "numba"),
+    "paperrepro.studies.claims": ("sympy", "matplotlib", "numba"),
 }
 
 

@@ -498,3 +498,33 @@ def test_the_navigation_indexes_every_figure(inputs, tmp_path):
     assert sorted(links) == sorted(info.key for info in FIGURES)
     assert all(f'<figure id="{key}">' in text for key in links)
     assert '<a href="#fig05">Fig. 5</a>' in index
+
+
+def test_a_paper_run_report_is_built_without_sympy_or_matplotlib(inputs, tmp_path):
+    """build_report reads the MathML typeset beside the derivation: in a fresh interpreter, building a paper
+    run's report (figures are files it embeds) loads neither sympy nor matplotlib."""
+    import json
+    import subprocess
+    import sys
+
+    from paperrepro.present.erratum_view import typeset_erratum
+    from paperrepro.present.terms_view import typeset_terms
+
+    paths, bench = inputs
+    paths = dict(paths)
+    for key, typeset in (("erratum", typeset_erratum), ("terms", typeset_terms)):
+        paths[f"{key}_typeset"] = tmp_path / f"{key}_typeset.csv"
+        typeset(pd.read_csv(paths[key])).to_csv(paths[f"{key}_typeset"], index=False)
+    job = {"paths": {k: str(v) for k, v in paths.items()}, "bench": [str(b) for b in bench], "root": str(tmp_path)}
+    code = (
+        "import json, sys\n"
+        "from paperrepro.config import check_config, paper_defaults\n"
+        "from paperrepro.present import report\n"
+        f"job = json.loads({json.dumps(json.dumps(job))})\n"
+        "report.write_report(job['paths'], check_config({}), paper_defaults(), job['bench'],\n"
+        "    job['root'] + '/report/index.html', root=job['root'], paper_run=job['root'] + '/no-paper-run')\n"
+        "print(json.dumps(sorted({'sympy', 'matplotlib'} & set(sys.modules))))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout.strip().splitlines()[-1]) == []
+    assert "<math" in (tmp_path / "report" / "index.html").read_text()

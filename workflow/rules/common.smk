@@ -56,10 +56,6 @@ KERNELS = str(symbolic_file("compiled_kernels.csv"))
 # priority: of the jobs on the longest chain (derivation, kernels, theta-gait search, its MuJoCo
 # run, claims, report): started first when several jobs are ready, they bound the wall time
 CRITICAL = 50
-# priority: of the figure sheets, which only the report reads: when a sheet and a job that the
-# claims need are both ready, the claims' job goes first, so compute_claims runs beside the
-# figures instead of after them, alone on the last stretch of the run
-FIGURES_LAST = -10
 # resources: mem_mb of each rule is its jobs' peak resident memory measured on the paper run
 # (max_rss in logs/paper/bench/*.tsv; build_report, not benchmarked, under /usr/bin/time) rounded
 # up to 250, 500 or 1000 MB with at least 25 % headroom (study_turning: 585 MB, 1000). A cluster

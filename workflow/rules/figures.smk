@@ -24,7 +24,6 @@ for sheet, names in figure_sheets().items():
             f"{LOGS}/plot_{sheet}.log",
         benchmark:
             bench(f"plot_{sheet}")
-        priority: FIGURES_LAST
         conda:
             "../envs/paperrepro.yaml"
         resources:

@@ -6,9 +6,7 @@ One job for the two: they share the coefficient tables computed once per derivat
 case.  Parameter-free: it reruns only when a derivation or this code changes.
 """
 
-import pandas as pd
-
-from paperrepro.io import job, write_csv
+from paperrepro.io import job, read_csv, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.tables import reduced_terms_table
 from paperrepro.present.terms_view import typeset_terms
@@ -18,5 +16,5 @@ with job(snakemake):
     der2, der3 = load_derivation(snakemake.input.n2), load_derivation(snakemake.input.n3)
     write_csv(reduced_terms_table([der2, der3]), snakemake.output.terms)
     # typeset from the file as written, as every run's report reads it
-    write_csv(typeset_terms(pd.read_csv(snakemake.output.terms)), snakemake.output.terms_typeset)
+    write_csv(typeset_terms(read_csv(snakemake.output.terms)), snakemake.output.terms_typeset)
     write_csv(symmetry_table(der3), snakemake.output.symmetry_n3)

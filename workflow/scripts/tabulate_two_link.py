@@ -4,9 +4,7 @@ From the two-link derivation alone, so the erratum's typesetting need not wait f
 three-link one.  Parameter-free: it reruns only when the derivation or this code changes.
 """
 
-import pandas as pd
-
-from paperrepro.io import job, write_csv
+from paperrepro.io import job, read_csv, write_csv
 from paperrepro.model.derivation import load_derivation
 from paperrepro.model.erratum import erratum_table
 from paperrepro.present.erratum_view import typeset_erratum
@@ -17,4 +15,4 @@ with job(snakemake):
     write_csv(erratum_table(der2), snakemake.output.erratum)
     write_csv(symmetry_table(der2), snakemake.output.symmetry)
     # typeset from the file as written, as every run's report reads it
-    write_csv(typeset_erratum(pd.read_csv(snakemake.output.erratum)), snakemake.output.typeset)
+    write_csv(typeset_erratum(read_csv(snakemake.output.erratum)), snakemake.output.typeset)

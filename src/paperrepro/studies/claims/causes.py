@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from paperrepro.catalogue.claims import printed_tolerance, rule_tolerance
-from paperrepro.model.derivation import FIBER
+from paperrepro.model.robot import FIBER
 from paperrepro.setup import y_gait_from
 
 from .corrections import DENOMINATOR, FIG4_SIGN, erratum_fix, locked_for_rest

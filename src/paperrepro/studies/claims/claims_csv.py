@@ -22,7 +22,6 @@ from paperrepro.catalogue.claim_rules import STATUS_OF_VERDICT, verdicts
 from paperrepro.catalogue.claims import CHECKS, CLAIM_EXPERIMENTS, CLAIM_TABLES, CLAIMS, TOLERANCE_RULES, spec
 from paperrepro.catalogue.quotes import quote_of
 from paperrepro.io import SIMULATION_COLUMNS, read_csv
-from paperrepro.model.derivation import load_derivation
 from paperrepro.model.numeric import load_model
 
 from .causes import CAUSE_COLUMNS, DESCRIBERS, unexplained
@@ -411,6 +410,9 @@ def claims_from_files(paths: dict, values: dict) -> dict:
     by name (any missing one drops the claims that read it); ``values``: :func:`claim_params` of
     the run.
     """
+    # sympy: here, where the checks run; build_report imports this package for the headline only
+    from paperrepro.model.derivation import load_derivation
+
     # checked reads: a truncated or edited intermediate stops here with the command that rebuilds it
     sims = {
         n: read_csv(paths[n], columns=SIMULATION_COLUMNS, finite=SIMULATION_COLUMNS)

@@ -24,7 +24,7 @@ from fractions import Fraction
 
 from paperrepro.catalogue.claims import printed_tolerance
 from paperrepro.dynamics.simulation import simulate
-from paperrepro.model.derivation import FIBER
+from paperrepro.model.robot import FIBER
 from paperrepro.studies.experiments import build_experiment
 
 from .evidence import DRIFT_AVERAGES, Evidence, printed_drift

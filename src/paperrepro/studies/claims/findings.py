@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from paperrepro.catalogue.claims import check, printed_tolerance
-from paperrepro.model.derivation import FIBER
+from paperrepro.model.robot import FIBER
 from paperrepro.setup import y_gait_from
 from paperrepro.studies.quantities import printed_drift_averages as drift_averages_printed
 from paperrepro.studies.quantities import y_equation_net

@@ -6,8 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from paperrepro.catalogue.claims import check
-from paperrepro.model.derivation import FIBER
-from paperrepro.model.tables import coefficient_table
+from paperrepro.model.robot import FIBER
 from paperrepro.setup import y_gait_from
 
 from .evidence import Outcome
@@ -73,6 +72,9 @@ def gait_cyclic(ev):
 
 
 def _coefficient_symbols(der) -> set:
+    # sympy: the checks run in compute_claims; build_report imports this package for the headline
+    from paperrepro.model.tables import coefficient_table
+
     return {str(v) for r in coefficient_table(der, "general") for v in r["expr"].free_symbols}
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from paperrepro.catalogue.claims import check, printed_tolerance, rule_tolerance
-from paperrepro.model.derivation import FIBER
+from paperrepro.model.robot import FIBER
 from paperrepro.setup import x_gait_from
 from paperrepro.studies.quantities import locked_rest_ratios, locked_sections, net_motion
 
