@@ -24,6 +24,11 @@ def _two_link(terms: pd.DataFrame) -> pd.DataFrame:
     return terms[terms.n_links == 2] if "n_links" in terms else terms
 
 
+def _mathml_by_key(typeset: pd.DataFrame) -> dict:
+    """``(pads, equation, term, expression) -> MathML`` of a :func:`typeset_terms` table."""
+    return dict(zip(typeset[_KEY].itertuples(index=False, name=None), typeset.mathml))
+
+
 def typeset_terms(terms: pd.DataFrame) -> pd.DataFrame:
     """The two-link rows of ``reduced_terms.csv``, each expression typeset (columns :data:`TERMS_TYPESET_COLUMNS`)."""
     from .mathml import parse, to_mathml  # sympy: only where expressions are typeset, not in the report
@@ -45,17 +50,14 @@ def terms_html(terms: pd.DataFrame, typeset: pd.DataFrame | None = None) -> str:
         pads, equation, term and expression text) is typeset here.
     """
     t = _two_link(terms)
-    known = (
-        {} if typeset is None else {tuple(r[:4]): r[4] for r in typeset[TERMS_TYPESET_COLUMNS].itertuples(index=False)}
-    )
-    missing = [tuple(getattr(r, k) for k in _KEY) not in known for r in t.itertuples(index=False)]
+    keys = [tuple(getattr(r, k) for k in _KEY) for r in t.itertuples(index=False)]
+    known = {} if typeset is None else _mathml_by_key(typeset)
+    missing = [k not in known for k in keys]
     if any(missing):
-        for r in typeset_terms(t[missing]).itertuples(index=False):
-            known[tuple(r[:4])] = r[4]
+        known |= _mathml_by_key(typeset_terms(t[missing]))
     rows = "".join(
-        f"<tr><td>{r.pads}</td><td>{symbols_html(f'{r.equation}:{r.term}')}</td>"
-        f"<td>{known[tuple(getattr(r, k) for k in _KEY)]}</td></tr>"
-        for r in t.itertuples(index=False)
+        f"<tr><td>{r.pads}</td><td>{symbols_html(f'{r.equation}:{r.term}')}</td><td>{known[k]}</td></tr>"
+        for r, k in zip(t.itertuples(index=False), keys)
     )
     return (
         '<details><summary>Derived coefficients of Eq. 16 (two links)</summary><div class="scroll"><table>'
