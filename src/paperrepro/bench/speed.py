@@ -47,6 +47,7 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
+from paperrepro.bench.cold_pairs import export_commit
 from paperrepro.catalogue.experiments import PLAN_EXAMPLE
 from paperrepro.dynamics import kernels
 from paperrepro.dynamics.batch import batch_net_motion
@@ -97,13 +98,6 @@ def _copy_workflow(src_root: Path, work: Path) -> None:
             (shutil.copytree if src.is_dir() else shutil.copy)(src, work / name)
 
 
-def _export_commit(root: Path, ref: str, dest: Path) -> None:
-    """The tree of commit ``ref`` of the repository at ``root`` written into ``dest`` (``git archive``)."""
-    dest.mkdir(parents=True)
-    archive = subprocess.run(["git", "-C", str(root), "archive", ref], check=True, capture_output=True).stdout
-    subprocess.run(["tar", "-x", "-C", str(dest)], input=archive, check=True)
-
-
 def _workflow_times(root: Path, baseline_ref: str | None = None) -> dict:
     """Cold reproduces and a no-op rerun of fresh copies of the workflow; peak RSS (MiB) of their jobs.
 
@@ -121,7 +115,7 @@ def _workflow_times(root: Path, baseline_ref: str | None = None) -> dict:
         cases = [("fresh", root, "fresh"), ("compiled", root, "again"), ("noop", root, "again")]
         if baseline_ref:
             base = tmp / "baseline-src"
-            _export_commit(root, baseline_ref, base)
+            export_commit(root, baseline_ref, base)
             cases.insert(0, ("baseline_fresh", base, "baseline"))
         for case, src_root, folder in cases:
             work = tmp / folder
