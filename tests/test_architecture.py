@@ -117,6 +117,12 @@ _PRIVATE_USES = {
         "_numdiff": "least_squares' own 2-point differences (its steps, its bounds handling) of a function that "
         "integrates each stepped input from the segment the step changes (scipy documents no such hook)",
     },
+    "src/paperrepro/io/script_job.py": {
+        "_exit": "os._exit, documented (the underscore only says it skips the interpreter's clean-up): a finished "
+        "job's process ends without tearing down its modules, 0.1-0.35 s of CPU per job",
+        "_run_exitfuncs": "the exit handlers a normal exit runs (the job lock's file, logging, the libraries'), run "
+        "before os._exit; atexit documents no public call for it",
+    },
     "src/paperrepro/dynamics/numba_cache.py": {
         "_cache_file": "numba's cache entry of a function, to find a damaged one (numba documents no way)",
         "_index_path": "the entry's index file, removed with its data files when damaged",

@@ -106,6 +106,10 @@ def job(smk):
     it imports) and the commit; outputs written without a sidecar (the derivation's pickle and
     module, the report) get one when the job ends.
 
+    In a script job (``smk`` is the script's own ``snakemake``) the process ends when the block has
+    finished and everything is written (:func:`_end_process`); code after the block would not run,
+    so the block is each script's last statement (tests/test_workflow_scripts.py checks it).
+
     Parameters
     ----------
     smk : snakemake.script.Snakemake
@@ -128,3 +132,22 @@ def job(smk):
                 fresh = False
             if not fresh:
                 write_meta(path)
+    if getattr(sys.modules.get("__main__"), "snakemake", None) is smk:
+        _end_process()
+
+
+def _end_process() -> None:
+    """End a finished script job's process here, without the interpreter's teardown.
+
+    By now every output and sidecar is closed and renamed into place (:func:`~.atomic.atomic_paths`)
+    and the log is closed (:func:`logged`).  A normal exit would then take apart every module the job
+    imported (pandas, scipy, numba, matplotlib, sympy) and collect every object: 0.1-0.35 s of CPU per
+    job that frees only memory the operating system takes back anyway, about 10 s of a cold
+    reproduce's 36 jobs.  The exit handlers still run, as at a normal exit (the job lock's file,
+    logging's flush, the libraries' own), then the streams are flushed and the process exits with 0.
+    """
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr, sys.__stdout__, sys.__stderr__):
+        with contextlib.suppress(Exception):  # a closed or broken stream: nothing left to flush there
+            stream.flush()
+    os._exit(0)
