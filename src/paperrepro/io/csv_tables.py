@@ -26,7 +26,8 @@ def _numeric_csv(df: pd.DataFrame) -> str | None:
     """The bytes ``df.to_csv`` writes (no index, :data:`FLOAT_FORMAT`), for plain float64/int/bool columns.
 
     pandas formats every float through a Python call of its own (2.4 us a value: 1.3 s for a
-    48,001 x 12 simulation table); one ``%`` per value in a list is 3.5x faster.  ``None``
+    48,001 x 12 simulation table); one ``%`` per value in a list is 3.5x faster, and one ``%`` per
+    row (every table without NaN) a quarter faster again.  ``None``
     for anything else (strings, objects, nullable or float32 dtypes, names that need quoting):
     those go through pandas.
     """
@@ -40,18 +41,28 @@ def _numeric_csv(df: pd.DataFrame) -> str | None:
     names = [str(c) for c in labels]
     if any(not name or any(ch in name for ch in ',"\n\r') for name in names):
         return None
-    cols = []
+    values, formats, has_nan = [], [], False
     for c in labels:
         if not isinstance(df[c].dtype, np.dtype):  # pandas extension dtypes (nullable, categorical, ...)
             return None
         v = df[c].to_numpy()
         if v.dtype == "float64":
-            cols.append(["" if x != x else FLOAT_FORMAT % x for x in v.tolist()])  # NaN -> "" as pandas
+            formats.append(FLOAT_FORMAT)
+            has_nan = has_nan or bool(np.isnan(v).any())
         elif v.dtype.kind in "iub" and v.dtype.itemsize <= 8:
-            cols.append([str(x) for x in v.tolist()])
+            formats.append("%s")  # str() of a Python int or bool, as pandas writes them
         else:
             return None
-    return ",".join(names) + "\n" + "".join(",".join(row) + "\n" for row in zip(*cols))
+        values.append(v.tolist())
+    head = ",".join(names) + "\n"
+    if not has_nan:  # one % per row formats every field in C: a quarter faster than a % per value
+        row = ",".join(formats) + "\n"
+        return head + "".join(map(row.__mod__, zip(*values)))
+    cols = [
+        ["" if x != x else f % x for x in col] if f == FLOAT_FORMAT else [f % x for x in col]  # NaN -> "" as pandas
+        for f, col in zip(formats, values)
+    ]
+    return head + "".join(",".join(r) + "\n" for r in zip(*cols))
 
 
 def write_csv(df: pd.DataFrame, path: str | Path) -> None:

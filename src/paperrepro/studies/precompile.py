@@ -18,7 +18,7 @@ import time
 
 import pandas as pd
 
-from paperrepro.config import check_config, paper_defaults
+from paperrepro.config import paper_defaults
 from paperrepro.dynamics import kernels
 from paperrepro.dynamics.mujoco_engine import simulate_mujoco
 from paperrepro.studies.experiments import build_experiment, experiment_params
@@ -29,8 +29,13 @@ KERNEL_COLUMNS = ["kernel", "used_by", "cpu_s", "wall_s"]
 
 
 def _mujoco_control() -> None:
-    """Two samples of the MuJoCo y-gait at the paper's values: compiles the kernels its control callback calls."""
-    p = experiment_params("mujoco_y_gait", check_config(paper_defaults()))
+    """Two samples of the MuJoCo y-gait at the paper's values: compiles the kernels its control callback calls.
+
+    The schema's defaults are the paper's values and valid by construction (tests/test_config.py checks
+    them), so they are not checked again here: that would import jsonschema (~0.15 s CPU) on the
+    critical path only to compile kernels whose types do not depend on the values.
+    """
+    p = experiment_params("mujoco_y_gait", paper_defaults())
     robot, gait, settings = build_experiment("mujoco_y_gait", p)
     simulate_mujoco(robot, gait, t_end=2 * p["dt"], dt=p["dt"], name="compile_kernels", settings=settings)
 
