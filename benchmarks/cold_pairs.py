@@ -4,7 +4,8 @@
     python benchmarks/cold_pairs.py --base 983a99f --pairs 6 --head main
 
 Each run is a fresh tree of its commit (git archive) with an empty numba cache, run with
-``snakemake --cores 2``; the order alternates pair by pair (paperrepro.bench.cold_pairs).
+``snakemake --cores 2`` and then once more (the no-op rerun); the order alternates pair by pair,
+so the number of pairs is even (paperrepro.bench.cold_pairs).
 Writes results/paper/benchmarks/cold_pairs.csv (one row per run) and prints head / base per
 pair and the medians. Run it on a quiet machine and compare ratios within one call only.
 """
@@ -21,16 +22,17 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--base", required=True, metavar="COMMIT", help="the commit to compare against")
     ap.add_argument("--head", default="HEAD", metavar="COMMIT", help="the commit measured (default HEAD)")
-    ap.add_argument("--pairs", type=int, default=4, help="pairs of cold reproduces (default 4, at least 1)")
+    ap.add_argument("--pairs", type=int, default=4, help="pairs of cold reproduces (default 4; even, at least 2)")
     ap.add_argument("--out", default=str(ROOT / "results" / "paper" / "benchmarks" / "cold_pairs.csv"))
     args = ap.parse_args()
-    if args.pairs < 1:
-        ap.error(f"--pairs must be at least 1, got {args.pairs}")
+    if args.pairs < 2 or args.pairs % 2:
+        ap.error(f"--pairs must be even and at least 2 (each commit runs first in half the pairs), got {args.pairs}")
 
     def show(row):
         print(
             f"pair {row['pair']} run {row['position']} {row['role']} {row['commit']}: wall {row['wall_s']:.1f} s, "
-            f"cpu {row['cpu_s']:.1f} s, job cpu {row['job_cpu_s']:.1f} s over {row['jobs']} jobs",
+            f"cpu {row['cpu_s']:.1f} s, job cpu {row['job_cpu_s']:.1f} s over {row['jobs']} jobs, "
+            f"no-op {row['noop_s']:.2f} s",
             flush=True,
         )
 
@@ -40,10 +42,11 @@ if __name__ == "__main__":
     rows, medians = pair_ratios(table)
     for r in rows:
         print(
-            f"pair {r['pair']}: wall {r['wall_ratio']:.3f}, cpu {r['cpu_ratio']:.3f}, job cpu {r['job_cpu_ratio']:.3f}"
+            f"pair {r['pair']}: wall {r['wall_ratio']:.3f}, cpu {r['cpu_ratio']:.3f}, "
+            f"job cpu {r['job_cpu_ratio']:.3f}, no-op {r['noop_ratio']:.3f}"
         )
     print(
         f"median head/base over {len(rows)} pairs: wall {medians['wall_ratio']:.3f}, cpu {medians['cpu_ratio']:.3f}, "
-        f"job cpu {medians['job_cpu_ratio']:.3f}"
+        f"job cpu {medians['job_cpu_ratio']:.3f}, no-op {medians['noop_ratio']:.3f}"
     )
     print(f"written to {args.out}")

@@ -3,11 +3,15 @@
 The timings themselves are the benchmark's (benchmarks/cold_pairs.py); these check how they are taken.
 """
 
+import importlib.util
 import math
+import resource
 import shutil
 import subprocess
 import sys
+import tempfile
 import textwrap
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -93,38 +97,39 @@ def test_job_cpu_sums_the_benchmark_files_and_counts_an_unsampled_job_as_zero(tm
 
 
 def _table(values):
-    """A run_pairs-like table from {(pair, role): (wall, cpu, job_cpu)}."""
+    """A run_pairs-like table from {(pair, role): (wall, cpu, job_cpu, noop)}."""
     rows = [
         {"pair": p, "position": 1, "role": r, "commit": r, "wall_s": w, "cpu_s": c, "job_cpu_s": j, "jobs": 3}
-        for (p, r), (w, c, j) in values.items()
+        | {"noop_s": n}
+        for (p, r), (w, c, j, n) in values.items()
     ]
     return pd.DataFrame(rows, columns=PAIR_COLUMNS)
 
 
 def test_pair_ratios_divide_head_by_base_within_each_pair_and_skip_an_incomplete_pair():
     values = {
-        (1, "base"): (50.0, 100.0, 80.0),
-        (1, "head"): (40.0, 90.0, 60.0),
-        (2, "head"): (30.0, 60.0, 45.0),
-        (2, "base"): (45.0, 75.0, 50.0),
-        (3, "base"): (10.0, 10.0, 10.0),  # its head run is missing
+        (1, "base"): (50.0, 100.0, 80.0, 2.0),
+        (1, "head"): (40.0, 90.0, 60.0, 1.5),
+        (2, "head"): (30.0, 60.0, 45.0, 1.8),
+        (2, "base"): (45.0, 75.0, 50.0, 2.4),
+        (3, "base"): (10.0, 10.0, 10.0, 1.0),  # its head run is missing
     }
     rows, medians = pair_ratios(_table(values))
     assert [r["pair"] for r in rows] == [1, 2]
     assert all(set(r) == set(RATIO_COLUMNS) for r in rows)
     for r in rows:
-        for i, m in enumerate(("wall", "cpu", "job_cpu")):
+        for i, m in enumerate(("wall", "cpu", "job_cpu", "noop")):
             expected = values[(r["pair"], "head")][i] / values[(r["pair"], "base")][i]
             assert_allclose(r[f"{m}_ratio"], expected, rtol=1e-15)
-    for m in ("wall", "cpu", "job_cpu"):
+    for m in ("wall", "cpu", "job_cpu", "noop"):
         assert_allclose(medians[f"{m}_ratio"], (rows[0][f"{m}_ratio"] + rows[1][f"{m}_ratio"]) / 2, rtol=1e-15)
 
 
 def test_pair_ratios_without_a_complete_pair_are_nan_and_a_zero_base_is_refused():
-    _, medians = pair_ratios(_table({(1, "base"): (1.0, 1.0, 1.0)}))
+    _, medians = pair_ratios(_table({(1, "base"): (1.0, 1.0, 1.0, 1.0)}))
     assert all(math.isnan(v) for v in medians.values())
     with pytest.raises(ValueError, match="pair 1: the base run's job_cpu_s is 0.0"):
-        pair_ratios(_table({(1, "base"): (1.0, 1.0, 0.0), (1, "head"): (1.0, 1.0, 1.0)}))
+        pair_ratios(_table({(1, "base"): (1.0, 1.0, 0.0, 1.0), (1, "head"): (1.0, 1.0, 1.0, 1.0)}))
 
 
 @needs_git
@@ -136,10 +141,14 @@ def test_run_pairs_runs_each_commit_in_a_fresh_copy_of_its_own_tree_in_pair_orde
         assert not work.exists()  # a fresh folder for every run
         seen.append(((tree / "Snakefile").read_text(), work.name))
         work.mkdir()
-        return {"wall_s": 1.0, "cpu_s": 2.0, "job_cpu_s": 1.5, "jobs": 1}
+        return {"wall_s": 1.0, "cpu_s": 2.0, "job_cpu_s": 1.5, "jobs": 1, "noop_s": 0.5}
 
+    warmed = []
     progress = []
-    table = run_pairs(repo, first, "HEAD", pairs=2, run=fake_run, progress=progress.append)
+    table = run_pairs(
+        repo, first, "HEAD", pairs=2, run=fake_run, progress=progress.append, warm=lambda t, w: warmed.append(t.name)
+    )
+    assert warmed == ["tree-base", "tree-head"]  # each tree once, before the first pair
     assert list(table.columns) == PAIR_COLUMNS
     assert [(r.pair, r.position, r.role) for r in table.itertuples()] == pair_order(2)
     assert table.loc[table.role == "base", "commit"].unique().tolist() == [first]
@@ -149,7 +158,25 @@ def test_run_pairs_runs_each_commit_in_a_fresh_copy_of_its_own_tree_in_pair_orde
     assert len(progress) == 4
 
 
-@pytest.mark.skipif(shutil.which("snakemake") is None, reason="needs snakemake")
+@needs_git
+def test_run_pairs_keeps_a_failed_runs_folder_and_names_it(tmp_path, monkeypatch):
+    repo, first, _ = _repo_with_two_commits(tmp_path)
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+    (tmp_path / "tmp").mkdir()
+
+    def failing_run(tree, work):
+        work.mkdir()
+        (work / "its.log").write_text("why it failed\n")
+        raise RuntimeError(f"cold reproduce in {work} failed (exit 1)")
+
+    with pytest.raises(RuntimeError, match="cold reproduce in .*run-1-1 failed") as err:
+        run_pairs(repo, first, "HEAD", pairs=2, run=failing_run, warm=None)
+    kept = Path(str(err.value).split(" in ", 1)[1].split(" failed")[0])
+    assert (kept / "its.log").read_text() == "why it failed\n"
+
+
+@pytest.mark.e2e  # a real Snakemake run, tiny: the unit tests alone (-m "not e2e and not slow") skip it
+@pytest.mark.skipif(importlib.util.find_spec("snakemake") is None, reason="needs snakemake")
 def test_cold_run_counts_the_cpu_of_the_jobs_and_names_a_failed_run(tmp_path):
     tree = tmp_path / "tree"
     tree.mkdir()
@@ -168,10 +195,17 @@ def test_cold_run_counts_the_cpu_of_the_jobs_and_names_a_failed_run(tmp_path):
             '''
         )
     )
+    # CPU some earlier child of this process used: cold_run must count only its own command's
+    subprocess.run([sys.executable, "-c", burn.replace("0.7", "0.5")], check=True)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     got = cold_run(tree, tmp_path / "work")
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    around = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     assert got["jobs"] == 1
     assert got["cpu_s"] >= 0.7
+    assert got["cpu_s"] <= around + 1e-6  # the cold run's share of the CPU around the call, no more
     assert got["cpu_s"] >= got["job_cpu_s"]  # the exact sum holds the sampled one and Snakemake's own CPU
+    assert got["noop_s"] > 0
     assert (tmp_path / "work" / "out.txt").read_text() == "done\n"
     assert not (tree / "out.txt").exists()  # the tree itself is never run in
 

@@ -1,7 +1,8 @@
 """The end of a workflow script's job (paperrepro.io.script_job.job): its process ends with the block.
 
 A script job's process exits as soon as its block has written everything, skipping the interpreter's
-teardown, but with the exit handlers run; anywhere else (a test, a notebook) the block just returns.
+teardown, but with the exit handlers run; anywhere else (a test, a REPL: no script file) the block
+just returns.
 """
 
 import ast
@@ -13,7 +14,7 @@ import textwrap
 from pathlib import Path
 from types import SimpleNamespace
 
-from paperrepro.io import job, read_meta
+from paperrepro.io import job, read_meta, script_job
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = sorted((ROOT / "workflow" / "scripts").glob("*.py"))
@@ -30,18 +31,26 @@ def _is_job_block(node) -> bool:
     )
 
 
+def ends_with_job_block(source: str) -> bool:
+    """True if the script's one top-level ``with job(snakemake):`` block is its last statement."""
+    body = ast.parse(source).body
+    blocks = [node for node in body if _is_job_block(node)]
+    return len(blocks) == 1 and body[-1] is blocks[0]
+
+
 def test_every_workflow_script_ends_with_its_job_block():
     """Code after the block would never run in a job: the block is each script's last statement."""
     assert SCRIPTS
     for path in SCRIPTS:
-        body = ast.parse(path.read_text()).body
-        blocks = [node for node in body if _is_job_block(node)]
-        assert len(blocks) == 1 and body[-1] is blocks[0], path.name
+        assert ends_with_job_block(path.read_text()), path.name
 
 
-def test_the_check_sees_code_after_the_block(tmp_path):
-    body = ast.parse("with job(snakemake):\n    pass\nprint('after')\n").body
-    assert _is_job_block(body[0]) and body[-1] is not body[0]
+def test_the_check_sees_code_after_the_block_and_a_block_that_is_not_the_scripts():
+    assert ends_with_job_block("from x import job\nwith job(snakemake):\n    pass\n")
+    assert not ends_with_job_block("with job(snakemake):\n    pass\nprint('after')\n")
+    assert not ends_with_job_block("with job(snakemake), open('f') as fh:\n    pass\n")
+    assert not ends_with_job_block("if True:\n    with job(snakemake):\n        pass\n")
+    assert not ends_with_job_block("with job(snakemake):\n    pass\nwith job(snakemake):\n    pass\n")
 
 
 _SCRIPT = """
@@ -95,13 +104,29 @@ def test_a_failing_script_job_still_exits_1_through_the_interpreter(tmp_path):
     assert not (tmp_path / "after_the_block").exists()
 
 
-def test_outside_a_script_the_block_returns(tmp_path):
-    smk = SimpleNamespace(
+def _fake(tmp_path):
+    return SimpleNamespace(
         log=[str(tmp_path / "job.log")], input=[], output=[str(tmp_path / "out.txt")], params=SimpleNamespace(code=None)
     )
-    ran = []
-    with job(smk):
+
+
+def test_outside_a_script_the_block_returns_and_inside_one_it_ends_the_process(tmp_path, monkeypatch):
+    ended = []
+    monkeypatch.setattr(script_job, "_end_process", lambda: ended.append(True))
+    smk = _fake(tmp_path)
+    with job(smk):  # here __main__ is pytest's (or xdist's): not a script whose snakemake this is
         (tmp_path / "out.txt").write_text("x\n")
-    ran.append("after the block")  # this process (pytest's) goes on
-    assert ran == ["after the block"]
+    assert ended == []
     assert read_meta(tmp_path / "out.txt")["sha256"] == hashlib.sha256(b"x\n").hexdigest()
+
+    main = sys.modules["__main__"]
+    monkeypatch.setattr(main, "snakemake", smk, raising=False)
+    monkeypatch.setattr(main, "__file__", str(tmp_path / "script.py"), raising=False)
+    with job(smk):
+        pass
+    assert ended == [True]
+
+    monkeypatch.delattr(main, "__file__")  # a REPL or a notebook that defines snakemake: no script file
+    with job(smk):
+        pass
+    assert ended == [True]

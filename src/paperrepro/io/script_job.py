@@ -106,9 +106,10 @@ def job(smk):
     it imports) and the commit; outputs written without a sidecar (the derivation's pickle and
     module, the report) get one when the job ends.
 
-    In a script job (``smk`` is the script's own ``snakemake``) the process ends when the block has
-    finished and everything is written (:func:`_end_process`); code after the block would not run,
-    so the block is each script's last statement (tests/test_workflow_scripts.py checks it).
+    In a script job (``smk`` is the ``snakemake`` of the script file Python runs) the process ends
+    when the block has finished and everything is written (:func:`_end_process`); code after the
+    block would not run, so the block is each script's last statement (tests/test_script_job.py
+    checks it).  Anywhere else (a test, a REPL, a notebook: no script file) the block returns.
 
     Parameters
     ----------
@@ -132,8 +133,15 @@ def job(smk):
                 fresh = False
             if not fresh:
                 write_meta(path)
-    if getattr(sys.modules.get("__main__"), "snakemake", None) is smk:
+    if _in_script_job(smk):
         _end_process()
+
+
+def _in_script_job(smk) -> bool:
+    """True if ``smk`` is the ``snakemake`` object of the script file this process runs (Snakemake's
+    preamble defines it there); False in a test, a REPL or a notebook, whose ``__main__`` has no file."""
+    main = sys.modules.get("__main__")
+    return hasattr(main, "__file__") and getattr(main, "snakemake", None) is smk
 
 
 def _end_process() -> None:
