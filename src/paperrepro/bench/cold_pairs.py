@@ -25,7 +25,6 @@ its packages.  Compare ratios within one call only.
 
 from __future__ import annotations
 
-import csv
 import os
 import resource
 import shutil
@@ -35,6 +34,8 @@ import tempfile
 import time
 from pathlib import Path
 from statistics import median
+
+from paperrepro.io import job_times
 
 __all__ = [
     "PAIR_COLUMNS",
@@ -88,20 +89,11 @@ def pair_order(pairs: int) -> list[tuple[int, int, str]]:
 def job_cpu(folder: str | Path) -> tuple[float, int]:
     """Summed ``cpu_time`` (s) of the ``benchmark:`` files under ``folder/logs``, and how many files.
 
-    A file whose ``cpu_time`` is ``NA`` (no sample was taken) counts as 0 s.
+    They are read as the report's job table reads them (:func:`paperrepro.io.job_times`); a file whose
+    ``cpu_time`` is ``NA`` (no sample was taken) counts as 0 s.
     """
-    total, n = 0.0, 0
-    for path in sorted(Path(folder, "logs").glob("**/*.tsv")):
-        with open(path, newline="", encoding="utf-8") as fh:
-            rows = list(csv.DictReader(fh, delimiter="\t"))
-        if not rows or "cpu_time" not in rows[0]:
-            continue
-        n += 1
-        try:
-            total += float(rows[0]["cpu_time"])
-        except ValueError:  # "NA"
-            pass
-    return total, n
+    times = job_times(list(Path(folder, "logs").glob("**/*.tsv")))
+    return float(times["CPU (s)"].sum()), len(times)
 
 
 def _snakemake(work: Path, args: list, what: str) -> float:

@@ -52,6 +52,7 @@ from paperrepro.catalogue.experiments import PLAN_EXAMPLE
 from paperrepro.dynamics import kernels
 from paperrepro.dynamics.batch import batch_net_motion
 from paperrepro.dynamics.simulation import simulate
+from paperrepro.io import job_times
 from paperrepro.model.naive import naive_model
 from paperrepro.model.numeric import compile_model
 from paperrepro.model.robot import Robot
@@ -128,24 +129,14 @@ def _workflow_times(root: Path, baseline_ref: str | None = None) -> dict:
             subprocess.run(cmd, cwd=work, check=True, capture_output=True, env=env)
             out[case] = time.perf_counter() - t0
         # every job is a child of Snakemake's, so its benchmark file has its peak RSS (MB)
-        peaks = [_bench_max_rss(p) for p in tmp.glob("fresh/logs/**/*.tsv")]
-        peaks += [_bench_max_rss(p) for p in tmp.glob("again/logs/**/*.tsv")]
+        bench_files = [*tmp.glob("fresh/logs/**/*.tsv"), *tmp.glob("again/logs/**/*.tsv")]
+        peaks = job_times(bench_files)["max RSS (MB)"].tolist()
         out["peak"] = max(
             [p for p in peaks if p == p] + [resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024]
         )
         return out
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-
-
-def _bench_max_rss(path: Path) -> float:
-    """``max_rss`` (MB) of one Snakemake benchmark file; NaN where it has none."""
-    try:
-        rows = path.read_text().splitlines()
-        head, first = rows[0].split("\t"), rows[1].split("\t")
-        return float(first[head.index("max_rss")])
-    except (OSError, IndexError, ValueError):
-        return float("nan")
 
 
 def _careful_module(root: Path):

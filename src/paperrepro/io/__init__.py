@@ -1,6 +1,7 @@
 """Deterministic, atomic output files, and checked reading of them: :mod:`.atomic` (writing),
 :mod:`.sidecars` (the record beside each file, :func:`verify`), :mod:`.csv_tables` (tables),
-:mod:`.script_job` (:func:`job`, the body of a workflow script).
+:mod:`.script_job` (:func:`job`, the body of a workflow script), :mod:`.bench_files` (the jobs'
+``benchmark:`` files, :func:`job_times`).
 
 Every file is written to a temporary name in the same folder and renamed into
 place, so an interrupted run never leaves a truncated CSV or PNG behind.
@@ -20,6 +21,7 @@ naming the file and the command that rebuilds it.
 """
 
 from .atomic import OutputError, atomic_path, atomic_paths, remove_temporaries
+from .bench_files import job_times
 from .csv_tables import FLOAT_FORMAT, SIMULATION_COLUMNS, read_csv, read_simulation, write_csv
 from .script_job import job, logged
 from .sidecars import (
@@ -55,4 +57,5 @@ __all__ = [
     "write_yaml",
     "copy_file",
     "FLOAT_FORMAT",
+    "job_times",
 ]

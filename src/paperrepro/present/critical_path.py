@@ -4,7 +4,7 @@ With unlimited cores a run still takes as long as its longest chain of jobs that
 another; with one core it takes the sum of all jobs.  :func:`job_graph` records the chain structure
 from Snakemake's DAG when a run starts (rule ``onstart``, ``logs/<run>/jobs.json``);
 :func:`critical_path` weighs it with each job's wall time from its ``benchmark:`` file
-(:func:`paperrepro.present.provenance.job_times`) and :func:`mark_critical` adds the path to the
+(:func:`paperrepro.io.job_times`) and :func:`mark_critical` adds the path to the
 report's job table.
 
 Jobs are named as in the job table: by the stem of their benchmark file
@@ -117,7 +117,7 @@ def critical_path(graph: dict, seconds: dict) -> tuple[list[str], float]:
 def mark_critical(times: pd.DataFrame, graph: dict | None) -> tuple[pd.DataFrame, list[str], float | None]:
     """The job table with :data:`COLUMN` (the critical path's length up to each of its jobs' end), the path, its length.
 
-    ``times`` has columns ``job`` and ``wall time (s)`` (:func:`paperrepro.present.provenance.job_times`);
+    ``times`` has columns ``job`` and ``wall time (s)`` (:func:`paperrepro.io.job_times`);
     without a graph the table is returned as it is, with an empty path and None.
     """
     if not graph or not len(times):

@@ -12,11 +12,11 @@ from pathlib import Path
 import pandas as pd
 
 from paperrepro.codehash import CodeIndex
-from paperrepro.io import DamagedFile, read_meta
+from paperrepro.io import DamagedFile, job_times, read_meta
 from paperrepro.lockcheck import summary
 from paperrepro.present.critical_path import mark_critical, read_job_graph
 
-__all__ = ["PACKAGES", "code_status", "environment_status", "git_state", "job_times", "provenance"]
+__all__ = ["PACKAGES", "code_status", "environment_status", "git_state", "provenance"]
 
 PACKAGES = ("paperrepro", "numpy", "scipy", "sympy", "matplotlib", "pandas", "mujoco", "jinja2", "snakemake")
 """Packages whose versions the report lists."""
@@ -33,32 +33,6 @@ def git_state(root: Path) -> tuple[str, bool | None]:
         return commit, bool(dirty)
     except (OSError, subprocess.SubprocessError):
         return "unknown (git not available)", None
-
-
-def job_times(bench_files: list) -> pd.DataFrame:
-    """One row per Snakemake ``benchmark:`` file: job, wall time (s), CPU (s), max RSS (MB), end time.
-
-    Every job is the process Snakemake starts, so its benchmark file is the job's whole account:
-    wall time, CPU seconds (``cpu_time``) and peak resident memory (``max_rss``, MB).  Unreadable or
-    empty files are skipped (a job that never ran has none).
-    """
-    rows = []
-    for f in sorted({Path(f) for f in bench_files}):
-        try:
-            b = pd.read_csv(f, sep="\t")
-            rows.append(
-                {
-                    "job": f.stem,
-                    "wall time (s)": float(b["s"].iloc[0]),
-                    "CPU (s)": float(b["cpu_time"].iloc[0]) if "cpu_time" in b else float("nan"),
-                    "max RSS (MB)": float(b["max_rss"].iloc[0]) if "max_rss" in b else float("nan"),
-                    "end": f.stat().st_mtime,
-                }
-            )
-        except (OSError, ValueError, KeyError, IndexError, pd.errors.EmptyDataError):
-            continue
-    df = pd.DataFrame(rows, columns=["job", "wall time (s)", "CPU (s)", "max RSS (MB)", "end"])
-    return df.sort_values("wall time (s)", ascending=False, ignore_index=True)
 
 
 def code_status(files, root: Path | None = None) -> dict:
